@@ -1,0 +1,50 @@
+# The two commands of the README: `make generate` and `make test`.
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+
+.PHONY: generate test check lint spec-check pytest package clean
+
+# The tools' virtual environment, rebuilt when requirements.txt changes.
+$(STAMP): requirements.txt
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.txt
+	touch $(STAMP)
+
+## generate: regenerate generated/ from the newest spec (sets up .venv first)
+generate: $(STAMP)
+	$(PY) -m generator generate
+
+## test: everything: spec check, lint, type checks, generator and conformance tests
+test: $(STAMP) spec-check lint package pytest
+
+spec-check: $(STAMP)
+	$(PY) -m generator check spec/gcu-v*.yaml
+
+lint: $(STAMP)
+	$(PY) -m ruff check generator conformance generated/python
+	$(PY) -m ruff format --check generator conformance generated/python
+	$(PY) -m mypy --strict generator generated/python/xfgcu conformance/drivers
+
+# The generated package must build and install as users will install it.
+package: $(STAMP)
+	rm -rf build/pkg && mkdir -p build/pkg
+	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation --target build/pkg ./generated/python
+	cd build/pkg && ../../$(PY) -c "import xfgcu, pathlib; assert (pathlib.Path(xfgcu.__file__).parent / 'py.typed').exists(); print('package ok:', xfgcu.__file__)"
+
+pytest: $(STAMP)
+	$(PY) -m pytest -q
+
+## check: regenerate and fail if generated/ differs from what is committed (untracked files included)
+check: generate
+	@if [ -n "$$(git status --porcelain --untracked-files=all -- generated)" ]; then \
+		echo "generated/ is out of date with the spec or templates:"; \
+		git status --porcelain --untracked-files=all -- generated; \
+		git --no-pager diff --stat -- generated; \
+		exit 1; \
+	fi
+	@echo "generated/ matches the spec and templates"
+
+clean:
+	rm -rf build .pytest_cache .mypy_cache .ruff_cache

@@ -1,0 +1,80 @@
+"""Talk to conformance drivers, and load the vectors.
+
+A Driver runs `conformance/driver LANG` once and sends it batches of
+requests; answers come back in order, one JSON line each.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+DRIVER = ROOT / "conformance" / "driver"
+VECTORS = ROOT / "conformance" / "vectors"
+
+
+def languages() -> list[str]:
+    out = subprocess.run([str(DRIVER), "--list"], capture_output=True, text=True, check=True).stdout
+    return out.split()
+
+
+class Driver:
+    def __init__(self, lang: str) -> None:
+        self.lang = lang
+        self.proc = subprocess.Popen(
+            [str(DRIVER), lang], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1
+        )
+
+    def ask(self, requests: list[dict[str, Any]]) -> list[dict[str, Any]]:
+        """Send `requests` and return one answer for each, in order."""
+        assert self.proc.stdin is not None and self.proc.stdout is not None
+        answers = []
+        # Interleave writes and reads in chunks so neither pipe fills up.
+        for i in range(0, len(requests), 256):
+            chunk = requests[i : i + 256]
+            self.proc.stdin.write("".join(json.dumps(r) + "\n" for r in chunk))
+            self.proc.stdin.flush()
+            for _ in chunk:
+                line = self.proc.stdout.readline()
+                if not line:
+                    raise RuntimeError(f"driver {self.lang} exited (code {self.proc.poll()})")
+                answers.append(json.loads(line))
+        return answers
+
+    def one(self, request: dict[str, Any]) -> dict[str, Any]:
+        return self.ask([request])[0]
+
+    def close(self) -> None:
+        if self.proc.stdin:
+            self.proc.stdin.close()
+        self.proc.wait(timeout=30)
+
+
+@cache
+def vectors(name: str) -> Any:
+    return yaml.safe_load((VECTORS / f"{name}.yaml").read_text(encoding="utf-8"))
+
+
+def packets() -> list[dict[str, Any]]:
+    return list(vectors("packets")["vectors"])
+
+
+def subset_mismatches(expected: Any, actual: Any, path: str = "") -> list[str]:
+    """Where `actual` differs from `expected`, reading `expected` as a subset."""
+    if isinstance(expected, dict):
+        if not isinstance(actual, dict):
+            return [f"{path or '.'}: expected an object, got {actual!r}"]
+        out = []
+        for key, value in expected.items():
+            if key not in actual:
+                out.append(f"{path}.{key}: missing")
+            else:
+                out.extend(subset_mismatches(value, actual[key], f"{path}.{key}"))
+        return out
+    return [] if expected == actual else [f"{path}: expected {expected!r}, got {actual!r}"]

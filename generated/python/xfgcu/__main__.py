@@ -1,0 +1,115 @@
+"""Command line: `python -m xfgcu decode HEX...` prints packets in readable form.
+
+Generated from spec/gcu-v2.0.6.yaml by generator/; do not edit.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any
+
+from .commands import UnknownCommand
+from .dicts import to_dict
+from .enums import OpenEnum, model_name
+from .errors import DecodeError
+from .packet import HostPacket, Packet, decode
+
+
+def describe(packet: Packet) -> str:
+    """A multi-line, human-readable rendering: raw values, units and enum names."""
+    lines = [f"{packet.DIRECTION} packet, protocol version {packet.version}"]
+    for title, frame in (("main", packet.main), ("sub", packet.sub)):
+        if frame is None:
+            lines.append(f"{title}: (none: all zero)")
+            continue
+        lines.append(f"{title}:")
+        for name, kind, _arg, scale, unit, _ranges in frame.FIELDS:
+            lines.append(f"  {name:<24} {_value(frame, name, kind, scale, unit)}")
+    if isinstance(packet, HostPacket):
+        cmd = packet.command
+        if isinstance(cmd, UnknownCommand):
+            lines.append(
+                f"order 0x{cmd.order:02X} (undefined), parameters {cmd.payload.hex(' ') or '-'}"
+            )
+        else:
+            params = ", ".join(f"{n}={_param(getattr(cmd, n))}" for n, _ in cmd.PARAMS)
+            lines.append(f"order 0x{cmd.order:02X} {cmd.NAME}({params})")
+    else:
+        fb = packet.feedback
+        if fb.raw is not None:
+            lines.append(
+                f"order 0x{fb.order:02X} (undefined), execution state bytes {fb.raw.hex(' ') or '-'}"
+            )
+        elif fb.state is None:
+            lines.append(f"order 0x{fb.order:02X} {fb.command}, no execution state")
+        else:
+            extra = f", failed cameras 0x{fb.failed_cameras:02X}" if fb.failed_cameras else ""
+            lines.append(
+                f"order 0x{fb.order:02X} {fb.command}, execution state 0x{fb.state:02X} {fb.state_name or '(unnamed)'}{extra}"
+            )
+    return "\n".join(lines)
+
+
+def _param(value: Any) -> str:
+    return f"{int(value)} ({value.name.lower()})" if isinstance(value, OpenEnum) else str(value)
+
+
+def _value(frame: Any, name: str, kind: str, scale: float | None, unit: str) -> str:
+    value = getattr(frame, name)
+    if kind == "bytes":
+        return str(value.hex(" "))
+    if kind == "bits":
+        raw = value.to_int()
+        on = [b for b in value.__slots__ if getattr(value, b) and not b.startswith("reserved")]
+        reserved = [
+            f"{b}={int(getattr(value, b))}"
+            for b in value.__slots__
+            if b.startswith("reserved") and getattr(value, b)
+        ]
+        return f"0x{raw:0{2 * value.BYTES}X} [{', '.join(on + reserved) or 'all clear'}]"
+    if kind == "enum":
+        label = model_name(value) if name == "pod_code" else value.name.lower()
+        return f"{int(value)} (0x{int(value):02X} {label or 'unknown'})"
+    if scale is not None:
+        return f"{value} ({value * scale:.{_digits(scale)}f}{' ' + unit if unit else ''})"
+    return str(value)
+
+
+def _digits(scale: float) -> int:
+    digits = 0
+    while scale < 1 and digits < 9:
+        scale *= 10
+        digits += 1
+    return digits
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python -m xfgcu", description="GCU Private Protocol tools"
+    )
+    sub = parser.add_subparsers(dest="cmd", required=True)
+    dec = sub.add_parser("decode", help="decode packets given in hex (spaces allowed)")
+    dec.add_argument("hex", nargs="+", help="packet bytes in hex; several arguments are joined")
+    dec.add_argument(
+        "--json", action="store_true", help="print the PACKET dictionary as JSON instead"
+    )
+    args = parser.parse_args(argv)
+    text = "".join(args.hex).replace(" ", "").replace(":", "")
+    try:
+        data = bytes.fromhex(text)
+    except ValueError:
+        print("error: not a hex string", file=sys.stderr)
+        return 2
+    try:
+        packet = decode(data)
+    except DecodeError as exc:
+        print(f"error: {exc.kind}: {exc}", file=sys.stderr)
+        return 1
+    print(json.dumps(to_dict(packet), indent=2) if args.json else describe(packet))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

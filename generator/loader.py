@@ -1,0 +1,459 @@
+"""Load a spec file: JSON Schema first, then the checks a schema cannot express.
+
+Every problem is reported as a SpecError carrying `file:line: message`.
+The result is the typed model of generator/model.py.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+
+from . import model as m
+from .yamlsrc import Located, Path_, SpecError, load
+
+SCHEMA_FILE = Path(__file__).resolve().parent.parent / "spec" / "schema.json"
+
+
+class SpecErrors(Exception):
+    """All the problems found in one spec file."""
+
+    def __init__(self, errors: list[SpecError]) -> None:
+        super().__init__("\n".join(str(e) for e in errors))
+        self.errors = errors
+
+
+def load_spec(path: str | Path, display_name: str | None = None) -> m.Spec:
+    src = load(path)
+    if display_name:
+        src.file = display_name
+    schema_errors = _schema_errors(src)
+    if schema_errors:
+        raise SpecErrors(schema_errors)
+    return _Builder(src).build()
+
+
+def _schema_errors(src: Located) -> list[SpecError]:
+    schema = json.loads(SCHEMA_FILE.read_text(encoding="utf-8"))
+    validator = jsonschema.Draft202012Validator(schema)
+    found = []
+    for err in validator.iter_errors(src.data):
+        path = tuple(err.absolute_path)
+        where = "/".join(str(p) for p in path) or "(top level)"
+        message = err.message
+        if err.validator == "oneOf" and err.context:
+            message = "; ".join(sorted({c.message for c in err.context}))
+        found.append(src.error(path, f"{where}: {message}"))
+    found.sort(key=lambda e: e.line)
+    return found
+
+
+class _Builder:
+    def __init__(self, src: Located) -> None:
+        self.src = src
+        self.d: dict[str, Any] = src.data
+        self.errors: list[SpecError] = []
+
+    def fail(self, path: Path_, message: str) -> None:
+        self.errors.append(self.src.error(path, message))
+
+    def build(self) -> m.Spec:
+        d = self.d
+        crc = self.crc()
+        enums = self.enums()
+        errata = self.errata()
+        erratum_ids = {e.id for e in errata}
+        frames = tuple(self.frame(name, enums, erratum_ids) for name in d["frames"])
+        frames_by_name = {f.name: f for f in frames}
+        directions = self.directions(frames_by_name)
+        commands = self.commands(enums, erratum_ids)
+        support = self.support(enums, commands)
+        self.type_names(enums, frames, commands)
+        self.packet(commands)
+        self.gps_time()
+        if self.errors:
+            self.errors.sort(key=lambda e: e.line)
+            raise SpecErrors(self.errors)
+        return m.Spec(
+            file=self.src.file,
+            meta=d["meta"],
+            crc=crc,
+            packet=d["packet"],
+            directions=directions,
+            transport=d["transport"],
+            control_values=d["control_values"],
+            enums=tuple(enums.values()),
+            frames=frames,
+            commands=commands,
+            gps_time=d["gps_time"],
+            support=support,
+            errata=errata,
+        )
+
+    # ---- CRC -------------------------------------------------------------
+    def crc(self) -> m.Crc:
+        c = self.d["crc"]
+        poly, init = c["poly"], c["init"]
+        if c["reflect_in"] or c["reflect_out"]:
+            self.fail(("crc", "reflect_in"), "reflected CRCs are not supported by the generated codecs")
+        table = tuple(_crc_step(i << 8, poly, 8) for i in range(256))
+        nibbles = tuple(_crc_step(i << 12, poly, 4) for i in range(16))
+        if tuple(c["nibble_table"]) != nibbles:
+            bad = next(i for i, (a, b) in enumerate(zip(c["nibble_table"], nibbles, strict=True)) if a != b)
+            self.fail(
+                ("crc", "nibble_table", bad),
+                f"nibble_table[{bad}] is 0x{c['nibble_table'][bad]:04x}, poly 0x{poly:04x} gives 0x{nibbles[bad]:04x}",
+            )
+        check_data = b"123456789"
+        bitwise = _crc_bitwise(check_data, poly, init) ^ c["xor_out"]
+        nibble = _crc_nibble(check_data, c["nibble_table"], init) ^ c["xor_out"]
+        if bitwise != c["check"]:
+            self.fail(("crc", "check"), f"check is 0x{c['check']:04X}, the parameters give 0x{bitwise:04X}")
+        elif nibble != c["check"]:
+            self.fail(("crc", "nibble_table"), f"the document's nibble algorithm gives 0x{nibble:04X}, not check 0x{c['check']:04X}")
+        return m.Crc(
+            c["name"],
+            poly,
+            init,
+            c["reflect_in"],
+            c["reflect_out"],
+            c["xor_out"],
+            c["check"],
+            c["byte_order"],
+            tuple(c["nibble_table"]),
+            table,
+        )
+
+    # ---- enums -----------------------------------------------------------
+    def enums(self) -> dict[str, m.Enum]:
+        out = {}
+        for name, e in self.d["enums"].items():
+            lo, hi = m.type_limits(e["type"])
+            values = []
+            seen_names: set[str] = set()
+            seen_values: set[int] = set()
+            for i, v in enumerate(e["values"]):
+                path = ("enums", name, "values", i)
+                if v["name"] in seen_names:
+                    self.fail(path + ("name",), f"enum {name}: duplicate name {v['name']!r}")
+                if v["value"] in seen_values:
+                    self.fail(path + ("value",), f"enum {name}: duplicate value {v['value']}")
+                if not lo <= v["value"] <= hi:
+                    self.fail(path + ("value",), f"enum {name}: value {v['value']} does not fit {e['type']}")
+                seen_names.add(v["name"])
+                seen_values.add(v["value"])
+                values.append(m.EnumValue(v["name"], v["value"], v.get("doc", ""), v.get("model", "")))
+            out[name] = m.Enum(name, e["type"], tuple(values), e.get("doc", ""))
+        return out
+
+    # ---- frames and parameters -------------------------------------------
+    def field(self, raw: dict[str, Any], path: Path_, enums: dict[str, m.Enum], erratum_ids: set[str], offset: int, what: str) -> m.Field:
+        ftype = raw["type"]
+        name = raw.get("name", "")
+        if ftype == "bytes":
+            if "size" not in raw:
+                self.fail(path, f"{what}: a bytes field needs a size")
+            size = raw.get("size", 1)
+            for key in ("range", "scale", "enum", "bits", "const"):
+                if key in raw:
+                    self.fail(path + (key,), f"{what}: a bytes field cannot have {key}")
+            limits = (0, 0)
+        else:
+            size = m.INT_TYPES[ftype][0]
+            if "size" in raw and raw["size"] != size:
+                self.fail(path + ("size",), f"{what}: size {raw['size']} does not match type {ftype} ({size} bytes)")
+            limits = m.type_limits(ftype)
+        ranges = self.ranges(raw, path, limits, what) if ftype != "bytes" else ()
+        enum = None
+        if "enum" in raw:
+            enum = enums.get(raw["enum"])
+            if enum is None:
+                self.fail(path + ("enum",), f"{what}: unknown enum {raw['enum']!r}")
+            elif enum.type != ftype:
+                self.fail(path + ("enum",), f"{what}: enum {enum.name} is {enum.type}, the field is {ftype}")
+        bits = self.bits(raw, path, ftype, what) if "bits" in raw else ()
+        const = raw.get("const")
+        if const is not None and not limits[0] <= const <= limits[1]:
+            self.fail(path + ("const",), f"{what}: constant {const} does not fit {ftype}")
+        erratum = raw.get("erratum", "")
+        if erratum and erratum not in erratum_ids:
+            self.fail(path + ("erratum",), f"{what}: unknown erratum {erratum!r}")
+        return m.Field(
+            name=name,
+            offset=offset,
+            type=ftype,
+            size=size,
+            doc=raw.get("doc", ""),
+            ranges=ranges,
+            scale=raw.get("scale"),
+            unit=raw.get("unit", ""),
+            enum=enum,
+            bits=bits,
+            reserved=raw.get("reserved", False),
+            const=const,
+            camera_mask=raw.get("camera_mask", False),
+            erratum=erratum,
+        )
+
+    def ranges(self, raw: dict[str, Any], path: Path_, limits: tuple[int, int], what: str) -> tuple[tuple[int, int], ...]:
+        r = raw.get("range")
+        if r is None:
+            return (limits,)
+        intervals = [tuple(r)] if isinstance(r[0], int) else [tuple(i) for i in r]
+        prev_hi = None
+        for lo, hi in intervals:
+            if lo > hi:
+                self.fail(path + ("range",), f"{what}: range [{lo}, {hi}] is empty")
+            if lo < limits[0] or hi > limits[1]:
+                self.fail(path + ("range",), f"{what}: range [{lo}, {hi}] does not fit {raw['type']} [{limits[0]}, {limits[1]}]")
+            if prev_hi is not None and lo <= prev_hi:
+                self.fail(path + ("range",), f"{what}: range intervals must be sorted and disjoint")
+            prev_hi = hi
+        return tuple((int(lo), int(hi)) for lo, hi in intervals)
+
+    def bits(self, raw: dict[str, Any], path: Path_, ftype: str, what: str) -> tuple[m.Bit, ...]:
+        if ftype == "bytes" or m.INT_TYPES[ftype][1]:
+            self.fail(path + ("bits",), f"{what}: bitfields must be unsigned integers, not {ftype}")
+            return ()
+        nbits = m.INT_TYPES[ftype][0] * 8
+        used = [""] * nbits
+        bits: list[m.Bit] = []
+        for i, b in enumerate(raw["bits"]):
+            bpath = path + ("bits", i)
+            width = b.get("width", 1)
+            if b["lsb"] + width > nbits:
+                self.fail(bpath, f"{what}: bit {b['name']} (bits {b['lsb']}..{b['lsb'] + width - 1}) does not fit {ftype}")
+                continue
+            for n in range(b["lsb"], b["lsb"] + width):
+                if used[n]:
+                    self.fail(bpath, f"{what}: bit {b['name']} overlaps {used[n]} at bit {n}")
+                    break
+                used[n] = b["name"]
+            if b["name"] in {x.name for x in bits}:
+                self.fail(bpath + ("name",), f"{what}: duplicate bit name {b['name']!r}")
+            bits.append(m.Bit(b["name"], b["lsb"], width, b.get("reserved", False), b.get("doc", "")))
+        missing = [n for n in range(nbits) if not used[n]]
+        if missing:
+            self.fail(path + ("bits",), f"{what}: bits {missing} are not described (name reserved bits explicitly)")
+        return tuple(sorted(bits, key=lambda x: x.lsb))
+
+    def frame(self, name: str, enums: dict[str, m.Enum], erratum_ids: set[str]) -> m.Frame:
+        f = self.d["frames"][name]
+        path: Path_ = ("frames", name)
+        if f["size"] != 32:
+            self.fail(path + ("size",), f"frame {name}: size is {f['size']}, every frame is 32 bytes")
+        fields = []
+        cursor = f["offset"]
+        names: set[str] = set()
+        for i, raw in enumerate(f["fields"]):
+            fpath = path + ("fields", i)
+            what = f"{name}.{raw['name']}"
+            if raw["name"] in names:
+                self.fail(fpath + ("name",), f"{what}: duplicate field name")
+            names.add(raw["name"])
+            if raw["offset"] > cursor:
+                self.fail(
+                    fpath + ("offset",),
+                    f"{what}: gap before offset {raw['offset']} (bytes {cursor}..{raw['offset'] - 1} are not described)",
+                )
+            elif raw["offset"] < cursor:
+                self.fail(fpath + ("offset",), f"{what}: offset {raw['offset']} overlaps the previous field, which ends at {cursor - 1}")
+            fld = self.field(raw, fpath, enums, erratum_ids, raw["offset"], what)
+            if "const" in raw:
+                self.fail(fpath + ("const",), f"{what}: frame fields cannot be constants")
+            fields.append(fld)
+            cursor = raw["offset"] + fld.size
+        end = f["offset"] + f["size"]
+        if cursor != end:
+            self.fail(path + ("fields",), f"frame {name}: fields end at byte {cursor - 1}, the frame ends at {end - 1}")
+        return m.Frame(name, f["direction"], f["role"], f["offset"], f["size"], tuple(fields), f.get("doc", ""))
+
+    def directions(self, frames: dict[str, m.Frame]) -> tuple[m.Direction, ...]:
+        out = []
+        pk = self.d["packet"]
+        for dname, dd in pk["directions"].items():
+            path: Path_ = ("packet", "directions", dname)
+            chosen = {}
+            for role, offset in (("main", 5), ("sub", pk["sub_frame"]["header_offset"])):
+                fr = frames.get(dd[role])
+                if fr is None:
+                    self.fail(path + (role,), f"direction {dname}: unknown frame {dd[role]!r}")
+                    continue
+                if fr.direction != dname or fr.role != role:
+                    self.fail(path + (role,), f"direction {dname}: frame {fr.name} is the {fr.direction} {fr.role} frame")
+                if fr.offset != offset:
+                    self.fail(("frames", fr.name, "offset"), f"frame {fr.name}: offset {fr.offset}, the {role} frame starts at {offset}")
+                chosen[role] = fr
+            if len(chosen) == 2:
+                out.append(
+                    m.Direction(dname, (dd["header"][0], dd["header"][1]), chosen["main"], chosen["sub"], dd["payload"], dd.get("doc", ""))
+                )
+        headers = [d["header"][0] for d in pk["directions"].values()]
+        if len(set(headers)) != len(headers):
+            self.fail(("packet", "directions"), "the directions' first header bytes must differ")
+        return tuple(out)
+
+    # ---- commands --------------------------------------------------------
+    def commands(self, enums: dict[str, m.Enum], erratum_ids: set[str]) -> tuple[m.Command, ...]:
+        out = []
+        orders: dict[int, str] = {}
+        names: set[str] = set()
+        modes = {v.name for v in enums["pod_mode"].values} if "pod_mode" in enums else set()
+        for i, c in enumerate(self.d["commands"]):
+            path: Path_ = ("commands", i)
+            if c["order"] in orders:
+                self.fail(path + ("order",), f"command {c['name']}: order 0x{c['order']:02X} is already {orders[c['order']]}")
+            orders[c["order"]] = c["name"]
+            if c["name"] in names:
+                self.fail(path + ("name",), f"duplicate command name {c['name']!r}")
+            names.add(c["name"])
+            params = []
+            offset = 0
+            pnames: set[str] = set()
+            for j, p in enumerate(c["params"]):
+                ppath = path + ("params", j)
+                what = f"command {c['name']} parameter {p.get('name', f'#{j}')}"
+                if "name" in p:
+                    if p["name"] in pnames:
+                        self.fail(ppath + ("name",), f"{what}: duplicate parameter name")
+                    pnames.add(p["name"])
+                fld = self.field(p, ppath, enums, erratum_ids, offset, what)
+                params.append(fld)
+                offset += fld.size
+            states: list[m.State] = []
+            svalues: set[int] = set()
+            for j, s in enumerate(c["states"]):
+                if s["value"] in svalues or s["name"] in {x.name for x in states}:
+                    self.fail(path + ("states", j), f"command {c['name']}: duplicate execution state {s['name']}/{s['value']}")
+                svalues.add(s["value"])
+                states.append(m.State(s["name"], s["value"], s.get("doc", "")))
+            if c.get("enters_mode") and c["enters_mode"] not in modes:
+                self.fail(path + ("enters_mode",), f"command {c['name']}: unknown pod mode {c['enters_mode']!r}")
+            if c.get("erratum") and c["erratum"] not in erratum_ids:
+                self.fail(path + ("erratum",), f"command {c['name']}: unknown erratum {c['erratum']!r}")
+            out.append(
+                m.Command(
+                    name=c["name"],
+                    order=c["order"],
+                    group=c["group"],
+                    title=c["title"],
+                    params=tuple(params),
+                    states=tuple(states),
+                    failed_cameras=c.get("failed_cameras", False),
+                    doc=c.get("doc", ""),
+                    enters_mode=c.get("enters_mode", ""),
+                    control=dict(c.get("control", {})),
+                    erratum=c.get("erratum", ""),
+                )
+            )
+        return tuple(out)
+
+    def type_names(self, enums: dict[str, m.Enum], frames: tuple[m.Frame, ...], commands: tuple[m.Command, ...]) -> None:
+        """Enums, frames and commands all become types: their names must not collide."""
+        owner: dict[str, str] = {}
+        named: list[tuple[str, Path_]] = [(e, ("enums", e)) for e in enums]
+        named += [(f.name, ("frames", f.name)) for f in frames]
+        named += [(c.name, ("commands", i, "name")) for i, c in enumerate(commands)]
+        for name, path in named:
+            if name in owner:
+                self.fail(path, f"name {name!r} is used by both {owner[name]} and {path[0]}: every language makes a type of each")
+            owner.setdefault(name, str(path[0]))
+
+    def packet(self, commands: Iterable[m.Command]) -> None:
+        pk = self.d["packet"]
+        if pk["min_length"] != pk["payload_offset"] + 2:
+            self.fail(("packet", "min_length"), f"min_length must be payload_offset + 2 CRC bytes = {pk['payload_offset'] + 2}")
+        if pk["order_offset"] != pk["sub_frame"]["header_offset"] + 32 or pk["payload_offset"] != pk["order_offset"] + 1:
+            self.fail(("packet", "order_offset"), "the order byte must follow the sub frame and precede the payload")
+        longest = max((c.param_size for c in commands), default=0)
+        if pk["max_length"] < pk["min_length"] + longest:
+            self.fail(
+                ("packet", "max_length"), f"max_length {pk['max_length']} is below the longest command ({pk['min_length'] + longest})"
+            )
+
+    def gps_time(self) -> None:
+        g = self.d["gps_time"]
+        if g["min_year"] > g["max_year"]:
+            self.fail(("gps_time", "min_year"), "min_year is after max_year")
+
+    # ---- support matrix --------------------------------------------------
+    def support(self, enums: dict[str, m.Enum], commands: tuple[m.Command, ...]) -> m.Support:
+        s = self.d["support"]
+        by_model = {v.model: v for v in enums["pod_code"].values} if "pod_code" in enums else {}
+        models = []
+        for i, name in enumerate(s["models"]):
+            v = by_model.get(name)
+            if v is None:
+                self.fail(("support", "models", i), f"support: unknown model {name!r} (not in enum pod_code)")
+            else:
+                models.append(v)
+        if len({v.value for v in models}) != len(models):
+            self.fail(("support", "models"), "support: a model is listed twice")
+        by_name = {c.name: c for c in commands}
+        rows = []
+        for cname, row in s["matrix"].items():
+            path: Path_ = ("support", "matrix", cname)
+            cmd = by_name.get(cname)
+            if cmd is None:
+                self.fail(path, f"support: unknown command {cname!r}")
+                continue
+            cells = row["cells"].split()
+            if len(cells) != len(s["models"]):
+                self.fail(path + ("cells",), f"support: {cname} has {len(cells)} cells for {len(s['models'])} models")
+                continue
+            for model in row.get("inferred", {}):
+                if model not in s["models"]:
+                    self.fail(path + ("inferred", model), f"support: inferred cell names unknown model {model!r}")
+            rows.append(m.SupportRow(cmd, tuple(c == "Y" for c in cells), dict(row.get("inferred", {}))))
+        return m.Support(s["rule"], s["reading_rule"], tuple(models), tuple(rows))
+
+    def errata(self) -> tuple[m.Erratum, ...]:
+        out = []
+        seen: set[str] = set()
+        for i, e in enumerate(self.d["errata"]):
+            if e["id"] in seen:
+                self.fail(("errata", i, "id"), f"duplicate erratum id {e['id']}")
+            seen.add(e["id"])
+            out.append(
+                m.Erratum(
+                    e["id"],
+                    e["kind"],
+                    e["title"],
+                    tuple((r["source"], r["says"]) for r in e["readings"]),
+                    e["evidence"],
+                    e["resolution"],
+                    tuple(e["affects"]),
+                )
+            )
+        return tuple(out)
+
+
+def _crc_step(reg: int, poly: int, nbits: int) -> int:
+    for _ in range(nbits):
+        reg = ((reg << 1) ^ poly) if reg & 0x8000 else reg << 1
+        reg &= 0xFFFF
+    return reg
+
+
+def _crc_bitwise(data: bytes, poly: int, init: int) -> int:
+    reg = init
+    for byte in data:
+        reg = _crc_step(reg ^ (byte << 8), poly, 8)
+    return reg
+
+
+def _crc_nibble(data: bytes, table: list[int], init: int) -> int:
+    """The document's CalculateCrc16, one nibble at a time."""
+    crc = init
+    for byte in data:
+        da = crc >> 12
+        crc = (crc << 4) & 0xFFFF
+        crc ^= table[da ^ (byte >> 4)]
+        da = crc >> 12
+        crc = (crc << 4) & 0xFFFF
+        crc ^= table[da ^ (byte & 0x0F)]
+    return crc

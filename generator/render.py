@@ -1,0 +1,167 @@
+"""Render one language's templates from the model into generated/<lang>/.
+
+Each templates/<lang>/ folder holds `language.yaml` (naming rules, reserved
+words, type maps, Jinja delimiters: the language as data), Jinja templates
+(`*.j2`, rendered), macro libraries (`*.jinja`, imported by templates)
+and plain files (copied). Output paths mirror the template
+paths, with `{package}` replaced by the language's package name.
+Files are written only when their content changes; files the generator no
+longer produces are removed, so generated/<lang>/ is exactly the output.
+"""
+
+from __future__ import annotations
+
+import fnmatch
+import keyword
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import jinja2
+import yaml
+
+from . import model as m
+
+ROOT = Path(__file__).resolve().parent.parent
+TEMPLATES = ROOT / "templates"
+
+
+def camel(name: str) -> str:
+    return "".join(part[:1].upper() + part[1:] for part in name.split("_") if part)
+
+
+def upper(name: str) -> str:
+    return name.upper()
+
+
+class Language:
+    def __init__(self, name: str) -> None:
+        self.name = name
+        self.dir = TEMPLATES / name
+        self.data: dict[str, Any] = yaml.safe_load((self.dir / "language.yaml").read_text(encoding="utf-8"))
+        self.reserved = set(self.data.get("reserved", []))
+        if name == "python":
+            self.reserved |= set(keyword.kwlist) | set(keyword.softkwlist)
+
+    def ident(self, name: str) -> str:
+        """A name safe to use as an identifier in this language."""
+        return name + "_" if name in self.reserved else name
+
+    def type_of(self, fld: m.Field, key: str) -> str:
+        entry = self.data["types"][fld.type]
+        return str(entry[key]).format(size=fld.size)
+
+    def unit_suffix(self, unit: str) -> str:
+        return str(self.data["unit_suffix"].get(unit, self.data["unit_suffix"][""]))
+
+
+def hex_literal(value: int, width: int = 2) -> str:
+    return f"0x{value:0{width}X}"
+
+
+def scale_expr(scale: float) -> tuple[str, str]:
+    """(operator, operand) to turn a raw integer into engineering units exactly where possible."""
+    inverse = 1 / scale
+    if abs(inverse - round(inverse)) < 1e-9:
+        return "/", str(round(inverse))
+    return "*", repr(scale)
+
+
+def environment(lang: Language) -> jinja2.Environment:
+    delims = lang.data.get("delimiters", {})
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(lang.dir)),
+        undefined=jinja2.StrictUndefined,
+        keep_trailing_newline=True,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        autoescape=False,
+        **delims,
+    )
+    env.filters.update(
+        camel=camel,
+        upper=upper,
+        ident=lang.ident,
+        hex=hex_literal,
+        hint=lambda f: lang.type_of(f, "hint"),
+        fmt=lambda f: lang.type_of(f, "struct"),
+        suffix=lang.unit_suffix,
+        scale_expr=scale_expr,
+        wrap=_wrap,
+        zip_supported=lambda models, flags: [str(v.value) for v, ok in zip(models, flags, strict=True) if ok],
+    )
+    env.globals.update(lang=lang.data, limits=m.type_limits)
+    return env
+
+
+def _wrap(text: str, width: int = 88, indent: str = "") -> str:
+    words = re.split(r"\s+", text.strip())
+    lines: list[str] = []
+    line = ""
+    for word in words:
+        if line and len(indent) + len(line) + 1 + len(word) > width:
+            lines.append(line)
+            line = word
+        else:
+            line = f"{line} {word}" if line else word
+    if line:
+        lines.append(line)
+    return ("\n" + indent).join(lines)
+
+
+def render(spec: m.Spec, lang_name: str, out_root: Path) -> list[Path]:
+    """Render `lang_name` for `spec` into out_root/<lang>; return the files that changed."""
+    lang = Language(lang_name)
+    env = environment(lang)
+    out_dir = out_root / lang_name
+    banner = lang.data["banner"].format(spec=spec.file, document=spec.meta["document_version"], protocol=spec.meta["protocol_version_name"])
+    package = lang.data.get("package", "")
+    produced: dict[Path, str] = {}
+    for src in sorted(p for p in lang.dir.rglob("*") if p.is_file()):
+        rel = src.relative_to(lang.dir)
+        if rel.name == "language.yaml" or rel.suffix == ".jinja":
+            continue  # language data and macro libraries (*.jinja) are not outputs
+        target = out_dir / str(rel).replace("{package}", package)
+        if src.suffix == ".j2":
+            template = env.get_template(rel.as_posix())
+            text = template.render(spec=spec, banner=banner, package=package)
+            produced[target.with_suffix("")] = _format(lang, target.with_suffix(""), text)
+        else:
+            produced[target] = src.read_text(encoding="utf-8")
+    changed = []
+    for path, text in produced.items():
+        if not path.exists() or path.read_text(encoding="utf-8") != text:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(text, encoding="utf-8")
+            changed.append(path)
+    if out_dir.exists():
+        for path in sorted(out_dir.rglob("*"), reverse=True):
+            if path.is_file() and path not in produced and not _is_cache(path):
+                path.unlink()
+                changed.append(path)
+            elif path.is_dir() and not any(path.iterdir()):
+                path.rmdir()
+    return changed
+
+
+def _format(lang: Language, path: Path, text: str) -> str:
+    """Pass a generated file through the language's formatters for its file type, if any."""
+    for pattern, commands in lang.data.get("formatter", {}).items():
+        if fnmatch.fnmatch(path.name, pattern):
+            for argv in commands:
+                cmd = [a.format(path=path.name) for a in argv]
+                exe = shutil.which(cmd[0], path=str(Path(sys.executable).parent)) or shutil.which(cmd[0])
+                if exe is None:
+                    raise RuntimeError(f"formatter {cmd[0]!r} not found; run `make generate` (it installs the tools)")
+                done = subprocess.run([exe, *cmd[1:]], input=text, capture_output=True, text=True, check=False, cwd=ROOT)
+                if done.returncode != 0:
+                    raise RuntimeError(f"{cmd[0]} failed on {path.name}:\n{done.stderr}")
+                text = done.stdout
+    return text
+
+
+def _is_cache(path: Path) -> bool:
+    return any(part in {"__pycache__", ".mypy_cache", ".ruff_cache", ".pytest_cache"} or part.endswith(".egg-info") for part in path.parts)

@@ -1,0 +1,1207 @@
+# XF "GCU Private Protocol", document V2.0.6 (2024-10-24), protocol version V0.2.
+#
+# Transcribed from the vendor document (OCR text in ../shared/seed/). Every byte
+# offset below is the absolute offset in the packet, as the document numbers it.
+# Where the document contradicts itself, the `errata` section at the end records
+# both readings, the evidence and the reading the generated codecs follow.
+#
+# Conventions of this file (checked by spec/schema.json and generator/loader.py):
+#   types     u8 s8 u16 s16 u32 s32 (little-endian) and `bytes` (with `size`)
+#   range     inclusive [min, max] of the raw integer, or a list of such intervals
+#   scale     engineering value = raw * scale, in `unit`
+#   bits      every bit of a bitfield is named; reserved bits are explicit
+
+meta:
+  title: GCU Private Protocol
+  vendor: Nanjing Xianfei Robot Technology Co., Ltd.
+  document_version: "2.0.6"
+  document_date: "2024-10-24"
+  protocol_version: 2
+  protocol_version_name: "V0.2"
+  source: "../shared/seed/000_90bcdc4a09850f2a.txt"
+  history:
+    - {document_version: "(undated)", protocol_version_name: "V0.1",
+       summary: "UART baud rate self-adaptive; TCP server mode; protocol version byte added; GCU header corrected; desired Euler/relative angle control values; control-valid bit B2; relative height replaces distance from home; FPV and Euler angle modes; null command; FPV/Euler/external tracking/OSD commands; shutter/record/focus/palette/night-vision parameters changed"}
+    - {document_version: "2.0.2", date: "2023-10-12", protocol_version_name: "V0.1",
+       summary: "byte order explained; carrier coordinate system; lighting bit B10; vertical target-missing direction corrected (downward positive); gaze feedback typo corrected; track/click-to-aim/external-track coordinates; appendices 1, 2, 3 and GPS time"}
+    - {document_version: "2.0.5", date: "2024-06-20", protocol_version_name: "V0.2",
+       summary: "control-valid bit explained; FPV renamed angle control 1 and angle control 2 added; camera status (6-7) renamed pod status; error code, thermal camera status, camera status, time zone in the GCU sub frame; OSD coordinate, image auto reverse, time zone, angle control 2, thermometry, pic-in-pic mode, detection and digital zoom commands; palette range [0,100] -> [0,10]; appendix 2 (GCU example), 5 (examples) and 7 (pod codes)"}
+    - {document_version: "2.0.6", date: "2024-10-24", protocol_version_name: "V0.2",
+       summary: "angle control 1 renamed angle control and angle control 2 renamed FPV; feedback split into order and execution state; pod-function command descriptions; appendix 7 renewed; appendix 8 (supported command list) added"}
+
+crc:
+  name: CRC-16/XMODEM
+  width: 16
+  poly: 0x1021
+  init: 0x0000
+  reflect_in: false
+  reflect_out: false
+  xor_out: 0x0000
+  check: 0x31C3            # CRC of ASCII "123456789"
+  covers: "bytes 0 .. S-3"
+  byte_order: big          # CRC high byte at S-2, low byte at S-1
+  # The document's CalculateCrc16 processes one nibble at a time with this
+  # 16-entry table (OCR fixed: 0xal4a -> 0xa14a, 0xc18¢c -> 0xc18c,
+  # 0xelce -> 0xe1ce, 0xflef -> 0xf1ef). The loader recomputes the table from
+  # `poly` and runs the document's nibble algorithm against `check`.
+  nibble_table: [0x0000, 0x1021, 0x2042, 0x3063, 0x4084, 0x50a5, 0x60c6, 0x70e7,
+                 0x8108, 0x9129, 0xa14a, 0xb16b, 0xc18c, 0xd1ad, 0xe1ce, 0xf1ef]
+
+packet:
+  byte_order: little       # every multi-byte field except the CRC
+  length_offset: 2         # u16: the whole packet length S, headers and CRC included
+  version_offset: 4
+  order_offset: 69
+  payload_offset: 70       # parameters (host) / execution state (GCU), bytes 70 .. S-3
+  min_length: 72           # no parameter / no execution state
+  # The document's CRC routine takes `uint8_t len`, so it cannot check more
+  # than 255 bytes: S - 2 <= 255. Packets of unknown orders are accepted up to this.
+  max_length: 257
+  directions:
+    host:
+      header: [0xA8, 0xE5]
+      main: host_main
+      sub: host_sub
+      payload: parameters
+      doc: "From the host computer (flight controller, companion computer, ground station) to the GCU."
+    gcu:
+      header: [0x8A, 0x5E]
+      main: gcu_main
+      sub: gcu_sub
+      payload: execution_state
+      doc: "From the GCU (gimbal control unit of the pod) to the host, one answer per valid host packet."
+  sub_frame:
+    header_offset: 37
+    header: 0x01
+    absent: "Bytes 37-68 are all 0x00 when the host has no sub-frame data, and the GCU sends them all 0x00 when an illegal sub-frame header was requested (host byte 30)."
+
+transport:
+  mode: question_answer
+  doc: "The host transmits first; after receiving a correct packet the GCU returns its packet."
+  repeat_rule: "The GCU executes a command only once while it continuously receives commands with the same order, even if the parameters differ. To trigger the same function again, separate the packets with a packet carrying the null command (order 0x00)."
+  rate_hz: {min: 30, max: 50, doc: "Recommended 30-50 Hz; higher is better for control. Do not let the rate drop too low or stop, and do not leave the bus idle inside one packet."}
+  uart:
+    level: TTL
+    data_bits: 8
+    stop_bits: 1
+    parity: none
+    duplex: full
+    baud_rates: [115200, 250000, 500000, 1000000]
+    doc: "The GCU adapts to the baud rate (self-adaptive since protocol V0.1)."
+  udp:
+    source_port: 2337
+    destination_port: 2338
+    destination: "LAN broadcast address by default"
+  tcp:
+    role: server
+    port: 2332
+    doc: "The GCU is the TCP server; the host connects as client to the GCU's IP address, port 2332."
+
+# How roll/pitch/yaw control values (host bytes 5-10) are read; each control
+# mode command below says which applies to each axis.
+control_values:
+  angular_velocity:
+    range: [-1500, 1500]
+    scale: 0.1
+    unit: deg/s
+    doc: "Desired angular velocity; the resolution is 0.1 deg/s divided by the current main screen's zoom rate."
+  euler_angle:
+    range: [-18000, 18000]
+    scale: 0.01
+    unit: deg
+    doc: "Desired Euler angle."
+  relative_angle:
+    range: [-18000, 18000]
+    scale: 0.01
+    unit: deg
+    doc: "Desired relative angle between pod and carrier."
+  invalid:
+    doc: "The control value is ignored on this axis."
+
+enums:
+  pod_mode:
+    type: u8
+    doc: "Pod operating mode (GCU byte 5). The modes are entered with the order of the same code."
+    values:
+      - {name: angle_control, value: 0x10, doc: "Angle control (named FPV in V2.0.2, angle control 1 in V2.0.5)"}
+      - {name: head_lock, value: 0x11, doc: "Head lock"}
+      - {name: head_follow, value: 0x12, doc: "Head follow"}
+      - {name: orthoview, value: 0x13, doc: "Orthoview"}
+      - {name: euler_control, value: 0x14, doc: "Euler angle control"}
+      - {name: gaze, value: 0x16, doc: "Gaze"}
+      - {name: track, value: 0x17, doc: "Track"}
+      - {name: fpv, value: 0x1C, doc: "FPV (named angle control 2 in V2.0.5)"}
+  sub_request:
+    type: u8
+    doc: "Request code of sub frame (host byte 30): the header of the sub frame the GCU should return."
+    values:
+      - {name: none, value: 0x00, doc: "No sub frame requested (an illegal header: the GCU answers with bytes 37-68 all 0x00)"}
+      - {name: sub_frame_1, value: 0x01, doc: "The GCU sub frame with header 0x01"}
+  pod_code:
+    type: u8
+    doc: "Pod code (GCU byte 40), Appendix 7. Suffixes: (T) thermometry type; (TA) thermometry type + AI core; (V) view type; (VA) view type + AI core."
+    values:
+      - {name: z_6a, value: 0, model: "Z-6A"}
+      - {name: z_6c, value: 2, model: "Z-6C"}
+      - {name: z_8rb, value: 25, model: "Z-8RB"}
+      - {name: z_8rc, value: 26, model: "Z-8RC"}
+      - {name: z_9b_v3, value: 31, model: "Z-9B_V3"}
+      - {name: d_80ai, value: 40, model: "D-80AI"}
+      - {name: d_90ai, value: 41, model: "D-90AI"}
+      - {name: d_80pro, value: 44, model: "D-80Pro"}
+      - {name: d_90pro_ta, value: 45, model: "D-90Pro(TA)"}
+      - {name: z_1pro, value: 49, model: "Z-1Pro"}
+      - {name: z_1mini, value: 50, model: "Z-1Mini"}
+      - {name: z_2mini, value: 52, model: "Z-2Mini"}
+      - {name: d_125ai_t, value: 53, model: "D-125AI(T)"}
+      - {name: d_90de, value: 55, model: "D-90DE"}
+      - {name: d_125ai_v, value: 57, model: "D-125AI(V)"}
+      - {name: z_9b_v4_t, value: 58, model: "Z-9B_V4(T)"}
+      - {name: z_9b_v4_v, value: 59, model: "Z-9B_V4(V)"}
+      - {name: d_90pro_va, value: 60, model: "D-90Pro(VA)"}
+      - {name: d_90pro_t, value: 61, model: "D-90Pro(T)"}
+      - {name: d_90pro_v, value: 62, model: "D-90Pro(V)"}
+  on_off:
+    type: u8
+    values:
+      - {name: "off", value: 0x00}
+      - {name: "on", value: 0x01}
+  track_action:
+    type: u8
+    values:
+      - {name: exit, value: 0x00, doc: "Exit tracking"}
+      - {name: start, value: 0x01, doc: "Start tracking"}
+  osd_coord_source:
+    type: u8
+    values:
+      - {name: carrier, value: 0x00, doc: "OSD displays the carrier's coordinate"}
+      - {name: target, value: 0x01, doc: "OSD displays the target's coordinate"}
+  image_reverse_mode:
+    type: u8
+    values:
+      - {name: auto_on, value: 0x00, doc: "Image auto reverse on"}
+      - {name: auto_off, value: 0x01, doc: "Image auto reverse off"}
+  night_vision_mode:
+    type: u8
+    values:
+      - {name: "off", value: 0x00}
+      - {name: "on", value: 0x01}
+      - {name: auto, value: 0x02}
+  isotherm_mode:
+    type: u8
+    values:
+      - {name: "off", value: 0x00, doc: "Isotherm off"}
+      - {name: interval, value: 0x01, doc: "Interval mode"}
+  ranging_mode:
+    type: u8
+    values:
+      - {name: "off", value: 0x00, doc: "Ranging off"}
+      - {name: "on", value: 0x02, doc: "Ranging on (0x02, not 0x01: table and example agree)"}
+
+frames:
+  host_main:
+    direction: host
+    role: main
+    offset: 5
+    size: 32
+    doc: "Main data frame from the host computer. Bytes 12-29 are very important: incorrect data cause errors in the pod's attitude calculation."
+    fields:
+      - name: roll_control
+        offset: 5
+        type: s16
+        doc: "Roll control value; its meaning depends on the pod operating mode (see control_values and each control mode command). Works only in modes that use it."
+      - name: pitch_control
+        offset: 7
+        type: s16
+        doc: "Pitch control value; meaning per operating mode."
+      - name: yaw_control
+        offset: 9
+        type: s16
+        doc: "Yaw control value; meaning per operating mode."
+      - name: status
+        offset: 11
+        type: u8
+        doc: "Status"
+        bits:
+          - {name: ins_valid, lsb: 0, doc: "0 - carrier's INS invalid; 1 - carrier's INS valid"}
+          - {name: reserved_b1, lsb: 1, reserved: true, doc: "Reserved, 0"}
+          - {name: control_valid, lsb: 2, doc: "0 - control values invalid; 1 - control values valid"}
+          - {name: reserved_b3_7, lsb: 3, width: 5, reserved: true, doc: "Reserved, 0"}
+      - name: carrier_roll
+        offset: 12
+        type: s16
+        range: [-18000, 17999]
+        scale: 0.01
+        unit: deg
+        doc: "Absolute roll angle of carrier, Euler angle, [-18000,18000). Carrier coordinate system per Appendix 3 (the document's Appendix 2 reference)."
+      - name: carrier_pitch
+        offset: 14
+        type: s16
+        range: [-9000, 9000]
+        scale: 0.01
+        unit: deg
+        doc: "Absolute pitch angle of carrier, Euler angle, [-9000,9000]."
+      - name: carrier_yaw
+        offset: 16
+        type: u16
+        range: [0, 35999]
+        scale: 0.01
+        unit: deg
+        doc: "Absolute yaw angle of carrier, Euler angle, [0,36000)."
+      - name: carrier_accel_north
+        offset: 18
+        type: s16
+        scale: 0.01
+        unit: m/s^2
+        doc: "Northward acceleration of carrier, northwards positive. The three accelerations are all 0 while the carrier flies straight at constant speed."
+      - name: carrier_accel_east
+        offset: 20
+        type: s16
+        scale: 0.01
+        unit: m/s^2
+        doc: "Eastward acceleration of carrier, eastwards positive."
+      - name: carrier_accel_up
+        offset: 22
+        type: s16
+        scale: 0.01
+        unit: m/s^2
+        doc: "Upward acceleration of carrier, upwards positive."
+      - name: carrier_vel_north
+        offset: 24
+        type: s16
+        scale: 0.1
+        unit: m/s
+        erratum: E-CARRIER-VELOCITY-RESOLUTION
+        doc: "Northward velocity of carrier, northwards positive."
+      - name: carrier_vel_east
+        offset: 26
+        type: s16
+        scale: 0.1
+        unit: m/s
+        erratum: E-CARRIER-VELOCITY-RESOLUTION
+        doc: "Eastward velocity of carrier, eastwards positive."
+      - name: carrier_vel_up
+        offset: 28
+        type: s16
+        scale: 0.1
+        unit: m/s
+        erratum: E-CARRIER-VELOCITY-RESOLUTION
+        doc: "Upward velocity of carrier, upwards positive."
+      - name: sub_request
+        offset: 30
+        type: u8
+        enum: sub_request
+        doc: "Request code of sub frame: the header of the requested sub data frame from the GCU."
+      - name: reserved_31_36
+        offset: 31
+        type: bytes
+        size: 6
+        reserved: true
+        doc: "Reserved, 0x00"
+
+  host_sub:
+    direction: host
+    role: sub
+    offset: 37
+    size: 32
+    doc: "Sub data frame from the host computer. Bytes 37-68 are all 0x00 if there is no sub-frame data."
+    fields:
+      - name: header
+        offset: 37
+        type: u8
+        doc: "Sub-frame header, 0x01"
+      - name: carrier_lon
+        offset: 38
+        type: s32
+        range: [-1800000000, 1800000000]
+        scale: 1.0e-7
+        unit: deg
+        doc: "Longitude of carrier."
+      - name: carrier_lat
+        offset: 42
+        type: s32
+        range: [-900000000, 900000000]
+        scale: 1.0e-7
+        unit: deg
+        doc: "Latitude of carrier."
+      - name: carrier_alt
+        offset: 46
+        type: s32
+        scale: 0.001
+        unit: m
+        doc: "Altitude of carrier, resolution 1 mm."
+      - name: satellites
+        offset: 50
+        type: u8
+        doc: "Available satellites."
+      - name: gnss_time_ms
+        offset: 51
+        type: u32
+        range: [0, 604799999]
+        scale: 0.001
+        unit: s
+        erratum: E-GNSS-TIME-UNIT
+        doc: "GNSS time of week in milliseconds (the table says 'GNSS microsecond')."
+      - name: gnss_week
+        offset: 55
+        type: s16
+        doc: "GNSS week."
+      - name: relative_height
+        offset: 57
+        type: s32
+        scale: 0.001
+        unit: m
+        doc: "Relative height, resolution 1 mm. May be 0 if unneeded."
+      - name: reserved_61_68
+        offset: 61
+        type: bytes
+        size: 8
+        reserved: true
+        doc: "Reserved, 0x00"
+
+  gcu_main:
+    direction: gcu
+    role: main
+    offset: 5
+    size: 32
+    doc: "Main data frame from the GCU."
+    fields:
+      - name: mode
+        offset: 5
+        type: u8
+        enum: pod_mode
+        doc: "Pod operating mode."
+      - name: pod_status
+        offset: 6
+        type: u16
+        doc: "Pod status (named camera status before V2.0.5)."
+        erratum: E-POD-STATUS-BYTE-ORDER
+        bits:
+          - {name: tracking_success, lsb: 0, doc: "0 - tracking fail; 1 - tracking success"}
+          - {name: reserved_b1_6, lsb: 1, width: 6, reserved: true, doc: "Reserved"}
+          - {name: range_valid, lsb: 7, doc: "0 - range and target coordinate invalid; 1 - valid"}
+          - {name: ranging_on, lsb: 8, doc: "0 - ranging off; 1 - ranging on"}
+          - {name: night_vision_on, lsb: 9, doc: "0 - night vision off; 1 - night vision on"}
+          - {name: lighting_on, lsb: 10, doc: "0 - lighting off; 1 - lighting on"}
+          - {name: reserved_b11, lsb: 11, reserved: true, doc: "Reserved (exposure mode before V0.1)"}
+          - {name: upward_power_on, lsb: 12, doc: "0 - downward power-on; 1 - upward power-on"}
+          - {name: reserved_b13_15, lsb: 13, width: 3, reserved: true, doc: "Reserved"}
+      - name: miss_horizontal
+        offset: 8
+        type: s16
+        range: [-1000, 1000]
+        doc: "Horizontal target-missing; origin at the screen centre, rightward positive."
+      - name: miss_vertical
+        offset: 10
+        type: s16
+        range: [-1000, 1000]
+        doc: "Vertical target-missing; origin at the screen centre, downward positive."
+      - name: rel_angle_x
+        offset: 12
+        type: s16
+        range: [-18000, 17999]
+        scale: 0.01
+        unit: deg
+        doc: "X-axis angle of the camera relative to the carrier, [-18000,18000). From the motor encoders, independent of the carrier's INS. Camera coordinate system and rotate order per Appendix 4."
+      - name: rel_angle_y
+        offset: 14
+        type: s16
+        range: [-18000, 17999]
+        scale: 0.01
+        unit: deg
+        doc: "Y-axis angle of the camera relative to the carrier."
+      - name: rel_angle_z
+        offset: 16
+        type: s16
+        range: [-18000, 17999]
+        scale: 0.01
+        unit: deg
+        doc: "Z-axis angle of the camera relative to the carrier."
+      - name: abs_roll
+        offset: 18
+        type: s16
+        range: [-9000, 9000]
+        scale: 0.01
+        unit: deg
+        doc: "Absolute roll angle of camera; depends on the carrier's INS data."
+      - name: abs_pitch
+        offset: 20
+        type: s16
+        range: [-18000, 17999]
+        scale: 0.01
+        unit: deg
+        doc: "Absolute pitch angle of camera, [-18000,18000)."
+      - name: abs_yaw
+        offset: 22
+        type: u16
+        range: [0, 35999]
+        scale: 0.01
+        unit: deg
+        doc: "Absolute yaw angle of camera, [0,36000)."
+      - name: ang_vel_x
+        offset: 24
+        type: s16
+        scale: 0.01
+        unit: deg/s
+        erratum: E-CAMERA-ANGULAR-VELOCITY-RESOLUTION
+        doc: "X-axis absolute angular velocity of camera."
+      - name: ang_vel_y
+        offset: 26
+        type: s16
+        scale: 0.01
+        unit: deg/s
+        erratum: E-CAMERA-ANGULAR-VELOCITY-RESOLUTION
+        doc: "Y-axis absolute angular velocity of camera."
+      - name: ang_vel_z
+        offset: 28
+        type: s16
+        scale: 0.01
+        unit: deg/s
+        erratum: E-CAMERA-ANGULAR-VELOCITY-RESOLUTION
+        doc: "Z-axis absolute angular velocity of camera."
+      - name: reserved_30_36
+        offset: 30
+        type: bytes
+        size: 7
+        reserved: true
+        doc: "Reserved"
+
+  gcu_sub:
+    direction: gcu
+    role: sub
+    offset: 37
+    size: 32
+    doc: "Sub data frame from the GCU (header 0x01). Bytes 37-68 are all 0x00 when an illegal sub-frame header was requested."
+    fields:
+      - name: header
+        offset: 37
+        type: u8
+        doc: "Sub-frame header, 0x01"
+      - name: hw_version
+        offset: 38
+        type: u8
+        scale: 0.1
+        erratum: E-VERSION-SCALE
+        doc: "Hardware version (0x1F reads 3.1)."
+      - name: fw_version
+        offset: 39
+        type: u8
+        scale: 0.1
+        erratum: E-VERSION-SCALE
+        doc: "Firmware version (0x32 reads 5.0)."
+      - name: pod_code
+        offset: 40
+        type: u8
+        enum: pod_code
+        doc: "Pod code, Appendix 7."
+      - name: error_code
+        offset: 41
+        type: u16
+        doc: "Error code (since V2.0.5)."
+        bits:
+          - {name: reserved_b0_6, lsb: 0, width: 7, reserved: true, doc: "Reserved"}
+          - {name: pod_hw_error, lsb: 7, doc: "Pod hardware error"}
+          - {name: reserved_b8_12, lsb: 8, width: 5, reserved: true, doc: "Reserved"}
+          - {name: mavlink_freq_anomaly, lsb: 13, doc: "MAVLink communication frequency anomaly"}
+          - {name: gnss_unpositioned, lsb: 14, doc: "GNSS unpositioned"}
+          - {name: gcu_hw_error, lsb: 15, doc: "GCU hardware error"}
+      - name: target_distance
+        offset: 43
+        type: s32
+        scale: 0.1
+        unit: m
+        erratum: E-DISTANCE-INVALID-VALUE
+        doc: "Distance from target, from the range finder. -1 m or 0 m means an invalid measurement."
+      - name: target_lon
+        offset: 47
+        type: s32
+        range: [-1800000000, 1800000000]
+        scale: 1.0e-7
+        unit: deg
+        doc: "Longitude of target; depends on the carrier's INS data."
+      - name: target_lat
+        offset: 51
+        type: s32
+        range: [-900000000, 900000000]
+        scale: 1.0e-7
+        unit: deg
+        erratum: E-A2-LATITUDE-BYTES
+        doc: "Latitude of target; depends on the carrier's INS data."
+      - name: target_alt
+        offset: 55
+        type: s32
+        scale: 0.001
+        unit: m
+        doc: "Altitude of target, resolution 1 mm; depends on the carrier's INS data."
+      - name: zoom_cam1
+        offset: 59
+        type: u16
+        scale: 0.1
+        unit: x
+        doc: "Current zoom rate of camera 1 (the visible-light zoom camera by default)."
+      - name: zoom_cam2
+        offset: 61
+        type: u16
+        scale: 0.1
+        unit: x
+        doc: "Current zoom rate of camera 2 (the thermal camera by default)."
+      - name: thermal_status
+        offset: 63
+        type: u8
+        doc: "Thermal camera status (since V2.0.5)."
+        bits:
+          - {name: low_temp_alert, lsb: 0, doc: "Low temperature alert"}
+          - {name: high_temp_alert, lsb: 1, doc: "High temperature alert"}
+          - {name: reserved_b2, lsb: 2, reserved: true, doc: "Reserved"}
+          - {name: spot_temp_on, lsb: 3, doc: "0 - spot temperature measurement off; 1 - on"}
+          - {name: isotherm_on, lsb: 4, doc: "0 - isotherm off; 1 - on"}
+          - {name: temp_alert_on, lsb: 5, doc: "0 - temperature alert off; 1 - on"}
+          - {name: area_temp_on, lsb: 6, doc: "0 - area temperature measurement off; 1 - on"}
+          - {name: temp_measure_available, lsb: 7, doc: "0 - temperature measurement unavailable; 1 - available"}
+      - name: camera_status
+        offset: 64
+        type: u16
+        doc: "Camera status (since V2.0.5)."
+        bits:
+          - {name: pip_mode, lsb: 0, width: 3, doc: "Pic-in-pic mode (unsigned)"}
+          - {name: reserved_b3, lsb: 3, reserved: true, doc: "Reserved"}
+          - {name: recording, lsb: 4, doc: "0 - not recording; 1 - recording"}
+          - {name: reserved_b5_10, lsb: 5, width: 6, reserved: true, doc: "Reserved"}
+          - {name: image_reverse_off, lsb: 11, doc: "0 - image auto reverse on; 1 - image auto reverse off (inverted, as the 0x07 parameter)"}
+          - {name: osd_target_coord, lsb: 12, doc: "0 - OSD displays the carrier's coordinate; 1 - the target's"}
+          - {name: osd_on, lsb: 13, doc: "0 - OSD off; 1 - OSD on"}
+          - {name: digital_zoom_on, lsb: 14, doc: "0 - digital zoom off; 1 - on"}
+          - {name: detection_on, lsb: 15, doc: "0 - target detection off; 1 - on"}
+      - name: time_zone
+        offset: 66
+        type: s8
+        unit: h
+        doc: "Time zone, hours from UTC (since V2.0.5)."
+      - name: reserved_67_68
+        offset: 67
+        type: bytes
+        size: 2
+        reserved: true
+        doc: "Reserved"
+
+# Execution states: `states` lists the named values of the GCU's byte 70 for
+# this order; `failed_cameras: true` means any non-zero state is the NN mask of
+# the cameras that failed (bit n = camera n+1). A GCU answer may carry no
+# execution state at all. Parameter offsets are relative to byte 70.
+commands:
+  - name: "null"
+    order: 0x00
+    group: none
+    title: "Null"
+    doc: "Separates commands with the same order (see transport.repeat_rule)."
+    params: []
+    states: []
+
+  # ---- pod function ----
+  - name: calibration
+    order: 0x01
+    group: pod
+    title: Calibration
+    doc: "The pod must keep static while calibrating, which lasts a few seconds."
+    params: []
+    states:
+      - {name: success, value: 0x00}
+      - {name: fail, value: 0x01}
+      - {name: operating, value: 0x02}
+  - name: neutral
+    order: 0x03
+    group: pod
+    title: Neutral
+    doc: "Head lock and head follow: the pod returns its pitch and yaw to neutral without switching mode. Orthoview: returns its yaw to neutral. No response in angle control, Euler angle control, gaze, track and FPV modes. The control values should be invalid while this command is in progress."
+    params: []
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: angle_control
+    order: 0x10
+    group: pod
+    title: Angle control
+    enters_mode: angle_control
+    control: {roll: euler_angle, pitch: euler_angle, yaw: relative_angle}
+    doc: "Roll and pitch are desired Euler angles, yaw the desired relative angle."
+    params: []
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: head_lock
+    order: 0x11
+    group: pod
+    title: Head lock
+    enters_mode: head_lock
+    control: {roll: invalid, pitch: angular_velocity, yaw: angular_velocity}
+    params: []
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: head_follow
+    order: 0x12
+    group: pod
+    title: Head follow
+    enters_mode: head_follow
+    control: {roll: invalid, pitch: angular_velocity, yaw: angular_velocity}
+    doc: "The yaw follows the carrier when its control value is 0 or invalid."
+    params: []
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: orthoview
+    order: 0x13
+    group: pod
+    title: Orthoview
+    enters_mode: orthoview
+    control: {roll: invalid, pitch: invalid, yaw: angular_velocity}
+    doc: "Pitch is held at -90 deg Euler angle. The yaw follows the carrier when its control value is 0 or invalid after switching from head follow."
+    params: []
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: euler_control
+    order: 0x14
+    group: pod
+    title: Euler angle control
+    enters_mode: euler_control
+    control: {roll: euler_angle, pitch: euler_angle, yaw: euler_angle}
+    params: []
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: gaze_guide
+    order: 0x15
+    group: pod
+    title: Gaze (geo-coordinates guide)
+    enters_mode: gaze
+    control: {roll: invalid, pitch: angular_velocity, yaw: angular_velocity}
+    doc: "The pod constantly aims at the given geo-coordinate point while the control values are 0 or invalid; when they are valid and not 0 it switches to gaze (geo-target lock). Needs valid carrier INS data."
+    params:
+      - {name: lon, type: s32, range: [-1800000000, 1800000000], scale: 1.0e-7, unit: deg, doc: "Longitude of the point of interest (PP PP PP PP)"}
+      - {name: lat, type: s32, range: [-900000000, 900000000], scale: 1.0e-7, unit: deg, doc: "Latitude of the point of interest (QQ QQ QQ QQ)"}
+      - {name: alt, type: s32, scale: 0.001, unit: m, doc: "Altitude of the point of interest, 1 mm (RR RR RR RR)"}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: gaze_lock
+    order: 0x16
+    group: pod
+    title: Gaze (geo-target lock)
+    enters_mode: gaze
+    control: {roll: invalid, pitch: angular_velocity, yaw: angular_velocity}
+    doc: "The pod constantly aims at the geographic target in the centre of view while the control values are 0 or invalid. Needs valid carrier INS data."
+    params: []
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: track
+    order: 0x17
+    group: pod
+    title: Track
+    enters_mode: track
+    control: {roll: invalid, pitch: invalid, yaw: invalid}
+    doc: "Realised by the pod's built-in image processing unit. Screen coordinates: origin top-left, X rightwards, Y downwards; the screen spans [0,0]..[10000,10000]."
+    params:
+      - {const: 0x01, type: u8}
+      - {name: action, type: u8, enum: track_action, doc: "TT"}
+      - {name: x0, type: u16, range: [0, 10000], doc: "Target frame top-left corner, horizontal"}
+      - {name: y0, type: u16, range: [0, 10000], doc: "Target frame top-left corner, vertical"}
+      - {name: x1, type: u16, range: [0, 10000], doc: "Target frame lower-right corner, horizontal"}
+      - {name: y1, type: u16, range: [0, 10000], doc: "Target frame lower-right corner, vertical"}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: click_to_aim
+    order: 0x1A
+    group: pod
+    title: Click to aim
+    enters_mode: head_lock
+    doc: "Aims at the given screen point, then switches to head lock. The control values should be invalid while this command is in progress."
+    params:
+      - {const: 0x01, type: u8}
+      - {name: x, type: u16, range: [0, 10000], doc: "Target, horizontal screen coordinate"}
+      - {name: y, type: u16, range: [0, 10000], doc: "Target, vertical screen coordinate"}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: fpv
+    order: 0x1C
+    group: pod
+    title: FPV
+    enters_mode: fpv
+    control: {roll: relative_angle, pitch: relative_angle, yaw: relative_angle}
+    doc: "The control values are desired relative angles between pod and carrier; the pod follows the carrier while they are invalid."
+    params: []
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+
+  # ---- camera function ----
+  - name: osd_coordinate
+    order: 0x06
+    group: camera
+    title: OSD coordinate
+    params:
+      - {name: coord, type: u8, enum: osd_coord_source}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: image_reverse
+    order: 0x07
+    group: camera
+    title: Image auto reverse
+    params:
+      - {name: reverse, type: u8, enum: image_reverse_mode}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: time_zone
+    order: 0x08
+    group: camera
+    title: Time zone
+    params:
+      - {name: zone, type: s8, unit: h, doc: "Hours from UTC (TT: S8)"}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: shutter
+    order: 0x20
+    group: camera
+    title: Shutter
+    erratum: E-SHUTTER-RECORD-PARAM
+    params:
+      - {const: 0x01, type: u8}
+    states: [{name: success, value: 0x00}]
+    failed_cameras: true
+  - name: record
+    order: 0x21
+    group: camera
+    title: Start/stop recording
+    erratum: E-SHUTTER-RECORD-PARAM
+    doc: "Toggles recording."
+    params:
+      - {const: 0x01, type: u8}
+    states: [{name: success, value: 0x00}]
+    failed_cameras: true
+  - name: zoom_in
+    order: 0x22
+    group: camera
+    title: Zoom in continuously
+    params:
+      - {name: cameras, type: u8, camera_mask: true, doc: "KK: cameras to operate"}
+    states: [{name: success, value: 0x00}]
+    failed_cameras: true
+  - name: zoom_out
+    order: 0x23
+    group: camera
+    title: Zoom out continuously
+    params:
+      - {name: cameras, type: u8, camera_mask: true, doc: "KK: cameras to operate"}
+    states: [{name: success, value: 0x00}]
+    failed_cameras: true
+  - name: zoom_stop
+    order: 0x24
+    group: camera
+    title: Zoom stop
+    params:
+      - {name: cameras, type: u8, camera_mask: true, doc: "KK: cameras to operate"}
+    states: [{name: success, value: 0x00}]
+    failed_cameras: true
+  - name: zoom_to
+    order: 0x25
+    group: camera
+    title: Zoom to specified rate
+    doc: "A negative ZZ is the desired zoom rate, resolution 0.1x (-10 is 1x, -150 is 15x). A positive ZZ is the desired fraction of the zoom range: 1 is the minimum rate, 10000 the maximum (on a 30x camera -10 and 1 give 1x, -150 and 5000 give 15x, -300 and 10000 give 30x). The attainable maximum depends on the product."
+    params:
+      - {name: cameras, type: u8, camera_mask: true, doc: "KK: cameras to operate"}
+      - {name: zoom, type: s16, range: [[-32768, -10], [1, 10000]], doc: "ZZ: negative = rate in 0.1x; positive = ratio of the zoom range"}
+    states: [{name: success, value: 0x00}]
+    failed_cameras: true
+  - name: focus
+    order: 0x26
+    group: camera
+    title: Focus
+    params:
+      - {const: 0x01, type: u8}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: palette
+    order: 0x2A
+    group: camera
+    title: Palette
+    doc: "The leading 0x02 and the fail state 0x02 read as the camera-2 (thermal) mask."
+    params:
+      - {const: 0x02, type: u8}
+      - {name: palette, type: u8, range: [0, 10], doc: "TT: desired palette mode; 0x00 - next palette option"}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x02}]
+  - name: night_vision
+    order: 0x2B
+    group: camera
+    title: Night vision
+    params:
+      - {const: 0x01, type: u8}
+      - {name: mode, type: u8, enum: night_vision_mode}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: area_temp
+    order: 0x30
+    group: camera
+    title: Area temperature measurement
+    doc: "Measurement area corners in screen coordinates (origin top-left, X rightwards, Y downwards, [0,0]..[10000,10000])."
+    params:
+      - {const: 0x02, type: u8}
+      - {name: action, type: u8, enum: on_off, doc: "TT: area temperature measurement off/on"}
+      - {name: x0, type: u16, range: [0, 10000], doc: "Top-left corner, horizontal"}
+      - {name: y0, type: u16, range: [0, 10000], doc: "Top-left corner, vertical"}
+      - {name: x1, type: u16, range: [0, 10000], doc: "Lower-right corner, horizontal"}
+      - {name: y1, type: u16, range: [0, 10000], doc: "Lower-right corner, vertical"}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x02}]
+  - name: temp_alert
+    order: 0x31
+    group: camera
+    title: Temperature alert
+    erratum: E-TEMP-ALERT-TT-TEXT
+    params:
+      - {const: 0x02, type: u8}
+      - {name: action, type: u8, enum: on_off, doc: "TT: temperature alert off/on"}
+      - {name: high, type: s16, scale: 0.1, unit: degC, doc: "High alert temperature"}
+      - {name: low, type: s16, scale: 0.1, unit: degC, doc: "Low alert temperature"}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x02}]
+  - name: isotherm
+    order: 0x32
+    group: camera
+    title: Isotherm
+    erratum: E-ISOTHERM-ORDER
+    params:
+      - {const: 0x02, type: u8}
+      - {name: mode, type: u8, enum: isotherm_mode, doc: "TT"}
+      - {name: high, type: s16, scale: 0.1, unit: degC, doc: "High temperature threshold"}
+      - {name: low, type: s16, scale: 0.1, unit: degC, doc: "Low temperature threshold"}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x02}]
+  - name: spot_temp
+    order: 0x33
+    group: camera
+    title: Spot temperature measurement
+    params:
+      - {const: 0x02, type: u8}
+      - {name: action, type: u8, enum: on_off, doc: "TT: spot temperature measurement off/on"}
+      - {name: x, type: u16, range: [0, 10000], doc: "Measurement point, horizontal screen coordinate"}
+      - {name: y, type: u16, range: [0, 10000], doc: "Measurement point, vertical screen coordinate"}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x02}]
+  - name: osd
+    order: 0x73
+    group: camera
+    title: OSD
+    erratum: E-OSD-PARAM-MEANING
+    params:
+      - {name: display, type: u8, enum: on_off, doc: "TT: 0x01 OSD on, 0x00 OSD off (examples; the table has them swapped)"}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: pip
+    order: 0x74
+    group: camera
+    title: Pic-in-pic
+    params:
+      - {name: mode, type: u8, range: [0, 4], doc: "TT: desired pic-in-pic mode; 0x00 - next pic-in-pic option"}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: detection
+    order: 0x75
+    group: camera
+    title: Target detection
+    params:
+      - {name: enable, type: u8, enum: on_off}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: digital_zoom
+    order: 0x76
+    group: camera
+    title: Zoom camera digital zoom
+    params:
+      - {name: enable, type: u8, enum: on_off}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: lighting
+    order: 0x80
+    group: camera
+    title: Lighting
+    doc: "Turning the light on turns night vision on too; turning it off does not turn night vision off."
+    params:
+      - {name: intensity, type: u8, range: [0, 255], doc: "TT: lighting intensity"}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+  - name: ranging
+    order: 0x81
+    group: camera
+    title: Continuous ranging
+    params:
+      - {name: mode, type: u8, enum: ranging_mode}
+    states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+
+gps_time:
+  doc: "Appendix 6: GPS time and UTC conversion without leap seconds. The generated routines validate their input (see E-GPS-TIME-ROUTINES)."
+  gps_epoch: [1980, 1, 6, 0, 0, 0]
+  min_year: 1970
+  max_year: 2099
+  max_week: 32767
+  seconds_per_week: 604800
+
+# Appendix 8. The OCR turned the table's filled/open circles into many glyphs;
+# `reading_rule` says how they were read, `ocr` keeps the glyphs of each cell
+# (model order as `models`), and `inferred` names every cell that could not be
+# read directly, with the reason. The full reasoning: spec/notes/appendix8-support-matrix.md.
+support:
+  rule: "Commands not listed in the table are supported by all models."
+  reading_rule: >
+    Every cell is one circle. Open circles (not supported) are rendered only as capital 'O' or the digit
+    '0' (including two-character runs such as '0O' or 'O0' for one ring). Filled circles (supported) are
+    every other circle-like glyph: lowercase 'o', '[', 'L', '®', '@', '6', '&', '¢', 'e', and filled-only
+    runs such as '@€', '€6', '@6', '@86' (one blob split into pieces). Lowercase 'o' against
+    capital 'O' is the key contrast: in the thermometry rows of tables 3 and 4 'o' sits exactly on the
+    (T) models and 'O' on all the others. Ambiguous are non-circle glyphs ('g', 'S', 's', ':'), mixed
+    tokens ('06'), and debris tokens that break the count ('|', ')', 'T', 'i', or an extra 'e'). Debris
+    that is a label fragment or rule line is dropped. Table 2 was OCR'd from a rotated page: line k is
+    model k, read from Ranging (first glyph) up to Track (last glyph). Cells whose position depends on
+    how merged glyph runs are split are inferred.
+  models: ["Z-6A", "Z-6C", "Z-8RB", "Z-8RC", "Z-9B_V3", "D-80AI", "D-90AI", "D-80Pro", "D-90Pro(TA)", "Z-1Pro", "Z-1Mini", "Z-2Mini", "D-125AI(T)", "D-90DE", "D-125AI(V)", "Z-9B_V4(T)", "Z-9B_V4(V)", "D-90Pro(VA)", "D-90Pro(T)", "D-90Pro(V)"]
+  matrix:
+    track:
+      cells: "Y N Y N Y Y N N Y Y Y Y Y Y Y Y Y Y N N"
+      ocr: ["o", "O", "®", "O", "[", "[", "O", "", "o", "o", "o", "o", "®", "[", "[", "[", "[", "[", "O", "O"]
+      inferred:
+        "D-80Pro": "table 2: the line yields 17 glyphs, so in the front-anchored reading no glyph is left for Track; every 18-glyph parse ends with 'O' here, and no AI core"
+    osd_coordinate:
+      cells: "N N N N N N N N Y Y Y Y Y N Y Y Y Y Y Y"
+      ocr: ["O", "O", "O", "O", "O", "O", "O", "O", "o", "o", "o", "o", "[", "O", "[", "[", "o", "[", "[", "["]
+    image_reverse:
+      cells: "N N N N N N N N Y Y Y Y Y N Y Y Y Y Y Y"
+      ocr: ["0O", "O", "O", "O", "O", "O", "O", "O", "¢", "e", "e", "&", "e", "0", "e", "e", "e", "e", "o", "s"]
+      inferred:
+        "D-90DE": "table 3: row label lost and 6 tokens 'e e 0 e e e' for 5 columns; taking the first 'e' as label debris puts '0' on D-90DE; if another 'e' is the extra one, '0' lands on D-125AI(V); D-90DE is the only N in the sibling rows OSD coord. and Time zone"
+        "D-125AI(V)": "table 3: same 6-for-5 row; 'e' under the chosen alignment, '0' under the alternative; sibling rows OSD coord./Time zone are filled for D-125AI(V)"
+        "D-90Pro(V)": "table 4: row 'T e o s' - 'T' taken as label debris; glyph 's' is ambiguous (not 'O'/'0'); OSD coord. and Time zone are filled for D-90Pro(V)"
+    time_zone:
+      cells: "N N N N N N N N Y Y Y Y Y N Y Y Y Y Y Y"
+      ocr: ["O", "O", "O", "O", "O", "O", "06", "O", "o", "o", "o", "o", "o", "O", "[", "o", "o", "o", "[", "o"]
+      inferred:
+        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); token is the mixed glyph '06' (or its '6' half); chose not supported because OSD coord. and Image reverse (added in the same revision) are clear 'O' in this column and D-80AI has N - doubtful, the glyph contains a filled-looking '6'"
+        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in the front-anchored 17-glyph reading but '6' (from '€6') if '€' counts as its own cell; OSD coord./Image reverse are 'O' here and D-80AI has N - doubtful"
+    zoom_to:
+      cells: "Y Y Y Y Y Y Y Y Y N N N Y Y Y Y Y Y Y Y"
+      ocr: ["g", "®", "®", "®", "e", "o", "6", "€6", "6", "O", "O", "O", "@", "S", "o", "o", "o", "e", ":", ":"]
+      inferred:
+        "Z-6A": "glyph 'g' (preceded by a stray '|', 7 tokens for 6 columns) is not one of the circle glyphs; every open circle in the table is 'O'/'0', so a non-O blob is read as filled; also Z-6A has Focus (filled 'o')"
+        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '6' or '0'; the Appendix-2 example packet shows this D-90AI's camera 1 at 29.9x, i.e. a zoom camera"
+        "D-90DE": "table 3: glyph 'S' is not a circle glyph (ambiguous); not 'O'/'0', and D-90DE has Focus (filled '[')"
+        "D-90Pro(T)": "table 4: row 'i e : :' - 'i' is label debris; glyph ':' is ambiguous; D-90Pro(T) has Focus and Digital zoom (filled)"
+        "D-90Pro(V)": "table 4: same row; glyph ':' is ambiguous; D-90Pro(V) has Focus and Digital zoom (filled)"
+    focus:
+      cells: "Y Y Y Y Y Y Y Y Y N N Y Y Y Y Y Y Y Y Y"
+      ocr: ["o", "[", "[", "[", "o", "[", "6", "@", "&", "O", "O", "@€", "®", "[", "o", "[", "[", "®", "[", "["]
+      inferred:
+        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@' in the front-anchored reading and 5 of 6 parses; D-80AI has Y"
+    palette:
+      cells: "N N N N Y N Y N Y N N N Y N Y Y Y Y Y Y"
+      ocr: ["O", "O", "O", "O", "L", "O", "@", "O", "6", "0O", "0O", "O", "[", "O", "[", "[", "[", "o", "[", "["]
+      inferred:
+        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in the front-anchored reading and 5 of 6 parses; D-80AI has no thermal camera either (palette N)"
+        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in 15 of 21 parses, '@' only if '@€' is split; note Pic-in-pic reads filled for this model, which suggests a second camera - doubtful"
+    night_vision:
+      cells: "Y Y Y Y Y Y Y Y Y N N N Y Y Y Y Y Y Y Y"
+      ocr: ["o", "o", "[", "[", "[", "[", "@", "@", "¢", "0", "0", "O", "®", "o", "o", "[", "[", "®", "[", "["]
+      inferred:
+        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@' (filled) in 7 of 10 parses but '0' in the parse that treats both '@6' alike; chose filled because every other full-size pod in tables 1/3/4 has Night vision - doubtful"
+        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@' from token '0@' in the front-anchored 17-glyph reading (and in 4 of 6 18-glyph parses); D-80AI has Y"
+    area_temp:
+      cells: "N N N N N N N N Y N N N Y N N Y N N Y N"
+      ocr: ["O", "O", "O", "O", "O", "O", "0", "0", "6", "0", "0", "0", "o", "O", "O", "o", "O", "O", "o", "O"]
+      inferred:
+        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '0' in 9 of 10 parses; not a thermometry model (same example packet)"
+    temp_alert:
+      cells: "N N N N N N N N Y N N N Y N N Y N N Y N"
+      ocr: ["O", "O", "O", "O", "O", "O", "O0", "O", "6", "O", "O", "0O", "o", "O", "O", "o", "O", "O", "o", "O"]
+      inferred:
+        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in 69 of 70 parses; not a thermometry model"
+        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in 69 of 70 parses; not a thermometry model"
+    isotherm:
+      cells: "N N N N N N N N Y N N N Y N N Y N N Y N"
+      ocr: ["O", "O", "O", "O", "O", "O", "O", "0", "6", "O", "O", "O", "o", "O", "O", "o", "O", "O", "o", "O"]
+      inferred:
+        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in most parses; not a thermometry model"
+        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in most parses; not a thermometry model"
+    spot_temp:
+      cells: "N N N N N N N N Y N N N Y N N Y N N Y N"
+      ocr: ["O", "O", "O", "O", "O", "O", "O", "0", "6", "O", "O", "O", "[", "O", "O", "o", "O", "O", "o", "O"]
+      inferred:
+        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' if '@6' is one blob, '6' if split; D-90AI is not a thermometry model and the Appendix-2 example packet from a D-90AI reports thermal status 0x00 (thermometry unavailable)"
+        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' or '@€'; not a thermometry model and no palette"
+        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' or '@€'; not a thermometry model and no palette"
+        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in most parses, part of '@86' in others; not a thermometry model"
+    osd:
+      cells: "N N N N N Y Y N Y Y Y Y Y Y Y Y Y Y Y Y"
+      ocr: ["O", "O", "O", "O", "O", "[", "@6", "0", "6", "@€", "@€", "@86", "L", "[", "o", "o", "o", "L", "o", "o"]
+      inferred:
+        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@€' in 16 of 17 parses that keep thermometry open"
+        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@€' in 16 of 17 parses that keep thermometry open"
+        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@86' in most parses, 'O' in a few"
+    pip:
+      cells: "N N N N Y Y Y N Y N N Y Y Y Y Y Y Y Y Y"
+      ocr: ["O", "O", "O", "O", "o", "o", "@", "O", "6", "O", "O", "@", "o", "[", "[", "[", "[", "[", "o", "o"]
+      inferred:
+        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' under the chosen split, '@€' under others; single-camera pod (no palette, no zoom)"
+        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' under the chosen split, '@€' under others; single-camera pod (no palette, no zoom)"
+    detection:
+      cells: "N N N N N N N N Y Y Y Y Y N Y Y Y Y N N"
+      ocr: ["O", "O", "O", "O", "O", "O", "O", "O", "6", "@€", "@€", "@", "o", "O", "[", "o", "L", "o", "O", "O"]
+      inferred:
+        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@€' under the chosen split of 'OO0', 'O' under others; a public Z-1Mini SDK switches OSD (0x73) and target detection (0x75) off at start-up, which fits Y"
+        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@€' under the chosen split of 'OO0', 'O' under others; a public Z-1Mini SDK switches OSD (0x73) and target detection (0x75) off at start-up, which fits Y"
+        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@' in 20 of 21 parses"
+    digital_zoom:
+      cells: "N N N N N N N N Y N N N Y N Y Y Y Y Y Y"
+      ocr: ["O", "O", "O", "O", "O", "O", "O", "O", "6", "O0", "O0", "O0", "[", "O", "[", "[", "[", "o", "[", "["]
+      inferred:
+        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); the line has only 17 glyphs if '€' is a fragment of the neighbouring '@' (as elsewhere); 'O' under that reading, '€' only if '@€' is split into two cells; D-80AI has N"
+        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O0' if the leading 'OO0' run is two rings (the 'O0'/'0O' = one ring convention seen in table 1 'mage 0O'), '@€' if it is one; chose the former"
+        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O0' if the leading 'OO0' run is two rings (the 'O0'/'0O' = one ring convention seen in table 1 'mage 0O'), '@€' if it is one; chose the former"
+        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O0' if the leading 'OO0' is two rings (same convention as Z-1Pro), '@' otherwise"
+        "D-90DE": "table 3: 6 tokens '[ ) O [ [ [' for 5 columns; dropping ')' as debris (or as the right half of the first '[') gives 'O' here; if ')' is D-90DE's cell the 'O' shifts to D-125AI(V); D-90DE lacks the other late-added features (OSD coord., Image reverse, Time zone, Detection)"
+        "D-125AI(V)": "table 3: same 6-for-5 row; '[' under the chosen alignment, 'O' under the alternative; D-125AI(T) has Y and D-125AI(V) has focus/zoom"
+    lighting:
+      cells: "N N N N Y Y N Y N N N N N N N Y Y N N N"
+      ocr: ["O", "O", "O", "O", "[", "L", "O", "@€", "O", "O", "O", "O", "O", "O", "O", "[", "[", "O", "O", "O"]
+    ranging:
+      cells: "N N Y Y Y N Y N Y N N N Y Y Y Y Y Y Y Y"
+      ocr: ["O", "O", "[", "[", "[", "O", "®", "O", "®", "O", "O", "O", "[", "[", "o", "[", "[", "o", "o", "["]
+
+errata:
+  # kind: wire       - the bytes on the wire depend on the choice
+  #       semantic   - the raw bytes are certain; their meaning (scale, enum) depends on the choice
+  #       document   - a typo or a caption that does not change what codecs do
+  - id: E-CARRIER-VELOCITY-RESOLUTION
+    kind: semantic
+    title: "Carrier velocity resolution: 0.1 m/s (table) or 0.01 m/s (Appendix 1)"
+    readings:
+      - {source: "Main data frame from host, bytes 24-29", says: "S16, resolution 0.1 m/s (stated three times)"}
+      - {source: "Appendix 1, bytes 24-29", says: "21.123 m/s -> 2112 (40 08), -21.123 m/s -> -2112 (C0 F7): resolution 0.01 m/s"}
+    evidence: "The Appendix 1 packet is CRC-valid, so the raw 2112 is certain; its caption's 21.123 m/s is not covered by the CRC. The accelerations in the same example use 0.01 (1.123 m/s^2 -> 112), which looks copied into the velocity rows. The table is explicit for all three axes, and an independent open-source driver of this protocol (ArduPilot's XFRobot backend) also sends decimetres per second."
+    resolution: "Raw values are unaffected. The engineering accessors use 0.1 m/s (the table). The Appendix 1 vector records the caption's claim as a doc_claim."
+    affects: [host_main.carrier_vel_north, host_main.carrier_vel_east, host_main.carrier_vel_up]
+  - id: E-CAMERA-ANGULAR-VELOCITY-RESOLUTION
+    kind: semantic
+    title: "Camera angular velocity resolution: 0.01 deg/s (table) or 0.1 deg/s (Appendix 2)"
+    readings:
+      - {source: "Main data frame from GCU, bytes 24-29", says: "S16, resolution 0.01 deg/s"}
+      - {source: "Appendix 2, bytes 24-29", says: "FF FF = -0.1 deg/s, 01 00 = 0.1 deg/s, FE FF = -0.2 deg/s: resolution 0.1 deg/s"}
+    evidence: "Raw values -1, 1, -2 are CRC-verified. The table states 0.01 deg/s for all three axes; every angle in the same frame uses 0.01."
+    resolution: "The accessors use 0.01 deg/s (the table); the Appendix 2 vector records the caption as a doc_claim."
+    affects: [gcu_main.ang_vel_x, gcu_main.ang_vel_y, gcu_main.ang_vel_z]
+  - id: E-POD-STATUS-BYTE-ORDER
+    kind: semantic
+    title: "Appendix 2 parses pod status bytes 01 80 big-endian"
+    readings:
+      - {source: "Packet structure", says: "This protocol uses little-endian byte order (except CRC): bytes 01 80 are 0x8001 = tracking success (B0) + reserved B15"}
+      - {source: "Appendix 2, bytes 6-7", says: "01 80 = 0000 0001 1000 0000 = 'Ranging on. Range and target coordinate valid' (0x0180, B8 + B7)"}
+    evidence: "The packet is CRC-valid with bytes 01 80 at offsets 6-7. Every other multi-byte field of the same example decodes correctly little-endian (0C FE = -500, F4 01 = 500, 06 17 00 00 = 589.4 m)."
+    resolution: "Little-endian, as the document's general rule: the example decodes as 0x8001. The example's reading is recorded as a doc_claim; a pod that really sends 80 01 for ranging-on decodes as intended."
+    affects: [gcu_main.pod_status]
+  - id: E-OSD-PARAM-MEANING
+    kind: semantic
+    title: "OSD command 0x73: which TT value turns the OSD on"
+    readings:
+      - {source: "Command table, OSD 0x73", says: "TT: 0x00 - OSD display; 0x01 - OSD undisplay"}
+      - {source: "Appendix 5, 'OSD on' / 'OSD off'", says: "'OSD on' carries 73 01 (CRC B8 60), 'OSD off' carries 73 00 (CRC A8 41)"}
+    evidence: "Both examples are CRC-valid. The GCU camera status bit B13 reads 1 = OSD on, and every other on/off command of this document (0x75, 0x76, night vision, thermometry) uses 0x01 = on."
+    resolution: "0x01 = on, 0x00 = off (the examples). The parameter is the on_off enum."
+    affects: [commands.osd]
+  - id: E-ISOTHERM-ORDER
+    kind: wire
+    title: "Isotherm order code: 0x02 (table) or 0x32 (Appendix 5)"
+    readings:
+      - {source: "Command table, Isotherm", says: "order 0x02"}
+      - {source: "Appendix 5, 'Isotherm on' / 'Isotherm off'", says: "order byte 0x32 (CRC 6F FA, C5 AB)"}
+    evidence: "0x02 is not free in meaning (the parameter's leading byte is 0x02, and 0x02 sits in the pod-function range next to calibration 0x01 and neutral 0x03), the thermometry orders run 0x30, 0x31, _, 0x33, and both examples are CRC-valid with 0x32."
+    resolution: "0x32."
+    affects: [commands.isotherm]
+  - id: E-GNSS-TIME-UNIT
+    kind: semantic
+    title: "Host sub frame bytes 51-54: 'GNSS microsecond' holds milliseconds"
+    readings:
+      - {source: "Sub data frame from host, bytes 51-54", says: "GNSS microsecond, U32"}
+      - {source: "Appendix 1 and Appendix 6", says: "352718000 with week 2278; time2gps returns uint32_t *msec = (t % 604800) * 1000"}
+    evidence: "A week has 604.8e9 microseconds, which does not fit a U32; 604.8e6 milliseconds does. The document's own time2gps produces milliseconds of the week for this pair of fields."
+    resolution: "Milliseconds of the GPS week, range [0, 604799999]; the field is named gnss_time_ms."
+    affects: [host_sub.gnss_time_ms]
+  - id: E-RELATIVE-HEIGHT-CAPTION
+    kind: document
+    title: "Appendix 1 relative height: 112.12 m captioned, 12120 (12.12 m) sent"
+    readings:
+      - {source: "Sub data frame from host, bytes 57-60", says: "S32, resolution 1 mm"}
+      - {source: "Appendix 1", says: "112.12 m -> 12120 -> 58 2F 00 00"}
+    evidence: "The bytes (CRC-valid) hold 12120 = 12.12 m at 1 mm. 112.12 m would be 112120 (F8 B5 01 00)."
+    resolution: "1 mm, as the table: the caption is wrong (most likely a stray leading 1)."
+    affects: [host_sub.relative_height]
+  - id: E-A2-HEADER-ROW
+    kind: document
+    title: "Appendix 2 table shows A8 as byte 0 of a GCU packet"
+    readings:
+      - {source: "Packet structure from GCU", says: "header 0x8A 0x5E"}
+      - {source: "Appendix 2 table", says: "byte 0 'A8 / 0xA8', byte 1 '5E'"}
+    evidence: "The complete Appendix 2 packet starts 8A 5E and is CRC-valid."
+    resolution: "0x8A 0x5E."
+    affects: [packet.directions.gcu.header]
+  - id: E-A2-LATITUDE-BYTES
+    kind: document
+    title: "Appendix 2 labels the target latitude bytes 51~55"
+    readings:
+      - {source: "Sub data frame from GCU", says: "latitude of target, bytes 51-54, S32"}
+      - {source: "Appendix 2", says: "51~55 Latitude of target"}
+    evidence: "Altitude starts at 55 in both places; an S32 is four bytes."
+    resolution: "Bytes 51-54."
+    affects: [gcu_sub.target_lat]
+  - id: E-VERSION-SCALE
+    kind: semantic
+    title: "Hardware/firmware version bytes: the table gives only U8"
+    readings:
+      - {source: "Sub data frame from GCU, bytes 38-39", says: "U8, no resolution"}
+      - {source: "Appendix 2", says: "1F -> 3.1, 32 -> 5.0"}
+    evidence: "0x1F = 31 and 0x32 = 50: the example reads the byte as tenths."
+    resolution: "Raw U8; the accessors give raw * 0.1 (the example)."
+    affects: [gcu_sub.hw_version, gcu_sub.fw_version]
+  - id: E-DISTANCE-INVALID-VALUE
+    kind: semantic
+    title: "Distance from target: '-1 m or 0 m represents invalid measurement'"
+    readings:
+      - {source: "Sub data frame from GCU, bytes 43-46", says: "S32, resolution 0.1 m; -1 m or 0 m is invalid"}
+    evidence: "-1 m is raw -10 at the stated resolution, but a firmware writing -1 as a sentinel would send raw -1 (-0.1 m). The document has no example."
+    resolution: "Raw values are kept. The Python accessor target_distance_valid treats any raw value <= 0 as invalid, which covers both readings."
+    affects: [gcu_sub.target_distance]
+  - id: E-TEMP-ALERT-TT-TEXT
+    kind: document
+    title: "Temperature alert 0x31: TT described as area temperature measurement"
+    readings:
+      - {source: "Command table, Temperature alert", says: "TT: 0x00 - area temperature measurement off; 0x01 - on"}
+    evidence: "The text is copied from the area temperature row; the examples 'Temperature alert on/off' carry TT 01/00."
+    resolution: "TT switches the temperature alert off (0x00) or on (0x01)."
+    affects: [commands.temp_alert]
+  - id: E-SHUTTER-RECORD-PARAM
+    kind: wire
+    title: "Shutter 0x20 and record 0x21: the parameter cell is illegible"
+    readings:
+      - {source: "Command table (OCR)", says: "Shutter '020 o1 Duccess 000'; record 'st ooy oy 0N' - a one-byte parameter, success 0x00, fail 'NN'?"}
+      - {source: "Appendix 5, 'Shutter' and 'Start/stop recording'", says: "parameter 0x01 (CRC 5B 6C, 68 5D)"}
+      - {source: "Appendix 2", says: "GCU answer 20 00 = shutter success"}
+    evidence: "Both examples carry 0x01, as focus 0x26 ('0xO1') does. The zoom rows beside them take KK and fail with NN; the camera-mask reading would allow other cameras. The table cell cannot be read with certainty."
+    resolution: "A constant 0x01 byte (camera 1), success 0x00, and any non-zero state read as the NN failed-camera mask. A packet with another byte there is rejected (bad_params), so a pod that accepts other masks will show up in tests rather than be mis-decoded silently."
+    affects: [commands.shutter, commands.record]
+  - id: E-ANGULAR-RATE-CAPTION
+    kind: semantic
+    title: "Appendix 5 'Head lock (relative angular velocity +10 deg/s)' sends 1000 in the yaw bytes"
+    readings:
+      - {source: "Main data frame from host, bytes 5-10", says: "desired angular velocity: [-1500, 1500], resolution 0.1 deg/s divided by the current main screen's zoom rate"}
+      - {source: "Appendix 5, Head lock (+10 deg/s)", says: "yaw control E8 03 = 1000 (CRC DE 79) captioned +10 deg/s"}
+    evidence: "At the stated resolution 1000 is 100 deg/s at 1x zoom and 10 deg/s only at 10x; the same bytes are captioned 'Yaw control ... 1000' elsewhere in Appendix 5. The caption also names no axis."
+    resolution: "The table's resolution (0.1 deg/s / zoom) is kept; the raw value 1000 is what the vectors check."
+    affects: [host_main.yaw_control, control_values.angular_velocity]
+  - id: E-GPS-TIME-ROUTINES
+    kind: semantic
+    title: "Appendix 6 GPS-time routines: undefined and silently wrong cases"
+    readings:
+      - {source: "Appendix 6 epoch2time", says: "returns 0 for a year outside 1970-2099 or a month outside 1-12 (indistinguishable from 1970-01-01 00:00:00); does not check day, hour, minute or second, so 2023-02-30 silently becomes 2023-03-02; floor() of an integer second"}
+      - {source: "Appendix 6 gpst2time", says: "int16_t week, uint32_t sec; 'if (sec < -1E9 || 1E9 < sec) sec = 0.0' (the first test can never be true for an unsigned value, an out-of-range second is silently replaced by 0); 86400*7*week is evaluated in int and overflows (undefined behaviour) for week > 3550; a negative week wraps the uint64_t result"}
+      - {source: "Appendix 6 time2gps", says: "t = time - gpst0 wraps for a time before the GPS epoch; *week = t / 604800 is silently truncated into int16_t; always returns 1"}
+    evidence: "Read off the C code as printed."
+    resolution: "Generated routines compute with exact integers and report invalid input instead: epoch2time accepts 1970 <= year <= 2099, month 1-12, day 1..days-in-month, hour 0-23, minute 0-59, second 0-59; gpst2time accepts 0 <= week <= 32767 and 0 <= sec <= 604799; time2gps accepts times from the GPS epoch up to the end of week 32767. Valid inputs give exactly the document's results."
+    affects: [gps_time]
+  - id: E-CRC-LENGTH-TYPE
+    kind: document
+    title: "CalculateCrc16 takes uint8_t len"
+    readings:
+      - {source: "CRC function", says: "uint16_t CalculateCrc16(uint8_t *ptr, uint8_t len)"}
+    evidence: "A length over 255 cannot be passed. Every packet this revision defines is at most 84 bytes, so the document's routine works for it."
+    resolution: "The generated CRC takes any length; packet.max_length (257) is the longest packet the document's routine could check."
+    affects: [crc]
+  - id: E-APPENDIX-NUMBERING
+    kind: document
+    title: "Appendix numbers in the revision history do not match the document"
+    readings:
+      - {source: "Revision history V2.0.2", says: "appendix 2: carrier coordinate system; appendix 3: camera coordinate system; appendix 5: GPS time"}
+      - {source: "Document body (V2.0.6)", says: "Appendix 2: GCU example; 3: carrier coordinate system; 4: camera coordinate system and rotate order; 5: example packets; 6: GPS time; 7: pod codes; 8: supported commands. The host table still refers to 'Appendix 2' for the carrier coordinate system."}
+    evidence: "V2.0.5 inserted the GCU example as Appendix 2 and renumbered the rest."
+    resolution: "This spec cites the V2.0.6 numbering."
+    affects: []
+  - id: E-MODE-LIST-GAPS
+    kind: document
+    title: "Orders 0x15 and 0x1A have no operating mode of their own"
+    readings:
+      - {source: "Pod operating mode (GCU byte 5)", says: "0x10-0x14, 0x16, 0x17, 0x1C"}
+      - {source: "Command table", says: "0x15 gaze (geo-coordinates guide), 0x1A click to aim (switches to head lock afterwards)"}
+    evidence: "Both the gaze orders describe the same 'Gaze' behaviour; 0x1A says it ends in head lock."
+    resolution: "pod_mode keeps only the document's eight values; commands record the mode they lead to (enters_mode). Other mode bytes decode as unknown values and are kept."
+    affects: [enums.pod_mode]

@@ -1,0 +1,33 @@
+# Python as data: what the templates in this folder need to know about the language.
+package: xfgcu
+banner: "Generated from {spec} by generator/; do not edit."
+# Jinja2's default delimiters read well in Python.
+delimiters: {}
+# Words the generated code must not use as identifiers, besides Python's keywords.
+reserved: [bytes, int, str, type, object, format, id, len, max, min, range, hex]
+# Spec types -> struct format characters and type hints.
+types:
+  u8: {struct: B, hint: int}
+  s8: {struct: b, hint: int}
+  u16: {struct: H, hint: int}
+  s16: {struct: h, hint: int}
+  u32: {struct: I, hint: int}
+  s32: {struct: i, hint: int}
+  bytes: {struct: "{size}s", hint: bytes}
+# Engineering-unit accessors are named <field>_<suffix>.
+unit_suffix:
+  "": value
+  deg: deg
+  deg/s: dps
+  m: m
+  m/s: mps
+  m/s^2: mps2
+  s: s
+  x: x
+  degC: degc
+  h: h
+# Generated files are passed through these filters (stdin -> stdout), in order, before they are written.
+formatter:
+  "*.py":
+    - [ruff, check, --quiet, --select, I, --fix-only, --exit-zero, --stdin-filename, "{path}", "-"]
+    - [ruff, format, --quiet, --line-length, "100", --stdin-filename, "{path}", "-"]
