@@ -27,9 +27,7 @@ def languages() -> list[str]:
 class Driver:
     def __init__(self, lang: str) -> None:
         self.lang = lang
-        self.proc = subprocess.Popen(
-            [str(DRIVER), lang], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1
-        )
+        self.proc = subprocess.Popen([str(DRIVER), lang], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1)
 
     def ask(self, requests: list[dict[str, Any]]) -> list[dict[str, Any]]:
         """Send `requests` and return one answer for each, in order."""

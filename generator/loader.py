@@ -43,6 +43,11 @@ def _schema_errors(src: Located) -> list[SpecError]:
     found = []
     for err in validator.iter_errors(src.data):
         path = tuple(err.absolute_path)
+        if err.validator == "additionalProperties" and isinstance(err.instance, dict):
+            allowed = set(err.schema.get("properties", {}))
+            extra = [k for k in err.instance if k not in allowed]
+            if extra:
+                path = (*path, extra[0])  # point at the offending key, not at its object
         where = "/".join(str(p) for p in path) or "(top level)"
         message = err.message
         if err.validator == "oneOf" and err.context:
@@ -156,7 +161,7 @@ class _Builder:
         name = raw.get("name", "")
         if ftype == "bytes":
             if "size" not in raw:
-                self.fail(path, f"{what}: a bytes field needs a size")
+                self.fail(path + ("type",), f"{what}: a bytes field needs a size")
             size = raw.get("size", 1)
             for key in ("range", "scale", "enum", "bits", "const"):
                 if key in raw:
@@ -217,7 +222,7 @@ class _Builder:
 
     def bits(self, raw: dict[str, Any], path: Path_, ftype: str, what: str) -> tuple[m.Bit, ...]:
         if ftype == "bytes" or m.INT_TYPES[ftype][1]:
-            self.fail(path + ("bits",), f"{what}: bitfields must be unsigned integers, not {ftype}")
+            self.fail(path + ("type",), f"{what}: bitfields must be unsigned integers, not {ftype}")
             return ()
         nbits = m.INT_TYPES[ftype][0] * 8
         used = [""] * nbits
@@ -269,7 +274,9 @@ class _Builder:
             cursor = raw["offset"] + fld.size
         end = f["offset"] + f["size"]
         if cursor != end:
-            self.fail(path + ("fields",), f"frame {name}: fields end at byte {cursor - 1}, the frame ends at {end - 1}")
+            last_raw = f["fields"][-1]
+            last: Path_ = (*path, "fields", len(f["fields"]) - 1, "size" if "size" in last_raw else "type")
+            self.fail(last, f"frame {name}: fields end at byte {cursor - 1}, the frame ends at {end - 1}")
         return m.Frame(name, f["direction"], f["role"], f["offset"], f["size"], tuple(fields), f.get("doc", ""))
 
     def directions(self, frames: dict[str, m.Frame]) -> tuple[m.Direction, ...]:

@@ -36,7 +36,9 @@ def cases() -> list[tuple[str, bytes, str]]:
                 out.append((f"{i}: first {k} bytes", g[:k], "truncated"))
         out.append((f"{i}: byte 0 flipped", bytes([g[0] ^ 0xFF]) + g[1:], "bad_header"))
         out.append((f"{i}: byte 1 flipped", g[:1] + bytes([g[1] ^ 0x01]) + g[2:], "bad_header"))
-        out.append((f"{i}: the other direction's second header byte", g[:1] + bytes([0x5E if g[0] == 0xA8 else 0xE5]) + g[2:], "bad_header"))
+        out.append(
+            (f"{i}: the other direction's second header byte", g[:1] + bytes([0x5E if g[0] == 0xA8 else 0xE5]) + g[2:], "bad_header")
+        )
         for length in (0, 4, 71, 258, 0xFFFF):
             out.append((f"{i}: length field {length}", bytes(with_length(g, length)), "bad_length"))
         out.append((f"{i}: length field one short", bytes(with_length(g, n - 1)), "bad_length"))
