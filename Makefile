@@ -23,14 +23,14 @@ spec-check: $(STAMP)
 	$(PY) -m generator check spec/gcu-v*.yaml
 
 lint: $(STAMP)
-	$(PY) -m ruff check generator conformance generated/python
-	$(PY) -m ruff format --check generator conformance generated/python
-	$(PY) -m mypy --strict generator generated/python/xfgcu conformance/drivers
+	$(PY) -m ruff check --no-cache generator conformance tests generated/python
+	$(PY) -m ruff format --no-cache --check generator conformance tests generated/python
+	$(PY) -m mypy --strict generator generated/python/xfgcu conformance/drivers conformance/harness.py conformance/tools
 
 # The generated package must build and install as users will install it.
 package: $(STAMP)
-	rm -rf build/pkg && mkdir -p build/pkg
-	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation --target build/pkg ./generated/python
+	rm -rf build/pkg build/src && mkdir -p build/pkg && cp -r generated/python build/src
+	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation --target build/pkg ./build/src
 	cd build/pkg && ../../$(PY) -c "import xfgcu, pathlib; assert (pathlib.Path(xfgcu.__file__).parent / 'py.typed').exists(); print('package ok:', xfgcu.__file__)"
 
 pytest: $(STAMP)

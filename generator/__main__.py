@@ -48,7 +48,8 @@ def main(argv: list[str] | None = None) -> int:
         spec = load_or_exit(files[-1])
         for lang in args.lang or LANGUAGES:
             for path in render(spec, lang, args.out):
-                print(f"wrote {path.relative_to(args.out.parent) if path.is_relative_to(args.out.parent) else path}")
+                shown = path.relative_to(args.out.parent) if path.is_relative_to(args.out.parent) else path
+                print(f"{'wrote' if path.exists() else 'removed'} {shown}")
         return 0
     except SpecErrors as exc:
         for e in exc.errors:

@@ -113,7 +113,7 @@ def _wrap(text: str, width: int = 88, indent: str = "") -> str:
 
 
 def render(spec: m.Spec, lang_name: str, out_root: Path) -> list[Path]:
-    """Render `lang_name` for `spec` into out_root/<lang>; return the files that changed."""
+    """Render `lang_name` for `spec` into out_root/<lang>; return the files written or removed."""
     lang = Language(lang_name)
     env = environment(lang)
     out_dir = out_root / lang_name

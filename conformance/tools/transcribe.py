@@ -24,6 +24,8 @@ import os
 import re
 import sys
 import textwrap
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from typing import TypedDict, cast
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 VECTORS = os.path.normpath(os.path.join(HERE, "..", "vectors"))
@@ -35,7 +37,7 @@ SEED = "/work/shared/seed/000_90bcdc4a09850f2a.txt"
 # --------------------------------------------------------------------------
 
 
-def crc16_xmodem(data):
+def crc16_xmodem(data: bytes) -> int:
     """Plain bitwise implementation (independent of binascii)."""
     crc = 0
     for byte in data:
@@ -46,14 +48,14 @@ def crc16_xmodem(data):
     return crc
 
 
-def crc16(data):
+def crc16(data: bytes) -> int:
     """Bitwise CRC, cross-checked against binascii.crc_hqx on every call."""
     value = crc16_xmodem(data)
     assert value == binascii.crc_hqx(bytes(data), 0)
     return value
 
 
-def crc_ok(packet):
+def crc_ok(packet: bytes) -> bool:
     return crc16(packet[:-2]) == (packet[-2] << 8 | packet[-1])
 
 
@@ -61,9 +63,20 @@ def crc_ok(packet):
 # Protocol layout (host -> GCU and GCU -> host).
 # --------------------------------------------------------------------------
 
+# (name, lowbit, width) of one bit field.
+BitField = tuple[str, int, int]
+# u8/s8/u16/s16/s32/u32, "hexN" (N raw bytes), or ("bits", size, [BitField]).
+FieldType = str | tuple[str, int, list[BitField]]
+# (name, offset, type) of one packet field.
+Field = tuple[str, int, FieldType]
+# A decoded field: an integer, a hex string or a dict of bit fields.
+Value = int | str | dict[str, int]
+# A statement of the document disagreeing with the bytes (see claim()).
+Claim = dict[str, str]
+
 # name: (order, parameter length, [(param name, offset, type)])
 # Constant leading bytes (e.g. the 0x01 of track) are not named parameters.
-COMMANDS = {
+COMMANDS: dict[str, tuple[int, int, list[tuple[str, int, str]]]] = {
     "null": (0x00, 0, []),
     "calibration": (0x01, 0, []),
     "neutral": (0x03, 0, []),
@@ -118,8 +131,8 @@ CONSTANT_PARAMS = {
 
 # (name, offset, type); type is u8/s8/u16/s16/s32/u32, "hexN" (N raw bytes),
 # or ("bits", size, [(name, lowbit, width)]).
-STATUS_BITS = [("ins_valid", 0, 1), ("reserved_b1", 1, 1), ("control_valid", 2, 1), ("reserved_b3_7", 3, 5)]
-HOST_MAIN = [
+STATUS_BITS: list[BitField] = [("ins_valid", 0, 1), ("reserved_b1", 1, 1), ("control_valid", 2, 1), ("reserved_b3_7", 3, 5)]
+HOST_MAIN: list[Field] = [
     ("roll_control", 5, "s16"),
     ("pitch_control", 7, "s16"),
     ("yaw_control", 9, "s16"),
@@ -136,7 +149,7 @@ HOST_MAIN = [
     ("sub_request", 30, "u8"),
     ("reserved_31_36", 31, "hex6"),
 ]
-HOST_SUB = [
+HOST_SUB: list[Field] = [
     ("header", 37, "u8"),
     ("carrier_lon", 38, "s32"),
     ("carrier_lat", 42, "s32"),
@@ -147,7 +160,7 @@ HOST_SUB = [
     ("relative_height", 57, "s32"),
     ("reserved_61_68", 61, "hex8"),
 ]
-POD_STATUS_BITS = [
+POD_STATUS_BITS: list[BitField] = [
     ("tracking_success", 0, 1),
     ("reserved_b1_6", 1, 6),
     ("range_valid", 7, 1),
@@ -158,7 +171,7 @@ POD_STATUS_BITS = [
     ("upward_power_on", 12, 1),
     ("reserved_b13_15", 13, 3),
 ]
-ERROR_BITS = [
+ERROR_BITS: list[BitField] = [
     ("reserved_b0_6", 0, 7),
     ("pod_hw_error", 7, 1),
     ("reserved_b8_12", 8, 5),
@@ -166,7 +179,7 @@ ERROR_BITS = [
     ("gnss_unpositioned", 14, 1),
     ("gcu_hw_error", 15, 1),
 ]
-THERMAL_BITS = [
+THERMAL_BITS: list[BitField] = [
     ("low_temp_alert", 0, 1),
     ("high_temp_alert", 1, 1),
     ("reserved_b2", 2, 1),
@@ -176,7 +189,7 @@ THERMAL_BITS = [
     ("area_temp_on", 6, 1),
     ("temp_measure_available", 7, 1),
 ]
-CAMERA_BITS = [
+CAMERA_BITS: list[BitField] = [
     ("pip_mode", 0, 3),
     ("reserved_b3", 3, 1),
     ("recording", 4, 1),
@@ -187,7 +200,7 @@ CAMERA_BITS = [
     ("digital_zoom_on", 14, 1),
     ("detection_on", 15, 1),
 ]
-GCU_MAIN = [
+GCU_MAIN: list[Field] = [
     ("mode", 5, "u8"),
     ("pod_status", 6, ("bits", 2, POD_STATUS_BITS)),
     ("miss_horizontal", 8, "s16"),
@@ -203,7 +216,7 @@ GCU_MAIN = [
     ("ang_vel_z", 28, "s16"),
     ("reserved_30_36", 30, "hex7"),
 ]
-GCU_SUB = [
+GCU_SUB: list[Field] = [
     ("header", 37, "u8"),
     ("hw_version", 38, "u8"),
     ("fw_version", 39, "u8"),
@@ -224,7 +237,7 @@ GCU_SUB = [
 SIZES = {"u8": 1, "s8": 1, "u16": 2, "s16": 2, "u32": 4, "s32": 4}
 
 
-def get(data, off, typ):
+def get(data: bytes, off: int, typ: FieldType) -> Value:
     if isinstance(typ, tuple):
         _, size, bits = typ
         raw = int.from_bytes(data[off : off + size], "little")
@@ -235,11 +248,25 @@ def get(data, off, typ):
     return int.from_bytes(data[off : off + size], "little", signed=typ[0] == "s")
 
 
-def decode(packet):
+class _DecodedBase(TypedDict):
+    order: int
+    command: str | None
+    main: dict[str, Value]
+    sub: dict[str, Value]
+
+
+class Decoded(_DecodedBase, total=False):
+    """A packet decoded into the `expect` shape."""
+
+    params: dict[str, Value]
+    state: int
+
+
+def decode(packet: bytes) -> Decoded:
     """Decode a packet into the `expect` shape (full, every field)."""
     host = packet[:2] == b"\xa8\xe5"
     main_fields, sub_fields = (HOST_MAIN, HOST_SUB) if host else (GCU_MAIN, GCU_SUB)
-    out = {
+    out: Decoded = {
         "order": packet[69],
         "command": COMMAND_BY_ORDER.get(packet[69]),
         "main": {n: get(packet, o, t) for n, o, t in main_fields},
@@ -247,20 +274,21 @@ def decode(packet):
     }
     rest = packet[70:-2]
     if host:
-        layout = COMMANDS.get(out["command"], (None, None, []))[2]
+        command = out["command"]
+        layout = COMMANDS[command][2] if command is not None and command in COMMANDS else []
         out["params"] = {n: get(rest, o, t) for n, o, t in layout}
     elif rest:
         out["state"] = rest[0]
     return out
 
 
-def structural_problems(packet):
+def structural_problems(packet: bytes) -> list[str]:
     """Header, length field, version, CRC and parameter length checks."""
-    problems = []
+    problems: list[str] = []
     if packet[:2] not in (b"\xa8\xe5", b"\x8a\x5e"):
         problems.append(f"bad header {packet[:2].hex()}")
     if int.from_bytes(packet[2:4], "little") != len(packet):
-        problems.append("length field %d != %d" % (int.from_bytes(packet[2:4], "little"), len(packet)))
+        problems.append(f"length field {int.from_bytes(packet[2:4], 'little')} != {len(packet)}")
     if packet[4] != 0x02:
         problems.append(f"version {packet[4]:02x}")
     if not crc_ok(packet):
@@ -272,10 +300,10 @@ def structural_problems(packet):
         else:
             plen = COMMANDS[cmd][1]
             if len(packet) - 72 != plen:
-                problems.append("order %02x wants %d parameter bytes, packet has %d" % (packet[69], plen, len(packet) - 72))
+                problems.append(f"order {packet[69]:02x} wants {plen} parameter bytes, packet has {len(packet) - 72}")
             for off, val in CONSTANT_PARAMS.get(cmd, {}).items():
                 if packet[70 + off] != val:
-                    problems.append("constant parameter byte %d is %02x, not %02x" % (off, packet[70 + off], val))
+                    problems.append(f"constant parameter byte {off} is {packet[70 + off]:02x}, not {val:02x}")
     return problems
 
 
@@ -289,21 +317,23 @@ GLYPHS = {"O": "0", "o": "0", "Q": "0", "S": "5", "s": "5", "T": "7", "I": "1", 
 TAIL_ALTERNATIVES = {"O": ["0", "9"], "S": ["5", "9"], "Y": ["7", "9"], "T": ["7", ""]}
 
 
-def load_source(path=SEED):
+def load_source(path: str = SEED) -> list[str]:
     with open(path, encoding="utf-8") as f:
         return f.read().splitlines()
 
 
-def _is_hex_line(line):
+def _is_hex_line(line: str) -> bool:
     t = line.replace(" ", "")
-    return bool(t) and re.fullmatch(r"[0-9A-Z]+", t) and re.search(r"\d", t)
+    return bool(t) and re.fullmatch(r"[0-9A-Z]+", t) is not None and re.search(r"\d", t) is not None
 
 
-def appendix5_entries(lines):
+def appendix5_entries(lines: list[str]) -> list[tuple[str, str]]:
     """[(caption, ocr text)] of Appendix 5, in document order."""
-    start = next(i for i, l in enumerate(lines) if "Appendix 5 Example Data Package" in l)
-    end = next(i for i, l in enumerate(lines) if "Appendix 6 GPS time" in l)
-    entries, caption, hexlines = [], [], []
+    start = next(i for i, ln in enumerate(lines) if "Appendix 5 Example Data Package" in ln)
+    end = next(i for i, ln in enumerate(lines) if "Appendix 6 GPS time" in ln)
+    entries: list[tuple[str, str]] = []
+    caption: list[str] = []
+    hexlines: list[str] = []
     for line in lines[start + 1 : end]:
         if not line.strip():
             continue
@@ -318,10 +348,10 @@ def appendix5_entries(lines):
     return entries
 
 
-def complete_packet_text(lines, marker):
+def complete_packet_text(lines: list[str], marker: str) -> str:
     """OCR text of the 'complete data package' following `marker`."""
-    i = next(i for i, l in enumerate(lines) if marker in l) + 1
-    out = []
+    i = next(i for i, ln in enumerate(lines) if marker in ln) + 1
+    out: list[str] = []
     while not lines[i].strip():
         i += 1
     while lines[i].strip():
@@ -339,15 +369,36 @@ STRAY_01_POSITIONS = (11, 30, 37)
 # Host frame bytes where the examples may plausibly carry a non-zero byte:
 # control values + status, sub-frame request code, sub-frame header.
 PLAUSIBLE = set(range(5, 12)) | {30, 37}
+_STRAY_01_TEXT = "/".join(map(str, STRAY_01_POSITIONS))
 SEARCH_SPACE = (
     "each visible non-zero group of bytes 5-68 at its OCR position "
-    "+-%d bytes (window widened by half the zero-run length error), both "
+    f"+-{SEARCH_WINDOW} bytes (window widened by half the zero-run length error), both "
     "nibble alignments, or dropped as noise; optionally an extra 01 at "
-    "bytes %s; tail glyphs O/S/Y/T tried as 0|9, 5|9, 7|9, 7|spurious" % (SEARCH_WINDOW, "/".join(map(str, STRAY_01_POSITIONS)))
+    f"bytes {_STRAY_01_TEXT}; tail glyphs O/S/Y/T tried as 0|9, 5|9, 7|9, 7|spurious"
 )
 
+# A non-default glyph reading in the tail: (character index, (glyph, reading)).
+Reading = tuple[int, tuple[str, str]]
+# A non-zero digit group of the body: (char offset, text).
+Group = tuple[int, str]
+# A placement of a group: (cost, byte position, bytes, OCR byte position);
+# (cost, None, None, None) when the group is dropped as OCR noise.
+Option = tuple[int, int | None, bytes | None, int | None]
 
-def tail_variants(raw):
+
+class Candidate(TypedDict):
+    """One CRC-matching reconstruction of a host packet."""
+
+    packet: bytes
+    cost: int
+    groups: list[tuple[Group, Option]]
+    extras: list[int]
+    readings: list[Reading]
+    body_digits: int
+    implausible: list[int]
+
+
+def tail_variants(raw: str) -> Iterator[tuple[str, list[Reading]]]:
     """Yield (normalized string, [(index, (raw glyph, reading))]) for raw OCR text.
 
     Ambiguous glyphs in the last 40 characters get all their readings; every
@@ -355,7 +406,7 @@ def tail_variants(raw):
     """
     chars = raw.replace(" ", "")
     n = len(chars)
-    choices = []
+    choices: list[list[tuple[str, tuple[str, str] | None]]] = []
     for k, c in enumerate(chars):
         if c in "0123456789ABCDEF":
             choices.append([(c, None)])
@@ -369,10 +420,10 @@ def tail_variants(raw):
         yield text, readings
 
 
-def groups(body):
+def groups(body: str) -> list[Group]:
     """Non-zero digit groups of the body string: [(char offset, text)]."""
     nz = [k for k, c in enumerate(body) if c != "0"]
-    out = []
+    out: list[list[int]] = []
     for k in nz:
         if out and k - out[-1][1] - 1 <= 3:
             out[-1][1] = k
@@ -381,11 +432,11 @@ def groups(body):
     return [(a, body[a : b + 1]) for a, b in out]
 
 
-def group_options(offset, text, window):
+def group_options(offset: int, text: str, window: int) -> list[Option]:
     """Placements of one group: (cost, byte position, bytes, OCR position).
 
     A position of None means the group is dropped as OCR noise."""
-    opts = []
+    opts: list[Option] = []
     natural = offset % 2
     for pre in (0, 1):
         digits = "0" * pre + text
@@ -401,13 +452,13 @@ def group_options(offset, text, window):
     return opts
 
 
-def reconstruct(raw):
+def reconstruct(raw: str) -> list[Candidate]:
     """Search all reconstructions of one host packet that satisfy the CRC.
 
     Returns a list of candidate dicts, best (lowest cost) first, one per
     distinct packet.
     """
-    found = {}
+    found: dict[bytes, Candidate] = {}
     for text, readings in tail_variants(raw):
         if not text.startswith("A8E5") or text[6:10] != "0002":
             continue
@@ -422,10 +473,10 @@ def reconstruct(raw):
         reading_cost = sum(0 if GLYPHS.get(g) == r else 1 for _, (g, r) in readings)
         for combo in itertools.product(*options):
             base = bytearray(64)
-            used = set()
+            used: set[int] = set()
             ok = True
-            for cost, pos, value, _ in combo:
-                if pos is None:
+            for _cost, pos, value, _ in combo:
+                if pos is None or value is None:
                     continue
                 span = set(range(pos, pos + len(value)))
                 if span & used:
@@ -447,7 +498,7 @@ def reconstruct(raw):
                     continue
                 implausible = [p for p in range(5, 69) if packet[p] and p not in PLAUSIBLE]
                 cost = sum(c[0] for c in combo) + 3 * len(add) + reading_cost + 10 * len(implausible)
-                cand = {
+                cand: Candidate = {
                     "packet": packet,
                     "cost": cost,
                     "groups": list(zip(grps, combo, strict=False)),
@@ -461,19 +512,19 @@ def reconstruct(raw):
     return sorted(found.values(), key=lambda c: c["cost"])
 
 
-def nonzero_map(packet):
-    return ", ".join("%d=%02X" % (p, packet[p]) for p in range(5, 69) if packet[p])
+def nonzero_map(packet: bytes) -> str:
+    return ", ".join(f"{p}={packet[p]:02X}" for p in range(5, 69) if packet[p])
 
 
-def describe(cand, others, raw):
+def describe(cand: Candidate, others: list[Candidate], raw: str) -> tuple[str, str, bool]:
     """Human-readable ocr_fixes text for a chosen candidate."""
-    parts = []
+    parts: list[str] = []
     chars = raw.replace(" ", "")
-    primary = {}
+    primary: dict[str, int] = {}
     for c in chars:
         if c not in "0123456789ABCDEF":
             primary[c] = primary.get(c, 0) + 1
-    tail_notes = []
+    tail_notes: list[str] = []
     for k, (glyph, reading) in cand["readings"]:
         primary[glyph] -= 1
         ctx = chars[max(0, k - 2) : k + 3]
@@ -487,39 +538,37 @@ def describe(cand, others, raw):
             )
         else:
             primary[glyph] += 1
-    glyphs = ["%s->%s x%d" % (g, GLYPHS[g], n) for g, n in sorted(primary.items()) if n]
+    glyphs = [f"{g}->{GLYPHS[g]} x{n}" for g, n in sorted(primary.items()) if n]
     if glyphs:
         parts.append("glyphs " + ", ".join(glyphs))
     parts.extend(tail_notes)
     n = cand["body_digits"]
     if n > 128:
-        parts.append("bytes 5-68 show %d hex digits, %d duplicated zero digits removed" % (n, n - 128))
+        parts.append(f"bytes 5-68 show {n} hex digits, {n - 128} duplicated zero digits removed")
     elif n < 128:
-        parts.append("bytes 5-68 show %d hex digits, %d lost zero digits restored" % (n, 128 - n))
+        parts.append(f"bytes 5-68 show {n} hex digits, {128 - n} lost zero digits restored")
     for (offset, text), (_, pos, value, est) in cand["groups"]:
-        if pos is None:
-            parts.append("'%s' inside a zero run (near byte %d) is noise, read as 00" % (text, 5 + offset // 2))
+        if pos is None or value is None:
+            parts.append(f"'{text}' inside a zero run (near byte {5 + offset // 2}) is noise, read as 00")
         elif pos != est:
-            parts.append("'%s' placed at byte %d (OCR position suggests %d)" % (value.hex().upper(), pos, est))
+            parts.append(f"'{value.hex().upper()}' placed at byte {pos} (OCR position suggests {est})")
         elif value.hex().upper().lstrip("0").rstrip("0") != text.lstrip("0").rstrip("0"):
             parts.append(f"'{text}' read as {value.hex().upper()}")
     for p in cand["extras"]:
-        parts.append("01 at byte %d is not visible in the OCR; restored by CRC search" % p)
+        parts.append(f"01 at byte {p} is not visible in the OCR; restored by CRC search")
     fixes = "; ".join(parts) if parts else "none"
     if not others:
         unique = "placement unique under the CRC"
     else:
         plausible = [o for o in others if not o["implausible"]]
         if plausible:
-            unique = "AMBIGUOUS: %d other CRC-matching reconstruction(s) with plausible byte positions: %s" % (
-                len(plausible),
-                " | ".join(nonzero_map(o["packet"]) for o in plausible),
-            )
+            maps = " | ".join(nonzero_map(o["packet"]) for o in plausible)
+            unique = f"AMBIGUOUS: {len(plausible)} other CRC-matching reconstruction(s) with plausible byte positions: {maps}"
         else:
+            maps = " | ".join(nonzero_map(o["packet"]) for o in others)
             unique = (
-                "unique among plausible placements (%d chance CRC match(es) with "
-                "non-zero bytes at implausible positions rejected: %s)"
-                % (len(others), " | ".join(nonzero_map(o["packet"]) for o in others))
+                f"unique among plausible placements ({len(others)} chance CRC match(es) with "
+                f"non-zero bytes at implausible positions rejected: {maps})"
             )
     trivial = not tail_notes and n == 128 and not cand["extras"] and all(c[1] is not None and c[1] == c[3] for _, c in cand["groups"])
     return fixes, unique, trivial
@@ -610,7 +659,7 @@ A2_TABLE = [
     "2000",
     "EC85",
 ]
-A2_OCR_FIXES = []
+A2_OCR_FIXES: list[tuple[str, str]] = []
 A2_OCR_NOTE = (
     "none (the complete packet reads cleanly; the table's byte column agrees "
     "except that its header row shows A8 for byte 0, see doc_claims); CRC EC85 "
@@ -618,7 +667,7 @@ A2_OCR_NOTE = (
 )
 
 
-def table_packet(rows, ocr_text, fixes):
+def table_packet(rows: list[str], ocr_text: str, fixes: list[tuple[str, str]]) -> bytes:
     packet = bytes.fromhex("".join(rows))
     fixed = ocr_text
     for old, new in fixes:
@@ -636,23 +685,23 @@ CV1 = {"control_valid": 1}
 CV0 = {"control_valid": 0}
 
 
-def osd_claim(value):
+def osd_claim(value: int) -> Claim:
+    state = "on" if value else "off"
     return {
         "field": "params.display",
-        "document_says": "command table: TT 0x00 - OSD display, 0x01 - OSD undisplay; "
-        "this example is captioned 'OSD %s'" % ("on" if value else "off"),
-        "bytes_say": "73 %02X: parameter 0x%02X, i.e. 'OSD %s' is encoded as %d" % (value, value, "on" if value else "off", value),
+        "document_says": f"command table: TT 0x00 - OSD display, 0x01 - OSD undisplay; this example is captioned 'OSD {state}'",
+        "bytes_say": f"73 {value:02X}: parameter 0x{value:02X}, i.e. 'OSD {state}' is encoded as {value}",
         "erratum": "E-OSD-PARAM-MEANING",
     }
 
 
-ISOTHERM_CLAIM = {
+ISOTHERM_CLAIM: Claim = {
     "field": "order",
     "document_says": "command table lists Isotherm with order 0x02",
     "bytes_say": "byte 69 = 0x32 (the examples and the order sequence 0x30-0x33)",
     "erratum": "E-ISOTHERM-ORDER",
 }
-RATE_CLAIM = {
+RATE_CLAIM: Claim = {
     "field": "main.yaw_control",
     "document_says": "caption '+10 deg/s'; the main-frame table gives an angular velocity resolution of 0.1/zoom deg/s, i.e. 100 raw at 1x",
     "bytes_say": "E8 03 = 1000 (100 deg/s at 1x; 10 deg/s only at 10x zoom or with a 0.01 deg/s resolution)",
@@ -660,7 +709,7 @@ RATE_CLAIM = {
 }
 
 # (caption prefix in the OCR, id, clean caption, command, main, params, doc_claims)
-A5 = [
+A5: list[tuple[str, str, str, str, dict[str, Value], dict[str, Value], list[Claim]]] = [
     ("Null command", "null-command", "Null command", "null", {}, {}, []),
     (
         "Pitch control (keep current control mode, control value 100)",
@@ -902,12 +951,12 @@ A5 = [
 ZERO_STATUS = {"ins_valid": 0, "reserved_b1": 0, "control_valid": 0, "reserved_b3_7": 0}
 
 
-def claim(field, says, bytes_say, erratum):
+def claim(field: str, says: str, bytes_say: str, erratum: str) -> Claim:
     return {"field": field, "document_says": says, "bytes_say": bytes_say, "erratum": erratum}
 
 
 # Appendix 1: every table row, as the raw integer the document states.
-A1_EXPECT = {
+A1_EXPECT: dict[str, object] = {
     "order": 0x00,
     "command": "null",
     "main": {
@@ -970,7 +1019,7 @@ A1_CLAIMS = [
 
 # Appendix 2: every table row, converted to raw with the table resolution,
 # except where the bytes disagree (see A2_CLAIMS).
-A2_EXPECT = {
+A2_EXPECT: dict[str, object] = {
     "order": 0x20,
     "command": "shutter",
     "state": 0,
@@ -1070,8 +1119,30 @@ A2_CLAIMS = [
 # --------------------------------------------------------------------------
 
 
-def build_packet_vectors(lines, verbose=False):
-    vectors, report = [], []
+class _VectorBase(TypedDict):
+    id: str
+    source: str
+    caption: str
+    direction: str
+
+
+class Vector(_VectorBase, total=False):
+    """One entry of packets.yaml (keys are emitted in insertion order)."""
+
+    hex: str | None
+    unverified: bool
+    ocr_fixes: str
+    expect: dict[str, object]
+    doc_claims: list[Claim]
+
+
+# (vector id, ocr fixes, uniqueness statement, no correction needed)
+ReportRow = tuple[str, str, str, bool]
+
+
+def build_packet_vectors(lines: list[str], verbose: bool = False) -> tuple[list[Vector], list[ReportRow]]:
+    vectors: list[Vector] = []
+    report: list[ReportRow] = []
     a1_text = complete_packet_text(lines, "The complete data package from the host computer:")
     a1 = table_packet(A1_TABLE, a1_text, A1_OCR_FIXES)
     vectors.append(
@@ -1106,8 +1177,8 @@ def build_packet_vectors(lines, verbose=False):
         prefix, vid, clean, command, main, params, claims = meta
         assert caption.startswith(prefix), (caption, prefix)
         cands = reconstruct(raw)
-        vec = {"id": "a5-" + vid, "source": "Appendix 5", "caption": clean, "direction": "host"}
-        expect = {"order": COMMANDS[command][0], "command": command}
+        vec: Vector = {"id": "a5-" + vid, "source": "Appendix 5", "caption": clean, "direction": "host"}
+        expect: dict[str, object] = {"order": COMMANDS[command][0], "command": command}
         if main:
             expect["main"] = main
         if params:
@@ -1128,14 +1199,16 @@ def build_packet_vectors(lines, verbose=False):
     return vectors, report
 
 
-def compare_expect(expect, decoded, path=""):
+def compare_expect(expect: Mapping[str, object], decoded: Mapping[str, object], path: str = "") -> list[str]:
     """List of mismatches between an expect subtree and the decoded packet."""
-    bad = []
+    bad: list[str] = []
     for key, want in expect.items():
         if key not in decoded:
             bad.append(f"{path}{key} missing")
         elif isinstance(want, dict):
-            bad.extend(compare_expect(want, decoded[key], path + key + "."))
+            # The decoded subtree has the same shape as the expect subtree.
+            sub = cast("Mapping[str, object]", decoded[key])
+            bad.extend(compare_expect(want, sub, path + key + "."))
         elif decoded[key] != want:
             bad.append(f"{path}{key}: expect {want!r}, bytes {decoded[key]!r}")
     return bad
@@ -1146,8 +1219,14 @@ def compare_expect(expect, decoded, path=""):
 # --------------------------------------------------------------------------
 
 
-def build_crc_vectors(packet_vectors):
-    def vec(name, data):
+class CrcVector(TypedDict):
+    name: str
+    data: str
+    crc: int
+
+
+def build_crc_vectors(packet_vectors: list[Vector]) -> list[CrcVector]:
+    def vec(name: str, data: bytes) -> CrcVector:
         return {"name": name, "data": data.hex(), "crc": crc16(data)}
 
     out = [
@@ -1172,7 +1251,9 @@ def build_crc_vectors(packet_vectors):
         ("a1-host-example", "golden-a1-host-example"),
         ("a2-gcu-example", "golden-a2-gcu-example"),
     ):
-        pkt = bytes.fromhex(by_id[vid]["hex"])
+        hex_text = by_id[vid]["hex"]
+        assert hex_text is not None, vid
+        pkt = bytes.fromhex(hex_text)
         out.append(vec(name, pkt[:-2]))
     return out
 
@@ -1180,7 +1261,7 @@ def build_crc_vectors(packet_vectors):
 GPS_EPOCH = calendar.timegm((1980, 1, 6, 0, 0, 0))
 
 
-def ref_epoch2time(ep):
+def ref_epoch2time(ep: Sequence[int]) -> int | None:
     y, mo, d, h, mi, s = ep
     if not (1970 <= y <= 2099 and 1 <= mo <= 12 and 0 <= h <= 23 and 0 <= mi <= 59 and 0 <= s <= 59):
         return None
@@ -1192,7 +1273,7 @@ def ref_epoch2time(ep):
     return t
 
 
-def ref_gpst2time(week, sec):
+def ref_gpst2time(week: int, sec: int) -> int | None:
     if not (0 <= week <= 32767 and 0 <= sec <= 604799):
         return None
     t = GPS_EPOCH + 604800 * week + sec
@@ -1201,7 +1282,7 @@ def ref_gpst2time(week, sec):
     return t
 
 
-def ref_time2gps(time):
+def ref_time2gps(time: int) -> tuple[int, int] | None:
     if time < GPS_EPOCH:
         return None
     t = time - GPS_EPOCH
@@ -1209,7 +1290,7 @@ def ref_time2gps(time):
     return None if week > 32767 else (week, msec)
 
 
-def build_gps_vectors():
+def build_gps_vectors() -> dict[str, list[dict[str, object]]]:
     e_cases = [
         ("unix-epoch", [1970, 1, 1, 0, 0, 0]),
         ("gps-epoch", [1980, 1, 6, 0, 0, 0]),
@@ -1234,7 +1315,7 @@ def build_gps_vectors():
         ("minute-60", [2024, 1, 1, 0, 60, 0]),
         ("second-60", [2024, 1, 1, 0, 0, 60]),
     ]
-    epoch2time = []
+    epoch2time: list[dict[str, object]] = []
     for name, ep in e_cases:
         t = ref_epoch2time(ep)
         epoch2time.append({"name": name, "ep": ep, **({"time": t} if t is not None else {"invalid": True})})
@@ -1252,12 +1333,15 @@ def build_gps_vectors():
         ("sec-604800", 2278, 604800),
         ("negative-sec", 2278, -1),
     ]
-    gpst2time = []
+    gpst2time: list[dict[str, object]] = []
     for name, week, sec in g_cases:
         t = ref_gpst2time(week, sec)
         gpst2time.append({"name": name, "week": week, "sec": sec, **({"time": t} if t is not None else {"invalid": True})})
     a1_time = GPS_EPOCH + 604800 * 2278 + 352718
     assert ref_epoch2time([2023, 9, 7, 1, 58, 38]) == a1_time
+    leap_day_2024 = ref_epoch2time([2024, 2, 29, 12, 34, 56])
+    last_second_2099 = ref_epoch2time([2099, 12, 31, 23, 59, 59])
+    assert leap_day_2024 is not None and last_second_2099 is not None
     t_cases = [
         ("gps-epoch", GPS_EPOCH),
         ("one-second-after-gps-epoch", GPS_EPOCH + 1),
@@ -1268,15 +1352,15 @@ def build_gps_vectors():
         ("start-of-week-2278", GPS_EPOCH + 604800 * 2278),
         ("rollover-1024", GPS_EPOCH + 604800 * 1024),
         ("rollover-2048", GPS_EPOCH + 604800 * 2048),
-        ("leap-day-2024", ref_epoch2time([2024, 2, 29, 12, 34, 56])),
-        ("last-second-of-2099", ref_epoch2time([2099, 12, 31, 23, 59, 59])),
+        ("leap-day-2024", leap_day_2024),
+        ("last-second-of-2099", last_second_2099),
         ("largest-valid-week", GPS_EPOCH + 604800 * 32768 - 1),
         ("week-32768-invalid", GPS_EPOCH + 604800 * 32768),
     ]
-    time2gps = []
-    for name, t in t_cases:
-        r = ref_time2gps(t)
-        time2gps.append({"name": name, "time": t, **({"week": r[0], "msec": r[1]} if r else {"invalid": True})})
+    time2gps: list[dict[str, object]] = []
+    for name, seconds in t_cases:
+        r = ref_time2gps(seconds)
+        time2gps.append({"name": name, "time": seconds, **({"week": r[0], "msec": r[1]} if r else {"invalid": True})})
     return {"epoch2time": epoch2time, "gpst2time": gpst2time, "time2gps": time2gps}
 
 
@@ -1285,7 +1369,7 @@ def build_gps_vectors():
 # --------------------------------------------------------------------------
 
 
-def scalar(value, key=None):
+def scalar(value: object, key: str | None = None) -> str:
     if value is None:
         return "null"
     if isinstance(value, bool):
@@ -1301,10 +1385,10 @@ def scalar(value, key=None):
     return json.dumps(value, ensure_ascii=False)
 
 
-def emit_mapping(d, indent, flow_depth):
+def emit_mapping(d: Mapping[str, object], indent: int, flow_depth: int) -> list[str]:
     """Block mapping.  Down to flow_depth levels, a nested dict that holds
     dicts or more than 6 keys is written in block style; others in flow style."""
-    lines = []
+    lines: list[str] = []
     pad = " " * indent
     for k, v in d.items():
         if isinstance(v, dict) and flow_depth > 0 and (len(v) > 6 or any(isinstance(x, dict) for x in v.values())):
@@ -1388,7 +1472,7 @@ GPS_HEADER = """\
 """
 
 
-def emit_packets(vectors):
+def emit_packets(vectors: list[Vector]) -> str:
     lines = [PACKETS_HEADER.rstrip("\n"), "vectors:"]
     for v in vectors:
         body = emit_mapping(v, 4, 2)
@@ -1397,7 +1481,7 @@ def emit_packets(vectors):
     return "\n".join(lines) + "\n"
 
 
-def emit_list_file(header, sections):
+def emit_list_file(header: str, sections: Sequence[tuple[str, Sequence[object]]]) -> str:
     lines = [header.rstrip("\n")]
     for name, items in sections:
         lines.append(f"{name}:")
@@ -1411,20 +1495,21 @@ def emit_list_file(header, sections):
 # --------------------------------------------------------------------------
 
 
-def cmd_search():
+def cmd_search() -> None:
     vectors, report = build_packet_vectors(load_source())
     for v in vectors:
-        print("%-45s %s" % (v["id"], v["hex"]))
+        print(f"{v['id']:<45} {v['hex']}")
     print()
     for vid, fixes, unique, trivial in report:
         print("{}{}\n    {}\n    {}".format("" if trivial else "* ", vid, fixes, unique))
 
 
-def cmd_emit():
+def cmd_emit() -> None:
     vectors, _ = build_packet_vectors(load_source())
     for v in vectors:
-        if v.get("hex"):
-            pkt = bytes.fromhex(v["hex"])
+        hex_text = v.get("hex")
+        if hex_text:
+            pkt = bytes.fromhex(hex_text)
             assert not structural_problems(pkt), (v["id"], structural_problems(pkt))
             bad = compare_expect(v["expect"], decode(pkt))
             assert not bad, (v["id"], bad)
@@ -1436,15 +1521,16 @@ def cmd_emit():
     gps = build_gps_vectors()
     with open(os.path.join(VECTORS, "gps_time.yaml"), "w", encoding="utf-8") as f:
         f.write(emit_list_file(GPS_HEADER, list(gps.items())))
-    print("wrote %d packet vectors to %s" % (len(vectors), VECTORS))
+    print(f"wrote {len(vectors)} packet vectors to {VECTORS}")
 
 
-def cmd_check():
+def cmd_check() -> int:
     import yaml
 
     errors = 0
-    packets = yaml.safe_load(open(os.path.join(VECTORS, "packets.yaml"), encoding="utf-8"))
-    ids = set()
+    with open(os.path.join(VECTORS, "packets.yaml"), encoding="utf-8") as f:
+        packets = yaml.safe_load(f)
+    ids: set[str] = set()
     verified = 0
     for v in packets["vectors"]:
         assert v["id"] not in ids, v["id"]
@@ -1463,15 +1549,17 @@ def cmd_check():
             print("FAIL", v["id"], problems)
         else:
             verified += 1
-    print("packets.yaml: %d vectors, %d verified" % (len(packets["vectors"]), verified))
-    crc = yaml.safe_load(open(os.path.join(VECTORS, "crc.yaml"), encoding="utf-8"))
+    print(f"packets.yaml: {len(packets['vectors'])} vectors, {verified} verified")
+    with open(os.path.join(VECTORS, "crc.yaml"), encoding="utf-8") as f:
+        crc = yaml.safe_load(f)
     for v in crc["vectors"]:
         data = bytes.fromhex(v["data"])
         if crc16_xmodem(data) != v["crc"] or binascii.crc_hqx(data, 0) != v["crc"]:
             errors += 1
             print("FAIL crc", v["name"])
-    print("crc.yaml: %d vectors" % len(crc["vectors"]))
-    gps = yaml.safe_load(open(os.path.join(VECTORS, "gps_time.yaml"), encoding="utf-8"))
+    print(f"crc.yaml: {len(crc['vectors'])} vectors")
+    with open(os.path.join(VECTORS, "gps_time.yaml"), encoding="utf-8") as f:
+        gps = yaml.safe_load(f)
     for v in gps["epoch2time"]:
         if ref_epoch2time(v["ep"]) != v.get("time"):
             errors += 1
@@ -1485,10 +1573,11 @@ def cmd_check():
         if ref_time2gps(v["time"]) != want:
             errors += 1
             print("FAIL time2gps", v["name"])
-    print("gps_time.yaml: %d vectors" % sum(len(x) for x in gps.values()))
+    print(f"gps_time.yaml: {sum(len(x) for x in gps.values())} vectors")
     return 1 if errors else 0
 
 
 if __name__ == "__main__":
     command = sys.argv[1] if len(sys.argv) > 1 else "search"
-    sys.exit({"search": cmd_search, "emit": cmd_emit, "check": cmd_check}[command]() or 0)
+    commands: dict[str, Callable[[], int | None]] = {"search": cmd_search, "emit": cmd_emit, "check": cmd_check}
+    sys.exit(commands[command]() or 0)

@@ -1,0 +1,50 @@
+"""The generator: deterministic output, no timestamps, written only when changed."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from generator.loader import load_spec
+from generator.render import ROOT, render
+
+SPEC = load_spec(ROOT / "spec" / "gcu-v2.0.6.yaml", display_name="spec/gcu-v2.0.6.yaml")
+
+
+def tree(path: Path) -> dict[str, str]:
+    files = [
+        p for p in sorted(path.rglob("*")) if p.is_file() and not any(part == "__pycache__" or part.startswith(".") for part in p.parts)
+    ]
+    return {str(p.relative_to(path)): p.read_text(encoding="utf-8") for p in files}
+
+
+def test_output_is_deterministic_and_matches_the_committed_tree(tmp_path: Path) -> None:
+    first = render(SPEC, "python", tmp_path / "a")
+    render(SPEC, "python", tmp_path / "b")
+    assert first, "the first run writes every file"
+    a, b = tree(tmp_path / "a"), tree(tmp_path / "b")
+    assert a == b
+    committed = tree(ROOT / "generated")
+    committed = {k: v for k, v in committed.items() if k.startswith("python/")}
+    assert a == committed
+
+
+def test_second_run_writes_nothing(tmp_path: Path) -> None:
+    render(SPEC, "python", tmp_path)
+    assert render(SPEC, "python", tmp_path) == []
+
+
+def test_stale_files_are_removed(tmp_path: Path) -> None:
+    render(SPEC, "python", tmp_path)
+    stale = tmp_path / "python" / "xfgcu" / "old_module.py"
+    stale.write_text("# left over\n")
+    assert stale in render(SPEC, "python", tmp_path)
+    assert not stale.exists()
+
+
+def test_no_timestamps_and_a_banner_naming_the_spec(tmp_path: Path) -> None:
+    render(SPEC, "python", tmp_path)
+    for name, text in tree(tmp_path).items():
+        assert not re.search(r"20\d\d-\d\d-\d\d[ T]\d\d:\d\d", text), name
+        if name.endswith(".py") or name.endswith(".toml"):
+            assert "Generated from spec/gcu-v2.0.6.yaml" in text, name

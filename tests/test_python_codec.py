@@ -1,0 +1,146 @@
+"""The generated Python package as a user sees it: typed objects, units, errors, CLI."""
+
+from __future__ import annotations
+
+import binascii
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import xfgcu
+from hypothesis import given
+from hypothesis import strategies as st
+from xfgcu import (
+    GcuPacket,
+    HostMain,
+    HostPacket,
+    HostSub,
+    InvalidValue,
+    OnOff,
+    PodCode,
+    PodMode,
+    Track,
+    TrackAction,
+    ZoomTo,
+    decode,
+    encode,
+)
+
+from conformance.harness import packets
+
+ROOT = Path(__file__).resolve().parent.parent
+VEC = {v["id"]: bytes.fromhex(v["hex"]) for v in packets()}
+A1 = VEC["a1-host-example"]
+A2 = next(bytes.fromhex(v["hex"]) for v in packets() if v["source"] == "Appendix 2")
+
+
+@given(st.binary(max_size=600))
+def test_crc_hqx_is_the_table_crc(data: bytes) -> None:
+    assert xfgcu.crc16(data) == xfgcu.crc16_table(data) == binascii.crc_hqx(data, 0)
+
+
+def test_crc_check_value() -> None:
+    assert xfgcu.crc16(b"123456789") == xfgcu.crc16_table(b"123456789") == 0x31C3
+
+
+def test_engineering_units_of_appendix_1() -> None:
+    p = decode(A1)
+    assert isinstance(p, HostPacket) and p.sub is not None
+    assert p.main.carrier_roll_deg == pytest.approx(-11.32)
+    assert p.main.carrier_yaw_deg == pytest.approx(240.0)
+    assert p.main.carrier_accel_north_mps2 == pytest.approx(1.12)
+    assert p.main.carrier_vel_north_mps == pytest.approx(211.2)  # 0.1 m/s per the table (E-CARRIER-VELOCITY-RESOLUTION)
+    assert p.sub.carrier_lon_deg == pytest.approx(170.9175332)
+    assert p.sub.carrier_alt_m == pytest.approx(41.123)
+    assert p.main.status.ins_valid and p.main.status.control_valid
+
+
+def test_engineering_units_of_appendix_2() -> None:
+    p = decode(A2)
+    assert isinstance(p, GcuPacket) and p.sub is not None
+    assert p.main.mode is PodMode.HEAD_FOLLOW
+    assert p.sub.pod_code is PodCode.D_90AI and xfgcu.model_name(p.sub.pod_code) == "D-90AI"
+    assert p.sub.target_distance_m == pytest.approx(589.4) and p.sub.target_distance_valid
+    assert p.sub.zoom_cam1_x == pytest.approx(29.9)
+    assert p.sub.hw_version_value == pytest.approx(3.1)
+    assert p.feedback.command == "shutter" and p.feedback.state_name == "success"
+
+
+def test_unit_setters_round_to_the_resolution() -> None:
+    m = HostMain()
+    m.carrier_roll_deg = -11.3213
+    assert m.carrier_roll == -1132
+    m.carrier_vel_up_mps = 2.26
+    assert m.carrier_vel_up == 23
+
+
+def test_building_a_packet_from_typed_objects() -> None:
+    pkt = HostPacket(HostMain(pitch_control=100, sub_request=xfgcu.SubRequest.SUB_FRAME_1))
+    pkt.main.status.control_valid = True
+    assert encode(pkt) == VEC["a5-pitch-control-100"]
+    track = HostPacket(HostMain(sub_request=xfgcu.SubRequest.SUB_FRAME_1), command=Track(TrackAction.START, 100, 100, 105, 105))
+    assert encode(track) == VEC["a5-track-start"]
+
+
+def test_encode_errors_name_the_field() -> None:
+    with pytest.raises(InvalidValue, match=r"host_main\.roll_control: 40000 is outside \[-32768, 32767\]"):
+        encode(HostPacket(HostMain(roll_control=40000)))
+    with pytest.raises(InvalidValue, match=r"zoom_to\.zoom: 0 is outside \[-32768, -10\] or \[1, 10000\]"):
+        encode(HostPacket(command=ZoomTo(1, 0)))
+    with pytest.raises(InvalidValue, match=r"host_sub\.reserved_61_68: expected 8 bytes"):
+        encode(HostPacket(sub=HostSub(header=1, reserved_61_68=b"\x00")))
+    with pytest.raises(InvalidValue, match=r"host_main\.status\.ins_valid"):
+        m = HostMain()
+        m.status.ins_valid = 2  # type: ignore[assignment]
+        encode(HostPacket(m))
+    with pytest.raises(InvalidValue, match=r"osd\.display"):
+        encode(HostPacket(command=xfgcu.Osd(OnOff(2))))
+
+
+def test_unknown_enum_values_are_kept() -> None:
+    data = bytearray(A2)
+    data[5] = 0x15  # not a documented mode
+    data[40] = 99  # not a documented pod code
+    data[-2:] = binascii.crc_hqx(bytes(data[:-2]), 0).to_bytes(2, "big")
+    p = decode(bytes(data))
+    assert isinstance(p, GcuPacket) and p.sub is not None
+    assert p.main.mode == 0x15 and not p.main.mode.known and p.main.mode.name == "UNKNOWN_21"
+    assert p.sub.pod_code == 99 and xfgcu.model_name(p.sub.pod_code) is None
+    assert encode(p) == bytes(data)
+
+
+def test_decode_errors_are_typed() -> None:
+    with pytest.raises(xfgcu.Truncated):
+        decode(A1[:50])
+    with pytest.raises(xfgcu.BadCrc):
+        decode(A1[:-1] + b"\x00")
+    with pytest.raises(xfgcu.DecodeError):
+        decode(b"\x00" * 80)
+    with pytest.raises(xfgcu.BadHeader):
+        xfgcu.decode_gcu(A1)
+
+
+def test_gps_time_routines() -> None:
+    t = xfgcu.gpst2time(2278, 352718)
+    assert xfgcu.time2gps(t) == (2278, 352718000)
+    with pytest.raises(InvalidValue):
+        xfgcu.epoch2time([2023, 2, 29, 0, 0, 0])
+
+
+def test_support_lookup() -> None:
+    assert xfgcu.supports(int(PodCode.D_90PRO_T), xfgcu.Order.SPOT_TEMP)
+    assert not xfgcu.supports(int(PodCode.D_90PRO_V), xfgcu.Order.SPOT_TEMP)
+
+
+def test_cli_decode_prints_units_and_names() -> None:
+    env = {"PYTHONPATH": str(ROOT / "generated" / "python")}
+    done = subprocess.run([sys.executable, "-m", "xfgcu", "decode", A2.hex(" ")], capture_output=True, text=True, env=env, check=True)
+    for text in ("head_follow", "D-90AI", "589.4 m", "29.9 x", "order 0x20 shutter, execution state 0x00 success"):
+        assert text in done.stdout
+    bad = subprocess.run([sys.executable, "-m", "xfgcu", "decode", A2.hex()[:-2] + "00"], capture_output=True, text=True, env=env)
+    assert bad.returncode == 1 and "bad_crc" in bad.stderr
+    as_json = subprocess.run(
+        [sys.executable, "-m", "xfgcu", "decode", "--json", A1.hex()], capture_output=True, text=True, env=env, check=True
+    )
+    assert '"pitch_control": 100' in as_json.stdout
