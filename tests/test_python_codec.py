@@ -144,3 +144,15 @@ def test_cli_decode_prints_units_and_names() -> None:
         [sys.executable, "-m", "xfgcu", "decode", "--json", A1.hex()], capture_output=True, text=True, env=env, check=True
     )
     assert '"pitch_control": 100' in as_json.stdout
+
+
+def test_docstring_examples() -> None:
+    import doctest
+
+    assert doctest.testmod(xfgcu).failed == 0
+
+
+def test_readme_example() -> None:
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    code = text.split("```python\n", 1)[1].split("```", 1)[0]
+    exec(compile(code, "README.md", "exec"), {})
