@@ -80,6 +80,9 @@ class _Builder:
         self.type_names(enums, frames, commands)
         self.packet(commands)
         self.gps_time()
+        bits = [c["bit"] for c in d["camera_mask"]["cameras"]]
+        if len(set(bits)) != len(bits):
+            self.fail(("camera_mask", "cameras"), "camera_mask: a bit is listed twice")
         if self.errors:
             self.errors.sort(key=lambda e: e.line)
             raise SpecErrors(self.errors)
@@ -90,6 +93,7 @@ class _Builder:
             packet=d["packet"],
             directions=directions,
             transport=d["transport"],
+            camera_mask=d["camera_mask"],
             control_values=d["control_values"],
             enums=tuple(enums.values()),
             frames=frames,

@@ -210,6 +210,7 @@ class Spec:
     packet: dict[str, Any]
     directions: tuple[Direction, ...]
     transport: dict[str, Any]
+    camera_mask: dict[str, Any]
     control_values: dict[str, Any]
     enums: tuple[Enum, ...]
     frames: tuple[Frame, ...]

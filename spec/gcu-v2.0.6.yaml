@@ -97,6 +97,20 @@ transport:
     port: 2332
     doc: "The GCU is the TCP server; the host connects as client to the GCU's IP address, port 2332."
 
+# KK / NN: "ordinal of operation triggered/failed cameras". B7~B0 correspond to
+# cameras 8~1; a bit set tags its camera (0x03 = cameras 1 and 2).
+camera_mask:
+  doc: "A camera bitmask (KK in parameters, NN in failed execution states): bit n set tags camera n+1."
+  cameras:
+    - {bit: 0, name: camera_1, doc: "Camera 1: the visible-light zoom camera by default"}
+    - {bit: 1, name: camera_2, doc: "Camera 2: the thermal camera by default"}
+    - {bit: 2, name: camera_3}
+    - {bit: 3, name: camera_4}
+    - {bit: 4, name: camera_5}
+    - {bit: 5, name: camera_6}
+    - {bit: 6, name: camera_7}
+    - {bit: 7, name: camera_8}
+
 # How roll/pitch/yaw control values (host bytes 5-10) are read; each control
 # mode command below says which applies to each axis.
 control_values:

@@ -156,3 +156,37 @@ def test_readme_example() -> None:
     text = (ROOT / "README.md").read_text(encoding="utf-8")
     code = text.split("```python\n", 1)[1].split("```", 1)[0]
     exec(compile(code, "README.md", "exec"), {})
+
+
+@given(st.binary(max_size=300))
+def test_random_bytes_never_crash(data: bytes) -> None:
+    try:
+        packet = decode(data)
+    except xfgcu.DecodeError:
+        return
+    assert encode(packet) == data
+
+
+@given(st.sampled_from([b"\xa8\xe5", b"\x8a\x5e"]), st.binary(min_size=67, max_size=200), st.integers(0, 2))
+def test_framed_random_bodies_decode_losslessly_or_fail_typed(header: bytes, body: bytes, version_choice: int) -> None:
+    # Right header, length and CRC, so the parser reaches the frames and parameters.
+    body = bytes([2 if version_choice else body[0]]) + body[1:]
+    length = 2 + 2 + len(body) + 2
+    data = header + length.to_bytes(2, "little") + body
+    data += binascii.crc_hqx(data, 0).to_bytes(2, "big")
+    try:
+        packet = decode(data)
+    except (xfgcu.BadParams, xfgcu.UnsupportedVersion, xfgcu.BadLength):
+        return
+    assert encode(packet) == data
+
+
+def test_wrong_input_type_is_a_type_error() -> None:
+    with pytest.raises(TypeError, match="expected bytes"):
+        decode("a8e5")  # type: ignore[arg-type]
+
+
+def test_failed_camera_mask() -> None:
+    fb = xfgcu.Feedback(xfgcu.Order.ZOOM_TO, 0x03)
+    assert fb.state_name == "failed_cameras"
+    assert fb.failed_cameras == xfgcu.CameraMask.CAMERA_1 | xfgcu.CameraMask.CAMERA_2

@@ -41,34 +41,26 @@ def param_value(p: Field) -> st.SearchStrategy[int]:
     return st.one_of(*[st.integers(lo, hi) for lo, hi in p.ranges])
 
 
-@st.composite
-def host_packets(draw: st.DrawFn) -> dict[str, Any]:
-    d = SPEC.direction("host")
-    pkt: dict[str, Any] = {"direction": "host", "version": SPEC.version, "main": draw(frame_value(d.main))}
-    pkt["sub"] = draw(st.none() | frame_value(d.sub))
-    if draw(st.integers(0, 9)) == 0:
-        known = {c.order for c in SPEC.commands}
-        pkt["order"] = draw(st.integers(0, 255).filter(lambda o: o not in known))
-        pkt.update(command=None, params=None, raw=draw(st.binary(max_size=24)).hex())
-        return pkt
-    cmd = draw(st.sampled_from(SPEC.commands))
-    pkt.update(order=cmd.order, command=cmd.name, params={p.name: draw(param_value(p)) for p in cmd.named_params})
-    return pkt
+KNOWN_ORDERS = {c.order for c in SPEC.commands}
 
 
 @st.composite
-def gcu_packets(draw: st.DrawFn) -> dict[str, Any]:
-    d = SPEC.direction("gcu")
-    pkt: dict[str, Any] = {"direction": "gcu", "version": SPEC.version, "main": draw(frame_value(d.main))}
+def packet_dicts(draw: st.DrawFn, direction: str) -> dict[str, Any]:
+    """A valid PACKET of `direction`: every field across its whole range, one in ten with an undefined order."""
+    d = SPEC.direction(direction)
+    pkt: dict[str, Any] = {"direction": direction, "version": SPEC.version, "main": draw(frame_value(d.main))}
     pkt["sub"] = draw(st.none() | frame_value(d.sub))
+    payload_key = "params" if direction == "host" else "state"
     if draw(st.integers(0, 9)) == 0:
-        known = {c.order for c in SPEC.commands}
-        pkt["order"] = draw(st.integers(0, 255).filter(lambda o: o not in known))
-        pkt.update(command=None, state=None, raw=draw(st.binary(max_size=24)).hex())
+        pkt["order"] = draw(st.integers(0, 255).filter(lambda o: o not in KNOWN_ORDERS))
+        pkt.update({"command": None, payload_key: None, "raw": draw(st.binary(max_size=24)).hex()})
         return pkt
     cmd = draw(st.sampled_from(SPEC.commands))
-    state = draw(st.none() | st.integers(0, 255)) if cmd.has_state else None
-    pkt.update(order=cmd.order, command=cmd.name, state=state)
+    pkt.update(order=cmd.order, command=cmd.name)
+    if direction == "host":
+        pkt["params"] = {p.name: draw(param_value(p)) for p in cmd.named_params}
+    else:
+        pkt["state"] = draw(st.none() | st.integers(0, 255)) if cmd.has_state else None
     return pkt
 
 
@@ -99,13 +91,13 @@ def round_trip(driver: Driver, pkt: dict[str, Any]) -> None:
 
 
 @SETTINGS
-@given(pkt=host_packets())
+@given(pkt=packet_dicts("host"))
 def test_random_host_packets_round_trip(driver: Driver, pkt: dict[str, Any]) -> None:
     round_trip(driver, pkt)
 
 
 @SETTINGS
-@given(pkt=gcu_packets())
+@given(pkt=packet_dicts("gcu"))
 def test_random_gcu_packets_round_trip(driver: Driver, pkt: dict[str, Any]) -> None:
     round_trip(driver, pkt)
 

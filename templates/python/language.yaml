@@ -1,6 +1,6 @@
 # Python as data: what the templates in this folder need to know about the language.
 package: xfgcu
-banner: "Generated from {spec} by generator/; do not edit."
+banner: "Generated from {spec} (document V{document}, protocol {protocol}) by generator/. Do not edit."
 # Jinja2's default delimiters read well in Python.
 delimiters: {}
 # Words the generated code must not use as identifiers, besides Python's keywords.

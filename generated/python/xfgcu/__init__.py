@@ -1,6 +1,6 @@
 """GCU Private Protocol codec: protocol V0.2, document V2.0.6.
 
-Generated from spec/gcu-v2.0.6.yaml by generator/; do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
 
     >>> from xfgcu import HostPacket, HostMain, ZoomTo, encode, decode
     >>> pkt = HostPacket(HostMain(sub_request=1), command=ZoomTo(cameras=0x01, zoom=5000))
@@ -57,6 +57,7 @@ from .crc import crc16, crc16_table
 from .dicts import from_dict, to_dict
 from .enums import (
     MODEL_NAMES,
+    CameraMask,
     ImageReverseMode,
     IsothermMode,
     NightVisionMode,
@@ -98,6 +99,7 @@ __all__ = [
     "BadParams",
     "COMMANDS",
     "Calibration",
+    "CameraMask",
     "ClickToAim",
     "Command",
     "DecodeError",

@@ -1,6 +1,6 @@
 """Command line: `python -m xfgcu decode HEX...` prints packets in readable form.
 
-Generated from spec/gcu-v2.0.6.yaml by generator/; do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
 """
 
 from __future__ import annotations

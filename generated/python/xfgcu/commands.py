@@ -1,6 +1,6 @@
 """Commands (host order byte 69 and parameters) and feedback (GCU order and execution state).
 
-Generated from spec/gcu-v2.0.6.yaml by generator/; do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
 
 One dataclass per command holds its typed parameters; constant parameter
 bytes are written and checked by the codec and have no attribute. Parameter
@@ -16,6 +16,7 @@ from typing import ClassVar, TypeAlias
 
 from . import _check
 from .enums import (
+    CameraMask,
     ImageReverseMode,
     IsothermMode,
     NightVisionMode,
@@ -1741,9 +1742,9 @@ class Feedback:
         return "failed_cameras" if known[1] else None
 
     @property
-    def failed_cameras(self) -> int:
-        """The NN mask of cameras that failed (bit n = camera n+1); 0 unless the state is one."""
+    def failed_cameras(self) -> CameraMask:
+        """The NN mask of cameras that failed (bit n = camera n+1); empty unless the state is one."""
         known = STATES.get(self.order)
         if known is None or self.state is None or not known[1] or self.state in known[0]:
-            return 0
-        return self.state
+            return CameraMask(0)
+        return CameraMask(self.state)

@@ -1,6 +1,6 @@
 """Packets as plain dictionaries (the conformance PACKET shape, JSON-ready).
 
-Generated from spec/gcu-v2.0.6.yaml by generator/; do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
 
 The shape follows the spec mechanically, the same in every language:
   {"direction": "host"|"gcu", "version": INT,

@@ -1,6 +1,6 @@
 """Enumerations of the GCU Private Protocol.
 
-Generated from spec/gcu-v2.0.6.yaml by generator/; do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
 
 Enums are open: a value the spec does not name decodes to a pseudo-member
 named UNKNOWN_<value> (`.known` is False), so nothing on the wire is lost.
@@ -8,7 +8,7 @@ named UNKNOWN_<value> (`.known` is False), so nothing on the wire is lost.
 
 from __future__ import annotations
 
-from enum import IntEnum
+from enum import IntEnum, IntFlag
 
 
 class OpenEnum(IntEnum):
@@ -138,6 +138,20 @@ class RangingMode(OpenU8Enum):
 
     OFF = 0x00  # Ranging off
     ON = 0x02  # Ranging on (0x02, not 0x01: table and example agree)
+
+
+class CameraMask(IntFlag):
+    """A camera bitmask (KK in parameters, NN in failed execution states): bit n set
+    tags camera n+1."""
+
+    CAMERA_1 = 0x01  # Camera 1: the visible-light zoom camera by default
+    CAMERA_2 = 0x02  # Camera 2: the thermal camera by default
+    CAMERA_3 = 0x04
+    CAMERA_4 = 0x08
+    CAMERA_5 = 0x10
+    CAMERA_6 = 0x20
+    CAMERA_7 = 0x40
+    CAMERA_8 = 0x80
 
 
 MODEL_NAMES: dict[int, str] = {

@@ -1,6 +1,6 @@
 """Packets: framing, CRC, encode and decode.
 
-Generated from spec/gcu-v2.0.6.yaml by generator/; do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
 
 Layout (both directions): header (2 bytes), length S (u16, the whole packet),
 protocol version (1), main frame (32), sub frame (32), order (1), parameters or
@@ -104,6 +104,8 @@ def encode(packet: Packet) -> bytes:
 
 def check_frame(data: Buffer) -> int:
     """Check header, length and CRC of one packet; return its direction's header byte 0."""
+    if not isinstance(data, (bytes, bytearray, memoryview)):
+        raise TypeError(f"expected bytes, bytearray or memoryview, got {type(data).__name__}")
     n = len(data)
     if n >= 1 and data[0] not in (HOST_HEADER[0], GCU_HEADER[0]):
         raise BadHeader(
