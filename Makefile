@@ -6,6 +6,13 @@ STAMP := $(VENV)/.installed
 
 .PHONY: generate test check lint spec-check pytest package clean
 
+# Each language beyond Python adds its build, lint and test steps in mk/<lang>.mk:
+# it appends its driver build targets to DRIVERS (built before the conformance
+# suite runs) and its own test targets to LANG_TESTS.
+DRIVERS :=
+LANG_TESTS :=
+-include mk/*.mk
+
 # The tools' virtual environment, rebuilt when requirements.txt changes.
 $(STAMP): requirements.txt
 	$(PYTHON) -m venv $(VENV)
@@ -17,7 +24,7 @@ generate: $(STAMP)
 	$(PY) -m generator generate
 
 ## test: everything: spec check, lint, type checks, generator and conformance tests
-test: $(STAMP) spec-check lint package pytest
+test: $(STAMP) spec-check lint package $(LANG_TESTS) pytest
 
 spec-check: $(STAMP)
 	$(PY) -m generator check spec/gcu-v*.yaml
@@ -25,7 +32,7 @@ spec-check: $(STAMP)
 lint: $(STAMP)
 	$(PY) -m ruff check --no-cache generator conformance tests generated/python
 	$(PY) -m ruff format --no-cache --check generator conformance tests generated/python
-	$(PY) -m mypy --strict generator generated/python/xfgcu conformance/drivers conformance/harness.py conformance/tools
+	$(PY) -m mypy --strict generator generated/python/xfgcu conformance/drivers/python conformance/harness.py conformance/tools
 
 # The generated package must build and install as users will install it.
 package: $(STAMP)
@@ -33,7 +40,7 @@ package: $(STAMP)
 	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation --target build/pkg ./build/src
 	cd build/pkg && ../../$(PY) -c "import xfgcu, pathlib; assert (pathlib.Path(xfgcu.__file__).parent / 'py.typed').exists(); print('package ok:', xfgcu.__file__)"
 
-pytest: $(STAMP)
+pytest: $(STAMP) $(DRIVERS)
 	$(PY) -m pytest -q
 
 ## check: regenerate and fail if generated/ differs from what is committed (untracked files included)

@@ -8,10 +8,11 @@ from pathlib import Path
 
 from .loader import SpecErrors, load_spec
 from .model import Spec
-from .render import ROOT, render
+from .render import ROOT, TEMPLATES, render
 from .yamlsrc import SpecError
 
-LANGUAGES = ("python",)
+# Every templates/<lang>/ folder with a language.yaml is a target language.
+LANGUAGES = tuple(sorted(p.parent.name for p in TEMPLATES.glob("*/language.yaml")))
 
 
 def spec_files() -> list[Path]:

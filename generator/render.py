@@ -1,7 +1,8 @@
 """Render one language's templates from the model into generated/<lang>/.
 
 Each templates/<lang>/ folder holds `language.yaml` (naming rules, reserved
-words, type maps, Jinja delimiters: the language as data), Jinja templates
+words, type maps, Jinja delimiters: the language as data), optionally
+`filters.py` (a FILTERS dict of Jinja filters for that language), Jinja templates
 (`*.j2`, rendered), macro libraries (`*.jinja`, imported by templates)
 and plain files (copied). Output paths mirror the template
 paths, with `{package}` replaced by the language's package name.
@@ -12,6 +13,7 @@ longer produces are removed, so generated/<lang>/ is exactly the output.
 from __future__ import annotations
 
 import fnmatch
+import importlib.util
 import keyword
 import re
 import shutil
@@ -94,7 +96,20 @@ def environment(lang: Language) -> jinja2.Environment:
         zip_supported=lambda models, flags: [str(v.value) for v, ok in zip(models, flags, strict=True) if ok],
     )
     env.globals.update(lang=lang.data, limits=m.type_limits)
+    env.filters.update(_language_filters(lang))
     return env
+
+
+def _language_filters(lang: Language) -> dict[str, Any]:
+    """The FILTERS of templates/<lang>/filters.py, if the language has one (nunavut-style)."""
+    path = lang.dir / "filters.py"
+    if not path.exists():
+        return {}
+    spec = importlib.util.spec_from_file_location(f"_filters_{lang.name}", path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return dict(module.FILTERS)
 
 
 def _wrap(text: str, width: int = 88, indent: str = "") -> str:
@@ -122,8 +137,8 @@ def render(spec: m.Spec, lang_name: str, out_root: Path) -> list[Path]:
     produced: dict[Path, str] = {}
     for src in sorted(p for p in lang.dir.rglob("*") if p.is_file()):
         rel = src.relative_to(lang.dir)
-        if rel.name == "language.yaml" or rel.suffix == ".jinja":
-            continue  # language data and macro libraries (*.jinja) are not outputs
+        if str(rel) in ("language.yaml", "filters.py") or rel.suffix == ".jinja" or _is_cache(rel):
+            continue  # language data, filters and macro libraries (*.jinja) are not outputs
         target = out_dir / str(rel).replace("{package}", package)
         if src.suffix == ".j2":
             template = env.get_template(rel.as_posix())
