@@ -52,3 +52,12 @@ def raw_bytes(err: type[GcuError], name: str, value: object, size: int) -> bytes
     if len(value) != size:
         raise err(f"{name}: expected {size} bytes, got {len(value)}")
     return bytes(value)
+
+
+def byte_string(err: type[GcuError], name: str, value: object, max_size: int) -> bytes:
+    """Bytes of any length up to `max_size`."""
+    if not isinstance(value, (bytes, bytearray)):
+        raise err(f"{name}: expected bytes, got {type(value).__name__}")
+    if len(value) > max_size:
+        raise err(f"{name}: {len(value)} bytes, at most {max_size}")
+    return bytes(value)

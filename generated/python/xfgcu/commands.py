@@ -1487,14 +1487,7 @@ class UnknownCommand:
             raise err(
                 f"order 0x{self.order:02X} is {COMMANDS[self.order].NAME}; use {COMMANDS[self.order].__name__}"
             )
-        _check.raw_bytes(
-            err,
-            "payload",
-            self.payload,
-            len(self.payload) if isinstance(self.payload, (bytes, bytearray)) else -1,
-        )
-        if len(self.payload) > MAX_PAYLOAD:
-            raise err(f"payload: {len(self.payload)} bytes, at most {MAX_PAYLOAD}")
+        _check.byte_string(err, "payload", self.payload, MAX_PAYLOAD)
 
     def pack_params(self) -> bytes:
         self.validate()
@@ -1688,14 +1681,7 @@ class Feedback:
                 )
             if self.raw is None:
                 raise err(f"order 0x{self.order:02X} is not defined: raw is required")
-            _check.raw_bytes(
-                err,
-                "raw",
-                self.raw,
-                len(self.raw) if isinstance(self.raw, (bytes, bytearray)) else -1,
-            )
-            if len(self.raw) > MAX_PAYLOAD:
-                raise err(f"raw: {len(self.raw)} bytes, at most {MAX_PAYLOAD}")
+            _check.byte_string(err, "raw", self.raw, MAX_PAYLOAD)
             return
         if self.raw is not None:
             raise err(
