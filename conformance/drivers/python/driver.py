@@ -27,6 +27,8 @@ def answer(req: Any) -> dict[str, Any]:
         if op == "time2gps":
             week, msec = xfgcu.time2gps(req["time"])
             return {"ok": True, "week": week, "msec": msec}
+        if op == "stream":
+            return stream(_hex(req["data"]), req.get("chunks"))
         if op == "supports":
             pod, order = req["pod"], req["order"]
             if not all(isinstance(v, int) and not isinstance(v, bool) and 0 <= v <= 255 for v in (pod, order)):
@@ -37,6 +39,21 @@ def answer(req: Any) -> dict[str, Any]:
     except KeyError as exc:
         return {"ok": False, "error": "bad_request", "message": f"missing {exc.args[0]!r}"}
     return {"ok": False, "error": "bad_request", "message": f"unknown op {op!r}"}
+
+
+def stream(data: bytes, chunks: Any) -> dict[str, Any]:
+    sizes = [] if chunks is None else chunks
+    if not isinstance(sizes, list) or not all(isinstance(n, int) and not isinstance(n, bool) and n >= 0 for n in sizes):
+        return {"ok": False, "error": "bad_request", "message": "chunks: a list of non-negative integers"}
+    parser = xfgcu.StreamParser()
+    frames: list[bytes] = []
+    pos = 0
+    for n in sizes:
+        frames += parser.feed(data[pos : pos + n])
+        pos += n
+    frames += parser.feed(data[pos:])
+    frames += parser.finish()
+    return {"ok": True, "frames": [f.hex() for f in frames], "skipped_bytes": parser.skipped_bytes, "crc_errors": parser.crc_errors}
 
 
 def _hex(value: Any) -> bytes:

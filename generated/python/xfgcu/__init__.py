@@ -88,6 +88,7 @@ from .errors import (
 from .frames import GcuMain, GcuSub, HostMain, HostSub
 from .gpstime import epoch2time, gpst2time, time2gps
 from .packet import GcuPacket, HostPacket, Packet, decode, decode_gcu, decode_host, encode
+from .stream import StreamParser
 from .support import supports
 
 __all__ = [
@@ -151,6 +152,7 @@ __all__ = [
     "STATES",
     "Shutter",
     "SpotTemp",
+    "StreamParser",
     "SubRequest",
     "TempAlert",
     "TimeZone",
