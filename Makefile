@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: generate test check lint spec-check pytest package clean
+.PHONY: generate test check gate diff lint spec-check pytest package clean
 
 # Each language beyond Python adds its build, lint and test steps in mk/<lang>.mk:
 # it appends its driver build targets to DRIVERS (built before the conformance
@@ -43,8 +43,18 @@ package: $(STAMP)
 pytest: $(STAMP) $(DRIVERS)
 	$(PY) -m pytest -q
 
-## check: regenerate and fail if generated/ differs from what is committed (untracked files included)
-check: generate
+## diff: changelog between two revisions, e.g. `make diff FROM=2.0.5 TO=2.0.6`
+diff: $(STAMP)
+	@test -n "$(FROM)" -a -n "$(TO)" || { echo "usage: make diff FROM=<revision> TO=<revision>"; exit 2; }
+	@$(PY) -m generator diff $(FROM) $(TO)
+
+## gate: a committed revision's wire format may not change in place (compared with BASE, default HEAD~1)
+BASE ?= HEAD~1
+gate: $(STAMP)
+	$(PY) -m generator gate --base $(BASE)
+
+## check: the compatibility gate, then regenerate and fail if generated/ differs from what is committed
+check: gate generate
 	@if [ -n "$$(git status --porcelain --untracked-files=all -- generated)" ]; then \
 		echo "generated/ is out of date with the spec or templates:"; \
 		git status --porcelain --untracked-files=all -- generated; \

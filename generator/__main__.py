@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
+from . import compat
 from .loader import SpecErrors, load_spec
 from .model import Spec
 from .render import ROOT, TEMPLATES, render
@@ -17,6 +20,45 @@ LANGUAGES = tuple(sorted(p.parent.name for p in TEMPLATES.glob("*/language.yaml"
 
 def spec_files() -> list[Path]:
     return sorted((ROOT / "spec").glob("gcu-v*.yaml"), key=lambda p: [int(x) for x in p.stem[5:].split(".")])
+
+
+def revision_file(name: str) -> Path:
+    """A revision number (2.0.6) or a path to a spec file."""
+    path = Path(name)
+    if path.suffix in (".yaml", ".yml"):
+        return path
+    return ROOT / "spec" / f"gcu-v{name}.yaml"
+
+
+def gate(base: str) -> int:
+    """Compare every spec file with its version at `base`; only documentation may change in place."""
+    if subprocess.run(["git", "rev-parse", "--verify", "--quiet", f"{base}^{{commit}}"], cwd=ROOT, capture_output=True).returncode:
+        print(f"gate: no git revision {base!r} to compare with; nothing to check")
+        return 0
+    failed = 0
+    for path in spec_files():
+        rel = path.relative_to(ROOT).as_posix()
+        shown = subprocess.run(["git", "show", f"{base}:{rel}"], cwd=ROOT, capture_output=True, text=True)
+        if shown.returncode:
+            print(f"gate: {rel} is new since {base}")
+            continue
+        with tempfile.TemporaryDirectory() as tmp:
+            old_path = Path(tmp) / path.name
+            old_path.write_text(shown.stdout, encoding="utf-8")
+            try:
+                old = load_spec(old_path, display_name=f"{base}:{rel}")
+            except (SpecErrors, SpecError):
+                print(f"gate: {base}:{rel} does not load; skipping it")
+                continue
+        violations = compat.gate(old, load_or_exit(path))
+        for v in violations:
+            print(f"{rel}: {v.kind} change to a released revision: {v}", file=sys.stderr)
+        failed += len(violations)
+    if failed:
+        print("gate: a released revision's wire format may not change in place; add a new spec/gcu-v<doc>.yaml", file=sys.stderr)
+        return 1
+    print(f"gate: no wire changes to released revisions since {base}")
+    return 0
 
 
 def load_or_exit(path: Path) -> Spec:
@@ -35,8 +77,26 @@ def main(argv: list[str] | None = None) -> int:
     gen.add_argument("--lang", action="append", choices=LANGUAGES)
     chk = sub.add_parser("check", help="load and check spec files; report file:line: message")
     chk.add_argument("files", nargs="+", type=Path)
+    dif = sub.add_parser("diff", help="changelog between two revisions (e.g. 2.0.5 2.0.6, or spec paths)")
+    dif.add_argument("old")
+    dif.add_argument("new")
+    gat = sub.add_parser("gate", help="fail if a committed revision's wire format changed in place")
+    gat.add_argument("--base", default="HEAD~1", help="the git revision to compare with (default HEAD~1)")
+    fp = sub.add_parser("fingerprint", help="print the wire fingerprints of a revision")
+    fp.add_argument("revision", nargs="?")
     args = parser.parse_args(argv)
     try:
+        if args.cmd == "diff":
+            print(compat.changelog(load_or_exit(revision_file(args.old)), load_or_exit(revision_file(args.new))), end="")
+            return 0
+        if args.cmd == "fingerprint":
+            spec = load_or_exit(revision_file(args.revision) if args.revision else spec_files()[-1])
+            print(f"{spec.file}: {compat.spec_fingerprint(spec):08x}")
+            for c in spec.commands_by_order:
+                print(f"  0x{c.order:02X} {c.name:<16} {compat.command_fingerprint(c):08x}")
+            return 0
+        if args.cmd == "gate":
+            return gate(args.base)
         if args.cmd == "check":
             for f in args.files:
                 load_or_exit(f)

@@ -25,6 +25,7 @@ from typing import Any
 import jinja2
 import yaml
 
+from . import compat
 from . import model as m
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -96,6 +97,7 @@ def environment(lang: Language) -> jinja2.Environment:
         zip_supported=lambda models, flags: [str(v.value) for v, ok in zip(models, flags, strict=True) if ok],
     )
     env.globals.update(lang=lang.data, limits=m.type_limits)
+    env.filters.update(fingerprint=compat.command_fingerprint, spec_fingerprint=compat.spec_fingerprint)
     env.filters.update(_language_filters(lang))
     return env
 

@@ -95,3 +95,18 @@ def test_support_matrix(driver: Driver) -> None:
     answers = driver.ask([{"op": "supports", "pod": c["pod"], "order": c["order"]} for c in cases])
     bad = [f"{c['why']}: {a}" for c, a in zip(cases, answers, strict=True) if a != {"ok": True, "supported": c["supported"]}]
     assert not bad, "\n".join(bad)
+
+
+def test_wire_fingerprints_match_the_spec(driver: Driver) -> None:
+    # The codec must carry the fingerprints of the spec it was generated from: a stale
+    # or hand-edited codec shows up here.
+    from generator import compat
+    from generator.loader import load_spec
+    from generator.render import ROOT
+
+    spec = load_spec(ROOT / "spec" / "gcu-v2.0.6.yaml")
+    ans = driver.one({"op": "fingerprint"})
+    if not ans.get("ok") and ans.get("error") == "bad_request":
+        pytest.skip(f"the {driver.lang} driver has no fingerprint op yet")
+    assert ans["revision"] == compat.spec_fingerprint(spec)
+    assert ans["commands"] == {c.name: compat.command_fingerprint(c) for c in spec.commands}

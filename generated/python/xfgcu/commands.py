@@ -88,6 +88,7 @@ class Null:
     ORDER: ClassVar[int] = 0x00
     NAME: ClassVar[str] = "null"
     PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x8C108F48
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
 
@@ -119,6 +120,7 @@ class Calibration:
     ORDER: ClassVar[int] = 0x01
     NAME: ClassVar[str] = "calibration"
     PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0xE4BD5F7E
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
 
@@ -153,6 +155,7 @@ class Neutral:
     ORDER: ClassVar[int] = 0x03
     NAME: ClassVar[str] = "neutral"
     PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x042F51C3
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
 
@@ -186,6 +189,7 @@ class AngleControl:
     ORDER: ClassVar[int] = 0x10
     NAME: ClassVar[str] = "angle_control"
     PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x5AB70B82
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
 
@@ -217,6 +221,7 @@ class HeadLock:
     ORDER: ClassVar[int] = 0x11
     NAME: ClassVar[str] = "head_lock"
     PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x6E008E48
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
 
@@ -250,6 +255,7 @@ class HeadFollow:
     ORDER: ClassVar[int] = 0x12
     NAME: ClassVar[str] = "head_follow"
     PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x497CCA24
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
 
@@ -284,6 +290,7 @@ class Orthoview:
     ORDER: ClassVar[int] = 0x13
     NAME: ClassVar[str] = "orthoview"
     PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x627CE0CE
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
 
@@ -315,6 +322,7 @@ class EulerControl:
     ORDER: ClassVar[int] = 0x14
     NAME: ClassVar[str] = "euler_control"
     PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0xCA9FA60C
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
 
@@ -350,6 +358,7 @@ class GazeGuide:
     ORDER: ClassVar[int] = 0x15
     NAME: ClassVar[str] = "gaze_guide"
     PARAM_SIZE: ClassVar[int] = 12
+    FINGERPRINT: ClassVar[int] = 0xDA2484AA
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("lon", None),
@@ -403,6 +412,7 @@ class GazeLock:
     ORDER: ClassVar[int] = 0x16
     NAME: ClassVar[str] = "gaze_lock"
     PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x09F617E4
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
 
@@ -437,6 +447,7 @@ class Track:
     ORDER: ClassVar[int] = 0x17
     NAME: ClassVar[str] = "track"
     PARAM_SIZE: ClassVar[int] = 10
+    FINGERPRINT: ClassVar[int] = 0xE533B78C
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("action", TrackAction),
@@ -502,6 +513,7 @@ class ClickToAim:
     ORDER: ClassVar[int] = 0x1A
     NAME: ClassVar[str] = "click_to_aim"
     PARAM_SIZE: ClassVar[int] = 5
+    FINGERPRINT: ClassVar[int] = 0x7A0A3E2C
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("x", None),
@@ -553,6 +565,7 @@ class Fpv:
     ORDER: ClassVar[int] = 0x1C
     NAME: ClassVar[str] = "fpv"
     PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x5CD077B4
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
 
@@ -581,6 +594,7 @@ class OsdCoordinate:
     ORDER: ClassVar[int] = 0x06
     NAME: ClassVar[str] = "osd_coordinate"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x9D84AFD0
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("coord", OsdCoordSource),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
@@ -617,6 +631,7 @@ class ImageReverse:
     ORDER: ClassVar[int] = 0x07
     NAME: ClassVar[str] = "image_reverse"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x0A2000C9
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("reverse", ImageReverseMode),
@@ -655,6 +670,7 @@ class TimeZone:
     ORDER: ClassVar[int] = 0x08
     NAME: ClassVar[str] = "time_zone"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xBDED6B0A
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("zone", None),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<b")
@@ -693,6 +709,7 @@ class Shutter:
     ORDER: ClassVar[int] = 0x20
     NAME: ClassVar[str] = "shutter"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xF591406C
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
@@ -733,6 +750,7 @@ class Record:
     ORDER: ClassVar[int] = 0x21
     NAME: ClassVar[str] = "record"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x16897FFC
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
@@ -768,6 +786,7 @@ class ZoomIn:
     ORDER: ClassVar[int] = 0x22
     NAME: ClassVar[str] = "zoom_in"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xA3E4A43F
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
@@ -803,6 +822,7 @@ class ZoomOut:
     ORDER: ClassVar[int] = 0x23
     NAME: ClassVar[str] = "zoom_out"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x62E6AEFF
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
@@ -838,6 +858,7 @@ class ZoomStop:
     ORDER: ClassVar[int] = 0x24
     NAME: ClassVar[str] = "zoom_stop"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xF16002E6
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
@@ -879,6 +900,7 @@ class ZoomTo:
     ORDER: ClassVar[int] = 0x25
     NAME: ClassVar[str] = "zoom_to"
     PARAM_SIZE: ClassVar[int] = 3
+    FINGERPRINT: ClassVar[int] = 0xA8C13C61
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("cameras", None),
@@ -922,6 +944,7 @@ class Focus:
     ORDER: ClassVar[int] = 0x26
     NAME: ClassVar[str] = "focus"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x8A777CCC
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
@@ -960,6 +983,7 @@ class Palette:
     ORDER: ClassVar[int] = 0x2A
     NAME: ClassVar[str] = "palette"
     PARAM_SIZE: ClassVar[int] = 2
+    FINGERPRINT: ClassVar[int] = 0x765A2D33
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("palette", None),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<BB")
@@ -998,6 +1022,7 @@ class NightVision:
     ORDER: ClassVar[int] = 0x2B
     NAME: ClassVar[str] = "night_vision"
     PARAM_SIZE: ClassVar[int] = 2
+    FINGERPRINT: ClassVar[int] = 0xD699584D
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("mode", NightVisionMode),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<BB")
@@ -1040,6 +1065,7 @@ class AreaTemp:
     ORDER: ClassVar[int] = 0x30
     NAME: ClassVar[str] = "area_temp"
     PARAM_SIZE: ClassVar[int] = 10
+    FINGERPRINT: ClassVar[int] = 0xB9515C22
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("action", OnOff),
@@ -1104,6 +1130,7 @@ class TempAlert:
     ORDER: ClassVar[int] = 0x31
     NAME: ClassVar[str] = "temp_alert"
     PARAM_SIZE: ClassVar[int] = 6
+    FINGERPRINT: ClassVar[int] = 0x4A47C3E1
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("action", OnOff),
@@ -1157,6 +1184,7 @@ class Isotherm:
     ORDER: ClassVar[int] = 0x32
     NAME: ClassVar[str] = "isotherm"
     PARAM_SIZE: ClassVar[int] = 6
+    FINGERPRINT: ClassVar[int] = 0x6036B880
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("mode", IsothermMode),
@@ -1207,6 +1235,7 @@ class SpotTemp:
     ORDER: ClassVar[int] = 0x33
     NAME: ClassVar[str] = "spot_temp"
     PARAM_SIZE: ClassVar[int] = 6
+    FINGERPRINT: ClassVar[int] = 0x81298818
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("action", OnOff),
@@ -1261,6 +1290,7 @@ class Osd:
     ORDER: ClassVar[int] = 0x73
     NAME: ClassVar[str] = "osd"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xB9FA7FB5
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("display", OnOff),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
@@ -1297,6 +1327,7 @@ class Pip:
     ORDER: ClassVar[int] = 0x74
     NAME: ClassVar[str] = "pip"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xEE9220F6
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("mode", None),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
@@ -1333,6 +1364,7 @@ class Detection:
     ORDER: ClassVar[int] = 0x75
     NAME: ClassVar[str] = "detection"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x17C901CB
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("enable", OnOff),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
@@ -1369,6 +1401,7 @@ class DigitalZoom:
     ORDER: ClassVar[int] = 0x76
     NAME: ClassVar[str] = "digital_zoom"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xD1BE3FBA
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("enable", OnOff),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
@@ -1409,6 +1442,7 @@ class Lighting:
     ORDER: ClassVar[int] = 0x80
     NAME: ClassVar[str] = "lighting"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x08945BC9
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("intensity", None),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
@@ -1444,6 +1478,7 @@ class Ranging:
     ORDER: ClassVar[int] = 0x81
     NAME: ClassVar[str] = "ranging"
     PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xFC9201C7
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("mode", RangingMode),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")

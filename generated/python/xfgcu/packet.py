@@ -27,6 +27,8 @@ from .frames import Buffer, GcuMain, GcuSub, HostMain, HostSub
 
 VERSION = 2
 """The protocol version byte this codec writes (V0.2)."""
+FINGERPRINT = 0xA2C9799E
+"""The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py)."""
 VERSIONS = frozenset({2})
 """The protocol version bytes this codec reads."""
 MIN_LENGTH = 72
