@@ -140,6 +140,8 @@ def _diff_fields(where: str, old: Iterable[m.Field], new: Iterable[m.Field], fra
                 kind = COMPATIBLE if _layout(f) == _layout(same_place) else BREAKING
                 out.append(Change(kind, f"{where}.{f.name}", f"renamed {same_place.name}"))
                 out += _diff_field(f"{where}.{same_place.name}", f, same_place, frame)
+            elif frame and f.reserved:
+                out.append(Change(COMPATIBLE, f"{where}.{label}", f"reserved bytes {f.offset}-{f.offset + f.size - 1} given meaning"))
             else:
                 out.append(Change(BREAKING, f"{where}.{label}", f"removed ({f.type} at byte {f.offset})"))
             continue
@@ -275,6 +277,10 @@ def _diff_support(old: m.Spec, new: m.Spec) -> list[Change]:
     a, b = cells(old), cells(new)
     if a == b:
         return []
+    if not a or not b:
+        s = new if b else old
+        verb = "added" if b else "removed"
+        return [Change(DOCS, "support", f"supported-command list {verb}: {len(s.support.rows)} commands x {len(s.support.models)} models")]
     changed = sorted(k for k in a.keys() | b.keys() if a.get(k) != b.get(k))
     listed = ", ".join(f"{c}/{mdl}" for c, mdl in changed[:6]) + (" ..." if len(changed) > 6 else "")
     return [Change(DOCS, "support", f"{len(changed)} support-matrix cells changed: {listed}")]

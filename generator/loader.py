@@ -14,7 +14,8 @@ from typing import Any
 import jsonschema
 
 from . import model as m
-from .yamlsrc import Located, Path_, SpecError, load
+from .overlay import load_merged
+from .yamlsrc import Located, Path_, SpecError
 
 SCHEMA_FILE = Path(__file__).resolve().parent.parent / "spec" / "schema.json"
 
@@ -28,9 +29,7 @@ class SpecErrors(Exception):
 
 
 def load_spec(path: str | Path, display_name: str | None = None) -> m.Spec:
-    src = load(path)
-    if display_name:
-        src.file = display_name
+    src = load_merged(Path(path), display_name)
     schema_errors = _schema_errors(src)
     if schema_errors:
         raise SpecErrors(schema_errors)

@@ -2,20 +2,22 @@
 
 PyYAML's safe loader throws positions away and silently keeps the last of
 two duplicate keys. This module composes the node tree itself, builds plain
-Python values, and returns beside them a map from each value's path (a tuple
-of keys and indices) to its 1-based line, so that schema and semantic errors
-can be reported as `file:line: message`.
+Python values, and remembers for every mapping key and list item the file
+and line it came from, so that schema and semantic errors can be reported as
+`file:line: message`. Origins follow the containers themselves (not their
+paths), so they survive the edits a revision overlay makes (see overlay.py).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 Path_ = tuple[str | int, ...]
+Origin = tuple[str, int]  # (file, 1-based line)
 
 
 class SpecError(Exception):
@@ -30,26 +32,39 @@ class SpecError(Exception):
 
 @dataclass
 class Located:
-    """A YAML document as plain data plus the line of every path in it."""
+    """A YAML document as plain data, with the origin of each key and item."""
 
     file: str
     data: Any
-    lines: dict[Path_, int]
+    root: Origin
+    # id(container) -> {key or index: origin}; the containers live in `data`
+    origins: dict[int, dict[Any, Origin]] = field(default_factory=dict)
+
+    def origin(self, path: Path_) -> Origin:
+        """Where `path` came from, or its nearest ancestor that has an origin."""
+        node, best = self.data, self.root
+        for seg in path:
+            if isinstance(node, dict) and seg in node or isinstance(node, list) and isinstance(seg, int) and 0 <= seg < len(node):
+                best = self.origins.get(id(node), {}).get(seg, best)
+                node = node[seg]
+            else:
+                break
+        return best
 
     def line(self, path: Path_) -> int:
-        """The line of `path`, or of its nearest ancestor that has one."""
-        while path:
-            if path in self.lines:
-                return self.lines[path]
-            path = path[:-1]
-        return self.lines.get((), 1)
+        return self.origin(path)[1]
 
     def error(self, path: Path_, message: str) -> SpecError:
-        return SpecError(self.file, self.line(path), message)
+        file, line = self.origin(path)
+        return SpecError(file, line, message)
+
+    def adopt(self, other: Located) -> None:
+        """Take over the origins of another document's containers (values moved into this one)."""
+        self.origins.update(other.origins)
 
 
-def load(path: str | Path) -> Located:
-    file = str(path)
+def load(path: str | Path, display_name: str | None = None) -> Located:
+    file = display_name or str(path)
     try:
         text = Path(path).read_text(encoding="utf-8")
     except OSError as exc:
@@ -64,29 +79,32 @@ def load(path: str | Path) -> Located:
         raise SpecError(file, line, f"YAML syntax: {exc.problem or exc.context}") from None
     if node is None:
         raise SpecError(file, 1, "empty file")
-    lines: dict[Path_, int] = {}
-    data = _build(file, node, (), lines)
-    return Located(file, data, lines)
+    origins: dict[int, dict[Any, Origin]] = {}
+    data = _build(file, node, origins)
+    return Located(file, data, (file, node.start_mark.line + 1), origins)
 
 
 _scalar_loader = yaml.SafeLoader("")
 
 
-def _build(file: str, node: yaml.Node, path: Path_, lines: dict[Path_, int]) -> Any:
-    lines[path] = node.start_mark.line + 1
+def _build(file: str, node: yaml.Node, origins: dict[int, dict[Any, Origin]]) -> Any:
     if isinstance(node, yaml.MappingNode):
         out: dict[Any, Any] = {}
+        where: dict[Any, Origin] = {}
         for key_node, value_node in node.value:
-            key = _build(file, key_node, path + ("<key>",), lines)
+            key = _build(file, key_node, origins)
             if not isinstance(key, (str, int)):
                 raise SpecError(file, key_node.start_mark.line + 1, "mapping keys must be strings")
             if key in out:
                 raise SpecError(file, key_node.start_mark.line + 1, f"duplicate key {key!r}")
-            out[key] = _build(file, value_node, path + (key,), lines)
-        lines.pop(path + ("<key>",), None)
+            out[key] = _build(file, value_node, origins)
+            where[key] = (file, value_node.start_mark.line + 1)
+        origins[id(out)] = where
         return out
     if isinstance(node, yaml.SequenceNode):
-        return [_build(file, item, path + (i,), lines) for i, item in enumerate(node.value)]
+        items = [_build(file, item, origins) for item in node.value]
+        origins[id(items)] = {i: (file, item.start_mark.line + 1) for i, item in enumerate(node.value)}
+        return items
     if isinstance(node, yaml.ScalarNode):
         try:
             return _scalar_loader.construct_object(node, deep=True)

@@ -91,7 +91,19 @@ def float_lit(value: float) -> str:
     return text if ("." in text or "e" in text) else text + ".0"
 
 
+def unit_example(f: Any) -> dict[str, str]:
+    """A raw value of the field's type and its exact engineering value, for a doctest."""
+    from decimal import Decimal
+
+    size = {"u8": 1, "s8": 1, "u16": 2, "s16": 2, "u32": 4, "s32": 4}[f.type]
+    raw = {1: 123, 2: 1234, 4: 123456789}[size]
+    value = Decimal(raw) * Decimal(repr(f.scale))
+    text = format(value.normalize(), "f")
+    return {"raw": str(raw), "value": text if "." in text else text + ".0"}
+
+
 FILTERS = {
+    "unit_example": unit_example,
     "rs_type": rs_type,
     "rs_float": rs_float,
     "bits_type": bits_type,

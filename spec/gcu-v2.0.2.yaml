@@ -1,0 +1,78 @@
+# XF "GCU Private Protocol", document V2.0.2 (2023-10-12), protocol version V0.1.
+#
+# Reconstructed from the revision history of document V2.0.6: its V2.0.5 entry
+# lists what V2.0.5 changed from this revision, so this file is V2.0.5 with
+# those changes undone. The V2.0.2 document itself is not in hand: every item
+# the history leaves open carries an `unknown` note, and meta.unknowns lists
+# what could not be placed at all.
+extends: gcu-v2.0.5.yaml
+
+meta:
+  title: GCU Private Protocol
+  vendor: Nanjing Xianfei Robot Technology Co., Ltd.
+  document_version: "2.0.2"
+  document_date: "2023-10-12"
+  protocol_version: 1
+  protocol_version_name: "V0.1"
+  source: "Revision history of ../shared/seed/000_90bcdc4a09850f2a.txt (document V2.0.6)"
+  history:
+    - {document_version: "(undated)", protocol_version_name: "V0.1",
+       summary: "UART baud rate self-adaptive; TCP server mode; protocol version byte added; GCU header corrected; desired Euler/relative angle control values; control-valid bit B2; relative height replaces distance from home; FPV and Euler angle modes; null command; FPV/Euler/external tracking/OSD commands; shutter/record/focus/palette/night-vision parameters changed"}
+    - {document_version: "2.0.2", date: "2023-10-12", protocol_version_name: "V0.1",
+       summary: "byte order explained; carrier coordinate system; lighting bit B10; vertical target-missing direction corrected (downward positive); gaze feedback typo corrected; track/click-to-aim/external-track coordinates; appendices 1, 2, 3 and GPS time"}
+  unknowns:
+    - {about: "External track mode command", why: "The V0.1 history adds an 'external tracking mode' command and V2.0.2 describes its target-missing coordinates (history 4.5), but neither its order code nor its parameters survive in V2.0.6, so it cannot be placed here."}
+    - {about: "Descriptions of FPV, head lock, head follow, Euler angle control", why: "V2.0.2 modified them (history 4.1) and V2.0.5 again (4.2); only the V2.0.6 texts are known."}
+    - {about: "GCU sub frame bytes 41-42 and 63-68", why: "V2.0.5 added error code (41-42), thermal camera status (63), camera status (64-65) and time zone (66); what these bytes held before is not said. They are taken as reserved."}
+    - {about: "Example packets", why: "V2.0.5 renewed Appendix 5; the V2.0.2 examples are not in hand, so no V0.1 golden packet is transcribed from the document."}
+
+patch:
+  # V2.0.5 history 2.1: "Rename FPV to angle control 1 and add angle control 2 in pod operating mode (byte 5)."
+  - op: set
+    at: enums/pod_mode/values/angle_control_1
+    value: {name: fpv, value: 0x10, doc: "FPV (renamed angle control 1 in V2.0.5, angle control in V2.0.6)"}
+  - {op: remove, at: enums/pod_mode/values/angle_control_2}
+  - {op: set, at: commands/angle_control_1/title, value: "FPV"}
+  - {op: set, at: commands/angle_control_1/enters_mode, value: fpv}
+  - {op: set, at: commands/angle_control_1/unknown, value: "The FPV command of V2.0.2 (order 0x10). Its control-value meanings were changed in V2.0.2 (history 4.1) and V2.0.5 (4.2); the V2.0.6 ones are kept."}
+  - {op: set, at: commands/angle_control_1/name, value: fpv}
+  # V2.0.5 history 4.3: "Add command of angle control 2."
+  - {op: remove, at: commands/angle_control_2}
+  # V2.0.5 history 2.2: "Rename camera status (byte 6~7) to pod status."
+  - {op: set, at: frames/gcu_main/fields/pod_status/name, value: camera_status}
+  # V2.0.5 history 3.1-3.4: error code (41-42), thermal camera status (63), camera status (64-65), time zone (66) added.
+  - op: set
+    at: frames/gcu_sub/fields/error_code
+    value: {name: reserved_41_42, offset: 41, type: bytes, size: 2, reserved: true, doc: "Reserved (error code since V2.0.5)",
+            unknown: "The history does not say what bytes 41-42 held before V2.0.5."}
+  - {op: remove, at: frames/gcu_sub/fields/thermal_status}
+  - {op: remove, at: frames/gcu_sub/fields/camera_status}
+  - {op: remove, at: frames/gcu_sub/fields/time_zone}
+  - op: set
+    at: frames/gcu_sub/fields/reserved_67_68
+    value: {name: reserved_63_68, offset: 63, type: bytes, size: 6, reserved: true, doc: "Reserved (thermal camera status, camera status and time zone since V2.0.5)",
+            unknown: "The history does not say what bytes 63-68 held before V2.0.5."}
+  - {op: set, at: frames/gcu_sub/fields/pod_code/unknown, value: "Appendix 7 (pod codes) came with V2.0.5; whether byte 40 carried the same codes before is not said."}
+  # V2.0.5 history 4.1: OSD coordinate, image auto reverse and time zone commands added.
+  - {op: remove, at: commands/osd_coordinate}
+  - {op: remove, at: commands/image_reverse}
+  - {op: remove, at: commands/time_zone}
+  - {op: remove, at: enums/osd_coord_source}
+  - {op: remove, at: enums/image_reverse_mode}
+  # V2.0.5 history 4.4: "Modify the parameter range of palette ([0,100] -> [0,10])."
+  - {op: set, at: commands/palette/params/1/range, value: [0, 100]}
+  # V2.0.5 history 4.5: area temperature, temperature alert, isotherm and spot temperature commands added.
+  - {op: remove, at: commands/area_temp}
+  - {op: remove, at: commands/temp_alert}
+  - {op: remove, at: commands/isotherm}
+  - {op: remove, at: commands/spot_temp}
+  - {op: remove, at: enums/isotherm_mode}
+  # V2.0.5 history 4.6: "Add function of switching to specified mode in pic-in-pic."
+  - {op: set, at: commands/pip/params/0/range, value: [0, 0]}
+  - {op: set, at: commands/pip/params/0/doc, value: "TT: 0x00 - next pic-in-pic option (the only value before V2.0.5)"}
+  - {op: set, at: commands/pip/params/0/unknown, value: "Before V2.0.5 pic-in-pic could only step to the next option; whether the TT byte was sent then is not said. It is kept, with 0x00 its only value."}
+  # V2.0.5 history 4.7: target detection and zoom camera digital zoom commands added.
+  - {op: remove, at: commands/detection}
+  - {op: remove, at: commands/digital_zoom}
+  # Appendix 7 (pod codes) came with V2.0.5.
+  - {op: set, at: enums/pod_code/unknown, value: "Appendix 7 came with V2.0.5; these are the V2.0.6 codes."}
