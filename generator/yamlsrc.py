@@ -44,11 +44,14 @@ class Located:
         """Where `path` came from, or its nearest ancestor that has an origin."""
         node, best = self.data, self.root
         for seg in path:
-            if isinstance(node, dict) and seg in node or isinstance(node, list) and isinstance(seg, int) and 0 <= seg < len(node):
-                best = self.origins.get(id(node), {}).get(seg, best)
-                node = node[seg]
+            if isinstance(node, dict) and seg in node:
+                child = node[seg]
+            elif isinstance(node, list) and isinstance(seg, int) and 0 <= seg < len(node):
+                child = node[seg]
             else:
                 break
+            best = self.origins.get(id(node), {}).get(seg, best)
+            node = child
         return best
 
     def line(self, path: Path_) -> int:
