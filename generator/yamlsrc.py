@@ -44,14 +44,10 @@ class Located:
         """Where `path` came from, or its nearest ancestor that has an origin."""
         node, best = self.data, self.root
         for seg in path:
-            if isinstance(node, dict) and seg in node:
-                child = node[seg]
-            elif isinstance(node, list) and isinstance(seg, int) and 0 <= seg < len(node):
-                child = node[seg]
-            else:
+            if not _has(node, seg):
                 break
             best = self.origins.get(id(node), {}).get(seg, best)
-            node = child
+            node = node[seg]
         return best
 
     def line(self, path: Path_) -> int:
@@ -64,6 +60,12 @@ class Located:
     def adopt(self, other: Located) -> None:
         """Take over the origins of another document's containers (values moved into this one)."""
         self.origins.update(other.origins)
+
+
+def _has(node: Any, seg: str | int) -> bool:
+    if isinstance(node, dict):
+        return seg in node
+    return isinstance(node, list) and isinstance(seg, int) and 0 <= seg < len(node)
 
 
 def load(path: str | Path, display_name: str | None = None) -> Located:
