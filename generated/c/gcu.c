@@ -1,0 +1,1794 @@
+/*
+ * Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+ *
+ * The codec of gcu.h. Values cross the wire only through the helpers below
+ * (little-endian, sign by arithmetic rather than by conversion), so the code
+ * has no implementation-defined behaviour, no type punning and no alignment
+ * assumptions.
+ */
+#include "gcu.h"
+
+#include <string.h>
+
+/* ---- Wire helpers ------------------------------------------------------- */
+
+static uint16_t get_u16(const uint8_t *p)
+{
+    return (uint16_t)((unsigned)p[0] | ((unsigned)p[1] << 8));
+}
+
+static void put_u16(uint8_t *p, uint16_t v)
+{
+    p[0] = (uint8_t)(v & 0xFFu);
+    p[1] = (uint8_t)(v >> 8);
+}
+
+static uint32_t get_u32(const uint8_t *p)
+{
+    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
+}
+
+static void put_u32(uint8_t *p, uint32_t v)
+{
+    p[0] = (uint8_t)(v & 0xFFu);
+    p[1] = (uint8_t)((v >> 8) & 0xFFu);
+    p[2] = (uint8_t)((v >> 16) & 0xFFu);
+    p[3] = (uint8_t)(v >> 24);
+}
+
+static int8_t s8_of(uint8_t u)
+{
+    return (int8_t)(u < 0x80u ? (int)u : (int)u - 0x100);
+}
+
+static int16_t s16_of(uint16_t u)
+{
+    return (int16_t)(u < 0x8000u ? (int32_t)u : (int32_t)u - (int32_t)0x10000L);
+}
+
+static int32_t s32_of(uint32_t u)
+{
+    return u < 0x80000000u ? (int32_t)u : -(int32_t)(0xFFFFFFFFu - u) - 1;
+}
+
+static bool any_nonzero(const uint8_t *p, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        if (p[i] != 0u) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/* ---- CRC ---------------------------------------------------------------- */
+
+/* CRC-16/XMODEM: the byte table of poly 0x1021, MSB first. */
+static const uint16_t CRC_TABLE[256] = {
+0x0000u, 0x1021u, 0x2042u, 0x3063u, 0x4084u, 0x50A5u, 0x60C6u, 0x70E7u,
+
+0x8108u, 0x9129u, 0xA14Au, 0xB16Bu, 0xC18Cu, 0xD1ADu, 0xE1CEu, 0xF1EFu,
+
+0x1231u, 0x0210u, 0x3273u, 0x2252u, 0x52B5u, 0x4294u, 0x72F7u, 0x62D6u,
+
+0x9339u, 0x8318u, 0xB37Bu, 0xA35Au, 0xD3BDu, 0xC39Cu, 0xF3FFu, 0xE3DEu,
+
+0x2462u, 0x3443u, 0x0420u, 0x1401u, 0x64E6u, 0x74C7u, 0x44A4u, 0x5485u,
+
+0xA56Au, 0xB54Bu, 0x8528u, 0x9509u, 0xE5EEu, 0xF5CFu, 0xC5ACu, 0xD58Du,
+
+0x3653u, 0x2672u, 0x1611u, 0x0630u, 0x76D7u, 0x66F6u, 0x5695u, 0x46B4u,
+
+0xB75Bu, 0xA77Au, 0x9719u, 0x8738u, 0xF7DFu, 0xE7FEu, 0xD79Du, 0xC7BCu,
+
+0x48C4u, 0x58E5u, 0x6886u, 0x78A7u, 0x0840u, 0x1861u, 0x2802u, 0x3823u,
+
+0xC9CCu, 0xD9EDu, 0xE98Eu, 0xF9AFu, 0x8948u, 0x9969u, 0xA90Au, 0xB92Bu,
+
+0x5AF5u, 0x4AD4u, 0x7AB7u, 0x6A96u, 0x1A71u, 0x0A50u, 0x3A33u, 0x2A12u,
+
+0xDBFDu, 0xCBDCu, 0xFBBFu, 0xEB9Eu, 0x9B79u, 0x8B58u, 0xBB3Bu, 0xAB1Au,
+
+0x6CA6u, 0x7C87u, 0x4CE4u, 0x5CC5u, 0x2C22u, 0x3C03u, 0x0C60u, 0x1C41u,
+
+0xEDAEu, 0xFD8Fu, 0xCDECu, 0xDDCDu, 0xAD2Au, 0xBD0Bu, 0x8D68u, 0x9D49u,
+
+0x7E97u, 0x6EB6u, 0x5ED5u, 0x4EF4u, 0x3E13u, 0x2E32u, 0x1E51u, 0x0E70u,
+
+0xFF9Fu, 0xEFBEu, 0xDFDDu, 0xCFFCu, 0xBF1Bu, 0xAF3Au, 0x9F59u, 0x8F78u,
+
+0x9188u, 0x81A9u, 0xB1CAu, 0xA1EBu, 0xD10Cu, 0xC12Du, 0xF14Eu, 0xE16Fu,
+
+0x1080u, 0x00A1u, 0x30C2u, 0x20E3u, 0x5004u, 0x4025u, 0x7046u, 0x6067u,
+
+0x83B9u, 0x9398u, 0xA3FBu, 0xB3DAu, 0xC33Du, 0xD31Cu, 0xE37Fu, 0xF35Eu,
+
+0x02B1u, 0x1290u, 0x22F3u, 0x32D2u, 0x4235u, 0x5214u, 0x6277u, 0x7256u,
+
+0xB5EAu, 0xA5CBu, 0x95A8u, 0x8589u, 0xF56Eu, 0xE54Fu, 0xD52Cu, 0xC50Du,
+
+0x34E2u, 0x24C3u, 0x14A0u, 0x0481u, 0x7466u, 0x6447u, 0x5424u, 0x4405u,
+
+0xA7DBu, 0xB7FAu, 0x8799u, 0x97B8u, 0xE75Fu, 0xF77Eu, 0xC71Du, 0xD73Cu,
+
+0x26D3u, 0x36F2u, 0x0691u, 0x16B0u, 0x6657u, 0x7676u, 0x4615u, 0x5634u,
+
+0xD94Cu, 0xC96Du, 0xF90Eu, 0xE92Fu, 0x99C8u, 0x89E9u, 0xB98Au, 0xA9ABu,
+
+0x5844u, 0x4865u, 0x7806u, 0x6827u, 0x18C0u, 0x08E1u, 0x3882u, 0x28A3u,
+
+0xCB7Du, 0xDB5Cu, 0xEB3Fu, 0xFB1Eu, 0x8BF9u, 0x9BD8u, 0xABBBu, 0xBB9Au,
+
+0x4A75u, 0x5A54u, 0x6A37u, 0x7A16u, 0x0AF1u, 0x1AD0u, 0x2AB3u, 0x3A92u,
+
+0xFD2Eu, 0xED0Fu, 0xDD6Cu, 0xCD4Du, 0xBDAAu, 0xAD8Bu, 0x9DE8u, 0x8DC9u,
+
+0x7C26u, 0x6C07u, 0x5C64u, 0x4C45u, 0x3CA2u, 0x2C83u, 0x1CE0u, 0x0CC1u,
+
+0xEF1Fu, 0xFF3Eu, 0xCF5Du, 0xDF7Cu, 0xAF9Bu, 0xBFBAu, 0x8FD9u, 0x9FF8u,
+
+0x6E17u, 0x7E36u, 0x4E55u, 0x5E74u, 0x2E93u, 0x3EB2u, 0x0ED1u, 0x1EF0u
+
+};
+
+uint16_t gcu_crc16_update(uint16_t crc, const uint8_t *data, size_t len)
+{
+    size_t i;
+    for (i = 0; i < len; i++) {
+        crc = (uint16_t)(((unsigned)crc << 8) ^ (unsigned)CRC_TABLE[((unsigned)crc >> 8) ^ (unsigned)data[i]]);
+    }
+    return crc;
+}
+
+uint16_t gcu_crc16(const uint8_t *data, size_t len)
+{
+    return gcu_crc16_update(GCU_CRC16_INIT, data, len);
+}
+
+/* ---- Enum membership (command parameters) ------------------------------- */
+
+static bool is_on_off(uint8_t v)
+{
+    switch (v) {
+    case 0x00:
+    case 0x01:
+        return true;
+    default:
+        return false;
+    }
+}
+
+static bool is_track_action(uint8_t v)
+{
+    switch (v) {
+    case 0x00:
+    case 0x01:
+        return true;
+    default:
+        return false;
+    }
+}
+
+static bool is_osd_coord_source(uint8_t v)
+{
+    switch (v) {
+    case 0x00:
+    case 0x01:
+        return true;
+    default:
+        return false;
+    }
+}
+
+static bool is_image_reverse_mode(uint8_t v)
+{
+    switch (v) {
+    case 0x00:
+    case 0x01:
+        return true;
+    default:
+        return false;
+    }
+}
+
+static bool is_night_vision_mode(uint8_t v)
+{
+    switch (v) {
+    case 0x00:
+    case 0x01:
+    case 0x02:
+        return true;
+    default:
+        return false;
+    }
+}
+
+static bool is_isotherm_mode(uint8_t v)
+{
+    switch (v) {
+    case 0x00:
+    case 0x01:
+        return true;
+    default:
+        return false;
+    }
+}
+
+static bool is_ranging_mode(uint8_t v)
+{
+    switch (v) {
+    case 0x00:
+    case 0x02:
+        return true;
+    default:
+        return false;
+    }
+}
+
+/* ---- Bitfields ---------------------------------------------------------- */
+
+static void unpack_host_main_status(uint8_t raw, gcu_host_main_status *out)
+{
+    out->ins_valid = (uint8_t)((unsigned)raw & 0x01u);
+    out->reserved_b1 = (uint8_t)(((unsigned)raw >> 1) & 0x01u);
+    out->control_valid = (uint8_t)(((unsigned)raw >> 2) & 0x01u);
+    out->reserved_b3_7 = (uint8_t)(((unsigned)raw >> 3) & 0x1Fu);
+}
+
+static bool pack_host_main_status(const gcu_host_main_status *in, uint8_t *raw)
+{
+    if (in->ins_valid > 1
+        || in->reserved_b1 > 1
+        || in->control_valid > 1
+        || in->reserved_b3_7 > 31) {
+        return false;
+    }
+    *raw = (uint8_t)((unsigned)in->ins_valid
+        | ((unsigned)in->reserved_b1 << 1)
+        | ((unsigned)in->control_valid << 2)
+        | ((unsigned)in->reserved_b3_7 << 3));
+    return true;
+}
+
+static void unpack_gcu_main_pod_status(uint16_t raw, gcu_gcu_main_pod_status *out)
+{
+    out->tracking_success = (uint8_t)((unsigned)raw & 0x01u);
+    out->reserved_b1_6 = (uint8_t)(((unsigned)raw >> 1) & 0x3Fu);
+    out->range_valid = (uint8_t)(((unsigned)raw >> 7) & 0x01u);
+    out->ranging_on = (uint8_t)(((unsigned)raw >> 8) & 0x01u);
+    out->night_vision_on = (uint8_t)(((unsigned)raw >> 9) & 0x01u);
+    out->lighting_on = (uint8_t)(((unsigned)raw >> 10) & 0x01u);
+    out->reserved_b11 = (uint8_t)(((unsigned)raw >> 11) & 0x01u);
+    out->upward_power_on = (uint8_t)(((unsigned)raw >> 12) & 0x01u);
+    out->reserved_b13_15 = (uint8_t)(((unsigned)raw >> 13) & 0x07u);
+}
+
+static bool pack_gcu_main_pod_status(const gcu_gcu_main_pod_status *in, uint16_t *raw)
+{
+    if (in->tracking_success > 1
+        || in->reserved_b1_6 > 63
+        || in->range_valid > 1
+        || in->ranging_on > 1
+        || in->night_vision_on > 1
+        || in->lighting_on > 1
+        || in->reserved_b11 > 1
+        || in->upward_power_on > 1
+        || in->reserved_b13_15 > 7) {
+        return false;
+    }
+    *raw = (uint16_t)((unsigned)in->tracking_success
+        | ((unsigned)in->reserved_b1_6 << 1)
+        | ((unsigned)in->range_valid << 7)
+        | ((unsigned)in->ranging_on << 8)
+        | ((unsigned)in->night_vision_on << 9)
+        | ((unsigned)in->lighting_on << 10)
+        | ((unsigned)in->reserved_b11 << 11)
+        | ((unsigned)in->upward_power_on << 12)
+        | ((unsigned)in->reserved_b13_15 << 13));
+    return true;
+}
+
+static void unpack_gcu_sub_error_code(uint16_t raw, gcu_gcu_sub_error_code *out)
+{
+    out->reserved_b0_6 = (uint8_t)((unsigned)raw & 0x7Fu);
+    out->pod_hw_error = (uint8_t)(((unsigned)raw >> 7) & 0x01u);
+    out->reserved_b8_12 = (uint8_t)(((unsigned)raw >> 8) & 0x1Fu);
+    out->mavlink_freq_anomaly = (uint8_t)(((unsigned)raw >> 13) & 0x01u);
+    out->gnss_unpositioned = (uint8_t)(((unsigned)raw >> 14) & 0x01u);
+    out->gcu_hw_error = (uint8_t)(((unsigned)raw >> 15) & 0x01u);
+}
+
+static bool pack_gcu_sub_error_code(const gcu_gcu_sub_error_code *in, uint16_t *raw)
+{
+    if (in->reserved_b0_6 > 127
+        || in->pod_hw_error > 1
+        || in->reserved_b8_12 > 31
+        || in->mavlink_freq_anomaly > 1
+        || in->gnss_unpositioned > 1
+        || in->gcu_hw_error > 1) {
+        return false;
+    }
+    *raw = (uint16_t)((unsigned)in->reserved_b0_6
+        | ((unsigned)in->pod_hw_error << 7)
+        | ((unsigned)in->reserved_b8_12 << 8)
+        | ((unsigned)in->mavlink_freq_anomaly << 13)
+        | ((unsigned)in->gnss_unpositioned << 14)
+        | ((unsigned)in->gcu_hw_error << 15));
+    return true;
+}
+
+static void unpack_gcu_sub_thermal_status(uint8_t raw, gcu_gcu_sub_thermal_status *out)
+{
+    out->low_temp_alert = (uint8_t)((unsigned)raw & 0x01u);
+    out->high_temp_alert = (uint8_t)(((unsigned)raw >> 1) & 0x01u);
+    out->reserved_b2 = (uint8_t)(((unsigned)raw >> 2) & 0x01u);
+    out->spot_temp_on = (uint8_t)(((unsigned)raw >> 3) & 0x01u);
+    out->isotherm_on = (uint8_t)(((unsigned)raw >> 4) & 0x01u);
+    out->temp_alert_on = (uint8_t)(((unsigned)raw >> 5) & 0x01u);
+    out->area_temp_on = (uint8_t)(((unsigned)raw >> 6) & 0x01u);
+    out->temp_measure_available = (uint8_t)(((unsigned)raw >> 7) & 0x01u);
+}
+
+static bool pack_gcu_sub_thermal_status(const gcu_gcu_sub_thermal_status *in, uint8_t *raw)
+{
+    if (in->low_temp_alert > 1
+        || in->high_temp_alert > 1
+        || in->reserved_b2 > 1
+        || in->spot_temp_on > 1
+        || in->isotherm_on > 1
+        || in->temp_alert_on > 1
+        || in->area_temp_on > 1
+        || in->temp_measure_available > 1) {
+        return false;
+    }
+    *raw = (uint8_t)((unsigned)in->low_temp_alert
+        | ((unsigned)in->high_temp_alert << 1)
+        | ((unsigned)in->reserved_b2 << 2)
+        | ((unsigned)in->spot_temp_on << 3)
+        | ((unsigned)in->isotherm_on << 4)
+        | ((unsigned)in->temp_alert_on << 5)
+        | ((unsigned)in->area_temp_on << 6)
+        | ((unsigned)in->temp_measure_available << 7));
+    return true;
+}
+
+static void unpack_gcu_sub_camera_status(uint16_t raw, gcu_gcu_sub_camera_status *out)
+{
+    out->pip_mode = (uint8_t)((unsigned)raw & 0x07u);
+    out->reserved_b3 = (uint8_t)(((unsigned)raw >> 3) & 0x01u);
+    out->recording = (uint8_t)(((unsigned)raw >> 4) & 0x01u);
+    out->reserved_b5_10 = (uint8_t)(((unsigned)raw >> 5) & 0x3Fu);
+    out->image_reverse_off = (uint8_t)(((unsigned)raw >> 11) & 0x01u);
+    out->osd_target_coord = (uint8_t)(((unsigned)raw >> 12) & 0x01u);
+    out->osd_on = (uint8_t)(((unsigned)raw >> 13) & 0x01u);
+    out->digital_zoom_on = (uint8_t)(((unsigned)raw >> 14) & 0x01u);
+    out->detection_on = (uint8_t)(((unsigned)raw >> 15) & 0x01u);
+}
+
+static bool pack_gcu_sub_camera_status(const gcu_gcu_sub_camera_status *in, uint16_t *raw)
+{
+    if (in->pip_mode > 7
+        || in->reserved_b3 > 1
+        || in->recording > 1
+        || in->reserved_b5_10 > 63
+        || in->image_reverse_off > 1
+        || in->osd_target_coord > 1
+        || in->osd_on > 1
+        || in->digital_zoom_on > 1
+        || in->detection_on > 1) {
+        return false;
+    }
+    *raw = (uint16_t)((unsigned)in->pip_mode
+        | ((unsigned)in->reserved_b3 << 3)
+        | ((unsigned)in->recording << 4)
+        | ((unsigned)in->reserved_b5_10 << 5)
+        | ((unsigned)in->image_reverse_off << 11)
+        | ((unsigned)in->osd_target_coord << 12)
+        | ((unsigned)in->osd_on << 13)
+        | ((unsigned)in->digital_zoom_on << 14)
+        | ((unsigned)in->detection_on << 15));
+    return true;
+}
+
+/* ---- Frames (offsets are absolute packet offsets) ----------------------- */
+
+static void unpack_host_main(const uint8_t *b, gcu_host_main *f)
+{
+    f->roll_control = s16_of(get_u16(b + 5));
+    f->pitch_control = s16_of(get_u16(b + 7));
+    f->yaw_control = s16_of(get_u16(b + 9));
+    unpack_host_main_status(b[11], &f->status);
+    f->carrier_roll = s16_of(get_u16(b + 12));
+    f->carrier_pitch = s16_of(get_u16(b + 14));
+    f->carrier_yaw = get_u16(b + 16);
+    f->carrier_accel_north = s16_of(get_u16(b + 18));
+    f->carrier_accel_east = s16_of(get_u16(b + 20));
+    f->carrier_accel_up = s16_of(get_u16(b + 22));
+    f->carrier_vel_north = s16_of(get_u16(b + 24));
+    f->carrier_vel_east = s16_of(get_u16(b + 26));
+    f->carrier_vel_up = s16_of(get_u16(b + 28));
+    f->sub_request = b[30];
+    memcpy(f->reserved_31_36, b + 31, 6);
+}
+
+static bool pack_host_main(const gcu_host_main *f, uint8_t *b)
+{
+    uint8_t bits_status;
+    if (!pack_host_main_status(&f->status, &bits_status)) {
+        return false;
+    }
+    put_u16(b + 5, (uint16_t)f->roll_control);
+    put_u16(b + 7, (uint16_t)f->pitch_control);
+    put_u16(b + 9, (uint16_t)f->yaw_control);
+    b[11] = bits_status;
+    put_u16(b + 12, (uint16_t)f->carrier_roll);
+    put_u16(b + 14, (uint16_t)f->carrier_pitch);
+    put_u16(b + 16, f->carrier_yaw);
+    put_u16(b + 18, (uint16_t)f->carrier_accel_north);
+    put_u16(b + 20, (uint16_t)f->carrier_accel_east);
+    put_u16(b + 22, (uint16_t)f->carrier_accel_up);
+    put_u16(b + 24, (uint16_t)f->carrier_vel_north);
+    put_u16(b + 26, (uint16_t)f->carrier_vel_east);
+    put_u16(b + 28, (uint16_t)f->carrier_vel_up);
+    b[30] = f->sub_request;
+    memcpy(b + 31, f->reserved_31_36, 6);
+    return true;
+}
+
+static void unpack_host_sub(const uint8_t *b, gcu_host_sub *f)
+{
+    f->header = b[37];
+    f->carrier_lon = s32_of(get_u32(b + 38));
+    f->carrier_lat = s32_of(get_u32(b + 42));
+    f->carrier_alt = s32_of(get_u32(b + 46));
+    f->satellites = b[50];
+    f->gnss_time_ms = get_u32(b + 51);
+    f->gnss_week = s16_of(get_u16(b + 55));
+    f->relative_height = s32_of(get_u32(b + 57));
+    memcpy(f->reserved_61_68, b + 61, 8);
+}
+
+static bool pack_host_sub(const gcu_host_sub *f, uint8_t *b)
+{
+    b[37] = f->header;
+    put_u32(b + 38, (uint32_t)f->carrier_lon);
+    put_u32(b + 42, (uint32_t)f->carrier_lat);
+    put_u32(b + 46, (uint32_t)f->carrier_alt);
+    b[50] = f->satellites;
+    put_u32(b + 51, f->gnss_time_ms);
+    put_u16(b + 55, (uint16_t)f->gnss_week);
+    put_u32(b + 57, (uint32_t)f->relative_height);
+    memcpy(b + 61, f->reserved_61_68, 8);
+    return true;
+}
+
+static void unpack_gcu_main(const uint8_t *b, gcu_gcu_main *f)
+{
+    f->mode = b[5];
+    unpack_gcu_main_pod_status(get_u16(b + 6), &f->pod_status);
+    f->miss_horizontal = s16_of(get_u16(b + 8));
+    f->miss_vertical = s16_of(get_u16(b + 10));
+    f->rel_angle_x = s16_of(get_u16(b + 12));
+    f->rel_angle_y = s16_of(get_u16(b + 14));
+    f->rel_angle_z = s16_of(get_u16(b + 16));
+    f->abs_roll = s16_of(get_u16(b + 18));
+    f->abs_pitch = s16_of(get_u16(b + 20));
+    f->abs_yaw = get_u16(b + 22);
+    f->ang_vel_x = s16_of(get_u16(b + 24));
+    f->ang_vel_y = s16_of(get_u16(b + 26));
+    f->ang_vel_z = s16_of(get_u16(b + 28));
+    memcpy(f->reserved_30_36, b + 30, 7);
+}
+
+static bool pack_gcu_main(const gcu_gcu_main *f, uint8_t *b)
+{
+    uint16_t bits_pod_status;
+    if (!pack_gcu_main_pod_status(&f->pod_status, &bits_pod_status)) {
+        return false;
+    }
+    b[5] = f->mode;
+    put_u16(b + 6, bits_pod_status);
+    put_u16(b + 8, (uint16_t)f->miss_horizontal);
+    put_u16(b + 10, (uint16_t)f->miss_vertical);
+    put_u16(b + 12, (uint16_t)f->rel_angle_x);
+    put_u16(b + 14, (uint16_t)f->rel_angle_y);
+    put_u16(b + 16, (uint16_t)f->rel_angle_z);
+    put_u16(b + 18, (uint16_t)f->abs_roll);
+    put_u16(b + 20, (uint16_t)f->abs_pitch);
+    put_u16(b + 22, f->abs_yaw);
+    put_u16(b + 24, (uint16_t)f->ang_vel_x);
+    put_u16(b + 26, (uint16_t)f->ang_vel_y);
+    put_u16(b + 28, (uint16_t)f->ang_vel_z);
+    memcpy(b + 30, f->reserved_30_36, 7);
+    return true;
+}
+
+static void unpack_gcu_sub(const uint8_t *b, gcu_gcu_sub *f)
+{
+    f->header = b[37];
+    f->hw_version = b[38];
+    f->fw_version = b[39];
+    f->pod_code = b[40];
+    unpack_gcu_sub_error_code(get_u16(b + 41), &f->error_code);
+    f->target_distance = s32_of(get_u32(b + 43));
+    f->target_lon = s32_of(get_u32(b + 47));
+    f->target_lat = s32_of(get_u32(b + 51));
+    f->target_alt = s32_of(get_u32(b + 55));
+    f->zoom_cam1 = get_u16(b + 59);
+    f->zoom_cam2 = get_u16(b + 61);
+    unpack_gcu_sub_thermal_status(b[63], &f->thermal_status);
+    unpack_gcu_sub_camera_status(get_u16(b + 64), &f->camera_status);
+    f->time_zone = s8_of(b[66]);
+    memcpy(f->reserved_67_68, b + 67, 2);
+}
+
+static bool pack_gcu_sub(const gcu_gcu_sub *f, uint8_t *b)
+{
+    uint16_t bits_error_code;
+    uint8_t bits_thermal_status;
+    uint16_t bits_camera_status;
+    if (!pack_gcu_sub_error_code(&f->error_code, &bits_error_code)) {
+        return false;
+    }
+    if (!pack_gcu_sub_thermal_status(&f->thermal_status, &bits_thermal_status)) {
+        return false;
+    }
+    if (!pack_gcu_sub_camera_status(&f->camera_status, &bits_camera_status)) {
+        return false;
+    }
+    b[37] = f->header;
+    b[38] = f->hw_version;
+    b[39] = f->fw_version;
+    b[40] = f->pod_code;
+    put_u16(b + 41, bits_error_code);
+    put_u32(b + 43, (uint32_t)f->target_distance);
+    put_u32(b + 47, (uint32_t)f->target_lon);
+    put_u32(b + 51, (uint32_t)f->target_lat);
+    put_u32(b + 55, (uint32_t)f->target_alt);
+    put_u16(b + 59, f->zoom_cam1);
+    put_u16(b + 61, f->zoom_cam2);
+    b[63] = bits_thermal_status;
+    put_u16(b + 64, bits_camera_status);
+    b[66] = (uint8_t)f->time_zone;
+    memcpy(b + 67, f->reserved_67_68, 2);
+    return true;
+}
+
+/* ---- Commands ----------------------------------------------------------- */
+
+#define HAS_STATE 0x01u      /* the GCU may answer with one execution state byte */
+#define FAILED_CAMERAS 0x02u /* any non-zero state not named is a failed-camera mask */
+
+typedef struct {
+    uint8_t order;
+    uint8_t param_size;
+    uint8_t flags;
+    const char *name;
+} command_row;
+
+static const command_row COMMANDS[] = {
+    {0x00, 0, 0, "null"},
+
+    {0x01, 0, HAS_STATE, "calibration"},
+
+    {0x03, 0, HAS_STATE, "neutral"},
+
+    {0x06, 1, HAS_STATE, "osd_coordinate"},
+
+    {0x07, 1, HAS_STATE, "image_reverse"},
+
+    {0x08, 1, HAS_STATE, "time_zone"},
+
+    {0x10, 0, HAS_STATE, "angle_control"},
+
+    {0x11, 0, HAS_STATE, "head_lock"},
+
+    {0x12, 0, HAS_STATE, "head_follow"},
+
+    {0x13, 0, HAS_STATE, "orthoview"},
+
+    {0x14, 0, HAS_STATE, "euler_control"},
+
+    {0x15, 12, HAS_STATE, "gaze_guide"},
+
+    {0x16, 0, HAS_STATE, "gaze_lock"},
+
+    {0x17, 10, HAS_STATE, "track"},
+
+    {0x1A, 5, HAS_STATE, "click_to_aim"},
+
+    {0x1C, 0, HAS_STATE, "fpv"},
+
+    {0x20, 1, HAS_STATE | FAILED_CAMERAS, "shutter"},
+
+    {0x21, 1, HAS_STATE | FAILED_CAMERAS, "record"},
+
+    {0x22, 1, HAS_STATE | FAILED_CAMERAS, "zoom_in"},
+
+    {0x23, 1, HAS_STATE | FAILED_CAMERAS, "zoom_out"},
+
+    {0x24, 1, HAS_STATE | FAILED_CAMERAS, "zoom_stop"},
+
+    {0x25, 3, HAS_STATE | FAILED_CAMERAS, "zoom_to"},
+
+    {0x26, 1, HAS_STATE, "focus"},
+
+    {0x2A, 2, HAS_STATE, "palette"},
+
+    {0x2B, 2, HAS_STATE, "night_vision"},
+
+    {0x30, 10, HAS_STATE, "area_temp"},
+
+    {0x31, 6, HAS_STATE, "temp_alert"},
+
+    {0x32, 6, HAS_STATE, "isotherm"},
+
+    {0x33, 6, HAS_STATE, "spot_temp"},
+
+    {0x73, 1, HAS_STATE, "osd"},
+
+    {0x74, 1, HAS_STATE, "pip"},
+
+    {0x75, 1, HAS_STATE, "detection"},
+
+    {0x76, 1, HAS_STATE, "digital_zoom"},
+
+    {0x80, 1, HAS_STATE, "lighting"},
+
+    {0x81, 1, HAS_STATE, "ranging"}
+
+};
+
+static const command_row *find_command(uint8_t order)
+{
+    size_t i;
+    for (i = 0; i < sizeof COMMANDS / sizeof COMMANDS[0]; i++) {
+        if (COMMANDS[i].order == order) {
+            return &COMMANDS[i];
+        }
+    }
+    return NULL;
+}
+
+typedef struct {
+    uint8_t order;
+    uint8_t value;
+    const char *name;
+} state_row;
+
+static const state_row STATES[] = {
+    {0x01, 0x00, "success"},
+    {0x01, 0x01, "fail"},
+    {0x01, 0x02, "operating"},
+    {0x03, 0x00, "success"},
+    {0x03, 0x01, "fail"},
+    {0x06, 0x00, "success"},
+    {0x06, 0x01, "fail"},
+    {0x07, 0x00, "success"},
+    {0x07, 0x01, "fail"},
+    {0x08, 0x00, "success"},
+    {0x08, 0x01, "fail"},
+    {0x10, 0x00, "success"},
+    {0x10, 0x01, "fail"},
+    {0x11, 0x00, "success"},
+    {0x11, 0x01, "fail"},
+    {0x12, 0x00, "success"},
+    {0x12, 0x01, "fail"},
+    {0x13, 0x00, "success"},
+    {0x13, 0x01, "fail"},
+    {0x14, 0x00, "success"},
+    {0x14, 0x01, "fail"},
+    {0x15, 0x00, "success"},
+    {0x15, 0x01, "fail"},
+    {0x16, 0x00, "success"},
+    {0x16, 0x01, "fail"},
+    {0x17, 0x00, "success"},
+    {0x17, 0x01, "fail"},
+    {0x1A, 0x00, "success"},
+    {0x1A, 0x01, "fail"},
+    {0x1C, 0x00, "success"},
+    {0x1C, 0x01, "fail"},
+    {0x20, 0x00, "success"},
+    {0x21, 0x00, "success"},
+    {0x22, 0x00, "success"},
+    {0x23, 0x00, "success"},
+    {0x24, 0x00, "success"},
+    {0x25, 0x00, "success"},
+    {0x26, 0x00, "success"},
+    {0x26, 0x01, "fail"},
+    {0x2A, 0x00, "success"},
+    {0x2A, 0x02, "fail"},
+    {0x2B, 0x00, "success"},
+    {0x2B, 0x01, "fail"},
+    {0x30, 0x00, "success"},
+    {0x30, 0x02, "fail"},
+    {0x31, 0x00, "success"},
+    {0x31, 0x02, "fail"},
+    {0x32, 0x00, "success"},
+    {0x32, 0x02, "fail"},
+    {0x33, 0x00, "success"},
+    {0x33, 0x02, "fail"},
+    {0x73, 0x00, "success"},
+    {0x73, 0x01, "fail"},
+    {0x74, 0x00, "success"},
+    {0x74, 0x01, "fail"},
+    {0x75, 0x00, "success"},
+    {0x75, 0x01, "fail"},
+    {0x76, 0x00, "success"},
+    {0x76, 0x01, "fail"},
+    {0x80, 0x00, "success"},
+    {0x80, 0x01, "fail"},
+    {0x81, 0x00, "success"},
+    {0x81, 0x01, "fail"},
+};
+
+static const state_row *find_state(uint8_t order, uint8_t state)
+{
+    size_t i;
+    for (i = 0; i < sizeof STATES / sizeof STATES[0]; i++) {
+        if (STATES[i].order == order && STATES[i].value == state) {
+            return &STATES[i];
+        }
+    }
+    return NULL;
+}
+
+/* gaze_guide: the ranges and enums of its parameters. */
+static bool valid_gaze_guide(const gcu_gaze_guide_params *p)
+{
+    return p->lon >= -1800000000 && p->lon <= 1800000000
+        && p->lat >= -900000000 && p->lat <= 900000000;
+}
+
+/* track: the ranges and enums of its parameters. */
+static bool valid_track(const gcu_track_params *p)
+{
+    return is_track_action(p->action)
+        && p->x0 <= 10000
+        && p->y0 <= 10000
+        && p->x1 <= 10000
+        && p->y1 <= 10000;
+}
+
+/* click_to_aim: the ranges and enums of its parameters. */
+static bool valid_click_to_aim(const gcu_click_to_aim_params *p)
+{
+    return p->x <= 10000
+        && p->y <= 10000;
+}
+
+/* osd_coordinate: the ranges and enums of its parameters. */
+static bool valid_osd_coordinate(const gcu_osd_coordinate_params *p)
+{
+    return is_osd_coord_source(p->coord);
+}
+
+/* image_reverse: the ranges and enums of its parameters. */
+static bool valid_image_reverse(const gcu_image_reverse_params *p)
+{
+    return is_image_reverse_mode(p->reverse);
+}
+
+/* zoom_to: the ranges and enums of its parameters. */
+static bool valid_zoom_to(const gcu_zoom_to_params *p)
+{
+    return ((p->zoom <= -10) || (p->zoom >= 1 && p->zoom <= 10000));
+}
+
+/* palette: the ranges and enums of its parameters. */
+static bool valid_palette(const gcu_palette_params *p)
+{
+    return p->palette <= 10;
+}
+
+/* night_vision: the ranges and enums of its parameters. */
+static bool valid_night_vision(const gcu_night_vision_params *p)
+{
+    return is_night_vision_mode(p->mode);
+}
+
+/* area_temp: the ranges and enums of its parameters. */
+static bool valid_area_temp(const gcu_area_temp_params *p)
+{
+    return is_on_off(p->action)
+        && p->x0 <= 10000
+        && p->y0 <= 10000
+        && p->x1 <= 10000
+        && p->y1 <= 10000;
+}
+
+/* temp_alert: the ranges and enums of its parameters. */
+static bool valid_temp_alert(const gcu_temp_alert_params *p)
+{
+    return is_on_off(p->action);
+}
+
+/* isotherm: the ranges and enums of its parameters. */
+static bool valid_isotherm(const gcu_isotherm_params *p)
+{
+    return is_isotherm_mode(p->mode);
+}
+
+/* spot_temp: the ranges and enums of its parameters. */
+static bool valid_spot_temp(const gcu_spot_temp_params *p)
+{
+    return is_on_off(p->action)
+        && p->x <= 10000
+        && p->y <= 10000;
+}
+
+/* osd: the ranges and enums of its parameters. */
+static bool valid_osd(const gcu_osd_params *p)
+{
+    return is_on_off(p->display);
+}
+
+/* pip: the ranges and enums of its parameters. */
+static bool valid_pip(const gcu_pip_params *p)
+{
+    return p->mode <= 4;
+}
+
+/* detection: the ranges and enums of its parameters. */
+static bool valid_detection(const gcu_detection_params *p)
+{
+    return is_on_off(p->enable);
+}
+
+/* digital_zoom: the ranges and enums of its parameters. */
+static bool valid_digital_zoom(const gcu_digital_zoom_params *p)
+{
+    return is_on_off(p->enable);
+}
+
+/* ranging: the ranges and enums of its parameters. */
+static bool valid_ranging(const gcu_ranging_params *p)
+{
+    return is_ranging_mode(p->mode);
+}
+
+/* The bytes of a command's parameters at d (validated before anything is written). */
+static int encode_params(const gcu_command *cmd, uint8_t *d)
+{
+    switch (cmd->order) {
+    case GCU_ORDER_OSD_COORDINATE: {
+        const gcu_osd_coordinate_params *p = &cmd->params.osd_coordinate;
+        if (!valid_osd_coordinate(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = p->coord;
+        return GCU_OK;
+    }
+    case GCU_ORDER_IMAGE_REVERSE: {
+        const gcu_image_reverse_params *p = &cmd->params.image_reverse;
+        if (!valid_image_reverse(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = p->reverse;
+        return GCU_OK;
+    }
+    case GCU_ORDER_TIME_ZONE: {
+        const gcu_time_zone_params *p = &cmd->params.time_zone;
+        d[0] = (uint8_t)p->zone;
+        return GCU_OK;
+    }
+    case GCU_ORDER_GAZE_GUIDE: {
+        const gcu_gaze_guide_params *p = &cmd->params.gaze_guide;
+        if (!valid_gaze_guide(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        put_u32(d, (uint32_t)p->lon);
+        put_u32(d + 4, (uint32_t)p->lat);
+        put_u32(d + 8, (uint32_t)p->alt);
+        return GCU_OK;
+    }
+    case GCU_ORDER_TRACK: {
+        const gcu_track_params *p = &cmd->params.track;
+        if (!valid_track(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = 0x01;
+        d[1] = p->action;
+        put_u16(d + 2, p->x0);
+        put_u16(d + 4, p->y0);
+        put_u16(d + 6, p->x1);
+        put_u16(d + 8, p->y1);
+        return GCU_OK;
+    }
+    case GCU_ORDER_CLICK_TO_AIM: {
+        const gcu_click_to_aim_params *p = &cmd->params.click_to_aim;
+        if (!valid_click_to_aim(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = 0x01;
+        put_u16(d + 1, p->x);
+        put_u16(d + 3, p->y);
+        return GCU_OK;
+    }
+    case GCU_ORDER_SHUTTER: {
+        d[0] = 0x01;
+        return GCU_OK;
+    }
+    case GCU_ORDER_RECORD: {
+        d[0] = 0x01;
+        return GCU_OK;
+    }
+    case GCU_ORDER_ZOOM_IN: {
+        const gcu_zoom_in_params *p = &cmd->params.zoom_in;
+        d[0] = p->cameras;
+        return GCU_OK;
+    }
+    case GCU_ORDER_ZOOM_OUT: {
+        const gcu_zoom_out_params *p = &cmd->params.zoom_out;
+        d[0] = p->cameras;
+        return GCU_OK;
+    }
+    case GCU_ORDER_ZOOM_STOP: {
+        const gcu_zoom_stop_params *p = &cmd->params.zoom_stop;
+        d[0] = p->cameras;
+        return GCU_OK;
+    }
+    case GCU_ORDER_ZOOM_TO: {
+        const gcu_zoom_to_params *p = &cmd->params.zoom_to;
+        if (!valid_zoom_to(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = p->cameras;
+        put_u16(d + 1, (uint16_t)p->zoom);
+        return GCU_OK;
+    }
+    case GCU_ORDER_FOCUS: {
+        d[0] = 0x01;
+        return GCU_OK;
+    }
+    case GCU_ORDER_PALETTE: {
+        const gcu_palette_params *p = &cmd->params.palette;
+        if (!valid_palette(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = 0x02;
+        d[1] = p->palette;
+        return GCU_OK;
+    }
+    case GCU_ORDER_NIGHT_VISION: {
+        const gcu_night_vision_params *p = &cmd->params.night_vision;
+        if (!valid_night_vision(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = 0x01;
+        d[1] = p->mode;
+        return GCU_OK;
+    }
+    case GCU_ORDER_AREA_TEMP: {
+        const gcu_area_temp_params *p = &cmd->params.area_temp;
+        if (!valid_area_temp(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = 0x02;
+        d[1] = p->action;
+        put_u16(d + 2, p->x0);
+        put_u16(d + 4, p->y0);
+        put_u16(d + 6, p->x1);
+        put_u16(d + 8, p->y1);
+        return GCU_OK;
+    }
+    case GCU_ORDER_TEMP_ALERT: {
+        const gcu_temp_alert_params *p = &cmd->params.temp_alert;
+        if (!valid_temp_alert(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = 0x02;
+        d[1] = p->action;
+        put_u16(d + 2, (uint16_t)p->high);
+        put_u16(d + 4, (uint16_t)p->low);
+        return GCU_OK;
+    }
+    case GCU_ORDER_ISOTHERM: {
+        const gcu_isotherm_params *p = &cmd->params.isotherm;
+        if (!valid_isotherm(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = 0x02;
+        d[1] = p->mode;
+        put_u16(d + 2, (uint16_t)p->high);
+        put_u16(d + 4, (uint16_t)p->low);
+        return GCU_OK;
+    }
+    case GCU_ORDER_SPOT_TEMP: {
+        const gcu_spot_temp_params *p = &cmd->params.spot_temp;
+        if (!valid_spot_temp(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = 0x02;
+        d[1] = p->action;
+        put_u16(d + 2, p->x);
+        put_u16(d + 4, p->y);
+        return GCU_OK;
+    }
+    case GCU_ORDER_OSD: {
+        const gcu_osd_params *p = &cmd->params.osd;
+        if (!valid_osd(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = p->display;
+        return GCU_OK;
+    }
+    case GCU_ORDER_PIP: {
+        const gcu_pip_params *p = &cmd->params.pip;
+        if (!valid_pip(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = p->mode;
+        return GCU_OK;
+    }
+    case GCU_ORDER_DETECTION: {
+        const gcu_detection_params *p = &cmd->params.detection;
+        if (!valid_detection(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = p->enable;
+        return GCU_OK;
+    }
+    case GCU_ORDER_DIGITAL_ZOOM: {
+        const gcu_digital_zoom_params *p = &cmd->params.digital_zoom;
+        if (!valid_digital_zoom(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = p->enable;
+        return GCU_OK;
+    }
+    case GCU_ORDER_LIGHTING: {
+        const gcu_lighting_params *p = &cmd->params.lighting;
+        d[0] = p->intensity;
+        return GCU_OK;
+    }
+    case GCU_ORDER_RANGING: {
+        const gcu_ranging_params *p = &cmd->params.ranging;
+        if (!valid_ranging(p)) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        d[0] = p->mode;
+        return GCU_OK;
+    }
+    case GCU_ORDER_NULL:
+    case GCU_ORDER_CALIBRATION:
+    case GCU_ORDER_NEUTRAL:
+    case GCU_ORDER_ANGLE_CONTROL:
+    case GCU_ORDER_HEAD_LOCK:
+    case GCU_ORDER_HEAD_FOLLOW:
+    case GCU_ORDER_ORTHOVIEW:
+    case GCU_ORDER_EULER_CONTROL:
+    case GCU_ORDER_GAZE_LOCK:
+    case GCU_ORDER_FPV:
+        return GCU_OK;
+    default:
+        memcpy(d, cmd->params.raw.data, cmd->params.raw.len);
+        return GCU_OK;
+    }
+}
+
+/* Decode the n parameter bytes at d of `order` into cmd->params. */
+static int decode_params(uint8_t order, const uint8_t *d, size_t n, gcu_command *cmd)
+{
+    const command_row *row = find_command(order);
+    cmd->order = order;
+    if (row == NULL) {
+        memcpy(cmd->params.raw.data, d, n);
+        cmd->params.raw.len = (uint8_t)n;
+        return GCU_OK;
+    }
+    if (n != row->param_size) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    switch (order) {
+    case GCU_ORDER_OSD_COORDINATE: {
+        gcu_osd_coordinate_params *p = &cmd->params.osd_coordinate;
+        p->coord = d[0];
+        return valid_osd_coordinate(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_IMAGE_REVERSE: {
+        gcu_image_reverse_params *p = &cmd->params.image_reverse;
+        p->reverse = d[0];
+        return valid_image_reverse(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_TIME_ZONE: {
+        gcu_time_zone_params *p = &cmd->params.time_zone;
+        p->zone = s8_of(d[0]);
+        return GCU_OK;
+    }
+    case GCU_ORDER_GAZE_GUIDE: {
+        gcu_gaze_guide_params *p = &cmd->params.gaze_guide;
+        p->lon = s32_of(get_u32(d));
+        p->lat = s32_of(get_u32(d + 4));
+        p->alt = s32_of(get_u32(d + 8));
+        return valid_gaze_guide(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_TRACK: {
+        gcu_track_params *p = &cmd->params.track;
+        if (d[0] != 0x01) {
+            return GCU_ERR_BAD_PARAMS;
+        }
+        p->action = d[1];
+        p->x0 = get_u16(d + 2);
+        p->y0 = get_u16(d + 4);
+        p->x1 = get_u16(d + 6);
+        p->y1 = get_u16(d + 8);
+        return valid_track(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_CLICK_TO_AIM: {
+        gcu_click_to_aim_params *p = &cmd->params.click_to_aim;
+        if (d[0] != 0x01) {
+            return GCU_ERR_BAD_PARAMS;
+        }
+        p->x = get_u16(d + 1);
+        p->y = get_u16(d + 3);
+        return valid_click_to_aim(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_SHUTTER: {
+        if (d[0] != 0x01) {
+            return GCU_ERR_BAD_PARAMS;
+        }
+        return GCU_OK;
+    }
+    case GCU_ORDER_RECORD: {
+        if (d[0] != 0x01) {
+            return GCU_ERR_BAD_PARAMS;
+        }
+        return GCU_OK;
+    }
+    case GCU_ORDER_ZOOM_IN: {
+        gcu_zoom_in_params *p = &cmd->params.zoom_in;
+        p->cameras = d[0];
+        return GCU_OK;
+    }
+    case GCU_ORDER_ZOOM_OUT: {
+        gcu_zoom_out_params *p = &cmd->params.zoom_out;
+        p->cameras = d[0];
+        return GCU_OK;
+    }
+    case GCU_ORDER_ZOOM_STOP: {
+        gcu_zoom_stop_params *p = &cmd->params.zoom_stop;
+        p->cameras = d[0];
+        return GCU_OK;
+    }
+    case GCU_ORDER_ZOOM_TO: {
+        gcu_zoom_to_params *p = &cmd->params.zoom_to;
+        p->cameras = d[0];
+        p->zoom = s16_of(get_u16(d + 1));
+        return valid_zoom_to(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_FOCUS: {
+        if (d[0] != 0x01) {
+            return GCU_ERR_BAD_PARAMS;
+        }
+        return GCU_OK;
+    }
+    case GCU_ORDER_PALETTE: {
+        gcu_palette_params *p = &cmd->params.palette;
+        if (d[0] != 0x02) {
+            return GCU_ERR_BAD_PARAMS;
+        }
+        p->palette = d[1];
+        return valid_palette(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_NIGHT_VISION: {
+        gcu_night_vision_params *p = &cmd->params.night_vision;
+        if (d[0] != 0x01) {
+            return GCU_ERR_BAD_PARAMS;
+        }
+        p->mode = d[1];
+        return valid_night_vision(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_AREA_TEMP: {
+        gcu_area_temp_params *p = &cmd->params.area_temp;
+        if (d[0] != 0x02) {
+            return GCU_ERR_BAD_PARAMS;
+        }
+        p->action = d[1];
+        p->x0 = get_u16(d + 2);
+        p->y0 = get_u16(d + 4);
+        p->x1 = get_u16(d + 6);
+        p->y1 = get_u16(d + 8);
+        return valid_area_temp(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_TEMP_ALERT: {
+        gcu_temp_alert_params *p = &cmd->params.temp_alert;
+        if (d[0] != 0x02) {
+            return GCU_ERR_BAD_PARAMS;
+        }
+        p->action = d[1];
+        p->high = s16_of(get_u16(d + 2));
+        p->low = s16_of(get_u16(d + 4));
+        return valid_temp_alert(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_ISOTHERM: {
+        gcu_isotherm_params *p = &cmd->params.isotherm;
+        if (d[0] != 0x02) {
+            return GCU_ERR_BAD_PARAMS;
+        }
+        p->mode = d[1];
+        p->high = s16_of(get_u16(d + 2));
+        p->low = s16_of(get_u16(d + 4));
+        return valid_isotherm(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_SPOT_TEMP: {
+        gcu_spot_temp_params *p = &cmd->params.spot_temp;
+        if (d[0] != 0x02) {
+            return GCU_ERR_BAD_PARAMS;
+        }
+        p->action = d[1];
+        p->x = get_u16(d + 2);
+        p->y = get_u16(d + 4);
+        return valid_spot_temp(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_OSD: {
+        gcu_osd_params *p = &cmd->params.osd;
+        p->display = d[0];
+        return valid_osd(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_PIP: {
+        gcu_pip_params *p = &cmd->params.pip;
+        p->mode = d[0];
+        return valid_pip(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_DETECTION: {
+        gcu_detection_params *p = &cmd->params.detection;
+        p->enable = d[0];
+        return valid_detection(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_DIGITAL_ZOOM: {
+        gcu_digital_zoom_params *p = &cmd->params.digital_zoom;
+        p->enable = d[0];
+        return valid_digital_zoom(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    case GCU_ORDER_LIGHTING: {
+        gcu_lighting_params *p = &cmd->params.lighting;
+        p->intensity = d[0];
+        return GCU_OK;
+    }
+    case GCU_ORDER_RANGING: {
+        gcu_ranging_params *p = &cmd->params.ranging;
+        p->mode = d[0];
+        return valid_ranging(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    }
+    default:
+        return GCU_OK; /* no parameters */
+    }
+}
+
+/* The parameter byte count of a command, or GCU_ERR_INVALID_VALUE. */
+static int command_size(const gcu_command *cmd)
+{
+    const command_row *row = find_command(cmd->order);
+    if (row == NULL) {
+        return cmd->params.raw.len > GCU_MAX_PAYLOAD ? GCU_ERR_INVALID_VALUE : (int)cmd->params.raw.len;
+    }
+    return (int)row->param_size;
+}
+
+/* The execution state byte count of a feedback, or GCU_ERR_INVALID_VALUE. */
+static int feedback_size(const gcu_feedback *fb)
+{
+    const command_row *row = find_command(fb->order);
+    if (row == NULL) {
+        if (fb->has_state || fb->raw.len > GCU_MAX_PAYLOAD) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        return (int)fb->raw.len;
+    }
+    if (fb->raw.len != 0u) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    if (!fb->has_state) {
+        return 0;
+    }
+    return (row->flags & HAS_STATE) != 0u ? 1 : GCU_ERR_INVALID_VALUE;
+}
+
+static void encode_feedback(const gcu_feedback *fb, uint8_t *d)
+{
+    if (fb->has_state) {
+        d[0] = fb->state;
+    } else {
+        memcpy(d, fb->raw.data, fb->raw.len);
+    }
+}
+
+static int decode_feedback(uint8_t order, const uint8_t *d, size_t n, gcu_feedback *fb)
+{
+    const command_row *row = find_command(order);
+    fb->order = order;
+    if (row == NULL) {
+        memcpy(fb->raw.data, d, n);
+        fb->raw.len = (uint8_t)n;
+        return GCU_OK;
+    }
+    if (n == 0u) {
+        return GCU_OK;
+    }
+    if (n != 1u || (row->flags & HAS_STATE) == 0u) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    fb->has_state = true;
+    fb->state = d[0];
+    return GCU_OK;
+}
+
+const char *gcu_command_name(uint8_t order)
+{
+    const command_row *row = find_command(order);
+    return row == NULL ? NULL : row->name;
+}
+
+const char *gcu_state_name(uint8_t order, uint8_t state)
+{
+    const command_row *row = find_command(order);
+    const state_row *named = find_state(order, state);
+    if (row == NULL) {
+        return NULL;
+    }
+    if (named != NULL) {
+        return named->name;
+    }
+    return (row->flags & FAILED_CAMERAS) != 0u ? "failed_cameras" : NULL;
+}
+
+uint8_t gcu_failed_cameras(uint8_t order, uint8_t state)
+{
+    const command_row *row = find_command(order);
+    if (row == NULL || (row->flags & FAILED_CAMERAS) == 0u || find_state(order, state) != NULL) {
+        return 0u;
+    }
+    return state;
+}
+
+/* ---- Packets ------------------------------------------------------------ */
+
+static bool version_ok(uint8_t version)
+{
+    return version == GCU_VERSION;
+}
+
+/* Header, length, version, order and CRC around a packet whose frames and payload are written. */
+static void finish(uint8_t *buf, uint8_t header0, uint8_t header1, size_t length, uint8_t version, uint8_t order)
+{
+    uint16_t crc;
+    buf[0] = header0;
+    buf[1] = header1;
+    put_u16(buf + GCU_LENGTH_OFFSET, (uint16_t)length);
+    buf[GCU_VERSION_OFFSET] = version;
+    buf[GCU_ORDER_OFFSET] = order;
+    crc = gcu_crc16(buf, length - 2u);
+    buf[length - 2u] = (uint8_t)(crc >> 8);
+    buf[length - 1u] = (uint8_t)(crc & 0xFFu);
+}
+
+int gcu_check_frame(const uint8_t *data, size_t len)
+{
+    size_t length;
+    uint16_t crc;
+    if (data == NULL && len > 0u) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    if (len >= 1u && data[0] != GCU_HOST_HEADER_0 && data[0] != GCU_GCU_HEADER_0) {
+        return GCU_ERR_BAD_HEADER;
+    }
+    if (len >= 2u && data[1] != (data[0] == GCU_HOST_HEADER_0 ? GCU_HOST_HEADER_1 : GCU_GCU_HEADER_1)) {
+        return GCU_ERR_BAD_HEADER;
+    }
+    if (len < 4u) {
+        return GCU_ERR_TRUNCATED;
+    }
+    length = get_u16(data + GCU_LENGTH_OFFSET);
+    if (length < GCU_MIN_LENGTH || length > GCU_MAX_LENGTH) {
+        return GCU_ERR_BAD_LENGTH;
+    }
+    if (len < length) {
+        return GCU_ERR_TRUNCATED;
+    }
+    if (len > length) {
+        return GCU_ERR_BAD_LENGTH;
+    }
+    crc = gcu_crc16(data, length - 2u);
+    if (data[length - 2u] != (uint8_t)(crc >> 8) || data[length - 1u] != (uint8_t)(crc & 0xFFu)) {
+        return GCU_ERR_BAD_CRC;
+    }
+    if (!version_ok(data[GCU_VERSION_OFFSET])) {
+        return GCU_ERR_UNSUPPORTED_VERSION;
+    }
+    return GCU_OK;
+}
+
+void gcu_host_packet_init(gcu_host_packet *pkt)
+{
+    if (pkt != NULL) {
+        memset(pkt, 0, sizeof *pkt);
+        pkt->version = GCU_VERSION;
+    }
+}
+
+int gcu_encode_host(const gcu_host_packet *pkt, uint8_t *buf, size_t size)
+{
+    int n;
+    size_t length;
+    int rc;
+    if (pkt == NULL || buf == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    n = command_size(&pkt->command);
+    if (n < 0) {
+        return n;
+    }
+    if (!version_ok(pkt->version)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    length = (size_t)GCU_MIN_LENGTH + (size_t)n;
+    if (size < length) {
+        return GCU_ERR_BUFFER_TOO_SMALL;
+    }
+    rc = encode_params(&pkt->command, buf + GCU_PAYLOAD_OFFSET);
+    if (rc != GCU_OK) {
+        return rc;
+    }
+    if (!pack_host_main(&pkt->main, buf)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    if (!pkt->has_sub) {
+        memset(buf + GCU_SUB_OFFSET, 0, GCU_SUB_SIZE);
+    } else if (!pack_host_sub(&pkt->sub, buf)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    finish(buf, GCU_HOST_HEADER_0, GCU_HOST_HEADER_1, length, pkt->version, pkt->command.order);
+    return (int)length;
+}
+
+/* The fields of a framed host packet (gcu_check_frame passed). */
+static int decode_host_body(const uint8_t *data, size_t len, gcu_host_packet *out)
+{
+    memset(out, 0, sizeof *out);
+    out->version = data[GCU_VERSION_OFFSET];
+    unpack_host_main(data, &out->main);
+    out->has_sub = any_nonzero(data + GCU_SUB_OFFSET, GCU_SUB_SIZE);
+    if (out->has_sub) {
+        unpack_host_sub(data, &out->sub);
+    }
+    return decode_params(data[GCU_ORDER_OFFSET], data + GCU_PAYLOAD_OFFSET, len - GCU_MIN_LENGTH, &out->command);
+}
+
+int gcu_decode_host(const uint8_t *data, size_t len, gcu_host_packet *out)
+{
+    int rc;
+    if (out == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    rc = gcu_check_frame(data, len);
+    if (rc != GCU_OK) {
+        return rc;
+    }
+    if (data[0] != GCU_HOST_HEADER_0) {
+        return GCU_ERR_BAD_HEADER;
+    }
+    return decode_host_body(data, len, out);
+}
+
+void gcu_gcu_packet_init(gcu_gcu_packet *pkt)
+{
+    if (pkt != NULL) {
+        memset(pkt, 0, sizeof *pkt);
+        pkt->version = GCU_VERSION;
+    }
+}
+
+int gcu_encode_gcu(const gcu_gcu_packet *pkt, uint8_t *buf, size_t size)
+{
+    int n;
+    size_t length;
+    if (pkt == NULL || buf == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    n = feedback_size(&pkt->feedback);
+    if (n < 0) {
+        return n;
+    }
+    if (!version_ok(pkt->version)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    length = (size_t)GCU_MIN_LENGTH + (size_t)n;
+    if (size < length) {
+        return GCU_ERR_BUFFER_TOO_SMALL;
+    }
+    encode_feedback(&pkt->feedback, buf + GCU_PAYLOAD_OFFSET);
+    if (!pack_gcu_main(&pkt->main, buf)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    if (!pkt->has_sub) {
+        memset(buf + GCU_SUB_OFFSET, 0, GCU_SUB_SIZE);
+    } else if (!pack_gcu_sub(&pkt->sub, buf)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    finish(buf, GCU_GCU_HEADER_0, GCU_GCU_HEADER_1, length, pkt->version, pkt->feedback.order);
+    return (int)length;
+}
+
+/* The fields of a framed gcu packet (gcu_check_frame passed). */
+static int decode_gcu_body(const uint8_t *data, size_t len, gcu_gcu_packet *out)
+{
+    memset(out, 0, sizeof *out);
+    out->version = data[GCU_VERSION_OFFSET];
+    unpack_gcu_main(data, &out->main);
+    out->has_sub = any_nonzero(data + GCU_SUB_OFFSET, GCU_SUB_SIZE);
+    if (out->has_sub) {
+        unpack_gcu_sub(data, &out->sub);
+    }
+    return decode_feedback(data[GCU_ORDER_OFFSET], data + GCU_PAYLOAD_OFFSET, len - GCU_MIN_LENGTH, &out->feedback);
+}
+
+int gcu_decode_gcu(const uint8_t *data, size_t len, gcu_gcu_packet *out)
+{
+    int rc;
+    if (out == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    rc = gcu_check_frame(data, len);
+    if (rc != GCU_OK) {
+        return rc;
+    }
+    if (data[0] != GCU_GCU_HEADER_0) {
+        return GCU_ERR_BAD_HEADER;
+    }
+    return decode_gcu_body(data, len, out);
+}
+
+int gcu_encode(const gcu_packet *pkt, uint8_t *buf, size_t size)
+{
+    if (pkt == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    switch (pkt->direction) {
+    case GCU_DIRECTION_HOST:
+        return gcu_encode_host(&pkt->u.host, buf, size);
+    case GCU_DIRECTION_GCU:
+        return gcu_encode_gcu(&pkt->u.gcu, buf, size);
+    default:
+        return GCU_ERR_INVALID_VALUE;
+    }
+}
+
+int gcu_decode(const uint8_t *data, size_t len, gcu_packet *out)
+{
+    int rc;
+    if (out == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    rc = gcu_check_frame(data, len);
+    if (rc != GCU_OK) {
+        return rc;
+    }
+    if (data[0] == GCU_HOST_HEADER_0) {
+        out->direction = GCU_DIRECTION_HOST;
+        return decode_host_body(data, len, &out->u.host);
+    }
+    out->direction = GCU_DIRECTION_GCU;
+    return decode_gcu_body(data, len, &out->u.gcu);
+}
+
+/* ---- GPS time ----------------------------------------------------------- */
+
+/* Day of year of each month's first day (1-based, non-leap), and month lengths. */
+static const uint16_t DAY_OF_YEAR[12] = {1, 32, 60, 91, 121, 152, 182, 213, 244, 274, 305, 335};
+static const uint8_t MONTH_DAYS[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+
+static bool is_leap(int32_t year)
+{
+    return year % 4 == 0 && (year % 100 != 0 || year % 400 == 0);
+}
+
+int gcu_epoch2time(const int32_t ep[6], int64_t *seconds)
+{
+    int32_t year, mon, day, hour, min, sec, last;
+    int64_t days;
+    if (ep == NULL || seconds == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    year = ep[0];
+    mon = ep[1];
+    day = ep[2];
+    hour = ep[3];
+    min = ep[4];
+    sec = ep[5];
+    if (year < GCU_GPS_MIN_YEAR || year > GCU_GPS_MAX_YEAR || mon < 1 || mon > 12) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    last = (int32_t)MONTH_DAYS[mon - 1] + ((mon == 2 && is_leap(year)) ? 1 : 0);
+    if (day < 1 || day > last || hour < 0 || hour > 23 || min < 0 || min > 59 || sec < 0 || sec > 59) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    /* every operand below is non-negative and small: no overflow, exact division */
+    days = (int64_t)(year - 1970) * 365 + (year - 1969) / 4 - (year - 1901) / 100 + (year - 1601) / 400
+        + (int64_t)DAY_OF_YEAR[mon - 1] + day - 2;
+    if (mon >= 3 && is_leap(year)) {
+        days += 1;
+    }
+    *seconds = days * 86400 + (int64_t)hour * 3600 + (int64_t)min * 60 + sec;
+    return GCU_OK;
+}
+
+int gcu_gpst2time(int32_t week, int32_t sec, int64_t *seconds)
+{
+    if (seconds == NULL || week < 0 || week > GCU_GPS_MAX_WEEK || sec < 0 || sec > GCU_GPS_SECONDS_PER_WEEK - 1) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    *seconds = (int64_t)GCU_GPS_EPOCH + (int64_t)GCU_GPS_SECONDS_PER_WEEK * week + sec;
+    return GCU_OK;
+}
+
+int gcu_time2gps(int64_t seconds, int16_t *week, uint32_t *msec)
+{
+    int64_t t, w;
+    if (week == NULL || msec == NULL || seconds < (int64_t)GCU_GPS_EPOCH) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    t = seconds - (int64_t)GCU_GPS_EPOCH; /* in [0, INT64_MAX - GCU_GPS_EPOCH]: no overflow */
+    w = t / GCU_GPS_SECONDS_PER_WEEK;
+    if (w > GCU_GPS_MAX_WEEK) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    *week = (int16_t)w;
+    *msec = (uint32_t)(t % GCU_GPS_SECONDS_PER_WEEK) * 1000u;
+    return GCU_OK;
+}
+
+/* ---- Pod models --------------------------------------------------------- */
+
+const char *gcu_model_name(uint8_t pod_code)
+{
+    switch (pod_code) {
+    case 0:
+        return "Z-6A";
+    case 2:
+        return "Z-6C";
+    case 25:
+        return "Z-8RB";
+    case 26:
+        return "Z-8RC";
+    case 31:
+        return "Z-9B_V3";
+    case 40:
+        return "D-80AI";
+    case 41:
+        return "D-90AI";
+    case 44:
+        return "D-80Pro";
+    case 45:
+        return "D-90Pro(TA)";
+    case 49:
+        return "Z-1Pro";
+    case 50:
+        return "Z-1Mini";
+    case 52:
+        return "Z-2Mini";
+    case 53:
+        return "D-125AI(T)";
+    case 55:
+        return "D-90DE";
+    case 57:
+        return "D-125AI(V)";
+    case 58:
+        return "Z-9B_V4(T)";
+    case 59:
+        return "Z-9B_V4(V)";
+    case 60:
+        return "D-90Pro(VA)";
+    case 61:
+        return "D-90Pro(T)";
+    case 62:
+        return "D-90Pro(V)";
+    default:
+        return NULL;
+    }
+}
+
+/* Appendix 8: the pod codes of the table's columns, and for each listed order
+ * the set of columns that support it (column i is bit i % 8 of byte i / 8). */
+static const uint8_t SUPPORT_MODELS[20] = {0, 2, 25, 26, 31, 40, 41, 44, 45, 49, 50, 52, 53, 55, 57, 58, 59, 60, 61, 62};
+
+typedef struct {
+    uint8_t order;
+    uint8_t models[3];
+} support_row;
+
+static const support_row SUPPORT[] = {
+    {0x17, {0x35, 0xFF, 0x03}}, /* track */
+    {0x06, {0x00, 0xDF, 0x0F}}, /* osd_coordinate */
+    {0x07, {0x00, 0xDF, 0x0F}}, /* image_reverse */
+    {0x08, {0x00, 0xDF, 0x0F}}, /* time_zone */
+    {0x25, {0xFF, 0xF1, 0x0F}}, /* zoom_to */
+    {0x26, {0xFF, 0xF9, 0x0F}}, /* focus */
+    {0x2A, {0x50, 0xD1, 0x0F}}, /* palette */
+    {0x2B, {0xFF, 0xF1, 0x0F}}, /* night_vision */
+    {0x30, {0x00, 0x91, 0x04}}, /* area_temp */
+    {0x31, {0x00, 0x91, 0x04}}, /* temp_alert */
+    {0x32, {0x00, 0x91, 0x04}}, /* isotherm */
+    {0x33, {0x00, 0x91, 0x04}}, /* spot_temp */
+    {0x73, {0x60, 0xFF, 0x0F}}, /* osd */
+    {0x74, {0x70, 0xF9, 0x0F}}, /* pip */
+    {0x75, {0x00, 0xDF, 0x03}}, /* detection */
+    {0x76, {0x00, 0xD1, 0x0F}}, /* digital_zoom */
+    {0x80, {0xB0, 0x80, 0x01}}, /* lighting */
+    {0x81, {0x5C, 0xF1, 0x0F}} /* ranging */
+};
+
+bool gcu_supports(uint8_t pod_code, uint8_t order)
+{
+    size_t i, col;
+    if (find_command(order) == NULL) {
+        return false;
+    }
+    for (i = 0; i < sizeof SUPPORT / sizeof SUPPORT[0]; i++) {
+        if (SUPPORT[i].order != order) {
+            continue;
+        }
+        for (col = 0; col < sizeof SUPPORT_MODELS; col++) {
+            if (SUPPORT_MODELS[col] == pod_code) {
+                return (((unsigned)SUPPORT[i].models[col / 8u] >> (col % 8u)) & 1u) != 0u;
+            }
+        }
+        return false;
+    }
+    return true;
+}
+
+/* ---- Status codes ------------------------------------------------------- */
+
+const char *gcu_error_kind(int code)
+{
+    switch (code) {
+    case GCU_OK:
+        return "ok";
+    case GCU_ERR_TRUNCATED:
+        return "truncated";
+    case GCU_ERR_BAD_HEADER:
+        return "bad_header";
+    case GCU_ERR_BAD_LENGTH:
+        return "bad_length";
+    case GCU_ERR_BAD_CRC:
+        return "bad_crc";
+    case GCU_ERR_UNSUPPORTED_VERSION:
+        return "unsupported_version";
+    case GCU_ERR_BAD_PARAMS:
+        return "bad_params";
+    case GCU_ERR_INVALID_VALUE:
+        return "invalid_value";
+    case GCU_ERR_BUFFER_TOO_SMALL:
+        return "buffer_too_small";
+    default:
+        return "unknown_error";
+    }
+}
+
+const char *gcu_strerror(int code)
+{
+    switch (code) {
+    case GCU_OK:
+        return "no error";
+    case GCU_ERR_TRUNCATED:
+        return "truncated: fewer bytes than the packet needs";
+    case GCU_ERR_BAD_HEADER:
+        return "bad header: not a packet of the expected direction";
+    case GCU_ERR_BAD_LENGTH:
+        return "bad length: the length field is outside [72, 257] or below the bytes given";
+    case GCU_ERR_BAD_CRC:
+        return "bad CRC: the packet's CRC does not match its bytes";
+    case GCU_ERR_UNSUPPORTED_VERSION:
+        return "unsupported protocol version";
+    case GCU_ERR_BAD_PARAMS:
+        return "bad parameters: the parameters or execution state do not fit the order";
+    case GCU_ERR_INVALID_VALUE:
+        return "invalid value: a field or argument is outside its range";
+    case GCU_ERR_BUFFER_TOO_SMALL:
+        return "buffer too small for the packet";
+    default:
+        return "unknown error code";
+    }
+}
