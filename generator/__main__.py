@@ -106,9 +106,10 @@ def main(argv: list[str] | None = None) -> int:
         if not files:
             print("no spec/gcu-v*.yaml found", file=sys.stderr)
             return 1
-        spec = load_or_exit(files[-1])
+        revisions = tuple(load_or_exit(f) for f in files)
+        spec = revisions[-1]
         for lang in args.lang or LANGUAGES:
-            for path in render(spec, lang, args.out):
+            for path in render(spec, lang, args.out, revisions):
                 shown = path.relative_to(args.out.parent) if path.is_relative_to(args.out.parent) else path
                 print(f"{'wrote' if path.exists() else 'removed'} {shown}")
         return 0

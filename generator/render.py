@@ -25,7 +25,7 @@ from typing import Any
 import jinja2
 import yaml
 
-from . import compat
+from . import compat, examples
 from . import model as m
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -129,25 +129,34 @@ def _wrap(text: str, width: int = 88, indent: str = "") -> str:
     return ("\n" + indent).join(lines)
 
 
-def render(spec: m.Spec, lang_name: str, out_root: Path) -> list[Path]:
-    """Render `lang_name` for `spec` into out_root/<lang>; return the files written or removed."""
+def render(spec: m.Spec, lang_name: str, out_root: Path, revisions: tuple[m.Spec, ...] = ()) -> list[Path]:
+    """Render `lang_name` for `spec` into out_root/<lang>; return the files written or removed.
+
+    `revisions` are all the spec revisions, oldest first (default: just `spec`). A template whose
+    path contains `{revision}` is rendered once per revision, with `spec` set to that revision.
+    Templates also see `revisions`, `examples` (the document's example packets by direction and
+    order) and `changelog(old, new)` (a list of compat.Change).
+    """
     lang = Language(lang_name)
     env = environment(lang)
+    revisions = revisions or (spec,)
+    env.globals.update(revisions=revisions, examples={d: examples.by_order(d) for d in ("host", "gcu")}, changelog=compat.diff)
     out_dir = out_root / lang_name
-    banner = lang.data["banner"].format(spec=spec.file, document=spec.meta["document_version"], protocol=spec.meta["protocol_version_name"])
     package = lang.data.get("package", "")
     produced: dict[Path, str] = {}
     for src in sorted(p for p in lang.dir.rglob("*") if p.is_file()):
         rel = src.relative_to(lang.dir)
         if str(rel) in ("language.yaml", "filters.py") or rel.suffix == ".jinja" or _is_cache(rel):
             continue  # language data, filters and macro libraries (*.jinja) are not outputs
-        target = out_dir / str(rel).replace("{package}", package)
-        if src.suffix == ".j2":
-            template = env.get_template(rel.as_posix())
-            text = template.render(spec=spec, banner=banner, package=package)
-            produced[target.with_suffix("")] = _format(lang, target.with_suffix(""), text)
-        else:
-            produced[target] = src.read_text(encoding="utf-8")
+        for rev in revisions if "{revision}" in str(rel) else (spec,):
+            target = out_dir / str(rel).replace("{package}", package).replace("{revision}", rev.meta["document_version"])
+            if src.suffix == ".j2":
+                meta = rev.meta
+                banner = lang.data["banner"].format(spec=rev.file, document=meta["document_version"], protocol=meta["protocol_version_name"])
+                text = env.get_template(rel.as_posix()).render(spec=rev, banner=banner, package=package)
+                produced[target.with_suffix("")] = _format(lang, target.with_suffix(""), text)
+            else:
+                produced[target] = src.read_text(encoding="utf-8")
     changed = []
     for path, text in produced.items():
         if not path.exists() or path.read_text(encoding="utf-8") != text:

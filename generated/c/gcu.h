@@ -971,9 +971,7 @@ typedef struct {
 
 typedef enum {
     GCU_DIRECTION_HOST = 0,
-
     GCU_DIRECTION_GCU = 1
-
 } gcu_direction;
 
 /* A packet of either direction. */
