@@ -151,8 +151,8 @@ def render(spec: m.Spec, lang_name: str, out_root: Path, revisions: tuple[m.Spec
         for rev in revisions if "{revision}" in str(rel) else (spec,):
             target = out_dir / str(rel).replace("{package}", package).replace("{revision}", rev.meta["document_version"])
             if src.suffix == ".j2":
-                meta = rev.meta
-                banner = lang.data["banner"].format(spec=rev.file, document=meta["document_version"], protocol=meta["protocol_version_name"])
+                doc, proto = rev.meta["document_version"], rev.meta["protocol_version_name"]
+                banner = lang.data["banner"].format(spec=rev.file, document=doc, protocol=proto)
                 text = env.get_template(rel.as_posix()).render(spec=rev, banner=banner, package=package)
                 produced[target.with_suffix("")] = _format(lang, target.with_suffix(""), text)
             else:
