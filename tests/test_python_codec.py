@@ -190,3 +190,11 @@ def test_failed_camera_mask() -> None:
     fb = xfgcu.Feedback(xfgcu.Order.ZOOM_TO, 0x03)
     assert fb.state_name == "failed_cameras"
     assert fb.failed_cameras == xfgcu.CameraMask.CAMERA_1 | xfgcu.CameraMask.CAMERA_2
+
+
+def test_strict_encode_checks_documented_frame_ranges() -> None:
+    pkt = HostPacket(HostMain(carrier_pitch=9500))
+    encode(pkt)  # the type holds it: by default it is encoded as given
+    with pytest.raises(InvalidValue, match=r"host_main\.carrier_pitch: 9500 is outside the documented range \[-9000, 9000\]"):
+        encode(pkt, strict=True)
+    assert pkt.main.range_violations() and not HostMain().range_violations()

@@ -177,6 +177,17 @@ class HostMain:
             self._diagnose()
             raise
 
+    def range_violations(self) -> list[str]:
+        """The fields whose values lie outside the ranges the document gives (not enforced by decode)."""
+        out = []
+        for name, kind, _arg, _scale, _unit, ranges in self.FIELDS:
+            if kind in ("int", "enum") and ranges:
+                value = getattr(self, name)
+                if not any(lo <= value <= hi for lo, hi in ranges):
+                    spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
+                    out.append(f"host_main.{name}: {value} is outside the documented range {spans}")
+        return out
+
     def _diagnose(self) -> None:
         """Name the field that made packing fail."""
         _check.integer(InvalidValue, "host_main.roll_control", self.roll_control, -32768, 32767)
@@ -367,6 +378,17 @@ class HostSub:
         except (struct.error, TypeError, OverflowError):
             self._diagnose()
             raise
+
+    def range_violations(self) -> list[str]:
+        """The fields whose values lie outside the ranges the document gives (not enforced by decode)."""
+        out = []
+        for name, kind, _arg, _scale, _unit, ranges in self.FIELDS:
+            if kind in ("int", "enum") and ranges:
+                value = getattr(self, name)
+                if not any(lo <= value <= hi for lo, hi in ranges):
+                    spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
+                    out.append(f"host_sub.{name}: {value} is outside the documented range {spans}")
+        return out
 
     def _diagnose(self) -> None:
         """Name the field that made packing fail."""
@@ -616,6 +638,17 @@ class GcuMain:
         except (struct.error, TypeError, OverflowError):
             self._diagnose()
             raise
+
+    def range_violations(self) -> list[str]:
+        """The fields whose values lie outside the ranges the document gives (not enforced by decode)."""
+        out = []
+        for name, kind, _arg, _scale, _unit, ranges in self.FIELDS:
+            if kind in ("int", "enum") and ranges:
+                value = getattr(self, name)
+                if not any(lo <= value <= hi for lo, hi in ranges):
+                    spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
+                    out.append(f"gcu_main.{name}: {value} is outside the documented range {spans}")
+        return out
 
     def _diagnose(self) -> None:
         """Name the field that made packing fail."""
@@ -1032,6 +1065,17 @@ class GcuSub:
         except (struct.error, TypeError, OverflowError):
             self._diagnose()
             raise
+
+    def range_violations(self) -> list[str]:
+        """The fields whose values lie outside the ranges the document gives (not enforced by decode)."""
+        out = []
+        for name, kind, _arg, _scale, _unit, ranges in self.FIELDS:
+            if kind in ("int", "enum") and ranges:
+                value = getattr(self, name)
+                if not any(lo <= value <= hi for lo, hi in ranges):
+                    spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
+                    out.append(f"gcu_sub.{name}: {value} is outside the documented range {spans}")
+        return out
 
     def _diagnose(self) -> None:
         """Name the field that made packing fail."""

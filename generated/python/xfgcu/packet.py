@@ -70,8 +70,19 @@ class GcuPacket:
 Packet: TypeAlias = HostPacket | GcuPacket
 
 
-def encode(packet: Packet) -> bytes:
-    """The bytes of `packet`; raises InvalidValue naming the first bad field."""
+def encode(packet: Packet, *, strict: bool = False) -> bytes:
+    """The bytes of `packet`; raises InvalidValue naming the first bad field.
+
+    Every value must fit its field's type, and command parameters their documented
+    ranges. With `strict=True`, frame fields must also lie in the ranges the document
+    gives them (pitch within [-9000, 9000], ...); by default those are not enforced,
+    so that every packet `decode` accepts encodes back to the same bytes.
+    """
+    if strict:
+        for frame in (packet.main, packet.sub):
+            problems = frame.range_violations() if frame is not None else []
+            if problems:
+                raise InvalidValue(problems[0])
     if isinstance(packet, HostPacket):
         header = HOST_HEADER
         payload = packet.command.pack_params()

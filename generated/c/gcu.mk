@@ -1,0 +1,17 @@
+# Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+#
+# A Makefile fragment for firmware builds that do not use CMake:
+#   include path/to/generated/c/gcu.mk
+#   CFLAGS += $(GCU_CFLAGS)
+#   SRCS   += $(GCU_SRCS)              # gcu.c: the codec
+#   # SRCS += $(GCU_REFLECT_SRCS)      # gcu_reflect.c: optional field tables
+# GCU_DIR is where this file is, unless you set it before including it.
+ifndef GCU_DIR
+GCU_DIR := $(patsubst %/,%,$(dir $(lastword $(MAKEFILE_LIST))))
+endif
+GCU_VERSION := 2.0.6
+GCU_SRCS := $(GCU_DIR)/gcu.c
+GCU_HDRS := $(GCU_DIR)/gcu.h
+GCU_REFLECT_SRCS := $(GCU_DIR)/gcu_reflect.c
+GCU_REFLECT_HDRS := $(GCU_DIR)/gcu_reflect.h
+GCU_CFLAGS := -I$(GCU_DIR)
