@@ -22,6 +22,11 @@ def spec_files() -> list[Path]:
     return sorted((ROOT / "spec").glob("gcu-v*.yaml"), key=lambda p: [int(x) for x in p.stem[5:].split(".")])
 
 
+def load_revisions() -> tuple[Spec, ...]:
+    """Every spec revision, oldest first."""
+    return tuple(load_or_exit(f) for f in spec_files())
+
+
 def revision_file(name: str) -> Path:
     """A revision number (2.0.6) or a path to a spec file."""
     path = Path(name)
@@ -106,7 +111,7 @@ def main(argv: list[str] | None = None) -> int:
         if not files:
             print("no spec/gcu-v*.yaml found", file=sys.stderr)
             return 1
-        revisions = tuple(load_or_exit(f) for f in files)
+        revisions = load_revisions()
         spec = revisions[-1]
         for lang in args.lang or LANGUAGES:
             for path in render(spec, lang, args.out, revisions):

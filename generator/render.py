@@ -61,6 +61,11 @@ class Language:
         return str(self.data["unit_suffix"].get(unit, self.data["unit_suffix"][""]))
 
 
+def protocol_name(spec: m.Spec) -> str:
+    """An identifier for the protocol version of `spec`: V0.2 -> v0_2."""
+    return str(spec.meta["protocol_version_name"]).lower().replace(".", "_")
+
+
 def hex_literal(value: int, width: int = 2) -> str:
     return f"0x{value:0{width}X}"
 
@@ -94,6 +99,7 @@ def environment(lang: Language) -> jinja2.Environment:
         suffix=lang.unit_suffix,
         scale_expr=scale_expr,
         wrap=_wrap,
+        protocol_name=protocol_name,
         zip_supported=lambda models, flags: [str(v.value) for v, ok in zip(models, flags, strict=True) if ok],
     )
     env.globals.update(lang=lang.data, limits=m.type_limits)
@@ -133,14 +139,23 @@ def render(spec: m.Spec, lang_name: str, out_root: Path, revisions: tuple[m.Spec
     """Render `lang_name` for `spec` into out_root/<lang>; return the files written or removed.
 
     `revisions` are all the spec revisions, oldest first (default: just `spec`). A template whose
-    path contains `{revision}` is rendered once per revision, with `spec` set to that revision.
+    path contains `{revision}` is rendered once per revision, with `spec` set to that revision;
+    one whose path contains `{protocol}` once per protocol version (its newest revision), as
+    `protocol_name(spec)` (v0_2). Templates also see `protocols`, those revisions by version.
     Templates also see `revisions`, `examples` (the document's example packets by direction and
     order) and `changelog(old, new)` (a list of compat.Change).
     """
     lang = Language(lang_name)
     env = environment(lang)
     revisions = revisions or (spec,)
-    env.globals.update(revisions=revisions, examples={d: examples.by_order(d) for d in ("host", "gcu")}, changelog=compat.diff)
+    newest_per_version = {r.version: r for r in revisions}  # revisions are oldest first
+    protocols = tuple(newest_per_version[v] for v in sorted(newest_per_version))
+    env.globals.update(
+        revisions=revisions,
+        protocols=protocols,
+        examples={d: examples.by_order(d) for d in ("host", "gcu")},
+        changelog=compat.diff,
+    )
     out_dir = out_root / lang_name
     package = lang.data.get("package", "")
     produced: dict[Path, str] = {}
@@ -148,8 +163,10 @@ def render(spec: m.Spec, lang_name: str, out_root: Path, revisions: tuple[m.Spec
         rel = src.relative_to(lang.dir)
         if str(rel) in ("language.yaml", "filters.py") or rel.suffix == ".jinja" or _is_cache(rel):
             continue  # language data, filters and macro libraries (*.jinja) are not outputs
-        for rev in revisions if "{revision}" in str(rel) else (spec,):
-            target = out_dir / str(rel).replace("{package}", package).replace("{revision}", rev.meta["document_version"])
+        per = revisions if "{revision}" in str(rel) else protocols if "{protocol}" in str(rel) else (spec,)
+        for rev in per:
+            name = str(rel).replace("{package}", package).replace("{revision}", rev.meta["document_version"])
+            target = out_dir / name.replace("{protocol}", protocol_name(rev))
             if src.suffix == ".j2":
                 doc, proto = rev.meta["document_version"], rev.meta["protocol_version_name"]
                 banner = lang.data["banner"].format(spec=rev.file, document=doc, protocol=proto)

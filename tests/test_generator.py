@@ -5,10 +5,11 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from generator.loader import load_spec
+from generator.__main__ import load_revisions
 from generator.render import ROOT, render
 
-SPEC = load_spec(ROOT / "spec" / "gcu-v2.0.6.yaml", display_name="spec/gcu-v2.0.6.yaml")
+REVISIONS = load_revisions()
+SPEC = REVISIONS[-1]
 
 
 def tree(path: Path) -> dict[str, str]:
@@ -19,8 +20,8 @@ def tree(path: Path) -> dict[str, str]:
 
 
 def test_output_is_deterministic_and_matches_the_committed_tree(tmp_path: Path) -> None:
-    first = render(SPEC, "python", tmp_path / "a")
-    render(SPEC, "python", tmp_path / "b")
+    first = render(SPEC, "python", tmp_path / "a", REVISIONS)
+    render(SPEC, "python", tmp_path / "b", REVISIONS)
     assert first, "the first run writes every file"
     a, b = tree(tmp_path / "a"), tree(tmp_path / "b")
     assert a == b
@@ -30,21 +31,22 @@ def test_output_is_deterministic_and_matches_the_committed_tree(tmp_path: Path) 
 
 
 def test_second_run_writes_nothing(tmp_path: Path) -> None:
-    render(SPEC, "python", tmp_path)
-    assert render(SPEC, "python", tmp_path) == []
+    render(SPEC, "python", tmp_path, REVISIONS)
+    assert render(SPEC, "python", tmp_path, REVISIONS) == []
 
 
 def test_stale_files_are_removed(tmp_path: Path) -> None:
-    render(SPEC, "python", tmp_path)
+    render(SPEC, "python", tmp_path, REVISIONS)
     stale = tmp_path / "python" / "xfgcu" / "old_module.py"
     stale.write_text("# left over\n")
-    assert stale in render(SPEC, "python", tmp_path)
+    assert stale in render(SPEC, "python", tmp_path, REVISIONS)
     assert not stale.exists()
 
 
 def test_no_timestamps_and_a_banner_naming_the_spec(tmp_path: Path) -> None:
-    render(SPEC, "python", tmp_path)
+    render(SPEC, "python", tmp_path, REVISIONS)
     for name, text in tree(tmp_path).items():
         assert not re.search(r"20\d\d-\d\d-\d\d[ T]\d\d:\d\d", text), name
         if name.endswith(".py") or name.endswith(".toml"):
-            assert "Generated from spec/gcu-v2.0.6.yaml" in text, name
+            expected = "spec/gcu-v2.0.2.yaml" if "/v0_1/" in name else "spec/gcu-v2.0.6.yaml"
+            assert f"Generated from {expected}" in text, name

@@ -47,7 +47,7 @@ def cases() -> list[tuple[str, bytes, str]]:
         out.append((f"{i}: CRC high flipped", g[:-2] + bytes([g[-2] ^ 0x80]) + g[-1:], "bad_crc"))
         out.append((f"{i}: CRC low flipped", g[:-1] + bytes([g[-1] ^ 0x01]), "bad_crc"))
         out.append((f"{i}: body bit flipped", g[:20] + bytes([g[20] ^ 0x10]) + g[21:], "bad_crc"))
-        for version in (0x00, 0x01, 0x03, 0xFF):
+        for version in (0x00, 0x03, 0x7F, 0xFF):  # 0x01 is protocol V0.1: see test_versions.py
             mutated = bytearray(g)
             mutated[4] = version
             out.append((f"{i}: version {version}", recrc(mutated), "unsupported_version"))

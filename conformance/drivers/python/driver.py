@@ -31,7 +31,7 @@ def answer(req: Any) -> dict[str, Any]:
             return stream(_hex(req["data"]), req.get("chunks"))
         if op == "fingerprint":
             commands = {cls.NAME: cls.FINGERPRINT for cls in xfgcu.COMMANDS.values()}
-            return {"ok": True, "revision": xfgcu.packet.FINGERPRINT, "commands": commands}
+            return {"ok": True, "revision": xfgcu.FINGERPRINT, "commands": commands}
         if op == "supports":
             pod, order = req["pod"], req["order"]
             if not all(isinstance(v, int) and not isinstance(v, bool) and 0 <= v <= 255 for v in (pod, order)):

@@ -1,6 +1,9 @@
-"""GCU Private Protocol codec: protocol V0.2, document V2.0.6.
+"""GCU Private Protocol codec: protocols V0.1, V0.2; newest document V2.0.6.
 
 Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+
+The top-level names are the newest protocol version (V0.2); decode() reads any
+version and returns that version's packet classes (xfgcu.<version>.HostPacket).
 
     >>> from xfgcu import HostPacket, HostMain, ZoomTo, encode, decode
     >>> pkt = HostPacket(HostMain(sub_request=1), command=ZoomTo(cameras=0x01, zoom=5000))
@@ -10,7 +13,28 @@ Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generato
     ZoomTo(cameras=1, zoom=5000)
 """
 
-from .commands import (
+from . import v0_1, v0_2
+from ._enum import CameraMask, OpenEnum
+from .codec import BY_VERSION, Packet, decode, decode_gcu, decode_host, encode, from_dict, to_dict
+from .crc import crc16, crc16_table
+from .errors import (
+    BadCrc,
+    BadHeader,
+    BadLength,
+    BadParams,
+    DecodeError,
+    EncodeError,
+    GcuError,
+    InvalidValue,
+    MissingField,
+    Truncated,
+    UnknownField,
+    UnsupportedVersion,
+)
+from .framing import VERSIONS
+from .gpstime import epoch2time, gpst2time, time2gps
+from .stream import StreamParser
+from .v0_2.commands import (
     COMMANDS,
     STATES,
     AngleControl,
@@ -53,16 +77,12 @@ from .commands import (
     ZoomStop,
     ZoomTo,
 )
-from .crc import crc16, crc16_table
-from .dicts import from_dict, to_dict
-from .enums import (
+from .v0_2.enums import (
     MODEL_NAMES,
-    CameraMask,
     ImageReverseMode,
     IsothermMode,
     NightVisionMode,
     OnOff,
-    OpenEnum,
     OsdCoordSource,
     PodCode,
     PodMode,
@@ -71,29 +91,14 @@ from .enums import (
     TrackAction,
     model_name,
 )
-from .errors import (
-    BadCrc,
-    BadHeader,
-    BadLength,
-    BadParams,
-    DecodeError,
-    EncodeError,
-    GcuError,
-    InvalidValue,
-    MissingField,
-    Truncated,
-    UnknownField,
-    UnsupportedVersion,
-)
-from .frames import GcuMain, GcuSub, HostMain, HostSub
-from .gpstime import epoch2time, gpst2time, time2gps
-from .packet import GcuPacket, HostPacket, Packet, decode, decode_gcu, decode_host, encode
-from .stream import StreamParser
-from .support import supports
+from .v0_2.frames import GcuMain, GcuSub, HostMain, HostSub
+from .v0_2.packet import FINGERPRINT, VERSION, GcuPacket, HostPacket
+from .v0_2.support import supports
 
 __all__ = [
     "AngleControl",
     "AreaTemp",
+    "BY_VERSION",
     "BadCrc",
     "BadHeader",
     "BadLength",
@@ -108,6 +113,7 @@ __all__ = [
     "DigitalZoom",
     "EncodeError",
     "EulerControl",
+    "FINGERPRINT",
     "Feedback",
     "Focus",
     "Fpv",
@@ -162,6 +168,8 @@ __all__ = [
     "UnknownCommand",
     "UnknownField",
     "UnsupportedVersion",
+    "VERSION",
+    "VERSIONS",
     "ZoomIn",
     "ZoomOut",
     "ZoomStop",
@@ -179,4 +187,6 @@ __all__ = [
     "supports",
     "time2gps",
     "to_dict",
+    "v0_1",
+    "v0_2",
 ]

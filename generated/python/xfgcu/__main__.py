@@ -10,26 +10,26 @@ import json
 import sys
 from typing import Any
 
-from .commands import UnknownCommand
-from .dicts import to_dict
-from .enums import OpenEnum, model_name
+from . import BY_VERSION
+from ._enum import OpenEnum
+from .codec import HostPackets, Packet, decode, to_dict
 from .errors import DecodeError
-from .packet import HostPacket, Packet, decode
 
 
 def describe(packet: Packet) -> str:
     """A multi-line, human-readable rendering: raw values, units and enum names."""
     lines = [f"{packet.DIRECTION} packet, protocol version {packet.version}"]
+    version = packet.version
     for title, frame in (("main", packet.main), ("sub", packet.sub)):
         if frame is None:
             lines.append(f"{title}: (none: all zero)")
             continue
         lines.append(f"{title}:")
         for name, kind, _arg, scale, unit, _ranges in frame.FIELDS:
-            lines.append(f"  {name:<24} {_value(frame, name, kind, scale, unit)}")
-    if isinstance(packet, HostPacket):
+            lines.append(f"  {name:<24} {_value(frame, name, kind, scale, unit, version)}")
+    if isinstance(packet, HostPackets):
         cmd = packet.command
-        if isinstance(cmd, UnknownCommand):
+        if cmd.NAME is None:
             lines.append(
                 f"order 0x{cmd.order:02X} (undefined), parameters {cmd.payload.hex(' ') or '-'}"
             )
@@ -56,7 +56,7 @@ def _param(value: Any) -> str:
     return f"{int(value)} ({value.name.lower()})" if isinstance(value, OpenEnum) else str(value)
 
 
-def _value(frame: Any, name: str, kind: str, scale: float | None, unit: str) -> str:
+def _value(frame: Any, name: str, kind: str, scale: float | None, unit: str, version: int) -> str:
     value = getattr(frame, name)
     if kind == "bytes":
         return str(value.hex(" "))
@@ -70,7 +70,7 @@ def _value(frame: Any, name: str, kind: str, scale: float | None, unit: str) -> 
         ]
         return f"0x{raw:0{2 * value.BYTES}X} [{', '.join(on + reserved) or 'all clear'}]"
     if kind == "enum":
-        label = model_name(value) if name == "pod_code" else value.name.lower()
+        label = BY_VERSION[version].model_name(value) if name == "pod_code" else value.name.lower()
         return f"{int(value)} (0x{int(value):02X} {label or 'unknown'})"
     if scale is not None:
         return f"{value} ({value * scale:.{_digits(scale)}f}{' ' + unit if unit else ''})"

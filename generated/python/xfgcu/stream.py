@@ -22,84 +22,142 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from .crc import crc16
-from .packet import GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH
+from .framing import GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH, ORDER_OFFSET
 
-_ORDER = 69
-# The longest packet the spec allows for each defined order, per direction.
-_MAX_HOST = {
-    0x00: 72,  # null
-    0x01: 72,  # calibration
-    0x03: 72,  # neutral
-    0x06: 73,  # osd_coordinate
-    0x07: 73,  # image_reverse
-    0x08: 73,  # time_zone
-    0x10: 72,  # angle_control
-    0x11: 72,  # head_lock
-    0x12: 72,  # head_follow
-    0x13: 72,  # orthoview
-    0x14: 72,  # euler_control
-    0x15: 84,  # gaze_guide
-    0x16: 72,  # gaze_lock
-    0x17: 82,  # track
-    0x1A: 77,  # click_to_aim
-    0x1C: 72,  # fpv
-    0x20: 73,  # shutter
-    0x21: 73,  # record
-    0x22: 73,  # zoom_in
-    0x23: 73,  # zoom_out
-    0x24: 73,  # zoom_stop
-    0x25: 75,  # zoom_to
-    0x26: 73,  # focus
-    0x2A: 74,  # palette
-    0x2B: 74,  # night_vision
-    0x30: 82,  # area_temp
-    0x31: 78,  # temp_alert
-    0x32: 78,  # isotherm
-    0x33: 78,  # spot_temp
-    0x73: 73,  # osd
-    0x74: 73,  # pip
-    0x75: 73,  # detection
-    0x76: 73,  # digital_zoom
-    0x80: 73,  # lighting
-    0x81: 73,  # ranging
+_ORDER = ORDER_OFFSET
+# The longest packet the spec allows for each defined order: (version byte, is host) -> {order: length}.
+# Orders a version does not define may carry up to MAX_LENGTH bytes.
+_LIMITS: dict[tuple[int, bool], dict[int, int]] = {
+    (1, True): {
+        0x00: 72,
+        0x01: 72,
+        0x03: 72,
+        0x10: 72,
+        0x11: 72,
+        0x12: 72,
+        0x13: 72,
+        0x14: 72,
+        0x15: 84,
+        0x16: 72,
+        0x17: 82,
+        0x1A: 77,
+        0x20: 73,
+        0x21: 73,
+        0x22: 73,
+        0x23: 73,
+        0x24: 73,
+        0x25: 75,
+        0x26: 73,
+        0x2A: 74,
+        0x2B: 74,
+        0x73: 73,
+        0x74: 73,
+        0x80: 73,
+        0x81: 73,
+    },
+    (1, False): {
+        0x00: 72,
+        0x01: 73,
+        0x03: 73,
+        0x10: 73,
+        0x11: 73,
+        0x12: 73,
+        0x13: 73,
+        0x14: 73,
+        0x15: 73,
+        0x16: 73,
+        0x17: 73,
+        0x1A: 73,
+        0x20: 73,
+        0x21: 73,
+        0x22: 73,
+        0x23: 73,
+        0x24: 73,
+        0x25: 73,
+        0x26: 73,
+        0x2A: 73,
+        0x2B: 73,
+        0x73: 73,
+        0x74: 73,
+        0x80: 73,
+        0x81: 73,
+    },
+    (2, True): {
+        0x00: 72,
+        0x01: 72,
+        0x03: 72,
+        0x06: 73,
+        0x07: 73,
+        0x08: 73,
+        0x10: 72,
+        0x11: 72,
+        0x12: 72,
+        0x13: 72,
+        0x14: 72,
+        0x15: 84,
+        0x16: 72,
+        0x17: 82,
+        0x1A: 77,
+        0x1C: 72,
+        0x20: 73,
+        0x21: 73,
+        0x22: 73,
+        0x23: 73,
+        0x24: 73,
+        0x25: 75,
+        0x26: 73,
+        0x2A: 74,
+        0x2B: 74,
+        0x30: 82,
+        0x31: 78,
+        0x32: 78,
+        0x33: 78,
+        0x73: 73,
+        0x74: 73,
+        0x75: 73,
+        0x76: 73,
+        0x80: 73,
+        0x81: 73,
+    },
+    (2, False): {
+        0x00: 72,
+        0x01: 73,
+        0x03: 73,
+        0x06: 73,
+        0x07: 73,
+        0x08: 73,
+        0x10: 73,
+        0x11: 73,
+        0x12: 73,
+        0x13: 73,
+        0x14: 73,
+        0x15: 73,
+        0x16: 73,
+        0x17: 73,
+        0x1A: 73,
+        0x1C: 73,
+        0x20: 73,
+        0x21: 73,
+        0x22: 73,
+        0x23: 73,
+        0x24: 73,
+        0x25: 73,
+        0x26: 73,
+        0x2A: 73,
+        0x2B: 73,
+        0x30: 73,
+        0x31: 73,
+        0x32: 73,
+        0x33: 73,
+        0x73: 73,
+        0x74: 73,
+        0x75: 73,
+        0x76: 73,
+        0x80: 73,
+        0x81: 73,
+    },
 }
-_MAX_GCU = {
-    0x00: 72,  # null
-    0x01: 73,  # calibration
-    0x03: 73,  # neutral
-    0x06: 73,  # osd_coordinate
-    0x07: 73,  # image_reverse
-    0x08: 73,  # time_zone
-    0x10: 73,  # angle_control
-    0x11: 73,  # head_lock
-    0x12: 73,  # head_follow
-    0x13: 73,  # orthoview
-    0x14: 73,  # euler_control
-    0x15: 73,  # gaze_guide
-    0x16: 73,  # gaze_lock
-    0x17: 73,  # track
-    0x1A: 73,  # click_to_aim
-    0x1C: 73,  # fpv
-    0x20: 73,  # shutter
-    0x21: 73,  # record
-    0x22: 73,  # zoom_in
-    0x23: 73,  # zoom_out
-    0x24: 73,  # zoom_stop
-    0x25: 73,  # zoom_to
-    0x26: 73,  # focus
-    0x2A: 73,  # palette
-    0x2B: 73,  # night_vision
-    0x30: 73,  # area_temp
-    0x31: 73,  # temp_alert
-    0x32: 73,  # isotherm
-    0x33: 73,  # spot_temp
-    0x73: 73,  # osd
-    0x74: 73,  # pip
-    0x75: 73,  # detection
-    0x76: 73,  # digital_zoom
-    0x80: 73,  # lighting
-    0x81: 73,  # ranging
-}
+_NO_LIMITS: dict[int, int] = {}
 
 
 class StreamParser:
@@ -175,7 +233,7 @@ class StreamParser:
                 continue
             if len(buf) <= _ORDER:
                 return
-            limit = (_MAX_HOST if buf[0] == HOST_HEADER[0] else _MAX_GCU).get(
+            limit = _LIMITS.get((buf[4], buf[0] == HOST_HEADER[0]), _NO_LIMITS).get(
                 buf[_ORDER], MAX_LENGTH
             )
             if length > limit:

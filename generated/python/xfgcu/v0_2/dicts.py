@@ -1,6 +1,6 @@
-"""Packets as plain dictionaries (the conformance PACKET shape, JSON-ready).
+"""Protocol V0.2 packets as plain dictionaries (the conformance PACKET shape, JSON-ready).
 
-{{ banner }}
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
 
 The shape follows the spec mechanically, the same in every language:
   {"direction": "host"|"gcu", "version": INT,
@@ -16,21 +16,23 @@ from __future__ import annotations
 
 from typing import Any
 
-from . import _check
+from .. import _check
+from ..errors import InvalidValue, MissingField, UnknownField
 from .commands import COMMANDS, Feedback, UnknownCommand
-from .errors import InvalidValue, MissingField, UnknownField
-from .frames import {{ spec.frames | map(attribute='name') | map('camel') | join(', ') }}
+from .frames import GcuMain, GcuSub, HostMain, HostSub
 from .packet import GcuPacket, HostPacket, Packet
 
 _LIMITS = {
-{% for t in ['u8', 's8', 'u16', 's16', 'u32', 's32'] %}
-    "{{ t }}": {{ limits(t) }},
-{% endfor %}
+    "u8": (0, 255),
+    "s8": (-128, 127),
+    "u16": (0, 65535),
+    "s16": (-32768, 32767),
+    "u32": (0, 4294967295),
+    "s32": (-2147483648, 2147483647),
 }
 _FRAMES: dict[str, Any] = {
-{% for d in spec.directions %}
-    "{{ d.name }}": ({{ d.main.name | camel }}, {{ d.sub.name | camel }}),
-{% endfor %}
+    "host": (HostMain, HostSub),
+    "gcu": (GcuMain, GcuSub),
 }
 
 
@@ -92,10 +94,14 @@ def from_dict(obj: Any) -> Packet:
     name = _take(d, "command", "packet")
     cls = COMMANDS.get(order)
     if name != (cls.NAME if cls else None):
-        raise InvalidValue(f"command: {name!r} does not match order 0x{order:02X} ({cls.NAME if cls else 'undefined'})")
+        raise InvalidValue(
+            f"command: {name!r} does not match order 0x{order:02X} ({cls.NAME if cls else 'undefined'})"
+        )
     raw = d.get("raw")
     if cls is not None and raw is not None:
-        raise UnknownField(f"raw: only an undefined order carries raw bytes (order 0x{order:02X} is {cls.NAME})")
+        raise UnknownField(
+            f"raw: only an undefined order carries raw bytes (order 0x{order:02X} is {cls.NAME})"
+        )
     if cls is None and raw is None:
         raise MissingField(f"raw: order 0x{order:02X} is undefined, its bytes must be given as raw")
     payload = None if raw is None else _hex(raw, "raw")

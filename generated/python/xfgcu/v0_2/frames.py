@@ -1,4 +1,4 @@
-"""The four 32-byte frames: main and sub, from the host and from the GCU.
+"""The four 32-byte frames of protocol V0.2: main and sub, from the host and from the GCU.
 
 Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
 
@@ -15,9 +15,9 @@ import struct
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
-from . import _check
+from .. import _check
+from ..errors import InvalidValue
 from .enums import PodCode, PodMode, SubRequest
-from .errors import InvalidValue
 
 Buffer = bytes | bytearray | memoryview
 

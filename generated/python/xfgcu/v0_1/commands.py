@@ -1,6 +1,6 @@
-"""Commands (host order byte 69 and parameters) and feedback (GCU order and execution state).
+"""Protocol V0.1 commands (host order byte 69 and parameters) and feedback (GCU order and execution state).
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
 
 One dataclass per command holds its typed parameters; constant parameter
 bytes are written and checked by the codec and have no attribute. Parameter
@@ -14,27 +14,15 @@ import struct
 from dataclasses import dataclass
 from typing import ClassVar, TypeAlias
 
-from . import _check
-from .enums import (
-    CameraMask,
-    ImageReverseMode,
-    IsothermMode,
-    NightVisionMode,
-    OnOff,
-    OpenEnum,
-    OsdCoordSource,
-    RangingMode,
-    TrackAction,
-)
-from .errors import BadParams, GcuError, InvalidValue
+from .. import _check
+from .._enum import CameraMask, OpenEnum
+from ..errors import BadParams, GcuError, InvalidValue
+from .enums import NightVisionMode, OnOff, RangingMode, TrackAction
 
 MAX_PAYLOAD = 185
 _VALUES_ON_OFF = frozenset(OnOff.__members__.values())
 _VALUES_TRACK_ACTION = frozenset(TrackAction.__members__.values())
-_VALUES_OSD_COORD_SOURCE = frozenset(OsdCoordSource.__members__.values())
-_VALUES_IMAGE_REVERSE_MODE = frozenset(ImageReverseMode.__members__.values())
 _VALUES_NIGHT_VISION_MODE = frozenset(NightVisionMode.__members__.values())
-_VALUES_ISOTHERM_MODE = frozenset(IsothermMode.__members__.values())
 _VALUES_RANGING_MODE = frozenset(RangingMode.__members__.values())
 
 
@@ -44,10 +32,7 @@ class Order:
     NULL = 0x00
     CALIBRATION = 0x01
     NEUTRAL = 0x03
-    OSD_COORDINATE = 0x06
-    IMAGE_REVERSE = 0x07
-    TIME_ZONE = 0x08
-    ANGLE_CONTROL = 0x10
+    FPV = 0x10
     HEAD_LOCK = 0x11
     HEAD_FOLLOW = 0x12
     ORTHOVIEW = 0x13
@@ -56,7 +41,6 @@ class Order:
     GAZE_LOCK = 0x16
     TRACK = 0x17
     CLICK_TO_AIM = 0x1A
-    FPV = 0x1C
     SHUTTER = 0x20
     RECORD = 0x21
     ZOOM_IN = 0x22
@@ -66,14 +50,8 @@ class Order:
     FOCUS = 0x26
     PALETTE = 0x2A
     NIGHT_VISION = 0x2B
-    AREA_TEMP = 0x30
-    TEMP_ALERT = 0x31
-    ISOTHERM = 0x32
-    SPOT_TEMP = 0x33
     OSD = 0x73
     PIP = 0x74
-    DETECTION = 0x75
-    DIGITAL_ZOOM = 0x76
     LIGHTING = 0x80
     RANGING = 0x81
 
@@ -178,8 +156,8 @@ class Neutral:
 
 
 @dataclass(slots=True)
-class AngleControl:
-    """Angle control (order 0x10).
+class Fpv:
+    """FPV (order 0x10).
 
     Roll and pitch are desired Euler angles, yaw the desired relative angle.
 
@@ -187,9 +165,9 @@ class AngleControl:
     """
 
     ORDER: ClassVar[int] = 0x10
-    NAME: ClassVar[str] = "angle_control"
+    NAME: ClassVar[str] = "fpv"
     PARAM_SIZE: ClassVar[int] = 0
-    FINGERPRINT: ClassVar[int] = 0x5AB70B82
+    FINGERPRINT: ClassVar[int] = 0xF87279F6
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
 
@@ -205,9 +183,9 @@ class AngleControl:
         return b""
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> AngleControl:
+    def unpack_params(cls, payload: bytes) -> Fpv:
         if len(payload) != 0:
-            raise BadParams(f"angle_control: {len(payload)} parameter bytes, expected 0")
+            raise BadParams(f"fpv: {len(payload)} parameter bytes, expected 0")
         return cls()
 
 
@@ -553,153 +531,6 @@ class ClickToAim:
 
 
 @dataclass(slots=True)
-class Fpv:
-    """FPV (order 0x1C).
-
-    The control values are desired relative angles between pod and carrier; the pod
-    follows the carrier while they are invalid.
-
-    Control values: roll relative angle, pitch relative angle, yaw relative angle.
-    """
-
-    ORDER: ClassVar[int] = 0x1C
-    NAME: ClassVar[str] = "fpv"
-    PARAM_SIZE: ClassVar[int] = 0
-    FINGERPRINT: ClassVar[int] = 0x5CD077B4
-    # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
-
-    @property
-    def order(self) -> int:
-        return self.ORDER
-
-    def validate(self, err: type[GcuError] = InvalidValue) -> None:
-        """Raise `err` naming the first parameter that is out of range."""
-        return
-
-    def pack_params(self) -> bytes:
-        return b""
-
-    @classmethod
-    def unpack_params(cls, payload: bytes) -> Fpv:
-        if len(payload) != 0:
-            raise BadParams(f"fpv: {len(payload)} parameter bytes, expected 0")
-        return cls()
-
-
-@dataclass(slots=True)
-class OsdCoordinate:
-    """OSD coordinate (order 0x06)."""
-
-    ORDER: ClassVar[int] = 0x06
-    NAME: ClassVar[str] = "osd_coordinate"
-    PARAM_SIZE: ClassVar[int] = 1
-    FINGERPRINT: ClassVar[int] = 0x9D84AFD0
-    # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("coord", OsdCoordSource),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
-    coord: OsdCoordSource
-    """u8. """
-
-    @property
-    def order(self) -> int:
-        return self.ORDER
-
-    def validate(self, err: type[GcuError] = InvalidValue) -> None:
-        """Raise `err` naming the first parameter that is out of range."""
-        _check.integer(err, "osd_coordinate.coord", self.coord, 0, 255)
-        _check.member(err, "osd_coordinate.coord", self.coord, _VALUES_OSD_COORD_SOURCE)
-
-    def pack_params(self) -> bytes:
-        self.validate()
-        return self.STRUCT.pack(self.coord)
-
-    @classmethod
-    def unpack_params(cls, payload: bytes) -> OsdCoordinate:
-        if len(payload) != 1:
-            raise BadParams(f"osd_coordinate: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
-        cmd = cls(OsdCoordSource(v[0]))
-        cmd.validate(BadParams)
-        return cmd
-
-
-@dataclass(slots=True)
-class ImageReverse:
-    """Image auto reverse (order 0x07)."""
-
-    ORDER: ClassVar[int] = 0x07
-    NAME: ClassVar[str] = "image_reverse"
-    PARAM_SIZE: ClassVar[int] = 1
-    FINGERPRINT: ClassVar[int] = 0x0A2000C9
-    # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
-        ("reverse", ImageReverseMode),
-    )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
-    reverse: ImageReverseMode
-    """u8. """
-
-    @property
-    def order(self) -> int:
-        return self.ORDER
-
-    def validate(self, err: type[GcuError] = InvalidValue) -> None:
-        """Raise `err` naming the first parameter that is out of range."""
-        _check.integer(err, "image_reverse.reverse", self.reverse, 0, 255)
-        _check.member(err, "image_reverse.reverse", self.reverse, _VALUES_IMAGE_REVERSE_MODE)
-
-    def pack_params(self) -> bytes:
-        self.validate()
-        return self.STRUCT.pack(self.reverse)
-
-    @classmethod
-    def unpack_params(cls, payload: bytes) -> ImageReverse:
-        if len(payload) != 1:
-            raise BadParams(f"image_reverse: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
-        cmd = cls(ImageReverseMode(v[0]))
-        cmd.validate(BadParams)
-        return cmd
-
-
-@dataclass(slots=True)
-class TimeZone:
-    """Time zone (order 0x08)."""
-
-    ORDER: ClassVar[int] = 0x08
-    NAME: ClassVar[str] = "time_zone"
-    PARAM_SIZE: ClassVar[int] = 1
-    FINGERPRINT: ClassVar[int] = 0xBDED6B0A
-    # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("zone", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<b")
-    zone: int
-    """s8. Hours from UTC (TT: S8)"""
-
-    @property
-    def order(self) -> int:
-        return self.ORDER
-
-    def validate(self, err: type[GcuError] = InvalidValue) -> None:
-        """Raise `err` naming the first parameter that is out of range."""
-        _check.integer(err, "time_zone.zone", self.zone, -128, 127)
-
-    def pack_params(self) -> bytes:
-        self.validate()
-        return self.STRUCT.pack(self.zone)
-
-    @classmethod
-    def unpack_params(cls, payload: bytes) -> TimeZone:
-        if len(payload) != 1:
-            raise BadParams(f"time_zone: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0])
-        cmd.validate(BadParams)
-        return cmd
-
-
-@dataclass(slots=True)
 class Shutter:
     """Shutter (order 0x20).
 
@@ -983,12 +814,12 @@ class Palette:
     ORDER: ClassVar[int] = 0x2A
     NAME: ClassVar[str] = "palette"
     PARAM_SIZE: ClassVar[int] = 2
-    FINGERPRINT: ClassVar[int] = 0x765A2D33
+    FINGERPRINT: ClassVar[int] = 0xCAF7D145
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("palette", None),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<BB")
     palette: int
-    """u8, [0, 10]. TT: desired palette mode; 0x00 - next palette option"""
+    """u8, [0, 100]. TT: desired palette mode; 0x00 - next palette option"""
 
     @property
     def order(self) -> int:
@@ -997,7 +828,7 @@ class Palette:
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
         _check.integer(err, "palette.palette", self.palette, 0, 255)
-        _check.ranges(err, "palette.palette", self.palette, ((0, 10),))
+        _check.ranges(err, "palette.palette", self.palette, ((0, 100),))
 
     def pack_params(self) -> bytes:
         self.validate()
@@ -1055,232 +886,6 @@ class NightVision:
 
 
 @dataclass(slots=True)
-class AreaTemp:
-    """Area temperature measurement (order 0x30).
-
-    Measurement area corners in screen coordinates (origin top-left, X rightwards, Y
-    downwards, [0,0]..[10000,10000]).
-    """
-
-    ORDER: ClassVar[int] = 0x30
-    NAME: ClassVar[str] = "area_temp"
-    PARAM_SIZE: ClassVar[int] = 10
-    FINGERPRINT: ClassVar[int] = 0xB9515C22
-    # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
-        ("action", OnOff),
-        ("x0", None),
-        ("y0", None),
-        ("x1", None),
-        ("y1", None),
-    )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBHHHH")
-    action: OnOff
-    """u8. TT: area temperature measurement off/on"""
-    x0: int
-    """u16, [0, 10000]. Top-left corner, horizontal"""
-    y0: int
-    """u16, [0, 10000]. Top-left corner, vertical"""
-    x1: int
-    """u16, [0, 10000]. Lower-right corner, horizontal"""
-    y1: int
-    """u16, [0, 10000]. Lower-right corner, vertical"""
-
-    @property
-    def order(self) -> int:
-        return self.ORDER
-
-    def validate(self, err: type[GcuError] = InvalidValue) -> None:
-        """Raise `err` naming the first parameter that is out of range."""
-        _check.integer(err, "area_temp.action", self.action, 0, 255)
-        _check.member(err, "area_temp.action", self.action, _VALUES_ON_OFF)
-
-        _check.integer(err, "area_temp.x0", self.x0, 0, 65535)
-        _check.ranges(err, "area_temp.x0", self.x0, ((0, 10000),))
-        _check.integer(err, "area_temp.y0", self.y0, 0, 65535)
-        _check.ranges(err, "area_temp.y0", self.y0, ((0, 10000),))
-        _check.integer(err, "area_temp.x1", self.x1, 0, 65535)
-        _check.ranges(err, "area_temp.x1", self.x1, ((0, 10000),))
-        _check.integer(err, "area_temp.y1", self.y1, 0, 65535)
-        _check.ranges(err, "area_temp.y1", self.y1, ((0, 10000),))
-
-    def pack_params(self) -> bytes:
-        self.validate()
-        return self.STRUCT.pack(0x02, self.action, self.x0, self.y0, self.x1, self.y1)
-
-    @classmethod
-    def unpack_params(cls, payload: bytes) -> AreaTemp:
-        if len(payload) != 10:
-            raise BadParams(f"area_temp: {len(payload)} parameter bytes, expected 10")
-        v = cls.STRUCT.unpack(payload)
-        if v[0] != 0x02:
-            raise BadParams(f"area_temp: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
-        cmd = cls(OnOff(v[1]), v[2], v[3], v[4], v[5])
-        cmd.validate(BadParams)
-        return cmd
-
-
-@dataclass(slots=True)
-class TempAlert:
-    """Temperature alert (order 0x31).
-
-    See erratum E-TEMP-ALERT-TT-TEXT.
-    """
-
-    ORDER: ClassVar[int] = 0x31
-    NAME: ClassVar[str] = "temp_alert"
-    PARAM_SIZE: ClassVar[int] = 6
-    FINGERPRINT: ClassVar[int] = 0x4A47C3E1
-    # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
-        ("action", OnOff),
-        ("high", None),
-        ("low", None),
-    )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBhh")
-    action: OnOff
-    """u8. TT: temperature alert off/on"""
-    high: int
-    """s16, resolution 0.1 degC. High alert temperature"""
-    low: int
-    """s16, resolution 0.1 degC. Low alert temperature"""
-
-    @property
-    def order(self) -> int:
-        return self.ORDER
-
-    def validate(self, err: type[GcuError] = InvalidValue) -> None:
-        """Raise `err` naming the first parameter that is out of range."""
-        _check.integer(err, "temp_alert.action", self.action, 0, 255)
-        _check.member(err, "temp_alert.action", self.action, _VALUES_ON_OFF)
-
-        _check.integer(err, "temp_alert.high", self.high, -32768, 32767)
-
-        _check.integer(err, "temp_alert.low", self.low, -32768, 32767)
-
-    def pack_params(self) -> bytes:
-        self.validate()
-        return self.STRUCT.pack(0x02, self.action, self.high, self.low)
-
-    @classmethod
-    def unpack_params(cls, payload: bytes) -> TempAlert:
-        if len(payload) != 6:
-            raise BadParams(f"temp_alert: {len(payload)} parameter bytes, expected 6")
-        v = cls.STRUCT.unpack(payload)
-        if v[0] != 0x02:
-            raise BadParams(f"temp_alert: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
-        cmd = cls(OnOff(v[1]), v[2], v[3])
-        cmd.validate(BadParams)
-        return cmd
-
-
-@dataclass(slots=True)
-class Isotherm:
-    """Isotherm (order 0x32).
-
-    See erratum E-ISOTHERM-ORDER.
-    """
-
-    ORDER: ClassVar[int] = 0x32
-    NAME: ClassVar[str] = "isotherm"
-    PARAM_SIZE: ClassVar[int] = 6
-    FINGERPRINT: ClassVar[int] = 0x6036B880
-    # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
-        ("mode", IsothermMode),
-        ("high", None),
-        ("low", None),
-    )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBhh")
-    mode: IsothermMode
-    """u8. TT"""
-    high: int
-    """s16, resolution 0.1 degC. High temperature threshold"""
-    low: int
-    """s16, resolution 0.1 degC. Low temperature threshold"""
-
-    @property
-    def order(self) -> int:
-        return self.ORDER
-
-    def validate(self, err: type[GcuError] = InvalidValue) -> None:
-        """Raise `err` naming the first parameter that is out of range."""
-        _check.integer(err, "isotherm.mode", self.mode, 0, 255)
-        _check.member(err, "isotherm.mode", self.mode, _VALUES_ISOTHERM_MODE)
-
-        _check.integer(err, "isotherm.high", self.high, -32768, 32767)
-
-        _check.integer(err, "isotherm.low", self.low, -32768, 32767)
-
-    def pack_params(self) -> bytes:
-        self.validate()
-        return self.STRUCT.pack(0x02, self.mode, self.high, self.low)
-
-    @classmethod
-    def unpack_params(cls, payload: bytes) -> Isotherm:
-        if len(payload) != 6:
-            raise BadParams(f"isotherm: {len(payload)} parameter bytes, expected 6")
-        v = cls.STRUCT.unpack(payload)
-        if v[0] != 0x02:
-            raise BadParams(f"isotherm: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
-        cmd = cls(IsothermMode(v[1]), v[2], v[3])
-        cmd.validate(BadParams)
-        return cmd
-
-
-@dataclass(slots=True)
-class SpotTemp:
-    """Spot temperature measurement (order 0x33)."""
-
-    ORDER: ClassVar[int] = 0x33
-    NAME: ClassVar[str] = "spot_temp"
-    PARAM_SIZE: ClassVar[int] = 6
-    FINGERPRINT: ClassVar[int] = 0x81298818
-    # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
-        ("action", OnOff),
-        ("x", None),
-        ("y", None),
-    )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBHH")
-    action: OnOff
-    """u8. TT: spot temperature measurement off/on"""
-    x: int
-    """u16, [0, 10000]. Measurement point, horizontal screen coordinate"""
-    y: int
-    """u16, [0, 10000]. Measurement point, vertical screen coordinate"""
-
-    @property
-    def order(self) -> int:
-        return self.ORDER
-
-    def validate(self, err: type[GcuError] = InvalidValue) -> None:
-        """Raise `err` naming the first parameter that is out of range."""
-        _check.integer(err, "spot_temp.action", self.action, 0, 255)
-        _check.member(err, "spot_temp.action", self.action, _VALUES_ON_OFF)
-
-        _check.integer(err, "spot_temp.x", self.x, 0, 65535)
-        _check.ranges(err, "spot_temp.x", self.x, ((0, 10000),))
-        _check.integer(err, "spot_temp.y", self.y, 0, 65535)
-        _check.ranges(err, "spot_temp.y", self.y, ((0, 10000),))
-
-    def pack_params(self) -> bytes:
-        self.validate()
-        return self.STRUCT.pack(0x02, self.action, self.x, self.y)
-
-    @classmethod
-    def unpack_params(cls, payload: bytes) -> SpotTemp:
-        if len(payload) != 6:
-            raise BadParams(f"spot_temp: {len(payload)} parameter bytes, expected 6")
-        v = cls.STRUCT.unpack(payload)
-        if v[0] != 0x02:
-            raise BadParams(f"spot_temp: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
-        cmd = cls(OnOff(v[1]), v[2], v[3])
-        cmd.validate(BadParams)
-        return cmd
-
-
-@dataclass(slots=True)
 class Osd:
     """OSD (order 0x73).
 
@@ -1327,12 +932,12 @@ class Pip:
     ORDER: ClassVar[int] = 0x74
     NAME: ClassVar[str] = "pip"
     PARAM_SIZE: ClassVar[int] = 1
-    FINGERPRINT: ClassVar[int] = 0xEE9220F6
+    FINGERPRINT: ClassVar[int] = 0x8B82A0D0
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("mode", None),)
     STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
     mode: int
-    """u8, [0, 4]. TT: desired pic-in-pic mode; 0x00 - next pic-in-pic option"""
+    """u8, [0, 0]. TT: 0x00 - next pic-in-pic option (the only value before V2.0.5)"""
 
     @property
     def order(self) -> int:
@@ -1341,7 +946,7 @@ class Pip:
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
         _check.integer(err, "pip.mode", self.mode, 0, 255)
-        _check.ranges(err, "pip.mode", self.mode, ((0, 4),))
+        _check.ranges(err, "pip.mode", self.mode, ((0, 0),))
 
     def pack_params(self) -> bytes:
         self.validate()
@@ -1353,80 +958,6 @@ class Pip:
             raise BadParams(f"pip: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
         cmd = cls(v[0])
-        cmd.validate(BadParams)
-        return cmd
-
-
-@dataclass(slots=True)
-class Detection:
-    """Target detection (order 0x75)."""
-
-    ORDER: ClassVar[int] = 0x75
-    NAME: ClassVar[str] = "detection"
-    PARAM_SIZE: ClassVar[int] = 1
-    FINGERPRINT: ClassVar[int] = 0x17C901CB
-    # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("enable", OnOff),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
-    enable: OnOff
-    """u8. """
-
-    @property
-    def order(self) -> int:
-        return self.ORDER
-
-    def validate(self, err: type[GcuError] = InvalidValue) -> None:
-        """Raise `err` naming the first parameter that is out of range."""
-        _check.integer(err, "detection.enable", self.enable, 0, 255)
-        _check.member(err, "detection.enable", self.enable, _VALUES_ON_OFF)
-
-    def pack_params(self) -> bytes:
-        self.validate()
-        return self.STRUCT.pack(self.enable)
-
-    @classmethod
-    def unpack_params(cls, payload: bytes) -> Detection:
-        if len(payload) != 1:
-            raise BadParams(f"detection: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
-        cmd = cls(OnOff(v[0]))
-        cmd.validate(BadParams)
-        return cmd
-
-
-@dataclass(slots=True)
-class DigitalZoom:
-    """Zoom camera digital zoom (order 0x76)."""
-
-    ORDER: ClassVar[int] = 0x76
-    NAME: ClassVar[str] = "digital_zoom"
-    PARAM_SIZE: ClassVar[int] = 1
-    FINGERPRINT: ClassVar[int] = 0xD1BE3FBA
-    # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("enable", OnOff),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
-    enable: OnOff
-    """u8. """
-
-    @property
-    def order(self) -> int:
-        return self.ORDER
-
-    def validate(self, err: type[GcuError] = InvalidValue) -> None:
-        """Raise `err` naming the first parameter that is out of range."""
-        _check.integer(err, "digital_zoom.enable", self.enable, 0, 255)
-        _check.member(err, "digital_zoom.enable", self.enable, _VALUES_ON_OFF)
-
-    def pack_params(self) -> bytes:
-        self.validate()
-        return self.STRUCT.pack(self.enable)
-
-    @classmethod
-    def unpack_params(cls, payload: bytes) -> DigitalZoom:
-        if len(payload) != 1:
-            raise BadParams(f"digital_zoom: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
-        cmd = cls(OnOff(v[0]))
         cmd.validate(BadParams)
         return cmd
 
@@ -1533,7 +1064,7 @@ Command: TypeAlias = (
     Null
     | Calibration
     | Neutral
-    | AngleControl
+    | Fpv
     | HeadLock
     | HeadFollow
     | Orthoview
@@ -1542,10 +1073,6 @@ Command: TypeAlias = (
     | GazeLock
     | Track
     | ClickToAim
-    | Fpv
-    | OsdCoordinate
-    | ImageReverse
-    | TimeZone
     | Shutter
     | Record
     | ZoomIn
@@ -1555,14 +1082,8 @@ Command: TypeAlias = (
     | Focus
     | Palette
     | NightVision
-    | AreaTemp
-    | TempAlert
-    | Isotherm
-    | SpotTemp
     | Osd
     | Pip
-    | Detection
-    | DigitalZoom
     | Lighting
     | Ranging
     | UnknownCommand
@@ -1574,7 +1095,7 @@ COMMANDS: dict[
         Null
         | Calibration
         | Neutral
-        | AngleControl
+        | Fpv
         | HeadLock
         | HeadFollow
         | Orthoview
@@ -1583,10 +1104,6 @@ COMMANDS: dict[
         | GazeLock
         | Track
         | ClickToAim
-        | Fpv
-        | OsdCoordinate
-        | ImageReverse
-        | TimeZone
         | Shutter
         | Record
         | ZoomIn
@@ -1596,14 +1113,8 @@ COMMANDS: dict[
         | Focus
         | Palette
         | NightVision
-        | AreaTemp
-        | TempAlert
-        | Isotherm
-        | SpotTemp
         | Osd
         | Pip
-        | Detection
-        | DigitalZoom
         | Lighting
         | Ranging
     ],
@@ -1611,10 +1122,7 @@ COMMANDS: dict[
     0x00: Null,
     0x01: Calibration,
     0x03: Neutral,
-    0x06: OsdCoordinate,
-    0x07: ImageReverse,
-    0x08: TimeZone,
-    0x10: AngleControl,
+    0x10: Fpv,
     0x11: HeadLock,
     0x12: HeadFollow,
     0x13: Orthoview,
@@ -1623,7 +1131,6 @@ COMMANDS: dict[
     0x16: GazeLock,
     0x17: Track,
     0x1A: ClickToAim,
-    0x1C: Fpv,
     0x20: Shutter,
     0x21: Record,
     0x22: ZoomIn,
@@ -1633,14 +1140,8 @@ COMMANDS: dict[
     0x26: Focus,
     0x2A: Palette,
     0x2B: NightVision,
-    0x30: AreaTemp,
-    0x31: TempAlert,
-    0x32: Isotherm,
-    0x33: SpotTemp,
     0x73: Osd,
     0x74: Pip,
-    0x75: Detection,
-    0x76: DigitalZoom,
     0x80: Lighting,
     0x81: Ranging,
 }
@@ -1650,9 +1151,6 @@ STATES: dict[int, tuple[dict[int, str], bool, bool]] = {
     0x00: ({}, False, False),
     0x01: ({0x00: "success", 0x01: "fail", 0x02: "operating"}, False, True),
     0x03: ({0x00: "success", 0x01: "fail"}, False, True),
-    0x06: ({0x00: "success", 0x01: "fail"}, False, True),
-    0x07: ({0x00: "success", 0x01: "fail"}, False, True),
-    0x08: ({0x00: "success", 0x01: "fail"}, False, True),
     0x10: ({0x00: "success", 0x01: "fail"}, False, True),
     0x11: ({0x00: "success", 0x01: "fail"}, False, True),
     0x12: ({0x00: "success", 0x01: "fail"}, False, True),
@@ -1662,7 +1160,6 @@ STATES: dict[int, tuple[dict[int, str], bool, bool]] = {
     0x16: ({0x00: "success", 0x01: "fail"}, False, True),
     0x17: ({0x00: "success", 0x01: "fail"}, False, True),
     0x1A: ({0x00: "success", 0x01: "fail"}, False, True),
-    0x1C: ({0x00: "success", 0x01: "fail"}, False, True),
     0x20: ({0x00: "success"}, True, True),
     0x21: ({0x00: "success"}, True, True),
     0x22: ({0x00: "success"}, True, True),
@@ -1672,14 +1169,8 @@ STATES: dict[int, tuple[dict[int, str], bool, bool]] = {
     0x26: ({0x00: "success", 0x01: "fail"}, False, True),
     0x2A: ({0x00: "success", 0x02: "fail"}, False, True),
     0x2B: ({0x00: "success", 0x01: "fail"}, False, True),
-    0x30: ({0x00: "success", 0x02: "fail"}, False, True),
-    0x31: ({0x00: "success", 0x02: "fail"}, False, True),
-    0x32: ({0x00: "success", 0x02: "fail"}, False, True),
-    0x33: ({0x00: "success", 0x02: "fail"}, False, True),
     0x73: ({0x00: "success", 0x01: "fail"}, False, True),
     0x74: ({0x00: "success", 0x01: "fail"}, False, True),
-    0x75: ({0x00: "success", 0x01: "fail"}, False, True),
-    0x76: ({0x00: "success", 0x01: "fail"}, False, True),
     0x80: ({0x00: "success", 0x01: "fail"}, False, True),
     0x81: ({0x00: "success", 0x01: "fail"}, False, True),
 }

@@ -1,59 +1,26 @@
-"""Enumerations of the GCU Private Protocol.
+"""Enumerations of the GCU Private Protocol, protocol V0.1.
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
 
-Enums are open: a value the spec does not name decodes to a pseudo-member
-named UNKNOWN_<value> (`.known` is False), so nothing on the wire is lost.
+Every enum is open (see xfgcu._enum): unknown values are kept.
 """
 
 from __future__ import annotations
 
-from enum import IntEnum, IntFlag
-
-
-class OpenEnum(IntEnum):
-    """An IntEnum that keeps values the spec does not name."""
-
-    @classmethod
-    def _bounds(cls) -> tuple[int, int]:
-        return (0, 255)
-
-    @classmethod
-    def _missing_(cls, value: object) -> OpenEnum | None:
-        lo, hi = cls._bounds()
-        if isinstance(value, int) and not isinstance(value, bool) and lo <= value <= hi:
-            member = int.__new__(cls, value)
-            member._name_ = f"UNKNOWN_{value}"
-            member._value_ = value
-            return member
-        return None
-
-    @property
-    def known(self) -> bool:
-        """True when the spec names this value."""
-        return self._name_ in type(self).__members__
-
-
-class OpenU8Enum(OpenEnum):
-    """An open enum stored as u8."""
-
-    @classmethod
-    def _bounds(cls) -> tuple[int, int]:
-        return (0, 255)
+from .._enum import OpenU8Enum
 
 
 class PodMode(OpenU8Enum):
     """Pod operating mode (GCU byte 5). The modes are entered with the order of the same
     code."""
 
-    ANGLE_CONTROL = 0x10  # Angle control (named FPV in V2.0.2, angle control 1 in V2.0.5)
+    FPV = 0x10  # FPV (renamed angle control 1 in V2.0.5, angle control in V2.0.6)
     HEAD_LOCK = 0x11  # Head lock
     HEAD_FOLLOW = 0x12  # Head follow
     ORTHOVIEW = 0x13  # Orthoview
     EULER_CONTROL = 0x14  # Euler angle control
     GAZE = 0x16  # Gaze
     TRACK = 0x17  # Track
-    FPV = 0x1C  # FPV (named angle control 2 in V2.0.5)
 
 
 class SubRequest(OpenU8Enum):
@@ -104,20 +71,6 @@ class TrackAction(OpenU8Enum):
     START = 0x01  # Start tracking
 
 
-class OsdCoordSource(OpenU8Enum):
-    """Osd coord source"""
-
-    CARRIER = 0x00  # OSD displays the carrier's coordinate
-    TARGET = 0x01  # OSD displays the target's coordinate
-
-
-class ImageReverseMode(OpenU8Enum):
-    """Image reverse mode"""
-
-    AUTO_ON = 0x00  # Image auto reverse on
-    AUTO_OFF = 0x01  # Image auto reverse off
-
-
 class NightVisionMode(OpenU8Enum):
     """Night vision mode"""
 
@@ -126,32 +79,11 @@ class NightVisionMode(OpenU8Enum):
     AUTO = 0x02
 
 
-class IsothermMode(OpenU8Enum):
-    """Isotherm mode"""
-
-    OFF = 0x00  # Isotherm off
-    INTERVAL = 0x01  # Interval mode
-
-
 class RangingMode(OpenU8Enum):
     """Ranging mode"""
 
     OFF = 0x00  # Ranging off
     ON = 0x02  # Ranging on (0x02, not 0x01: table and example agree)
-
-
-class CameraMask(IntFlag):
-    """A camera bitmask (KK in parameters, NN in failed execution states): bit n set
-    tags camera n+1."""
-
-    CAMERA_1 = 0x01  # Camera 1: the visible-light zoom camera by default
-    CAMERA_2 = 0x02  # Camera 2: the thermal camera by default
-    CAMERA_3 = 0x04
-    CAMERA_4 = 0x08
-    CAMERA_5 = 0x10
-    CAMERA_6 = 0x20
-    CAMERA_7 = 0x40
-    CAMERA_8 = 0x80
 
 
 MODEL_NAMES: dict[int, str] = {

@@ -1,17 +1,10 @@
-"""Packets: framing, CRC, encode and decode.
+"""Protocol V0.2 packets (document V2.0.6): encode and decode.
 
 Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
 
-Layout (both directions): header (2 bytes), length S (u16, the whole packet),
-protocol version (1), main frame (32), sub frame (32), order (1), parameters or
-execution state (S - 72 bytes), CRC-16 high byte, low byte. The CRC covers
-bytes 0 .. S-3.
-
-Decoding checks, in this order: the header bytes present (bad_header), at least
-4 bytes (truncated), 72 <= S <= 257 (bad_length), at least S bytes
-(truncated), exactly S bytes (bad_length), the CRC (bad_crc), the version
-(unsupported_version), then the parameters or execution state of the order
-(bad_params). Every packet decode accepts, encode turns back into the same bytes.
+Framing (header, length, CRC, version byte) is shared by every protocol version
+and lives in xfgcu.framing. Every packet `decode` accepts, `encode` turns back
+into the same bytes.
 """
 
 from __future__ import annotations
@@ -19,29 +12,32 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import ClassVar, TypeAlias
 
-from . import _check
+from .. import _check
+from ..crc import crc16
+from ..errors import BadHeader, InvalidValue, UnsupportedVersion
+from ..framing import (
+    GCU_HEADER,
+    HOST_HEADER,
+    MIN_LENGTH,
+    ORDER_OFFSET,
+    PAYLOAD_OFFSET,
+    Buffer,
+    check_frame,
+)
 from .commands import Command, Feedback, Null, command_from_params
-from .crc import crc16
-from .errors import BadCrc, BadHeader, BadLength, InvalidValue, Truncated, UnsupportedVersion
-from .frames import Buffer, GcuMain, GcuSub, HostMain, HostSub
+from .frames import GcuMain, GcuSub, HostMain, HostSub
 
 VERSION = 2
-"""The protocol version byte this codec writes (V0.2)."""
+"""The protocol version byte of these packets (V0.2)."""
 FINGERPRINT = 0xA2C9799E
 """The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py)."""
-VERSIONS = frozenset({2})
-"""The protocol version bytes this codec reads."""
-MIN_LENGTH = 72
-MAX_LENGTH = 257
-HOST_HEADER = bytes((0xA8, 0xE5))
-GCU_HEADER = bytes((0x8A, 0x5E))
 _SUB = slice(37, 69)
 _NO_SUB = bytes(32)
 
 
 @dataclass(slots=True)
 class HostPacket:
-    """A packet from the host computer to the GCU.
+    """A protocol V0.2 packet from the host computer to the GCU.
 
     `sub` is None when bytes 37-68 are all zero (no sub-frame data).
     """
@@ -55,7 +51,7 @@ class HostPacket:
 
 @dataclass(slots=True)
 class GcuPacket:
-    """A packet from the GCU to the host computer.
+    """A protocol V0.2 packet from the GCU to the host computer.
 
     `sub` is None when bytes 37-68 are all zero (no or illegal sub frame requested).
     """
@@ -78,11 +74,6 @@ def encode(packet: Packet, *, strict: bool = False) -> bytes:
     gives them (pitch within [-9000, 9000], ...); by default those are not enforced,
     so that every packet `decode` accepts encodes back to the same bytes.
     """
-    if strict:
-        for frame in (packet.main, packet.sub):
-            problems = frame.range_violations() if frame is not None else []
-            if problems:
-                raise InvalidValue(problems[0])
     if isinstance(packet, HostPacket):
         header = HOST_HEADER
         payload = packet.command.pack_params()
@@ -92,12 +83,19 @@ def encode(packet: Packet, *, strict: bool = False) -> bytes:
         payload = packet.feedback.payload()
         order = packet.feedback.order
     else:
-        raise InvalidValue(f"expected HostPacket or GcuPacket, got {type(packet).__name__}")
-    _check.integer(InvalidValue, "version", packet.version, 0, 255)
-    if packet.version not in VERSIONS:
         raise InvalidValue(
-            f"version: {packet.version} is not a version this codec writes ({sorted(VERSIONS)})"
+            f"expected a protocol V0.2 HostPacket or GcuPacket, got {type(packet).__module__}.{type(packet).__name__}"
         )
+    _check.integer(InvalidValue, "version", packet.version, 0, 255)
+    if packet.version != VERSION:
+        raise InvalidValue(
+            f"version: {packet.version}, but this is a protocol V0.2 (version {VERSION}) packet"
+        )
+    if strict:
+        for frame in (packet.main, packet.sub):
+            problems = frame.range_violations() if frame is not None else []
+            if problems:
+                raise InvalidValue(problems[0])
     length = MIN_LENGTH + len(payload)
     buf = bytearray(length)
     buf[0:2] = header
@@ -107,53 +105,21 @@ def encode(packet: Packet, *, strict: bool = False) -> bytes:
     packet.main.pack_into(buf)
     if packet.sub is not None:
         packet.sub.pack_into(buf)
-    buf[69] = order
-    buf[70 : 70 + len(payload)] = payload
+    buf[ORDER_OFFSET] = order
+    buf[PAYLOAD_OFFSET : PAYLOAD_OFFSET + len(payload)] = payload
     crc = crc16(memoryview(buf)[: length - 2])
     buf[length - 2] = crc >> 8
     buf[length - 1] = crc & 0xFF
     return bytes(buf)
 
 
-def check_frame(data: Buffer) -> int:
-    """Check header, length and CRC of one packet; return its direction's header byte 0."""
-    if not isinstance(data, (bytes, bytearray, memoryview)):
-        raise TypeError(f"expected bytes, bytearray or memoryview, got {type(data).__name__}")
-    n = len(data)
-    if n >= 1 and data[0] not in (HOST_HEADER[0], GCU_HEADER[0]):
-        raise BadHeader(
-            f"byte 0 is 0x{data[0]:02X}: not a packet header (0x{HOST_HEADER[0]:02X} or 0x{GCU_HEADER[0]:02X})"
-        )
-    if n >= 2 and data[1] != (HOST_HEADER if data[0] == HOST_HEADER[0] else GCU_HEADER)[1]:
-        raise BadHeader(f"bytes 0-1 are {bytes(data[:2]).hex(' ')}: not a packet header")
-    if n < 4:
-        raise Truncated(f"{n} bytes: the header and length need 4")
-    length = data[2] | data[3] << 8
-    if not MIN_LENGTH <= length <= MAX_LENGTH:
-        raise BadLength(f"length field {length} is outside [{MIN_LENGTH}, {MAX_LENGTH}]")
-    if n < length:
-        raise Truncated(f"{n} bytes: the length field says {length}")
-    if n > length:
-        raise BadLength(f"{n} bytes: the length field says {length}")
-    want = crc16(data[: length - 2])
-    got = data[length - 2] << 8 | data[length - 1]
-    if want != got:
-        raise BadCrc(f"CRC is 0x{got:04X}, the packet's bytes give 0x{want:04X}")
-    if data[4] not in VERSIONS:
-        raise UnsupportedVersion(
-            f"protocol version byte 0x{data[4]:02X} is not supported ({sorted(VERSIONS)})"
-        )
-    return data[0]
-
-
-def decode(data: Buffer) -> Packet:
-    """Decode exactly one packet, of either direction."""
-    first = check_frame(data)
+def decode_body(data: Buffer) -> Packet:
+    """Decode a packet whose framing check_frame has accepted with this version byte."""
     length = len(data)
-    payload = bytes(data[70 : length - 2])
-    order = data[69]
+    payload = bytes(data[PAYLOAD_OFFSET : length - 2])
+    order = data[ORDER_OFFSET]
     has_sub = data[_SUB] != _NO_SUB
-    if first == HOST_HEADER[0]:
+    if data[0] == HOST_HEADER[0]:
         return HostPacket(
             HostMain.unpack_from(data),
             HostSub.unpack_from(data) if has_sub else None,
@@ -166,6 +132,13 @@ def decode(data: Buffer) -> Packet:
         Feedback.from_payload(order, payload),
         data[4],
     )
+
+
+def decode(data: Buffer) -> Packet:
+    """Decode exactly one protocol V0.2 packet, of either direction."""
+    if check_frame(data) != VERSION:
+        raise UnsupportedVersion(f"protocol version byte 0x{data[4]:02X}, expected {VERSION}")
+    return decode_body(data)
 
 
 def decode_host(data: Buffer) -> HostPacket:

@@ -1,0 +1,84 @@
+"""Encode and decode packets of every protocol version this package implements.
+
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+
+decode() reads the version byte and decodes with that version's layout
+(1 = V0.1 (document V2.0.2), 2 = V0.2 (document V2.0.6)); encode(), to_dict()
+and from_dict() follow the packet's own version. Packets built with the
+top-level classes (xfgcu.HostPacket, ...) are of the newest version,
+V0.2; build older ones from their subpackage (xfgcu.v0_1.HostPacket).
+"""
+
+from __future__ import annotations
+
+from types import ModuleType
+from typing import Any, TypeAlias
+
+from . import v0_1, v0_2
+from .errors import BadHeader, InvalidValue, MissingField
+from .framing import Buffer, check_frame
+
+BY_VERSION: dict[int, ModuleType] = {1: v0_1, 2: v0_2}
+"""The subpackage of each protocol version byte."""
+
+Packet: TypeAlias = v0_1.HostPacket | v0_1.GcuPacket | v0_2.HostPacket | v0_2.GcuPacket
+HostPackets = (
+    v0_1.HostPacket,
+    v0_2.HostPacket,
+)
+GcuPackets = (
+    v0_1.GcuPacket,
+    v0_2.GcuPacket,
+)
+
+
+def decode(data: Buffer) -> Packet:
+    """Decode exactly one packet, of either direction and any implemented version."""
+    version = check_frame(data)
+    packet: Packet = BY_VERSION[version].packet.decode_body(data)
+    return packet
+
+
+def decode_host(data: Buffer) -> Any:
+    """Decode one packet that must come from the host."""
+    packet = decode(data)
+    if not isinstance(packet, HostPackets):
+        raise BadHeader("a GCU packet where a host packet was expected")
+    return packet
+
+
+def decode_gcu(data: Buffer) -> Any:
+    """Decode one packet that must come from the GCU."""
+    packet = decode(data)
+    if not isinstance(packet, GcuPackets):
+        raise BadHeader("a host packet where a GCU packet was expected")
+    return packet
+
+
+def _module(version: object) -> ModuleType:
+    if not isinstance(version, int) or isinstance(version, bool) or version not in BY_VERSION:
+        raise InvalidValue(
+            f"version: {version!r} is not a protocol version this package writes ({sorted(BY_VERSION)})"
+        )
+    return BY_VERSION[version]
+
+
+def encode(packet: Packet, *, strict: bool = False) -> bytes:
+    """The bytes of `packet`, in the layout of its version; raises InvalidValue naming the first bad field."""
+    data: bytes = _module(getattr(packet, "version", None)).packet.encode(packet, strict=strict)
+    return data
+
+
+def to_dict(packet: Packet) -> dict[str, Any]:
+    """The PACKET dictionary of `packet`."""
+    out: dict[str, Any] = _module(packet.version).dicts.to_dict(packet)
+    return out
+
+
+def from_dict(obj: Any) -> Packet:
+    """The packet a PACKET dictionary describes, in the layout of its "version"."""
+    if isinstance(obj, dict) and "version" not in obj:
+        raise MissingField("packet.version: missing")
+    version = obj.get("version") if isinstance(obj, dict) else None
+    packet: Packet = _module(version).dicts.from_dict(obj)
+    return packet

@@ -1,0 +1,65 @@
+"""Packet framing shared by every protocol version: header, length, CRC, version byte.
+
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+
+Layout (both directions): header (2 bytes), length S (u16, the whole packet),
+protocol version (1), main frame (32), sub frame (32), order (1), parameters or
+execution state (S - 72 bytes), CRC-16 high byte, low byte. The CRC covers
+bytes 0 .. S-3.
+
+check_frame checks, in this order: the header bytes present (bad_header), at
+least 4 bytes (truncated), 72 <= S <= 257 (bad_length), at least S bytes
+(truncated), exactly S bytes (bad_length), the CRC (bad_crc), and a version
+byte of a protocol version this package implements (unsupported_version).
+"""
+
+from __future__ import annotations
+
+from .crc import crc16
+from .errors import BadCrc, BadHeader, BadLength, Truncated, UnsupportedVersion
+
+Buffer = bytes | bytearray | memoryview
+
+VERSIONS = frozenset({1, 2})
+"""The protocol version bytes this package reads (V0.1, V0.2)."""
+MIN_LENGTH = 72
+MAX_LENGTH = 257
+HOST_HEADER = bytes((0xA8, 0xE5))
+GCU_HEADER = bytes((0x8A, 0x5E))
+ORDER_OFFSET = 69
+PAYLOAD_OFFSET = 70
+
+
+def check_frame(data: Buffer) -> int:
+    """Check header, length, CRC and version of one packet; return its version byte."""
+    if not isinstance(data, (bytes, bytearray, memoryview)):
+        raise TypeError(f"expected bytes, bytearray or memoryview, got {type(data).__name__}")
+    n = len(data)
+    if n >= 1 and data[0] not in (HOST_HEADER[0], GCU_HEADER[0]):
+        raise BadHeader(
+            f"byte 0 is 0x{data[0]:02X}: not a packet header (0x{HOST_HEADER[0]:02X} or 0x{GCU_HEADER[0]:02X})"
+        )
+    if n >= 2 and data[1] != (HOST_HEADER if data[0] == HOST_HEADER[0] else GCU_HEADER)[1]:
+        raise BadHeader(f"bytes 0-1 are {bytes(data[:2]).hex(' ')}: not a packet header")
+    if n < 4:
+        raise Truncated(f"{n} bytes: the header and length need 4")
+    length = data[2] | data[3] << 8
+    if not MIN_LENGTH <= length <= MAX_LENGTH:
+        raise BadLength(f"length field {length} is outside [{MIN_LENGTH}, {MAX_LENGTH}]")
+    if n < length:
+        raise Truncated(f"{n} bytes: the length field says {length}")
+    if n > length:
+        raise BadLength(f"{n} bytes: the length field says {length}")
+    want = crc16(data[: length - 2])
+    got = data[length - 2] << 8 | data[length - 1]
+    if want != got:
+        raise BadCrc(f"CRC is 0x{got:04X}, the packet's bytes give 0x{want:04X}")
+    if data[4] not in VERSIONS:
+        raise UnsupportedVersion(
+            f"protocol version byte 0x{data[4]:02X} is not supported ({sorted(VERSIONS)})"
+        )
+    return data[4]
+
+
+def is_host(data: Buffer) -> bool:
+    return data[0] == HOST_HEADER[0]

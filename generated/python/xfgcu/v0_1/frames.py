@@ -1,0 +1,961 @@
+"""The four 32-byte frames of protocol V0.1: main and sub, from the host and from the GCU.
+
+Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+
+Fields hold the raw integers of the wire; properties named <field>_<unit>
+give engineering units (and set the raw value, rounded). Bitfields are small
+dataclasses with one attribute per bit, reserved bits included, so decoding
+loses nothing. Ranges the document gives for frame fields are recorded in
+FIELDS but not enforced: only what a field's type can hold is.
+"""
+
+from __future__ import annotations
+
+import struct
+from dataclasses import dataclass, field
+from typing import Any, ClassVar
+
+from .. import _check
+from ..errors import InvalidValue
+from .enums import PodCode, PodMode, SubRequest
+
+Buffer = bytes | bytearray | memoryview
+
+
+@dataclass(slots=True)
+class HostMainStatus:
+    """host_main.status (byte 11): Status"""
+
+    ins_valid: bool = False
+    """B0: 0 - carrier's INS invalid; 1 - carrier's INS valid"""
+    reserved_b1: int = 0
+    """B1: Reserved, 0"""
+    control_valid: bool = False
+    """B2: 0 - control values invalid; 1 - control values valid"""
+    reserved_b3_7: int = 0
+    """B3~B7: Reserved, 0"""
+
+    BYTES: ClassVar[int] = 1
+
+    @classmethod
+    def from_int(cls, raw: int) -> HostMainStatus:
+        return cls(
+            bool(raw & 0x01),
+            (raw >> 1) & 0x01,
+            bool((raw >> 2) & 0x01),
+            (raw >> 3) & 0x1F,
+        )
+
+    def to_int(self) -> int:
+        return (
+            _check.bit(InvalidValue, "host_main.status.ins_valid", self.ins_valid, 0x01)
+            | _check.bit(InvalidValue, "host_main.status.reserved_b1", self.reserved_b1, 0x01) << 1
+            | _check.bit(InvalidValue, "host_main.status.control_valid", self.control_valid, 0x01)
+            << 2
+            | _check.bit(InvalidValue, "host_main.status.reserved_b3_7", self.reserved_b3_7, 0x1F)
+            << 3
+        )
+
+
+@dataclass(slots=True)
+class HostMain:
+    """Main data frame from the host computer. Bytes 12-29 are very important:
+    incorrect data cause errors in the pod's attitude calculation. Bytes 5-36."""
+
+    roll_control: int = 0
+    """Bytes 5-6, s16. Roll control value; its meaning depends on the pod operating
+    mode (see control_values and each control mode command). Works only in modes
+    that use it."""
+    pitch_control: int = 0
+    """Bytes 7-8, s16. Pitch control value; meaning per operating mode."""
+    yaw_control: int = 0
+    """Bytes 9-10, s16. Yaw control value; meaning per operating mode."""
+    status: HostMainStatus = field(default_factory=HostMainStatus)
+    """Byte 11, u8. Status"""
+    carrier_roll: int = 0
+    """Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute roll
+    angle of carrier, Euler angle, [-18000,18000). Carrier coordinate system per
+    Appendix 3 (the document's Appendix 2 reference)."""
+    carrier_pitch: int = 0
+    """Bytes 14-15, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute pitch
+    angle of carrier, Euler angle, [-9000,9000]."""
+    carrier_yaw: int = 0
+    """Bytes 16-17, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle
+    of carrier, Euler angle, [0,36000)."""
+    carrier_accel_north: int = 0
+    """Bytes 18-19, s16, resolution 0.01 m/s^2. Northward acceleration of carrier,
+    northwards positive. The three accelerations are all 0 while the carrier
+    flies straight at constant speed."""
+    carrier_accel_east: int = 0
+    """Bytes 20-21, s16, resolution 0.01 m/s^2. Eastward acceleration of carrier,
+    eastwards positive."""
+    carrier_accel_up: int = 0
+    """Bytes 22-23, s16, resolution 0.01 m/s^2. Upward acceleration of carrier,
+    upwards positive."""
+    carrier_vel_north: int = 0
+    """Bytes 24-25, s16, resolution 0.1 m/s. Northward velocity of carrier,
+    northwards positive. See erratum E-CARRIER-VELOCITY-RESOLUTION."""
+    carrier_vel_east: int = 0
+    """Bytes 26-27, s16, resolution 0.1 m/s. Eastward velocity of carrier,
+    eastwards positive. See erratum E-CARRIER-VELOCITY-RESOLUTION."""
+    carrier_vel_up: int = 0
+    """Bytes 28-29, s16, resolution 0.1 m/s. Upward velocity of carrier, upwards
+    positive. See erratum E-CARRIER-VELOCITY-RESOLUTION."""
+    sub_request: SubRequest = SubRequest.NONE
+    """Byte 30, u8. Request code of sub frame: the header of the requested sub data
+    frame from the GCU."""
+    reserved_31_36: bytes = bytes(6)
+    """Bytes 31-36, bytes[6]. Reserved, 0x00"""
+
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<hhhBhhHhhhhhhB6s")
+    OFFSET: ClassVar[int] = 5
+    # (name, kind, type or enum/bitfield class, scale, unit, documented ranges)
+    FIELDS: ClassVar[
+        tuple[tuple[str, str, Any, float | None, str, tuple[tuple[int, int], ...]], ...]
+    ] = (
+        ("roll_control", "int", "s16", None, "", ((-32768, 32767),)),
+        ("pitch_control", "int", "s16", None, "", ((-32768, 32767),)),
+        ("yaw_control", "int", "s16", None, "", ((-32768, 32767),)),
+        ("status", "bits", HostMainStatus, None, "", ((0, 255),)),
+        ("carrier_roll", "int", "s16", 0.01, "deg", ((-18000, 17999),)),
+        ("carrier_pitch", "int", "s16", 0.01, "deg", ((-9000, 9000),)),
+        ("carrier_yaw", "int", "u16", 0.01, "deg", ((0, 35999),)),
+        ("carrier_accel_north", "int", "s16", 0.01, "m/s^2", ((-32768, 32767),)),
+        ("carrier_accel_east", "int", "s16", 0.01, "m/s^2", ((-32768, 32767),)),
+        ("carrier_accel_up", "int", "s16", 0.01, "m/s^2", ((-32768, 32767),)),
+        ("carrier_vel_north", "int", "s16", 0.1, "m/s", ((-32768, 32767),)),
+        ("carrier_vel_east", "int", "s16", 0.1, "m/s", ((-32768, 32767),)),
+        ("carrier_vel_up", "int", "s16", 0.1, "m/s", ((-32768, 32767),)),
+        ("sub_request", "enum", SubRequest, None, "", ((0, 255),)),
+        ("reserved_31_36", "bytes", 6, None, "", ()),
+    )
+
+    @classmethod
+    def unpack_from(cls, data: Buffer, offset: int = 5) -> HostMain:
+        v = cls.STRUCT.unpack_from(data, offset)
+        return cls(
+            v[0],
+            v[1],
+            v[2],
+            HostMainStatus.from_int(v[3]),
+            v[4],
+            v[5],
+            v[6],
+            v[7],
+            v[8],
+            v[9],
+            v[10],
+            v[11],
+            v[12],
+            SubRequest(v[13]),
+            v[14],
+        )
+
+    def pack_into(self, buf: bytearray, offset: int = 5) -> None:
+        _check.raw_bytes(InvalidValue, "host_main.reserved_31_36", self.reserved_31_36, 6)
+        try:
+            self.STRUCT.pack_into(
+                buf,
+                offset,
+                self.roll_control,
+                self.pitch_control,
+                self.yaw_control,
+                self.status.to_int(),
+                self.carrier_roll,
+                self.carrier_pitch,
+                self.carrier_yaw,
+                self.carrier_accel_north,
+                self.carrier_accel_east,
+                self.carrier_accel_up,
+                self.carrier_vel_north,
+                self.carrier_vel_east,
+                self.carrier_vel_up,
+                self.sub_request,
+                self.reserved_31_36,
+            )
+        except (struct.error, TypeError, OverflowError):
+            self._diagnose()
+            raise
+
+    def range_violations(self) -> list[str]:
+        """The fields whose values lie outside the ranges the document gives (not enforced by decode)."""
+        out = []
+        for name, kind, _arg, _scale, _unit, ranges in self.FIELDS:
+            if kind in ("int", "enum") and ranges:
+                value = getattr(self, name)
+                if not any(lo <= value <= hi for lo, hi in ranges):
+                    spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
+                    out.append(f"host_main.{name}: {value} is outside the documented range {spans}")
+        return out
+
+    def _diagnose(self) -> None:
+        """Name the field that made packing fail."""
+        _check.integer(InvalidValue, "host_main.roll_control", self.roll_control, -32768, 32767)
+        _check.integer(InvalidValue, "host_main.pitch_control", self.pitch_control, -32768, 32767)
+        _check.integer(InvalidValue, "host_main.yaw_control", self.yaw_control, -32768, 32767)
+        _check.integer(InvalidValue, "host_main.carrier_roll", self.carrier_roll, -32768, 32767)
+        _check.integer(InvalidValue, "host_main.carrier_pitch", self.carrier_pitch, -32768, 32767)
+        _check.integer(InvalidValue, "host_main.carrier_yaw", self.carrier_yaw, 0, 65535)
+        _check.integer(
+            InvalidValue, "host_main.carrier_accel_north", self.carrier_accel_north, -32768, 32767
+        )
+        _check.integer(
+            InvalidValue, "host_main.carrier_accel_east", self.carrier_accel_east, -32768, 32767
+        )
+        _check.integer(
+            InvalidValue, "host_main.carrier_accel_up", self.carrier_accel_up, -32768, 32767
+        )
+        _check.integer(
+            InvalidValue, "host_main.carrier_vel_north", self.carrier_vel_north, -32768, 32767
+        )
+        _check.integer(
+            InvalidValue, "host_main.carrier_vel_east", self.carrier_vel_east, -32768, 32767
+        )
+        _check.integer(InvalidValue, "host_main.carrier_vel_up", self.carrier_vel_up, -32768, 32767)
+        _check.integer(InvalidValue, "host_main.sub_request", self.sub_request, 0, 255)
+        if not isinstance(self.status, HostMainStatus):
+            raise InvalidValue("host_main.status: expected HostMainStatus")
+
+    @property
+    def carrier_roll_deg(self) -> float:
+        """carrier_roll in deg (raw / 100)."""
+        return self.carrier_roll / 100
+
+    @carrier_roll_deg.setter
+    def carrier_roll_deg(self, value: float) -> None:
+        self.carrier_roll = round(value * 100)
+
+    @property
+    def carrier_pitch_deg(self) -> float:
+        """carrier_pitch in deg (raw / 100)."""
+        return self.carrier_pitch / 100
+
+    @carrier_pitch_deg.setter
+    def carrier_pitch_deg(self, value: float) -> None:
+        self.carrier_pitch = round(value * 100)
+
+    @property
+    def carrier_yaw_deg(self) -> float:
+        """carrier_yaw in deg (raw / 100)."""
+        return self.carrier_yaw / 100
+
+    @carrier_yaw_deg.setter
+    def carrier_yaw_deg(self, value: float) -> None:
+        self.carrier_yaw = round(value * 100)
+
+    @property
+    def carrier_accel_north_mps2(self) -> float:
+        """carrier_accel_north in m/s^2 (raw / 100)."""
+        return self.carrier_accel_north / 100
+
+    @carrier_accel_north_mps2.setter
+    def carrier_accel_north_mps2(self, value: float) -> None:
+        self.carrier_accel_north = round(value * 100)
+
+    @property
+    def carrier_accel_east_mps2(self) -> float:
+        """carrier_accel_east in m/s^2 (raw / 100)."""
+        return self.carrier_accel_east / 100
+
+    @carrier_accel_east_mps2.setter
+    def carrier_accel_east_mps2(self, value: float) -> None:
+        self.carrier_accel_east = round(value * 100)
+
+    @property
+    def carrier_accel_up_mps2(self) -> float:
+        """carrier_accel_up in m/s^2 (raw / 100)."""
+        return self.carrier_accel_up / 100
+
+    @carrier_accel_up_mps2.setter
+    def carrier_accel_up_mps2(self, value: float) -> None:
+        self.carrier_accel_up = round(value * 100)
+
+    @property
+    def carrier_vel_north_mps(self) -> float:
+        """carrier_vel_north in m/s (raw / 10)."""
+        return self.carrier_vel_north / 10
+
+    @carrier_vel_north_mps.setter
+    def carrier_vel_north_mps(self, value: float) -> None:
+        self.carrier_vel_north = round(value * 10)
+
+    @property
+    def carrier_vel_east_mps(self) -> float:
+        """carrier_vel_east in m/s (raw / 10)."""
+        return self.carrier_vel_east / 10
+
+    @carrier_vel_east_mps.setter
+    def carrier_vel_east_mps(self, value: float) -> None:
+        self.carrier_vel_east = round(value * 10)
+
+    @property
+    def carrier_vel_up_mps(self) -> float:
+        """carrier_vel_up in m/s (raw / 10)."""
+        return self.carrier_vel_up / 10
+
+    @carrier_vel_up_mps.setter
+    def carrier_vel_up_mps(self, value: float) -> None:
+        self.carrier_vel_up = round(value * 10)
+
+
+@dataclass(slots=True)
+class HostSub:
+    """Sub data frame from the host computer. Bytes 37-68 are all 0x00 if there is
+    no sub-frame data. Bytes 37-68."""
+
+    header: int = 0
+    """Byte 37, u8. Sub-frame header, 0x01"""
+    carrier_lon: int = 0
+    """Bytes 38-41, s32, resolution 1e-07 deg, range [-1800000000, 1800000000].
+    Longitude of carrier."""
+    carrier_lat: int = 0
+    """Bytes 42-45, s32, resolution 1e-07 deg, range [-900000000, 900000000].
+    Latitude of carrier."""
+    carrier_alt: int = 0
+    """Bytes 46-49, s32, resolution 0.001 m. Altitude of carrier, resolution 1 mm."""
+    satellites: int = 0
+    """Byte 50, u8. Available satellites."""
+    gnss_time_ms: int = 0
+    """Bytes 51-54, u32, resolution 0.001 s, range [0, 604799999]. GNSS time of
+    week in milliseconds (the table says 'GNSS microsecond'). See erratum
+    E-GNSS-TIME-UNIT."""
+    gnss_week: int = 0
+    """Bytes 55-56, s16. GNSS week."""
+    relative_height: int = 0
+    """Bytes 57-60, s32, resolution 0.001 m. Relative height, resolution 1 mm. May
+    be 0 if unneeded."""
+    reserved_61_68: bytes = bytes(8)
+    """Bytes 61-68, bytes[8]. Reserved, 0x00"""
+
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BiiiBIhi8s")
+    OFFSET: ClassVar[int] = 37
+    # (name, kind, type or enum/bitfield class, scale, unit, documented ranges)
+    FIELDS: ClassVar[
+        tuple[tuple[str, str, Any, float | None, str, tuple[tuple[int, int], ...]], ...]
+    ] = (
+        ("header", "int", "u8", None, "", ((0, 255),)),
+        ("carrier_lon", "int", "s32", 1e-07, "deg", ((-1800000000, 1800000000),)),
+        ("carrier_lat", "int", "s32", 1e-07, "deg", ((-900000000, 900000000),)),
+        ("carrier_alt", "int", "s32", 0.001, "m", ((-2147483648, 2147483647),)),
+        ("satellites", "int", "u8", None, "", ((0, 255),)),
+        ("gnss_time_ms", "int", "u32", 0.001, "s", ((0, 604799999),)),
+        ("gnss_week", "int", "s16", None, "", ((-32768, 32767),)),
+        ("relative_height", "int", "s32", 0.001, "m", ((-2147483648, 2147483647),)),
+        ("reserved_61_68", "bytes", 8, None, "", ()),
+    )
+
+    @classmethod
+    def unpack_from(cls, data: Buffer, offset: int = 37) -> HostSub:
+        v = cls.STRUCT.unpack_from(data, offset)
+        return cls(
+            v[0],
+            v[1],
+            v[2],
+            v[3],
+            v[4],
+            v[5],
+            v[6],
+            v[7],
+            v[8],
+        )
+
+    def pack_into(self, buf: bytearray, offset: int = 37) -> None:
+        _check.raw_bytes(InvalidValue, "host_sub.reserved_61_68", self.reserved_61_68, 8)
+        try:
+            self.STRUCT.pack_into(
+                buf,
+                offset,
+                self.header,
+                self.carrier_lon,
+                self.carrier_lat,
+                self.carrier_alt,
+                self.satellites,
+                self.gnss_time_ms,
+                self.gnss_week,
+                self.relative_height,
+                self.reserved_61_68,
+            )
+        except (struct.error, TypeError, OverflowError):
+            self._diagnose()
+            raise
+
+    def range_violations(self) -> list[str]:
+        """The fields whose values lie outside the ranges the document gives (not enforced by decode)."""
+        out = []
+        for name, kind, _arg, _scale, _unit, ranges in self.FIELDS:
+            if kind in ("int", "enum") and ranges:
+                value = getattr(self, name)
+                if not any(lo <= value <= hi for lo, hi in ranges):
+                    spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
+                    out.append(f"host_sub.{name}: {value} is outside the documented range {spans}")
+        return out
+
+    def _diagnose(self) -> None:
+        """Name the field that made packing fail."""
+        _check.integer(InvalidValue, "host_sub.header", self.header, 0, 255)
+        _check.integer(
+            InvalidValue, "host_sub.carrier_lon", self.carrier_lon, -2147483648, 2147483647
+        )
+        _check.integer(
+            InvalidValue, "host_sub.carrier_lat", self.carrier_lat, -2147483648, 2147483647
+        )
+        _check.integer(
+            InvalidValue, "host_sub.carrier_alt", self.carrier_alt, -2147483648, 2147483647
+        )
+        _check.integer(InvalidValue, "host_sub.satellites", self.satellites, 0, 255)
+        _check.integer(InvalidValue, "host_sub.gnss_time_ms", self.gnss_time_ms, 0, 4294967295)
+        _check.integer(InvalidValue, "host_sub.gnss_week", self.gnss_week, -32768, 32767)
+        _check.integer(
+            InvalidValue, "host_sub.relative_height", self.relative_height, -2147483648, 2147483647
+        )
+
+    @property
+    def carrier_lon_deg(self) -> float:
+        """carrier_lon in deg (raw / 10000000)."""
+        return self.carrier_lon / 10000000
+
+    @carrier_lon_deg.setter
+    def carrier_lon_deg(self, value: float) -> None:
+        self.carrier_lon = round(value * 10000000)
+
+    @property
+    def carrier_lat_deg(self) -> float:
+        """carrier_lat in deg (raw / 10000000)."""
+        return self.carrier_lat / 10000000
+
+    @carrier_lat_deg.setter
+    def carrier_lat_deg(self, value: float) -> None:
+        self.carrier_lat = round(value * 10000000)
+
+    @property
+    def carrier_alt_m(self) -> float:
+        """carrier_alt in m (raw / 1000)."""
+        return self.carrier_alt / 1000
+
+    @carrier_alt_m.setter
+    def carrier_alt_m(self, value: float) -> None:
+        self.carrier_alt = round(value * 1000)
+
+    @property
+    def gnss_time_ms_s(self) -> float:
+        """gnss_time_ms in s (raw / 1000)."""
+        return self.gnss_time_ms / 1000
+
+    @gnss_time_ms_s.setter
+    def gnss_time_ms_s(self, value: float) -> None:
+        self.gnss_time_ms = round(value * 1000)
+
+    @property
+    def relative_height_m(self) -> float:
+        """relative_height in m (raw / 1000)."""
+        return self.relative_height / 1000
+
+    @relative_height_m.setter
+    def relative_height_m(self, value: float) -> None:
+        self.relative_height = round(value * 1000)
+
+
+@dataclass(slots=True)
+class GcuMainCameraStatus:
+    """gcu_main.camera_status (bytes 6-7): Pod status (named camera status before V2.0.5)."""
+
+    tracking_success: bool = False
+    """B0: 0 - tracking fail; 1 - tracking success"""
+    reserved_b1_6: int = 0
+    """B1~B6: Reserved"""
+    range_valid: bool = False
+    """B7: 0 - range and target coordinate invalid; 1 - valid"""
+    ranging_on: bool = False
+    """B8: 0 - ranging off; 1 - ranging on"""
+    night_vision_on: bool = False
+    """B9: 0 - night vision off; 1 - night vision on"""
+    lighting_on: bool = False
+    """B10: 0 - lighting off; 1 - lighting on"""
+    reserved_b11: int = 0
+    """B11: Reserved (exposure mode before V0.1)"""
+    upward_power_on: bool = False
+    """B12: 0 - downward power-on; 1 - upward power-on"""
+    reserved_b13_15: int = 0
+    """B13~B15: Reserved"""
+
+    BYTES: ClassVar[int] = 2
+
+    @classmethod
+    def from_int(cls, raw: int) -> GcuMainCameraStatus:
+        return cls(
+            bool(raw & 0x01),
+            (raw >> 1) & 0x3F,
+            bool((raw >> 7) & 0x01),
+            bool((raw >> 8) & 0x01),
+            bool((raw >> 9) & 0x01),
+            bool((raw >> 10) & 0x01),
+            (raw >> 11) & 0x01,
+            bool((raw >> 12) & 0x01),
+            (raw >> 13) & 0x07,
+        )
+
+    def to_int(self) -> int:
+        return (
+            _check.bit(
+                InvalidValue, "gcu_main.camera_status.tracking_success", self.tracking_success, 0x01
+            )
+            | _check.bit(
+                InvalidValue, "gcu_main.camera_status.reserved_b1_6", self.reserved_b1_6, 0x3F
+            )
+            << 1
+            | _check.bit(InvalidValue, "gcu_main.camera_status.range_valid", self.range_valid, 0x01)
+            << 7
+            | _check.bit(InvalidValue, "gcu_main.camera_status.ranging_on", self.ranging_on, 0x01)
+            << 8
+            | _check.bit(
+                InvalidValue, "gcu_main.camera_status.night_vision_on", self.night_vision_on, 0x01
+            )
+            << 9
+            | _check.bit(InvalidValue, "gcu_main.camera_status.lighting_on", self.lighting_on, 0x01)
+            << 10
+            | _check.bit(
+                InvalidValue, "gcu_main.camera_status.reserved_b11", self.reserved_b11, 0x01
+            )
+            << 11
+            | _check.bit(
+                InvalidValue, "gcu_main.camera_status.upward_power_on", self.upward_power_on, 0x01
+            )
+            << 12
+            | _check.bit(
+                InvalidValue, "gcu_main.camera_status.reserved_b13_15", self.reserved_b13_15, 0x07
+            )
+            << 13
+        )
+
+
+@dataclass(slots=True)
+class GcuMain:
+    """Main data frame from the GCU. Bytes 5-36."""
+
+    mode: PodMode = PodMode(0)
+    """Byte 5, u8. Pod operating mode."""
+    camera_status: GcuMainCameraStatus = field(default_factory=GcuMainCameraStatus)
+    """Bytes 6-7, u16. Pod status (named camera status before V2.0.5). See erratum
+    E-POD-STATUS-BYTE-ORDER."""
+    miss_horizontal: int = 0
+    """Bytes 8-9, s16, range [-1000, 1000]. Horizontal target-missing; origin at
+    the screen centre, rightward positive."""
+    miss_vertical: int = 0
+    """Bytes 10-11, s16, range [-1000, 1000]. Vertical target-missing; origin at
+    the screen centre, downward positive."""
+    rel_angle_x: int = 0
+    """Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. X-axis angle
+    of the camera relative to the carrier, [-18000,18000). From the motor
+    encoders, independent of the carrier's INS. Camera coordinate system and
+    rotate order per Appendix 4."""
+    rel_angle_y: int = 0
+    """Bytes 14-15, s16, resolution 0.01 deg, range [-18000, 17999]. Y-axis angle
+    of the camera relative to the carrier."""
+    rel_angle_z: int = 0
+    """Bytes 16-17, s16, resolution 0.01 deg, range [-18000, 17999]. Z-axis angle
+    of the camera relative to the carrier."""
+    abs_roll: int = 0
+    """Bytes 18-19, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute roll
+    angle of camera; depends on the carrier's INS data."""
+    abs_pitch: int = 0
+    """Bytes 20-21, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute pitch
+    angle of camera, [-18000,18000)."""
+    abs_yaw: int = 0
+    """Bytes 22-23, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle
+    of camera, [0,36000)."""
+    ang_vel_x: int = 0
+    """Bytes 24-25, s16, resolution 0.01 deg/s. X-axis absolute angular velocity of
+    camera. See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION."""
+    ang_vel_y: int = 0
+    """Bytes 26-27, s16, resolution 0.01 deg/s. Y-axis absolute angular velocity of
+    camera. See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION."""
+    ang_vel_z: int = 0
+    """Bytes 28-29, s16, resolution 0.01 deg/s. Z-axis absolute angular velocity of
+    camera. See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION."""
+    reserved_30_36: bytes = bytes(7)
+    """Bytes 30-36, bytes[7]. Reserved"""
+
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BHhhhhhhhHhhh7s")
+    OFFSET: ClassVar[int] = 5
+    # (name, kind, type or enum/bitfield class, scale, unit, documented ranges)
+    FIELDS: ClassVar[
+        tuple[tuple[str, str, Any, float | None, str, tuple[tuple[int, int], ...]], ...]
+    ] = (
+        ("mode", "enum", PodMode, None, "", ((0, 255),)),
+        ("camera_status", "bits", GcuMainCameraStatus, None, "", ((0, 65535),)),
+        ("miss_horizontal", "int", "s16", None, "", ((-1000, 1000),)),
+        ("miss_vertical", "int", "s16", None, "", ((-1000, 1000),)),
+        ("rel_angle_x", "int", "s16", 0.01, "deg", ((-18000, 17999),)),
+        ("rel_angle_y", "int", "s16", 0.01, "deg", ((-18000, 17999),)),
+        ("rel_angle_z", "int", "s16", 0.01, "deg", ((-18000, 17999),)),
+        ("abs_roll", "int", "s16", 0.01, "deg", ((-9000, 9000),)),
+        ("abs_pitch", "int", "s16", 0.01, "deg", ((-18000, 17999),)),
+        ("abs_yaw", "int", "u16", 0.01, "deg", ((0, 35999),)),
+        ("ang_vel_x", "int", "s16", 0.01, "deg/s", ((-32768, 32767),)),
+        ("ang_vel_y", "int", "s16", 0.01, "deg/s", ((-32768, 32767),)),
+        ("ang_vel_z", "int", "s16", 0.01, "deg/s", ((-32768, 32767),)),
+        ("reserved_30_36", "bytes", 7, None, "", ()),
+    )
+
+    @classmethod
+    def unpack_from(cls, data: Buffer, offset: int = 5) -> GcuMain:
+        v = cls.STRUCT.unpack_from(data, offset)
+        return cls(
+            PodMode(v[0]),
+            GcuMainCameraStatus.from_int(v[1]),
+            v[2],
+            v[3],
+            v[4],
+            v[5],
+            v[6],
+            v[7],
+            v[8],
+            v[9],
+            v[10],
+            v[11],
+            v[12],
+            v[13],
+        )
+
+    def pack_into(self, buf: bytearray, offset: int = 5) -> None:
+        _check.raw_bytes(InvalidValue, "gcu_main.reserved_30_36", self.reserved_30_36, 7)
+        try:
+            self.STRUCT.pack_into(
+                buf,
+                offset,
+                self.mode,
+                self.camera_status.to_int(),
+                self.miss_horizontal,
+                self.miss_vertical,
+                self.rel_angle_x,
+                self.rel_angle_y,
+                self.rel_angle_z,
+                self.abs_roll,
+                self.abs_pitch,
+                self.abs_yaw,
+                self.ang_vel_x,
+                self.ang_vel_y,
+                self.ang_vel_z,
+                self.reserved_30_36,
+            )
+        except (struct.error, TypeError, OverflowError):
+            self._diagnose()
+            raise
+
+    def range_violations(self) -> list[str]:
+        """The fields whose values lie outside the ranges the document gives (not enforced by decode)."""
+        out = []
+        for name, kind, _arg, _scale, _unit, ranges in self.FIELDS:
+            if kind in ("int", "enum") and ranges:
+                value = getattr(self, name)
+                if not any(lo <= value <= hi for lo, hi in ranges):
+                    spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
+                    out.append(f"gcu_main.{name}: {value} is outside the documented range {spans}")
+        return out
+
+    def _diagnose(self) -> None:
+        """Name the field that made packing fail."""
+        _check.integer(InvalidValue, "gcu_main.mode", self.mode, 0, 255)
+        _check.integer(
+            InvalidValue, "gcu_main.miss_horizontal", self.miss_horizontal, -32768, 32767
+        )
+        _check.integer(InvalidValue, "gcu_main.miss_vertical", self.miss_vertical, -32768, 32767)
+        _check.integer(InvalidValue, "gcu_main.rel_angle_x", self.rel_angle_x, -32768, 32767)
+        _check.integer(InvalidValue, "gcu_main.rel_angle_y", self.rel_angle_y, -32768, 32767)
+        _check.integer(InvalidValue, "gcu_main.rel_angle_z", self.rel_angle_z, -32768, 32767)
+        _check.integer(InvalidValue, "gcu_main.abs_roll", self.abs_roll, -32768, 32767)
+        _check.integer(InvalidValue, "gcu_main.abs_pitch", self.abs_pitch, -32768, 32767)
+        _check.integer(InvalidValue, "gcu_main.abs_yaw", self.abs_yaw, 0, 65535)
+        _check.integer(InvalidValue, "gcu_main.ang_vel_x", self.ang_vel_x, -32768, 32767)
+        _check.integer(InvalidValue, "gcu_main.ang_vel_y", self.ang_vel_y, -32768, 32767)
+        _check.integer(InvalidValue, "gcu_main.ang_vel_z", self.ang_vel_z, -32768, 32767)
+        if not isinstance(self.camera_status, GcuMainCameraStatus):
+            raise InvalidValue("gcu_main.camera_status: expected GcuMainCameraStatus")
+
+    @property
+    def rel_angle_x_deg(self) -> float:
+        """rel_angle_x in deg (raw / 100)."""
+        return self.rel_angle_x / 100
+
+    @rel_angle_x_deg.setter
+    def rel_angle_x_deg(self, value: float) -> None:
+        self.rel_angle_x = round(value * 100)
+
+    @property
+    def rel_angle_y_deg(self) -> float:
+        """rel_angle_y in deg (raw / 100)."""
+        return self.rel_angle_y / 100
+
+    @rel_angle_y_deg.setter
+    def rel_angle_y_deg(self, value: float) -> None:
+        self.rel_angle_y = round(value * 100)
+
+    @property
+    def rel_angle_z_deg(self) -> float:
+        """rel_angle_z in deg (raw / 100)."""
+        return self.rel_angle_z / 100
+
+    @rel_angle_z_deg.setter
+    def rel_angle_z_deg(self, value: float) -> None:
+        self.rel_angle_z = round(value * 100)
+
+    @property
+    def abs_roll_deg(self) -> float:
+        """abs_roll in deg (raw / 100)."""
+        return self.abs_roll / 100
+
+    @abs_roll_deg.setter
+    def abs_roll_deg(self, value: float) -> None:
+        self.abs_roll = round(value * 100)
+
+    @property
+    def abs_pitch_deg(self) -> float:
+        """abs_pitch in deg (raw / 100)."""
+        return self.abs_pitch / 100
+
+    @abs_pitch_deg.setter
+    def abs_pitch_deg(self, value: float) -> None:
+        self.abs_pitch = round(value * 100)
+
+    @property
+    def abs_yaw_deg(self) -> float:
+        """abs_yaw in deg (raw / 100)."""
+        return self.abs_yaw / 100
+
+    @abs_yaw_deg.setter
+    def abs_yaw_deg(self, value: float) -> None:
+        self.abs_yaw = round(value * 100)
+
+    @property
+    def ang_vel_x_dps(self) -> float:
+        """ang_vel_x in deg/s (raw / 100)."""
+        return self.ang_vel_x / 100
+
+    @ang_vel_x_dps.setter
+    def ang_vel_x_dps(self, value: float) -> None:
+        self.ang_vel_x = round(value * 100)
+
+    @property
+    def ang_vel_y_dps(self) -> float:
+        """ang_vel_y in deg/s (raw / 100)."""
+        return self.ang_vel_y / 100
+
+    @ang_vel_y_dps.setter
+    def ang_vel_y_dps(self, value: float) -> None:
+        self.ang_vel_y = round(value * 100)
+
+    @property
+    def ang_vel_z_dps(self) -> float:
+        """ang_vel_z in deg/s (raw / 100)."""
+        return self.ang_vel_z / 100
+
+    @ang_vel_z_dps.setter
+    def ang_vel_z_dps(self, value: float) -> None:
+        self.ang_vel_z = round(value * 100)
+
+
+@dataclass(slots=True)
+class GcuSub:
+    """Sub data frame from the GCU (header 0x01). Bytes 37-68 are all 0x00 when an
+    illegal sub-frame header was requested. Bytes 37-68."""
+
+    header: int = 0
+    """Byte 37, u8. Sub-frame header, 0x01"""
+    hw_version: int = 0
+    """Byte 38, u8, resolution 0.1. Hardware version (0x1F reads 3.1). See erratum
+    E-VERSION-SCALE."""
+    fw_version: int = 0
+    """Byte 39, u8, resolution 0.1. Firmware version (0x32 reads 5.0). See erratum
+    E-VERSION-SCALE."""
+    pod_code: PodCode = PodCode.Z_6A
+    """Byte 40, u8. Pod code, Appendix 7."""
+    reserved_41_42: bytes = bytes(2)
+    """Bytes 41-42, bytes[2]. Reserved (error code since V2.0.5)"""
+    target_distance: int = 0
+    """Bytes 43-46, s32, resolution 0.1 m. Distance from target, from the range
+    finder. -1 m or 0 m means an invalid measurement. See erratum
+    E-DISTANCE-INVALID-VALUE."""
+    target_lon: int = 0
+    """Bytes 47-50, s32, resolution 1e-07 deg, range [-1800000000, 1800000000].
+    Longitude of target; depends on the carrier's INS data."""
+    target_lat: int = 0
+    """Bytes 51-54, s32, resolution 1e-07 deg, range [-900000000, 900000000].
+    Latitude of target; depends on the carrier's INS data. See erratum
+    E-A2-LATITUDE-BYTES."""
+    target_alt: int = 0
+    """Bytes 55-58, s32, resolution 0.001 m. Altitude of target, resolution 1 mm;
+    depends on the carrier's INS data."""
+    zoom_cam1: int = 0
+    """Bytes 59-60, u16, resolution 0.1 x. Current zoom rate of camera 1 (the
+    visible-light zoom camera by default)."""
+    zoom_cam2: int = 0
+    """Bytes 61-62, u16, resolution 0.1 x. Current zoom rate of camera 2 (the
+    thermal camera by default)."""
+    reserved_63_68: bytes = bytes(6)
+    """Bytes 63-68, bytes[6]. Reserved (thermal camera status, camera status and
+    time zone since V2.0.5)"""
+
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBBB2siiiiHH6s")
+    OFFSET: ClassVar[int] = 37
+    # (name, kind, type or enum/bitfield class, scale, unit, documented ranges)
+    FIELDS: ClassVar[
+        tuple[tuple[str, str, Any, float | None, str, tuple[tuple[int, int], ...]], ...]
+    ] = (
+        ("header", "int", "u8", None, "", ((0, 255),)),
+        ("hw_version", "int", "u8", 0.1, "", ((0, 255),)),
+        ("fw_version", "int", "u8", 0.1, "", ((0, 255),)),
+        ("pod_code", "enum", PodCode, None, "", ((0, 255),)),
+        ("reserved_41_42", "bytes", 2, None, "", ()),
+        ("target_distance", "int", "s32", 0.1, "m", ((-2147483648, 2147483647),)),
+        ("target_lon", "int", "s32", 1e-07, "deg", ((-1800000000, 1800000000),)),
+        ("target_lat", "int", "s32", 1e-07, "deg", ((-900000000, 900000000),)),
+        ("target_alt", "int", "s32", 0.001, "m", ((-2147483648, 2147483647),)),
+        ("zoom_cam1", "int", "u16", 0.1, "x", ((0, 65535),)),
+        ("zoom_cam2", "int", "u16", 0.1, "x", ((0, 65535),)),
+        ("reserved_63_68", "bytes", 6, None, "", ()),
+    )
+
+    @classmethod
+    def unpack_from(cls, data: Buffer, offset: int = 37) -> GcuSub:
+        v = cls.STRUCT.unpack_from(data, offset)
+        return cls(
+            v[0],
+            v[1],
+            v[2],
+            PodCode(v[3]),
+            v[4],
+            v[5],
+            v[6],
+            v[7],
+            v[8],
+            v[9],
+            v[10],
+            v[11],
+        )
+
+    def pack_into(self, buf: bytearray, offset: int = 37) -> None:
+        _check.raw_bytes(InvalidValue, "gcu_sub.reserved_41_42", self.reserved_41_42, 2)
+        _check.raw_bytes(InvalidValue, "gcu_sub.reserved_63_68", self.reserved_63_68, 6)
+        try:
+            self.STRUCT.pack_into(
+                buf,
+                offset,
+                self.header,
+                self.hw_version,
+                self.fw_version,
+                self.pod_code,
+                self.reserved_41_42,
+                self.target_distance,
+                self.target_lon,
+                self.target_lat,
+                self.target_alt,
+                self.zoom_cam1,
+                self.zoom_cam2,
+                self.reserved_63_68,
+            )
+        except (struct.error, TypeError, OverflowError):
+            self._diagnose()
+            raise
+
+    def range_violations(self) -> list[str]:
+        """The fields whose values lie outside the ranges the document gives (not enforced by decode)."""
+        out = []
+        for name, kind, _arg, _scale, _unit, ranges in self.FIELDS:
+            if kind in ("int", "enum") and ranges:
+                value = getattr(self, name)
+                if not any(lo <= value <= hi for lo, hi in ranges):
+                    spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
+                    out.append(f"gcu_sub.{name}: {value} is outside the documented range {spans}")
+        return out
+
+    def _diagnose(self) -> None:
+        """Name the field that made packing fail."""
+        _check.integer(InvalidValue, "gcu_sub.header", self.header, 0, 255)
+        _check.integer(InvalidValue, "gcu_sub.hw_version", self.hw_version, 0, 255)
+        _check.integer(InvalidValue, "gcu_sub.fw_version", self.fw_version, 0, 255)
+        _check.integer(InvalidValue, "gcu_sub.pod_code", self.pod_code, 0, 255)
+        _check.integer(
+            InvalidValue, "gcu_sub.target_distance", self.target_distance, -2147483648, 2147483647
+        )
+        _check.integer(InvalidValue, "gcu_sub.target_lon", self.target_lon, -2147483648, 2147483647)
+        _check.integer(InvalidValue, "gcu_sub.target_lat", self.target_lat, -2147483648, 2147483647)
+        _check.integer(InvalidValue, "gcu_sub.target_alt", self.target_alt, -2147483648, 2147483647)
+        _check.integer(InvalidValue, "gcu_sub.zoom_cam1", self.zoom_cam1, 0, 65535)
+        _check.integer(InvalidValue, "gcu_sub.zoom_cam2", self.zoom_cam2, 0, 65535)
+
+    @property
+    def hw_version_value(self) -> float:
+        """hw_version in units (raw / 10)."""
+        return self.hw_version / 10
+
+    @hw_version_value.setter
+    def hw_version_value(self, value: float) -> None:
+        self.hw_version = round(value * 10)
+
+    @property
+    def fw_version_value(self) -> float:
+        """fw_version in units (raw / 10)."""
+        return self.fw_version / 10
+
+    @fw_version_value.setter
+    def fw_version_value(self, value: float) -> None:
+        self.fw_version = round(value * 10)
+
+    @property
+    def target_distance_m(self) -> float:
+        """target_distance in m (raw / 10)."""
+        return self.target_distance / 10
+
+    @target_distance_m.setter
+    def target_distance_m(self, value: float) -> None:
+        self.target_distance = round(value * 10)
+
+    @property
+    def target_lon_deg(self) -> float:
+        """target_lon in deg (raw / 10000000)."""
+        return self.target_lon / 10000000
+
+    @target_lon_deg.setter
+    def target_lon_deg(self, value: float) -> None:
+        self.target_lon = round(value * 10000000)
+
+    @property
+    def target_lat_deg(self) -> float:
+        """target_lat in deg (raw / 10000000)."""
+        return self.target_lat / 10000000
+
+    @target_lat_deg.setter
+    def target_lat_deg(self, value: float) -> None:
+        self.target_lat = round(value * 10000000)
+
+    @property
+    def target_alt_m(self) -> float:
+        """target_alt in m (raw / 1000)."""
+        return self.target_alt / 1000
+
+    @target_alt_m.setter
+    def target_alt_m(self, value: float) -> None:
+        self.target_alt = round(value * 1000)
+
+    @property
+    def zoom_cam1_x(self) -> float:
+        """zoom_cam1 in x (raw / 10)."""
+        return self.zoom_cam1 / 10
+
+    @zoom_cam1_x.setter
+    def zoom_cam1_x(self, value: float) -> None:
+        self.zoom_cam1 = round(value * 10)
+
+    @property
+    def zoom_cam2_x(self) -> float:
+        """zoom_cam2 in x (raw / 10)."""
+        return self.zoom_cam2 / 10
+
+    @zoom_cam2_x.setter
+    def zoom_cam2_x(self, value: float) -> None:
+        self.zoom_cam2 = round(value * 10)
+
+    @property
+    def target_distance_valid(self) -> bool:
+        """False for the '-1 m or 0 m' invalid measurement (any raw value <= 0, see E-DISTANCE-INVALID-VALUE)."""
+        return self.target_distance > 0

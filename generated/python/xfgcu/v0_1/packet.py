@@ -1,0 +1,157 @@
+"""Protocol V0.1 packets (document V2.0.2): encode and decode.
+
+Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+
+Framing (header, length, CRC, version byte) is shared by every protocol version
+and lives in xfgcu.framing. Every packet `decode` accepts, `encode` turns back
+into the same bytes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import ClassVar, TypeAlias
+
+from .. import _check
+from ..crc import crc16
+from ..errors import BadHeader, InvalidValue, UnsupportedVersion
+from ..framing import (
+    GCU_HEADER,
+    HOST_HEADER,
+    MIN_LENGTH,
+    ORDER_OFFSET,
+    PAYLOAD_OFFSET,
+    Buffer,
+    check_frame,
+)
+from .commands import Command, Feedback, Null, command_from_params
+from .frames import GcuMain, GcuSub, HostMain, HostSub
+
+VERSION = 1
+"""The protocol version byte of these packets (V0.1)."""
+FINGERPRINT = 0x157BBBA0
+"""The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py)."""
+_SUB = slice(37, 69)
+_NO_SUB = bytes(32)
+
+
+@dataclass(slots=True)
+class HostPacket:
+    """A protocol V0.1 packet from the host computer to the GCU.
+
+    `sub` is None when bytes 37-68 are all zero (no sub-frame data).
+    """
+
+    main: HostMain = field(default_factory=HostMain)
+    sub: HostSub | None = None
+    command: Command = field(default_factory=Null)
+    version: int = VERSION
+    DIRECTION: ClassVar[str] = "host"
+
+
+@dataclass(slots=True)
+class GcuPacket:
+    """A protocol V0.1 packet from the GCU to the host computer.
+
+    `sub` is None when bytes 37-68 are all zero (no or illegal sub frame requested).
+    """
+
+    main: GcuMain = field(default_factory=GcuMain)
+    sub: GcuSub | None = None
+    feedback: Feedback = field(default_factory=Feedback)
+    version: int = VERSION
+    DIRECTION: ClassVar[str] = "gcu"
+
+
+Packet: TypeAlias = HostPacket | GcuPacket
+
+
+def encode(packet: Packet, *, strict: bool = False) -> bytes:
+    """The bytes of `packet`; raises InvalidValue naming the first bad field.
+
+    Every value must fit its field's type, and command parameters their documented
+    ranges. With `strict=True`, frame fields must also lie in the ranges the document
+    gives them (pitch within [-9000, 9000], ...); by default those are not enforced,
+    so that every packet `decode` accepts encodes back to the same bytes.
+    """
+    if isinstance(packet, HostPacket):
+        header = HOST_HEADER
+        payload = packet.command.pack_params()
+        order = packet.command.order
+    elif isinstance(packet, GcuPacket):
+        header = GCU_HEADER
+        payload = packet.feedback.payload()
+        order = packet.feedback.order
+    else:
+        raise InvalidValue(
+            f"expected a protocol V0.1 HostPacket or GcuPacket, got {type(packet).__module__}.{type(packet).__name__}"
+        )
+    _check.integer(InvalidValue, "version", packet.version, 0, 255)
+    if packet.version != VERSION:
+        raise InvalidValue(
+            f"version: {packet.version}, but this is a protocol V0.1 (version {VERSION}) packet"
+        )
+    if strict:
+        for frame in (packet.main, packet.sub):
+            problems = frame.range_violations() if frame is not None else []
+            if problems:
+                raise InvalidValue(problems[0])
+    length = MIN_LENGTH + len(payload)
+    buf = bytearray(length)
+    buf[0:2] = header
+    buf[2] = length & 0xFF
+    buf[3] = length >> 8
+    buf[4] = packet.version
+    packet.main.pack_into(buf)
+    if packet.sub is not None:
+        packet.sub.pack_into(buf)
+    buf[ORDER_OFFSET] = order
+    buf[PAYLOAD_OFFSET : PAYLOAD_OFFSET + len(payload)] = payload
+    crc = crc16(memoryview(buf)[: length - 2])
+    buf[length - 2] = crc >> 8
+    buf[length - 1] = crc & 0xFF
+    return bytes(buf)
+
+
+def decode_body(data: Buffer) -> Packet:
+    """Decode a packet whose framing check_frame has accepted with this version byte."""
+    length = len(data)
+    payload = bytes(data[PAYLOAD_OFFSET : length - 2])
+    order = data[ORDER_OFFSET]
+    has_sub = data[_SUB] != _NO_SUB
+    if data[0] == HOST_HEADER[0]:
+        return HostPacket(
+            HostMain.unpack_from(data),
+            HostSub.unpack_from(data) if has_sub else None,
+            command_from_params(order, payload),
+            data[4],
+        )
+    return GcuPacket(
+        GcuMain.unpack_from(data),
+        GcuSub.unpack_from(data) if has_sub else None,
+        Feedback.from_payload(order, payload),
+        data[4],
+    )
+
+
+def decode(data: Buffer) -> Packet:
+    """Decode exactly one protocol V0.1 packet, of either direction."""
+    if check_frame(data) != VERSION:
+        raise UnsupportedVersion(f"protocol version byte 0x{data[4]:02X}, expected {VERSION}")
+    return decode_body(data)
+
+
+def decode_host(data: Buffer) -> HostPacket:
+    """Decode one packet that must come from the host."""
+    packet = decode(data)
+    if not isinstance(packet, HostPacket):
+        raise BadHeader("a GCU packet where a host packet was expected")
+    return packet
+
+
+def decode_gcu(data: Buffer) -> GcuPacket:
+    """Decode one packet that must come from the GCU."""
+    packet = decode(data)
+    if not isinstance(packet, GcuPacket):
+        raise BadHeader("a host packet where a GCU packet was expected")
+    return packet

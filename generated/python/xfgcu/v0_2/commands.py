@@ -1,0 +1,1770 @@
+"""Protocol V0.2 commands (host order byte 69 and parameters) and feedback (GCU order and execution state).
+
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+
+One dataclass per command holds its typed parameters; constant parameter
+bytes are written and checked by the codec and have no attribute. Parameter
+values are checked on both encode (InvalidValue) and decode (BadParams).
+An order the spec does not define is kept as UnknownCommand / Feedback.raw.
+"""
+
+from __future__ import annotations
+
+import struct
+from dataclasses import dataclass
+from typing import ClassVar, TypeAlias
+
+from .. import _check
+from .._enum import CameraMask, OpenEnum
+from ..errors import BadParams, GcuError, InvalidValue
+from .enums import (
+    ImageReverseMode,
+    IsothermMode,
+    NightVisionMode,
+    OnOff,
+    OsdCoordSource,
+    RangingMode,
+    TrackAction,
+)
+
+MAX_PAYLOAD = 185
+_VALUES_ON_OFF = frozenset(OnOff.__members__.values())
+_VALUES_TRACK_ACTION = frozenset(TrackAction.__members__.values())
+_VALUES_OSD_COORD_SOURCE = frozenset(OsdCoordSource.__members__.values())
+_VALUES_IMAGE_REVERSE_MODE = frozenset(ImageReverseMode.__members__.values())
+_VALUES_NIGHT_VISION_MODE = frozenset(NightVisionMode.__members__.values())
+_VALUES_ISOTHERM_MODE = frozenset(IsothermMode.__members__.values())
+_VALUES_RANGING_MODE = frozenset(RangingMode.__members__.values())
+
+
+class Order:
+    """Order codes (byte 69)."""
+
+    NULL = 0x00
+    CALIBRATION = 0x01
+    NEUTRAL = 0x03
+    OSD_COORDINATE = 0x06
+    IMAGE_REVERSE = 0x07
+    TIME_ZONE = 0x08
+    ANGLE_CONTROL = 0x10
+    HEAD_LOCK = 0x11
+    HEAD_FOLLOW = 0x12
+    ORTHOVIEW = 0x13
+    EULER_CONTROL = 0x14
+    GAZE_GUIDE = 0x15
+    GAZE_LOCK = 0x16
+    TRACK = 0x17
+    CLICK_TO_AIM = 0x1A
+    FPV = 0x1C
+    SHUTTER = 0x20
+    RECORD = 0x21
+    ZOOM_IN = 0x22
+    ZOOM_OUT = 0x23
+    ZOOM_STOP = 0x24
+    ZOOM_TO = 0x25
+    FOCUS = 0x26
+    PALETTE = 0x2A
+    NIGHT_VISION = 0x2B
+    AREA_TEMP = 0x30
+    TEMP_ALERT = 0x31
+    ISOTHERM = 0x32
+    SPOT_TEMP = 0x33
+    OSD = 0x73
+    PIP = 0x74
+    DETECTION = 0x75
+    DIGITAL_ZOOM = 0x76
+    LIGHTING = 0x80
+    RANGING = 0x81
+
+
+@dataclass(slots=True)
+class Null:
+    """Null (order 0x00).
+
+    Separates commands with the same order (see transport.repeat_rule).
+    """
+
+    ORDER: ClassVar[int] = 0x00
+    NAME: ClassVar[str] = "null"
+    PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x8C108F48
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        return
+
+    def pack_params(self) -> bytes:
+        return b""
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Null:
+        if len(payload) != 0:
+            raise BadParams(f"null: {len(payload)} parameter bytes, expected 0")
+        return cls()
+
+
+@dataclass(slots=True)
+class Calibration:
+    """Calibration (order 0x01).
+
+    The pod must keep static while calibrating, which lasts a few seconds.
+    """
+
+    ORDER: ClassVar[int] = 0x01
+    NAME: ClassVar[str] = "calibration"
+    PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0xE4BD5F7E
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        return
+
+    def pack_params(self) -> bytes:
+        return b""
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Calibration:
+        if len(payload) != 0:
+            raise BadParams(f"calibration: {len(payload)} parameter bytes, expected 0")
+        return cls()
+
+
+@dataclass(slots=True)
+class Neutral:
+    """Neutral (order 0x03).
+
+    Head lock and head follow: the pod returns its pitch and yaw to neutral without
+    switching mode. Orthoview: returns its yaw to neutral. No response in angle
+    control, Euler angle control, gaze, track and FPV modes. The control values
+    should be invalid while this command is in progress.
+    """
+
+    ORDER: ClassVar[int] = 0x03
+    NAME: ClassVar[str] = "neutral"
+    PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x042F51C3
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        return
+
+    def pack_params(self) -> bytes:
+        return b""
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Neutral:
+        if len(payload) != 0:
+            raise BadParams(f"neutral: {len(payload)} parameter bytes, expected 0")
+        return cls()
+
+
+@dataclass(slots=True)
+class AngleControl:
+    """Angle control (order 0x10).
+
+    Roll and pitch are desired Euler angles, yaw the desired relative angle.
+
+    Control values: roll euler angle, pitch euler angle, yaw relative angle.
+    """
+
+    ORDER: ClassVar[int] = 0x10
+    NAME: ClassVar[str] = "angle_control"
+    PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x5AB70B82
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        return
+
+    def pack_params(self) -> bytes:
+        return b""
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> AngleControl:
+        if len(payload) != 0:
+            raise BadParams(f"angle_control: {len(payload)} parameter bytes, expected 0")
+        return cls()
+
+
+@dataclass(slots=True)
+class HeadLock:
+    """Head lock (order 0x11).
+
+    Control values: roll invalid, pitch angular velocity, yaw angular velocity.
+    """
+
+    ORDER: ClassVar[int] = 0x11
+    NAME: ClassVar[str] = "head_lock"
+    PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x6E008E48
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        return
+
+    def pack_params(self) -> bytes:
+        return b""
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> HeadLock:
+        if len(payload) != 0:
+            raise BadParams(f"head_lock: {len(payload)} parameter bytes, expected 0")
+        return cls()
+
+
+@dataclass(slots=True)
+class HeadFollow:
+    """Head follow (order 0x12).
+
+    The yaw follows the carrier when its control value is 0 or invalid.
+
+    Control values: roll invalid, pitch angular velocity, yaw angular velocity.
+    """
+
+    ORDER: ClassVar[int] = 0x12
+    NAME: ClassVar[str] = "head_follow"
+    PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x497CCA24
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        return
+
+    def pack_params(self) -> bytes:
+        return b""
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> HeadFollow:
+        if len(payload) != 0:
+            raise BadParams(f"head_follow: {len(payload)} parameter bytes, expected 0")
+        return cls()
+
+
+@dataclass(slots=True)
+class Orthoview:
+    """Orthoview (order 0x13).
+
+    Pitch is held at -90 deg Euler angle. The yaw follows the carrier when its
+    control value is 0 or invalid after switching from head follow.
+
+    Control values: roll invalid, pitch invalid, yaw angular velocity.
+    """
+
+    ORDER: ClassVar[int] = 0x13
+    NAME: ClassVar[str] = "orthoview"
+    PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x627CE0CE
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        return
+
+    def pack_params(self) -> bytes:
+        return b""
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Orthoview:
+        if len(payload) != 0:
+            raise BadParams(f"orthoview: {len(payload)} parameter bytes, expected 0")
+        return cls()
+
+
+@dataclass(slots=True)
+class EulerControl:
+    """Euler angle control (order 0x14).
+
+    Control values: roll euler angle, pitch euler angle, yaw euler angle.
+    """
+
+    ORDER: ClassVar[int] = 0x14
+    NAME: ClassVar[str] = "euler_control"
+    PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0xCA9FA60C
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        return
+
+    def pack_params(self) -> bytes:
+        return b""
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> EulerControl:
+        if len(payload) != 0:
+            raise BadParams(f"euler_control: {len(payload)} parameter bytes, expected 0")
+        return cls()
+
+
+@dataclass(slots=True)
+class GazeGuide:
+    """Gaze (geo-coordinates guide) (order 0x15).
+
+    The pod constantly aims at the given geo-coordinate point while the control
+    values are 0 or invalid; when they are valid and not 0 it switches to gaze
+    (geo-target lock). Needs valid carrier INS data.
+
+    Control values: roll invalid, pitch angular velocity, yaw angular velocity.
+    """
+
+    ORDER: ClassVar[int] = 0x15
+    NAME: ClassVar[str] = "gaze_guide"
+    PARAM_SIZE: ClassVar[int] = 12
+    FINGERPRINT: ClassVar[int] = 0xDA2484AA
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
+        ("lon", None),
+        ("lat", None),
+        ("alt", None),
+    )
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<iii")
+    lon: int
+    """s32, [-1800000000, 1800000000], resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)"""
+    lat: int
+    """s32, [-900000000, 900000000], resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)"""
+    alt: int
+    """s32, resolution 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR)"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "gaze_guide.lon", self.lon, -2147483648, 2147483647)
+        _check.ranges(err, "gaze_guide.lon", self.lon, ((-1800000000, 1800000000),))
+        _check.integer(err, "gaze_guide.lat", self.lat, -2147483648, 2147483647)
+        _check.ranges(err, "gaze_guide.lat", self.lat, ((-900000000, 900000000),))
+        _check.integer(err, "gaze_guide.alt", self.alt, -2147483648, 2147483647)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.lon, self.lat, self.alt)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> GazeGuide:
+        if len(payload) != 12:
+            raise BadParams(f"gaze_guide: {len(payload)} parameter bytes, expected 12")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(v[0], v[1], v[2])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class GazeLock:
+    """Gaze (geo-target lock) (order 0x16).
+
+    The pod constantly aims at the geographic target in the centre of view while the
+    control values are 0 or invalid. Needs valid carrier INS data.
+
+    Control values: roll invalid, pitch angular velocity, yaw angular velocity.
+    """
+
+    ORDER: ClassVar[int] = 0x16
+    NAME: ClassVar[str] = "gaze_lock"
+    PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x09F617E4
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        return
+
+    def pack_params(self) -> bytes:
+        return b""
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> GazeLock:
+        if len(payload) != 0:
+            raise BadParams(f"gaze_lock: {len(payload)} parameter bytes, expected 0")
+        return cls()
+
+
+@dataclass(slots=True)
+class Track:
+    """Track (order 0x17).
+
+    Realised by the pod's built-in image processing unit. Screen coordinates: origin
+    top-left, X rightwards, Y downwards; the screen spans [0,0]..[10000,10000].
+
+    Control values: roll invalid, pitch invalid, yaw invalid.
+    """
+
+    ORDER: ClassVar[int] = 0x17
+    NAME: ClassVar[str] = "track"
+    PARAM_SIZE: ClassVar[int] = 10
+    FINGERPRINT: ClassVar[int] = 0xE533B78C
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
+        ("action", TrackAction),
+        ("x0", None),
+        ("y0", None),
+        ("x1", None),
+        ("y1", None),
+    )
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBHHHH")
+    action: TrackAction
+    """u8. TT"""
+    x0: int
+    """u16, [0, 10000]. Target frame top-left corner, horizontal"""
+    y0: int
+    """u16, [0, 10000]. Target frame top-left corner, vertical"""
+    x1: int
+    """u16, [0, 10000]. Target frame lower-right corner, horizontal"""
+    y1: int
+    """u16, [0, 10000]. Target frame lower-right corner, vertical"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "track.action", self.action, 0, 255)
+        _check.member(err, "track.action", self.action, _VALUES_TRACK_ACTION)
+
+        _check.integer(err, "track.x0", self.x0, 0, 65535)
+        _check.ranges(err, "track.x0", self.x0, ((0, 10000),))
+        _check.integer(err, "track.y0", self.y0, 0, 65535)
+        _check.ranges(err, "track.y0", self.y0, ((0, 10000),))
+        _check.integer(err, "track.x1", self.x1, 0, 65535)
+        _check.ranges(err, "track.x1", self.x1, ((0, 10000),))
+        _check.integer(err, "track.y1", self.y1, 0, 65535)
+        _check.ranges(err, "track.y1", self.y1, ((0, 10000),))
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(0x01, self.action, self.x0, self.y0, self.x1, self.y1)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Track:
+        if len(payload) != 10:
+            raise BadParams(f"track: {len(payload)} parameter bytes, expected 10")
+        v = cls.STRUCT.unpack(payload)
+        if v[0] != 0x01:
+            raise BadParams(f"track: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
+        cmd = cls(TrackAction(v[1]), v[2], v[3], v[4], v[5])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class ClickToAim:
+    """Click to aim (order 0x1A).
+
+    Aims at the given screen point, then switches to head lock. The control values
+    should be invalid while this command is in progress.
+    """
+
+    ORDER: ClassVar[int] = 0x1A
+    NAME: ClassVar[str] = "click_to_aim"
+    PARAM_SIZE: ClassVar[int] = 5
+    FINGERPRINT: ClassVar[int] = 0x7A0A3E2C
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
+        ("x", None),
+        ("y", None),
+    )
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BHH")
+    x: int
+    """u16, [0, 10000]. Target, horizontal screen coordinate"""
+    y: int
+    """u16, [0, 10000]. Target, vertical screen coordinate"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "click_to_aim.x", self.x, 0, 65535)
+        _check.ranges(err, "click_to_aim.x", self.x, ((0, 10000),))
+        _check.integer(err, "click_to_aim.y", self.y, 0, 65535)
+        _check.ranges(err, "click_to_aim.y", self.y, ((0, 10000),))
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(0x01, self.x, self.y)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> ClickToAim:
+        if len(payload) != 5:
+            raise BadParams(f"click_to_aim: {len(payload)} parameter bytes, expected 5")
+        v = cls.STRUCT.unpack(payload)
+        if v[0] != 0x01:
+            raise BadParams(f"click_to_aim: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
+        cmd = cls(v[1], v[2])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class Fpv:
+    """FPV (order 0x1C).
+
+    The control values are desired relative angles between pod and carrier; the pod
+    follows the carrier while they are invalid.
+
+    Control values: roll relative angle, pitch relative angle, yaw relative angle.
+    """
+
+    ORDER: ClassVar[int] = 0x1C
+    NAME: ClassVar[str] = "fpv"
+    PARAM_SIZE: ClassVar[int] = 0
+    FINGERPRINT: ClassVar[int] = 0x5CD077B4
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        return
+
+    def pack_params(self) -> bytes:
+        return b""
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Fpv:
+        if len(payload) != 0:
+            raise BadParams(f"fpv: {len(payload)} parameter bytes, expected 0")
+        return cls()
+
+
+@dataclass(slots=True)
+class OsdCoordinate:
+    """OSD coordinate (order 0x06)."""
+
+    ORDER: ClassVar[int] = 0x06
+    NAME: ClassVar[str] = "osd_coordinate"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x9D84AFD0
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("coord", OsdCoordSource),)
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    coord: OsdCoordSource
+    """u8. """
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "osd_coordinate.coord", self.coord, 0, 255)
+        _check.member(err, "osd_coordinate.coord", self.coord, _VALUES_OSD_COORD_SOURCE)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.coord)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> OsdCoordinate:
+        if len(payload) != 1:
+            raise BadParams(f"osd_coordinate: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(OsdCoordSource(v[0]))
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class ImageReverse:
+    """Image auto reverse (order 0x07)."""
+
+    ORDER: ClassVar[int] = 0x07
+    NAME: ClassVar[str] = "image_reverse"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x0A2000C9
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
+        ("reverse", ImageReverseMode),
+    )
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    reverse: ImageReverseMode
+    """u8. """
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "image_reverse.reverse", self.reverse, 0, 255)
+        _check.member(err, "image_reverse.reverse", self.reverse, _VALUES_IMAGE_REVERSE_MODE)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.reverse)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> ImageReverse:
+        if len(payload) != 1:
+            raise BadParams(f"image_reverse: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(ImageReverseMode(v[0]))
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class TimeZone:
+    """Time zone (order 0x08)."""
+
+    ORDER: ClassVar[int] = 0x08
+    NAME: ClassVar[str] = "time_zone"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xBDED6B0A
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("zone", None),)
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<b")
+    zone: int
+    """s8. Hours from UTC (TT: S8)"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "time_zone.zone", self.zone, -128, 127)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.zone)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> TimeZone:
+        if len(payload) != 1:
+            raise BadParams(f"time_zone: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(v[0])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class Shutter:
+    """Shutter (order 0x20).
+
+    See erratum E-SHUTTER-RECORD-PARAM.
+    """
+
+    ORDER: ClassVar[int] = 0x20
+    NAME: ClassVar[str] = "shutter"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xF591406C
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        return
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(0x01)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Shutter:
+        if len(payload) != 1:
+            raise BadParams(f"shutter: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        if v[0] != 0x01:
+            raise BadParams(f"shutter: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
+        cmd = cls()
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class Record:
+    """Start/stop recording (order 0x21).
+
+    Toggles recording.
+
+    See erratum E-SHUTTER-RECORD-PARAM.
+    """
+
+    ORDER: ClassVar[int] = 0x21
+    NAME: ClassVar[str] = "record"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x16897FFC
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        return
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(0x01)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Record:
+        if len(payload) != 1:
+            raise BadParams(f"record: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        if v[0] != 0x01:
+            raise BadParams(f"record: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
+        cmd = cls()
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class ZoomIn:
+    """Zoom in continuously (order 0x22)."""
+
+    ORDER: ClassVar[int] = 0x22
+    NAME: ClassVar[str] = "zoom_in"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xA3E4A43F
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    cameras: int
+    """u8, camera mask (bit n = camera n+1). KK: cameras to operate"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "zoom_in.cameras", self.cameras, 0, 255)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.cameras)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> ZoomIn:
+        if len(payload) != 1:
+            raise BadParams(f"zoom_in: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(v[0])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class ZoomOut:
+    """Zoom out continuously (order 0x23)."""
+
+    ORDER: ClassVar[int] = 0x23
+    NAME: ClassVar[str] = "zoom_out"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x62E6AEFF
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    cameras: int
+    """u8, camera mask (bit n = camera n+1). KK: cameras to operate"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "zoom_out.cameras", self.cameras, 0, 255)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.cameras)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> ZoomOut:
+        if len(payload) != 1:
+            raise BadParams(f"zoom_out: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(v[0])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class ZoomStop:
+    """Zoom stop (order 0x24)."""
+
+    ORDER: ClassVar[int] = 0x24
+    NAME: ClassVar[str] = "zoom_stop"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xF16002E6
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    cameras: int
+    """u8, camera mask (bit n = camera n+1). KK: cameras to operate"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "zoom_stop.cameras", self.cameras, 0, 255)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.cameras)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> ZoomStop:
+        if len(payload) != 1:
+            raise BadParams(f"zoom_stop: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(v[0])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class ZoomTo:
+    """Zoom to specified rate (order 0x25).
+
+    A negative ZZ is the desired zoom rate, resolution 0.1x (-10 is 1x, -150 is
+    15x). A positive ZZ is the desired fraction of the zoom range: 1 is the minimum
+    rate, 10000 the maximum (on a 30x camera -10 and 1 give 1x, -150 and 5000 give
+    15x, -300 and 10000 give 30x). The attainable maximum depends on the product.
+    """
+
+    ORDER: ClassVar[int] = 0x25
+    NAME: ClassVar[str] = "zoom_to"
+    PARAM_SIZE: ClassVar[int] = 3
+    FINGERPRINT: ClassVar[int] = 0xA8C13C61
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
+        ("cameras", None),
+        ("zoom", None),
+    )
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<Bh")
+    cameras: int
+    """u8, camera mask (bit n = camera n+1). KK: cameras to operate"""
+    zoom: int
+    """s16, [-32768, -10] or [1, 10000]. ZZ: negative = rate in 0.1x; positive = ratio of the zoom range"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "zoom_to.cameras", self.cameras, 0, 255)
+
+        _check.integer(err, "zoom_to.zoom", self.zoom, -32768, 32767)
+        _check.ranges(err, "zoom_to.zoom", self.zoom, ((-32768, -10), (1, 10000)))
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.cameras, self.zoom)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> ZoomTo:
+        if len(payload) != 3:
+            raise BadParams(f"zoom_to: {len(payload)} parameter bytes, expected 3")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(v[0], v[1])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class Focus:
+    """Focus (order 0x26)."""
+
+    ORDER: ClassVar[int] = 0x26
+    NAME: ClassVar[str] = "focus"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x8A777CCC
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        return
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(0x01)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Focus:
+        if len(payload) != 1:
+            raise BadParams(f"focus: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        if v[0] != 0x01:
+            raise BadParams(f"focus: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
+        cmd = cls()
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class Palette:
+    """Palette (order 0x2A).
+
+    The leading 0x02 and the fail state 0x02 read as the camera-2 (thermal) mask.
+    """
+
+    ORDER: ClassVar[int] = 0x2A
+    NAME: ClassVar[str] = "palette"
+    PARAM_SIZE: ClassVar[int] = 2
+    FINGERPRINT: ClassVar[int] = 0x765A2D33
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("palette", None),)
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BB")
+    palette: int
+    """u8, [0, 10]. TT: desired palette mode; 0x00 - next palette option"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "palette.palette", self.palette, 0, 255)
+        _check.ranges(err, "palette.palette", self.palette, ((0, 10),))
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(0x02, self.palette)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Palette:
+        if len(payload) != 2:
+            raise BadParams(f"palette: {len(payload)} parameter bytes, expected 2")
+        v = cls.STRUCT.unpack(payload)
+        if v[0] != 0x02:
+            raise BadParams(f"palette: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
+        cmd = cls(v[1])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class NightVision:
+    """Night vision (order 0x2B)."""
+
+    ORDER: ClassVar[int] = 0x2B
+    NAME: ClassVar[str] = "night_vision"
+    PARAM_SIZE: ClassVar[int] = 2
+    FINGERPRINT: ClassVar[int] = 0xD699584D
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("mode", NightVisionMode),)
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BB")
+    mode: NightVisionMode
+    """u8. """
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "night_vision.mode", self.mode, 0, 255)
+        _check.member(err, "night_vision.mode", self.mode, _VALUES_NIGHT_VISION_MODE)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(0x01, self.mode)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> NightVision:
+        if len(payload) != 2:
+            raise BadParams(f"night_vision: {len(payload)} parameter bytes, expected 2")
+        v = cls.STRUCT.unpack(payload)
+        if v[0] != 0x01:
+            raise BadParams(f"night_vision: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
+        cmd = cls(NightVisionMode(v[1]))
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class AreaTemp:
+    """Area temperature measurement (order 0x30).
+
+    Measurement area corners in screen coordinates (origin top-left, X rightwards, Y
+    downwards, [0,0]..[10000,10000]).
+    """
+
+    ORDER: ClassVar[int] = 0x30
+    NAME: ClassVar[str] = "area_temp"
+    PARAM_SIZE: ClassVar[int] = 10
+    FINGERPRINT: ClassVar[int] = 0xB9515C22
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
+        ("action", OnOff),
+        ("x0", None),
+        ("y0", None),
+        ("x1", None),
+        ("y1", None),
+    )
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBHHHH")
+    action: OnOff
+    """u8. TT: area temperature measurement off/on"""
+    x0: int
+    """u16, [0, 10000]. Top-left corner, horizontal"""
+    y0: int
+    """u16, [0, 10000]. Top-left corner, vertical"""
+    x1: int
+    """u16, [0, 10000]. Lower-right corner, horizontal"""
+    y1: int
+    """u16, [0, 10000]. Lower-right corner, vertical"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "area_temp.action", self.action, 0, 255)
+        _check.member(err, "area_temp.action", self.action, _VALUES_ON_OFF)
+
+        _check.integer(err, "area_temp.x0", self.x0, 0, 65535)
+        _check.ranges(err, "area_temp.x0", self.x0, ((0, 10000),))
+        _check.integer(err, "area_temp.y0", self.y0, 0, 65535)
+        _check.ranges(err, "area_temp.y0", self.y0, ((0, 10000),))
+        _check.integer(err, "area_temp.x1", self.x1, 0, 65535)
+        _check.ranges(err, "area_temp.x1", self.x1, ((0, 10000),))
+        _check.integer(err, "area_temp.y1", self.y1, 0, 65535)
+        _check.ranges(err, "area_temp.y1", self.y1, ((0, 10000),))
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(0x02, self.action, self.x0, self.y0, self.x1, self.y1)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> AreaTemp:
+        if len(payload) != 10:
+            raise BadParams(f"area_temp: {len(payload)} parameter bytes, expected 10")
+        v = cls.STRUCT.unpack(payload)
+        if v[0] != 0x02:
+            raise BadParams(f"area_temp: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
+        cmd = cls(OnOff(v[1]), v[2], v[3], v[4], v[5])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class TempAlert:
+    """Temperature alert (order 0x31).
+
+    See erratum E-TEMP-ALERT-TT-TEXT.
+    """
+
+    ORDER: ClassVar[int] = 0x31
+    NAME: ClassVar[str] = "temp_alert"
+    PARAM_SIZE: ClassVar[int] = 6
+    FINGERPRINT: ClassVar[int] = 0x4A47C3E1
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
+        ("action", OnOff),
+        ("high", None),
+        ("low", None),
+    )
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBhh")
+    action: OnOff
+    """u8. TT: temperature alert off/on"""
+    high: int
+    """s16, resolution 0.1 degC. High alert temperature"""
+    low: int
+    """s16, resolution 0.1 degC. Low alert temperature"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "temp_alert.action", self.action, 0, 255)
+        _check.member(err, "temp_alert.action", self.action, _VALUES_ON_OFF)
+
+        _check.integer(err, "temp_alert.high", self.high, -32768, 32767)
+
+        _check.integer(err, "temp_alert.low", self.low, -32768, 32767)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(0x02, self.action, self.high, self.low)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> TempAlert:
+        if len(payload) != 6:
+            raise BadParams(f"temp_alert: {len(payload)} parameter bytes, expected 6")
+        v = cls.STRUCT.unpack(payload)
+        if v[0] != 0x02:
+            raise BadParams(f"temp_alert: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
+        cmd = cls(OnOff(v[1]), v[2], v[3])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class Isotherm:
+    """Isotherm (order 0x32).
+
+    See erratum E-ISOTHERM-ORDER.
+    """
+
+    ORDER: ClassVar[int] = 0x32
+    NAME: ClassVar[str] = "isotherm"
+    PARAM_SIZE: ClassVar[int] = 6
+    FINGERPRINT: ClassVar[int] = 0x6036B880
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
+        ("mode", IsothermMode),
+        ("high", None),
+        ("low", None),
+    )
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBhh")
+    mode: IsothermMode
+    """u8. TT"""
+    high: int
+    """s16, resolution 0.1 degC. High temperature threshold"""
+    low: int
+    """s16, resolution 0.1 degC. Low temperature threshold"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "isotherm.mode", self.mode, 0, 255)
+        _check.member(err, "isotherm.mode", self.mode, _VALUES_ISOTHERM_MODE)
+
+        _check.integer(err, "isotherm.high", self.high, -32768, 32767)
+
+        _check.integer(err, "isotherm.low", self.low, -32768, 32767)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(0x02, self.mode, self.high, self.low)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Isotherm:
+        if len(payload) != 6:
+            raise BadParams(f"isotherm: {len(payload)} parameter bytes, expected 6")
+        v = cls.STRUCT.unpack(payload)
+        if v[0] != 0x02:
+            raise BadParams(f"isotherm: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
+        cmd = cls(IsothermMode(v[1]), v[2], v[3])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class SpotTemp:
+    """Spot temperature measurement (order 0x33)."""
+
+    ORDER: ClassVar[int] = 0x33
+    NAME: ClassVar[str] = "spot_temp"
+    PARAM_SIZE: ClassVar[int] = 6
+    FINGERPRINT: ClassVar[int] = 0x81298818
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
+        ("action", OnOff),
+        ("x", None),
+        ("y", None),
+    )
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBHH")
+    action: OnOff
+    """u8. TT: spot temperature measurement off/on"""
+    x: int
+    """u16, [0, 10000]. Measurement point, horizontal screen coordinate"""
+    y: int
+    """u16, [0, 10000]. Measurement point, vertical screen coordinate"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "spot_temp.action", self.action, 0, 255)
+        _check.member(err, "spot_temp.action", self.action, _VALUES_ON_OFF)
+
+        _check.integer(err, "spot_temp.x", self.x, 0, 65535)
+        _check.ranges(err, "spot_temp.x", self.x, ((0, 10000),))
+        _check.integer(err, "spot_temp.y", self.y, 0, 65535)
+        _check.ranges(err, "spot_temp.y", self.y, ((0, 10000),))
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(0x02, self.action, self.x, self.y)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> SpotTemp:
+        if len(payload) != 6:
+            raise BadParams(f"spot_temp: {len(payload)} parameter bytes, expected 6")
+        v = cls.STRUCT.unpack(payload)
+        if v[0] != 0x02:
+            raise BadParams(f"spot_temp: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
+        cmd = cls(OnOff(v[1]), v[2], v[3])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class Osd:
+    """OSD (order 0x73).
+
+    See erratum E-OSD-PARAM-MEANING.
+    """
+
+    ORDER: ClassVar[int] = 0x73
+    NAME: ClassVar[str] = "osd"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xB9FA7FB5
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("display", OnOff),)
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    display: OnOff
+    """u8. TT: 0x01 OSD on, 0x00 OSD off (examples; the table has them swapped)"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "osd.display", self.display, 0, 255)
+        _check.member(err, "osd.display", self.display, _VALUES_ON_OFF)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.display)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Osd:
+        if len(payload) != 1:
+            raise BadParams(f"osd: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(OnOff(v[0]))
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class Pip:
+    """Pic-in-pic (order 0x74)."""
+
+    ORDER: ClassVar[int] = 0x74
+    NAME: ClassVar[str] = "pip"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xEE9220F6
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("mode", None),)
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    mode: int
+    """u8, [0, 4]. TT: desired pic-in-pic mode; 0x00 - next pic-in-pic option"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "pip.mode", self.mode, 0, 255)
+        _check.ranges(err, "pip.mode", self.mode, ((0, 4),))
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.mode)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Pip:
+        if len(payload) != 1:
+            raise BadParams(f"pip: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(v[0])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class Detection:
+    """Target detection (order 0x75)."""
+
+    ORDER: ClassVar[int] = 0x75
+    NAME: ClassVar[str] = "detection"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x17C901CB
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("enable", OnOff),)
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    enable: OnOff
+    """u8. """
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "detection.enable", self.enable, 0, 255)
+        _check.member(err, "detection.enable", self.enable, _VALUES_ON_OFF)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.enable)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Detection:
+        if len(payload) != 1:
+            raise BadParams(f"detection: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(OnOff(v[0]))
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class DigitalZoom:
+    """Zoom camera digital zoom (order 0x76)."""
+
+    ORDER: ClassVar[int] = 0x76
+    NAME: ClassVar[str] = "digital_zoom"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xD1BE3FBA
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("enable", OnOff),)
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    enable: OnOff
+    """u8. """
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "digital_zoom.enable", self.enable, 0, 255)
+        _check.member(err, "digital_zoom.enable", self.enable, _VALUES_ON_OFF)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.enable)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> DigitalZoom:
+        if len(payload) != 1:
+            raise BadParams(f"digital_zoom: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(OnOff(v[0]))
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class Lighting:
+    """Lighting (order 0x80).
+
+    Turning the light on turns night vision on too; turning it off does not turn
+    night vision off.
+    """
+
+    ORDER: ClassVar[int] = 0x80
+    NAME: ClassVar[str] = "lighting"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0x08945BC9
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("intensity", None),)
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    intensity: int
+    """u8. TT: lighting intensity"""
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "lighting.intensity", self.intensity, 0, 255)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.intensity)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Lighting:
+        if len(payload) != 1:
+            raise BadParams(f"lighting: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(v[0])
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class Ranging:
+    """Continuous ranging (order 0x81)."""
+
+    ORDER: ClassVar[int] = 0x81
+    NAME: ClassVar[str] = "ranging"
+    PARAM_SIZE: ClassVar[int] = 1
+    FINGERPRINT: ClassVar[int] = 0xFC9201C7
+    # (name, enum class or None) of each named parameter, in wire order
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("mode", RangingMode),)
+    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    mode: RangingMode
+    """u8. """
+
+    @property
+    def order(self) -> int:
+        return self.ORDER
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        """Raise `err` naming the first parameter that is out of range."""
+        _check.integer(err, "ranging.mode", self.mode, 0, 255)
+        _check.member(err, "ranging.mode", self.mode, _VALUES_RANGING_MODE)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return self.STRUCT.pack(self.mode)
+
+    @classmethod
+    def unpack_params(cls, payload: bytes) -> Ranging:
+        if len(payload) != 1:
+            raise BadParams(f"ranging: {len(payload)} parameter bytes, expected 1")
+        v = cls.STRUCT.unpack(payload)
+        cmd = cls(RangingMode(v[0]))
+        cmd.validate(BadParams)
+        return cmd
+
+
+@dataclass(slots=True)
+class UnknownCommand:
+    """An order the spec does not define, with its raw parameter bytes."""
+
+    order: int
+    payload: bytes = b""
+    NAME: ClassVar[None] = None
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        _check.integer(err, "order", self.order, 0, 255)
+        if self.order in COMMANDS:
+            raise err(
+                f"order 0x{self.order:02X} is {COMMANDS[self.order].NAME}; use {COMMANDS[self.order].__name__}"
+            )
+        _check.byte_string(err, "payload", self.payload, MAX_PAYLOAD)
+
+    def pack_params(self) -> bytes:
+        self.validate()
+        return bytes(self.payload)
+
+
+Command: TypeAlias = (
+    Null
+    | Calibration
+    | Neutral
+    | AngleControl
+    | HeadLock
+    | HeadFollow
+    | Orthoview
+    | EulerControl
+    | GazeGuide
+    | GazeLock
+    | Track
+    | ClickToAim
+    | Fpv
+    | OsdCoordinate
+    | ImageReverse
+    | TimeZone
+    | Shutter
+    | Record
+    | ZoomIn
+    | ZoomOut
+    | ZoomStop
+    | ZoomTo
+    | Focus
+    | Palette
+    | NightVision
+    | AreaTemp
+    | TempAlert
+    | Isotherm
+    | SpotTemp
+    | Osd
+    | Pip
+    | Detection
+    | DigitalZoom
+    | Lighting
+    | Ranging
+    | UnknownCommand
+)
+
+COMMANDS: dict[
+    int,
+    type[
+        Null
+        | Calibration
+        | Neutral
+        | AngleControl
+        | HeadLock
+        | HeadFollow
+        | Orthoview
+        | EulerControl
+        | GazeGuide
+        | GazeLock
+        | Track
+        | ClickToAim
+        | Fpv
+        | OsdCoordinate
+        | ImageReverse
+        | TimeZone
+        | Shutter
+        | Record
+        | ZoomIn
+        | ZoomOut
+        | ZoomStop
+        | ZoomTo
+        | Focus
+        | Palette
+        | NightVision
+        | AreaTemp
+        | TempAlert
+        | Isotherm
+        | SpotTemp
+        | Osd
+        | Pip
+        | Detection
+        | DigitalZoom
+        | Lighting
+        | Ranging
+    ],
+] = {
+    0x00: Null,
+    0x01: Calibration,
+    0x03: Neutral,
+    0x06: OsdCoordinate,
+    0x07: ImageReverse,
+    0x08: TimeZone,
+    0x10: AngleControl,
+    0x11: HeadLock,
+    0x12: HeadFollow,
+    0x13: Orthoview,
+    0x14: EulerControl,
+    0x15: GazeGuide,
+    0x16: GazeLock,
+    0x17: Track,
+    0x1A: ClickToAim,
+    0x1C: Fpv,
+    0x20: Shutter,
+    0x21: Record,
+    0x22: ZoomIn,
+    0x23: ZoomOut,
+    0x24: ZoomStop,
+    0x25: ZoomTo,
+    0x26: Focus,
+    0x2A: Palette,
+    0x2B: NightVision,
+    0x30: AreaTemp,
+    0x31: TempAlert,
+    0x32: Isotherm,
+    0x33: SpotTemp,
+    0x73: Osd,
+    0x74: Pip,
+    0x75: Detection,
+    0x76: DigitalZoom,
+    0x80: Lighting,
+    0x81: Ranging,
+}
+
+# order -> (named states, any non-zero state is a failed-camera mask, an execution state may be present)
+STATES: dict[int, tuple[dict[int, str], bool, bool]] = {
+    0x00: ({}, False, False),
+    0x01: ({0x00: "success", 0x01: "fail", 0x02: "operating"}, False, True),
+    0x03: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x06: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x07: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x08: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x10: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x11: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x12: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x13: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x14: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x15: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x16: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x17: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x1A: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x1C: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x20: ({0x00: "success"}, True, True),
+    0x21: ({0x00: "success"}, True, True),
+    0x22: ({0x00: "success"}, True, True),
+    0x23: ({0x00: "success"}, True, True),
+    0x24: ({0x00: "success"}, True, True),
+    0x25: ({0x00: "success"}, True, True),
+    0x26: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x2A: ({0x00: "success", 0x02: "fail"}, False, True),
+    0x2B: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x30: ({0x00: "success", 0x02: "fail"}, False, True),
+    0x31: ({0x00: "success", 0x02: "fail"}, False, True),
+    0x32: ({0x00: "success", 0x02: "fail"}, False, True),
+    0x33: ({0x00: "success", 0x02: "fail"}, False, True),
+    0x73: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x74: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x75: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x76: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x80: ({0x00: "success", 0x01: "fail"}, False, True),
+    0x81: ({0x00: "success", 0x01: "fail"}, False, True),
+}
+
+
+def command_from_params(order: int, payload: bytes) -> Command:
+    """Decode the parameters of `order`; raise BadParams if they do not fit."""
+    cls = COMMANDS.get(order)
+    if cls is None:
+        return UnknownCommand(order, bytes(payload))
+    return cls.unpack_params(payload)
+
+
+@dataclass(slots=True)
+class Feedback:
+    """The GCU's order byte and execution state.
+
+    `state` is None when the GCU sent no execution state. For an order the
+    spec does not define, `raw` holds the bytes after the order and `state`
+    is None.
+    """
+
+    order: int = 0
+    state: int | None = None
+    raw: bytes | None = None
+
+    def validate(self, err: type[GcuError] = InvalidValue) -> None:
+        _check.integer(err, "order", self.order, 0, 255)
+        known = STATES.get(self.order)
+        if known is None:
+            if self.state is not None:
+                raise err(
+                    f"order 0x{self.order:02X} is not defined; give its bytes as raw, not state"
+                )
+            if self.raw is None:
+                raise err(f"order 0x{self.order:02X} is not defined: raw is required")
+            _check.byte_string(err, "raw", self.raw, MAX_PAYLOAD)
+            return
+        if self.raw is not None:
+            raise err(
+                f"order 0x{self.order:02X} is {COMMANDS[self.order].NAME}: raw is only for undefined orders"
+            )
+        if self.state is not None:
+            if not known[2]:
+                raise err(f"{COMMANDS[self.order].NAME}: has no execution state")
+            _check.integer(err, "state", self.state, 0, 255)
+
+    def payload(self) -> bytes:
+        self.validate()
+        if self.raw is not None:
+            return bytes(self.raw)
+        return b"" if self.state is None else bytes((self.state,))
+
+    @classmethod
+    def from_payload(cls, order: int, payload: bytes) -> Feedback:
+        known = STATES.get(order)
+        if known is None:
+            return cls(order, None, bytes(payload))
+        if not payload:
+            return cls(order, None)
+        if len(payload) != 1 or not known[2]:
+            raise BadParams(
+                f"{COMMANDS[order].NAME}: {len(payload)} execution state bytes, expected {1 if known[2] else 0}"
+            )
+        return cls(order, payload[0])
+
+    @property
+    def command(self) -> str | None:
+        """The name of the order, or None when the spec does not define it."""
+        cls = COMMANDS.get(self.order)
+        return cls.NAME if cls else None
+
+    @property
+    def state_name(self) -> str | None:
+        """'success', 'fail', 'operating', 'failed_cameras', or None (no state, or unnamed)."""
+        known = STATES.get(self.order)
+        if known is None or self.state is None:
+            return None
+        if self.state in known[0]:
+            return known[0][self.state]
+        return "failed_cameras" if known[1] else None
+
+    @property
+    def failed_cameras(self) -> CameraMask:
+        """The NN mask of cameras that failed (bit n = camera n+1); empty unless the state is one."""
+        known = STATES.get(self.order)
+        if known is None or self.state is None or not known[1] or self.state in known[0]:
+            return CameraMask(0)
+        return CameraMask(self.state)
