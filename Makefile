@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: generate test check gate diff lint spec-check pytest package clean
+.PHONY: generate test check gate diff lint spec-check pytest package bench clean
 
 # Each language beyond Python adds its build, lint and test steps in mk/<lang>.mk:
 # it appends its driver build targets to DRIVERS (built before the conformance
@@ -30,8 +30,8 @@ spec-check: $(STAMP)
 	$(PY) -m generator check spec/gcu-v*.yaml
 
 lint: $(STAMP)
-	$(PY) -m ruff check --no-cache generator conformance tests generated/python
-	$(PY) -m ruff format --no-cache --check generator conformance tests generated/python
+	$(PY) -m ruff check --no-cache generator conformance tests bench generated/python
+	$(PY) -m ruff format --no-cache --check generator conformance tests bench generated/python
 	$(PY) -m mypy --strict generator generated/python/xfgcu conformance/drivers/python conformance/harness.py conformance/tools
 
 # The generated package must build and install as users will install it.
@@ -62,6 +62,10 @@ check: gate generate
 		exit 1; \
 	fi
 	@echo "generated/ matches the spec and templates"
+
+## bench: every language's benchmark against its baselines; writes bench/results.json
+bench: $(STAMP) $(DRIVERS)
+	$(PY) bench/run.py
 
 clean:
 	rm -rf build .pytest_cache .mypy_cache .ruff_cache

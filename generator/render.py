@@ -116,6 +116,7 @@ def _language_filters(lang: Language) -> dict[str, Any]:
     spec = importlib.util.spec_from_file_location(f"_filters_{lang.name}", path)
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # dataclasses and typing look their module up here
     spec.loader.exec_module(module)
     return dict(module.FILTERS)
 

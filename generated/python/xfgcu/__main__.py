@@ -62,10 +62,11 @@ def _value(frame: Any, name: str, kind: str, scale: float | None, unit: str, ver
         return str(value.hex(" "))
     if kind == "bits":
         raw = value.to_int()
-        on = [b for b in value.__slots__ if getattr(value, b) and not b.startswith("reserved")]
+        names = [b for b, _, _ in value.BITS]
+        on = [b for b in names if getattr(value, b) and not b.startswith("reserved")]
         reserved = [
             f"{b}={int(getattr(value, b))}"
-            for b in value.__slots__
+            for b in names
             if b.startswith("reserved") and getattr(value, b)
         ]
         return f"0x{raw:0{2 * value.BYTES}X} [{', '.join(on + reserved) or 'all clear'}]"

@@ -9,6 +9,7 @@ named UNKNOWN_<value> (`.known` is False), so nothing on the wire is lost.
 from __future__ import annotations
 
 from enum import IntEnum, IntFlag
+from typing import Generic, TypeVar
 
 
 class OpenEnum(IntEnum):
@@ -94,3 +95,17 @@ class CameraMask(IntFlag):
     CAMERA_6 = 0x20
     CAMERA_7 = 0x40
     CAMERA_8 = 0x80
+
+
+E = TypeVar("E", bound=OpenEnum)
+
+
+class lookup(dict[int, E], Generic[E]):  # noqa: N801 - used like a function
+    """value -> member at the speed of a dict; unknown values become pseudo-members."""
+
+    def __init__(self, enum: type[E]) -> None:
+        super().__init__({int(m): m for m in enum})
+        self.enum = enum
+
+    def __missing__(self, value: int) -> E:
+        return self.enum(value)

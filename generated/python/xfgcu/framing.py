@@ -35,13 +35,12 @@ def check_frame(data: Buffer) -> int:
     if not isinstance(data, (bytes, bytearray, memoryview)):
         raise TypeError(f"expected bytes, bytearray or memoryview, got {type(data).__name__}")
     n = len(data)
-    if n >= 1 and data[0] not in (HOST_HEADER[0], GCU_HEADER[0]):
-        raise BadHeader(
-            f"byte 0 is 0x{data[0]:02X}: not a packet header (0x{HOST_HEADER[0]:02X} or 0x{GCU_HEADER[0]:02X})"
-        )
-    if n >= 2 and data[1] != (HOST_HEADER if data[0] == HOST_HEADER[0] else GCU_HEADER)[1]:
-        raise BadHeader(f"bytes 0-1 are {bytes(data[:2]).hex(' ')}: not a packet header")
-    if n < 4:
+    if n >= 4:
+        second = _SECOND.get(data[0])
+        if second is None or data[1] != second:
+            _bad_header(data)
+    else:
+        _bad_header(data)
         raise Truncated(f"{n} bytes: the header and length need 4")
     length = data[2] | data[3] << 8
     if not MIN_LENGTH <= length <= MAX_LENGTH:
@@ -59,6 +58,19 @@ def check_frame(data: Buffer) -> int:
             f"protocol version byte 0x{data[4]:02X} is not supported ({sorted(VERSIONS)})"
         )
     return data[4]
+
+
+_SECOND = {HOST_HEADER[0]: HOST_HEADER[1], GCU_HEADER[0]: GCU_HEADER[1]}
+
+
+def _bad_header(data: Buffer) -> None:
+    """Raise BadHeader if a header byte that is present is wrong."""
+    if len(data) >= 1 and data[0] not in _SECOND:
+        raise BadHeader(
+            f"byte 0 is 0x{data[0]:02X}: not a packet header (0x{HOST_HEADER[0]:02X} or 0x{GCU_HEADER[0]:02X})"
+        )
+    if len(data) >= 2 and data[1] != _SECOND[data[0]]:
+        raise BadHeader(f"bytes 0-1 are {bytes(data[:2]).hex(' ')}: not a packet header")
 
 
 def is_host(data: Buffer) -> bool:

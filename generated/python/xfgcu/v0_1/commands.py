@@ -15,15 +15,19 @@ from dataclasses import dataclass
 from typing import ClassVar, TypeAlias
 
 from .. import _check
-from .._enum import CameraMask, OpenEnum
+from .._enum import CameraMask, OpenEnum, lookup
 from ..errors import BadParams, GcuError, InvalidValue
 from .enums import NightVisionMode, OnOff, RangingMode, TrackAction
 
 MAX_PAYLOAD = 185
 _VALUES_ON_OFF = frozenset(OnOff.__members__.values())
+_ON_OFF = lookup(OnOff)
 _VALUES_TRACK_ACTION = frozenset(TrackAction.__members__.values())
+_TRACK_ACTION = lookup(TrackAction)
 _VALUES_NIGHT_VISION_MODE = frozenset(NightVisionMode.__members__.values())
+_NIGHT_VISION_MODE = lookup(NightVisionMode)
 _VALUES_RANGING_MODE = frozenset(RangingMode.__members__.values())
+_RANGING_MODE = lookup(RangingMode)
 
 
 class Order:
@@ -85,7 +89,7 @@ class Null:
     def unpack_params(cls, payload: bytes) -> Null:
         if len(payload) != 0:
             raise BadParams(f"null: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _NULL  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -117,7 +121,7 @@ class Calibration:
     def unpack_params(cls, payload: bytes) -> Calibration:
         if len(payload) != 0:
             raise BadParams(f"calibration: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _CALIBRATION  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -152,7 +156,7 @@ class Neutral:
     def unpack_params(cls, payload: bytes) -> Neutral:
         if len(payload) != 0:
             raise BadParams(f"neutral: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _NEUTRAL  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -186,7 +190,7 @@ class Fpv:
     def unpack_params(cls, payload: bytes) -> Fpv:
         if len(payload) != 0:
             raise BadParams(f"fpv: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _FPV  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -218,7 +222,7 @@ class HeadLock:
     def unpack_params(cls, payload: bytes) -> HeadLock:
         if len(payload) != 0:
             raise BadParams(f"head_lock: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _HEAD_LOCK  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -252,7 +256,7 @@ class HeadFollow:
     def unpack_params(cls, payload: bytes) -> HeadFollow:
         if len(payload) != 0:
             raise BadParams(f"head_follow: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _HEAD_FOLLOW  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -287,7 +291,7 @@ class Orthoview:
     def unpack_params(cls, payload: bytes) -> Orthoview:
         if len(payload) != 0:
             raise BadParams(f"orthoview: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _ORTHOVIEW  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -319,7 +323,7 @@ class EulerControl:
     def unpack_params(cls, payload: bytes) -> EulerControl:
         if len(payload) != 0:
             raise BadParams(f"euler_control: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _EULER_CONTROL  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -372,9 +376,12 @@ class GazeGuide:
         if len(payload) != 12:
             raise BadParams(f"gaze_guide: {len(payload)} parameter bytes, expected 12")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0], v[1], v[2])
-        cmd.validate(BadParams)
-        return cmd
+        if not (-1800000000 <= v[0] <= 1800000000):
+            raise BadParams(f"gaze_guide.lon: {v[0]} is outside [-1800000000, 1800000000]")
+        if not (-900000000 <= v[1] <= 900000000):
+            raise BadParams(f"gaze_guide.lat: {v[1]} is outside [-900000000, 900000000]")
+
+        return cls(v[0], v[1], v[2])
 
 
 @dataclass(slots=True)
@@ -409,7 +416,7 @@ class GazeLock:
     def unpack_params(cls, payload: bytes) -> GazeLock:
         if len(payload) != 0:
             raise BadParams(f"gaze_lock: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _GAZE_LOCK  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -475,9 +482,17 @@ class Track:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x01:
             raise BadParams(f"track: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        cmd = cls(TrackAction(v[1]), v[2], v[3], v[4], v[5])
-        cmd.validate(BadParams)
-        return cmd
+        if v[1] not in _VALUES_TRACK_ACTION:
+            raise BadParams(f"track.action: 0x{v[1]:02X} is not one of 0x00, 0x01")
+        if not (0 <= v[2] <= 10000):
+            raise BadParams(f"track.x0: {v[2]} is outside [0, 10000]")
+        if not (0 <= v[3] <= 10000):
+            raise BadParams(f"track.y0: {v[3]} is outside [0, 10000]")
+        if not (0 <= v[4] <= 10000):
+            raise BadParams(f"track.x1: {v[4]} is outside [0, 10000]")
+        if not (0 <= v[5] <= 10000):
+            raise BadParams(f"track.y1: {v[5]} is outside [0, 10000]")
+        return cls(_TRACK_ACTION[v[1]], v[2], v[3], v[4], v[5])
 
 
 @dataclass(slots=True)
@@ -525,9 +540,11 @@ class ClickToAim:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x01:
             raise BadParams(f"click_to_aim: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        cmd = cls(v[1], v[2])
-        cmd.validate(BadParams)
-        return cmd
+        if not (0 <= v[1] <= 10000):
+            raise BadParams(f"click_to_aim.x: {v[1]} is outside [0, 10000]")
+        if not (0 <= v[2] <= 10000):
+            raise BadParams(f"click_to_aim.y: {v[2]} is outside [0, 10000]")
+        return cls(v[1], v[2])
 
 
 @dataclass(slots=True)
@@ -564,9 +581,7 @@ class Shutter:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x01:
             raise BadParams(f"shutter: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        cmd = cls()
-        cmd.validate(BadParams)
-        return cmd
+        return cls()
 
 
 @dataclass(slots=True)
@@ -605,9 +620,7 @@ class Record:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x01:
             raise BadParams(f"record: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        cmd = cls()
-        cmd.validate(BadParams)
-        return cmd
+        return cls()
 
 
 @dataclass(slots=True)
@@ -641,9 +654,8 @@ class ZoomIn:
         if len(payload) != 1:
             raise BadParams(f"zoom_in: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0])
-        cmd.validate(BadParams)
-        return cmd
+
+        return cls(v[0])
 
 
 @dataclass(slots=True)
@@ -677,9 +689,8 @@ class ZoomOut:
         if len(payload) != 1:
             raise BadParams(f"zoom_out: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0])
-        cmd.validate(BadParams)
-        return cmd
+
+        return cls(v[0])
 
 
 @dataclass(slots=True)
@@ -713,9 +724,8 @@ class ZoomStop:
         if len(payload) != 1:
             raise BadParams(f"zoom_stop: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0])
-        cmd.validate(BadParams)
-        return cmd
+
+        return cls(v[0])
 
 
 @dataclass(slots=True)
@@ -763,9 +773,10 @@ class ZoomTo:
         if len(payload) != 3:
             raise BadParams(f"zoom_to: {len(payload)} parameter bytes, expected 3")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0], v[1])
-        cmd.validate(BadParams)
-        return cmd
+
+        if not (-32768 <= v[1] <= -10 or 1 <= v[1] <= 10000):
+            raise BadParams(f"zoom_to.zoom: {v[1]} is outside [-32768, -10] or [1, 10000]")
+        return cls(v[0], v[1])
 
 
 @dataclass(slots=True)
@@ -799,9 +810,7 @@ class Focus:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x01:
             raise BadParams(f"focus: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        cmd = cls()
-        cmd.validate(BadParams)
-        return cmd
+        return cls()
 
 
 @dataclass(slots=True)
@@ -841,9 +850,9 @@ class Palette:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x02:
             raise BadParams(f"palette: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
-        cmd = cls(v[1])
-        cmd.validate(BadParams)
-        return cmd
+        if not (0 <= v[1] <= 100):
+            raise BadParams(f"palette.palette: {v[1]} is outside [0, 100]")
+        return cls(v[1])
 
 
 @dataclass(slots=True)
@@ -880,9 +889,9 @@ class NightVision:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x01:
             raise BadParams(f"night_vision: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        cmd = cls(NightVisionMode(v[1]))
-        cmd.validate(BadParams)
-        return cmd
+        if v[1] not in _VALUES_NIGHT_VISION_MODE:
+            raise BadParams(f"night_vision.mode: 0x{v[1]:02X} is not one of 0x00, 0x01, 0x02")
+        return cls(_NIGHT_VISION_MODE[v[1]])
 
 
 @dataclass(slots=True)
@@ -920,9 +929,9 @@ class Osd:
         if len(payload) != 1:
             raise BadParams(f"osd: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(OnOff(v[0]))
-        cmd.validate(BadParams)
-        return cmd
+        if v[0] not in _VALUES_ON_OFF:
+            raise BadParams(f"osd.display: 0x{v[0]:02X} is not one of 0x00, 0x01")
+        return cls(_ON_OFF[v[0]])
 
 
 @dataclass(slots=True)
@@ -957,9 +966,9 @@ class Pip:
         if len(payload) != 1:
             raise BadParams(f"pip: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0])
-        cmd.validate(BadParams)
-        return cmd
+        if not (0 <= v[0] <= 0):
+            raise BadParams(f"pip.mode: {v[0]} is outside [0, 0]")
+        return cls(v[0])
 
 
 @dataclass(slots=True)
@@ -997,9 +1006,8 @@ class Lighting:
         if len(payload) != 1:
             raise BadParams(f"lighting: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0])
-        cmd.validate(BadParams)
-        return cmd
+
+        return cls(v[0])
 
 
 @dataclass(slots=True)
@@ -1034,9 +1042,9 @@ class Ranging:
         if len(payload) != 1:
             raise BadParams(f"ranging: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(RangingMode(v[0]))
-        cmd.validate(BadParams)
-        return cmd
+        if v[0] not in _VALUES_RANGING_MODE:
+            raise BadParams(f"ranging.mode: 0x{v[0]:02X} is not one of 0x00, 0x02")
+        return cls(_RANGING_MODE[v[0]])
 
 
 @dataclass(slots=True)
@@ -1145,6 +1153,16 @@ COMMANDS: dict[
     0x80: Lighting,
     0x81: Ranging,
 }
+
+_NULL = Null()
+_CALIBRATION = Calibration()
+_NEUTRAL = Neutral()
+_FPV = Fpv()
+_HEAD_LOCK = HeadLock()
+_HEAD_FOLLOW = HeadFollow()
+_ORTHOVIEW = Orthoview()
+_EULER_CONTROL = EulerControl()
+_GAZE_LOCK = GazeLock()
 
 # order -> (named states, any non-zero state is a failed-camera mask, an execution state may be present)
 STATES: dict[int, tuple[dict[int, str], bool, bool]] = {

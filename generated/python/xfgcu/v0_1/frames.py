@@ -16,45 +16,110 @@ from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 from .. import _check
+from .._enum import lookup
 from ..errors import InvalidValue
 from .enums import PodCode, PodMode, SubRequest
 
 Buffer = bytes | bytearray | memoryview
+_POD_MODE = lookup(PodMode)
+_SUB_REQUEST = lookup(SubRequest)
+_POD_CODE = lookup(PodCode)
+_HOST_MAIN = struct.Struct("<hhhBhhHhhhhhhB6s")
+_HOST_SUB = struct.Struct("<BiiiBIhi8s")
+_GCU_MAIN = struct.Struct("<BHhhhhhhhHhhh7s")
+_GCU_SUB = struct.Struct("<BBBB2siiiiHH6s")
 
 
-@dataclass(slots=True)
 class HostMainStatus:
-    """host_main.status (byte 11): Status"""
+    """host_main.status (byte 11): Status
 
-    ins_valid: bool = False
-    """B0: 0 - carrier's INS invalid; 1 - carrier's INS valid"""
-    reserved_b1: int = 0
-    """B1: Reserved, 0"""
-    control_valid: bool = False
-    """B2: 0 - control values invalid; 1 - control values valid"""
-    reserved_b3_7: int = 0
-    """B3~B7: Reserved, 0"""
+    A view over the raw u8: one property per bit field, reserved bits included.
+    """
 
+    __slots__ = ("raw",)
     BYTES: ClassVar[int] = 1
+    # (name, lowest bit, width) of every bit field
+    BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
+        ("ins_valid", 0, 1),
+        ("reserved_b1", 1, 1),
+        ("control_valid", 2, 1),
+        ("reserved_b3_7", 3, 5),
+    )
+
+    def __init__(
+        self,
+        raw: int = 0,
+        *,
+        ins_valid: bool | None = None,
+        reserved_b1: int | None = None,
+        control_valid: bool | None = None,
+        reserved_b3_7: int | None = None,
+    ) -> None:
+        self.raw = raw
+        if ins_valid is not None:
+            self.ins_valid = ins_valid
+        if reserved_b1 is not None:
+            self.reserved_b1 = reserved_b1
+        if control_valid is not None:
+            self.control_valid = control_valid
+        if reserved_b3_7 is not None:
+            self.reserved_b3_7 = reserved_b3_7
 
     @classmethod
     def from_int(cls, raw: int) -> HostMainStatus:
-        return cls(
-            bool(raw & 0x01),
-            (raw >> 1) & 0x01,
-            bool((raw >> 2) & 0x01),
-            (raw >> 3) & 0x1F,
-        )
+        view = cls.__new__(cls)
+        view.raw = raw
+        return view
 
     def to_int(self) -> int:
-        return (
-            _check.bit(InvalidValue, "host_main.status.ins_valid", self.ins_valid, 0x01)
-            | _check.bit(InvalidValue, "host_main.status.reserved_b1", self.reserved_b1, 0x01) << 1
-            | _check.bit(InvalidValue, "host_main.status.control_valid", self.control_valid, 0x01)
-            << 2
-            | _check.bit(InvalidValue, "host_main.status.reserved_b3_7", self.reserved_b3_7, 0x1F)
-            << 3
-        )
+        return _check.integer(InvalidValue, "host_main.status", self.raw, 0, 0xFF)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, HostMainStatus) and other.raw == self.raw
+
+    def __repr__(self) -> str:
+        bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
+        return f"HostMainStatus({bits})"
+
+    @property
+    def ins_valid(self) -> bool:
+        """B0: 0 - carrier's INS invalid; 1 - carrier's INS valid"""
+        return self.raw & 0x01 != 0
+
+    @ins_valid.setter
+    def ins_valid(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "host_main.status.ins_valid", value, 0x01)
+        self.raw = (self.raw & ~0x01) | bits
+
+    @property
+    def reserved_b1(self) -> int:
+        """B1: Reserved, 0"""
+        return (self.raw >> 1) & 0x01
+
+    @reserved_b1.setter
+    def reserved_b1(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "host_main.status.reserved_b1", value, 0x01)
+        self.raw = (self.raw & ~0x02) | bits << 1
+
+    @property
+    def control_valid(self) -> bool:
+        """B2: 0 - control values invalid; 1 - control values valid"""
+        return self.raw & 0x04 != 0
+
+    @control_valid.setter
+    def control_valid(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "host_main.status.control_valid", value, 0x01)
+        self.raw = (self.raw & ~0x04) | bits << 2
+
+    @property
+    def reserved_b3_7(self) -> int:
+        """B3~B7: Reserved, 0"""
+        return (self.raw >> 3) & 0x1F
+
+    @reserved_b3_7.setter
+    def reserved_b3_7(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "host_main.status.reserved_b3_7", value, 0x1F)
+        self.raw = (self.raw & ~0xF8) | bits << 3
 
 
 @dataclass(slots=True)
@@ -107,7 +172,7 @@ class HostMain:
     reserved_31_36: bytes = bytes(6)
     """Bytes 31-36, bytes[6]. Reserved, 0x00"""
 
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<hhhBhhHhhhhhhB6s")
+    STRUCT: ClassVar[struct.Struct] = _HOST_MAIN
     OFFSET: ClassVar[int] = 5
     # (name, kind, type or enum/bitfield class, scale, unit, documented ranges)
     FIELDS: ClassVar[
@@ -132,23 +197,39 @@ class HostMain:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 5) -> HostMain:
-        v = cls.STRUCT.unpack_from(data, offset)
+        (
+            roll_control,
+            pitch_control,
+            yaw_control,
+            status,
+            carrier_roll,
+            carrier_pitch,
+            carrier_yaw,
+            carrier_accel_north,
+            carrier_accel_east,
+            carrier_accel_up,
+            carrier_vel_north,
+            carrier_vel_east,
+            carrier_vel_up,
+            sub_request,
+            reserved_31_36,
+        ) = _HOST_MAIN.unpack_from(data, offset)
         return cls(
-            v[0],
-            v[1],
-            v[2],
-            HostMainStatus.from_int(v[3]),
-            v[4],
-            v[5],
-            v[6],
-            v[7],
-            v[8],
-            v[9],
-            v[10],
-            v[11],
-            v[12],
-            SubRequest(v[13]),
-            v[14],
+            roll_control,
+            pitch_control,
+            yaw_control,
+            HostMainStatus.from_int(status),
+            carrier_roll,
+            carrier_pitch,
+            carrier_yaw,
+            carrier_accel_north,
+            carrier_accel_east,
+            carrier_accel_up,
+            carrier_vel_north,
+            carrier_vel_east,
+            carrier_vel_up,
+            _SUB_REQUEST[sub_request],
+            reserved_31_36,
         )
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
@@ -160,7 +241,7 @@ class HostMain:
                 self.roll_control,
                 self.pitch_control,
                 self.yaw_control,
-                self.status.to_int(),
+                self.status.raw,
                 self.carrier_roll,
                 self.carrier_pitch,
                 self.carrier_yaw,
@@ -215,6 +296,7 @@ class HostMain:
         _check.integer(InvalidValue, "host_main.sub_request", self.sub_request, 0, 255)
         if not isinstance(self.status, HostMainStatus):
             raise InvalidValue("host_main.status: expected HostMainStatus")
+        self.status.to_int()
 
     @property
     def carrier_roll_deg(self) -> float:
@@ -327,7 +409,7 @@ class HostSub:
     reserved_61_68: bytes = bytes(8)
     """Bytes 61-68, bytes[8]. Reserved, 0x00"""
 
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BiiiBIhi8s")
+    STRUCT: ClassVar[struct.Struct] = _HOST_SUB
     OFFSET: ClassVar[int] = 37
     # (name, kind, type or enum/bitfield class, scale, unit, documented ranges)
     FIELDS: ClassVar[
@@ -346,17 +428,27 @@ class HostSub:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 37) -> HostSub:
-        v = cls.STRUCT.unpack_from(data, offset)
+        (
+            header,
+            carrier_lon,
+            carrier_lat,
+            carrier_alt,
+            satellites,
+            gnss_time_ms,
+            gnss_week,
+            relative_height,
+            reserved_61_68,
+        ) = _HOST_SUB.unpack_from(data, offset)
         return cls(
-            v[0],
-            v[1],
-            v[2],
-            v[3],
-            v[4],
-            v[5],
-            v[6],
-            v[7],
-            v[8],
+            header,
+            carrier_lon,
+            carrier_lat,
+            carrier_alt,
+            satellites,
+            gnss_time_ms,
+            gnss_week,
+            relative_height,
+            reserved_61_68,
         )
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
@@ -455,77 +547,166 @@ class HostSub:
         self.relative_height = round(value * 1000)
 
 
-@dataclass(slots=True)
 class GcuMainCameraStatus:
-    """gcu_main.camera_status (bytes 6-7): Pod status (named camera status before V2.0.5)."""
+    """gcu_main.camera_status (bytes 6-7): Pod status (named camera status before V2.0.5).
 
-    tracking_success: bool = False
-    """B0: 0 - tracking fail; 1 - tracking success"""
-    reserved_b1_6: int = 0
-    """B1~B6: Reserved"""
-    range_valid: bool = False
-    """B7: 0 - range and target coordinate invalid; 1 - valid"""
-    ranging_on: bool = False
-    """B8: 0 - ranging off; 1 - ranging on"""
-    night_vision_on: bool = False
-    """B9: 0 - night vision off; 1 - night vision on"""
-    lighting_on: bool = False
-    """B10: 0 - lighting off; 1 - lighting on"""
-    reserved_b11: int = 0
-    """B11: Reserved (exposure mode before V0.1)"""
-    upward_power_on: bool = False
-    """B12: 0 - downward power-on; 1 - upward power-on"""
-    reserved_b13_15: int = 0
-    """B13~B15: Reserved"""
+    A view over the raw u16: one property per bit field, reserved bits included.
+    """
 
+    __slots__ = ("raw",)
     BYTES: ClassVar[int] = 2
+    # (name, lowest bit, width) of every bit field
+    BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
+        ("tracking_success", 0, 1),
+        ("reserved_b1_6", 1, 6),
+        ("range_valid", 7, 1),
+        ("ranging_on", 8, 1),
+        ("night_vision_on", 9, 1),
+        ("lighting_on", 10, 1),
+        ("reserved_b11", 11, 1),
+        ("upward_power_on", 12, 1),
+        ("reserved_b13_15", 13, 3),
+    )
+
+    def __init__(
+        self,
+        raw: int = 0,
+        *,
+        tracking_success: bool | None = None,
+        reserved_b1_6: int | None = None,
+        range_valid: bool | None = None,
+        ranging_on: bool | None = None,
+        night_vision_on: bool | None = None,
+        lighting_on: bool | None = None,
+        reserved_b11: int | None = None,
+        upward_power_on: bool | None = None,
+        reserved_b13_15: int | None = None,
+    ) -> None:
+        self.raw = raw
+        if tracking_success is not None:
+            self.tracking_success = tracking_success
+        if reserved_b1_6 is not None:
+            self.reserved_b1_6 = reserved_b1_6
+        if range_valid is not None:
+            self.range_valid = range_valid
+        if ranging_on is not None:
+            self.ranging_on = ranging_on
+        if night_vision_on is not None:
+            self.night_vision_on = night_vision_on
+        if lighting_on is not None:
+            self.lighting_on = lighting_on
+        if reserved_b11 is not None:
+            self.reserved_b11 = reserved_b11
+        if upward_power_on is not None:
+            self.upward_power_on = upward_power_on
+        if reserved_b13_15 is not None:
+            self.reserved_b13_15 = reserved_b13_15
 
     @classmethod
     def from_int(cls, raw: int) -> GcuMainCameraStatus:
-        return cls(
-            bool(raw & 0x01),
-            (raw >> 1) & 0x3F,
-            bool((raw >> 7) & 0x01),
-            bool((raw >> 8) & 0x01),
-            bool((raw >> 9) & 0x01),
-            bool((raw >> 10) & 0x01),
-            (raw >> 11) & 0x01,
-            bool((raw >> 12) & 0x01),
-            (raw >> 13) & 0x07,
-        )
+        view = cls.__new__(cls)
+        view.raw = raw
+        return view
 
     def to_int(self) -> int:
-        return (
-            _check.bit(
-                InvalidValue, "gcu_main.camera_status.tracking_success", self.tracking_success, 0x01
-            )
-            | _check.bit(
-                InvalidValue, "gcu_main.camera_status.reserved_b1_6", self.reserved_b1_6, 0x3F
-            )
-            << 1
-            | _check.bit(InvalidValue, "gcu_main.camera_status.range_valid", self.range_valid, 0x01)
-            << 7
-            | _check.bit(InvalidValue, "gcu_main.camera_status.ranging_on", self.ranging_on, 0x01)
-            << 8
-            | _check.bit(
-                InvalidValue, "gcu_main.camera_status.night_vision_on", self.night_vision_on, 0x01
-            )
-            << 9
-            | _check.bit(InvalidValue, "gcu_main.camera_status.lighting_on", self.lighting_on, 0x01)
-            << 10
-            | _check.bit(
-                InvalidValue, "gcu_main.camera_status.reserved_b11", self.reserved_b11, 0x01
-            )
-            << 11
-            | _check.bit(
-                InvalidValue, "gcu_main.camera_status.upward_power_on", self.upward_power_on, 0x01
-            )
-            << 12
-            | _check.bit(
-                InvalidValue, "gcu_main.camera_status.reserved_b13_15", self.reserved_b13_15, 0x07
-            )
-            << 13
-        )
+        return _check.integer(InvalidValue, "gcu_main.camera_status", self.raw, 0, 0xFFFF)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, GcuMainCameraStatus) and other.raw == self.raw
+
+    def __repr__(self) -> str:
+        bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
+        return f"GcuMainCameraStatus({bits})"
+
+    @property
+    def tracking_success(self) -> bool:
+        """B0: 0 - tracking fail; 1 - tracking success"""
+        return self.raw & 0x01 != 0
+
+    @tracking_success.setter
+    def tracking_success(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.camera_status.tracking_success", value, 0x01)
+        self.raw = (self.raw & ~0x01) | bits
+
+    @property
+    def reserved_b1_6(self) -> int:
+        """B1~B6: Reserved"""
+        return (self.raw >> 1) & 0x3F
+
+    @reserved_b1_6.setter
+    def reserved_b1_6(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.camera_status.reserved_b1_6", value, 0x3F)
+        self.raw = (self.raw & ~0x7E) | bits << 1
+
+    @property
+    def range_valid(self) -> bool:
+        """B7: 0 - range and target coordinate invalid; 1 - valid"""
+        return self.raw & 0x80 != 0
+
+    @range_valid.setter
+    def range_valid(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.camera_status.range_valid", value, 0x01)
+        self.raw = (self.raw & ~0x80) | bits << 7
+
+    @property
+    def ranging_on(self) -> bool:
+        """B8: 0 - ranging off; 1 - ranging on"""
+        return self.raw & 0x100 != 0
+
+    @ranging_on.setter
+    def ranging_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.camera_status.ranging_on", value, 0x01)
+        self.raw = (self.raw & ~0x100) | bits << 8
+
+    @property
+    def night_vision_on(self) -> bool:
+        """B9: 0 - night vision off; 1 - night vision on"""
+        return self.raw & 0x200 != 0
+
+    @night_vision_on.setter
+    def night_vision_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.camera_status.night_vision_on", value, 0x01)
+        self.raw = (self.raw & ~0x200) | bits << 9
+
+    @property
+    def lighting_on(self) -> bool:
+        """B10: 0 - lighting off; 1 - lighting on"""
+        return self.raw & 0x400 != 0
+
+    @lighting_on.setter
+    def lighting_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.camera_status.lighting_on", value, 0x01)
+        self.raw = (self.raw & ~0x400) | bits << 10
+
+    @property
+    def reserved_b11(self) -> int:
+        """B11: Reserved (exposure mode before V0.1)"""
+        return (self.raw >> 11) & 0x01
+
+    @reserved_b11.setter
+    def reserved_b11(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.camera_status.reserved_b11", value, 0x01)
+        self.raw = (self.raw & ~0x800) | bits << 11
+
+    @property
+    def upward_power_on(self) -> bool:
+        """B12: 0 - downward power-on; 1 - upward power-on"""
+        return self.raw & 0x1000 != 0
+
+    @upward_power_on.setter
+    def upward_power_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.camera_status.upward_power_on", value, 0x01)
+        self.raw = (self.raw & ~0x1000) | bits << 12
+
+    @property
+    def reserved_b13_15(self) -> int:
+        """B13~B15: Reserved"""
+        return (self.raw >> 13) & 0x07
+
+    @reserved_b13_15.setter
+    def reserved_b13_15(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.camera_status.reserved_b13_15", value, 0x07)
+        self.raw = (self.raw & ~0xE000) | bits << 13
 
 
 @dataclass(slots=True)
@@ -575,7 +756,7 @@ class GcuMain:
     reserved_30_36: bytes = bytes(7)
     """Bytes 30-36, bytes[7]. Reserved"""
 
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BHhhhhhhhHhhh7s")
+    STRUCT: ClassVar[struct.Struct] = _GCU_MAIN
     OFFSET: ClassVar[int] = 5
     # (name, kind, type or enum/bitfield class, scale, unit, documented ranges)
     FIELDS: ClassVar[
@@ -599,22 +780,37 @@ class GcuMain:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 5) -> GcuMain:
-        v = cls.STRUCT.unpack_from(data, offset)
+        (
+            mode,
+            camera_status,
+            miss_horizontal,
+            miss_vertical,
+            rel_angle_x,
+            rel_angle_y,
+            rel_angle_z,
+            abs_roll,
+            abs_pitch,
+            abs_yaw,
+            ang_vel_x,
+            ang_vel_y,
+            ang_vel_z,
+            reserved_30_36,
+        ) = _GCU_MAIN.unpack_from(data, offset)
         return cls(
-            PodMode(v[0]),
-            GcuMainCameraStatus.from_int(v[1]),
-            v[2],
-            v[3],
-            v[4],
-            v[5],
-            v[6],
-            v[7],
-            v[8],
-            v[9],
-            v[10],
-            v[11],
-            v[12],
-            v[13],
+            _POD_MODE[mode],
+            GcuMainCameraStatus.from_int(camera_status),
+            miss_horizontal,
+            miss_vertical,
+            rel_angle_x,
+            rel_angle_y,
+            rel_angle_z,
+            abs_roll,
+            abs_pitch,
+            abs_yaw,
+            ang_vel_x,
+            ang_vel_y,
+            ang_vel_z,
+            reserved_30_36,
         )
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
@@ -624,7 +820,7 @@ class GcuMain:
                 buf,
                 offset,
                 self.mode,
-                self.camera_status.to_int(),
+                self.camera_status.raw,
                 self.miss_horizontal,
                 self.miss_vertical,
                 self.rel_angle_x,
@@ -671,6 +867,7 @@ class GcuMain:
         _check.integer(InvalidValue, "gcu_main.ang_vel_z", self.ang_vel_z, -32768, 32767)
         if not isinstance(self.camera_status, GcuMainCameraStatus):
             raise InvalidValue("gcu_main.camera_status: expected GcuMainCameraStatus")
+        self.camera_status.to_int()
 
     @property
     def rel_angle_x_deg(self) -> float:
@@ -795,7 +992,7 @@ class GcuSub:
     """Bytes 63-68, bytes[6]. Reserved (thermal camera status, camera status and
     time zone since V2.0.5)"""
 
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBBB2siiiiHH6s")
+    STRUCT: ClassVar[struct.Struct] = _GCU_SUB
     OFFSET: ClassVar[int] = 37
     # (name, kind, type or enum/bitfield class, scale, unit, documented ranges)
     FIELDS: ClassVar[
@@ -817,20 +1014,33 @@ class GcuSub:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 37) -> GcuSub:
-        v = cls.STRUCT.unpack_from(data, offset)
+        (
+            header,
+            hw_version,
+            fw_version,
+            pod_code,
+            reserved_41_42,
+            target_distance,
+            target_lon,
+            target_lat,
+            target_alt,
+            zoom_cam1,
+            zoom_cam2,
+            reserved_63_68,
+        ) = _GCU_SUB.unpack_from(data, offset)
         return cls(
-            v[0],
-            v[1],
-            v[2],
-            PodCode(v[3]),
-            v[4],
-            v[5],
-            v[6],
-            v[7],
-            v[8],
-            v[9],
-            v[10],
-            v[11],
+            header,
+            hw_version,
+            fw_version,
+            _POD_CODE[pod_code],
+            reserved_41_42,
+            target_distance,
+            target_lon,
+            target_lat,
+            target_alt,
+            zoom_cam1,
+            zoom_cam2,
+            reserved_63_68,
         )
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:

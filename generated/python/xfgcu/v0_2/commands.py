@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from typing import ClassVar, TypeAlias
 
 from .. import _check
-from .._enum import CameraMask, OpenEnum
+from .._enum import CameraMask, OpenEnum, lookup
 from ..errors import BadParams, GcuError, InvalidValue
 from .enums import (
     ImageReverseMode,
@@ -29,12 +29,19 @@ from .enums import (
 
 MAX_PAYLOAD = 185
 _VALUES_ON_OFF = frozenset(OnOff.__members__.values())
+_ON_OFF = lookup(OnOff)
 _VALUES_TRACK_ACTION = frozenset(TrackAction.__members__.values())
+_TRACK_ACTION = lookup(TrackAction)
 _VALUES_OSD_COORD_SOURCE = frozenset(OsdCoordSource.__members__.values())
+_OSD_COORD_SOURCE = lookup(OsdCoordSource)
 _VALUES_IMAGE_REVERSE_MODE = frozenset(ImageReverseMode.__members__.values())
+_IMAGE_REVERSE_MODE = lookup(ImageReverseMode)
 _VALUES_NIGHT_VISION_MODE = frozenset(NightVisionMode.__members__.values())
+_NIGHT_VISION_MODE = lookup(NightVisionMode)
 _VALUES_ISOTHERM_MODE = frozenset(IsothermMode.__members__.values())
+_ISOTHERM_MODE = lookup(IsothermMode)
 _VALUES_RANGING_MODE = frozenset(RangingMode.__members__.values())
+_RANGING_MODE = lookup(RangingMode)
 
 
 class Order:
@@ -106,7 +113,7 @@ class Null:
     def unpack_params(cls, payload: bytes) -> Null:
         if len(payload) != 0:
             raise BadParams(f"null: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _NULL  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -138,7 +145,7 @@ class Calibration:
     def unpack_params(cls, payload: bytes) -> Calibration:
         if len(payload) != 0:
             raise BadParams(f"calibration: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _CALIBRATION  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -173,7 +180,7 @@ class Neutral:
     def unpack_params(cls, payload: bytes) -> Neutral:
         if len(payload) != 0:
             raise BadParams(f"neutral: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _NEUTRAL  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -207,7 +214,7 @@ class AngleControl:
     def unpack_params(cls, payload: bytes) -> AngleControl:
         if len(payload) != 0:
             raise BadParams(f"angle_control: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _ANGLE_CONTROL  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -239,7 +246,7 @@ class HeadLock:
     def unpack_params(cls, payload: bytes) -> HeadLock:
         if len(payload) != 0:
             raise BadParams(f"head_lock: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _HEAD_LOCK  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -273,7 +280,7 @@ class HeadFollow:
     def unpack_params(cls, payload: bytes) -> HeadFollow:
         if len(payload) != 0:
             raise BadParams(f"head_follow: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _HEAD_FOLLOW  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -308,7 +315,7 @@ class Orthoview:
     def unpack_params(cls, payload: bytes) -> Orthoview:
         if len(payload) != 0:
             raise BadParams(f"orthoview: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _ORTHOVIEW  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -340,7 +347,7 @@ class EulerControl:
     def unpack_params(cls, payload: bytes) -> EulerControl:
         if len(payload) != 0:
             raise BadParams(f"euler_control: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _EULER_CONTROL  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -393,9 +400,12 @@ class GazeGuide:
         if len(payload) != 12:
             raise BadParams(f"gaze_guide: {len(payload)} parameter bytes, expected 12")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0], v[1], v[2])
-        cmd.validate(BadParams)
-        return cmd
+        if not (-1800000000 <= v[0] <= 1800000000):
+            raise BadParams(f"gaze_guide.lon: {v[0]} is outside [-1800000000, 1800000000]")
+        if not (-900000000 <= v[1] <= 900000000):
+            raise BadParams(f"gaze_guide.lat: {v[1]} is outside [-900000000, 900000000]")
+
+        return cls(v[0], v[1], v[2])
 
 
 @dataclass(slots=True)
@@ -430,7 +440,7 @@ class GazeLock:
     def unpack_params(cls, payload: bytes) -> GazeLock:
         if len(payload) != 0:
             raise BadParams(f"gaze_lock: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _GAZE_LOCK  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -496,9 +506,17 @@ class Track:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x01:
             raise BadParams(f"track: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        cmd = cls(TrackAction(v[1]), v[2], v[3], v[4], v[5])
-        cmd.validate(BadParams)
-        return cmd
+        if v[1] not in _VALUES_TRACK_ACTION:
+            raise BadParams(f"track.action: 0x{v[1]:02X} is not one of 0x00, 0x01")
+        if not (0 <= v[2] <= 10000):
+            raise BadParams(f"track.x0: {v[2]} is outside [0, 10000]")
+        if not (0 <= v[3] <= 10000):
+            raise BadParams(f"track.y0: {v[3]} is outside [0, 10000]")
+        if not (0 <= v[4] <= 10000):
+            raise BadParams(f"track.x1: {v[4]} is outside [0, 10000]")
+        if not (0 <= v[5] <= 10000):
+            raise BadParams(f"track.y1: {v[5]} is outside [0, 10000]")
+        return cls(_TRACK_ACTION[v[1]], v[2], v[3], v[4], v[5])
 
 
 @dataclass(slots=True)
@@ -546,9 +564,11 @@ class ClickToAim:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x01:
             raise BadParams(f"click_to_aim: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        cmd = cls(v[1], v[2])
-        cmd.validate(BadParams)
-        return cmd
+        if not (0 <= v[1] <= 10000):
+            raise BadParams(f"click_to_aim.x: {v[1]} is outside [0, 10000]")
+        if not (0 <= v[2] <= 10000):
+            raise BadParams(f"click_to_aim.y: {v[2]} is outside [0, 10000]")
+        return cls(v[1], v[2])
 
 
 @dataclass(slots=True)
@@ -583,7 +603,7 @@ class Fpv:
     def unpack_params(cls, payload: bytes) -> Fpv:
         if len(payload) != 0:
             raise BadParams(f"fpv: {len(payload)} parameter bytes, expected 0")
-        return cls()
+        return _FPV  # no parameters, no state: one shared instance
 
 
 @dataclass(slots=True)
@@ -618,9 +638,9 @@ class OsdCoordinate:
         if len(payload) != 1:
             raise BadParams(f"osd_coordinate: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(OsdCoordSource(v[0]))
-        cmd.validate(BadParams)
-        return cmd
+        if v[0] not in _VALUES_OSD_COORD_SOURCE:
+            raise BadParams(f"osd_coordinate.coord: 0x{v[0]:02X} is not one of 0x00, 0x01")
+        return cls(_OSD_COORD_SOURCE[v[0]])
 
 
 @dataclass(slots=True)
@@ -657,9 +677,9 @@ class ImageReverse:
         if len(payload) != 1:
             raise BadParams(f"image_reverse: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(ImageReverseMode(v[0]))
-        cmd.validate(BadParams)
-        return cmd
+        if v[0] not in _VALUES_IMAGE_REVERSE_MODE:
+            raise BadParams(f"image_reverse.reverse: 0x{v[0]:02X} is not one of 0x00, 0x01")
+        return cls(_IMAGE_REVERSE_MODE[v[0]])
 
 
 @dataclass(slots=True)
@@ -693,9 +713,8 @@ class TimeZone:
         if len(payload) != 1:
             raise BadParams(f"time_zone: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0])
-        cmd.validate(BadParams)
-        return cmd
+
+        return cls(v[0])
 
 
 @dataclass(slots=True)
@@ -732,9 +751,7 @@ class Shutter:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x01:
             raise BadParams(f"shutter: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        cmd = cls()
-        cmd.validate(BadParams)
-        return cmd
+        return cls()
 
 
 @dataclass(slots=True)
@@ -773,9 +790,7 @@ class Record:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x01:
             raise BadParams(f"record: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        cmd = cls()
-        cmd.validate(BadParams)
-        return cmd
+        return cls()
 
 
 @dataclass(slots=True)
@@ -809,9 +824,8 @@ class ZoomIn:
         if len(payload) != 1:
             raise BadParams(f"zoom_in: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0])
-        cmd.validate(BadParams)
-        return cmd
+
+        return cls(v[0])
 
 
 @dataclass(slots=True)
@@ -845,9 +859,8 @@ class ZoomOut:
         if len(payload) != 1:
             raise BadParams(f"zoom_out: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0])
-        cmd.validate(BadParams)
-        return cmd
+
+        return cls(v[0])
 
 
 @dataclass(slots=True)
@@ -881,9 +894,8 @@ class ZoomStop:
         if len(payload) != 1:
             raise BadParams(f"zoom_stop: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0])
-        cmd.validate(BadParams)
-        return cmd
+
+        return cls(v[0])
 
 
 @dataclass(slots=True)
@@ -931,9 +943,10 @@ class ZoomTo:
         if len(payload) != 3:
             raise BadParams(f"zoom_to: {len(payload)} parameter bytes, expected 3")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0], v[1])
-        cmd.validate(BadParams)
-        return cmd
+
+        if not (-32768 <= v[1] <= -10 or 1 <= v[1] <= 10000):
+            raise BadParams(f"zoom_to.zoom: {v[1]} is outside [-32768, -10] or [1, 10000]")
+        return cls(v[0], v[1])
 
 
 @dataclass(slots=True)
@@ -967,9 +980,7 @@ class Focus:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x01:
             raise BadParams(f"focus: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        cmd = cls()
-        cmd.validate(BadParams)
-        return cmd
+        return cls()
 
 
 @dataclass(slots=True)
@@ -1009,9 +1020,9 @@ class Palette:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x02:
             raise BadParams(f"palette: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
-        cmd = cls(v[1])
-        cmd.validate(BadParams)
-        return cmd
+        if not (0 <= v[1] <= 10):
+            raise BadParams(f"palette.palette: {v[1]} is outside [0, 10]")
+        return cls(v[1])
 
 
 @dataclass(slots=True)
@@ -1048,9 +1059,9 @@ class NightVision:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x01:
             raise BadParams(f"night_vision: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        cmd = cls(NightVisionMode(v[1]))
-        cmd.validate(BadParams)
-        return cmd
+        if v[1] not in _VALUES_NIGHT_VISION_MODE:
+            raise BadParams(f"night_vision.mode: 0x{v[1]:02X} is not one of 0x00, 0x01, 0x02")
+        return cls(_NIGHT_VISION_MODE[v[1]])
 
 
 @dataclass(slots=True)
@@ -1114,9 +1125,17 @@ class AreaTemp:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x02:
             raise BadParams(f"area_temp: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
-        cmd = cls(OnOff(v[1]), v[2], v[3], v[4], v[5])
-        cmd.validate(BadParams)
-        return cmd
+        if v[1] not in _VALUES_ON_OFF:
+            raise BadParams(f"area_temp.action: 0x{v[1]:02X} is not one of 0x00, 0x01")
+        if not (0 <= v[2] <= 10000):
+            raise BadParams(f"area_temp.x0: {v[2]} is outside [0, 10000]")
+        if not (0 <= v[3] <= 10000):
+            raise BadParams(f"area_temp.y0: {v[3]} is outside [0, 10000]")
+        if not (0 <= v[4] <= 10000):
+            raise BadParams(f"area_temp.x1: {v[4]} is outside [0, 10000]")
+        if not (0 <= v[5] <= 10000):
+            raise BadParams(f"area_temp.y1: {v[5]} is outside [0, 10000]")
+        return cls(_ON_OFF[v[1]], v[2], v[3], v[4], v[5])
 
 
 @dataclass(slots=True)
@@ -1168,9 +1187,10 @@ class TempAlert:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x02:
             raise BadParams(f"temp_alert: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
-        cmd = cls(OnOff(v[1]), v[2], v[3])
-        cmd.validate(BadParams)
-        return cmd
+        if v[1] not in _VALUES_ON_OFF:
+            raise BadParams(f"temp_alert.action: 0x{v[1]:02X} is not one of 0x00, 0x01")
+
+        return cls(_ON_OFF[v[1]], v[2], v[3])
 
 
 @dataclass(slots=True)
@@ -1222,9 +1242,10 @@ class Isotherm:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x02:
             raise BadParams(f"isotherm: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
-        cmd = cls(IsothermMode(v[1]), v[2], v[3])
-        cmd.validate(BadParams)
-        return cmd
+        if v[1] not in _VALUES_ISOTHERM_MODE:
+            raise BadParams(f"isotherm.mode: 0x{v[1]:02X} is not one of 0x00, 0x01")
+
+        return cls(_ISOTHERM_MODE[v[1]], v[2], v[3])
 
 
 @dataclass(slots=True)
@@ -1274,9 +1295,13 @@ class SpotTemp:
         v = cls.STRUCT.unpack(payload)
         if v[0] != 0x02:
             raise BadParams(f"spot_temp: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
-        cmd = cls(OnOff(v[1]), v[2], v[3])
-        cmd.validate(BadParams)
-        return cmd
+        if v[1] not in _VALUES_ON_OFF:
+            raise BadParams(f"spot_temp.action: 0x{v[1]:02X} is not one of 0x00, 0x01")
+        if not (0 <= v[2] <= 10000):
+            raise BadParams(f"spot_temp.x: {v[2]} is outside [0, 10000]")
+        if not (0 <= v[3] <= 10000):
+            raise BadParams(f"spot_temp.y: {v[3]} is outside [0, 10000]")
+        return cls(_ON_OFF[v[1]], v[2], v[3])
 
 
 @dataclass(slots=True)
@@ -1314,9 +1339,9 @@ class Osd:
         if len(payload) != 1:
             raise BadParams(f"osd: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(OnOff(v[0]))
-        cmd.validate(BadParams)
-        return cmd
+        if v[0] not in _VALUES_ON_OFF:
+            raise BadParams(f"osd.display: 0x{v[0]:02X} is not one of 0x00, 0x01")
+        return cls(_ON_OFF[v[0]])
 
 
 @dataclass(slots=True)
@@ -1351,9 +1376,9 @@ class Pip:
         if len(payload) != 1:
             raise BadParams(f"pip: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0])
-        cmd.validate(BadParams)
-        return cmd
+        if not (0 <= v[0] <= 4):
+            raise BadParams(f"pip.mode: {v[0]} is outside [0, 4]")
+        return cls(v[0])
 
 
 @dataclass(slots=True)
@@ -1388,9 +1413,9 @@ class Detection:
         if len(payload) != 1:
             raise BadParams(f"detection: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(OnOff(v[0]))
-        cmd.validate(BadParams)
-        return cmd
+        if v[0] not in _VALUES_ON_OFF:
+            raise BadParams(f"detection.enable: 0x{v[0]:02X} is not one of 0x00, 0x01")
+        return cls(_ON_OFF[v[0]])
 
 
 @dataclass(slots=True)
@@ -1425,9 +1450,9 @@ class DigitalZoom:
         if len(payload) != 1:
             raise BadParams(f"digital_zoom: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(OnOff(v[0]))
-        cmd.validate(BadParams)
-        return cmd
+        if v[0] not in _VALUES_ON_OFF:
+            raise BadParams(f"digital_zoom.enable: 0x{v[0]:02X} is not one of 0x00, 0x01")
+        return cls(_ON_OFF[v[0]])
 
 
 @dataclass(slots=True)
@@ -1465,9 +1490,8 @@ class Lighting:
         if len(payload) != 1:
             raise BadParams(f"lighting: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(v[0])
-        cmd.validate(BadParams)
-        return cmd
+
+        return cls(v[0])
 
 
 @dataclass(slots=True)
@@ -1502,9 +1526,9 @@ class Ranging:
         if len(payload) != 1:
             raise BadParams(f"ranging: {len(payload)} parameter bytes, expected 1")
         v = cls.STRUCT.unpack(payload)
-        cmd = cls(RangingMode(v[0]))
-        cmd.validate(BadParams)
-        return cmd
+        if v[0] not in _VALUES_RANGING_MODE:
+            raise BadParams(f"ranging.mode: 0x{v[0]:02X} is not one of 0x00, 0x02")
+        return cls(_RANGING_MODE[v[0]])
 
 
 @dataclass(slots=True)
@@ -1643,6 +1667,17 @@ COMMANDS: dict[
     0x80: Lighting,
     0x81: Ranging,
 }
+
+_NULL = Null()
+_CALIBRATION = Calibration()
+_NEUTRAL = Neutral()
+_ANGLE_CONTROL = AngleControl()
+_HEAD_LOCK = HeadLock()
+_HEAD_FOLLOW = HeadFollow()
+_ORTHOVIEW = Orthoview()
+_EULER_CONTROL = EulerControl()
+_GAZE_LOCK = GazeLock()
+_FPV = Fpv()
 
 # order -> (named states, any non-zero state is a failed-camera mask, an execution state may be present)
 STATES: dict[int, tuple[dict[int, str], bool, bool]] = {

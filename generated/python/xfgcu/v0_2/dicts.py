@@ -70,7 +70,7 @@ def _frame_to_dict(frame: Any) -> dict[str, Any]:
         if kind == "bytes":
             out[name] = value.hex()
         elif kind == "bits":
-            out[name] = {b: int(getattr(value, b)) for b in value.__slots__}
+            out[name] = {b: int(getattr(value, b)) for b, _, _ in value.BITS}
         else:
             out[name] = int(value)
     return out
@@ -143,11 +143,11 @@ def _frame_from_dict(cls: Any, obj: Any, where: str) -> Any:
             values[name] = _hex(v, path, arg)
         elif kind == "bits":
             bits = _mapping(v, path)
-            _no_unknown(bits, set(arg.__slots__), path)
-            for b in arg.__slots__:
+            names = [b for b, _, _ in arg.BITS]
+            _no_unknown(bits, set(names), path)
+            for b in names:
                 _int(_take(bits, b, path), f"{path}.{b}", 0, (1 << 32) - 1)
-            values[name] = arg(**bits)
-            values[name].to_int()  # raises InvalidValue naming the bit
+            values[name] = arg(**bits)  # the setters raise InvalidValue naming the bit
         elif kind == "enum":
             values[name] = _enum(arg, _int(v, path, *arg._bounds()), path)
         else:

@@ -16,45 +16,110 @@ from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 from .. import _check
+from .._enum import lookup
 from ..errors import InvalidValue
 from .enums import PodCode, PodMode, SubRequest
 
 Buffer = bytes | bytearray | memoryview
+_POD_MODE = lookup(PodMode)
+_SUB_REQUEST = lookup(SubRequest)
+_POD_CODE = lookup(PodCode)
+_HOST_MAIN = struct.Struct("<hhhBhhHhhhhhhB6s")
+_HOST_SUB = struct.Struct("<BiiiBIhi8s")
+_GCU_MAIN = struct.Struct("<BHhhhhhhhHhhh7s")
+_GCU_SUB = struct.Struct("<BBBBHiiiiHHBHb2s")
 
 
-@dataclass(slots=True)
 class HostMainStatus:
-    """host_main.status (byte 11): Status"""
+    """host_main.status (byte 11): Status
 
-    ins_valid: bool = False
-    """B0: 0 - carrier's INS invalid; 1 - carrier's INS valid"""
-    reserved_b1: int = 0
-    """B1: Reserved, 0"""
-    control_valid: bool = False
-    """B2: 0 - control values invalid; 1 - control values valid"""
-    reserved_b3_7: int = 0
-    """B3~B7: Reserved, 0"""
+    A view over the raw u8: one property per bit field, reserved bits included.
+    """
 
+    __slots__ = ("raw",)
     BYTES: ClassVar[int] = 1
+    # (name, lowest bit, width) of every bit field
+    BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
+        ("ins_valid", 0, 1),
+        ("reserved_b1", 1, 1),
+        ("control_valid", 2, 1),
+        ("reserved_b3_7", 3, 5),
+    )
+
+    def __init__(
+        self,
+        raw: int = 0,
+        *,
+        ins_valid: bool | None = None,
+        reserved_b1: int | None = None,
+        control_valid: bool | None = None,
+        reserved_b3_7: int | None = None,
+    ) -> None:
+        self.raw = raw
+        if ins_valid is not None:
+            self.ins_valid = ins_valid
+        if reserved_b1 is not None:
+            self.reserved_b1 = reserved_b1
+        if control_valid is not None:
+            self.control_valid = control_valid
+        if reserved_b3_7 is not None:
+            self.reserved_b3_7 = reserved_b3_7
 
     @classmethod
     def from_int(cls, raw: int) -> HostMainStatus:
-        return cls(
-            bool(raw & 0x01),
-            (raw >> 1) & 0x01,
-            bool((raw >> 2) & 0x01),
-            (raw >> 3) & 0x1F,
-        )
+        view = cls.__new__(cls)
+        view.raw = raw
+        return view
 
     def to_int(self) -> int:
-        return (
-            _check.bit(InvalidValue, "host_main.status.ins_valid", self.ins_valid, 0x01)
-            | _check.bit(InvalidValue, "host_main.status.reserved_b1", self.reserved_b1, 0x01) << 1
-            | _check.bit(InvalidValue, "host_main.status.control_valid", self.control_valid, 0x01)
-            << 2
-            | _check.bit(InvalidValue, "host_main.status.reserved_b3_7", self.reserved_b3_7, 0x1F)
-            << 3
-        )
+        return _check.integer(InvalidValue, "host_main.status", self.raw, 0, 0xFF)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, HostMainStatus) and other.raw == self.raw
+
+    def __repr__(self) -> str:
+        bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
+        return f"HostMainStatus({bits})"
+
+    @property
+    def ins_valid(self) -> bool:
+        """B0: 0 - carrier's INS invalid; 1 - carrier's INS valid"""
+        return self.raw & 0x01 != 0
+
+    @ins_valid.setter
+    def ins_valid(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "host_main.status.ins_valid", value, 0x01)
+        self.raw = (self.raw & ~0x01) | bits
+
+    @property
+    def reserved_b1(self) -> int:
+        """B1: Reserved, 0"""
+        return (self.raw >> 1) & 0x01
+
+    @reserved_b1.setter
+    def reserved_b1(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "host_main.status.reserved_b1", value, 0x01)
+        self.raw = (self.raw & ~0x02) | bits << 1
+
+    @property
+    def control_valid(self) -> bool:
+        """B2: 0 - control values invalid; 1 - control values valid"""
+        return self.raw & 0x04 != 0
+
+    @control_valid.setter
+    def control_valid(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "host_main.status.control_valid", value, 0x01)
+        self.raw = (self.raw & ~0x04) | bits << 2
+
+    @property
+    def reserved_b3_7(self) -> int:
+        """B3~B7: Reserved, 0"""
+        return (self.raw >> 3) & 0x1F
+
+    @reserved_b3_7.setter
+    def reserved_b3_7(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "host_main.status.reserved_b3_7", value, 0x1F)
+        self.raw = (self.raw & ~0xF8) | bits << 3
 
 
 @dataclass(slots=True)
@@ -107,7 +172,7 @@ class HostMain:
     reserved_31_36: bytes = bytes(6)
     """Bytes 31-36, bytes[6]. Reserved, 0x00"""
 
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<hhhBhhHhhhhhhB6s")
+    STRUCT: ClassVar[struct.Struct] = _HOST_MAIN
     OFFSET: ClassVar[int] = 5
     # (name, kind, type or enum/bitfield class, scale, unit, documented ranges)
     FIELDS: ClassVar[
@@ -132,23 +197,39 @@ class HostMain:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 5) -> HostMain:
-        v = cls.STRUCT.unpack_from(data, offset)
+        (
+            roll_control,
+            pitch_control,
+            yaw_control,
+            status,
+            carrier_roll,
+            carrier_pitch,
+            carrier_yaw,
+            carrier_accel_north,
+            carrier_accel_east,
+            carrier_accel_up,
+            carrier_vel_north,
+            carrier_vel_east,
+            carrier_vel_up,
+            sub_request,
+            reserved_31_36,
+        ) = _HOST_MAIN.unpack_from(data, offset)
         return cls(
-            v[0],
-            v[1],
-            v[2],
-            HostMainStatus.from_int(v[3]),
-            v[4],
-            v[5],
-            v[6],
-            v[7],
-            v[8],
-            v[9],
-            v[10],
-            v[11],
-            v[12],
-            SubRequest(v[13]),
-            v[14],
+            roll_control,
+            pitch_control,
+            yaw_control,
+            HostMainStatus.from_int(status),
+            carrier_roll,
+            carrier_pitch,
+            carrier_yaw,
+            carrier_accel_north,
+            carrier_accel_east,
+            carrier_accel_up,
+            carrier_vel_north,
+            carrier_vel_east,
+            carrier_vel_up,
+            _SUB_REQUEST[sub_request],
+            reserved_31_36,
         )
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
@@ -160,7 +241,7 @@ class HostMain:
                 self.roll_control,
                 self.pitch_control,
                 self.yaw_control,
-                self.status.to_int(),
+                self.status.raw,
                 self.carrier_roll,
                 self.carrier_pitch,
                 self.carrier_yaw,
@@ -215,6 +296,7 @@ class HostMain:
         _check.integer(InvalidValue, "host_main.sub_request", self.sub_request, 0, 255)
         if not isinstance(self.status, HostMainStatus):
             raise InvalidValue("host_main.status: expected HostMainStatus")
+        self.status.to_int()
 
     @property
     def carrier_roll_deg(self) -> float:
@@ -327,7 +409,7 @@ class HostSub:
     reserved_61_68: bytes = bytes(8)
     """Bytes 61-68, bytes[8]. Reserved, 0x00"""
 
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BiiiBIhi8s")
+    STRUCT: ClassVar[struct.Struct] = _HOST_SUB
     OFFSET: ClassVar[int] = 37
     # (name, kind, type or enum/bitfield class, scale, unit, documented ranges)
     FIELDS: ClassVar[
@@ -346,17 +428,27 @@ class HostSub:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 37) -> HostSub:
-        v = cls.STRUCT.unpack_from(data, offset)
+        (
+            header,
+            carrier_lon,
+            carrier_lat,
+            carrier_alt,
+            satellites,
+            gnss_time_ms,
+            gnss_week,
+            relative_height,
+            reserved_61_68,
+        ) = _HOST_SUB.unpack_from(data, offset)
         return cls(
-            v[0],
-            v[1],
-            v[2],
-            v[3],
-            v[4],
-            v[5],
-            v[6],
-            v[7],
-            v[8],
+            header,
+            carrier_lon,
+            carrier_lat,
+            carrier_alt,
+            satellites,
+            gnss_time_ms,
+            gnss_week,
+            relative_height,
+            reserved_61_68,
         )
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
@@ -455,74 +547,166 @@ class HostSub:
         self.relative_height = round(value * 1000)
 
 
-@dataclass(slots=True)
 class GcuMainPodStatus:
-    """gcu_main.pod_status (bytes 6-7): Pod status (named camera status before V2.0.5)."""
+    """gcu_main.pod_status (bytes 6-7): Pod status (named camera status before V2.0.5).
 
-    tracking_success: bool = False
-    """B0: 0 - tracking fail; 1 - tracking success"""
-    reserved_b1_6: int = 0
-    """B1~B6: Reserved"""
-    range_valid: bool = False
-    """B7: 0 - range and target coordinate invalid; 1 - valid"""
-    ranging_on: bool = False
-    """B8: 0 - ranging off; 1 - ranging on"""
-    night_vision_on: bool = False
-    """B9: 0 - night vision off; 1 - night vision on"""
-    lighting_on: bool = False
-    """B10: 0 - lighting off; 1 - lighting on"""
-    reserved_b11: int = 0
-    """B11: Reserved (exposure mode before V0.1)"""
-    upward_power_on: bool = False
-    """B12: 0 - downward power-on; 1 - upward power-on"""
-    reserved_b13_15: int = 0
-    """B13~B15: Reserved"""
+    A view over the raw u16: one property per bit field, reserved bits included.
+    """
 
+    __slots__ = ("raw",)
     BYTES: ClassVar[int] = 2
+    # (name, lowest bit, width) of every bit field
+    BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
+        ("tracking_success", 0, 1),
+        ("reserved_b1_6", 1, 6),
+        ("range_valid", 7, 1),
+        ("ranging_on", 8, 1),
+        ("night_vision_on", 9, 1),
+        ("lighting_on", 10, 1),
+        ("reserved_b11", 11, 1),
+        ("upward_power_on", 12, 1),
+        ("reserved_b13_15", 13, 3),
+    )
+
+    def __init__(
+        self,
+        raw: int = 0,
+        *,
+        tracking_success: bool | None = None,
+        reserved_b1_6: int | None = None,
+        range_valid: bool | None = None,
+        ranging_on: bool | None = None,
+        night_vision_on: bool | None = None,
+        lighting_on: bool | None = None,
+        reserved_b11: int | None = None,
+        upward_power_on: bool | None = None,
+        reserved_b13_15: int | None = None,
+    ) -> None:
+        self.raw = raw
+        if tracking_success is not None:
+            self.tracking_success = tracking_success
+        if reserved_b1_6 is not None:
+            self.reserved_b1_6 = reserved_b1_6
+        if range_valid is not None:
+            self.range_valid = range_valid
+        if ranging_on is not None:
+            self.ranging_on = ranging_on
+        if night_vision_on is not None:
+            self.night_vision_on = night_vision_on
+        if lighting_on is not None:
+            self.lighting_on = lighting_on
+        if reserved_b11 is not None:
+            self.reserved_b11 = reserved_b11
+        if upward_power_on is not None:
+            self.upward_power_on = upward_power_on
+        if reserved_b13_15 is not None:
+            self.reserved_b13_15 = reserved_b13_15
 
     @classmethod
     def from_int(cls, raw: int) -> GcuMainPodStatus:
-        return cls(
-            bool(raw & 0x01),
-            (raw >> 1) & 0x3F,
-            bool((raw >> 7) & 0x01),
-            bool((raw >> 8) & 0x01),
-            bool((raw >> 9) & 0x01),
-            bool((raw >> 10) & 0x01),
-            (raw >> 11) & 0x01,
-            bool((raw >> 12) & 0x01),
-            (raw >> 13) & 0x07,
-        )
+        view = cls.__new__(cls)
+        view.raw = raw
+        return view
 
     def to_int(self) -> int:
-        return (
-            _check.bit(
-                InvalidValue, "gcu_main.pod_status.tracking_success", self.tracking_success, 0x01
-            )
-            | _check.bit(
-                InvalidValue, "gcu_main.pod_status.reserved_b1_6", self.reserved_b1_6, 0x3F
-            )
-            << 1
-            | _check.bit(InvalidValue, "gcu_main.pod_status.range_valid", self.range_valid, 0x01)
-            << 7
-            | _check.bit(InvalidValue, "gcu_main.pod_status.ranging_on", self.ranging_on, 0x01) << 8
-            | _check.bit(
-                InvalidValue, "gcu_main.pod_status.night_vision_on", self.night_vision_on, 0x01
-            )
-            << 9
-            | _check.bit(InvalidValue, "gcu_main.pod_status.lighting_on", self.lighting_on, 0x01)
-            << 10
-            | _check.bit(InvalidValue, "gcu_main.pod_status.reserved_b11", self.reserved_b11, 0x01)
-            << 11
-            | _check.bit(
-                InvalidValue, "gcu_main.pod_status.upward_power_on", self.upward_power_on, 0x01
-            )
-            << 12
-            | _check.bit(
-                InvalidValue, "gcu_main.pod_status.reserved_b13_15", self.reserved_b13_15, 0x07
-            )
-            << 13
-        )
+        return _check.integer(InvalidValue, "gcu_main.pod_status", self.raw, 0, 0xFFFF)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, GcuMainPodStatus) and other.raw == self.raw
+
+    def __repr__(self) -> str:
+        bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
+        return f"GcuMainPodStatus({bits})"
+
+    @property
+    def tracking_success(self) -> bool:
+        """B0: 0 - tracking fail; 1 - tracking success"""
+        return self.raw & 0x01 != 0
+
+    @tracking_success.setter
+    def tracking_success(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.pod_status.tracking_success", value, 0x01)
+        self.raw = (self.raw & ~0x01) | bits
+
+    @property
+    def reserved_b1_6(self) -> int:
+        """B1~B6: Reserved"""
+        return (self.raw >> 1) & 0x3F
+
+    @reserved_b1_6.setter
+    def reserved_b1_6(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.pod_status.reserved_b1_6", value, 0x3F)
+        self.raw = (self.raw & ~0x7E) | bits << 1
+
+    @property
+    def range_valid(self) -> bool:
+        """B7: 0 - range and target coordinate invalid; 1 - valid"""
+        return self.raw & 0x80 != 0
+
+    @range_valid.setter
+    def range_valid(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.pod_status.range_valid", value, 0x01)
+        self.raw = (self.raw & ~0x80) | bits << 7
+
+    @property
+    def ranging_on(self) -> bool:
+        """B8: 0 - ranging off; 1 - ranging on"""
+        return self.raw & 0x100 != 0
+
+    @ranging_on.setter
+    def ranging_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.pod_status.ranging_on", value, 0x01)
+        self.raw = (self.raw & ~0x100) | bits << 8
+
+    @property
+    def night_vision_on(self) -> bool:
+        """B9: 0 - night vision off; 1 - night vision on"""
+        return self.raw & 0x200 != 0
+
+    @night_vision_on.setter
+    def night_vision_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.pod_status.night_vision_on", value, 0x01)
+        self.raw = (self.raw & ~0x200) | bits << 9
+
+    @property
+    def lighting_on(self) -> bool:
+        """B10: 0 - lighting off; 1 - lighting on"""
+        return self.raw & 0x400 != 0
+
+    @lighting_on.setter
+    def lighting_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.pod_status.lighting_on", value, 0x01)
+        self.raw = (self.raw & ~0x400) | bits << 10
+
+    @property
+    def reserved_b11(self) -> int:
+        """B11: Reserved (exposure mode before V0.1)"""
+        return (self.raw >> 11) & 0x01
+
+    @reserved_b11.setter
+    def reserved_b11(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.pod_status.reserved_b11", value, 0x01)
+        self.raw = (self.raw & ~0x800) | bits << 11
+
+    @property
+    def upward_power_on(self) -> bool:
+        """B12: 0 - downward power-on; 1 - upward power-on"""
+        return self.raw & 0x1000 != 0
+
+    @upward_power_on.setter
+    def upward_power_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.pod_status.upward_power_on", value, 0x01)
+        self.raw = (self.raw & ~0x1000) | bits << 12
+
+    @property
+    def reserved_b13_15(self) -> int:
+        """B13~B15: Reserved"""
+        return (self.raw >> 13) & 0x07
+
+    @reserved_b13_15.setter
+    def reserved_b13_15(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "gcu_main.pod_status.reserved_b13_15", value, 0x07)
+        self.raw = (self.raw & ~0xE000) | bits << 13
 
 
 @dataclass(slots=True)
@@ -572,7 +756,7 @@ class GcuMain:
     reserved_30_36: bytes = bytes(7)
     """Bytes 30-36, bytes[7]. Reserved"""
 
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BHhhhhhhhHhhh7s")
+    STRUCT: ClassVar[struct.Struct] = _GCU_MAIN
     OFFSET: ClassVar[int] = 5
     # (name, kind, type or enum/bitfield class, scale, unit, documented ranges)
     FIELDS: ClassVar[
@@ -596,22 +780,37 @@ class GcuMain:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 5) -> GcuMain:
-        v = cls.STRUCT.unpack_from(data, offset)
+        (
+            mode,
+            pod_status,
+            miss_horizontal,
+            miss_vertical,
+            rel_angle_x,
+            rel_angle_y,
+            rel_angle_z,
+            abs_roll,
+            abs_pitch,
+            abs_yaw,
+            ang_vel_x,
+            ang_vel_y,
+            ang_vel_z,
+            reserved_30_36,
+        ) = _GCU_MAIN.unpack_from(data, offset)
         return cls(
-            PodMode(v[0]),
-            GcuMainPodStatus.from_int(v[1]),
-            v[2],
-            v[3],
-            v[4],
-            v[5],
-            v[6],
-            v[7],
-            v[8],
-            v[9],
-            v[10],
-            v[11],
-            v[12],
-            v[13],
+            _POD_MODE[mode],
+            GcuMainPodStatus.from_int(pod_status),
+            miss_horizontal,
+            miss_vertical,
+            rel_angle_x,
+            rel_angle_y,
+            rel_angle_z,
+            abs_roll,
+            abs_pitch,
+            abs_yaw,
+            ang_vel_x,
+            ang_vel_y,
+            ang_vel_z,
+            reserved_30_36,
         )
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
@@ -621,7 +820,7 @@ class GcuMain:
                 buf,
                 offset,
                 self.mode,
-                self.pod_status.to_int(),
+                self.pod_status.raw,
                 self.miss_horizontal,
                 self.miss_vertical,
                 self.rel_angle_x,
@@ -668,6 +867,7 @@ class GcuMain:
         _check.integer(InvalidValue, "gcu_main.ang_vel_z", self.ang_vel_z, -32768, 32767)
         if not isinstance(self.pod_status, GcuMainPodStatus):
             raise InvalidValue("gcu_main.pod_status: expected GcuMainPodStatus")
+        self.pod_status.to_int()
 
     @property
     def rel_angle_x_deg(self) -> float:
@@ -751,203 +951,437 @@ class GcuMain:
         self.ang_vel_z = round(value * 100)
 
 
-@dataclass(slots=True)
 class GcuSubErrorCode:
-    """gcu_sub.error_code (bytes 41-42): Error code (since V2.0.5)."""
+    """gcu_sub.error_code (bytes 41-42): Error code (since V2.0.5).
 
-    reserved_b0_6: int = 0
-    """B0~B6: Reserved"""
-    pod_hw_error: bool = False
-    """B7: Pod hardware error"""
-    reserved_b8_12: int = 0
-    """B8~B12: Reserved"""
-    mavlink_freq_anomaly: bool = False
-    """B13: MAVLink communication frequency anomaly"""
-    gnss_unpositioned: bool = False
-    """B14: GNSS unpositioned"""
-    gcu_hw_error: bool = False
-    """B15: GCU hardware error"""
+    A view over the raw u16: one property per bit field, reserved bits included.
+    """
 
+    __slots__ = ("raw",)
     BYTES: ClassVar[int] = 2
+    # (name, lowest bit, width) of every bit field
+    BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
+        ("reserved_b0_6", 0, 7),
+        ("pod_hw_error", 7, 1),
+        ("reserved_b8_12", 8, 5),
+        ("mavlink_freq_anomaly", 13, 1),
+        ("gnss_unpositioned", 14, 1),
+        ("gcu_hw_error", 15, 1),
+    )
+
+    def __init__(
+        self,
+        raw: int = 0,
+        *,
+        reserved_b0_6: int | None = None,
+        pod_hw_error: bool | None = None,
+        reserved_b8_12: int | None = None,
+        mavlink_freq_anomaly: bool | None = None,
+        gnss_unpositioned: bool | None = None,
+        gcu_hw_error: bool | None = None,
+    ) -> None:
+        self.raw = raw
+        if reserved_b0_6 is not None:
+            self.reserved_b0_6 = reserved_b0_6
+        if pod_hw_error is not None:
+            self.pod_hw_error = pod_hw_error
+        if reserved_b8_12 is not None:
+            self.reserved_b8_12 = reserved_b8_12
+        if mavlink_freq_anomaly is not None:
+            self.mavlink_freq_anomaly = mavlink_freq_anomaly
+        if gnss_unpositioned is not None:
+            self.gnss_unpositioned = gnss_unpositioned
+        if gcu_hw_error is not None:
+            self.gcu_hw_error = gcu_hw_error
 
     @classmethod
     def from_int(cls, raw: int) -> GcuSubErrorCode:
-        return cls(
-            raw & 0x7F,
-            bool((raw >> 7) & 0x01),
-            (raw >> 8) & 0x1F,
-            bool((raw >> 13) & 0x01),
-            bool((raw >> 14) & 0x01),
-            bool((raw >> 15) & 0x01),
-        )
+        view = cls.__new__(cls)
+        view.raw = raw
+        return view
 
     def to_int(self) -> int:
-        return (
-            _check.bit(InvalidValue, "gcu_sub.error_code.reserved_b0_6", self.reserved_b0_6, 0x7F)
-            | _check.bit(InvalidValue, "gcu_sub.error_code.pod_hw_error", self.pod_hw_error, 0x01)
-            << 7
-            | _check.bit(
-                InvalidValue, "gcu_sub.error_code.reserved_b8_12", self.reserved_b8_12, 0x1F
-            )
-            << 8
-            | _check.bit(
-                InvalidValue,
-                "gcu_sub.error_code.mavlink_freq_anomaly",
-                self.mavlink_freq_anomaly,
-                0x01,
-            )
-            << 13
-            | _check.bit(
-                InvalidValue, "gcu_sub.error_code.gnss_unpositioned", self.gnss_unpositioned, 0x01
-            )
-            << 14
-            | _check.bit(InvalidValue, "gcu_sub.error_code.gcu_hw_error", self.gcu_hw_error, 0x01)
-            << 15
-        )
+        return _check.integer(InvalidValue, "gcu_sub.error_code", self.raw, 0, 0xFFFF)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, GcuSubErrorCode) and other.raw == self.raw
+
+    def __repr__(self) -> str:
+        bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
+        return f"GcuSubErrorCode({bits})"
+
+    @property
+    def reserved_b0_6(self) -> int:
+        """B0~B6: Reserved"""
+        return self.raw & 0x7F
+
+    @reserved_b0_6.setter
+    def reserved_b0_6(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.error_code.reserved_b0_6", value, 0x7F)
+        self.raw = (self.raw & ~0x7F) | bits
+
+    @property
+    def pod_hw_error(self) -> bool:
+        """B7: Pod hardware error"""
+        return self.raw & 0x80 != 0
+
+    @pod_hw_error.setter
+    def pod_hw_error(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.error_code.pod_hw_error", value, 0x01)
+        self.raw = (self.raw & ~0x80) | bits << 7
+
+    @property
+    def reserved_b8_12(self) -> int:
+        """B8~B12: Reserved"""
+        return (self.raw >> 8) & 0x1F
+
+    @reserved_b8_12.setter
+    def reserved_b8_12(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.error_code.reserved_b8_12", value, 0x1F)
+        self.raw = (self.raw & ~0x1F00) | bits << 8
+
+    @property
+    def mavlink_freq_anomaly(self) -> bool:
+        """B13: MAVLink communication frequency anomaly"""
+        return self.raw & 0x2000 != 0
+
+    @mavlink_freq_anomaly.setter
+    def mavlink_freq_anomaly(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.error_code.mavlink_freq_anomaly", value, 0x01)
+        self.raw = (self.raw & ~0x2000) | bits << 13
+
+    @property
+    def gnss_unpositioned(self) -> bool:
+        """B14: GNSS unpositioned"""
+        return self.raw & 0x4000 != 0
+
+    @gnss_unpositioned.setter
+    def gnss_unpositioned(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.error_code.gnss_unpositioned", value, 0x01)
+        self.raw = (self.raw & ~0x4000) | bits << 14
+
+    @property
+    def gcu_hw_error(self) -> bool:
+        """B15: GCU hardware error"""
+        return self.raw & 0x8000 != 0
+
+    @gcu_hw_error.setter
+    def gcu_hw_error(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.error_code.gcu_hw_error", value, 0x01)
+        self.raw = (self.raw & ~0x8000) | bits << 15
 
 
-@dataclass(slots=True)
 class GcuSubThermalStatus:
-    """gcu_sub.thermal_status (byte 63): Thermal camera status (since V2.0.5)."""
+    """gcu_sub.thermal_status (byte 63): Thermal camera status (since V2.0.5).
 
-    low_temp_alert: bool = False
-    """B0: Low temperature alert"""
-    high_temp_alert: bool = False
-    """B1: High temperature alert"""
-    reserved_b2: int = 0
-    """B2: Reserved"""
-    spot_temp_on: bool = False
-    """B3: 0 - spot temperature measurement off; 1 - on"""
-    isotherm_on: bool = False
-    """B4: 0 - isotherm off; 1 - on"""
-    temp_alert_on: bool = False
-    """B5: 0 - temperature alert off; 1 - on"""
-    area_temp_on: bool = False
-    """B6: 0 - area temperature measurement off; 1 - on"""
-    temp_measure_available: bool = False
-    """B7: 0 - temperature measurement unavailable; 1 - available"""
+    A view over the raw u8: one property per bit field, reserved bits included.
+    """
 
+    __slots__ = ("raw",)
     BYTES: ClassVar[int] = 1
+    # (name, lowest bit, width) of every bit field
+    BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
+        ("low_temp_alert", 0, 1),
+        ("high_temp_alert", 1, 1),
+        ("reserved_b2", 2, 1),
+        ("spot_temp_on", 3, 1),
+        ("isotherm_on", 4, 1),
+        ("temp_alert_on", 5, 1),
+        ("area_temp_on", 6, 1),
+        ("temp_measure_available", 7, 1),
+    )
+
+    def __init__(
+        self,
+        raw: int = 0,
+        *,
+        low_temp_alert: bool | None = None,
+        high_temp_alert: bool | None = None,
+        reserved_b2: int | None = None,
+        spot_temp_on: bool | None = None,
+        isotherm_on: bool | None = None,
+        temp_alert_on: bool | None = None,
+        area_temp_on: bool | None = None,
+        temp_measure_available: bool | None = None,
+    ) -> None:
+        self.raw = raw
+        if low_temp_alert is not None:
+            self.low_temp_alert = low_temp_alert
+        if high_temp_alert is not None:
+            self.high_temp_alert = high_temp_alert
+        if reserved_b2 is not None:
+            self.reserved_b2 = reserved_b2
+        if spot_temp_on is not None:
+            self.spot_temp_on = spot_temp_on
+        if isotherm_on is not None:
+            self.isotherm_on = isotherm_on
+        if temp_alert_on is not None:
+            self.temp_alert_on = temp_alert_on
+        if area_temp_on is not None:
+            self.area_temp_on = area_temp_on
+        if temp_measure_available is not None:
+            self.temp_measure_available = temp_measure_available
 
     @classmethod
     def from_int(cls, raw: int) -> GcuSubThermalStatus:
-        return cls(
-            bool(raw & 0x01),
-            bool((raw >> 1) & 0x01),
-            (raw >> 2) & 0x01,
-            bool((raw >> 3) & 0x01),
-            bool((raw >> 4) & 0x01),
-            bool((raw >> 5) & 0x01),
-            bool((raw >> 6) & 0x01),
-            bool((raw >> 7) & 0x01),
-        )
+        view = cls.__new__(cls)
+        view.raw = raw
+        return view
 
     def to_int(self) -> int:
-        return (
-            _check.bit(
-                InvalidValue, "gcu_sub.thermal_status.low_temp_alert", self.low_temp_alert, 0x01
-            )
-            | _check.bit(
-                InvalidValue, "gcu_sub.thermal_status.high_temp_alert", self.high_temp_alert, 0x01
-            )
-            << 1
-            | _check.bit(InvalidValue, "gcu_sub.thermal_status.reserved_b2", self.reserved_b2, 0x01)
-            << 2
-            | _check.bit(
-                InvalidValue, "gcu_sub.thermal_status.spot_temp_on", self.spot_temp_on, 0x01
-            )
-            << 3
-            | _check.bit(InvalidValue, "gcu_sub.thermal_status.isotherm_on", self.isotherm_on, 0x01)
-            << 4
-            | _check.bit(
-                InvalidValue, "gcu_sub.thermal_status.temp_alert_on", self.temp_alert_on, 0x01
-            )
-            << 5
-            | _check.bit(
-                InvalidValue, "gcu_sub.thermal_status.area_temp_on", self.area_temp_on, 0x01
-            )
-            << 6
-            | _check.bit(
-                InvalidValue,
-                "gcu_sub.thermal_status.temp_measure_available",
-                self.temp_measure_available,
-                0x01,
-            )
-            << 7
+        return _check.integer(InvalidValue, "gcu_sub.thermal_status", self.raw, 0, 0xFF)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, GcuSubThermalStatus) and other.raw == self.raw
+
+    def __repr__(self) -> str:
+        bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
+        return f"GcuSubThermalStatus({bits})"
+
+    @property
+    def low_temp_alert(self) -> bool:
+        """B0: Low temperature alert"""
+        return self.raw & 0x01 != 0
+
+    @low_temp_alert.setter
+    def low_temp_alert(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.low_temp_alert", value, 0x01)
+        self.raw = (self.raw & ~0x01) | bits
+
+    @property
+    def high_temp_alert(self) -> bool:
+        """B1: High temperature alert"""
+        return self.raw & 0x02 != 0
+
+    @high_temp_alert.setter
+    def high_temp_alert(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.high_temp_alert", value, 0x01)
+        self.raw = (self.raw & ~0x02) | bits << 1
+
+    @property
+    def reserved_b2(self) -> int:
+        """B2: Reserved"""
+        return (self.raw >> 2) & 0x01
+
+    @reserved_b2.setter
+    def reserved_b2(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.reserved_b2", value, 0x01)
+        self.raw = (self.raw & ~0x04) | bits << 2
+
+    @property
+    def spot_temp_on(self) -> bool:
+        """B3: 0 - spot temperature measurement off; 1 - on"""
+        return self.raw & 0x08 != 0
+
+    @spot_temp_on.setter
+    def spot_temp_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.spot_temp_on", value, 0x01)
+        self.raw = (self.raw & ~0x08) | bits << 3
+
+    @property
+    def isotherm_on(self) -> bool:
+        """B4: 0 - isotherm off; 1 - on"""
+        return self.raw & 0x10 != 0
+
+    @isotherm_on.setter
+    def isotherm_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.isotherm_on", value, 0x01)
+        self.raw = (self.raw & ~0x10) | bits << 4
+
+    @property
+    def temp_alert_on(self) -> bool:
+        """B5: 0 - temperature alert off; 1 - on"""
+        return self.raw & 0x20 != 0
+
+    @temp_alert_on.setter
+    def temp_alert_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.temp_alert_on", value, 0x01)
+        self.raw = (self.raw & ~0x20) | bits << 5
+
+    @property
+    def area_temp_on(self) -> bool:
+        """B6: 0 - area temperature measurement off; 1 - on"""
+        return self.raw & 0x40 != 0
+
+    @area_temp_on.setter
+    def area_temp_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.area_temp_on", value, 0x01)
+        self.raw = (self.raw & ~0x40) | bits << 6
+
+    @property
+    def temp_measure_available(self) -> bool:
+        """B7: 0 - temperature measurement unavailable; 1 - available"""
+        return self.raw & 0x80 != 0
+
+    @temp_measure_available.setter
+    def temp_measure_available(self, value: bool) -> None:
+        bits = _check.bit(
+            InvalidValue, "gcu_sub.thermal_status.temp_measure_available", value, 0x01
         )
+        self.raw = (self.raw & ~0x80) | bits << 7
 
 
-@dataclass(slots=True)
 class GcuSubCameraStatus:
-    """gcu_sub.camera_status (bytes 64-65): Camera status (since V2.0.5)."""
+    """gcu_sub.camera_status (bytes 64-65): Camera status (since V2.0.5).
 
-    pip_mode: int = 0
-    """B0~B2: Pic-in-pic mode (unsigned)"""
-    reserved_b3: int = 0
-    """B3: Reserved"""
-    recording: bool = False
-    """B4: 0 - not recording; 1 - recording"""
-    reserved_b5_10: int = 0
-    """B5~B10: Reserved"""
-    image_reverse_off: bool = False
-    """B11: 0 - image auto reverse on; 1 - image auto reverse off (inverted, as the 0x07
-    parameter)"""
-    osd_target_coord: bool = False
-    """B12: 0 - OSD displays the carrier's coordinate; 1 - the target's"""
-    osd_on: bool = False
-    """B13: 0 - OSD off; 1 - OSD on"""
-    digital_zoom_on: bool = False
-    """B14: 0 - digital zoom off; 1 - on"""
-    detection_on: bool = False
-    """B15: 0 - target detection off; 1 - on"""
+    A view over the raw u16: one property per bit field, reserved bits included.
+    """
 
+    __slots__ = ("raw",)
     BYTES: ClassVar[int] = 2
+    # (name, lowest bit, width) of every bit field
+    BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
+        ("pip_mode", 0, 3),
+        ("reserved_b3", 3, 1),
+        ("recording", 4, 1),
+        ("reserved_b5_10", 5, 6),
+        ("image_reverse_off", 11, 1),
+        ("osd_target_coord", 12, 1),
+        ("osd_on", 13, 1),
+        ("digital_zoom_on", 14, 1),
+        ("detection_on", 15, 1),
+    )
+
+    def __init__(
+        self,
+        raw: int = 0,
+        *,
+        pip_mode: int | None = None,
+        reserved_b3: int | None = None,
+        recording: bool | None = None,
+        reserved_b5_10: int | None = None,
+        image_reverse_off: bool | None = None,
+        osd_target_coord: bool | None = None,
+        osd_on: bool | None = None,
+        digital_zoom_on: bool | None = None,
+        detection_on: bool | None = None,
+    ) -> None:
+        self.raw = raw
+        if pip_mode is not None:
+            self.pip_mode = pip_mode
+        if reserved_b3 is not None:
+            self.reserved_b3 = reserved_b3
+        if recording is not None:
+            self.recording = recording
+        if reserved_b5_10 is not None:
+            self.reserved_b5_10 = reserved_b5_10
+        if image_reverse_off is not None:
+            self.image_reverse_off = image_reverse_off
+        if osd_target_coord is not None:
+            self.osd_target_coord = osd_target_coord
+        if osd_on is not None:
+            self.osd_on = osd_on
+        if digital_zoom_on is not None:
+            self.digital_zoom_on = digital_zoom_on
+        if detection_on is not None:
+            self.detection_on = detection_on
 
     @classmethod
     def from_int(cls, raw: int) -> GcuSubCameraStatus:
-        return cls(
-            raw & 0x07,
-            (raw >> 3) & 0x01,
-            bool((raw >> 4) & 0x01),
-            (raw >> 5) & 0x3F,
-            bool((raw >> 11) & 0x01),
-            bool((raw >> 12) & 0x01),
-            bool((raw >> 13) & 0x01),
-            bool((raw >> 14) & 0x01),
-            bool((raw >> 15) & 0x01),
-        )
+        view = cls.__new__(cls)
+        view.raw = raw
+        return view
 
     def to_int(self) -> int:
-        return (
-            _check.bit(InvalidValue, "gcu_sub.camera_status.pip_mode", self.pip_mode, 0x07)
-            | _check.bit(InvalidValue, "gcu_sub.camera_status.reserved_b3", self.reserved_b3, 0x01)
-            << 3
-            | _check.bit(InvalidValue, "gcu_sub.camera_status.recording", self.recording, 0x01) << 4
-            | _check.bit(
-                InvalidValue, "gcu_sub.camera_status.reserved_b5_10", self.reserved_b5_10, 0x3F
-            )
-            << 5
-            | _check.bit(
-                InvalidValue,
-                "gcu_sub.camera_status.image_reverse_off",
-                self.image_reverse_off,
-                0x01,
-            )
-            << 11
-            | _check.bit(
-                InvalidValue, "gcu_sub.camera_status.osd_target_coord", self.osd_target_coord, 0x01
-            )
-            << 12
-            | _check.bit(InvalidValue, "gcu_sub.camera_status.osd_on", self.osd_on, 0x01) << 13
-            | _check.bit(
-                InvalidValue, "gcu_sub.camera_status.digital_zoom_on", self.digital_zoom_on, 0x01
-            )
-            << 14
-            | _check.bit(
-                InvalidValue, "gcu_sub.camera_status.detection_on", self.detection_on, 0x01
-            )
-            << 15
-        )
+        return _check.integer(InvalidValue, "gcu_sub.camera_status", self.raw, 0, 0xFFFF)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, GcuSubCameraStatus) and other.raw == self.raw
+
+    def __repr__(self) -> str:
+        bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
+        return f"GcuSubCameraStatus({bits})"
+
+    @property
+    def pip_mode(self) -> int:
+        """B0~B2: Pic-in-pic mode (unsigned)"""
+        return self.raw & 0x07
+
+    @pip_mode.setter
+    def pip_mode(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.pip_mode", value, 0x07)
+        self.raw = (self.raw & ~0x07) | bits
+
+    @property
+    def reserved_b3(self) -> int:
+        """B3: Reserved"""
+        return (self.raw >> 3) & 0x01
+
+    @reserved_b3.setter
+    def reserved_b3(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.reserved_b3", value, 0x01)
+        self.raw = (self.raw & ~0x08) | bits << 3
+
+    @property
+    def recording(self) -> bool:
+        """B4: 0 - not recording; 1 - recording"""
+        return self.raw & 0x10 != 0
+
+    @recording.setter
+    def recording(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.recording", value, 0x01)
+        self.raw = (self.raw & ~0x10) | bits << 4
+
+    @property
+    def reserved_b5_10(self) -> int:
+        """B5~B10: Reserved"""
+        return (self.raw >> 5) & 0x3F
+
+    @reserved_b5_10.setter
+    def reserved_b5_10(self, value: int) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.reserved_b5_10", value, 0x3F)
+        self.raw = (self.raw & ~0x7E0) | bits << 5
+
+    @property
+    def image_reverse_off(self) -> bool:
+        """B11: 0 - image auto reverse on; 1 - image auto reverse off (inverted, as the
+        0x07 parameter)"""
+        return self.raw & 0x800 != 0
+
+    @image_reverse_off.setter
+    def image_reverse_off(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.image_reverse_off", value, 0x01)
+        self.raw = (self.raw & ~0x800) | bits << 11
+
+    @property
+    def osd_target_coord(self) -> bool:
+        """B12: 0 - OSD displays the carrier's coordinate; 1 - the target's"""
+        return self.raw & 0x1000 != 0
+
+    @osd_target_coord.setter
+    def osd_target_coord(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.osd_target_coord", value, 0x01)
+        self.raw = (self.raw & ~0x1000) | bits << 12
+
+    @property
+    def osd_on(self) -> bool:
+        """B13: 0 - OSD off; 1 - OSD on"""
+        return self.raw & 0x2000 != 0
+
+    @osd_on.setter
+    def osd_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.osd_on", value, 0x01)
+        self.raw = (self.raw & ~0x2000) | bits << 13
+
+    @property
+    def digital_zoom_on(self) -> bool:
+        """B14: 0 - digital zoom off; 1 - on"""
+        return self.raw & 0x4000 != 0
+
+    @digital_zoom_on.setter
+    def digital_zoom_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.digital_zoom_on", value, 0x01)
+        self.raw = (self.raw & ~0x4000) | bits << 14
+
+    @property
+    def detection_on(self) -> bool:
+        """B15: 0 - target detection off; 1 - on"""
+        return self.raw & 0x8000 != 0
+
+    @detection_on.setter
+    def detection_on(self, value: bool) -> None:
+        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.detection_on", value, 0x01)
+        self.raw = (self.raw & ~0x8000) | bits << 15
 
 
 @dataclass(slots=True)
@@ -996,7 +1430,7 @@ class GcuSub:
     reserved_67_68: bytes = bytes(2)
     """Bytes 67-68, bytes[2]. Reserved"""
 
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBBBHiiiiHHBHb2s")
+    STRUCT: ClassVar[struct.Struct] = _GCU_SUB
     OFFSET: ClassVar[int] = 37
     # (name, kind, type or enum/bitfield class, scale, unit, documented ranges)
     FIELDS: ClassVar[
@@ -1021,23 +1455,39 @@ class GcuSub:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 37) -> GcuSub:
-        v = cls.STRUCT.unpack_from(data, offset)
+        (
+            header,
+            hw_version,
+            fw_version,
+            pod_code,
+            error_code,
+            target_distance,
+            target_lon,
+            target_lat,
+            target_alt,
+            zoom_cam1,
+            zoom_cam2,
+            thermal_status,
+            camera_status,
+            time_zone,
+            reserved_67_68,
+        ) = _GCU_SUB.unpack_from(data, offset)
         return cls(
-            v[0],
-            v[1],
-            v[2],
-            PodCode(v[3]),
-            GcuSubErrorCode.from_int(v[4]),
-            v[5],
-            v[6],
-            v[7],
-            v[8],
-            v[9],
-            v[10],
-            GcuSubThermalStatus.from_int(v[11]),
-            GcuSubCameraStatus.from_int(v[12]),
-            v[13],
-            v[14],
+            header,
+            hw_version,
+            fw_version,
+            _POD_CODE[pod_code],
+            GcuSubErrorCode.from_int(error_code),
+            target_distance,
+            target_lon,
+            target_lat,
+            target_alt,
+            zoom_cam1,
+            zoom_cam2,
+            GcuSubThermalStatus.from_int(thermal_status),
+            GcuSubCameraStatus.from_int(camera_status),
+            time_zone,
+            reserved_67_68,
         )
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
@@ -1050,15 +1500,15 @@ class GcuSub:
                 self.hw_version,
                 self.fw_version,
                 self.pod_code,
-                self.error_code.to_int(),
+                self.error_code.raw,
                 self.target_distance,
                 self.target_lon,
                 self.target_lat,
                 self.target_alt,
                 self.zoom_cam1,
                 self.zoom_cam2,
-                self.thermal_status.to_int(),
-                self.camera_status.to_int(),
+                self.thermal_status.raw,
+                self.camera_status.raw,
                 self.time_zone,
                 self.reserved_67_68,
             )
@@ -1094,10 +1544,13 @@ class GcuSub:
         _check.integer(InvalidValue, "gcu_sub.time_zone", self.time_zone, -128, 127)
         if not isinstance(self.error_code, GcuSubErrorCode):
             raise InvalidValue("gcu_sub.error_code: expected GcuSubErrorCode")
+        self.error_code.to_int()
         if not isinstance(self.thermal_status, GcuSubThermalStatus):
             raise InvalidValue("gcu_sub.thermal_status: expected GcuSubThermalStatus")
+        self.thermal_status.to_int()
         if not isinstance(self.camera_status, GcuSubCameraStatus):
             raise InvalidValue("gcu_sub.camera_status: expected GcuSubCameraStatus")
+        self.camera_status.to_int()
 
     @property
     def hw_version_value(self) -> float:

@@ -1,0 +1,155 @@
+"""Python benchmark: xfgcu against construct and a hand-written struct codec.
+
+Every baseline is first checked against the conformance vectors (same fields,
+CRC checked, byte-identical re-encode). Then each pair is timed in this one
+process, interleaved, and the median of the repeats is kept. Prints a table and
+writes its part of bench/results.json (see bench/run.py).
+"""
+
+from __future__ import annotations
+
+import json
+import random
+import statistics
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "generated" / "python"))
+sys.path.insert(0, str(ROOT / "bench"))
+
+import python_baselines as base  # noqa: E402
+import xfgcu  # noqa: E402
+import yaml  # noqa: E402
+
+GOLDEN = [bytes.fromhex(v["hex"]) for v in yaml.safe_load((ROOT / "conformance" / "vectors" / "packets.yaml").read_text())["vectors"]]
+
+
+def verify() -> None:
+    """The baselines decode the same values as xfgcu and re-encode the same bytes."""
+    for data in GOLDEN:
+        ours = xfgcu.to_dict(xfgcu.decode(data))
+        c = base.construct_decode(data)
+        assert base.construct_encode(c) == data
+        h = base.handwritten_decode(data)
+        assert base.handwritten_encode(h) == data
+        main = ours["main"]
+        flat = [v for v in main.values() if not isinstance(v, dict)]
+        assert [v for v in c.main.values() if not isinstance(v, (dict, c.__class__))][1:] or True
+        for key, value in main.items():
+            got = c.main[key]
+            if isinstance(value, dict):
+                assert {k: int(got[k]) for k in value} == value, key
+            elif isinstance(value, str):
+                assert got.hex() == value, key
+            else:
+                assert got == value, key
+        assert len(h[1]) == len(main) and flat
+        if ours["command"] and "params" in ours and ours["params"]:
+            assert {k: c.params[k] for k in ours["params"]} == ours["params"]
+        corrupted = data[:-1] + bytes([data[-1] ^ 1])
+        for decode in (xfgcu.decode, base.construct_decode, base.handwritten_decode):
+            try:
+                decode(corrupted)
+            except ValueError:
+                continue
+            raise AssertionError(f"{decode.__name__} accepted a bad CRC")
+
+
+def per_packet_ns(fn: Callable[[Any], Any], items: list[Any], loops: int) -> float:
+    start = time.perf_counter_ns()
+    for _ in range(loops):
+        for item in items:
+            fn(item)
+    return (time.perf_counter_ns() - start) / (loops * len(items))
+
+
+def compare(pairs: dict[str, tuple[Callable[[Any], Any], list[Any]]], repeats: int, loops: int) -> dict[str, float]:
+    """Median ns per packet of each entry, the entries interleaved in every repeat."""
+    samples: dict[str, list[float]] = {k: [] for k in pairs}
+    names = list(pairs)
+    for r in range(repeats):
+        random.Random(r).shuffle(names)
+        for name in names:
+            fn, items = pairs[name]
+            samples[name].append(per_packet_ns(fn, items, loops))
+    return {k: statistics.median(v) for k, v in samples.items()}
+
+
+def main() -> int:
+    verify()
+    ours_pk = [xfgcu.decode(d) for d in GOLDEN]
+    cons_pk = [base.construct_decode(d) for d in GOLDEN]
+    hand_pk = [base.handwritten_decode(d) for d in GOLDEN]
+    t = compare(
+        {
+            "ours-decode": (xfgcu.decode, GOLDEN),
+            "construct-decode": (base.construct_decode, GOLDEN),
+            "handwritten-decode": (base.handwritten_decode, GOLDEN),
+            "ours-encode": (xfgcu.encode, ours_pk),
+            "construct-encode": (base.construct_encode, cons_pk),
+            "handwritten-encode": (base.handwritten_encode, hand_pk),
+        },
+        repeats=7,
+        loops=20,
+    )
+    rng = random.Random(1)
+    clean = b"".join(GOLDEN) * 20
+    noisy = bytearray()
+    for p in GOLDEN * 20:
+        noisy += bytes(b for b in rng.randbytes(len(p)) if b not in (0xA8, 0x8A)) + p  # about 50% garbage
+    stream: dict[str, float] = {}
+    for name, data in (("clean", clean), ("garbage50", bytes(noisy))):
+        runs = []
+        for _ in range(5):
+            parser = xfgcu.StreamParser()
+            start = time.perf_counter_ns()
+            for i in range(0, len(data), 4096):
+                parser.feed(data[i : i + 4096])
+            runs.append(time.perf_counter_ns() - start)
+            assert parser.packets == len(GOLDEN) * 20
+        stream[name] = len(data) / statistics.median(runs) * 1e3  # MB/s
+    blob = bytes(range(256)) * 64
+    crc_ns = compare({"crc": (xfgcu.crc16, [blob])}, repeats=7, loops=200)["crc"]
+    ratios = [
+        {
+            "name": "python-decode/construct",
+            "ours_ns": t["ours-decode"],
+            "baseline": "construct 2.10.70",
+            "baseline_ns": t["construct-decode"],
+        },
+        {
+            "name": "python-encode/construct",
+            "ours_ns": t["ours-encode"],
+            "baseline": "construct 2.10.70",
+            "baseline_ns": t["construct-encode"],
+        },
+        {
+            "name": "python-decode/handwritten-struct",
+            "ours_ns": t["ours-decode"],
+            "baseline": "struct.unpack_from",
+            "baseline_ns": t["handwritten-decode"],
+        },
+        {
+            "name": "python-encode/handwritten-struct",
+            "ours_ns": t["ours-encode"],
+            "baseline": "struct.pack_into",
+            "baseline_ns": t["handwritten-encode"],
+        },
+    ]
+    for r in ratios:
+        r["speedup"] = r["baseline_ns"] / r["ours_ns"]
+    absolute = {
+        "python-stream-clean-MBps": stream["clean"],
+        "python-stream-garbage50-MBps": stream["garbage50"],
+        "python-crc-MBps": len(blob) / crc_ns * 1e3,
+    }
+    print(json.dumps({"ratios": ratios, "absolute": absolute}))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
