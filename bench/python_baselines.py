@@ -274,10 +274,13 @@ def handwritten_decode(data: bytes) -> tuple[Any, ...]:
     return False, main, sub, order, (data[70] if n > 72 else None)
 
 
+def _state_bytes(state: int | None) -> bytes:
+    return b"" if state is None else bytes((state,))
+
+
 def handwritten_encode(pkt: tuple[Any, ...]) -> bytes:
     host, main, sub, order, payload = pkt
-    state = b"" if payload is None else bytes((payload,))
-    params = _P.get(order, _NONE).pack(*payload) if host else state
+    params = _P.get(order, _NONE).pack(*payload) if host else _state_bytes(payload)
     n = 72 + len(params)
     buf = bytearray(n)
     buf[0:5] = (b"\xa8\xe5" if host else b"\x8a\x5e") + bytes((n & 0xFF, n >> 8, 2))
