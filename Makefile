@@ -4,13 +4,14 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: generate test check gate diff lint spec-check pytest package bench clean
+.PHONY: generate test check gate diff lint spec-check pytest package bench fuzz clean
 
 # Each language beyond Python adds its build, lint and test steps in mk/<lang>.mk:
 # it appends its driver build targets to DRIVERS (built before the conformance
 # suite runs) and its own test targets to LANG_TESTS.
 DRIVERS :=
 LANG_TESTS :=
+FUZZERS := fuzz-python
 -include mk/*.mk
 
 # The tools' virtual environment, rebuilt when requirements.txt changes.
@@ -30,8 +31,8 @@ spec-check: $(STAMP)
 	$(PY) -m generator check spec/gcu-v*.yaml
 
 lint: $(STAMP)
-	$(PY) -m ruff check --no-cache generator conformance tests bench generated/python
-	$(PY) -m ruff format --no-cache --check generator conformance tests bench generated/python
+	$(PY) -m ruff check --no-cache generator conformance tests bench fuzz generated/python
+	$(PY) -m ruff format --no-cache --check generator conformance tests bench fuzz generated/python
 	$(PY) -m mypy --strict generator generated/python/xfgcu conformance/drivers/python conformance/harness.py conformance/tools
 
 # The generated package must build and install as users will install it.
@@ -66,6 +67,22 @@ check: gate generate
 ## bench: every language's benchmark against its baselines; writes bench/results.json
 bench: $(STAMP) $(DRIVERS)
 	$(PY) bench/run.py
+
+## fuzz: run every fuzz target for FUZZ_SECONDS each (seed corpus from the conformance vectors)
+FUZZ_SECONDS ?= 120
+fuzz: $(FUZZERS)
+
+build/fuzz/corpus-seed: $(STAMP) conformance/vectors/packets.yaml fuzz/seed_corpus.py
+	rm -rf $@ && $(PY) fuzz/seed_corpus.py $@
+
+fuzz-python: build/fuzz/corpus-seed
+	@for target in decode stream; do \
+		mkdir -p build/fuzz/python-$$target; \
+		$(PY) fuzz/python_fuzz.py $$target build/fuzz/python-$$target build/fuzz/corpus-seed \
+			-max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 2> build/fuzz/python-$$target.log \
+			|| { tail -30 build/fuzz/python-$$target.log; exit 1; }; \
+		echo "python $$target: $$(grep -h 'stat::number_of_executed_units' build/fuzz/python-$$target.log | tr -s ' ' | cut -d' ' -f2) executions, no crash"; \
+	done
 
 clean:
 	rm -rf build .pytest_cache .mypy_cache .ruff_cache
