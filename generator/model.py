@@ -92,7 +92,8 @@ class Field:
 
     @property
     def limits(self) -> tuple[int, int]:
-        return type_limits(self.type)
+        """The values the integer type holds; (0, 255) per byte for a bytes field."""
+        return (0, 255) if self.is_bytes else type_limits(self.type)
 
     @property
     def checked_ranges(self) -> tuple[tuple[int, int], ...]:

@@ -67,7 +67,8 @@ def protocol_name(spec: m.Spec) -> str:
 
 
 def hex_literal(value: int, width: int = 2) -> str:
-    return f"0x{value:0{width}X}"
+    """0x1C; a negative value as -0x01 (a valid literal in Python, C and Rust)."""
+    return f"-0x{-value:0{width}X}" if value < 0 else f"0x{value:0{width}X}"
 
 
 def scale_expr(scale: float) -> tuple[str, str]:

@@ -38,6 +38,7 @@ extern "C" {
 /* ---- Packet layout ------------------------------------------------------ */
 
 #define GCU_VERSION 2 /* the protocol version byte this codec writes and reads (V0.2) */
+#define GCU_FINGERPRINT 0xA2C9799Eu /* the wire fingerprint of this revision (generator/compat.py) */
 #define GCU_MIN_LENGTH 72 /* a packet without parameters / execution state */
 #define GCU_MAX_LENGTH 257 /* the longest packet the document's CRC routine can check */
 #define GCU_MAX_PAYLOAD 185 /* parameter / execution state bytes at most */
@@ -249,31 +250,34 @@ typedef struct {
     int16_t yaw_control;
     /* Byte 11, u8. Status */
     gcu_host_main_status status;
-    /* Bytes 12-13, s16, 0.01 deg, range [-18000, 17999]. Absolute roll angle of carrier,
-     * Euler angle, [-18000,18000). Carrier coordinate system per Appendix 3 (the document's
-     * Appendix 2 reference). */
+    /* Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute roll angle of
+     * carrier, Euler angle, [-18000,18000). Carrier coordinate system per Appendix 3 (the
+     * document's Appendix 2 reference). */
     int16_t carrier_roll;
-    /* Bytes 14-15, s16, 0.01 deg, range [-9000, 9000]. Absolute pitch angle of carrier,
-     * Euler angle, [-9000,9000]. */
+    /* Bytes 14-15, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute pitch angle of
+     * carrier, Euler angle, [-9000,9000]. */
     int16_t carrier_pitch;
-    /* Bytes 16-17, u16, 0.01 deg, range [0, 35999]. Absolute yaw angle of carrier, Euler
-     * angle, [0,36000). */
+    /* Bytes 16-17, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle of
+     * carrier, Euler angle, [0,36000). */
     uint16_t carrier_yaw;
-    /* Bytes 18-19, s16, 0.01 m/s^2. Northward acceleration of carrier, northwards positive.
-     * The three accelerations are all 0 while the carrier flies straight at constant speed. */
+    /* Bytes 18-19, s16, resolution 0.01 m/s^2. Northward acceleration of carrier,
+     * northwards positive. The three accelerations are all 0 while the carrier flies
+     * straight at constant speed. */
     int16_t carrier_accel_north;
-    /* Bytes 20-21, s16, 0.01 m/s^2. Eastward acceleration of carrier, eastwards positive. */
+    /* Bytes 20-21, s16, resolution 0.01 m/s^2. Eastward acceleration of carrier, eastwards
+     * positive. */
     int16_t carrier_accel_east;
-    /* Bytes 22-23, s16, 0.01 m/s^2. Upward acceleration of carrier, upwards positive. */
+    /* Bytes 22-23, s16, resolution 0.01 m/s^2. Upward acceleration of carrier, upwards
+     * positive. */
     int16_t carrier_accel_up;
-    /* Bytes 24-25, s16, 0.1 m/s. Northward velocity of carrier, northwards positive. See
-     * erratum E-CARRIER-VELOCITY-RESOLUTION. */
+    /* Bytes 24-25, s16, resolution 0.1 m/s. Northward velocity of carrier, northwards
+     * positive. See erratum E-CARRIER-VELOCITY-RESOLUTION. */
     int16_t carrier_vel_north;
-    /* Bytes 26-27, s16, 0.1 m/s. Eastward velocity of carrier, eastwards positive. See
-     * erratum E-CARRIER-VELOCITY-RESOLUTION. */
+    /* Bytes 26-27, s16, resolution 0.1 m/s. Eastward velocity of carrier, eastwards
+     * positive. See erratum E-CARRIER-VELOCITY-RESOLUTION. */
     int16_t carrier_vel_east;
-    /* Bytes 28-29, s16, 0.1 m/s. Upward velocity of carrier, upwards positive. See erratum
-     * E-CARRIER-VELOCITY-RESOLUTION. */
+    /* Bytes 28-29, s16, resolution 0.1 m/s. Upward velocity of carrier, upwards positive.
+     * See erratum E-CARRIER-VELOCITY-RESOLUTION. */
     int16_t carrier_vel_up;
     /* Byte 30, u8, gcu_sub_request. Request code of sub frame: the header of the requested
      * sub data frame from the GCU. */
@@ -287,20 +291,23 @@ typedef struct {
 typedef struct {
     /* Byte 37, u8. Sub-frame header, 0x01 */
     uint8_t header;
-    /* Bytes 38-41, s32, 1e-07 deg, range [-1800000000, 1800000000]. Longitude of carrier. */
+    /* Bytes 38-41, s32, resolution 1e-07 deg, range [-1800000000, 1800000000]. Longitude of
+     * carrier. */
     int32_t carrier_lon;
-    /* Bytes 42-45, s32, 1e-07 deg, range [-900000000, 900000000]. Latitude of carrier. */
+    /* Bytes 42-45, s32, resolution 1e-07 deg, range [-900000000, 900000000]. Latitude of
+     * carrier. */
     int32_t carrier_lat;
-    /* Bytes 46-49, s32, 0.001 m. Altitude of carrier, resolution 1 mm. */
+    /* Bytes 46-49, s32, resolution 0.001 m. Altitude of carrier, resolution 1 mm. */
     int32_t carrier_alt;
     /* Byte 50, u8. Available satellites. */
     uint8_t satellites;
-    /* Bytes 51-54, u32, 0.001 s, range [0, 604799999]. GNSS time of week in milliseconds
-     * (the table says 'GNSS microsecond'). See erratum E-GNSS-TIME-UNIT. */
+    /* Bytes 51-54, u32, resolution 0.001 s, range [0, 604799999]. GNSS time of week in
+     * milliseconds (the table says 'GNSS microsecond'). See erratum E-GNSS-TIME-UNIT. */
     uint32_t gnss_time_ms;
     /* Bytes 55-56, s16. GNSS week. */
     int16_t gnss_week;
-    /* Bytes 57-60, s32, 0.001 m. Relative height, resolution 1 mm. May be 0 if unneeded. */
+    /* Bytes 57-60, s32, resolution 0.001 m. Relative height, resolution 1 mm. May be 0 if
+     * unneeded. */
     int32_t relative_height;
     /* Bytes 61-68, bytes[8]. Reserved, 0x00 */
     uint8_t reserved_61_68[8];
@@ -351,33 +358,33 @@ typedef struct {
     /* Bytes 10-11, s16, range [-1000, 1000]. Vertical target-missing; origin at the screen
      * centre, downward positive. */
     int16_t miss_vertical;
-    /* Bytes 12-13, s16, 0.01 deg, range [-18000, 17999]. X-axis angle of the camera
-     * relative to the carrier, [-18000,18000). From the motor encoders, independent of the
-     * carrier's INS. Camera coordinate system and rotate order per Appendix 4. */
+    /* Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. X-axis angle of the
+     * camera relative to the carrier, [-18000,18000). From the motor encoders, independent
+     * of the carrier's INS. Camera coordinate system and rotate order per Appendix 4. */
     int16_t rel_angle_x;
-    /* Bytes 14-15, s16, 0.01 deg, range [-18000, 17999]. Y-axis angle of the camera
-     * relative to the carrier. */
+    /* Bytes 14-15, s16, resolution 0.01 deg, range [-18000, 17999]. Y-axis angle of the
+     * camera relative to the carrier. */
     int16_t rel_angle_y;
-    /* Bytes 16-17, s16, 0.01 deg, range [-18000, 17999]. Z-axis angle of the camera
-     * relative to the carrier. */
+    /* Bytes 16-17, s16, resolution 0.01 deg, range [-18000, 17999]. Z-axis angle of the
+     * camera relative to the carrier. */
     int16_t rel_angle_z;
-    /* Bytes 18-19, s16, 0.01 deg, range [-9000, 9000]. Absolute roll angle of camera;
-     * depends on the carrier's INS data. */
+    /* Bytes 18-19, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute roll angle of
+     * camera; depends on the carrier's INS data. */
     int16_t abs_roll;
-    /* Bytes 20-21, s16, 0.01 deg, range [-18000, 17999]. Absolute pitch angle of camera,
-     * [-18000,18000). */
+    /* Bytes 20-21, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute pitch angle of
+     * camera, [-18000,18000). */
     int16_t abs_pitch;
-    /* Bytes 22-23, u16, 0.01 deg, range [0, 35999]. Absolute yaw angle of camera,
-     * [0,36000). */
+    /* Bytes 22-23, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle of
+     * camera, [0,36000). */
     uint16_t abs_yaw;
-    /* Bytes 24-25, s16, 0.01 deg/s. X-axis absolute angular velocity of camera. See erratum
-     * E-CAMERA-ANGULAR-VELOCITY-RESOLUTION. */
+    /* Bytes 24-25, s16, resolution 0.01 deg/s. X-axis absolute angular velocity of camera.
+     * See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION. */
     int16_t ang_vel_x;
-    /* Bytes 26-27, s16, 0.01 deg/s. Y-axis absolute angular velocity of camera. See erratum
-     * E-CAMERA-ANGULAR-VELOCITY-RESOLUTION. */
+    /* Bytes 26-27, s16, resolution 0.01 deg/s. Y-axis absolute angular velocity of camera.
+     * See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION. */
     int16_t ang_vel_y;
-    /* Bytes 28-29, s16, 0.01 deg/s. Z-axis absolute angular velocity of camera. See erratum
-     * E-CAMERA-ANGULAR-VELOCITY-RESOLUTION. */
+    /* Bytes 28-29, s16, resolution 0.01 deg/s. Z-axis absolute angular velocity of camera.
+     * See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION. */
     int16_t ang_vel_z;
     /* Bytes 30-36, bytes[7]. Reserved */
     uint8_t reserved_30_36[7];
@@ -472,37 +479,39 @@ typedef struct {
 typedef struct {
     /* Byte 37, u8. Sub-frame header, 0x01 */
     uint8_t header;
-    /* Byte 38, u8, 0.1. Hardware version (0x1F reads 3.1). See erratum E-VERSION-SCALE. */
+    /* Byte 38, u8, resolution 0.1. Hardware version (0x1F reads 3.1). See erratum
+     * E-VERSION-SCALE. */
     uint8_t hw_version;
-    /* Byte 39, u8, 0.1. Firmware version (0x32 reads 5.0). See erratum E-VERSION-SCALE. */
+    /* Byte 39, u8, resolution 0.1. Firmware version (0x32 reads 5.0). See erratum
+     * E-VERSION-SCALE. */
     uint8_t fw_version;
     /* Byte 40, u8, gcu_pod_code. Pod code, Appendix 7. */
     uint8_t pod_code;
     /* Bytes 41-42, u16. Error code (since V2.0.5). */
     gcu_gcu_sub_error_code error_code;
-    /* Bytes 43-46, s32, 0.1 m. Distance from target, from the range finder. -1 m or 0 m
-     * means an invalid measurement. See erratum E-DISTANCE-INVALID-VALUE. */
+    /* Bytes 43-46, s32, resolution 0.1 m. Distance from target, from the range finder. -1 m
+     * or 0 m means an invalid measurement. See erratum E-DISTANCE-INVALID-VALUE. */
     int32_t target_distance;
-    /* Bytes 47-50, s32, 1e-07 deg, range [-1800000000, 1800000000]. Longitude of target;
-     * depends on the carrier's INS data. */
+    /* Bytes 47-50, s32, resolution 1e-07 deg, range [-1800000000, 1800000000]. Longitude of
+     * target; depends on the carrier's INS data. */
     int32_t target_lon;
-    /* Bytes 51-54, s32, 1e-07 deg, range [-900000000, 900000000]. Latitude of target;
-     * depends on the carrier's INS data. See erratum E-A2-LATITUDE-BYTES. */
+    /* Bytes 51-54, s32, resolution 1e-07 deg, range [-900000000, 900000000]. Latitude of
+     * target; depends on the carrier's INS data. See erratum E-A2-LATITUDE-BYTES. */
     int32_t target_lat;
-    /* Bytes 55-58, s32, 0.001 m. Altitude of target, resolution 1 mm; depends on the
-     * carrier's INS data. */
+    /* Bytes 55-58, s32, resolution 0.001 m. Altitude of target, resolution 1 mm; depends on
+     * the carrier's INS data. */
     int32_t target_alt;
-    /* Bytes 59-60, u16, 0.1 x. Current zoom rate of camera 1 (the visible-light zoom camera
-     * by default). */
+    /* Bytes 59-60, u16, resolution 0.1 x. Current zoom rate of camera 1 (the visible-light
+     * zoom camera by default). */
     uint16_t zoom_cam1;
-    /* Bytes 61-62, u16, 0.1 x. Current zoom rate of camera 2 (the thermal camera by
-     * default). */
+    /* Bytes 61-62, u16, resolution 0.1 x. Current zoom rate of camera 2 (the thermal camera
+     * by default). */
     uint16_t zoom_cam2;
     /* Byte 63, u8. Thermal camera status (since V2.0.5). */
     gcu_gcu_sub_thermal_status thermal_status;
     /* Bytes 64-65, u16. Camera status (since V2.0.5). */
     gcu_gcu_sub_camera_status camera_status;
-    /* Byte 66, s8, h. Time zone, hours from UTC (since V2.0.5). */
+    /* Byte 66, s8, in h. Time zone, hours from UTC (since V2.0.5). */
     int8_t time_zone;
     /* Bytes 67-68, bytes[2]. Reserved */
     uint8_t reserved_67_68[2];
@@ -515,13 +524,13 @@ typedef struct {
  * control values are 0 or invalid; when they are valid and not 0 it
  * switches to gaze (geo-target lock). Needs valid carrier INS data. */
 typedef struct {
-    /* s32, 1e-07 deg, range [-1800000000, 1800000000]. Longitude of the point of interest
-     * (PP PP PP PP) */
+    /* s32, resolution 1e-07 deg, range [-1800000000, 1800000000]. Longitude of the point of
+     * interest (PP PP PP PP) */
     int32_t lon;
-    /* s32, 1e-07 deg, range [-900000000, 900000000]. Latitude of the point of interest (QQ
-     * QQ QQ QQ) */
+    /* s32, resolution 1e-07 deg, range [-900000000, 900000000]. Latitude of the point of
+     * interest (QQ QQ QQ QQ) */
     int32_t lat;
-    /* s32, 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR) */
+    /* s32, resolution 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR) */
     int32_t alt;
 } gcu_gaze_guide_params;
 
@@ -566,7 +575,7 @@ typedef struct {
 
 /* Time zone (order 0x08). */
 typedef struct {
-    /* s8, h. Hours from UTC (TT: S8) */
+    /* s8, in h. Hours from UTC (TT: S8) */
     int8_t zone;
 } gcu_time_zone_params;
 
@@ -636,9 +645,9 @@ typedef struct {
 typedef struct {
     /* u8, gcu_on_off. TT: temperature alert off/on */
     uint8_t action;
-    /* s16, 0.1 degC. High alert temperature */
+    /* s16, resolution 0.1 degC. High alert temperature */
     int16_t high;
-    /* s16, 0.1 degC. Low alert temperature */
+    /* s16, resolution 0.1 degC. Low alert temperature */
     int16_t low;
 } gcu_temp_alert_params;
 
@@ -646,9 +655,9 @@ typedef struct {
 typedef struct {
     /* u8, gcu_isotherm_mode. TT */
     uint8_t mode;
-    /* s16, 0.1 degC. High temperature threshold */
+    /* s16, resolution 0.1 degC. High temperature threshold */
     int16_t high;
-    /* s16, 0.1 degC. Low temperature threshold */
+    /* s16, resolution 0.1 degC. Low temperature threshold */
     int16_t low;
 } gcu_isotherm_params;
 

@@ -76,6 +76,7 @@ typedef struct {
     const char *name;        /* "zoom_to" */
     uint8_t order;
     bool has_state;          /* the GCU may answer with an execution state byte */
+    uint32_t fingerprint;    /* the command's wire fingerprint (generator/compat.py) */
     const gcu_field_info *params;
     size_t nparams;
 } gcu_command_info;

@@ -37,12 +37,17 @@ def bit_ctype(b: Any) -> str:
 
 def bit_needs_check(b: Any) -> bool:
     """True when the member's storage type can hold values wider than the bit's width."""
-    return b.width < _TYPES[bit_type(b)]["bits"]
+    return bool(b.width < _TYPES[bit_type(b)]["bits"])
 
 
 def clit(value: int, type_name: str) -> str:
     """A C literal of `value` for comparisons with a `type_name` operand."""
     return f"{value}{_TYPES[type_name]['suffix']}"
+
+
+def cint(value: int) -> str:
+    """An integer constant: hex when non-negative (0x1C), decimal when negative (-1; the shared `hex` filter gives 0x-1)."""
+    return f"0x{value:02X}" if value >= 0 else str(value)
 
 
 def hex_mask(value: int, type_name: str) -> str:
@@ -128,6 +133,7 @@ FILTERS = {
     "bit_needs_check": bit_needs_check,
     "clit": clit,
     "hex_mask": hex_mask,
+    "cint": cint,
     "valid_expr": valid_expr,
     "comment": comment,
     "cstr": cstr,

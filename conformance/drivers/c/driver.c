@@ -781,14 +781,38 @@ static void op_supports(json_out *o, const json_value *req)
                                                                                     : "{\"ok\":true,\"supported\":false}");
 }
 
+static void op_fingerprint(json_out *o, const json_value *req)
+{
+    size_t i;
+    (void)req;
+    json_out_raw(o, "{\"ok\":true,\"revision\":");
+    json_out_int(o, GCU_FINGERPRINT);
+    json_out_raw(o, ",\"commands\":{");
+    for (i = 0; i < gcu_commands_count; i++) {
+        if (i > 0) {
+            json_out_raw(o, ",");
+        }
+        json_out_string(o, gcu_commands_info[i].name, strlen(gcu_commands_info[i].name));
+        json_out_raw(o, ":");
+        json_out_int(o, gcu_commands_info[i].fingerprint);
+    }
+    json_out_raw(o, "}}");
+}
+
 static void answer(json_out *o, const json_value *req)
 {
     static const struct {
         const char *name;
         void (*run)(json_out *, const json_value *);
     } ops[] = {
-        {"decode", op_decode},         {"encode", op_encode},       {"crc16", op_crc16},     {"epoch2time", op_epoch2time},
-        {"gpst2time", op_gpst2time}, {"time2gps", op_time2gps}, {"supports", op_supports},
+        {"decode", op_decode},
+        {"encode", op_encode},
+        {"crc16", op_crc16},
+        {"epoch2time", op_epoch2time},
+        {"gpst2time", op_gpst2time},
+        {"time2gps", op_time2gps},
+        {"supports", op_supports},
+        {"fingerprint", op_fingerprint},
     };
     const json_value *op = json_get(req, "op");
     size_t i;
@@ -807,22 +831,50 @@ static void answer(json_out *o, const json_value *req)
 
 /* ---- Main loop ---------------------------------------------------------- */
 
-/* What Python's str.strip() removes at both ends of a line (its ASCII part). */
-static bool is_strip_space(char c)
+/* The length of the whitespace character (as Python's str.isspace) at p[0..n-1], or 0: ASCII,
+ * and the UTF-8 of U+0085, U+00A0, U+1680, U+2000-U+200A, U+2028, U+2029, U+202F, U+205F, U+3000. */
+static size_t space_at(const unsigned char *p, size_t n)
 {
-    return c == ' ' || (c >= '\t' && c <= '\r') || (c >= '\x1c' && c <= '\x1f');
+    if (n >= 1 && (p[0] == ' ' || (p[0] >= '\t' && p[0] <= '\r') || (p[0] >= 0x1Cu && p[0] <= 0x1Fu))) {
+        return 1;
+    }
+    if (n >= 2 && p[0] == 0xC2u && (p[1] == 0x85u || p[1] == 0xA0u)) {
+        return 2;
+    }
+    if (n >= 3 && ((p[0] == 0xE1u && p[1] == 0x9Au && p[2] == 0x80u)
+                   || (p[0] == 0xE2u && p[1] == 0x80u && (p[2] <= 0x8Au || p[2] == 0xA8u || p[2] == 0xA9u || p[2] == 0xAFu) && p[2] >= 0x80u)
+                   || (p[0] == 0xE2u && p[1] == 0x81u && p[2] == 0x9Fu) || (p[0] == 0xE3u && p[1] == 0x80u && p[2] == 0x80u))) {
+        return 3;
+    }
+    return 0;
+}
+
+/* The length of the whitespace character that ends p[0..n-1], or 0. */
+static size_t space_before(const unsigned char *p, size_t n)
+{
+    size_t k;
+    for (k = 1; k <= 3 && k <= n; k++) {
+        if (space_at(p + n - k, k) == k) {
+            return k;
+        }
+    }
+    return 0;
 }
 
 static void handle_line(char *line, size_t len)
 {
-    size_t start = 0;
+    size_t start = 0, k;
     json_value req;
     json_out o = {NULL, 0, 0, false};
-    while (start < len && is_strip_space(line[start])) {
-        start++;
+    if (len == 0) {
+        return;
     }
-    while (len > start && is_strip_space(line[len - 1])) {
-        len--;
+    /* Python's str.strip() */
+    while ((k = space_at((const unsigned char *)line + start, len - start)) > 0) {
+        start += k;
+    }
+    while ((k = space_before((const unsigned char *)line + start, len - start)) > 0) {
+        len -= k;
     }
     if (len == start) {
         return;
@@ -848,15 +900,9 @@ int main(void)
     char *line = NULL;
     size_t len = 0, cap = 0;
     int c;
-    /* lines end at \n, \r\n or \r, as Python's universal newlines */
+    /* lines end at \n only, as Python's sys.stdin on POSIX (a \r stays in the line) */
     while ((c = getchar()) != EOF) {
-        if (c == '\n' || c == '\r') {
-            if (c == '\r') {
-                int next = getchar();
-                if (next != '\n' && next != EOF) {
-                    ungetc(next, stdin);
-                }
-            }
+        if (c == '\n') {
             handle_line(line, len);
             len = 0;
             continue;

@@ -16,7 +16,7 @@ from typing import Any, TypeAlias
 
 from . import v0_1, v0_2
 from .errors import BadHeader, InvalidValue, MissingField
-from .framing import Buffer, check_frame
+from .framing import Buffer, check_frame, is_host
 
 BY_VERSION: dict[int, ModuleType] = {1: v0_1, 2: v0_2}
 """The subpackage of each protocol version byte."""
@@ -40,19 +40,19 @@ def decode(data: Buffer) -> Packet:
 
 
 def decode_host(data: Buffer) -> Any:
-    """Decode one packet that must come from the host."""
-    packet = decode(data)
-    if not isinstance(packet, HostPackets):
+    """Decode one packet that must come from the host (bad_header right after the framing checks otherwise)."""
+    version = check_frame(data)
+    if not is_host(data):
         raise BadHeader("a GCU packet where a host packet was expected")
-    return packet
+    return BY_VERSION[version].packet.decode_body(data)
 
 
 def decode_gcu(data: Buffer) -> Any:
-    """Decode one packet that must come from the GCU."""
-    packet = decode(data)
-    if not isinstance(packet, GcuPackets):
+    """Decode one packet that must come from the GCU (bad_header right after the framing checks otherwise)."""
+    version = check_frame(data)
+    if is_host(data):
         raise BadHeader("a host packet where a GCU packet was expected")
-    return packet
+    return BY_VERSION[version].packet.decode_body(data)
 
 
 def _module(version: object) -> ModuleType:

@@ -80,7 +80,7 @@ def from_dict(obj: Any) -> Packet:
     """The packet a PACKET dictionary describes; raises an EncodeError naming the field."""
     d = _mapping(obj, "packet")
     direction = _take(d, "direction", "packet")
-    if direction not in _FRAMES:
+    if not isinstance(direction, str) or direction not in _FRAMES:
         raise InvalidValue(f"direction: {direction!r} is not 'host' or 'gcu'")
     common = {"direction", "version", "main", "sub", "order", "command", "raw"}
     extra = "params" if direction == "host" else "state"

@@ -1,0 +1,11 @@
+# A firmware-style consumer of generated/c: add_subdirectory + gcu::gcu (built by `make c-test`).
+cmake_minimum_required(VERSION 3.13)
+project(gcu_consumer LANGUAGES C)
+if(NOT GCU_DIR)
+  message(FATAL_ERROR "pass -DGCU_DIR=<path to generated/c>")
+endif()
+add_subdirectory(${GCU_DIR} gcu)
+add_executable(example ${CMAKE_CURRENT_SOURCE_DIR}/../example.c)
+target_link_libraries(example PRIVATE gcu::gcu)
+set_target_properties(example PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(example PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wcast-align -Werror)
