@@ -76,3 +76,8 @@ patch:
   - {op: remove, at: commands/digital_zoom}
   # Appendix 7 (pod codes) came with V2.0.5.
   - {op: set, at: enums/pod_code/unknown, value: "Appendix 7 came with V2.0.5; these are the V2.0.6 codes."}
+  # What V2.0.5 inherited from V2.0.6 and does not fit here
+  - {op: set, at: support/unknown, value: "Which models supported which commands in V2.0.2 is not documented."}
+  - {op: set, at: errata/E-POD-STATUS-BYTE-ORDER/affects, value: [gcu_main.camera_status]}
+  - {op: remove, at: errata/E-ISOTHERM-ORDER}
+  - {op: remove, at: errata/E-TEMP-ALERT-TT-TEXT}
