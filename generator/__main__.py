@@ -41,24 +41,28 @@ def gate(base: str) -> int:
         print(f"gate: no git revision {base!r} to compare with; nothing to check")
         return 0
     failed = 0
-    for path in spec_files():
-        rel = path.relative_to(ROOT).as_posix()
-        shown = subprocess.run(["git", "show", f"{base}:{rel}"], cwd=ROOT, capture_output=True, text=True)
-        if shown.returncode:
-            print(f"gate: {rel} is new since {base}")
-            continue
-        with tempfile.TemporaryDirectory() as tmp:
+    with tempfile.TemporaryDirectory() as tmp:
+        # the whole spec/ folder at `base`, so that overlays find the revisions they extend
+        listed = subprocess.run(["git", "ls-tree", "--name-only", f"{base}:spec"], cwd=ROOT, capture_output=True, text=True)
+        for name in listed.stdout.split():
+            if name.endswith(".yaml"):
+                shown = subprocess.run(["git", "show", f"{base}:spec/{name}"], cwd=ROOT, capture_output=True, text=True)
+                (Path(tmp) / name).write_text(shown.stdout, encoding="utf-8")
+        for path in spec_files():
+            rel = path.relative_to(ROOT).as_posix()
             old_path = Path(tmp) / path.name
-            old_path.write_text(shown.stdout, encoding="utf-8")
+            if not old_path.exists():
+                print(f"gate: {rel} is new since {base}")
+                continue
             try:
                 old = load_spec(old_path, display_name=f"{base}:{rel}")
             except (SpecErrors, SpecError):
                 print(f"gate: {base}:{rel} does not load; skipping it")
                 continue
-        violations = compat.gate(old, load_or_exit(path))
-        for v in violations:
-            print(f"{rel}: {v.kind} change to a released revision: {v}", file=sys.stderr)
-        failed += len(violations)
+            violations = compat.gate(old, load_or_exit(path))
+            for v in violations:
+                print(f"{rel}: {v.kind} change to a released revision: {v}", file=sys.stderr)
+            failed += len(violations)
     if failed:
         print("gate: a released revision's wire format may not change in place; add a new spec/gcu-v<doc>.yaml", file=sys.stderr)
         return 1
