@@ -91,7 +91,7 @@ transport:
   udp:
     source_port: 2337
     destination_port: 2338
-    destination: "LAN broadcast address by default"
+    destination: "LAN broadcast address by default (see E-UDP-PORT-ROLES for which side uses which port)"
   tcp:
     role: server
     port: 2332
@@ -1193,6 +1193,14 @@ errata:
     evidence: "Read off the C code as printed."
     resolution: "Generated routines compute with exact integers and report invalid input instead: epoch2time accepts 1970 <= year <= 2099, month 1-12, day 1..days-in-month, hour 0-23, minute 0-59, second 0-59; gpst2time accepts 0 <= week <= 32767 and 0 <= sec <= 604799; time2gps accepts times from the GPS epoch up to the end of week 32767. Valid inputs give exactly the document's results."
     affects: [gps_time]
+  - id: E-UDP-PORT-ROLES
+    kind: document
+    title: "UDP ports: which side sends from and listens on 2337 and 2338"
+    readings:
+      - {source: "Network Configuration", says: "UDP mode: the source port is 2337 and the default destination is the LAN broadcast address; the target port is 2338"}
+    evidence: "The sentence gives the GCU's settings without saying whether the GCU receives on 2337 (its own source port), answering to broadcast:2338, or receives on 2338 and answers from 2337. The document has no capture to settle it."
+    resolution: "The codecs do not depend on it. The dissector registers both ports; the virtual GCU listens on 2338 and answers from 2337, and takes both ports as options."
+    affects: [transport.udp]
   - id: E-CRC-LENGTH-TYPE
     kind: document
     title: "CalculateCrc16 takes uint8_t len"
