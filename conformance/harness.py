@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import subprocess
+import threading
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -30,19 +31,32 @@ class Driver:
         self.proc = subprocess.Popen([str(DRIVER), lang], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1)
 
     def ask(self, requests: list[dict[str, Any]]) -> list[dict[str, Any]]:
-        """Send `requests` and return one answer for each, in order."""
+        """Send `requests` and return one answer for each, in order.
+
+        A writer thread feeds stdin while this thread reads stdout, so neither pipe can fill up
+        and block the other, whatever the size of the requests.
+        """
         assert self.proc.stdin is not None and self.proc.stdout is not None
+        stdin = self.proc.stdin
+        failure: list[BaseException] = []
+
+        def write() -> None:
+            try:
+                for r in requests:
+                    stdin.write(json.dumps(r) + "\n")
+                stdin.flush()
+            except BaseException as exc:  # reported by the reader below
+                failure.append(exc)
+
+        writer = threading.Thread(target=write, daemon=True)
+        writer.start()
         answers = []
-        # Interleave writes and reads in chunks so neither pipe fills up.
-        for i in range(0, len(requests), 256):
-            chunk = requests[i : i + 256]
-            self.proc.stdin.write("".join(json.dumps(r) + "\n" for r in chunk))
-            self.proc.stdin.flush()
-            for _ in chunk:
-                line = self.proc.stdout.readline()
-                if not line:
-                    raise RuntimeError(f"driver {self.lang} exited (code {self.proc.poll()})")
-                answers.append(json.loads(line))
+        for _ in requests:
+            line = self.proc.stdout.readline()
+            if not line:
+                raise RuntimeError(f"driver {self.lang} exited (code {self.proc.poll()}) {failure}")
+            answers.append(json.loads(line))
+        writer.join()
         return answers
 
     def one(self, request: dict[str, Any]) -> dict[str, Any]:

@@ -11,14 +11,6 @@ import yaml
 
 _LANG = yaml.safe_load((Path(__file__).parent / "language.yaml").read_text(encoding="utf-8"))
 _TYPES: dict[str, dict[str, str]] = _LANG["types"]
-_LIMITS = {
-    "u8": (0, 0xFF),
-    "s8": (-0x80, 0x7F),
-    "u16": (0, 0xFFFF),
-    "s16": (-0x8000, 0x7FFF),
-    "u32": (0, 0xFFFF_FFFF),
-    "s32": (-0x8000_0000, 0x7FFF_FFFF),
-}
 
 
 def rs_type(f: Any) -> str:
@@ -38,11 +30,9 @@ def bits_type(width: int) -> str:
     return "bool" if width == 1 else "u8" if width <= 8 else "u16" if width <= 16 else "u32"
 
 
-def lit(value: int, type_name: str = "") -> str:
+def lit(value: int) -> str:
     """An integer literal; hex for unsigned values, with `_` separators rustc and clippy like."""
     if value < 0:
-        return str(value)
-    if value < 10:
         return str(value)
     digits = f"{value:X}"
     if len(digits) % 2:
@@ -114,5 +104,4 @@ FILTERS = {
     "shifted": shifted,
     "epoch_seconds": epoch_seconds,
     "float_lit": float_lit,
-    "limits_of": lambda type_name: _LIMITS[type_name],
 }

@@ -18,13 +18,13 @@ reserved: [as, async, await, break, const, continue, crate, dyn, else, enum, ext
 # Spec types -> Rust types; `float` is the type of the engineering-unit accessors (f64 where
 # f32's 24-bit mantissa cannot hold every raw value exactly).
 types:
-  u8: {rust: u8, float: f32, hint: u8, struct: B}
-  s8: {rust: i8, float: f32, hint: i8, struct: b}
-  u16: {rust: u16, float: f32, hint: u16, struct: H}
-  s16: {rust: i16, float: f32, hint: i16, struct: h}
-  u32: {rust: u32, float: f64, hint: u32, struct: I}
-  s32: {rust: i32, float: f64, hint: i32, struct: i}
-  bytes: {rust: "[u8; {size}]", float: "", hint: "[u8; {size}]", struct: "{size}s"}
+  u8: {rust: u8, float: f32}
+  s8: {rust: i8, float: f32}
+  u16: {rust: u16, float: f32}
+  s16: {rust: i16, float: f32}
+  u32: {rust: u32, float: f64}
+  s32: {rust: i32, float: f64}
+  bytes: {rust: "[u8; {size}]", float: ""}
 # Engineering-unit accessors are named <field>_<suffix> (getter) and set_<field>_<suffix> (setter).
 unit_suffix:
   "": value

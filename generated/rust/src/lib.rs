@@ -5,6 +5,10 @@
 //! `#![no_std]`, no allocation, no dependencies. The optional `std` feature adds
 //! `std::error::Error` for [`Error`].
 //!
+//! Protocol versions: [`v0_1`] (V0.1, version byte 1, document V2.0.2), [`v0_2`] (V0.2, version byte 2, document V2.0.6).
+//! The top-level types are those of the newest, [`v0_2`]; [`decode`] reads that version only,
+//! [`decode_any`] every version (by the version byte).
+//!
 //! ```
 //! use xfgcu::{decode, CameraMask, Command, HostMain, HostPacket, Packet, PodCode, PodMode, SubRequest, ZoomTo};
 //!
@@ -21,7 +25,7 @@
 //!     0x4a, 0x18, 0xff, 0xff, 0xa5, 0x03, 0x47, 0x18, 0xff, 0xff, 0x01, 0x00, 0xfe, 0xff, 0x00, 0x00,
 //!     0x00, 0x00, 0x00, 0x00, 0x00, 0x01, 0x1f, 0x32, 0x29, 0x00, 0x00, 0x06, 0x17, 0x00, 0x00, 0x24,
 //!     0xf2, 0xdf, 0x65, 0x16, 0xee, 0xaa, 0x16, 0xa3, 0xa0, 0x00, 0x00, 0x2b, 0x01, 0x14, 0x00, 0x00,
-//!     0x00, 0x00, 0x00, 0x08, 0x00, 0x00, 0x20, 0x00, 0xec, 0x85,
+//!     0x00, 0x00, 0x08, 0x00, 0x00, 0x20, 0x00, 0xec, 0x85,
 //! ];
 //! let Ok(Packet::Gcu(reply)) = decode(&reply) else { panic!("not a GCU packet") };
 //! assert_eq!(reply.main.mode, PodMode::HeadFollow);
@@ -72,27 +76,32 @@
 #[cfg(feature = "std")]
 extern crate std;
 
-mod commands;
+mod any;
 mod crc;
-mod enums;
 mod error;
-mod frames;
+mod framing;
 mod gpstime;
-mod packet;
 pub mod reflect;
 mod stream;
-mod support;
+pub mod v0_1;
+pub mod v0_2;
 mod wire;
 
-pub use commands::*;
+pub use any::{decode_any, order_name, order_params, AnyPacket};
 pub use crc::{crc16, crc16_update, CRC_CHECK, CRC_INIT, CRC_POLY, CRC_TABLE};
-pub use enums::*;
 pub use error::{Error, Invalid, Reason};
-pub use frames::*;
+pub use framing::{
+    check_frame, Direction, GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH, VERSIONS,
+};
 pub use gpstime::{
     epoch2time, gpst2time, time2gps, GpsTime, GPS_EPOCH, MAX_WEEK, MAX_YEAR, MIN_YEAR,
     SECONDS_PER_WEEK,
 };
-pub use packet::*;
 pub use stream::StreamParser;
-pub use support::{inferred, supported_by, supports, MODELS};
+/// The newest protocol version, V0.2: its types are the crate's top-level types.
+pub use v0_2::*;
+
+/// The README's example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctest;

@@ -14,9 +14,8 @@
 //! [`StreamParser::finish`] at the end of the data or when the link goes idle: the incomplete
 //! candidate is then rejected like any other and the bytes held behind it are parsed.
 
-use crate::commands::Order;
 use crate::crc::crc16;
-use crate::packet::{GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH};
+use crate::framing::{GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH};
 use crate::wire::{byte, take};
 
 const ORDER_AT: usize = 69;
@@ -189,8 +188,7 @@ impl StreamParser {
                 return;
             }
             let from_gcu = byte(buf, 0) == GCU_HEADER[0];
-            let limit =
-                Order::from_raw(byte(buf, ORDER_AT)).map_or(MAX_LENGTH, |o| o.max_length(from_gcu));
+            let limit = limit(byte(buf, 4), byte(buf, ORDER_AT), from_gcu);
             if length > limit {
                 self.bad_lengths = self.bad_lengths.saturating_add(1);
                 self.drop_front(1);
@@ -208,6 +206,16 @@ impl StreamParser {
             }
             self.take_packet(length, on_packet);
         }
+    }
+}
+
+/// The longest packet protocol `version` allows for `order` (any length up to [`MAX_LENGTH`]
+/// for an order or a version this crate does not define).
+fn limit(version: u8, order: u8, from_gcu: bool) -> usize {
+    match version {
+        1 => crate::v0_1::Order::from_raw(order).map_or(MAX_LENGTH, |o| o.max_length(from_gcu)),
+        2 => crate::v0_2::Order::from_raw(order).map_or(MAX_LENGTH, |o| o.max_length(from_gcu)),
+        _ => MAX_LENGTH,
     }
 }
 

@@ -9,11 +9,8 @@
 use std::io::{BufRead, Write};
 
 use serde_json::{Map, Value};
-use xfgcu::reflect::{params, Fields, Kind, Value as FieldValue};
-use xfgcu::{
-    Command, Feedback, GcuMain, GcuPacket, GcuSub, HostMain, HostPacket, HostSub, Order, Packet,
-    Payload, StreamParser,
-};
+use xfgcu::reflect::{DynFields, Kind, ParamInfo, Value as FieldValue};
+use xfgcu::{AnyPacket, Direction, Order, StreamParser};
 
 /// A failed request: the error kind of the contract and a message.
 struct Fail {
@@ -24,7 +21,10 @@ struct Fail {
 type Res<T> = Result<T, Fail>;
 
 fn fail(kind: &'static str, message: impl Into<String>) -> Fail {
-    Fail { kind, message: message.into() }
+    Fail {
+        kind,
+        message: message.into(),
+    }
 }
 
 fn invalid(message: impl Into<String>) -> Fail {
@@ -83,7 +83,10 @@ fn ok_json(fields: Vec<(&str, Value)>) -> Value {
 }
 
 fn answer(req: &Value) -> Value {
-    let op = req.as_object().and_then(|o| o.get("op")).and_then(Value::as_str);
+    let op = req
+        .as_object()
+        .and_then(|o| o.get("op"))
+        .and_then(Value::as_str);
     let (Some(obj), Some(op)) = (req.as_object(), op) else {
         return error_json(&fail("bad_request", "a request is an object with an 'op'"));
     };
@@ -95,21 +98,25 @@ fn answer(req: &Value) -> Value {
 
 /// `req[key]`, a missing key being a malformed request (as the Python driver's KeyError).
 fn arg<'a>(req: &'a Map<String, Value>, key: &str) -> Res<&'a Value> {
-    req.get(key).ok_or_else(|| fail("bad_request", format!("missing '{key}'")))
+    req.get(key)
+        .ok_or_else(|| fail("bad_request", format!("missing '{key}'")))
 }
 
 fn run(req: &Map<String, Value>, op: &str) -> Res<Value> {
     match op {
         "decode" => {
             let data = hex_arg(arg(req, "data")?, "data")?;
-            let packet = xfgcu::decode(&data)?;
+            let packet = xfgcu::decode_any(&data)?;
             Ok(ok_json(vec![("packet", packet_json(&packet))]))
         }
         "encode" => {
             let packet = packet_from_json(arg(req, "packet")?)?;
             let mut buf = [0u8; xfgcu::MAX_LENGTH];
-            let n = xfgcu::encode(&packet, &mut buf)?;
-            Ok(ok_json(vec![("data", to_hex(buf.get(..n).unwrap_or(&[])).into())]))
+            let n = packet.encode(&mut buf)?;
+            Ok(ok_json(vec![(
+                "data",
+                to_hex(buf.get(..n).unwrap_or(&[])).into(),
+            )]))
         }
         "crc16" => {
             let data = hex_arg(arg(req, "data")?, "data")?;
@@ -130,20 +137,28 @@ fn run(req: &Map<String, Value>, op: &str) -> Res<Value> {
             let (week, sec) = (arg(req, "week")?, arg(req, "sec")?);
             let week = integer(week).ok_or_else(|| invalid("gpst2time: week is not an integer"))?;
             let sec = integer(sec).ok_or_else(|| invalid("gpst2time: sec is not an integer"))?;
-            Ok(ok_json(vec![("time", xfgcu::gpst2time(clamp(week), clamp(sec))?.into())]))
+            Ok(ok_json(vec![(
+                "time",
+                xfgcu::gpst2time(clamp(week), clamp(sec))?.into(),
+            )]))
         }
         "time2gps" => {
             let time = integer(arg(req, "time")?)
                 .ok_or_else(|| invalid("time2gps: expected an integer time"))?;
             let gps = xfgcu::time2gps(clamp(time))?;
-            Ok(ok_json(vec![("week", gps.week.into()), ("msec", gps.msec.into())]))
+            Ok(ok_json(vec![
+                ("week", gps.week.into()),
+                ("msec", gps.msec.into()),
+            ]))
         }
         "stream" => {
             let data = hex_arg(arg(req, "data")?, "data")?;
             stream(&data, req.get("chunks"))
         }
         "fingerprint" => {
-            let commands = Order::ALL.iter().map(|o| (o.name().to_string(), o.fingerprint().into()));
+            let commands = Order::ALL
+                .iter()
+                .map(|o| (o.name().to_string(), o.fingerprint().into()));
             Ok(ok_json(vec![
                 ("revision", xfgcu::FINGERPRINT.into()),
                 ("commands", Value::Object(commands.collect())),
@@ -155,7 +170,10 @@ fn run(req: &Map<String, Value>, op: &str) -> Res<Value> {
             let (Some(pod), Some(order)) = (byte(pod), byte(order)) else {
                 return Err(invalid("pod and order are integers 0..255"));
             };
-            Ok(ok_json(vec![("supported", xfgcu::supports(pod, order).into())]))
+            Ok(ok_json(vec![(
+                "supported",
+                xfgcu::supports(pod, order).into(),
+            )]))
         }
         _ => Err(fail("bad_request", format!("unknown op '{op}'"))),
     }
@@ -168,7 +186,9 @@ fn stream(data: &[u8], chunks: Option<&Value>) -> Res<Value> {
         Some(Value::Array(items)) => items
             .iter()
             .map(|v| {
-                integer(v).filter(|n| *n >= 0).map(|n| usize::try_from(n).unwrap_or(usize::MAX))
+                integer(v)
+                    .filter(|n| *n >= 0)
+                    .map(|n| usize::try_from(n).unwrap_or(usize::MAX))
             })
             .collect::<Option<_>>()
             .ok_or_else(bad)?,
@@ -200,7 +220,10 @@ fn stream(data: &[u8], chunks: Option<&Value>) -> Res<Value> {
 /// A JSON integer (not a bool, not a float), widened so that every u64 and i64 fits.
 fn integer(v: &Value) -> Option<i128> {
     match v {
-        Value::Number(n) => n.as_i64().map(i128::from).or_else(|| n.as_u64().map(i128::from)),
+        Value::Number(n) => n
+            .as_i64()
+            .map(i128::from)
+            .or_else(|| n.as_u64().map(i128::from)),
         _ => None,
     }
 }
@@ -251,26 +274,31 @@ fn hex_arg(v: &Value, path: &str) -> Res<Vec<u8>> {
 }
 
 fn object<'a>(v: &'a Value, path: &str) -> Res<&'a Map<String, Value>> {
-    v.as_object().ok_or_else(|| invalid(format!("{path}: expected an object, got {v}")))
+    v.as_object()
+        .ok_or_else(|| invalid(format!("{path}: expected an object, got {v}")))
 }
 
 fn take<'a>(d: &'a Map<String, Value>, key: &str, path: &str) -> Res<&'a Value> {
-    d.get(key).ok_or_else(|| fail("missing_field", format!("{path}.{key}: missing")))
+    d.get(key)
+        .ok_or_else(|| fail("missing_field", format!("{path}.{key}: missing")))
 }
 
 fn no_unknown(d: &Map<String, Value>, known: &[&str], path: &str) -> Res<()> {
     match d.keys().find(|k| !known.contains(&k.as_str())) {
-        Some(key) => Err(fail("unknown_field", format!("{path}.{key}: no such field"))),
+        Some(key) => Err(fail(
+            "unknown_field",
+            format!("{path}.{key}: no such field"),
+        )),
         None => Ok(()),
     }
 }
 
 // ---- packets to JSON ----
 
-fn frame_json<F: Fields>(frame: &F) -> Value {
+fn frame_json(frame: &dyn DynFields) -> Value {
     let mut m = Map::new();
-    for (i, info) in F::FIELDS.iter().enumerate() {
-        let v = match (frame.get(i), info.kind) {
+    for (i, info) in frame.fields().iter().enumerate() {
+        let v = match (frame.get_field(i), info.kind) {
             (Some(FieldValue::Bytes(b)), _) => to_hex(b).into(),
             (Some(FieldValue::Int(raw)), Kind::Bits(bits)) => {
                 let raw = u32::try_from(raw).unwrap_or(0);
@@ -285,56 +313,53 @@ fn frame_json<F: Fields>(frame: &F) -> Value {
     Value::Object(m)
 }
 
-fn packet_json(packet: &Packet) -> Value {
+fn packet_json(packet: &AnyPacket) -> Value {
     let mut m = Map::new();
     m.insert("direction".into(), packet.direction().name().into());
     m.insert("version".into(), packet.version().into());
+    m.insert("main".into(), frame_json(packet.main()));
+    m.insert("sub".into(), packet.sub().map_or(Value::Null, frame_json));
     m.insert("order".into(), packet.order().into());
-    match packet {
-        Packet::Host(p) => {
-            m.insert("main".into(), frame_json(&p.main));
-            m.insert("sub".into(), p.sub.as_ref().map_or(Value::Null, frame_json));
-            m.insert("command".into(), p.command.name().map_or(Value::Null, Value::from));
-            match (&p.command, p.command.known_order()) {
-                (Command::Unknown { payload, .. }, _) => {
-                    m.insert("params".into(), Value::Null);
-                    m.insert("raw".into(), to_hex(payload).into());
-                }
-                (cmd, Some(order)) => {
-                    let values = cmd.param_values();
-                    let named = params(order).iter().zip(values.as_slice());
-                    let obj = named.map(|(info, v)| (info.name.to_string(), Value::from(*v)));
-                    m.insert("params".into(), Value::Object(obj.collect()));
-                }
-                (_, None) => {
-                    m.insert("params".into(), Value::Null);
-                }
-            }
+    m.insert(
+        "command".into(),
+        packet.command_name().map_or(Value::Null, Value::from),
+    );
+    match packet.direction() {
+        Direction::Host => {
+            let params = packet.params().map_or(Value::Null, |(infos, values)| {
+                let named = infos.iter().zip(values.as_slice());
+                Value::Object(
+                    named
+                        .map(|(info, v)| (info.name.to_string(), Value::from(*v)))
+                        .collect(),
+                )
+            });
+            m.insert("params".into(), params);
         }
-        Packet::Gcu(p) => {
-            m.insert("main".into(), frame_json(&p.main));
-            m.insert("sub".into(), p.sub.as_ref().map_or(Value::Null, frame_json));
-            m.insert("command".into(), p.feedback.command_name().map_or(Value::Null, Value::from));
-            m.insert("state".into(), p.feedback.state().map_or(Value::Null, Value::from));
-            if let Feedback::Unknown { raw, .. } = &p.feedback {
-                m.insert("raw".into(), to_hex(raw).into());
-            }
+        Direction::Gcu => {
+            m.insert(
+                "state".into(),
+                packet.state().map_or(Value::Null, Value::from),
+            );
         }
+    }
+    if let Some(raw) = packet.raw() {
+        m.insert("raw".into(), to_hex(raw).into());
     }
     Value::Object(m)
 }
 
 // ---- JSON to packets (the order of checks of Python's from_dict) ----
 
-fn frame_from_json<F: Fields>(v: &Value, path: &str) -> Res<F> {
+fn frame_from_json(frame: &mut dyn DynFields, v: &Value, path: &str) -> Res<()> {
     let d = object(v, path)?;
-    let names: Vec<&str> = F::FIELDS.iter().map(|f| f.name).collect();
+    let fields = frame.fields();
+    let names: Vec<&str> = fields.iter().map(|f| f.name).collect();
     no_unknown(d, &names, path)?;
-    let mut frame = F::default();
-    for (i, info) in F::FIELDS.iter().enumerate() {
+    for (i, info) in fields.iter().enumerate() {
         let here = format!("{path}.{}", info.name);
         let x = take(d, info.name, path)?;
-        let set = match info.kind {
+        match info.kind {
             Kind::Bytes => {
                 let b = hex_arg(x, &here)?;
                 if b.len() != info.size {
@@ -344,7 +369,7 @@ fn frame_from_json<F: Fields>(v: &Value, path: &str) -> Res<F> {
                         b.len()
                     )));
                 }
-                frame.set(i, FieldValue::Bytes(&b))
+                frame.set_field(i, FieldValue::Bytes(&b))?;
             }
             Kind::Bits(bits) => {
                 let bd = object(x, &here)?;
@@ -354,60 +379,106 @@ fn frame_from_json<F: Fields>(v: &Value, path: &str) -> Res<F> {
                 let mut values = Vec::with_capacity(bits.len());
                 for b in bits {
                     let path = format!("{here}.{}", b.name);
-                    values.push(int_in(take(bd, b.name, &here)?, &path, 0, i64::from(u32::MAX))?);
+                    values.push(int_in(
+                        take(bd, b.name, &here)?,
+                        &path,
+                        0,
+                        i64::from(u32::MAX),
+                    )?);
                 }
                 let mut raw = 0u32;
                 for (b, v) in bits.iter().zip(values) {
                     let v = u32::try_from(v).unwrap_or(u32::MAX);
                     raw = b.put(raw, v).ok_or_else(|| {
-                        invalid(format!("{here}.{}: {v} is outside [0, {}]", b.name, b.mask()))
+                        invalid(format!(
+                            "{here}.{}: {v} is outside [0, {}]",
+                            b.name,
+                            b.mask()
+                        ))
                     })?;
                 }
-                frame.set(i, FieldValue::Int(i64::from(raw)))
+                frame.set_field(i, FieldValue::Int(i64::from(raw)))?;
             }
-            Kind::Int | Kind::Enum => frame.set(i, FieldValue::Int(int_in(x, &here, info.min, info.max)?)),
-        };
-        set?;
+            Kind::Int | Kind::Enum => {
+                frame.set_field(i, FieldValue::Int(int_in(x, &here, info.min, info.max)?))?;
+            }
+        }
     }
-    Ok(frame)
+    Ok(())
 }
 
-fn sub_from_json<F: Fields>(d: &Map<String, Value>) -> Res<Option<F>> {
+fn packet_from_json(v: &Value) -> Res<AnyPacket> {
+    // The version comes first: it chooses the layout (Python's codec.from_dict).
+    let d = object(v, "packet").map_err(|_| invalid("version: the packet is not an object"))?;
+    let version_v = take(d, "version", "packet")?;
+    let version = integer(version_v)
+        .and_then(|n| u8::try_from(n).ok())
+        .filter(|n| xfgcu::VERSIONS.contains(n))
+        .ok_or_else(|| {
+            invalid(format!(
+                "version: {version_v} is not a protocol version this crate writes"
+            ))
+        })?;
+    let direction_v = take(d, "direction", "packet")?;
+    let direction = match direction_v.as_str() {
+        Some("host") => Direction::Host,
+        Some("gcu") => Direction::Gcu,
+        _ => {
+            return Err(invalid(format!(
+                "direction: {direction_v} is not 'host' or 'gcu'"
+            )))
+        }
+    };
+    let extra = if direction == Direction::Host {
+        "params"
+    } else {
+        "state"
+    };
+    no_unknown(
+        d,
+        &[
+            "direction",
+            "version",
+            "main",
+            "sub",
+            "order",
+            "command",
+            "raw",
+            extra,
+        ],
+        "packet",
+    )?;
+    let mut packet = AnyPacket::new(version, direction)
+        .ok_or_else(|| invalid(format!("version: {version} is not implemented")))?;
+    frame_from_json(packet.main_mut(), take(d, "main", "packet")?, "main")?;
     match d.get("sub") {
-        None | Some(Value::Null) => Ok(None),
-        Some(v) => frame_from_json(v, "sub").map(Some),
+        None | Some(Value::Null) => {}
+        Some(sub) => frame_from_json(packet.sub_mut(), sub, "sub")?,
     }
-}
-
-/// What both directions share after the frames: version, order, command name and raw bytes.
-struct Common {
-    version: u8,
-    order: u8,
-    known: Option<Order>,
-    raw: Option<Vec<u8>>,
-}
-
-fn common(d: &Map<String, Value>) -> Res<Common> {
-    let version = int_in(take(d, "version", "packet")?, "version", 0, 255)?;
+    int_in(version_v, "version", 0, 255)?;
     let order = int_in(take(d, "order", "packet")?, "order", 0, 255)?;
-    let (version, order) = (u8::try_from(version).unwrap_or(0), u8::try_from(order).unwrap_or(0));
-    let known = Order::from_raw(order);
+    let order = u8::try_from(order).unwrap_or(0);
+    let known = xfgcu::order_name(version, order);
     let name = take(d, "command", "packet")?;
     let matches = match (name, known) {
-        (Value::String(s), Some(o)) => s == o.name(),
+        (Value::String(s), Some(k)) => s == k,
         (Value::Null, None) => true,
         _ => false,
     };
     if !matches {
-        let defined = known.map_or("undefined", Order::name);
-        return Err(invalid(format!("command: {name} does not match order 0x{order:02X} ({defined})")));
+        let defined = known.unwrap_or("undefined");
+        return Err(invalid(format!(
+            "command: {name} does not match order 0x{order:02X} ({defined})"
+        )));
     }
     let raw = d.get("raw").filter(|v| !v.is_null());
     match (known, raw) {
-        (Some(o), Some(_)) => {
+        (Some(k), Some(_)) => {
             return Err(fail(
                 "unknown_field",
-                format!("raw: only an undefined order carries raw bytes (order 0x{order:02X} is {})", o.name()),
+                format!(
+                    "raw: only an undefined order carries raw bytes (order 0x{order:02X} is {k})"
+                ),
             ))
         }
         (None, None) => {
@@ -418,67 +489,38 @@ fn common(d: &Map<String, Value>) -> Res<Common> {
         }
         _ => {}
     }
-    let raw = raw.map(|r| hex_arg(r, "raw")).transpose()?;
-    Ok(Common { version, order, known, raw })
-}
-
-fn payload(raw: Option<Vec<u8>>) -> Res<Payload> {
-    Ok(Payload::from_slice(&raw.unwrap_or_default())?)
-}
-
-fn packet_from_json(v: &Value) -> Res<Packet> {
-    let d = object(v, "packet")?;
-    let direction = take(d, "direction", "packet")?;
-    let host = match direction.as_str() {
-        Some("host") => true,
-        Some("gcu") => false,
-        _ => return Err(invalid(format!("direction: {direction} is not 'host' or 'gcu'"))),
-    };
-    let extra = if host { "params" } else { "state" };
-    no_unknown(d, &["direction", "version", "main", "sub", "order", "command", "raw", extra], "packet")?;
-    let main = take(d, "main", "packet")?;
-    if host {
-        let main: HostMain = frame_from_json(main, "main")?;
-        let sub: Option<HostSub> = sub_from_json(d)?;
-        let c = common(d)?;
-        let params_v = take(d, "params", "packet")?;
-        let command = match c.known {
-            None => {
-                if !params_v.is_null() {
-                    return Err(invalid("params: must be null for an undefined order"));
+    let raw = raw
+        .map(|r| hex_arg(r, "raw"))
+        .transpose()?
+        .unwrap_or_default();
+    match direction {
+        Direction::Host => {
+            let params_v = take(d, "params", "packet")?;
+            let values = match xfgcu::order_params(version, order) {
+                None if !params_v.is_null() => {
+                    return Err(invalid("params: must be null for an undefined order"))
                 }
-                Command::Unknown { order: c.order, payload: payload(c.raw)? }
-            }
-            Some(order) => command_from_json(order, params_v)?,
-        };
-        Ok(Packet::Host(HostPacket { version: c.version, main, sub, command }))
-    } else {
-        let main: GcuMain = frame_from_json(main, "main")?;
-        let sub: Option<GcuSub> = sub_from_json(d)?;
-        let c = common(d)?;
-        let state_v = take(d, "state", "packet")?;
-        let state = if state_v.is_null() { None } else { Some(int_in(state_v, "state", 0, 255)?) };
-        let state = state.map(|s| u8::try_from(s).unwrap_or(0));
-        let feedback = match c.known {
-            None => {
-                if state.is_some() {
-                    return Err(invalid(format!(
-                        "order 0x{:02X} is not defined; give its bytes as raw, not state",
-                        c.order
-                    )));
-                }
-                Feedback::Unknown { order: c.order, raw: payload(c.raw)? }
-            }
-            Some(order) => Feedback::Known { order, state },
-        };
-        feedback.validate()?;
-        Ok(Packet::Gcu(GcuPacket { version: c.version, main, sub, feedback }))
+                None => Vec::new(),
+                Some(infos) => param_values(infos, params_v)?,
+            };
+            packet.set_command(order, &values, &raw)?;
+        }
+        Direction::Gcu => {
+            let state_v = take(d, "state", "packet")?;
+            let state = if state_v.is_null() {
+                None
+            } else {
+                Some(int_in(state_v, "state", 0, 255)?)
+            };
+            let state = state.map(|s| u8::try_from(s).unwrap_or(0));
+            packet.set_feedback(order, state, &raw)?;
+        }
     }
+    Ok(packet)
 }
 
-fn command_from_json(order: Order, v: &Value) -> Res<Command> {
+fn param_values(infos: &[ParamInfo], v: &Value) -> Res<Vec<i64>> {
     let p = object(v, "params")?;
-    let infos = params(order);
     let names: Vec<&str> = infos.iter().map(|i| i.name).collect();
     no_unknown(p, &names, "params")?;
     let mut values = Vec::with_capacity(infos.len());
@@ -491,5 +533,5 @@ fn command_from_json(order: Order, v: &Value) -> Res<Command> {
         }
         values.push(n);
     }
-    Ok(Command::from_param_values(order, &values)?)
+    Ok(values)
 }

@@ -1,6 +1,6 @@
 //! The four 32-byte frames: main and sub, from the host and from the GCU.
 //!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
 //!
 //! Fields hold the raw integers of the wire; methods named `<field>_<unit>` give engineering
 //! units and `set_<field>_<unit>` set the raw value from them (rounded). Bitfields are
@@ -9,7 +9,7 @@
 //! not enforced: a pod reporting a value outside one still decodes.
 
 #[allow(unused_imports)]
-use crate::enums::*;
+use super::enums::*;
 use crate::error::{Error, Invalid, Reason};
 use crate::wire::{put, take};
 
@@ -30,43 +30,43 @@ impl HostMainStatus {
 
     /// B0: 0 - carrier's INS invalid; 1 - carrier's INS valid
     pub const fn ins_valid(self) -> bool {
-        self.0 & 1 != 0
+        self.0 & 0x01 != 0
     }
 
     /// Sets B0: 0 - carrier's INS invalid; 1 - carrier's INS valid
     pub fn set_ins_valid(&mut self, on: bool) {
         if on {
-            self.0 |= 1;
+            self.0 |= 0x01;
         } else {
-            self.0 &= !1;
+            self.0 &= !0x01;
         }
     }
 
     /// B1 (reserved): Reserved, 0
     pub const fn reserved_b1(self) -> bool {
-        self.0 & 2 != 0
+        self.0 & 0x02 != 0
     }
 
     /// Sets B1 (reserved): Reserved, 0
     pub fn set_reserved_b1(&mut self, on: bool) {
         if on {
-            self.0 |= 2;
+            self.0 |= 0x02;
         } else {
-            self.0 &= !2;
+            self.0 &= !0x02;
         }
     }
 
     /// B2: 0 - control values invalid; 1 - control values valid
     pub const fn control_valid(self) -> bool {
-        self.0 & 4 != 0
+        self.0 & 0x04 != 0
     }
 
     /// Sets B2: 0 - control values invalid; 1 - control values valid
     pub fn set_control_valid(&mut self, on: bool) {
         if on {
-            self.0 |= 4;
+            self.0 |= 0x04;
         } else {
-            self.0 &= !4;
+            self.0 &= !0x04;
         }
     }
 
@@ -194,7 +194,7 @@ impl HostMain {
     /// `carrier_roll` in deg (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::HostMain::default();
+    /// let mut x = xfgcu::v0_1::HostMain::default();
     /// x.carrier_roll = 1234;
     /// assert_eq!(x.carrier_roll_deg(), 12.34);
     /// x.set_carrier_roll_deg(12.34).unwrap();
@@ -215,7 +215,7 @@ impl HostMain {
     /// `carrier_pitch` in deg (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::HostMain::default();
+    /// let mut x = xfgcu::v0_1::HostMain::default();
     /// x.carrier_pitch = 1234;
     /// assert_eq!(x.carrier_pitch_deg(), 12.34);
     /// x.set_carrier_pitch_deg(12.34).unwrap();
@@ -236,7 +236,7 @@ impl HostMain {
     /// `carrier_yaw` in deg (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::HostMain::default();
+    /// let mut x = xfgcu::v0_1::HostMain::default();
     /// x.carrier_yaw = 1234;
     /// assert_eq!(x.carrier_yaw_deg(), 12.34);
     /// x.set_carrier_yaw_deg(12.34).unwrap();
@@ -257,7 +257,7 @@ impl HostMain {
     /// `carrier_accel_north` in m/s^2 (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::HostMain::default();
+    /// let mut x = xfgcu::v0_1::HostMain::default();
     /// x.carrier_accel_north = 1234;
     /// assert_eq!(x.carrier_accel_north_mps2(), 12.34);
     /// x.set_carrier_accel_north_mps2(12.34).unwrap();
@@ -278,7 +278,7 @@ impl HostMain {
     /// `carrier_accel_east` in m/s^2 (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::HostMain::default();
+    /// let mut x = xfgcu::v0_1::HostMain::default();
     /// x.carrier_accel_east = 1234;
     /// assert_eq!(x.carrier_accel_east_mps2(), 12.34);
     /// x.set_carrier_accel_east_mps2(12.34).unwrap();
@@ -299,7 +299,7 @@ impl HostMain {
     /// `carrier_accel_up` in m/s^2 (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::HostMain::default();
+    /// let mut x = xfgcu::v0_1::HostMain::default();
     /// x.carrier_accel_up = 1234;
     /// assert_eq!(x.carrier_accel_up_mps2(), 12.34);
     /// x.set_carrier_accel_up_mps2(12.34).unwrap();
@@ -320,7 +320,7 @@ impl HostMain {
     /// `carrier_vel_north` in m/s (raw / 10).
     ///
     /// ```
-    /// let mut x = xfgcu::HostMain::default();
+    /// let mut x = xfgcu::v0_1::HostMain::default();
     /// x.carrier_vel_north = 1234;
     /// assert_eq!(x.carrier_vel_north_mps(), 123.4);
     /// x.set_carrier_vel_north_mps(123.4).unwrap();
@@ -341,7 +341,7 @@ impl HostMain {
     /// `carrier_vel_east` in m/s (raw / 10).
     ///
     /// ```
-    /// let mut x = xfgcu::HostMain::default();
+    /// let mut x = xfgcu::v0_1::HostMain::default();
     /// x.carrier_vel_east = 1234;
     /// assert_eq!(x.carrier_vel_east_mps(), 123.4);
     /// x.set_carrier_vel_east_mps(123.4).unwrap();
@@ -362,7 +362,7 @@ impl HostMain {
     /// `carrier_vel_up` in m/s (raw / 10).
     ///
     /// ```
-    /// let mut x = xfgcu::HostMain::default();
+    /// let mut x = xfgcu::v0_1::HostMain::default();
     /// x.carrier_vel_up = 1234;
     /// assert_eq!(x.carrier_vel_up_mps(), 123.4);
     /// x.set_carrier_vel_up_mps(123.4).unwrap();
@@ -451,7 +451,7 @@ impl HostSub {
     /// `carrier_lon` in deg (raw / 10000000).
     ///
     /// ```
-    /// let mut x = xfgcu::HostSub::default();
+    /// let mut x = xfgcu::v0_1::HostSub::default();
     /// x.carrier_lon = 123456789;
     /// assert_eq!(x.carrier_lon_deg(), 12.3456789);
     /// x.set_carrier_lon_deg(12.3456789).unwrap();
@@ -472,7 +472,7 @@ impl HostSub {
     /// `carrier_lat` in deg (raw / 10000000).
     ///
     /// ```
-    /// let mut x = xfgcu::HostSub::default();
+    /// let mut x = xfgcu::v0_1::HostSub::default();
     /// x.carrier_lat = 123456789;
     /// assert_eq!(x.carrier_lat_deg(), 12.3456789);
     /// x.set_carrier_lat_deg(12.3456789).unwrap();
@@ -493,7 +493,7 @@ impl HostSub {
     /// `carrier_alt` in m (raw / 1000).
     ///
     /// ```
-    /// let mut x = xfgcu::HostSub::default();
+    /// let mut x = xfgcu::v0_1::HostSub::default();
     /// x.carrier_alt = 123456789;
     /// assert_eq!(x.carrier_alt_m(), 123456.789);
     /// x.set_carrier_alt_m(123456.789).unwrap();
@@ -514,7 +514,7 @@ impl HostSub {
     /// `gnss_time_ms` in s (raw / 1000).
     ///
     /// ```
-    /// let mut x = xfgcu::HostSub::default();
+    /// let mut x = xfgcu::v0_1::HostSub::default();
     /// x.gnss_time_ms = 123456789;
     /// assert_eq!(x.gnss_time_ms_s(), 123456.789);
     /// x.set_gnss_time_ms_s(123456.789).unwrap();
@@ -535,7 +535,7 @@ impl HostSub {
     /// `relative_height` in m (raw / 1000).
     ///
     /// ```
-    /// let mut x = xfgcu::HostSub::default();
+    /// let mut x = xfgcu::v0_1::HostSub::default();
     /// x.relative_height = 123456789;
     /// assert_eq!(x.relative_height_m(), 123456.789);
     /// x.set_relative_height_m(123456.789).unwrap();
@@ -554,13 +554,13 @@ impl HostSub {
     }
 }
 
-/// `gcu_main.pod_status` (bytes 6-7): Pod status (named camera status before V2.0.5).
+/// `gcu_main.camera_status` (bytes 6-7): Pod status (named camera status before V2.0.5).
 ///
 /// The raw u16 is public; the accessors read and write its members.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct GcuMainPodStatus(pub u16);
+pub struct GcuMainCameraStatus(pub u16);
 
-impl GcuMainPodStatus {
+impl GcuMainCameraStatus {
     /// Every member: (name, least significant bit, width in bits), in bit order.
     pub const MEMBERS: [(&'static str, u8, u8); 9] = [
         ("tracking_success", 0, 1),
@@ -576,15 +576,15 @@ impl GcuMainPodStatus {
 
     /// B0: 0 - tracking fail; 1 - tracking success
     pub const fn tracking_success(self) -> bool {
-        self.0 & 1 != 0
+        self.0 & 0x01 != 0
     }
 
     /// Sets B0: 0 - tracking fail; 1 - tracking success
     pub fn set_tracking_success(&mut self, on: bool) {
         if on {
-            self.0 |= 1;
+            self.0 |= 0x01;
         } else {
-            self.0 &= !1;
+            self.0 &= !0x01;
         }
     }
 
@@ -599,7 +599,7 @@ impl GcuMainPodStatus {
     pub fn set_reserved_b1_6(&mut self, value: u8) -> Result<(), Error> {
         if value > 0x3F {
             return Err(Error::InvalidValue(Invalid {
-                field: "gcu_main.pod_status.reserved_b1_6",
+                field: "gcu_main.camera_status.reserved_b1_6",
                 value: i64::from(value),
                 reason: Reason::OutOfRange,
             }));
@@ -694,16 +694,16 @@ impl GcuMainPodStatus {
 
     /// B13~B15 (reserved): Reserved
     pub const fn reserved_b13_15(self) -> u8 {
-        ((self.0 >> 13) & 7) as u8
+        ((self.0 >> 13) & 0x07) as u8
     }
 
     /// Sets B13~B15 (reserved): Reserved
     ///
     /// A value wider than 3 bits is [`Error::InvalidValue`].
     pub fn set_reserved_b13_15(&mut self, value: u8) -> Result<(), Error> {
-        if value > 7 {
+        if value > 0x07 {
             return Err(Error::InvalidValue(Invalid {
-                field: "gcu_main.pod_status.reserved_b13_15",
+                field: "gcu_main.camera_status.reserved_b13_15",
                 value: i64::from(value),
                 reason: Reason::OutOfRange,
             }));
@@ -722,7 +722,7 @@ pub struct GcuMain {
     pub mode: PodMode,
     /// Bytes 6-7, u16. Pod status (named camera status before V2.0.5). See erratum
     /// E-POD-STATUS-BYTE-ORDER.
-    pub pod_status: GcuMainPodStatus,
+    pub camera_status: GcuMainCameraStatus,
     /// Bytes 8-9, s16, range \[-1000, 1000\]. Horizontal target-missing; origin at the
     /// screen centre, rightward positive.
     pub miss_horizontal: i16,
@@ -772,7 +772,7 @@ impl GcuMain {
     pub fn from_bytes(b: &[u8; 32]) -> Self {
         Self {
             mode: PodMode::from_raw(u8::from_le_bytes(take(b, 0))),
-            pod_status: GcuMainPodStatus(u16::from_le_bytes(take(b, 1))),
+            camera_status: GcuMainCameraStatus(u16::from_le_bytes(take(b, 1))),
             miss_horizontal: i16::from_le_bytes(take(b, 3)),
             miss_vertical: i16::from_le_bytes(take(b, 5)),
             rel_angle_x: i16::from_le_bytes(take(b, 7)),
@@ -792,7 +792,7 @@ impl GcuMain {
     pub fn to_bytes(&self) -> [u8; 32] {
         let mut b = [0u8; 32];
         put(&mut b, 0, &self.mode.raw().to_le_bytes());
-        put(&mut b, 1, &self.pod_status.0.to_le_bytes());
+        put(&mut b, 1, &self.camera_status.0.to_le_bytes());
         put(&mut b, 3, &self.miss_horizontal.to_le_bytes());
         put(&mut b, 5, &self.miss_vertical.to_le_bytes());
         put(&mut b, 7, &self.rel_angle_x.to_le_bytes());
@@ -811,7 +811,7 @@ impl GcuMain {
     /// `rel_angle_x` in deg (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuMain::default();
+    /// let mut x = xfgcu::v0_1::GcuMain::default();
     /// x.rel_angle_x = 1234;
     /// assert_eq!(x.rel_angle_x_deg(), 12.34);
     /// x.set_rel_angle_x_deg(12.34).unwrap();
@@ -832,7 +832,7 @@ impl GcuMain {
     /// `rel_angle_y` in deg (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuMain::default();
+    /// let mut x = xfgcu::v0_1::GcuMain::default();
     /// x.rel_angle_y = 1234;
     /// assert_eq!(x.rel_angle_y_deg(), 12.34);
     /// x.set_rel_angle_y_deg(12.34).unwrap();
@@ -853,7 +853,7 @@ impl GcuMain {
     /// `rel_angle_z` in deg (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuMain::default();
+    /// let mut x = xfgcu::v0_1::GcuMain::default();
     /// x.rel_angle_z = 1234;
     /// assert_eq!(x.rel_angle_z_deg(), 12.34);
     /// x.set_rel_angle_z_deg(12.34).unwrap();
@@ -874,7 +874,7 @@ impl GcuMain {
     /// `abs_roll` in deg (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuMain::default();
+    /// let mut x = xfgcu::v0_1::GcuMain::default();
     /// x.abs_roll = 1234;
     /// assert_eq!(x.abs_roll_deg(), 12.34);
     /// x.set_abs_roll_deg(12.34).unwrap();
@@ -895,7 +895,7 @@ impl GcuMain {
     /// `abs_pitch` in deg (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuMain::default();
+    /// let mut x = xfgcu::v0_1::GcuMain::default();
     /// x.abs_pitch = 1234;
     /// assert_eq!(x.abs_pitch_deg(), 12.34);
     /// x.set_abs_pitch_deg(12.34).unwrap();
@@ -916,7 +916,7 @@ impl GcuMain {
     /// `abs_yaw` in deg (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuMain::default();
+    /// let mut x = xfgcu::v0_1::GcuMain::default();
     /// x.abs_yaw = 1234;
     /// assert_eq!(x.abs_yaw_deg(), 12.34);
     /// x.set_abs_yaw_deg(12.34).unwrap();
@@ -937,7 +937,7 @@ impl GcuMain {
     /// `ang_vel_x` in deg/s (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuMain::default();
+    /// let mut x = xfgcu::v0_1::GcuMain::default();
     /// x.ang_vel_x = 1234;
     /// assert_eq!(x.ang_vel_x_dps(), 12.34);
     /// x.set_ang_vel_x_dps(12.34).unwrap();
@@ -958,7 +958,7 @@ impl GcuMain {
     /// `ang_vel_y` in deg/s (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuMain::default();
+    /// let mut x = xfgcu::v0_1::GcuMain::default();
     /// x.ang_vel_y = 1234;
     /// assert_eq!(x.ang_vel_y_dps(), 12.34);
     /// x.set_ang_vel_y_dps(12.34).unwrap();
@@ -979,7 +979,7 @@ impl GcuMain {
     /// `ang_vel_z` in deg/s (raw / 100).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuMain::default();
+    /// let mut x = xfgcu::v0_1::GcuMain::default();
     /// x.ang_vel_z = 1234;
     /// assert_eq!(x.ang_vel_z_dps(), 12.34);
     /// x.set_ang_vel_z_dps(12.34).unwrap();
@@ -995,411 +995,6 @@ impl GcuMain {
         let scaled = f64::from(value) * 100.0;
         self.ang_vel_z = crate::wire::round_to(scaled, "gcu_main.ang_vel_z")?;
         Ok(())
-    }
-}
-
-/// `gcu_sub.error_code` (bytes 41-42): Error code (since V2.0.5).
-///
-/// The raw u16 is public; the accessors read and write its members.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct GcuSubErrorCode(pub u16);
-
-impl GcuSubErrorCode {
-    /// Every member: (name, least significant bit, width in bits), in bit order.
-    pub const MEMBERS: [(&'static str, u8, u8); 6] = [
-        ("reserved_b0_6", 0, 7),
-        ("pod_hw_error", 7, 1),
-        ("reserved_b8_12", 8, 5),
-        ("mavlink_freq_anomaly", 13, 1),
-        ("gnss_unpositioned", 14, 1),
-        ("gcu_hw_error", 15, 1),
-    ];
-
-    /// B0~B6 (reserved): Reserved
-    pub const fn reserved_b0_6(self) -> u8 {
-        (self.0 & 0x7F) as u8
-    }
-
-    /// Sets B0~B6 (reserved): Reserved
-    ///
-    /// A value wider than 7 bits is [`Error::InvalidValue`].
-    pub fn set_reserved_b0_6(&mut self, value: u8) -> Result<(), Error> {
-        if value > 0x7F {
-            return Err(Error::InvalidValue(Invalid {
-                field: "gcu_sub.error_code.reserved_b0_6",
-                value: i64::from(value),
-                reason: Reason::OutOfRange,
-            }));
-        }
-        self.0 = (self.0 & !0x7F) | u16::from(value).wrapping_shl(0);
-        Ok(())
-    }
-
-    /// B7: Pod hardware error
-    pub const fn pod_hw_error(self) -> bool {
-        self.0 & 0x80 != 0
-    }
-
-    /// Sets B7: Pod hardware error
-    pub fn set_pod_hw_error(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x80;
-        } else {
-            self.0 &= !0x80;
-        }
-    }
-
-    /// B8~B12 (reserved): Reserved
-    pub const fn reserved_b8_12(self) -> u8 {
-        ((self.0 >> 8) & 0x1F) as u8
-    }
-
-    /// Sets B8~B12 (reserved): Reserved
-    ///
-    /// A value wider than 5 bits is [`Error::InvalidValue`].
-    pub fn set_reserved_b8_12(&mut self, value: u8) -> Result<(), Error> {
-        if value > 0x1F {
-            return Err(Error::InvalidValue(Invalid {
-                field: "gcu_sub.error_code.reserved_b8_12",
-                value: i64::from(value),
-                reason: Reason::OutOfRange,
-            }));
-        }
-        self.0 = (self.0 & !0x1F00) | u16::from(value).wrapping_shl(8);
-        Ok(())
-    }
-
-    /// B13: MAVLink communication frequency anomaly
-    pub const fn mavlink_freq_anomaly(self) -> bool {
-        self.0 & 0x2000 != 0
-    }
-
-    /// Sets B13: MAVLink communication frequency anomaly
-    pub fn set_mavlink_freq_anomaly(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x2000;
-        } else {
-            self.0 &= !0x2000;
-        }
-    }
-
-    /// B14: GNSS unpositioned
-    pub const fn gnss_unpositioned(self) -> bool {
-        self.0 & 0x4000 != 0
-    }
-
-    /// Sets B14: GNSS unpositioned
-    pub fn set_gnss_unpositioned(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x4000;
-        } else {
-            self.0 &= !0x4000;
-        }
-    }
-
-    /// B15: GCU hardware error
-    pub const fn gcu_hw_error(self) -> bool {
-        self.0 & 0x8000 != 0
-    }
-
-    /// Sets B15: GCU hardware error
-    pub fn set_gcu_hw_error(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x8000;
-        } else {
-            self.0 &= !0x8000;
-        }
-    }
-}
-
-/// `gcu_sub.thermal_status` (byte 63): Thermal camera status (since V2.0.5).
-///
-/// The raw u8 is public; the accessors read and write its members.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct GcuSubThermalStatus(pub u8);
-
-impl GcuSubThermalStatus {
-    /// Every member: (name, least significant bit, width in bits), in bit order.
-    pub const MEMBERS: [(&'static str, u8, u8); 8] = [
-        ("low_temp_alert", 0, 1),
-        ("high_temp_alert", 1, 1),
-        ("reserved_b2", 2, 1),
-        ("spot_temp_on", 3, 1),
-        ("isotherm_on", 4, 1),
-        ("temp_alert_on", 5, 1),
-        ("area_temp_on", 6, 1),
-        ("temp_measure_available", 7, 1),
-    ];
-
-    /// B0: Low temperature alert
-    pub const fn low_temp_alert(self) -> bool {
-        self.0 & 1 != 0
-    }
-
-    /// Sets B0: Low temperature alert
-    pub fn set_low_temp_alert(&mut self, on: bool) {
-        if on {
-            self.0 |= 1;
-        } else {
-            self.0 &= !1;
-        }
-    }
-
-    /// B1: High temperature alert
-    pub const fn high_temp_alert(self) -> bool {
-        self.0 & 2 != 0
-    }
-
-    /// Sets B1: High temperature alert
-    pub fn set_high_temp_alert(&mut self, on: bool) {
-        if on {
-            self.0 |= 2;
-        } else {
-            self.0 &= !2;
-        }
-    }
-
-    /// B2 (reserved): Reserved
-    pub const fn reserved_b2(self) -> bool {
-        self.0 & 4 != 0
-    }
-
-    /// Sets B2 (reserved): Reserved
-    pub fn set_reserved_b2(&mut self, on: bool) {
-        if on {
-            self.0 |= 4;
-        } else {
-            self.0 &= !4;
-        }
-    }
-
-    /// B3: 0 - spot temperature measurement off; 1 - on
-    pub const fn spot_temp_on(self) -> bool {
-        self.0 & 8 != 0
-    }
-
-    /// Sets B3: 0 - spot temperature measurement off; 1 - on
-    pub fn set_spot_temp_on(&mut self, on: bool) {
-        if on {
-            self.0 |= 8;
-        } else {
-            self.0 &= !8;
-        }
-    }
-
-    /// B4: 0 - isotherm off; 1 - on
-    pub const fn isotherm_on(self) -> bool {
-        self.0 & 0x10 != 0
-    }
-
-    /// Sets B4: 0 - isotherm off; 1 - on
-    pub fn set_isotherm_on(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x10;
-        } else {
-            self.0 &= !0x10;
-        }
-    }
-
-    /// B5: 0 - temperature alert off; 1 - on
-    pub const fn temp_alert_on(self) -> bool {
-        self.0 & 0x20 != 0
-    }
-
-    /// Sets B5: 0 - temperature alert off; 1 - on
-    pub fn set_temp_alert_on(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x20;
-        } else {
-            self.0 &= !0x20;
-        }
-    }
-
-    /// B6: 0 - area temperature measurement off; 1 - on
-    pub const fn area_temp_on(self) -> bool {
-        self.0 & 0x40 != 0
-    }
-
-    /// Sets B6: 0 - area temperature measurement off; 1 - on
-    pub fn set_area_temp_on(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x40;
-        } else {
-            self.0 &= !0x40;
-        }
-    }
-
-    /// B7: 0 - temperature measurement unavailable; 1 - available
-    pub const fn temp_measure_available(self) -> bool {
-        self.0 & 0x80 != 0
-    }
-
-    /// Sets B7: 0 - temperature measurement unavailable; 1 - available
-    pub fn set_temp_measure_available(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x80;
-        } else {
-            self.0 &= !0x80;
-        }
-    }
-}
-
-/// `gcu_sub.camera_status` (bytes 64-65): Camera status (since V2.0.5).
-///
-/// The raw u16 is public; the accessors read and write its members.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct GcuSubCameraStatus(pub u16);
-
-impl GcuSubCameraStatus {
-    /// Every member: (name, least significant bit, width in bits), in bit order.
-    pub const MEMBERS: [(&'static str, u8, u8); 9] = [
-        ("pip_mode", 0, 3),
-        ("reserved_b3", 3, 1),
-        ("recording", 4, 1),
-        ("reserved_b5_10", 5, 6),
-        ("image_reverse_off", 11, 1),
-        ("osd_target_coord", 12, 1),
-        ("osd_on", 13, 1),
-        ("digital_zoom_on", 14, 1),
-        ("detection_on", 15, 1),
-    ];
-
-    /// B0~B2: Pic-in-pic mode (unsigned)
-    pub const fn pip_mode(self) -> u8 {
-        (self.0 & 7) as u8
-    }
-
-    /// Sets B0~B2: Pic-in-pic mode (unsigned)
-    ///
-    /// A value wider than 3 bits is [`Error::InvalidValue`].
-    pub fn set_pip_mode(&mut self, value: u8) -> Result<(), Error> {
-        if value > 7 {
-            return Err(Error::InvalidValue(Invalid {
-                field: "gcu_sub.camera_status.pip_mode",
-                value: i64::from(value),
-                reason: Reason::OutOfRange,
-            }));
-        }
-        self.0 = (self.0 & !7) | u16::from(value).wrapping_shl(0);
-        Ok(())
-    }
-
-    /// B3 (reserved): Reserved
-    pub const fn reserved_b3(self) -> bool {
-        self.0 & 8 != 0
-    }
-
-    /// Sets B3 (reserved): Reserved
-    pub fn set_reserved_b3(&mut self, on: bool) {
-        if on {
-            self.0 |= 8;
-        } else {
-            self.0 &= !8;
-        }
-    }
-
-    /// B4: 0 - not recording; 1 - recording
-    pub const fn recording(self) -> bool {
-        self.0 & 0x10 != 0
-    }
-
-    /// Sets B4: 0 - not recording; 1 - recording
-    pub fn set_recording(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x10;
-        } else {
-            self.0 &= !0x10;
-        }
-    }
-
-    /// B5~B10 (reserved): Reserved
-    pub const fn reserved_b5_10(self) -> u8 {
-        ((self.0 >> 5) & 0x3F) as u8
-    }
-
-    /// Sets B5~B10 (reserved): Reserved
-    ///
-    /// A value wider than 6 bits is [`Error::InvalidValue`].
-    pub fn set_reserved_b5_10(&mut self, value: u8) -> Result<(), Error> {
-        if value > 0x3F {
-            return Err(Error::InvalidValue(Invalid {
-                field: "gcu_sub.camera_status.reserved_b5_10",
-                value: i64::from(value),
-                reason: Reason::OutOfRange,
-            }));
-        }
-        self.0 = (self.0 & !0x07E0) | u16::from(value).wrapping_shl(5);
-        Ok(())
-    }
-
-    /// B11: 0 - image auto reverse on; 1 - image auto reverse off (inverted, as the 0x07 parameter)
-    pub const fn image_reverse_off(self) -> bool {
-        self.0 & 0x0800 != 0
-    }
-
-    /// Sets B11: 0 - image auto reverse on; 1 - image auto reverse off (inverted, as the 0x07 parameter)
-    pub fn set_image_reverse_off(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x0800;
-        } else {
-            self.0 &= !0x0800;
-        }
-    }
-
-    /// B12: 0 - OSD displays the carrier's coordinate; 1 - the target's
-    pub const fn osd_target_coord(self) -> bool {
-        self.0 & 0x1000 != 0
-    }
-
-    /// Sets B12: 0 - OSD displays the carrier's coordinate; 1 - the target's
-    pub fn set_osd_target_coord(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x1000;
-        } else {
-            self.0 &= !0x1000;
-        }
-    }
-
-    /// B13: 0 - OSD off; 1 - OSD on
-    pub const fn osd_on(self) -> bool {
-        self.0 & 0x2000 != 0
-    }
-
-    /// Sets B13: 0 - OSD off; 1 - OSD on
-    pub fn set_osd_on(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x2000;
-        } else {
-            self.0 &= !0x2000;
-        }
-    }
-
-    /// B14: 0 - digital zoom off; 1 - on
-    pub const fn digital_zoom_on(self) -> bool {
-        self.0 & 0x4000 != 0
-    }
-
-    /// Sets B14: 0 - digital zoom off; 1 - on
-    pub fn set_digital_zoom_on(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x4000;
-        } else {
-            self.0 &= !0x4000;
-        }
-    }
-
-    /// B15: 0 - target detection off; 1 - on
-    pub const fn detection_on(self) -> bool {
-        self.0 & 0x8000 != 0
-    }
-
-    /// Sets B15: 0 - target detection off; 1 - on
-    pub fn set_detection_on(&mut self, on: bool) {
-        if on {
-            self.0 |= 0x8000;
-        } else {
-            self.0 &= !0x8000;
-        }
     }
 }
 
@@ -1419,8 +1014,8 @@ pub struct GcuSub {
     pub fw_version: u8,
     /// Byte 40, u8. Pod code, Appendix 7.
     pub pod_code: PodCode,
-    /// Bytes 41-42, u16. Error code (since V2.0.5).
-    pub error_code: GcuSubErrorCode,
+    /// Bytes 41-42, bytes\[2\]. Reserved (error code since V2.0.5)
+    pub reserved_41_42: [u8; 2],
     /// Bytes 43-46, s32, resolution 0.1 m. Distance from target, from the range finder.
     /// -1 m or 0 m means an invalid measurement. See erratum E-DISTANCE-INVALID-VALUE.
     pub target_distance: i32,
@@ -1440,14 +1035,9 @@ pub struct GcuSub {
     /// Bytes 61-62, u16, resolution 0.1 x. Current zoom rate of camera 2 (the thermal
     /// camera by default).
     pub zoom_cam2: u16,
-    /// Byte 63, u8. Thermal camera status (since V2.0.5).
-    pub thermal_status: GcuSubThermalStatus,
-    /// Bytes 64-65, u16. Camera status (since V2.0.5).
-    pub camera_status: GcuSubCameraStatus,
-    /// Byte 66, s8. Time zone, hours from UTC (since V2.0.5).
-    pub time_zone: i8,
-    /// Bytes 67-68, bytes\[2\]. Reserved
-    pub reserved_67_68: [u8; 2],
+    /// Bytes 63-68, bytes\[6\]. Reserved (thermal camera status, camera status and time
+    /// zone since V2.0.5)
+    pub reserved_63_68: [u8; 6],
 }
 
 impl GcuSub {
@@ -1463,17 +1053,14 @@ impl GcuSub {
             hw_version: u8::from_le_bytes(take(b, 1)),
             fw_version: u8::from_le_bytes(take(b, 2)),
             pod_code: PodCode::from_raw(u8::from_le_bytes(take(b, 3))),
-            error_code: GcuSubErrorCode(u16::from_le_bytes(take(b, 4))),
+            reserved_41_42: take(b, 4),
             target_distance: i32::from_le_bytes(take(b, 6)),
             target_lon: i32::from_le_bytes(take(b, 10)),
             target_lat: i32::from_le_bytes(take(b, 14)),
             target_alt: i32::from_le_bytes(take(b, 18)),
             zoom_cam1: u16::from_le_bytes(take(b, 22)),
             zoom_cam2: u16::from_le_bytes(take(b, 24)),
-            thermal_status: GcuSubThermalStatus(u8::from_le_bytes(take(b, 26))),
-            camera_status: GcuSubCameraStatus(u16::from_le_bytes(take(b, 27))),
-            time_zone: i8::from_le_bytes(take(b, 29)),
-            reserved_67_68: take(b, 30),
+            reserved_63_68: take(b, 26),
         }
     }
 
@@ -1484,24 +1071,21 @@ impl GcuSub {
         put(&mut b, 1, &self.hw_version.to_le_bytes());
         put(&mut b, 2, &self.fw_version.to_le_bytes());
         put(&mut b, 3, &self.pod_code.raw().to_le_bytes());
-        put(&mut b, 4, &self.error_code.0.to_le_bytes());
+        put(&mut b, 4, &self.reserved_41_42);
         put(&mut b, 6, &self.target_distance.to_le_bytes());
         put(&mut b, 10, &self.target_lon.to_le_bytes());
         put(&mut b, 14, &self.target_lat.to_le_bytes());
         put(&mut b, 18, &self.target_alt.to_le_bytes());
         put(&mut b, 22, &self.zoom_cam1.to_le_bytes());
         put(&mut b, 24, &self.zoom_cam2.to_le_bytes());
-        put(&mut b, 26, &self.thermal_status.0.to_le_bytes());
-        put(&mut b, 27, &self.camera_status.0.to_le_bytes());
-        put(&mut b, 29, &self.time_zone.to_le_bytes());
-        put(&mut b, 30, &self.reserved_67_68);
+        put(&mut b, 26, &self.reserved_63_68);
         b
     }
 
     /// `hw_version` in units (raw / 10).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuSub::default();
+    /// let mut x = xfgcu::v0_1::GcuSub::default();
     /// x.hw_version = 123;
     /// assert_eq!(x.hw_version_value(), 12.3);
     /// x.set_hw_version_value(12.3).unwrap();
@@ -1522,7 +1106,7 @@ impl GcuSub {
     /// `fw_version` in units (raw / 10).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuSub::default();
+    /// let mut x = xfgcu::v0_1::GcuSub::default();
     /// x.fw_version = 123;
     /// assert_eq!(x.fw_version_value(), 12.3);
     /// x.set_fw_version_value(12.3).unwrap();
@@ -1543,7 +1127,7 @@ impl GcuSub {
     /// `target_distance` in m (raw / 10).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuSub::default();
+    /// let mut x = xfgcu::v0_1::GcuSub::default();
     /// x.target_distance = 123456789;
     /// assert_eq!(x.target_distance_m(), 12345678.9);
     /// x.set_target_distance_m(12345678.9).unwrap();
@@ -1564,7 +1148,7 @@ impl GcuSub {
     /// `target_lon` in deg (raw / 10000000).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuSub::default();
+    /// let mut x = xfgcu::v0_1::GcuSub::default();
     /// x.target_lon = 123456789;
     /// assert_eq!(x.target_lon_deg(), 12.3456789);
     /// x.set_target_lon_deg(12.3456789).unwrap();
@@ -1585,7 +1169,7 @@ impl GcuSub {
     /// `target_lat` in deg (raw / 10000000).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuSub::default();
+    /// let mut x = xfgcu::v0_1::GcuSub::default();
     /// x.target_lat = 123456789;
     /// assert_eq!(x.target_lat_deg(), 12.3456789);
     /// x.set_target_lat_deg(12.3456789).unwrap();
@@ -1606,7 +1190,7 @@ impl GcuSub {
     /// `target_alt` in m (raw / 1000).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuSub::default();
+    /// let mut x = xfgcu::v0_1::GcuSub::default();
     /// x.target_alt = 123456789;
     /// assert_eq!(x.target_alt_m(), 123456.789);
     /// x.set_target_alt_m(123456.789).unwrap();
@@ -1627,7 +1211,7 @@ impl GcuSub {
     /// `zoom_cam1` in x (raw / 10).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuSub::default();
+    /// let mut x = xfgcu::v0_1::GcuSub::default();
     /// x.zoom_cam1 = 1234;
     /// assert_eq!(x.zoom_cam1_x(), 123.4);
     /// x.set_zoom_cam1_x(123.4).unwrap();
@@ -1648,7 +1232,7 @@ impl GcuSub {
     /// `zoom_cam2` in x (raw / 10).
     ///
     /// ```
-    /// let mut x = xfgcu::GcuSub::default();
+    /// let mut x = xfgcu::v0_1::GcuSub::default();
     /// x.zoom_cam2 = 1234;
     /// assert_eq!(x.zoom_cam2_x(), 123.4);
     /// x.set_zoom_cam2_x(123.4).unwrap();

@@ -1,4 +1,4 @@
-//! Packets: framing, CRC, encode and decode.
+//! Packets of protocol V0.2 (version byte 2): encode and decode.
 //!
 //! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
 //!
@@ -7,59 +7,23 @@
 //! state (S - 72 bytes), CRC-16 big-endian. The CRC covers bytes 0..S-3.
 //! Every packet [`decode`] accepts, [`encode`] turns back into the same bytes.
 
-use crate::commands::{Command, Feedback, MAX_PAYLOAD};
+use super::commands::{Command, Feedback, MAX_PAYLOAD};
+use super::frames::{GcuMain, GcuSub, HostMain, HostSub};
 use crate::crc::crc16;
 use crate::error::{Error, Invalid, Reason};
-use crate::frames::{GcuMain, GcuSub, HostMain, HostSub};
+#[allow(unused_imports)]
+use crate::framing::MAX_LENGTH;
+use crate::framing::{
+    check_frame, Direction, FRAME, GCU_HEADER, HOST_HEADER, LENGTH_AT, MAIN_AT, MIN_LENGTH,
+    ORDER_AT, PAYLOAD_AT, SUB_AT, VERSION_AT,
+};
 use crate::wire::{byte, put, take};
 
-/// The protocol version byte this codec writes (V0.2).
+/// The protocol version byte of this module (V0.2).
 pub const VERSION: u8 = 2;
-/// The protocol version bytes this codec reads.
-pub const VERSIONS: [u8; 1] = [2];
-/// The shortest packet: no parameter / no execution state.
-pub const MIN_LENGTH: usize = 72;
-/// The longest packet (the document's CRC routine takes a `uint8_t` length: S - 2 <= 255).
-pub const MAX_LENGTH: usize = 257;
-/// The header of a packet from the host.
-pub const HOST_HEADER: [u8; 2] = [0xA8, 0xE5];
-/// The header of a packet from the GCU.
-pub const GCU_HEADER: [u8; 2] = [0x8A, 0x5E];
-
-const LENGTH_AT: usize = 2;
-const VERSION_AT: usize = 4;
-const MAIN_AT: usize = 5;
-const SUB_AT: usize = 37;
-const ORDER_AT: usize = 69;
-const PAYLOAD_AT: usize = 70;
-const FRAME: usize = 32;
-
-/// Who sent a packet.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Direction {
-    /// From the host computer (flight controller, companion computer, ground station) to the GCU.
-    Host,
-    /// From the GCU (gimbal control unit of the pod) to the host, one answer per valid host packet.
-    Gcu,
-}
-
-impl Direction {
-    /// The two header bytes of this direction.
-    pub const fn header(self) -> [u8; 2] {
-        match self {
-            Self::Host => HOST_HEADER,
-            Self::Gcu => GCU_HEADER,
-        }
-    }
-
-    /// `"host"` or `"gcu"`.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Host => "host",
-            Self::Gcu => "gcu",
-        }
-    }
-}
+/// The wire fingerprint of this revision: 32 bits over everything that decides its bytes
+/// (`python -m generator fingerprint` lists them; in the spirit of MAVLink's CRC_EXTRA).
+pub const FINGERPRINT: u32 = 0xA2C9799E;
 
 /// A packet from the host computer to the GCU.
 ///
@@ -169,12 +133,12 @@ impl HostPacket {
     /// Encodes into `out` (at least [`MAX_LENGTH`] bytes always suffice); returns the packet's length.
     ///
     /// ```
-    /// use xfgcu::{HostPacket, Command, ZoomTo, CameraMask};
+    /// use xfgcu::v0_2::{HostPacket, Command, ZoomTo, CameraMask};
     /// let pkt = HostPacket { command: Command::ZoomTo(ZoomTo { cameras: CameraMask::CAMERA_1, zoom: 5000 }), ..Default::default() };
     /// let mut buf = [0u8; xfgcu::MAX_LENGTH];
     /// let n = pkt.encode(&mut buf).unwrap();
     /// assert_eq!(n, 75);
-    /// assert_eq!(xfgcu::decode_host(&buf[..n]).unwrap(), pkt);
+    /// assert_eq!(xfgcu::v0_2::decode_host(&buf[..n]).unwrap(), pkt);
     /// ```
     pub fn encode(&self, out: &mut [u8]) -> Result<usize, Error> {
         let mut payload = [0u8; MAX_PAYLOAD];
@@ -219,7 +183,7 @@ fn assemble(
     order: u8,
     payload: &[u8],
 ) -> Result<usize, Error> {
-    if !VERSIONS.contains(&version) {
+    if version != VERSION {
         return Err(Error::InvalidValue(Invalid {
             field: "version",
             value: i64::from(version),
@@ -263,65 +227,27 @@ pub fn encode(packet: &Packet, out: &mut [u8]) -> Result<usize, Error> {
     }
 }
 
-/// Checks header, length, CRC and version of one packet; returns who sent it.
+/// Decodes exactly one packet of this protocol version (2), of either direction.
 ///
-/// The checks, in this order: the header bytes present ([`Error::BadHeader`]), at least 4
-/// bytes ([`Error::Truncated`]), 72 <= S <= 257 ([`Error::BadLength`]), at least S bytes
-/// ([`Error::Truncated`]), exactly S bytes ([`Error::BadLength`]), the CRC ([`Error::BadCrc`]),
-/// the version ([`Error::UnsupportedVersion`]).
-pub fn check_frame(data: &[u8]) -> Result<Direction, Error> {
-    let n = data.len();
-    let direction = match data.first() {
-        None => Direction::Host,
-        Some(&b) if b == HOST_HEADER[0] => Direction::Host,
-        Some(&b) if b == GCU_HEADER[0] => Direction::Gcu,
-        Some(&b) => return Err(Error::BadHeader { offset: 0, byte: b }),
-    };
-    if let Some(&b) = data.get(1) {
-        if b != direction.header()[1] {
-            return Err(Error::BadHeader { offset: 1, byte: b });
-        }
-    }
-    if n < 4 {
-        return Err(Error::Truncated { len: n, needed: 4 });
-    }
-    let length = usize::from(u16::from_le_bytes(take(data, LENGTH_AT)));
-    if !(MIN_LENGTH..=MAX_LENGTH).contains(&length) {
-        return Err(Error::BadLength { length, len: n });
-    }
-    if n < length {
-        return Err(Error::Truncated {
-            len: n,
-            needed: length,
-        });
-    }
-    if n > length {
-        return Err(Error::BadLength { length, len: n });
-    }
-    let crc_at = length.saturating_sub(2);
-    let computed = crc16(data.get(..crc_at).unwrap_or(&[]));
-    let sent = u16::from_be_bytes(take(data, crc_at));
-    if computed != sent {
-        return Err(Error::BadCrc { sent, computed });
-    }
-    let version = byte(data, VERSION_AT);
-    if !VERSIONS.contains(&version) {
-        return Err(Error::UnsupportedVersion { version });
-    }
-    Ok(direction)
-}
-
-/// Decodes exactly one packet, of either direction.
-///
-/// See [`check_frame`] for the checks before the parameters; then the parameters (host) or
-/// execution state (GCU) must fit the order ([`Error::BadParams`]). Never panics.
+/// See [`check_frame`] for the checks before the parameters; a version byte other than
+/// 2 is [`Error::UnsupportedVersion`] (`xfgcu::decode_any` reads every version). Then
+/// the parameters (host) or execution state (GCU) must fit the order ([`Error::BadParams`]).
+/// Never panics.
 ///
 /// ```
-/// let pkt = xfgcu::decode(&[0xA8, 0xE5, 0x48, 0x00]);
+/// let pkt = xfgcu::v0_2::decode(&[0xA8, 0xE5, 0x48, 0x00]);
 /// assert_eq!(pkt.unwrap_err(), xfgcu::Error::Truncated { len: 4, needed: 72 });
 /// ```
 pub fn decode(data: &[u8]) -> Result<Packet, Error> {
-    let direction = check_frame(data)?;
+    let (direction, version) = check_frame(data)?;
+    if version != VERSION {
+        return Err(Error::UnsupportedVersion { version });
+    }
+    decode_body(data, direction)
+}
+
+/// Decodes a packet that passed [`check_frame`] with this module's version byte.
+pub(crate) fn decode_body(data: &[u8], direction: Direction) -> Result<Packet, Error> {
     let version = byte(data, VERSION_AT);
     let main: [u8; FRAME] = take(data, MAIN_AT);
     let sub: [u8; FRAME] = take(data, SUB_AT);
@@ -346,9 +272,10 @@ pub fn decode(data: &[u8]) -> Result<Packet, Error> {
     })
 }
 
-/// Decodes one packet that must come from the host ([`Error::BadHeader`] otherwise).
+/// Decodes one packet that must come from the host: [`Error::BadHeader`] for a GCU packet,
+/// right after the framing checks (before its parameters are looked at).
 pub fn decode_host(data: &[u8]) -> Result<HostPacket, Error> {
-    match decode(data)? {
+    match decode_direction(data, Direction::Host)? {
         Packet::Host(p) => Ok(p),
         Packet::Gcu(_) => Err(Error::BadHeader {
             offset: 0,
@@ -357,13 +284,28 @@ pub fn decode_host(data: &[u8]) -> Result<HostPacket, Error> {
     }
 }
 
-/// Decodes one packet that must come from the GCU ([`Error::BadHeader`] otherwise).
+/// Decodes one packet that must come from the GCU: [`Error::BadHeader`] for a host packet,
+/// right after the framing checks (before its execution state is looked at).
 pub fn decode_gcu(data: &[u8]) -> Result<GcuPacket, Error> {
-    match decode(data)? {
+    match decode_direction(data, Direction::Gcu)? {
         Packet::Gcu(p) => Ok(p),
         Packet::Host(_) => Err(Error::BadHeader {
             offset: 0,
             byte: HOST_HEADER[0],
         }),
     }
+}
+
+fn decode_direction(data: &[u8], expected: Direction) -> Result<Packet, Error> {
+    let (direction, version) = check_frame(data)?;
+    if version != VERSION {
+        return Err(Error::UnsupportedVersion { version });
+    }
+    if direction != expected {
+        return Err(Error::BadHeader {
+            offset: 0,
+            byte: direction.header()[0],
+        });
+    }
+    decode_body(data, direction)
 }

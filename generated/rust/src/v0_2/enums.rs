@@ -133,9 +133,9 @@ impl Hash for PodMode {
 /// Equality compares the raw values: `Unknown(v)` equals the named variant of `v`.
 #[derive(Debug, Clone, Copy)]
 pub enum SubRequest {
-    /// 0: No sub frame requested (an illegal header: the GCU answers with bytes 37-68 all 0x00)
+    /// 0x00: No sub frame requested (an illegal header: the GCU answers with bytes 37-68 all 0x00)
     None,
-    /// 1: The GCU sub frame with header 0x01
+    /// 0x01: The GCU sub frame with header 0x01
     SubFrame1,
     /// A value the spec does not name, kept as is.
     Unknown(u8),
@@ -148,8 +148,8 @@ impl SubRequest {
     /// The value of a raw u8 (never fails: unnamed values are `Unknown`).
     pub const fn from_raw(raw: u8) -> Self {
         match raw {
-            0 => Self::None,
-            1 => Self::SubFrame1,
+            0x00 => Self::None,
+            0x01 => Self::SubFrame1,
             other => Self::Unknown(other),
         }
     }
@@ -157,8 +157,8 @@ impl SubRequest {
     /// The raw u8 of this value.
     pub const fn raw(self) -> u8 {
         match self {
-            Self::None => 0,
-            Self::SubFrame1 => 1,
+            Self::None => 0x00,
+            Self::SubFrame1 => 0x01,
             Self::Unknown(raw) => raw,
         }
     }
@@ -217,9 +217,9 @@ impl Hash for SubRequest {
 /// Equality compares the raw values: `Unknown(v)` equals the named variant of `v`.
 #[derive(Debug, Clone, Copy)]
 pub enum PodCode {
-    /// 0: Z-6A
+    /// 0x00: Z-6A
     Z6a,
-    /// 2: Z-6C
+    /// 0x02: Z-6C
     Z6c,
     /// 0x19: Z-8RB
     Z8rb,
@@ -289,8 +289,8 @@ impl PodCode {
     /// The value of a raw u8 (never fails: unnamed values are `Unknown`).
     pub const fn from_raw(raw: u8) -> Self {
         match raw {
-            0 => Self::Z6a,
-            2 => Self::Z6c,
+            0x00 => Self::Z6a,
+            0x02 => Self::Z6c,
             0x19 => Self::Z8rb,
             0x1A => Self::Z8rc,
             0x1F => Self::Z9bV3,
@@ -316,8 +316,8 @@ impl PodCode {
     /// The raw u8 of this value.
     pub const fn raw(self) -> u8 {
         match self {
-            Self::Z6a => 0,
-            Self::Z6c => 2,
+            Self::Z6a => 0x00,
+            Self::Z6c => 0x02,
             Self::Z8rb => 0x19,
             Self::Z8rc => 0x1A,
             Self::Z9bV3 => 0x1F,
@@ -375,7 +375,7 @@ impl PodCode {
     /// The model name as the document spells it (Appendix 7), or `None` for an unknown code.
     ///
     /// ```
-    /// use xfgcu::PodCode;
+    /// use xfgcu::v0_2::PodCode;
     /// assert_eq!(PodCode::from_raw(41).model_name(), Some("D-90AI"));
     /// assert_eq!(PodCode::from_raw(1).model_name(), None);
     /// ```
@@ -444,9 +444,9 @@ impl Hash for PodCode {
 /// Equality compares the raw values: `Unknown(v)` equals the named variant of `v`.
 #[derive(Debug, Clone, Copy)]
 pub enum OnOff {
-    /// 0
+    /// 0x00
     Off,
-    /// 1
+    /// 0x01
     On,
     /// A value the spec does not name, kept as is.
     Unknown(u8),
@@ -459,8 +459,8 @@ impl OnOff {
     /// The value of a raw u8 (never fails: unnamed values are `Unknown`).
     pub const fn from_raw(raw: u8) -> Self {
         match raw {
-            0 => Self::Off,
-            1 => Self::On,
+            0x00 => Self::Off,
+            0x01 => Self::On,
             other => Self::Unknown(other),
         }
     }
@@ -468,8 +468,8 @@ impl OnOff {
     /// The raw u8 of this value.
     pub const fn raw(self) -> u8 {
         match self {
-            Self::Off => 0,
-            Self::On => 1,
+            Self::Off => 0x00,
+            Self::On => 0x01,
             Self::Unknown(raw) => raw,
         }
     }
@@ -527,9 +527,9 @@ impl Hash for OnOff {
 /// Equality compares the raw values: `Unknown(v)` equals the named variant of `v`.
 #[derive(Debug, Clone, Copy)]
 pub enum TrackAction {
-    /// 0: Exit tracking
+    /// 0x00: Exit tracking
     Exit,
-    /// 1: Start tracking
+    /// 0x01: Start tracking
     Start,
     /// A value the spec does not name, kept as is.
     Unknown(u8),
@@ -542,8 +542,8 @@ impl TrackAction {
     /// The value of a raw u8 (never fails: unnamed values are `Unknown`).
     pub const fn from_raw(raw: u8) -> Self {
         match raw {
-            0 => Self::Exit,
-            1 => Self::Start,
+            0x00 => Self::Exit,
+            0x01 => Self::Start,
             other => Self::Unknown(other),
         }
     }
@@ -551,8 +551,8 @@ impl TrackAction {
     /// The raw u8 of this value.
     pub const fn raw(self) -> u8 {
         match self {
-            Self::Exit => 0,
-            Self::Start => 1,
+            Self::Exit => 0x00,
+            Self::Start => 0x01,
             Self::Unknown(raw) => raw,
         }
     }
@@ -610,9 +610,9 @@ impl Hash for TrackAction {
 /// Equality compares the raw values: `Unknown(v)` equals the named variant of `v`.
 #[derive(Debug, Clone, Copy)]
 pub enum OsdCoordSource {
-    /// 0: OSD displays the carrier's coordinate
+    /// 0x00: OSD displays the carrier's coordinate
     Carrier,
-    /// 1: OSD displays the target's coordinate
+    /// 0x01: OSD displays the target's coordinate
     Target,
     /// A value the spec does not name, kept as is.
     Unknown(u8),
@@ -625,8 +625,8 @@ impl OsdCoordSource {
     /// The value of a raw u8 (never fails: unnamed values are `Unknown`).
     pub const fn from_raw(raw: u8) -> Self {
         match raw {
-            0 => Self::Carrier,
-            1 => Self::Target,
+            0x00 => Self::Carrier,
+            0x01 => Self::Target,
             other => Self::Unknown(other),
         }
     }
@@ -634,8 +634,8 @@ impl OsdCoordSource {
     /// The raw u8 of this value.
     pub const fn raw(self) -> u8 {
         match self {
-            Self::Carrier => 0,
-            Self::Target => 1,
+            Self::Carrier => 0x00,
+            Self::Target => 0x01,
             Self::Unknown(raw) => raw,
         }
     }
@@ -693,9 +693,9 @@ impl Hash for OsdCoordSource {
 /// Equality compares the raw values: `Unknown(v)` equals the named variant of `v`.
 #[derive(Debug, Clone, Copy)]
 pub enum ImageReverseMode {
-    /// 0: Image auto reverse on
+    /// 0x00: Image auto reverse on
     AutoOn,
-    /// 1: Image auto reverse off
+    /// 0x01: Image auto reverse off
     AutoOff,
     /// A value the spec does not name, kept as is.
     Unknown(u8),
@@ -708,8 +708,8 @@ impl ImageReverseMode {
     /// The value of a raw u8 (never fails: unnamed values are `Unknown`).
     pub const fn from_raw(raw: u8) -> Self {
         match raw {
-            0 => Self::AutoOn,
-            1 => Self::AutoOff,
+            0x00 => Self::AutoOn,
+            0x01 => Self::AutoOff,
             other => Self::Unknown(other),
         }
     }
@@ -717,8 +717,8 @@ impl ImageReverseMode {
     /// The raw u8 of this value.
     pub const fn raw(self) -> u8 {
         match self {
-            Self::AutoOn => 0,
-            Self::AutoOff => 1,
+            Self::AutoOn => 0x00,
+            Self::AutoOff => 0x01,
             Self::Unknown(raw) => raw,
         }
     }
@@ -776,11 +776,11 @@ impl Hash for ImageReverseMode {
 /// Equality compares the raw values: `Unknown(v)` equals the named variant of `v`.
 #[derive(Debug, Clone, Copy)]
 pub enum NightVisionMode {
-    /// 0
+    /// 0x00
     Off,
-    /// 1
+    /// 0x01
     On,
-    /// 2
+    /// 0x02
     Auto,
     /// A value the spec does not name, kept as is.
     Unknown(u8),
@@ -793,9 +793,9 @@ impl NightVisionMode {
     /// The value of a raw u8 (never fails: unnamed values are `Unknown`).
     pub const fn from_raw(raw: u8) -> Self {
         match raw {
-            0 => Self::Off,
-            1 => Self::On,
-            2 => Self::Auto,
+            0x00 => Self::Off,
+            0x01 => Self::On,
+            0x02 => Self::Auto,
             other => Self::Unknown(other),
         }
     }
@@ -803,9 +803,9 @@ impl NightVisionMode {
     /// The raw u8 of this value.
     pub const fn raw(self) -> u8 {
         match self {
-            Self::Off => 0,
-            Self::On => 1,
-            Self::Auto => 2,
+            Self::Off => 0x00,
+            Self::On => 0x01,
+            Self::Auto => 0x02,
             Self::Unknown(raw) => raw,
         }
     }
@@ -864,9 +864,9 @@ impl Hash for NightVisionMode {
 /// Equality compares the raw values: `Unknown(v)` equals the named variant of `v`.
 #[derive(Debug, Clone, Copy)]
 pub enum IsothermMode {
-    /// 0: Isotherm off
+    /// 0x00: Isotherm off
     Off,
-    /// 1: Interval mode
+    /// 0x01: Interval mode
     Interval,
     /// A value the spec does not name, kept as is.
     Unknown(u8),
@@ -879,8 +879,8 @@ impl IsothermMode {
     /// The value of a raw u8 (never fails: unnamed values are `Unknown`).
     pub const fn from_raw(raw: u8) -> Self {
         match raw {
-            0 => Self::Off,
-            1 => Self::Interval,
+            0x00 => Self::Off,
+            0x01 => Self::Interval,
             other => Self::Unknown(other),
         }
     }
@@ -888,8 +888,8 @@ impl IsothermMode {
     /// The raw u8 of this value.
     pub const fn raw(self) -> u8 {
         match self {
-            Self::Off => 0,
-            Self::Interval => 1,
+            Self::Off => 0x00,
+            Self::Interval => 0x01,
             Self::Unknown(raw) => raw,
         }
     }
@@ -947,9 +947,9 @@ impl Hash for IsothermMode {
 /// Equality compares the raw values: `Unknown(v)` equals the named variant of `v`.
 #[derive(Debug, Clone, Copy)]
 pub enum RangingMode {
-    /// 0: Ranging off
+    /// 0x00: Ranging off
     Off,
-    /// 2: Ranging on (0x02, not 0x01: table and example agree)
+    /// 0x02: Ranging on (0x02, not 0x01: table and example agree)
     On,
     /// A value the spec does not name, kept as is.
     Unknown(u8),
@@ -962,8 +962,8 @@ impl RangingMode {
     /// The value of a raw u8 (never fails: unnamed values are `Unknown`).
     pub const fn from_raw(raw: u8) -> Self {
         match raw {
-            0 => Self::Off,
-            2 => Self::On,
+            0x00 => Self::Off,
+            0x02 => Self::On,
             other => Self::Unknown(other),
         }
     }
@@ -971,8 +971,8 @@ impl RangingMode {
     /// The raw u8 of this value.
     pub const fn raw(self) -> u8 {
         match self {
-            Self::Off => 0,
-            Self::On => 2,
+            Self::Off => 0x00,
+            Self::On => 0x02,
             Self::Unknown(raw) => raw,
         }
     }
@@ -1028,7 +1028,7 @@ impl Hash for RangingMode {
 /// The model name of a pod code (Appendix 7), or `None` for an unknown code.
 ///
 /// ```
-/// assert_eq!(xfgcu::model_name(41), Some("D-90AI"));
+/// assert_eq!(xfgcu::v0_2::model_name(41), Some("D-90AI"));
 /// ```
 pub const fn model_name(pod_code: u8) -> Option<&'static str> {
     PodCode::from_raw(pod_code).model_name()
@@ -1038,7 +1038,7 @@ pub const fn model_name(pod_code: u8) -> Option<&'static str> {
 /// camera n+1.
 ///
 /// ```
-/// use xfgcu::CameraMask;
+/// use xfgcu::v0_2::CameraMask;
 /// let both = CameraMask::CAMERA_1 | CameraMask::CAMERA_2;
 /// assert_eq!(both.0, 0x03);
 /// assert!(both.contains(CameraMask::CAMERA_2));
@@ -1051,13 +1051,13 @@ impl CameraMask {
     /// No camera.
     pub const NONE: Self = Self(0);
     /// Bit 0: Camera 1: the visible-light zoom camera by default.
-    pub const CAMERA_1: Self = Self(1);
+    pub const CAMERA_1: Self = Self(0x01);
     /// Bit 1: Camera 2: the thermal camera by default.
-    pub const CAMERA_2: Self = Self(2);
+    pub const CAMERA_2: Self = Self(0x02);
     /// Bit 2: Camera 3.
-    pub const CAMERA_3: Self = Self(4);
+    pub const CAMERA_3: Self = Self(0x04);
     /// Bit 3: Camera 4.
-    pub const CAMERA_4: Self = Self(8);
+    pub const CAMERA_4: Self = Self(0x08);
     /// Bit 4: Camera 5.
     pub const CAMERA_5: Self = Self(0x10);
     /// Bit 5: Camera 6.

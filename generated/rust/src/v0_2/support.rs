@@ -6,7 +6,7 @@
 //! (`support.reading_rule`); [`inferred`] gives the reason for each cell that was inferred
 //! rather than read.
 
-use crate::commands::Order;
+use super::commands::Order;
 
 /// Pod codes of the table's columns.
 pub const MODELS: [u8; 20] = [
@@ -52,10 +52,10 @@ pub const fn supported_by(order: Order) -> Option<&'static [u8]> {
 /// by the models the table marks.
 ///
 /// ```
-/// use xfgcu::{supports, PodCode, Order};
-/// assert!(supports(PodCode::D90proTa.raw(), Order::AreaTemp.raw()));
-/// assert!(!supports(PodCode::Z6a.raw(), Order::AreaTemp.raw()));
-/// assert!(supports(99, Order::ZoomIn.raw())); // not in the table: every model
+/// use xfgcu::v0_2::{supports, Order};
+/// assert!(supports(0, Order::Track.raw()));
+/// assert!(!supports(2, Order::Track.raw()));
+/// assert!(supports(99, Order::Null.raw())); // not in the table: every model
 /// assert!(!supports(0, 0x99)); // not a command
 /// ```
 pub fn supports(pod_code: u8, order: u8) -> bool {

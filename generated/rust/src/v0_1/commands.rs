@@ -1,7 +1,7 @@
 //! Commands (host order byte 69 and parameters) and feedback (GCU order and
 //! execution state).
 //!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
 //!
 //! Each command with named parameters has a struct; constant parameter bytes are written
 //! and checked by the codec and have no field. Parameter values are checked on both encode
@@ -9,15 +9,12 @@
 //! define is kept as [`Command::Unknown`] / [`Feedback::Unknown`] with its bytes.
 
 #[allow(unused_imports)]
-use crate::enums::*;
+use super::enums::*;
 use crate::error::{Error, Invalid, Reason};
 use crate::wire::{put, take};
 
 /// The most bytes a packet carries after its order byte (bytes 70..S-3).
 pub const MAX_PAYLOAD: usize = 185;
-
-/// The most named parameters of any command.
-pub const MAX_PARAMS: usize = 5;
 
 /// The order codes (byte 69) the spec defines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -29,14 +26,8 @@ pub enum Order {
     Calibration = 0x01,
     /// 0x03: Neutral
     Neutral = 0x03,
-    /// 0x06: OSD coordinate
-    OsdCoordinate = 0x06,
-    /// 0x07: Image auto reverse
-    ImageReverse = 0x07,
-    /// 0x08: Time zone
-    TimeZone = 0x08,
-    /// 0x10: Angle control
-    AngleControl = 0x10,
+    /// 0x10: FPV
+    Fpv = 0x10,
     /// 0x11: Head lock
     HeadLock = 0x11,
     /// 0x12: Head follow
@@ -53,8 +44,6 @@ pub enum Order {
     Track = 0x17,
     /// 0x1A: Click to aim
     ClickToAim = 0x1A,
-    /// 0x1C: FPV
-    Fpv = 0x1C,
     /// 0x20: Shutter
     Shutter = 0x20,
     /// 0x21: Start/stop recording
@@ -73,22 +62,10 @@ pub enum Order {
     Palette = 0x2A,
     /// 0x2B: Night vision
     NightVision = 0x2B,
-    /// 0x30: Area temperature measurement
-    AreaTemp = 0x30,
-    /// 0x31: Temperature alert
-    TempAlert = 0x31,
-    /// 0x32: Isotherm
-    Isotherm = 0x32,
-    /// 0x33: Spot temperature measurement
-    SpotTemp = 0x33,
     /// 0x73: OSD
     Osd = 0x73,
     /// 0x74: Pic-in-pic
     Pip = 0x74,
-    /// 0x75: Target detection
-    Detection = 0x75,
-    /// 0x76: Zoom camera digital zoom
-    DigitalZoom = 0x76,
     /// 0x80: Lighting
     Lighting = 0x80,
     /// 0x81: Continuous ranging
@@ -97,14 +74,11 @@ pub enum Order {
 
 impl Order {
     /// Every defined order, by code.
-    pub const ALL: [Self; 35] = [
+    pub const ALL: [Self; 25] = [
         Self::Null,
         Self::Calibration,
         Self::Neutral,
-        Self::OsdCoordinate,
-        Self::ImageReverse,
-        Self::TimeZone,
-        Self::AngleControl,
+        Self::Fpv,
         Self::HeadLock,
         Self::HeadFollow,
         Self::Orthoview,
@@ -113,7 +87,6 @@ impl Order {
         Self::GazeLock,
         Self::Track,
         Self::ClickToAim,
-        Self::Fpv,
         Self::Shutter,
         Self::Record,
         Self::ZoomIn,
@@ -123,14 +96,8 @@ impl Order {
         Self::Focus,
         Self::Palette,
         Self::NightVision,
-        Self::AreaTemp,
-        Self::TempAlert,
-        Self::Isotherm,
-        Self::SpotTemp,
         Self::Osd,
         Self::Pip,
-        Self::Detection,
-        Self::DigitalZoom,
         Self::Lighting,
         Self::Ranging,
     ];
@@ -141,10 +108,7 @@ impl Order {
             0x00 => Some(Self::Null),
             0x01 => Some(Self::Calibration),
             0x03 => Some(Self::Neutral),
-            0x06 => Some(Self::OsdCoordinate),
-            0x07 => Some(Self::ImageReverse),
-            0x08 => Some(Self::TimeZone),
-            0x10 => Some(Self::AngleControl),
+            0x10 => Some(Self::Fpv),
             0x11 => Some(Self::HeadLock),
             0x12 => Some(Self::HeadFollow),
             0x13 => Some(Self::Orthoview),
@@ -153,7 +117,6 @@ impl Order {
             0x16 => Some(Self::GazeLock),
             0x17 => Some(Self::Track),
             0x1A => Some(Self::ClickToAim),
-            0x1C => Some(Self::Fpv),
             0x20 => Some(Self::Shutter),
             0x21 => Some(Self::Record),
             0x22 => Some(Self::ZoomIn),
@@ -163,14 +126,8 @@ impl Order {
             0x26 => Some(Self::Focus),
             0x2A => Some(Self::Palette),
             0x2B => Some(Self::NightVision),
-            0x30 => Some(Self::AreaTemp),
-            0x31 => Some(Self::TempAlert),
-            0x32 => Some(Self::Isotherm),
-            0x33 => Some(Self::SpotTemp),
             0x73 => Some(Self::Osd),
             0x74 => Some(Self::Pip),
-            0x75 => Some(Self::Detection),
-            0x76 => Some(Self::DigitalZoom),
             0x80 => Some(Self::Lighting),
             0x81 => Some(Self::Ranging),
             _ => None,
@@ -188,10 +145,7 @@ impl Order {
             Self::Null => "null",
             Self::Calibration => "calibration",
             Self::Neutral => "neutral",
-            Self::OsdCoordinate => "osd_coordinate",
-            Self::ImageReverse => "image_reverse",
-            Self::TimeZone => "time_zone",
-            Self::AngleControl => "angle_control",
+            Self::Fpv => "fpv",
             Self::HeadLock => "head_lock",
             Self::HeadFollow => "head_follow",
             Self::Orthoview => "orthoview",
@@ -200,7 +154,6 @@ impl Order {
             Self::GazeLock => "gaze_lock",
             Self::Track => "track",
             Self::ClickToAim => "click_to_aim",
-            Self::Fpv => "fpv",
             Self::Shutter => "shutter",
             Self::Record => "record",
             Self::ZoomIn => "zoom_in",
@@ -210,14 +163,8 @@ impl Order {
             Self::Focus => "focus",
             Self::Palette => "palette",
             Self::NightVision => "night_vision",
-            Self::AreaTemp => "area_temp",
-            Self::TempAlert => "temp_alert",
-            Self::Isotherm => "isotherm",
-            Self::SpotTemp => "spot_temp",
             Self::Osd => "osd",
             Self::Pip => "pip",
-            Self::Detection => "detection",
-            Self::DigitalZoom => "digital_zoom",
             Self::Lighting => "lighting",
             Self::Ranging => "ranging",
         }
@@ -229,10 +176,7 @@ impl Order {
             Self::Null => "Null",
             Self::Calibration => "Calibration",
             Self::Neutral => "Neutral",
-            Self::OsdCoordinate => "OSD coordinate",
-            Self::ImageReverse => "Image auto reverse",
-            Self::TimeZone => "Time zone",
-            Self::AngleControl => "Angle control",
+            Self::Fpv => "FPV",
             Self::HeadLock => "Head lock",
             Self::HeadFollow => "Head follow",
             Self::Orthoview => "Orthoview",
@@ -241,7 +185,6 @@ impl Order {
             Self::GazeLock => "Gaze (geo-target lock)",
             Self::Track => "Track",
             Self::ClickToAim => "Click to aim",
-            Self::Fpv => "FPV",
             Self::Shutter => "Shutter",
             Self::Record => "Start/stop recording",
             Self::ZoomIn => "Zoom in continuously",
@@ -251,16 +194,42 @@ impl Order {
             Self::Focus => "Focus",
             Self::Palette => "Palette",
             Self::NightVision => "Night vision",
-            Self::AreaTemp => "Area temperature measurement",
-            Self::TempAlert => "Temperature alert",
-            Self::Isotherm => "Isotherm",
-            Self::SpotTemp => "Spot temperature measurement",
             Self::Osd => "OSD",
             Self::Pip => "Pic-in-pic",
-            Self::Detection => "Target detection",
-            Self::DigitalZoom => "Zoom camera digital zoom",
             Self::Lighting => "Lighting",
             Self::Ranging => "Continuous ranging",
+        }
+    }
+
+    /// The wire fingerprint of the command: 32 bits over its name, order, parameter layout and
+    /// validity, the same in every language.
+    pub const fn fingerprint(self) -> u32 {
+        match self {
+            Self::Null => 0x8C108F48,
+            Self::Calibration => 0xE4BD5F7E,
+            Self::Neutral => 0x042F51C3,
+            Self::Fpv => 0xF87279F6,
+            Self::HeadLock => 0x6E008E48,
+            Self::HeadFollow => 0x497CCA24,
+            Self::Orthoview => 0x627CE0CE,
+            Self::EulerControl => 0xCA9FA60C,
+            Self::GazeGuide => 0xDA2484AA,
+            Self::GazeLock => 0x09F617E4,
+            Self::Track => 0xE533B78C,
+            Self::ClickToAim => 0x7A0A3E2C,
+            Self::Shutter => 0xF591406C,
+            Self::Record => 0x16897FFC,
+            Self::ZoomIn => 0xA3E4A43F,
+            Self::ZoomOut => 0x62E6AEFF,
+            Self::ZoomStop => 0xF16002E6,
+            Self::ZoomTo => 0xA8C13C61,
+            Self::Focus => 0x8A777CCC,
+            Self::Palette => 0xCAF7D145,
+            Self::NightVision => 0xD699584D,
+            Self::Osd => 0xB9FA7FB5,
+            Self::Pip => 0x8B82A0D0,
+            Self::Lighting => 0x08945BC9,
+            Self::Ranging => 0xFC9201C7,
         }
     }
 
@@ -270,10 +239,7 @@ impl Order {
             Self::Null => 0,
             Self::Calibration => 0,
             Self::Neutral => 0,
-            Self::OsdCoordinate => 1,
-            Self::ImageReverse => 1,
-            Self::TimeZone => 1,
-            Self::AngleControl => 0,
+            Self::Fpv => 0,
             Self::HeadLock => 0,
             Self::HeadFollow => 0,
             Self::Orthoview => 0,
@@ -282,7 +248,6 @@ impl Order {
             Self::GazeLock => 0,
             Self::Track => 10,
             Self::ClickToAim => 5,
-            Self::Fpv => 0,
             Self::Shutter => 1,
             Self::Record => 1,
             Self::ZoomIn => 1,
@@ -292,14 +257,8 @@ impl Order {
             Self::Focus => 1,
             Self::Palette => 2,
             Self::NightVision => 2,
-            Self::AreaTemp => 10,
-            Self::TempAlert => 6,
-            Self::Isotherm => 6,
-            Self::SpotTemp => 6,
             Self::Osd => 1,
             Self::Pip => 1,
-            Self::Detection => 1,
-            Self::DigitalZoom => 1,
             Self::Lighting => 1,
             Self::Ranging => 1,
         }
@@ -311,10 +270,7 @@ impl Order {
             Self::Null => false,
             Self::Calibration => true,
             Self::Neutral => true,
-            Self::OsdCoordinate => true,
-            Self::ImageReverse => true,
-            Self::TimeZone => true,
-            Self::AngleControl => true,
+            Self::Fpv => true,
             Self::HeadLock => true,
             Self::HeadFollow => true,
             Self::Orthoview => true,
@@ -323,7 +279,6 @@ impl Order {
             Self::GazeLock => true,
             Self::Track => true,
             Self::ClickToAim => true,
-            Self::Fpv => true,
             Self::Shutter => true,
             Self::Record => true,
             Self::ZoomIn => true,
@@ -333,14 +288,8 @@ impl Order {
             Self::Focus => true,
             Self::Palette => true,
             Self::NightVision => true,
-            Self::AreaTemp => true,
-            Self::TempAlert => true,
-            Self::Isotherm => true,
-            Self::SpotTemp => true,
             Self::Osd => true,
             Self::Pip => true,
-            Self::Detection => true,
-            Self::DigitalZoom => true,
             Self::Lighting => true,
             Self::Ranging => true,
         }
@@ -362,7 +311,7 @@ impl Order {
     /// What an execution state byte means for this order.
     ///
     /// ```
-    /// use xfgcu::{CameraMask, ExecutionState, Order};
+    /// use xfgcu::v0_1::{CameraMask, ExecutionState, Order};
     /// assert_eq!(Order::Calibration.execution_state(2), ExecutionState::Operating);
     /// assert_eq!(Order::ZoomIn.execution_state(0x02), ExecutionState::FailedCameras(CameraMask::CAMERA_2));
     /// assert_eq!(Order::Track.execution_state(7), ExecutionState::Other(7));
@@ -371,168 +320,118 @@ impl Order {
         match self {
             Self::Null => ExecutionState::Other(raw),
             Self::Calibration => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                2 => ExecutionState::Operating,
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
+                0x02 => ExecutionState::Operating,
                 other => ExecutionState::Other(other),
             },
             Self::Neutral => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::OsdCoordinate => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::ImageReverse => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::TimeZone => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::AngleControl => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::HeadLock => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::HeadFollow => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::Orthoview => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::EulerControl => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::GazeGuide => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::GazeLock => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::Track => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::ClickToAim => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
                 other => ExecutionState::Other(other),
             },
             Self::Fpv => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
+                other => ExecutionState::Other(other),
+            },
+            Self::HeadLock => match raw {
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
+                other => ExecutionState::Other(other),
+            },
+            Self::HeadFollow => match raw {
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
+                other => ExecutionState::Other(other),
+            },
+            Self::Orthoview => match raw {
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
+                other => ExecutionState::Other(other),
+            },
+            Self::EulerControl => match raw {
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
+                other => ExecutionState::Other(other),
+            },
+            Self::GazeGuide => match raw {
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
+                other => ExecutionState::Other(other),
+            },
+            Self::GazeLock => match raw {
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
+                other => ExecutionState::Other(other),
+            },
+            Self::Track => match raw {
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
+                other => ExecutionState::Other(other),
+            },
+            Self::ClickToAim => match raw {
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
                 other => ExecutionState::Other(other),
             },
             Self::Shutter => match raw {
-                0 => ExecutionState::Success,
+                0x00 => ExecutionState::Success,
                 other => ExecutionState::FailedCameras(CameraMask(other)),
             },
             Self::Record => match raw {
-                0 => ExecutionState::Success,
+                0x00 => ExecutionState::Success,
                 other => ExecutionState::FailedCameras(CameraMask(other)),
             },
             Self::ZoomIn => match raw {
-                0 => ExecutionState::Success,
+                0x00 => ExecutionState::Success,
                 other => ExecutionState::FailedCameras(CameraMask(other)),
             },
             Self::ZoomOut => match raw {
-                0 => ExecutionState::Success,
+                0x00 => ExecutionState::Success,
                 other => ExecutionState::FailedCameras(CameraMask(other)),
             },
             Self::ZoomStop => match raw {
-                0 => ExecutionState::Success,
+                0x00 => ExecutionState::Success,
                 other => ExecutionState::FailedCameras(CameraMask(other)),
             },
             Self::ZoomTo => match raw {
-                0 => ExecutionState::Success,
+                0x00 => ExecutionState::Success,
                 other => ExecutionState::FailedCameras(CameraMask(other)),
             },
             Self::Focus => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
                 other => ExecutionState::Other(other),
             },
             Self::Palette => match raw {
-                0 => ExecutionState::Success,
-                2 => ExecutionState::Fail,
+                0x00 => ExecutionState::Success,
+                0x02 => ExecutionState::Fail,
                 other => ExecutionState::Other(other),
             },
             Self::NightVision => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::AreaTemp => match raw {
-                0 => ExecutionState::Success,
-                2 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::TempAlert => match raw {
-                0 => ExecutionState::Success,
-                2 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::Isotherm => match raw {
-                0 => ExecutionState::Success,
-                2 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::SpotTemp => match raw {
-                0 => ExecutionState::Success,
-                2 => ExecutionState::Fail,
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
                 other => ExecutionState::Other(other),
             },
             Self::Osd => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
                 other => ExecutionState::Other(other),
             },
             Self::Pip => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::Detection => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
-                other => ExecutionState::Other(other),
-            },
-            Self::DigitalZoom => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
                 other => ExecutionState::Other(other),
             },
             Self::Lighting => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
                 other => ExecutionState::Other(other),
             },
             Self::Ranging => match raw {
-                0 => ExecutionState::Success,
-                1 => ExecutionState::Fail,
+                0x00 => ExecutionState::Success,
+                0x01 => ExecutionState::Fail,
                 other => ExecutionState::Other(other),
             },
         }
@@ -572,9 +471,9 @@ impl ExecutionState {
 /// after one. A fixed-capacity buffer, so nothing is allocated.
 ///
 /// ```
-/// let p = xfgcu::Payload::from_slice(&[1, 2, 3]).unwrap();
+/// let p = xfgcu::v0_1::Payload::from_slice(&[1, 2, 3]).unwrap();
 /// assert_eq!(p.as_slice(), &[1, 2, 3]);
-/// assert!(xfgcu::Payload::from_slice(&[0; 200]).is_err());
+/// assert!(xfgcu::v0_1::Payload::from_slice(&[0; 200]).is_err());
 /// ```
 #[derive(Clone, Copy)]
 pub struct Payload {
@@ -736,7 +635,7 @@ impl GazeGuide {
     /// `lon` in deg (raw / 10000000).
     ///
     /// ```
-    /// let mut x = xfgcu::GazeGuide::default();
+    /// let mut x = xfgcu::v0_1::GazeGuide::default();
     /// x.lon = 123456789;
     /// assert_eq!(x.lon_deg(), 12.3456789);
     /// x.set_lon_deg(12.3456789).unwrap();
@@ -757,7 +656,7 @@ impl GazeGuide {
     /// `lat` in deg (raw / 10000000).
     ///
     /// ```
-    /// let mut x = xfgcu::GazeGuide::default();
+    /// let mut x = xfgcu::v0_1::GazeGuide::default();
     /// x.lat = 123456789;
     /// assert_eq!(x.lat_deg(), 12.3456789);
     /// x.set_lat_deg(12.3456789).unwrap();
@@ -778,7 +677,7 @@ impl GazeGuide {
     /// `alt` in m (raw / 1000).
     ///
     /// ```
-    /// let mut x = xfgcu::GazeGuide::default();
+    /// let mut x = xfgcu::v0_1::GazeGuide::default();
     /// x.alt = 123456789;
     /// assert_eq!(x.alt_m(), 123456.789);
     /// x.set_alt_m(123456.789).unwrap();
@@ -808,7 +707,7 @@ impl From<GazeGuide> for Command {
 /// Realised by the pod's built-in image processing unit. Screen coordinates: origin
 /// top-left, X rightwards, Y downwards; the screen spans \[0,0\]..\[10000,10000\].
 ///
-/// Parameter bytes: 10, constant bytes [0] = 1.
+/// Parameter bytes: 10, constant byte 0 = 0x01.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct Track {
     /// u8. TT
@@ -853,7 +752,7 @@ impl Track {
     }
 
     fn write(&self, out: &mut [u8]) {
-        put(out, 0, &1u8.to_le_bytes());
+        put(out, 0, &0x01u8.to_le_bytes());
         put(out, 1, &self.action.raw().to_le_bytes());
         put(out, 2, &self.x0.to_le_bytes());
         put(out, 4, &self.y0.to_le_bytes());
@@ -863,11 +762,11 @@ impl Track {
 
     fn read(p: &[u8]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
-        if raw != 1 {
+        if raw != 0x01 {
             return Err(Error::BadParams(Invalid {
                 field: "track[0]",
                 value: i64::from(raw),
-                reason: Reason::WrongConstant(1),
+                reason: Reason::WrongConstant(0x01),
             }));
         }
 
@@ -894,7 +793,7 @@ impl From<Track> for Command {
 /// Aims at the given screen point, then switches to head lock. The control values should be
 /// invalid while this command is in progress.
 ///
-/// Parameter bytes: 5, constant bytes [0] = 1.
+/// Parameter bytes: 5, constant byte 0 = 0x01.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct ClickToAim {
     /// u16, range \[0, 10000\]. Target, horizontal screen coordinate
@@ -926,18 +825,18 @@ impl ClickToAim {
     }
 
     fn write(&self, out: &mut [u8]) {
-        put(out, 0, &1u8.to_le_bytes());
+        put(out, 0, &0x01u8.to_le_bytes());
         put(out, 1, &self.x.to_le_bytes());
         put(out, 3, &self.y.to_le_bytes());
     }
 
     fn read(p: &[u8]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
-        if raw != 1 {
+        if raw != 0x01 {
             return Err(Error::BadParams(Invalid {
                 field: "click_to_aim[0]",
                 value: i64::from(raw),
-                reason: Reason::WrongConstant(1),
+                reason: Reason::WrongConstant(0x01),
             }));
         }
 
@@ -953,134 +852,6 @@ impl ClickToAim {
 impl From<ClickToAim> for Command {
     fn from(params: ClickToAim) -> Self {
         Self::ClickToAim(params)
-    }
-}
-
-/// OSD coordinate (order 0x06): the parameters.
-///
-/// Parameter bytes: 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct OsdCoordinate {
-    /// u8.
-    pub coord: OsdCoordSource,
-}
-
-impl OsdCoordinate {
-    /// The order of this command.
-    pub const ORDER: Order = Order::OsdCoordinate;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !self.coord.is_known() {
-            return Err(wrap(Invalid {
-                field: "osd_coordinate.coord",
-                value: i64::from(self.coord.raw()),
-                reason: Reason::NotAMember,
-            }));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.coord.raw().to_le_bytes());
-    }
-
-    fn read(p: &[u8]) -> Result<Self, Error> {
-        let value = Self {
-            coord: OsdCoordSource::from_raw(u8::from_le_bytes(take(p, 0))),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<OsdCoordinate> for Command {
-    fn from(params: OsdCoordinate) -> Self {
-        Self::OsdCoordinate(params)
-    }
-}
-
-/// Image auto reverse (order 0x07): the parameters.
-///
-/// Parameter bytes: 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct ImageReverse {
-    /// u8.
-    pub reverse: ImageReverseMode,
-}
-
-impl ImageReverse {
-    /// The order of this command.
-    pub const ORDER: Order = Order::ImageReverse;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !self.reverse.is_known() {
-            return Err(wrap(Invalid {
-                field: "image_reverse.reverse",
-                value: i64::from(self.reverse.raw()),
-                reason: Reason::NotAMember,
-            }));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.reverse.raw().to_le_bytes());
-    }
-
-    fn read(p: &[u8]) -> Result<Self, Error> {
-        let value = Self {
-            reverse: ImageReverseMode::from_raw(u8::from_le_bytes(take(p, 0))),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<ImageReverse> for Command {
-    fn from(params: ImageReverse) -> Self {
-        Self::ImageReverse(params)
-    }
-}
-
-/// Time zone (order 0x08): the parameters.
-///
-/// Parameter bytes: 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct TimeZone {
-    /// s8. Hours from UTC (TT: S8)
-    pub zone: i8,
-}
-
-impl TimeZone {
-    /// The order of this command.
-    pub const ORDER: Order = Order::TimeZone;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.zone.to_le_bytes());
-    }
-
-    fn read(p: &[u8]) -> Result<Self, Error> {
-        let value = Self {
-            zone: i8::from_le_bytes(take(p, 0)),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<TimeZone> for Command {
-    fn from(params: TimeZone) -> Self {
-        Self::TimeZone(params)
     }
 }
 
@@ -1256,10 +1027,10 @@ impl From<ZoomTo> for Command {
 ///
 /// The leading 0x02 and the fail state 0x02 read as the camera-2 (thermal) mask.
 ///
-/// Parameter bytes: 2, constant bytes [0] = 2.
+/// Parameter bytes: 2, constant byte 0 = 0x02.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct Palette {
-    /// u8, range \[0, 10\]. TT: desired palette mode; 0x00 - next palette option
+    /// u8, range \[0, 100\]. TT: desired palette mode; 0x00 - next palette option
     pub palette: u8,
 }
 
@@ -1270,7 +1041,7 @@ impl Palette {
     /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
     /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
     pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !matches!(self.palette, 0..=10) {
+        if !matches!(self.palette, 0..=100) {
             return Err(wrap(Invalid::out_of_range(
                 "palette.palette",
                 i64::from(self.palette),
@@ -1280,17 +1051,17 @@ impl Palette {
     }
 
     fn write(&self, out: &mut [u8]) {
-        put(out, 0, &2u8.to_le_bytes());
+        put(out, 0, &0x02u8.to_le_bytes());
         put(out, 1, &self.palette.to_le_bytes());
     }
 
     fn read(p: &[u8]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
-        if raw != 2 {
+        if raw != 0x02 {
             return Err(Error::BadParams(Invalid {
                 field: "palette[0]",
                 value: i64::from(raw),
-                reason: Reason::WrongConstant(2),
+                reason: Reason::WrongConstant(0x02),
             }));
         }
 
@@ -1310,7 +1081,7 @@ impl From<Palette> for Command {
 
 /// Night vision (order 0x2B): the parameters.
 ///
-/// Parameter bytes: 2, constant bytes [0] = 1.
+/// Parameter bytes: 2, constant byte 0 = 0x01.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct NightVision {
     /// u8.
@@ -1335,17 +1106,17 @@ impl NightVision {
     }
 
     fn write(&self, out: &mut [u8]) {
-        put(out, 0, &1u8.to_le_bytes());
+        put(out, 0, &0x01u8.to_le_bytes());
         put(out, 1, &self.mode.raw().to_le_bytes());
     }
 
     fn read(p: &[u8]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
-        if raw != 1 {
+        if raw != 0x01 {
             return Err(Error::BadParams(Invalid {
                 field: "night_vision[0]",
                 value: i64::from(raw),
-                reason: Reason::WrongConstant(1),
+                reason: Reason::WrongConstant(0x01),
             }));
         }
 
@@ -1360,393 +1131,6 @@ impl NightVision {
 impl From<NightVision> for Command {
     fn from(params: NightVision) -> Self {
         Self::NightVision(params)
-    }
-}
-
-/// Area temperature measurement (order 0x30): the parameters.
-///
-/// Measurement area corners in screen coordinates (origin top-left, X rightwards, Y
-/// downwards, \[0,0\]..\[10000,10000\]).
-///
-/// Parameter bytes: 10, constant bytes [0] = 2.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct AreaTemp {
-    /// u8. TT: area temperature measurement off/on
-    pub action: OnOff,
-    /// u16, range \[0, 10000\]. Top-left corner, horizontal
-    pub x0: u16,
-    /// u16, range \[0, 10000\]. Top-left corner, vertical
-    pub y0: u16,
-    /// u16, range \[0, 10000\]. Lower-right corner, horizontal
-    pub x1: u16,
-    /// u16, range \[0, 10000\]. Lower-right corner, vertical
-    pub y1: u16,
-}
-
-impl AreaTemp {
-    /// The order of this command.
-    pub const ORDER: Order = Order::AreaTemp;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !self.action.is_known() {
-            return Err(wrap(Invalid {
-                field: "area_temp.action",
-                value: i64::from(self.action.raw()),
-                reason: Reason::NotAMember,
-            }));
-        }
-        if !matches!(self.x0, 0..=10_000) {
-            return Err(wrap(Invalid::out_of_range(
-                "area_temp.x0",
-                i64::from(self.x0),
-            )));
-        }
-        if !matches!(self.y0, 0..=10_000) {
-            return Err(wrap(Invalid::out_of_range(
-                "area_temp.y0",
-                i64::from(self.y0),
-            )));
-        }
-        if !matches!(self.x1, 0..=10_000) {
-            return Err(wrap(Invalid::out_of_range(
-                "area_temp.x1",
-                i64::from(self.x1),
-            )));
-        }
-        if !matches!(self.y1, 0..=10_000) {
-            return Err(wrap(Invalid::out_of_range(
-                "area_temp.y1",
-                i64::from(self.y1),
-            )));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &2u8.to_le_bytes());
-        put(out, 1, &self.action.raw().to_le_bytes());
-        put(out, 2, &self.x0.to_le_bytes());
-        put(out, 4, &self.y0.to_le_bytes());
-        put(out, 6, &self.x1.to_le_bytes());
-        put(out, 8, &self.y1.to_le_bytes());
-    }
-
-    fn read(p: &[u8]) -> Result<Self, Error> {
-        let raw = u8::from_le_bytes(take(p, 0));
-        if raw != 2 {
-            return Err(Error::BadParams(Invalid {
-                field: "area_temp[0]",
-                value: i64::from(raw),
-                reason: Reason::WrongConstant(2),
-            }));
-        }
-
-        let value = Self {
-            action: OnOff::from_raw(u8::from_le_bytes(take(p, 1))),
-            x0: u16::from_le_bytes(take(p, 2)),
-            y0: u16::from_le_bytes(take(p, 4)),
-            x1: u16::from_le_bytes(take(p, 6)),
-            y1: u16::from_le_bytes(take(p, 8)),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<AreaTemp> for Command {
-    fn from(params: AreaTemp) -> Self {
-        Self::AreaTemp(params)
-    }
-}
-
-/// Temperature alert (order 0x31): the parameters.
-///
-/// See erratum E-TEMP-ALERT-TT-TEXT.
-///
-/// Parameter bytes: 6, constant bytes [0] = 2.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct TempAlert {
-    /// u8. TT: temperature alert off/on
-    pub action: OnOff,
-    /// s16, resolution 0.1 degC. High alert temperature
-    pub high: i16,
-    /// s16, resolution 0.1 degC. Low alert temperature
-    pub low: i16,
-}
-
-impl TempAlert {
-    /// The order of this command.
-    pub const ORDER: Order = Order::TempAlert;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !self.action.is_known() {
-            return Err(wrap(Invalid {
-                field: "temp_alert.action",
-                value: i64::from(self.action.raw()),
-                reason: Reason::NotAMember,
-            }));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &2u8.to_le_bytes());
-        put(out, 1, &self.action.raw().to_le_bytes());
-        put(out, 2, &self.high.to_le_bytes());
-        put(out, 4, &self.low.to_le_bytes());
-    }
-
-    fn read(p: &[u8]) -> Result<Self, Error> {
-        let raw = u8::from_le_bytes(take(p, 0));
-        if raw != 2 {
-            return Err(Error::BadParams(Invalid {
-                field: "temp_alert[0]",
-                value: i64::from(raw),
-                reason: Reason::WrongConstant(2),
-            }));
-        }
-
-        let value = Self {
-            action: OnOff::from_raw(u8::from_le_bytes(take(p, 1))),
-            high: i16::from_le_bytes(take(p, 2)),
-            low: i16::from_le_bytes(take(p, 4)),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-
-    /// `high` in degC (raw / 10).
-    ///
-    /// ```
-    /// let mut x = xfgcu::TempAlert::default();
-    /// x.high = 1234;
-    /// assert_eq!(x.high_degc(), 123.4);
-    /// x.set_high_degc(123.4).unwrap();
-    /// assert_eq!(x.high, 1234);
-    /// ```
-    pub fn high_degc(&self) -> f32 {
-        f32::from(self.high) / 10.0
-    }
-
-    /// Sets `high` from degC, rounded half to even; a value
-    /// the raw s16 cannot hold is [`Error::InvalidValue`].
-    pub fn set_high_degc(&mut self, value: f32) -> Result<(), Error> {
-        let scaled = f64::from(value) * 10.0;
-        self.high = crate::wire::round_to(scaled, "temp_alert.high")?;
-        Ok(())
-    }
-
-    /// `low` in degC (raw / 10).
-    ///
-    /// ```
-    /// let mut x = xfgcu::TempAlert::default();
-    /// x.low = 1234;
-    /// assert_eq!(x.low_degc(), 123.4);
-    /// x.set_low_degc(123.4).unwrap();
-    /// assert_eq!(x.low, 1234);
-    /// ```
-    pub fn low_degc(&self) -> f32 {
-        f32::from(self.low) / 10.0
-    }
-
-    /// Sets `low` from degC, rounded half to even; a value
-    /// the raw s16 cannot hold is [`Error::InvalidValue`].
-    pub fn set_low_degc(&mut self, value: f32) -> Result<(), Error> {
-        let scaled = f64::from(value) * 10.0;
-        self.low = crate::wire::round_to(scaled, "temp_alert.low")?;
-        Ok(())
-    }
-}
-
-impl From<TempAlert> for Command {
-    fn from(params: TempAlert) -> Self {
-        Self::TempAlert(params)
-    }
-}
-
-/// Isotherm (order 0x32): the parameters.
-///
-/// See erratum E-ISOTHERM-ORDER.
-///
-/// Parameter bytes: 6, constant bytes [0] = 2.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct Isotherm {
-    /// u8. TT
-    pub mode: IsothermMode,
-    /// s16, resolution 0.1 degC. High temperature threshold
-    pub high: i16,
-    /// s16, resolution 0.1 degC. Low temperature threshold
-    pub low: i16,
-}
-
-impl Isotherm {
-    /// The order of this command.
-    pub const ORDER: Order = Order::Isotherm;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !self.mode.is_known() {
-            return Err(wrap(Invalid {
-                field: "isotherm.mode",
-                value: i64::from(self.mode.raw()),
-                reason: Reason::NotAMember,
-            }));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &2u8.to_le_bytes());
-        put(out, 1, &self.mode.raw().to_le_bytes());
-        put(out, 2, &self.high.to_le_bytes());
-        put(out, 4, &self.low.to_le_bytes());
-    }
-
-    fn read(p: &[u8]) -> Result<Self, Error> {
-        let raw = u8::from_le_bytes(take(p, 0));
-        if raw != 2 {
-            return Err(Error::BadParams(Invalid {
-                field: "isotherm[0]",
-                value: i64::from(raw),
-                reason: Reason::WrongConstant(2),
-            }));
-        }
-
-        let value = Self {
-            mode: IsothermMode::from_raw(u8::from_le_bytes(take(p, 1))),
-            high: i16::from_le_bytes(take(p, 2)),
-            low: i16::from_le_bytes(take(p, 4)),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-
-    /// `high` in degC (raw / 10).
-    ///
-    /// ```
-    /// let mut x = xfgcu::Isotherm::default();
-    /// x.high = 1234;
-    /// assert_eq!(x.high_degc(), 123.4);
-    /// x.set_high_degc(123.4).unwrap();
-    /// assert_eq!(x.high, 1234);
-    /// ```
-    pub fn high_degc(&self) -> f32 {
-        f32::from(self.high) / 10.0
-    }
-
-    /// Sets `high` from degC, rounded half to even; a value
-    /// the raw s16 cannot hold is [`Error::InvalidValue`].
-    pub fn set_high_degc(&mut self, value: f32) -> Result<(), Error> {
-        let scaled = f64::from(value) * 10.0;
-        self.high = crate::wire::round_to(scaled, "isotherm.high")?;
-        Ok(())
-    }
-
-    /// `low` in degC (raw / 10).
-    ///
-    /// ```
-    /// let mut x = xfgcu::Isotherm::default();
-    /// x.low = 1234;
-    /// assert_eq!(x.low_degc(), 123.4);
-    /// x.set_low_degc(123.4).unwrap();
-    /// assert_eq!(x.low, 1234);
-    /// ```
-    pub fn low_degc(&self) -> f32 {
-        f32::from(self.low) / 10.0
-    }
-
-    /// Sets `low` from degC, rounded half to even; a value
-    /// the raw s16 cannot hold is [`Error::InvalidValue`].
-    pub fn set_low_degc(&mut self, value: f32) -> Result<(), Error> {
-        let scaled = f64::from(value) * 10.0;
-        self.low = crate::wire::round_to(scaled, "isotherm.low")?;
-        Ok(())
-    }
-}
-
-impl From<Isotherm> for Command {
-    fn from(params: Isotherm) -> Self {
-        Self::Isotherm(params)
-    }
-}
-
-/// Spot temperature measurement (order 0x33): the parameters.
-///
-/// Parameter bytes: 6, constant bytes [0] = 2.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct SpotTemp {
-    /// u8. TT: spot temperature measurement off/on
-    pub action: OnOff,
-    /// u16, range \[0, 10000\]. Measurement point, horizontal screen coordinate
-    pub x: u16,
-    /// u16, range \[0, 10000\]. Measurement point, vertical screen coordinate
-    pub y: u16,
-}
-
-impl SpotTemp {
-    /// The order of this command.
-    pub const ORDER: Order = Order::SpotTemp;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !self.action.is_known() {
-            return Err(wrap(Invalid {
-                field: "spot_temp.action",
-                value: i64::from(self.action.raw()),
-                reason: Reason::NotAMember,
-            }));
-        }
-        if !matches!(self.x, 0..=10_000) {
-            return Err(wrap(Invalid::out_of_range(
-                "spot_temp.x",
-                i64::from(self.x),
-            )));
-        }
-        if !matches!(self.y, 0..=10_000) {
-            return Err(wrap(Invalid::out_of_range(
-                "spot_temp.y",
-                i64::from(self.y),
-            )));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &2u8.to_le_bytes());
-        put(out, 1, &self.action.raw().to_le_bytes());
-        put(out, 2, &self.x.to_le_bytes());
-        put(out, 4, &self.y.to_le_bytes());
-    }
-
-    fn read(p: &[u8]) -> Result<Self, Error> {
-        let raw = u8::from_le_bytes(take(p, 0));
-        if raw != 2 {
-            return Err(Error::BadParams(Invalid {
-                field: "spot_temp[0]",
-                value: i64::from(raw),
-                reason: Reason::WrongConstant(2),
-            }));
-        }
-
-        let value = Self {
-            action: OnOff::from_raw(u8::from_le_bytes(take(p, 1))),
-            x: u16::from_le_bytes(take(p, 2)),
-            y: u16::from_le_bytes(take(p, 4)),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<SpotTemp> for Command {
-    fn from(params: SpotTemp) -> Self {
-        Self::SpotTemp(params)
     }
 }
 
@@ -1802,7 +1186,8 @@ impl From<Osd> for Command {
 /// Parameter bytes: 1.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct Pip {
-    /// u8, range \[0, 4\]. TT: desired pic-in-pic mode; 0x00 - next pic-in-pic option
+    /// u8, range \[0, 0\]. TT: 0x00 - next pic-in-pic option (the only value before
+    /// V2.0.5)
     pub mode: u8,
 }
 
@@ -1813,7 +1198,7 @@ impl Pip {
     /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
     /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
     pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !matches!(self.mode, 0..=4) {
+        if !matches!(self.mode, 0..=0) {
             return Err(wrap(Invalid::out_of_range(
                 "pip.mode",
                 i64::from(self.mode),
@@ -1838,96 +1223,6 @@ impl Pip {
 impl From<Pip> for Command {
     fn from(params: Pip) -> Self {
         Self::Pip(params)
-    }
-}
-
-/// Target detection (order 0x75): the parameters.
-///
-/// Parameter bytes: 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct Detection {
-    /// u8.
-    pub enable: OnOff,
-}
-
-impl Detection {
-    /// The order of this command.
-    pub const ORDER: Order = Order::Detection;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !self.enable.is_known() {
-            return Err(wrap(Invalid {
-                field: "detection.enable",
-                value: i64::from(self.enable.raw()),
-                reason: Reason::NotAMember,
-            }));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.enable.raw().to_le_bytes());
-    }
-
-    fn read(p: &[u8]) -> Result<Self, Error> {
-        let value = Self {
-            enable: OnOff::from_raw(u8::from_le_bytes(take(p, 0))),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<Detection> for Command {
-    fn from(params: Detection) -> Self {
-        Self::Detection(params)
-    }
-}
-
-/// Zoom camera digital zoom (order 0x76): the parameters.
-///
-/// Parameter bytes: 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct DigitalZoom {
-    /// u8.
-    pub enable: OnOff,
-}
-
-impl DigitalZoom {
-    /// The order of this command.
-    pub const ORDER: Order = Order::DigitalZoom;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !self.enable.is_known() {
-            return Err(wrap(Invalid {
-                field: "digital_zoom.enable",
-                value: i64::from(self.enable.raw()),
-                reason: Reason::NotAMember,
-            }));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.enable.raw().to_le_bytes());
-    }
-
-    fn read(p: &[u8]) -> Result<Self, Error> {
-        let value = Self {
-            enable: OnOff::from_raw(u8::from_le_bytes(take(p, 0))),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<DigitalZoom> for Command {
-    fn from(params: DigitalZoom) -> Self {
-        Self::DigitalZoom(params)
     }
 }
 
@@ -2020,7 +1315,7 @@ impl From<Ranging> for Command {
 /// The command of a host packet: the order byte and its parameters.
 ///
 /// ```
-/// use xfgcu::{Command, ZoomTo, CameraMask};
+/// use xfgcu::v0_1::{Command, ZoomTo, CameraMask};
 /// let cmd = Command::from(ZoomTo { cameras: CameraMask::CAMERA_1, zoom: 5000 });
 /// assert_eq!(cmd.order(), 0x25);
 /// assert_eq!(cmd.name(), Some("zoom_to"));
@@ -2035,14 +1330,8 @@ pub enum Command {
     Calibration,
     /// Neutral (order 0x03): no named parameters.
     Neutral,
-    /// OSD coordinate (order 0x06).
-    OsdCoordinate(OsdCoordinate),
-    /// Image auto reverse (order 0x07).
-    ImageReverse(ImageReverse),
-    /// Time zone (order 0x08).
-    TimeZone(TimeZone),
-    /// Angle control (order 0x10): no named parameters.
-    AngleControl,
+    /// FPV (order 0x10): no named parameters.
+    Fpv,
     /// Head lock (order 0x11): no named parameters.
     HeadLock,
     /// Head follow (order 0x12): no named parameters.
@@ -2059,8 +1348,6 @@ pub enum Command {
     Track(Track),
     /// Click to aim (order 0x1A).
     ClickToAim(ClickToAim),
-    /// FPV (order 0x1C): no named parameters.
-    Fpv,
     /// Shutter (order 0x20): no named parameters (constant byte only).
     Shutter,
     /// Start/stop recording (order 0x21): no named parameters (constant byte only).
@@ -2079,22 +1366,10 @@ pub enum Command {
     Palette(Palette),
     /// Night vision (order 0x2B).
     NightVision(NightVision),
-    /// Area temperature measurement (order 0x30).
-    AreaTemp(AreaTemp),
-    /// Temperature alert (order 0x31).
-    TempAlert(TempAlert),
-    /// Isotherm (order 0x32).
-    Isotherm(Isotherm),
-    /// Spot temperature measurement (order 0x33).
-    SpotTemp(SpotTemp),
     /// OSD (order 0x73).
     Osd(Osd),
     /// Pic-in-pic (order 0x74).
     Pip(Pip),
-    /// Target detection (order 0x75).
-    Detection(Detection),
-    /// Zoom camera digital zoom (order 0x76).
-    DigitalZoom(DigitalZoom),
     /// Lighting (order 0x80).
     Lighting(Lighting),
     /// Continuous ranging (order 0x81).
@@ -2115,10 +1390,7 @@ impl Command {
             Self::Null => 0x00,
             Self::Calibration => 0x01,
             Self::Neutral => 0x03,
-            Self::OsdCoordinate(_) => 0x06,
-            Self::ImageReverse(_) => 0x07,
-            Self::TimeZone(_) => 0x08,
-            Self::AngleControl => 0x10,
+            Self::Fpv => 0x10,
             Self::HeadLock => 0x11,
             Self::HeadFollow => 0x12,
             Self::Orthoview => 0x13,
@@ -2127,7 +1399,6 @@ impl Command {
             Self::GazeLock => 0x16,
             Self::Track(_) => 0x17,
             Self::ClickToAim(_) => 0x1A,
-            Self::Fpv => 0x1C,
             Self::Shutter => 0x20,
             Self::Record => 0x21,
             Self::ZoomIn(_) => 0x22,
@@ -2137,14 +1408,8 @@ impl Command {
             Self::Focus => 0x26,
             Self::Palette(_) => 0x2A,
             Self::NightVision(_) => 0x2B,
-            Self::AreaTemp(_) => 0x30,
-            Self::TempAlert(_) => 0x31,
-            Self::Isotherm(_) => 0x32,
-            Self::SpotTemp(_) => 0x33,
             Self::Osd(_) => 0x73,
             Self::Pip(_) => 0x74,
-            Self::Detection(_) => 0x75,
-            Self::DigitalZoom(_) => 0x76,
             Self::Lighting(_) => 0x80,
             Self::Ranging(_) => 0x81,
             Self::Unknown { order, .. } => *order,
@@ -2168,9 +1433,6 @@ impl Command {
     /// really undefined. Errors are [`Error::InvalidValue`].
     pub fn validate(&self) -> Result<(), Error> {
         match self {
-            Self::OsdCoordinate(p) => p.check(Error::InvalidValue),
-            Self::ImageReverse(p) => p.check(Error::InvalidValue),
-            Self::TimeZone(p) => p.check(Error::InvalidValue),
             Self::GazeGuide(p) => p.check(Error::InvalidValue),
             Self::Track(p) => p.check(Error::InvalidValue),
             Self::ClickToAim(p) => p.check(Error::InvalidValue),
@@ -2180,14 +1442,8 @@ impl Command {
             Self::ZoomTo(p) => p.check(Error::InvalidValue),
             Self::Palette(p) => p.check(Error::InvalidValue),
             Self::NightVision(p) => p.check(Error::InvalidValue),
-            Self::AreaTemp(p) => p.check(Error::InvalidValue),
-            Self::TempAlert(p) => p.check(Error::InvalidValue),
-            Self::Isotherm(p) => p.check(Error::InvalidValue),
-            Self::SpotTemp(p) => p.check(Error::InvalidValue),
             Self::Osd(p) => p.check(Error::InvalidValue),
             Self::Pip(p) => p.check(Error::InvalidValue),
-            Self::Detection(p) => p.check(Error::InvalidValue),
-            Self::DigitalZoom(p) => p.check(Error::InvalidValue),
             Self::Lighting(p) => p.check(Error::InvalidValue),
             Self::Ranging(p) => p.check(Error::InvalidValue),
             Self::Unknown { order, .. } => match Order::from_raw(*order) {
@@ -2206,35 +1462,26 @@ impl Command {
     pub(crate) fn write_params(&self, out: &mut [u8]) -> Result<usize, Error> {
         self.validate()?;
         match self {
-            Self::OsdCoordinate(p) => p.write(out),
-            Self::ImageReverse(p) => p.write(out),
-            Self::TimeZone(p) => p.write(out),
             Self::GazeGuide(p) => p.write(out),
             Self::Track(p) => p.write(out),
             Self::ClickToAim(p) => p.write(out),
             Self::Shutter => {
-                put(out, 0, &1u8.to_le_bytes());
+                put(out, 0, &0x01u8.to_le_bytes());
             }
             Self::Record => {
-                put(out, 0, &1u8.to_le_bytes());
+                put(out, 0, &0x01u8.to_le_bytes());
             }
             Self::ZoomIn(p) => p.write(out),
             Self::ZoomOut(p) => p.write(out),
             Self::ZoomStop(p) => p.write(out),
             Self::ZoomTo(p) => p.write(out),
             Self::Focus => {
-                put(out, 0, &1u8.to_le_bytes());
+                put(out, 0, &0x01u8.to_le_bytes());
             }
             Self::Palette(p) => p.write(out),
             Self::NightVision(p) => p.write(out),
-            Self::AreaTemp(p) => p.write(out),
-            Self::TempAlert(p) => p.write(out),
-            Self::Isotherm(p) => p.write(out),
-            Self::SpotTemp(p) => p.write(out),
             Self::Osd(p) => p.write(out),
             Self::Pip(p) => p.write(out),
-            Self::Detection(p) => p.write(out),
-            Self::DigitalZoom(p) => p.write(out),
             Self::Lighting(p) => p.write(out),
             Self::Ranging(p) => p.write(out),
             Self::Unknown { payload, .. } => put(out, 0, payload.as_slice()),
@@ -2263,10 +1510,7 @@ impl Command {
             Order::Null => Ok(Self::Null),
             Order::Calibration => Ok(Self::Calibration),
             Order::Neutral => Ok(Self::Neutral),
-            Order::OsdCoordinate => OsdCoordinate::read(p).map(Self::OsdCoordinate),
-            Order::ImageReverse => ImageReverse::read(p).map(Self::ImageReverse),
-            Order::TimeZone => TimeZone::read(p).map(Self::TimeZone),
-            Order::AngleControl => Ok(Self::AngleControl),
+            Order::Fpv => Ok(Self::Fpv),
             Order::HeadLock => Ok(Self::HeadLock),
             Order::HeadFollow => Ok(Self::HeadFollow),
             Order::Orthoview => Ok(Self::Orthoview),
@@ -2275,14 +1519,13 @@ impl Command {
             Order::GazeLock => Ok(Self::GazeLock),
             Order::Track => Track::read(p).map(Self::Track),
             Order::ClickToAim => ClickToAim::read(p).map(Self::ClickToAim),
-            Order::Fpv => Ok(Self::Fpv),
             Order::Shutter => {
                 let raw = u8::from_le_bytes(take(p, 0));
-                if raw != 1 {
+                if raw != 0x01 {
                     return Err(Error::BadParams(Invalid {
                         field: "shutter[0]",
                         value: i64::from(raw),
-                        reason: Reason::WrongConstant(1),
+                        reason: Reason::WrongConstant(0x01),
                     }));
                 }
 
@@ -2290,11 +1533,11 @@ impl Command {
             }
             Order::Record => {
                 let raw = u8::from_le_bytes(take(p, 0));
-                if raw != 1 {
+                if raw != 0x01 {
                     return Err(Error::BadParams(Invalid {
                         field: "record[0]",
                         value: i64::from(raw),
-                        reason: Reason::WrongConstant(1),
+                        reason: Reason::WrongConstant(0x01),
                     }));
                 }
 
@@ -2306,11 +1549,11 @@ impl Command {
             Order::ZoomTo => ZoomTo::read(p).map(Self::ZoomTo),
             Order::Focus => {
                 let raw = u8::from_le_bytes(take(p, 0));
-                if raw != 1 {
+                if raw != 0x01 {
                     return Err(Error::BadParams(Invalid {
                         field: "focus[0]",
                         value: i64::from(raw),
-                        reason: Reason::WrongConstant(1),
+                        reason: Reason::WrongConstant(0x01),
                     }));
                 }
 
@@ -2318,14 +1561,8 @@ impl Command {
             }
             Order::Palette => Palette::read(p).map(Self::Palette),
             Order::NightVision => NightVision::read(p).map(Self::NightVision),
-            Order::AreaTemp => AreaTemp::read(p).map(Self::AreaTemp),
-            Order::TempAlert => TempAlert::read(p).map(Self::TempAlert),
-            Order::Isotherm => Isotherm::read(p).map(Self::Isotherm),
-            Order::SpotTemp => SpotTemp::read(p).map(Self::SpotTemp),
             Order::Osd => Osd::read(p).map(Self::Osd),
             Order::Pip => Pip::read(p).map(Self::Pip),
-            Order::Detection => Detection::read(p).map(Self::Detection),
-            Order::DigitalZoom => DigitalZoom::read(p).map(Self::DigitalZoom),
             Order::Lighting => Lighting::read(p).map(Self::Lighting),
             Order::Ranging => Ranging::read(p).map(Self::Ranging),
         }
@@ -2335,7 +1572,7 @@ impl Command {
 /// The GCU's answer to an order: the order byte and its execution state.
 ///
 /// ```
-/// use xfgcu::{ExecutionState, Feedback, Order};
+/// use xfgcu::v0_1::{ExecutionState, Feedback, Order};
 /// let fb = Feedback::new(Order::Shutter, Some(0));
 /// assert_eq!(fb.order(), 0x20);
 /// assert_eq!(fb.execution_state(), Some(ExecutionState::Success));

@@ -1,0 +1,311 @@
+//! Packets of protocol V0.1 (version byte 1): encode and decode.
+//!
+//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+//!
+//! Layout (both directions): header (2 bytes), length S (u16, the whole packet), protocol
+//! version (1), main frame (32), sub frame (32), order (1), parameters or execution
+//! state (S - 72 bytes), CRC-16 big-endian. The CRC covers bytes 0..S-3.
+//! Every packet [`decode`] accepts, [`encode`] turns back into the same bytes.
+
+use super::commands::{Command, Feedback, MAX_PAYLOAD};
+use super::frames::{GcuMain, GcuSub, HostMain, HostSub};
+use crate::crc::crc16;
+use crate::error::{Error, Invalid, Reason};
+#[allow(unused_imports)]
+use crate::framing::MAX_LENGTH;
+use crate::framing::{
+    check_frame, Direction, FRAME, GCU_HEADER, HOST_HEADER, LENGTH_AT, MAIN_AT, MIN_LENGTH,
+    ORDER_AT, PAYLOAD_AT, SUB_AT, VERSION_AT,
+};
+use crate::wire::{byte, put, take};
+
+/// The protocol version byte of this module (V0.1).
+pub const VERSION: u8 = 1;
+/// The wire fingerprint of this revision: 32 bits over everything that decides its bytes
+/// (`python -m generator fingerprint` lists them; in the spirit of MAVLink's CRC_EXTRA).
+pub const FINGERPRINT: u32 = 0x157BBBA0;
+
+/// A packet from the host computer to the GCU.
+///
+/// `sub` is `None` when bytes 37-68 are all zero (no sub-frame data).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct HostPacket {
+    /// The protocol version byte (byte 4).
+    pub version: u8,
+    /// The main data frame.
+    pub main: HostMain,
+    /// The sub data frame, if any.
+    pub sub: Option<HostSub>,
+    /// The order and its parameters.
+    pub command: Command,
+}
+
+/// A packet from the GCU to the host computer.
+///
+/// `sub` is `None` when bytes 37-68 are all zero (no or illegal sub frame requested).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct GcuPacket {
+    /// The protocol version byte (byte 4).
+    pub version: u8,
+    /// The main data frame.
+    pub main: GcuMain,
+    /// The sub data frame, if any.
+    pub sub: Option<GcuSub>,
+    /// The order and its execution state.
+    pub feedback: Feedback,
+}
+
+impl Default for HostPacket {
+    fn default() -> Self {
+        Self {
+            version: VERSION,
+            main: Default::default(),
+            sub: None,
+            command: Command::default(),
+        }
+    }
+}
+
+impl Default for GcuPacket {
+    fn default() -> Self {
+        Self {
+            version: VERSION,
+            main: Default::default(),
+            sub: None,
+            feedback: Feedback::default(),
+        }
+    }
+}
+
+/// A packet of either direction.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Packet {
+    /// From the host.
+    Host(HostPacket),
+    /// From the GCU.
+    Gcu(GcuPacket),
+}
+
+impl From<HostPacket> for Packet {
+    fn from(p: HostPacket) -> Self {
+        Self::Host(p)
+    }
+}
+
+impl From<GcuPacket> for Packet {
+    fn from(p: GcuPacket) -> Self {
+        Self::Gcu(p)
+    }
+}
+
+impl Packet {
+    /// Who sent the packet.
+    pub const fn direction(&self) -> Direction {
+        match self {
+            Self::Host(_) => Direction::Host,
+            Self::Gcu(_) => Direction::Gcu,
+        }
+    }
+
+    /// The protocol version byte.
+    pub const fn version(&self) -> u8 {
+        match self {
+            Self::Host(p) => p.version,
+            Self::Gcu(p) => p.version,
+        }
+    }
+
+    /// The order byte.
+    pub const fn order(&self) -> u8 {
+        match self {
+            Self::Host(p) => p.command.order(),
+            Self::Gcu(p) => p.feedback.order(),
+        }
+    }
+
+    /// Encodes into `out`; see [`encode`].
+    pub fn encode(&self, out: &mut [u8]) -> Result<usize, Error> {
+        encode(self, out)
+    }
+}
+
+impl HostPacket {
+    /// Encodes into `out` (at least [`MAX_LENGTH`] bytes always suffice); returns the packet's length.
+    ///
+    /// ```
+    /// use xfgcu::v0_1::{HostPacket, Command, ZoomTo, CameraMask};
+    /// let pkt = HostPacket { command: Command::ZoomTo(ZoomTo { cameras: CameraMask::CAMERA_1, zoom: 5000 }), ..Default::default() };
+    /// let mut buf = [0u8; xfgcu::MAX_LENGTH];
+    /// let n = pkt.encode(&mut buf).unwrap();
+    /// assert_eq!(n, 75);
+    /// assert_eq!(xfgcu::v0_1::decode_host(&buf[..n]).unwrap(), pkt);
+    /// ```
+    pub fn encode(&self, out: &mut [u8]) -> Result<usize, Error> {
+        let mut payload = [0u8; MAX_PAYLOAD];
+        let n = self.command.write_params(&mut payload)?;
+        let sub = self.sub.map(|s| s.to_bytes());
+        assemble(
+            out,
+            Direction::Host,
+            self.version,
+            &self.main.to_bytes(),
+            sub.as_ref(),
+            self.command.order(),
+            payload.get(..n).unwrap_or(&[]),
+        )
+    }
+}
+
+impl GcuPacket {
+    /// Encodes into `out` (at least [`MAX_LENGTH`] bytes always suffice); returns the packet's length.
+    pub fn encode(&self, out: &mut [u8]) -> Result<usize, Error> {
+        let mut payload = [0u8; MAX_PAYLOAD];
+        let n = self.feedback.write_payload(&mut payload)?;
+        let sub = self.sub.map(|s| s.to_bytes());
+        assemble(
+            out,
+            Direction::Gcu,
+            self.version,
+            &self.main.to_bytes(),
+            sub.as_ref(),
+            self.feedback.order(),
+            payload.get(..n).unwrap_or(&[]),
+        )
+    }
+}
+
+fn assemble(
+    out: &mut [u8],
+    direction: Direction,
+    version: u8,
+    main: &[u8; FRAME],
+    sub: Option<&[u8; FRAME]>,
+    order: u8,
+    payload: &[u8],
+) -> Result<usize, Error> {
+    if version != VERSION {
+        return Err(Error::InvalidValue(Invalid {
+            field: "version",
+            value: i64::from(version),
+            reason: Reason::UnsupportedVersion,
+        }));
+    }
+    let length = MIN_LENGTH.saturating_add(payload.len());
+    if out.len() < length {
+        return Err(Error::BufferTooSmall {
+            needed: length,
+            len: out.len(),
+        });
+    }
+    let crc_at = length.saturating_sub(2);
+    put(out, 0, &direction.header());
+    put(
+        out,
+        LENGTH_AT,
+        &u16::try_from(length).unwrap_or(u16::MAX).to_le_bytes(),
+    );
+    put(out, VERSION_AT, &[version]);
+    put(out, MAIN_AT, main);
+    put(out, SUB_AT, sub.unwrap_or(&[0; FRAME]));
+    put(out, ORDER_AT, &[order]);
+    put(out, PAYLOAD_AT, payload);
+    let crc = crc16(out.get(..crc_at).unwrap_or(&[]));
+    put(out, crc_at, &crc.to_be_bytes());
+    Ok(length)
+}
+
+/// Encodes `packet` into `out`; returns the packet's length.
+///
+/// Command parameters are checked (ranges, enums, constants) and an execution state for an
+/// order without one is refused ([`Error::InvalidValue`]), as is a version this codec does
+/// not write. `out` needs the packet's length ([`Error::BufferTooSmall`]); [`MAX_LENGTH`]
+/// bytes always suffice. Nothing past the packet's length is written.
+pub fn encode(packet: &Packet, out: &mut [u8]) -> Result<usize, Error> {
+    match packet {
+        Packet::Host(p) => p.encode(out),
+        Packet::Gcu(p) => p.encode(out),
+    }
+}
+
+/// Decodes exactly one packet of this protocol version (1), of either direction.
+///
+/// See [`check_frame`] for the checks before the parameters; a version byte other than
+/// 1 is [`Error::UnsupportedVersion`] (`xfgcu::decode_any` reads every version). Then
+/// the parameters (host) or execution state (GCU) must fit the order ([`Error::BadParams`]).
+/// Never panics.
+///
+/// ```
+/// let pkt = xfgcu::v0_1::decode(&[0xA8, 0xE5, 0x48, 0x00]);
+/// assert_eq!(pkt.unwrap_err(), xfgcu::Error::Truncated { len: 4, needed: 72 });
+/// ```
+pub fn decode(data: &[u8]) -> Result<Packet, Error> {
+    let (direction, version) = check_frame(data)?;
+    if version != VERSION {
+        return Err(Error::UnsupportedVersion { version });
+    }
+    decode_body(data, direction)
+}
+
+/// Decodes a packet that passed [`check_frame`] with this module's version byte.
+pub(crate) fn decode_body(data: &[u8], direction: Direction) -> Result<Packet, Error> {
+    let version = byte(data, VERSION_AT);
+    let main: [u8; FRAME] = take(data, MAIN_AT);
+    let sub: [u8; FRAME] = take(data, SUB_AT);
+    let has_sub = sub != [0; FRAME];
+    let order = byte(data, ORDER_AT);
+    let payload = data
+        .get(PAYLOAD_AT..data.len().saturating_sub(2))
+        .unwrap_or(&[]);
+    Ok(match direction {
+        Direction::Host => Packet::Host(HostPacket {
+            version,
+            main: HostMain::from_bytes(&main),
+            sub: has_sub.then(|| HostSub::from_bytes(&sub)),
+            command: Command::read_params(order, payload)?,
+        }),
+        Direction::Gcu => Packet::Gcu(GcuPacket {
+            version,
+            main: GcuMain::from_bytes(&main),
+            sub: has_sub.then(|| GcuSub::from_bytes(&sub)),
+            feedback: Feedback::read_payload(order, payload)?,
+        }),
+    })
+}
+
+/// Decodes one packet that must come from the host: [`Error::BadHeader`] for a GCU packet,
+/// right after the framing checks (before its parameters are looked at).
+pub fn decode_host(data: &[u8]) -> Result<HostPacket, Error> {
+    match decode_direction(data, Direction::Host)? {
+        Packet::Host(p) => Ok(p),
+        Packet::Gcu(_) => Err(Error::BadHeader {
+            offset: 0,
+            byte: GCU_HEADER[0],
+        }),
+    }
+}
+
+/// Decodes one packet that must come from the GCU: [`Error::BadHeader`] for a host packet,
+/// right after the framing checks (before its execution state is looked at).
+pub fn decode_gcu(data: &[u8]) -> Result<GcuPacket, Error> {
+    match decode_direction(data, Direction::Gcu)? {
+        Packet::Gcu(p) => Ok(p),
+        Packet::Host(_) => Err(Error::BadHeader {
+            offset: 0,
+            byte: HOST_HEADER[0],
+        }),
+    }
+}
+
+fn decode_direction(data: &[u8], expected: Direction) -> Result<Packet, Error> {
+    let (direction, version) = check_frame(data)?;
+    if version != VERSION {
+        return Err(Error::UnsupportedVersion { version });
+    }
+    if direction != expected {
+        return Err(Error::BadHeader {
+            offset: 0,
+            byte: direction.header()[0],
+        });
+    }
+    decode_body(data, direction)
+}
