@@ -47,6 +47,7 @@ def test_no_timestamps_and_a_banner_naming_the_spec(tmp_path: Path) -> None:
     render(SPEC, "python", tmp_path, REVISIONS)
     for name, text in tree(tmp_path).items():
         assert not re.search(r"20\d\d-\d\d-\d\d[ T]\d\d:\d\d", text), name
-        if name.endswith(".py") or name.endswith(".toml"):
+        copied = (ROOT / "templates" / name).exists()  # a plain file copied from templates/: hand-written, no banner
+        if (name.endswith(".py") or name.endswith(".toml")) and not copied:
             expected = "spec/gcu-v2.0.2.yaml" if "/v0_1/" in name else "spec/gcu-v2.0.6.yaml"
             assert f"Generated from {expected}" in text, name

@@ -1,4 +1,6 @@
-"""Command line: `python -m xfgcu decode HEX...` prints packets in readable form.
+"""Command line: `python -m xfgcu decode HEX...` prints packets in readable form;
+`python -m xfgcu monitor --udp/--tcp/--serial ...` shows a GCU's live state
+(the monitor is hand-written: xfgcu/monitor.py).
 
 Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
 """
@@ -96,7 +98,18 @@ def main(argv: list[str] | None = None) -> int:
     dec.add_argument(
         "--json", action="store_true", help="print the PACKET dictionary as JSON instead"
     )
+    from . import monitor
+
+    mon = sub.add_parser(
+        "monitor",
+        help="show the live state of a GCU (or python -m xfgcu.sim), updating in place",
+        description="Act as a host (null commands at --rate, control values invalid) and show the "
+        "GCU's answers: mode, angles, zoom, status bits.",
+    )
+    monitor.add_arguments(mon)
     args = parser.parse_args(argv)
+    if args.cmd == "monitor":
+        return monitor.run(args)
     text = "".join(args.hex).replace(" ", "").replace(":", "")
     try:
         data = bytes.fromhex(text)

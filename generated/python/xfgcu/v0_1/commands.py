@@ -1194,6 +1194,32 @@ STATES: dict[int, tuple[dict[int, str], bool, bool]] = {
 }
 
 
+# order -> (roll, pitch, yaw): what the control values (host bytes 5-10) mean in the mode the order enters
+CONTROL: dict[int, tuple[str, str, str]] = {
+    0x10: ("euler_angle", "euler_angle", "relative_angle"),  # fpv
+    0x11: ("invalid", "angular_velocity", "angular_velocity"),  # head_lock
+    0x12: ("invalid", "angular_velocity", "angular_velocity"),  # head_follow
+    0x13: ("invalid", "invalid", "angular_velocity"),  # orthoview
+    0x14: ("euler_angle", "euler_angle", "euler_angle"),  # euler_control
+    0x15: ("invalid", "angular_velocity", "angular_velocity"),  # gaze_guide
+    0x16: ("invalid", "angular_velocity", "angular_velocity"),  # gaze_lock
+    0x17: ("invalid", "invalid", "invalid"),  # track
+}
+
+# order -> the pod operating mode (GCU byte 5) it leads to
+ENTERS_MODE: dict[int, int] = {
+    0x10: 0x10,  # fpv -> fpv
+    0x11: 0x11,  # head_lock -> head_lock
+    0x12: 0x12,  # head_follow -> head_follow
+    0x13: 0x13,  # orthoview -> orthoview
+    0x14: 0x14,  # euler_control -> euler_control
+    0x15: 0x16,  # gaze_guide -> gaze
+    0x16: 0x16,  # gaze_lock -> gaze
+    0x17: 0x17,  # track -> track
+    0x1A: 0x11,  # click_to_aim -> head_lock
+}
+
+
 def command_from_params(order: int, payload: bytes) -> Command:
     """Decode the parameters of `order`; raise BadParams if they do not fit."""
     cls = COMMANDS.get(order)

@@ -1,0 +1,752 @@
+"""The modelled pod behind the virtual GCU (`python -m xfgcu.sim`).
+
+Hand-written runtime (templates/python/xfgcu/pod.py, copied into the package as is).
+Every byte it reads or writes goes through the generated codec:
+it takes decoded HostPackets and returns GcuPackets for `encode`.
+
+What is modelled, and how (the document leaves the physics open, so these are
+the simulator's own choices):
+
+- Operating mode (GCU byte 5). A mode command enters the mode of the same code;
+  gaze (geo-coordinates guide) 0x15 enters gaze, click to aim 0x1A ends in head lock.
+- Camera angles. Each axis has a joint angle relative to the carrier, limited by
+  `Profile` (roll, pitch; yaw is continuous unless limited), and a setpoint that the
+  joint slews to at `Profile.slew_dps`. How the roll/pitch/yaw control values
+  (host bytes 5-10) move the setpoint is `CONTROL`, the spec's `control` table
+  of each mode command: an angular velocity integrates (resolution 0.1 deg/s divided
+  by camera 1's zoom, range [-1500, 1500]), a desired Euler angle is an absolute
+  target, a desired relative angle a target relative to the carrier (0.01 deg). A
+  velocity axis is stabilised in space, except yaw in head follow and orthoview,
+  which follows the carrier. Control values count only while host status bit B2
+  (control valid) is set. An invalid roll keeps the horizon level; orthoview holds
+  pitch at -90 deg.
+- Absolute angles are the carrier's attitude (host bytes 12-17, used only while its
+  INS is valid, bit B0) plus the joint angles: a small-angle composition, not a
+  rotation product. The relative angles are reported in the camera frame of Appendix 4
+  (CamPhi = +AngleY, CamThe = -AngleX, as in the Appendix 2 example): rel_angle_x is
+  minus the pitch joint angle, rel_angle_y the roll joint angle, rel_angle_z the yaw
+  joint angle; the angular velocities ang_vel_x/y/z follow the same mapping.
+- Zoom: cameras 1 (visible, up to `Profile.zoom_max`) and 2 (thermal, on models with
+  a palette). Continuous zoom in/out until zoom stop or the limit; zoom to a rate
+  (ZZ < 0, 0.1x) or to a ratio of the maximum (ZZ > 0: max * ZZ / 10000, the
+  document's example). A full sweep takes `Profile.zoom_seconds`.
+- Track: the target frame's centre becomes a fixed direction in space; the pod slews
+  to it and reports the target-missing (bytes 8-11) from the remaining angle and the
+  field of view. Click to aim turns by the clicked point's offset, then holds (head lock).
+- Gaze guide: aims at the given point from the carrier's GNSS position (host sub frame,
+  flat-earth approximation); gaze lock holds the direction in space. Both need valid INS.
+- Recording, OSD, palette, night vision, lighting (turning it on turns night vision on),
+  ranging (a rangefinder over flat ground at the carrier's relative height, or a fixed
+  `Profile.scene_distance_m` when the height is unknown), thermometry (alerts against
+  the scene's `Profile.scene_min_c` / `scene_max_c`), pic-in-pic, detection, digital zoom.
+- Execution states: a command the model does not support (Appendix 8, `supports`) gets
+  the fail state, or for a failed-camera-mask command the mask of the cameras it named;
+  a zoom naming a camera the model lacks fails with those cameras' mask.
+- The execute-once rule (`Session`, one per host link): a command whose order equals the
+  previous packet's order is not executed again; the answer repeats the execution state
+  of the first execution (calibration reports its progress). A null command separates.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from ._enum import CameraMask
+from .v0_2 import commands as c
+from .v0_2.commands import CONTROL as V02_CONTROL
+from .v0_2.commands import ENTERS_MODE, STATES, Command, Feedback, Order
+from .v0_2.enums import (
+    ImageReverseMode,
+    IsothermMode,
+    NightVisionMode,
+    OnOff,
+    OsdCoordSource,
+    PodCode,
+    PodMode,
+    RangingMode,
+    SubRequest,
+    TrackAction,
+    model_name,
+)
+from .v0_2.frames import GcuMain, GcuSub, HostMain, HostSub
+from .v0_2.packet import GcuPacket, HostPacket
+from .v0_2.support import supports
+
+VELOCITY = "angular_velocity"
+EULER = "euler_angle"
+RELATIVE = "relative_angle"
+INVALID = "invalid"
+
+# The spec's `control` table and `enters_mode`, as the generator emits them.
+CONTROL = V02_CONTROL
+"""(roll, pitch, yaw) meaning of the control values in the mode each order enters."""
+MODE_OF = ENTERS_MODE
+"""The operating mode each mode command leads to."""
+
+_FOLLOWING_YAW = (Order.HEAD_FOLLOW, Order.ORTHOVIEW)
+_SCREEN = 10000  # screen coordinates span [0, 10000]
+_METRES_PER_DEG = 111_320.0
+_RATE_LIMIT = 1500  # angular velocity control values: [-1500, 1500]
+_HOLD_S = 0.5  # longest step: a host that goes quiet does not make the pod jump
+
+
+def wrap180(deg: float) -> float:
+    """`deg` in [-180, 180)."""
+    return (deg + 180.0) % 360.0 - 180.0
+
+
+def _clamp(value: float, lo: float, hi: float) -> float:
+    return lo if value < lo else hi if value > hi else value
+
+
+@dataclass(frozen=True)
+class Profile:
+    """What the document does not say about a model: optics, limits, timings, the scene.
+
+    `Profile.for_model(code)` derives the cameras from the support matrix (camera 1 zooms
+    if the model supports zoom to a rate; a palette means a thermal camera 2; area
+    temperature measurement means thermometry) and uses the simulator's defaults for the
+    rest. Every field can be overridden: `dataclasses.replace(profile, zoom_max=10.0)`.
+    """
+
+    code: int
+    zoom_max: float = 30.0
+    thermal: bool = False
+    thermal_zoom_max: float = 8.0
+    thermometry: bool = False
+    roll_limits: tuple[float, float] = (-45.0, 45.0)
+    pitch_limits: tuple[float, float] = (-120.0, 90.0)
+    yaw_limits: tuple[float, float] | None = None
+    slew_dps: float = 180.0
+    zoom_seconds: float = 2.0
+    hfov_deg: float = 60.0
+    calibration_s: float = 2.0
+    hw_version: int = 31
+    fw_version: int = 50
+    upward: bool = False
+    scene_distance_m: float = 500.0
+    max_range_m: float = 5000.0
+    scene_min_c: float = 15.0
+    scene_max_c: float = 35.0
+
+    @classmethod
+    def for_model(cls, code: int) -> Profile:
+        return cls(
+            code=int(code),
+            zoom_max=30.0 if supports(code, Order.ZOOM_TO) else 1.0,
+            thermal=supports(code, Order.PALETTE),
+            thermometry=supports(code, Order.AREA_TEMP),
+        )
+
+    @property
+    def name(self) -> str:
+        return model_name(self.code) or f"unknown model {self.code}"
+
+    @property
+    def cameras(self) -> int:
+        """The camera mask of the cameras this model has."""
+        return int(CameraMask.CAMERA_1 | (CameraMask.CAMERA_2 if self.thermal else 0))
+
+
+@dataclass
+class Axis:
+    """One gimbal axis: its joint angle relative to the carrier and the setpoint it slews to.
+
+    The setpoint is absolute (an Euler angle, stabilised in space) or relative to the
+    carrier. `lo`/`hi` limit the joint angle; None makes the axis continuous.
+    """
+
+    lo: float | None
+    hi: float | None
+    rel: float = 0.0
+    setpoint: float = 0.0
+    absolute: bool = True
+
+    def angle(self, carrier: float, absolute: bool) -> float:
+        return self.rel + carrier if absolute else self.rel
+
+    def hold(self, absolute: bool, carrier: float) -> None:
+        """Keep the current angle, as seen in the given frame."""
+        self.absolute = absolute
+        self.setpoint = self.angle(carrier, absolute)
+
+    def target(self, absolute: bool, value: float, carrier: float) -> None:
+        self.absolute = absolute
+        self.setpoint = value
+
+    def desired(self, carrier: float) -> float:
+        des = self.setpoint - carrier if self.absolute else self.setpoint
+        if self.lo is None or self.hi is None:
+            self.setpoint = wrap180(self.setpoint)
+            return wrap180(des)
+        limited = _clamp(des, self.lo, self.hi)
+        if limited != des:  # no wind-up against the limit
+            self.setpoint = limited + carrier if self.absolute else limited
+        return limited
+
+    def step(self, carrier: float, max_step: float) -> None:
+        diff = self.desired(carrier) - self.rel
+        if self.lo is None:
+            diff = wrap180(diff)
+        self.rel += _clamp(diff, -max_step, max_step)
+        if self.lo is None:
+            self.rel = wrap180(self.rel)
+
+    def settled(self, carrier: float, tolerance: float = 0.01) -> bool:
+        diff = self.desired(carrier) - self.rel
+        return abs(wrap180(diff) if self.lo is None else diff) <= tolerance
+
+
+@dataclass
+class Zoom:
+    """One camera's zoom: the current rate, where it is going, and a continuous direction."""
+
+    max_x: float
+    x: float = 1.0
+    target: float = 1.0
+    direction: int = 0
+
+    def step(self, dt: float, seconds: float) -> None:
+        span = self.max_x - 1.0
+        if span <= 0:
+            return
+        move = span / seconds * dt
+        if self.direction:
+            self.x = _clamp(self.x + self.direction * move, 1.0, self.max_x)
+            self.target = self.x
+            if self.x in (1.0, self.max_x):
+                self.direction = 0
+        else:
+            self.x += _clamp(self.target - self.x, -move, move)
+
+    def zoom_to(self, zz: int) -> None:
+        """ZZ < 0: the rate in 0.1x; ZZ > 0: the ratio of the maximum, 10000 = max."""
+        want = -zz / 10.0 if zz < 0 else self.max_x * zz / 10000.0
+        self.direction = 0
+        self.target = _clamp(want, 1.0, self.max_x)
+
+
+@dataclass
+class Session:
+    """The execute-once state of one host link: the order of the previous packet."""
+
+    last_order: int = Order.NULL
+    last_feedback: Feedback = field(default_factory=Feedback)
+    executed: int = 0
+    repeats: int = 0
+
+
+def state_value(order: int, name: str) -> int:
+    """The execution state named `name` ('success', 'fail', 'operating') of `order`."""
+    for value, state in STATES[order][0].items():
+        if state == name:
+            return value
+    raise KeyError(f"order 0x{order:02X} has no execution state {name!r}")
+
+
+def fail_state(command: Command) -> int:
+    """The execution state of a failure: 'fail', or for a failed-camera-mask command
+    the mask of the cameras it named (camera 1 for shutter and record)."""
+    named, cameras, _ = STATES[command.order]
+    if cameras:
+        mask = int(getattr(command, "cameras", CameraMask.CAMERA_1))
+        return mask or int(CameraMask.CAMERA_1)
+    return state_value(command.order, "fail")
+
+
+class Pod:
+    """A modelled pod of one model. Time is passed in (seconds, any monotonic clock).
+
+    `handle(packet, now, session)` is the whole protocol: it advances the model to `now`,
+    takes the host's control values and carrier data, executes the command (once, per the
+    execute-once rule) and returns the answer.
+    """
+
+    def __init__(
+        self,
+        model: int = PodCode.D_90AI,
+        *,
+        profile: Profile | None = None,
+        on_execute: Callable[[Command, Feedback], None] | None = None,
+    ) -> None:
+        self.profile = profile or Profile.for_model(model)
+        self.code = self.profile.code
+        self.on_execute = on_execute
+        p = self.profile
+        self.roll = Axis(*p.roll_limits)
+        self.pitch = Axis(*p.pitch_limits)
+        self.yaw = Axis(*(p.yaw_limits or (None, None)))
+        self.zoom = (Zoom(p.zoom_max), Zoom(p.thermal_zoom_max if p.thermal else 1.0))
+        self.mode: int = PodMode.HEAD_FOLLOW
+        self.control_order: int = Order.HEAD_FOLLOW
+        self.now: float | None = None
+        # host inputs
+        self.carrier = (0.0, 0.0, 0.0)
+        self.ins_valid = False
+        self.control = (0, 0, 0)
+        self.control_valid = False
+        self.host_sub: HostSub | None = None
+        # activities
+        self.calibrating_until: float | None = None
+        self.calibrations = 0
+        self.neutral: tuple[Axis, ...] = ()
+        self.tracking = False
+        self.track_target = (0.0, 0.0)  # absolute (yaw, pitch), deg
+        self.before_track = (int(PodMode.HEAD_FOLLOW), int(Order.HEAD_FOLLOW))
+        self.miss = (0, 0)
+        self.gaze_point: tuple[float, float, float] | None = None  # lat, lon deg, alt m
+        self.rates = (0.0, 0.0, 0.0)  # roll, pitch, yaw deg/s
+        # camera functions
+        self.recording = False
+        self.photos = 0
+        self.focus_count = 0
+        self.osd_on = True
+        self.osd_target = False
+        self.image_reverse_off = False
+        self.time_zone = 0
+        self.pip_mode = 1 if p.thermal else 0
+        self.palette = 1
+        self.night_vision = NightVisionMode.OFF
+        self.lighting = 0
+        self.ranging = False
+        self.detection = False
+        self.digital_zoom = False
+        self.area_temp = False
+        self.area = (0, 0, 0, 0)
+        self.temp_alert = False
+        self.alert_limits = (0.0, 0.0)  # high, low degC
+        self.isotherm = False
+        self.isotherm_limits = (0.0, 0.0)
+        self.spot_temp = False
+        self.spot = (0, 0)
+        self._enter(Order.HEAD_FOLLOW)
+
+    # ---- the protocol ------------------------------------------------------------------
+
+    def handle(self, packet: HostPacket, now: float, session: Session) -> GcuPacket:
+        """Answer one host packet (the execute-once rule is kept in `session`)."""
+        self.advance(now)
+        self.take_inputs(packet.main, packet.sub)
+        command = packet.command
+        order = command.order
+        if order == Order.NULL:
+            feedback = Feedback(Order.NULL)
+        elif order == session.last_order:
+            session.repeats += 1
+            feedback = self._repeat(session.last_feedback)
+        else:
+            feedback = self.execute(command, now)
+            session.executed += 1
+            session.last_feedback = feedback
+        session.last_order = order
+        sub = self.sub_frame() if packet.main.sub_request == SubRequest.SUB_FRAME_1 else None
+        return GcuPacket(self.main_frame(), sub, feedback)
+
+    def execute(self, command: Command, now: float) -> Feedback:
+        """Execute one command now, regardless of the execute-once rule."""
+        if isinstance(command, c.UnknownCommand):
+            return Feedback(command.order, None, b"")
+        if isinstance(command, c.Null):
+            return Feedback(Order.NULL)
+        supported = supports(self.code, command.order)
+        state = self._run(command, now) if supported else fail_state(command)
+        feedback = Feedback(command.order, state)
+        if self.on_execute is not None:
+            self.on_execute(command, feedback)
+        return feedback
+
+    def _repeat(self, previous: Feedback) -> Feedback:
+        if previous.order == Order.CALIBRATION and previous.state is not None:
+            return Feedback(Order.CALIBRATION, self._calibration_state())
+        return previous
+
+    def _calibration_state(self) -> int:
+        name = "operating" if self.calibrating_until is not None else "success"
+        return state_value(Order.CALIBRATION, name)
+
+    # ---- time --------------------------------------------------------------------------
+
+    def advance(self, now: float) -> None:
+        """Move the model on to time `now` with the host inputs it has."""
+        if self.now is None:
+            self.now = now
+            return
+        dt = min(now - self.now, _HOLD_S)
+        if dt <= 0:
+            return
+        self.now = now
+        before = self.absolute()
+        if self.calibrating_until is not None and now >= self.calibrating_until:
+            self.calibrating_until = None
+        busy = self.calibrating_until is not None or bool(self.neutral)
+        meanings = CONTROL.get(self.control_order, (INVALID, INVALID, INVALID))
+        if self.control_valid and not busy:
+            for axis, meaning, raw in zip(self.axes, meanings, self.control, strict=True):
+                if meaning == VELOCITY:
+                    axis.setpoint += self.rate_dps(raw) * dt
+        if self.control_order == Order.GAZE_GUIDE:
+            self._aim_at_gaze_point()
+        if self.tracking:
+            self.yaw.target(True, self.track_target[0], self.carrier[2])
+            self.pitch.target(True, self.track_target[1], self.carrier[1])
+        step = self.profile.slew_dps * dt
+        for axis, carrier in zip(self.axes, self.carrier, strict=True):
+            axis.step(carrier, step)
+        if self.neutral and all(a.settled(0.0) for a in self.neutral):
+            self.neutral = ()
+            self._reanchor()
+        for zoom in self.zoom:
+            zoom.step(dt, self.profile.zoom_seconds)
+        after = self.absolute()
+        roll, pitch, yaw = (wrap180(b - a) / dt for a, b in zip(before, after, strict=True))
+        self.rates = (roll, pitch, yaw)
+        self.miss = self._miss() if self.tracking else (0, 0)
+
+    def take_inputs(self, main: HostMain, sub: HostSub | None) -> None:
+        """The host's carrier data and control values (one host packet)."""
+        self.ins_valid = main.status.ins_valid
+        if self.ins_valid:
+            self.carrier = (main.carrier_roll_deg, main.carrier_pitch_deg, main.carrier_yaw_deg)
+        else:
+            self.carrier = (0.0, 0.0, 0.0)
+        self.host_sub = sub
+        self.control = (main.roll_control, main.pitch_control, main.yaw_control)
+        self.control_valid = main.status.control_valid
+        if not self.control_valid or self.calibrating_until is not None or self.neutral:
+            return
+        if self.control_order == Order.GAZE_GUIDE and any(self.control):
+            self.control_order = Order.GAZE_LOCK  # valid, non-zero control values: geo-target lock
+            self._reanchor()
+        meanings = CONTROL.get(self.control_order, (INVALID, INVALID, INVALID))
+        inputs = zip(self.axes, meanings, self.control, self.carrier, strict=True)
+        for axis, meaning, raw, carrier in inputs:
+            if meaning in (EULER, RELATIVE):
+                axis.target(meaning == EULER, _clamp(raw / 100.0, -180.0, 180.0), carrier)
+
+    # ---- derived values ----------------------------------------------------------------
+
+    @property
+    def axes(self) -> tuple[Axis, Axis, Axis]:
+        return (self.roll, self.pitch, self.yaw)
+
+    def absolute(self) -> tuple[float, float, float]:
+        """Absolute (roll, pitch, yaw) of the camera, deg; yaw in [0, 360)."""
+        roll, pitch, yaw = (a.rel + c for a, c in zip(self.axes, self.carrier, strict=True))
+        return (roll, wrap180(pitch), yaw % 360.0)
+
+    def relative(self) -> tuple[float, float, float]:
+        """Joint angles (roll, pitch, yaw) relative to the carrier, deg."""
+        return (self.roll.rel, self.pitch.rel, self.yaw.rel)
+
+    def rate_dps(self, raw: int) -> float:
+        """An angular velocity control value in deg/s: 0.1 deg/s / the main screen's zoom."""
+        return _clamp(raw, -_RATE_LIMIT, _RATE_LIMIT) * 0.1 / self.zoom[0].x
+
+    def fov(self) -> tuple[float, float]:
+        """Horizontal and vertical field of view of camera 1, deg (16:9)."""
+        h = self.profile.hfov_deg / self.zoom[0].x
+        return h, h * 9 / 16
+
+    def screen_offset(self, x: int, y: int) -> tuple[float, float]:
+        """Angles (right, down) from the screen centre to screen point (x, y), deg."""
+        h, v = self.fov()
+        half = _SCREEN / 2
+        return (x - half) / half * h / 2, (y - half) / half * v / 2
+
+    def distance_m(self) -> float:
+        """The rangefinder's reading, m; 0 when invalid (ranging off, or nothing in range)."""
+        if not self.ranging:
+            return 0.0
+        height = self.host_sub.relative_height_m if self.host_sub is not None else 0.0
+        if height <= 0:
+            return self.profile.scene_distance_m
+        pitch = self.absolute()[1]
+        if pitch > -1.0:
+            return 0.0
+        return min(height / math.sin(math.radians(-pitch)), self.profile.max_range_m)
+
+    def _miss(self) -> tuple[int, int]:
+        _, pitch, yaw = self.absolute()
+        h, v = self.fov()
+        right = wrap180(self.track_target[0] - yaw) / (h / 2) * 1000
+        down = (pitch - self.track_target[1]) / (v / 2) * 1000
+        return round(_clamp(right, -1000, 1000)), round(_clamp(down, -1000, 1000))
+
+    def _aim_at_gaze_point(self) -> None:
+        if self.gaze_point is None or self.host_sub is None or not self.ins_valid:
+            return
+        lat, lon, alt = self.gaze_point
+        sub = self.host_sub
+        north = (lat - sub.carrier_lat_deg) * _METRES_PER_DEG
+        east = (lon - sub.carrier_lon_deg) * _METRES_PER_DEG * math.cos(math.radians(lat))
+        up = alt - sub.carrier_alt_m
+        yaw = math.degrees(math.atan2(east, north)) % 360.0
+        pitch = math.degrees(math.atan2(up, math.hypot(north, east)))
+        self.yaw.target(True, yaw, self.carrier[2])
+        self.pitch.target(True, pitch, self.carrier[1])
+
+    # ---- modes -------------------------------------------------------------------------
+
+    def _enter(self, order: int) -> None:
+        """Enter the mode of a mode command; every axis holds its angle (no jump)."""
+        self.mode = MODE_OF[order]
+        self.control_order = Order.HEAD_LOCK if order == Order.CLICK_TO_AIM else order
+        self.neutral = ()
+        if order != Order.TRACK:
+            self.tracking = False
+        if order != Order.GAZE_GUIDE:
+            self.gaze_point = None
+        self._reanchor()
+
+    def _reanchor(self) -> None:
+        """Give each axis the frame and setpoint the current mode uses, from its angle now."""
+        meanings = CONTROL.get(self.control_order, (INVALID, INVALID, INVALID))
+        axes = zip(self.axes, meanings, self.carrier, strict=True)
+        for index, (axis, meaning, carrier) in enumerate(axes):
+            follows = index == 2 and self.control_order in _FOLLOWING_YAW
+            axis.hold(meaning != RELATIVE and not follows, carrier)
+        if meanings[0] == INVALID:
+            self.roll.target(True, 0.0, self.carrier[0])  # roll invalid: keep the horizon level
+        if self.control_order == Order.ORTHOVIEW:
+            self.pitch.target(True, -90.0, self.carrier[1])
+
+    def _needs_ins(self) -> bool:
+        return self.ins_valid and self.host_sub is not None
+
+    # ---- commands ----------------------------------------------------------------------
+
+    def _run(self, cmd: Command, now: float) -> int:
+        """Execute a supported command; return its execution state."""
+        ok = 0
+        fail = fail_state(cmd)
+        match cmd:
+            case c.Calibration():
+                if self.calibrating_until is None:
+                    self.calibrating_until = now + self.profile.calibration_s
+                    self.calibrations += 1
+                return self._calibration_state()
+            case c.Neutral():
+                if self.control_order in (Order.HEAD_LOCK, Order.HEAD_FOLLOW):
+                    self.neutral = (self.pitch, self.yaw)
+                elif self.control_order == Order.ORTHOVIEW:
+                    self.neutral = (self.yaw,)
+                else:
+                    return fail  # no response in the other modes
+                for axis in self.neutral:
+                    axis.target(False, 0.0, 0.0)
+                return ok
+            case c.GazeGuide(lon=lon, lat=lat, alt=alt):
+                if not self._needs_ins():
+                    return fail
+                self._enter(Order.GAZE_GUIDE)
+                self.gaze_point = (lat * 1e-7, lon * 1e-7, alt / 1000.0)
+                return ok
+            case c.GazeLock():
+                if not self._needs_ins():
+                    return fail
+                self._enter(Order.GAZE_LOCK)
+                return ok
+            case c.Track(action=track_action, x0=x0, y0=y0, x1=x1, y1=y1):
+                if track_action == TrackAction.EXIT:
+                    if self.tracking:
+                        mode, order = self.before_track
+                        self._enter(order)
+                        self.mode = mode
+                    return ok
+                if not self.tracking:
+                    self.before_track = (self.mode, self.control_order)
+                right, down = self.screen_offset((x0 + x1) // 2, (y0 + y1) // 2)
+                _, pitch, yaw = self.absolute()
+                self._enter(Order.TRACK)
+                self.tracking = True
+                self.track_target = ((yaw + right) % 360.0, pitch - down)
+                self.miss = self._miss()
+                return ok
+            case c.ClickToAim(x=x, y=y):
+                right, down = self.screen_offset(x, y)
+                _, pitch, yaw = self.absolute()
+                self._enter(Order.CLICK_TO_AIM)
+                self.yaw.target(True, yaw + right, self.carrier[2])
+                self.pitch.target(True, pitch - down, self.carrier[1])
+                return ok
+            case c.AngleControl() | c.HeadLock() | c.HeadFollow() | c.Orthoview():
+                self._enter(cmd.order)
+                return ok
+            case c.EulerControl():
+                self._enter(cmd.order)
+                return ok
+            case c.Fpv():
+                self._enter(Order.FPV)
+                return ok
+            case c.OsdCoordinate(coord=coord):
+                self.osd_target = coord == OsdCoordSource.TARGET
+                return ok
+            case c.ImageReverse(reverse=reverse):
+                self.image_reverse_off = reverse == ImageReverseMode.AUTO_OFF
+                return ok
+            case c.TimeZone(zone=zone):
+                self.time_zone = zone
+                return ok
+            case c.Shutter():
+                self.photos += 1
+                return ok
+            case c.Record():
+                self.recording = not self.recording
+                return ok
+            case c.ZoomIn(cameras=mask) | c.ZoomOut(cameras=mask) | c.ZoomStop(cameras=mask):
+                direction = {Order.ZOOM_IN: 1, Order.ZOOM_OUT: -1}.get(cmd.order, 0)
+                for zoom in self._zooms(mask):
+                    zoom.direction = direction
+                    zoom.target = zoom.x
+                return mask & ~self.profile.cameras
+            case c.ZoomTo(cameras=mask, zoom=zz):
+                for zoom in self._zooms(mask):
+                    zoom.zoom_to(zz)
+                return mask & ~self.profile.cameras
+            case c.Focus():
+                self.focus_count += 1
+                return ok
+            case c.Palette(palette=palette):
+                if not self.profile.thermal:
+                    return fail
+                self.palette = palette if palette else self.palette % 10 + 1
+                return ok
+            case c.NightVision(mode=night_vision):
+                self.night_vision = night_vision
+                return ok
+            case c.AreaTemp(action=action, x0=x0, y0=y0, x1=x1, y1=y1):
+                if not self.profile.thermometry:
+                    return fail
+                self.area_temp = action == OnOff.ON
+                self.area = (x0, y0, x1, y1)
+                return ok
+            case c.TempAlert(action=action, high=high, low=low):
+                if not self.profile.thermometry:
+                    return fail
+                self.temp_alert = action == OnOff.ON
+                self.alert_limits = (high / 10.0, low / 10.0)
+                return ok
+            case c.Isotherm(mode=isotherm, high=high, low=low):
+                if not self.profile.thermometry:
+                    return fail
+                self.isotherm = isotherm == IsothermMode.INTERVAL
+                self.isotherm_limits = (high / 10.0, low / 10.0)
+                return ok
+            case c.SpotTemp(action=action, x=x, y=y):
+                if not self.profile.thermometry:
+                    return fail
+                self.spot_temp = action == OnOff.ON
+                self.spot = (x, y)
+                return ok
+            case c.Osd(display=display):
+                self.osd_on = display == OnOff.ON
+                return ok
+            case c.Pip(mode=pip):
+                self.pip_mode = pip if pip else self.pip_mode % 4 + 1
+                return ok
+            case c.Detection(enable=enable):
+                self.detection = enable == OnOff.ON
+                return ok
+            case c.DigitalZoom(enable=enable):
+                self.digital_zoom = enable == OnOff.ON
+                return ok
+            case c.Lighting(intensity=intensity):
+                self.lighting = intensity
+                if intensity:  # turning the light on turns night vision on too
+                    self.night_vision = NightVisionMode.ON
+                return ok
+            case c.Ranging(mode=ranging):
+                self.ranging = ranging == RangingMode.ON
+                return ok
+        return fail
+
+    def _zooms(self, mask: int) -> list[Zoom]:
+        present = mask & self.profile.cameras
+        return [z for i, z in enumerate(self.zoom) if present & (1 << i)]
+
+    # ---- the GCU's frames ----------------------------------------------------------------
+
+    def main_frame(self) -> GcuMain:
+        main = GcuMain(mode=PodMode(self.mode))
+        status = main.pod_status
+        distance = self.distance_m()
+        status.tracking_success = self.tracking
+        status.range_valid = distance > 0
+        status.ranging_on = self.ranging
+        status.night_vision_on = self.night_vision == NightVisionMode.ON
+        status.lighting_on = self.lighting > 0
+        status.upward_power_on = self.profile.upward
+        main.miss_horizontal, main.miss_vertical = self.miss
+        roll, pitch, yaw = self.relative()
+        main.rel_angle_x = _centi_wrapped(-pitch)
+        main.rel_angle_y = _centi_wrapped(roll)
+        main.rel_angle_z = _centi_wrapped(yaw)
+        roll, pitch, yaw = self.absolute()
+        main.abs_roll = round(_clamp(roll, -90.0, 90.0) * 100)
+        main.abs_pitch = _centi_wrapped(pitch)
+        main.abs_yaw = round(yaw * 100) % 36000
+        roll_rate, pitch_rate, yaw_rate = self.rates
+        main.ang_vel_x = _centi_s16(-pitch_rate)
+        main.ang_vel_y = _centi_s16(roll_rate)
+        main.ang_vel_z = _centi_s16(yaw_rate)
+        return main
+
+    def sub_frame(self) -> GcuSub:
+        p = self.profile
+        sub = GcuSub(header=0x01, hw_version=p.hw_version, fw_version=p.fw_version)
+        sub.pod_code = PodCode(self.code)
+        sats = self.host_sub.satellites if self.host_sub is not None else 0
+        sub.error_code.gnss_unpositioned = sats < 4
+        distance = self.distance_m()
+        sub.target_distance = round(distance * 10)
+        if distance > 0 and self._needs_ins():
+            lat, lon, alt = self._target_position(distance)
+            sub.target_lat = round(_clamp(lat, -90.0, 90.0) * 1e7)
+            sub.target_lon = round(wrap180(lon) * 1e7)
+            sub.target_alt = round(alt * 1000)
+        sub.zoom_cam1 = round(self.zoom[0].x * 10)
+        sub.zoom_cam2 = round(self.zoom[1].x * 10) if p.thermal else 0
+        thermal = sub.thermal_status
+        thermal.temp_measure_available = p.thermometry
+        thermal.area_temp_on = self.area_temp
+        thermal.temp_alert_on = self.temp_alert
+        thermal.isotherm_on = self.isotherm
+        thermal.spot_temp_on = self.spot_temp
+        if self.temp_alert:
+            high, low = self.alert_limits
+            thermal.high_temp_alert = p.scene_max_c > high
+            thermal.low_temp_alert = p.scene_min_c < low
+        camera = sub.camera_status
+        camera.pip_mode = self.pip_mode
+        camera.recording = self.recording
+        camera.image_reverse_off = self.image_reverse_off
+        camera.osd_target_coord = self.osd_target
+        camera.osd_on = self.osd_on
+        camera.digital_zoom_on = self.digital_zoom
+        camera.detection_on = self.detection
+        sub.time_zone = self.time_zone
+        return sub
+
+    def _target_position(self, distance: float) -> tuple[float, float, float]:
+        assert self.host_sub is not None
+        _, pitch, yaw = self.absolute()
+        ground = distance * math.cos(math.radians(pitch))
+        north = ground * math.cos(math.radians(yaw))
+        east = ground * math.sin(math.radians(yaw))
+        lat = self.host_sub.carrier_lat_deg + north / _METRES_PER_DEG
+        scale = _METRES_PER_DEG * max(math.cos(math.radians(lat)), 1e-6)
+        lon = self.host_sub.carrier_lon_deg + east / scale
+        alt = self.host_sub.carrier_alt_m + distance * math.sin(math.radians(pitch))
+        return lat, lon, alt
+
+
+def _centi_wrapped(deg: float) -> int:
+    """An angle as raw 0.01 deg in [-18000, 17999]."""
+    raw = round(wrap180(deg) * 100)
+    return raw - 36000 if raw >= 18000 else raw
+
+
+def _centi_s16(value: float) -> int:
+    return int(_clamp(round(value * 100), -32768, 32767))

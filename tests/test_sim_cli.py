@@ -1,0 +1,105 @@
+"""`python -m xfgcu.sim` and `python -m xfgcu monitor` as a newcomer runs them, in two processes."""
+
+from __future__ import annotations
+
+import argparse
+import io
+import os
+import selectors
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+from xfgcu import PodCode, monitor
+from xfgcu.sim import Simulator
+
+ROOT = Path(__file__).resolve().parent.parent
+ENV = {**os.environ, "PYTHONPATH": str(ROOT / "generated" / "python")}
+WAIT = 10.0
+
+
+def python(*args: str, timeout: float = WAIT) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, *args], capture_output=True, text=True, env=ENV, timeout=timeout, check=False)
+
+
+def test_help() -> None:
+    sim = python("-m", "xfgcu.sim", "--help")
+    assert sim.returncode == 0 and "--pty" in sim.stdout and "--corrupt" in sim.stdout
+    mon = python("-m", "xfgcu", "monitor", "--help")
+    assert mon.returncode == 0 and "--udp" in mon.stdout and "--serial" in mon.stdout
+    models = python("-m", "xfgcu.sim", "--list-models")
+    assert models.returncode == 0 and " 41  D-90AI" in models.stdout
+    assert python("-m", "xfgcu.sim", "--model", "Z-99").returncode == 2
+
+
+@pytest.fixture
+def sim_process() -> Iterator[tuple[subprocess.Popen[bytes], dict[str, str]]]:
+    args = ["-m", "xfgcu.sim", "--model", "D-90Pro(TA)", "--udp-port", "0", "--udp-source-port", "0", "--tcp-port", "0", "--pty"]
+    proc = subprocess.Popen([sys.executable, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=ENV)
+    assert proc.stdout is not None
+    out = b""
+    deadline = time.monotonic() + WAIT
+    with selectors.DefaultSelector() as sel:
+        sel.register(proc.stdout, selectors.EVENT_READ)
+        while b"ready" not in out:
+            assert sel.select(deadline - time.monotonic()), f"the simulator did not start: {out!r}"
+            chunk = os.read(proc.stdout.fileno(), 4096)
+            assert chunk, f"the simulator exited: {out!r}"
+            out += chunk
+    where = {}
+    for line in out.decode().splitlines():
+        kind, _, rest = line.partition(" ")
+        where[kind.rstrip(";")] = rest.split(" ")[0]
+    yield proc, where
+    if proc.poll() is None:
+        proc.kill()
+    proc.communicate(timeout=WAIT)
+
+
+def test_sim_and_monitor_in_two_processes(sim_process: tuple[subprocess.Popen[bytes], dict[str, str]]) -> None:
+    proc, where = sim_process
+    assert where["virtual"] == "GCU:"
+    for flag in ("--udp", "--tcp", "--serial"):
+        target = where["pty"] if flag == "--serial" else where[flag[2:]]
+        shown = python("-m", "xfgcu", "monitor", flag, target, "--count", "2", "--interval", "0.05")
+        assert shown.returncode == 0, shown.stderr
+        assert "mode      head_follow" in shown.stdout and "D-90Pro(TA) (pod code 45)" in shown.stdout
+        assert "thermal   temp_measure_available" in shown.stdout
+    proc.send_signal(signal.SIGINT)
+    out, _ = proc.communicate(timeout=WAIT)
+    assert proc.returncode == 0 and b"stopped:" in out
+
+
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def _args(**kw: object) -> argparse.Namespace:
+    parser = argparse.ArgumentParser()
+    monitor.add_arguments(parser)
+    argv = [f"--{k.replace('_', '-')}={v}" for k, v in kw.items()]
+    return parser.parse_args(argv)
+
+
+def test_the_monitor_updates_in_place_on_a_terminal() -> None:
+    with Simulator(PodCode.D_90AI, udp_port=0, udp_source_port=0, tcp_port=None).start() as sim:
+        host, port = sim.udp_address
+        screen = _Terminal()
+        assert monitor.run(_args(udp=f"{host}:{port}", count=3, interval=0.01), out=screen) == 0
+    text = screen.getvalue()
+    assert text.count("XF GCU monitor") == 3
+    height = text.split("\x1b[J")[0].count("\n")
+    assert text.count(f"\x1b[{height}F") == 2  # back up over the previous screen, twice
+
+
+def test_the_monitor_says_when_there_is_no_gcu() -> None:
+    screen = io.StringIO()
+    with Simulator(udp_port=None, tcp_port=0).bind() as closed:
+        port = closed.tcp_address[1]
+    assert monitor.run(_args(tcp=f"127.0.0.1:{port}", count=1, stale=0.1), out=screen) == 0
+    assert "(connecting ...)" in screen.getvalue()
