@@ -32,10 +32,12 @@ GcuPackets = (
 )
 
 
+_DECODE_BODY = {1: v0_1.packet.decode_body, 2: v0_2.packet.decode_body}
+
+
 def decode(data: Buffer) -> Packet:
     """Decode exactly one packet, of either direction and any implemented version."""
-    version = check_frame(data)
-    packet: Packet = BY_VERSION[version].packet.decode_body(data)
+    packet: Packet = _DECODE_BODY[check_frame(data)](data)
     return packet
 
 

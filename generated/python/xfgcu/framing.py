@@ -49,10 +49,11 @@ def check_frame(data: Buffer) -> int:
         raise Truncated(f"{n} bytes: the length field says {length}")
     if n > length:
         raise BadLength(f"{n} bytes: the length field says {length}")
-    want = crc16(data[: length - 2])
-    got = data[length - 2] << 8 | data[length - 1]
-    if want != got:
-        raise BadCrc(f"CRC is 0x{got:04X}, the packet's bytes give 0x{want:04X}")
+    if crc16(data[: length - 2]) != data[length - 2] << 8 | data[length - 1]:
+        got = data[length - 2] << 8 | data[length - 1]
+        raise BadCrc(
+            f"CRC is 0x{got:04X}, the packet's bytes give 0x{crc16(data[: length - 2]):04X}"
+        )
     if data[4] not in VERSIONS:
         raise UnsupportedVersion(
             f"protocol version byte 0x{data[4]:02X} is not supported ({sorted(VERSIONS)})"

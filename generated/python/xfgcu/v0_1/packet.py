@@ -118,7 +118,7 @@ def decode_body(data: Buffer) -> Packet:
     length = len(data)
     payload = bytes(data[PAYLOAD_OFFSET : length - 2])
     order = data[ORDER_OFFSET]
-    has_sub = data[_SUB] != _NO_SUB
+    has_sub = data[37] != 0 or data[_SUB] != _NO_SUB  # the header byte decides it cheaply
     if data[0] == HOST_HEADER[0]:
         return HostPacket(
             HostMain.unpack_from(data),
