@@ -4,7 +4,10 @@
 # codec's size. Every build output goes under build/c/.
 #
 #   make c-driver   the conformance driver (conformance/drivers/c/run runs it)
-#   make c-test     everything else; prints the Cortex-M4 size of the codec
+#   make c-test     everything else; prints the Cortex-M4 size of the codec, with every
+#                   protocol version and with the newest only (GCU_NEWEST_ONLY)
+#   make fuzz-c     the libFuzzer targets of fuzz/c, FUZZ_SECONDS each (also in `make fuzz`)
+#   make bench-c    the benchmark of bench/c: ONE JSON line on stdout
 #
 # The codec's own Makefile fragment names its sources (GCU_SRCS, GCU_CFLAGS, ...):
 # using it here is also its test.
@@ -23,6 +26,8 @@ C_ARM_FLAGS := -mcpu=cortex-m4 -mthumb -Os
 C_CMAKE ?= cmake
 C_CODEC := $(GCU_SRCS) $(GCU_HDRS) $(GCU_REFLECT_SRCS) $(GCU_REFLECT_HDRS)
 C_OBJECTS := $(foreach cc,gcc clang arm,$(C_OUT)/$(cc)/gcu.o $(C_OUT)/$(cc)/gcu_reflect.o)
+# The codec once more built with only the newest protocol version (GCU_NEWEST_ONLY: -DGCU_NO_V0_1 ...).
+C_NEWEST_OBJECTS := $(foreach cc,gcc clang arm,$(C_OUT)/$(cc)-newest/gcu.o $(C_OUT)/$(cc)-newest/gcu_reflect.o)
 
 DRIVERS += c-driver
 LANG_TESTS += c-test
@@ -53,6 +58,22 @@ $(C_OUT)/arm/%.o: $(GCU_DIR)/%.c $(C_CODEC)
 	@mkdir -p $(@D)
 	$(C_ARM_CC) $(C_WARN) $(C_ARM_FLAGS) -c $< -o $@
 
+$(C_OUT)/gcc-newest/%.o: $(GCU_DIR)/%.c $(C_CODEC)
+	@mkdir -p $(@D)
+	$(C_GCC) $(C_WARN) -O2 $(GCU_NEWEST_ONLY) -c $< -o $@
+
+$(C_OUT)/clang-newest/%.o: $(GCU_DIR)/%.c $(C_CODEC)
+	@mkdir -p $(@D)
+	$(C_CLANG) $(C_WARN) -O2 $(GCU_NEWEST_ONLY) -c $< -o $@
+
+$(C_OUT)/arm-newest/%.o: $(GCU_DIR)/%.c $(C_CODEC)
+	@mkdir -p $(@D)
+	$(C_ARM_CC) $(C_WARN) $(C_ARM_FLAGS) $(GCU_NEWEST_ONLY) -c $< -o $@
+
+$(C_OUT)/test_codec_newest: $(C_TESTS)/test_codec.c $(C_CODEC)
+	@mkdir -p $(@D)
+	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) $(GCU_NEWEST_ONLY) -o $@ $< $(GCU_SRCS)
+
 $(C_OUT)/test_codec: $(C_TESTS)/test_codec.c $(C_CODEC)
 	@mkdir -p $(@D)
 	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(GCU_SRCS)
@@ -61,6 +82,11 @@ $(C_OUT)/test_codec_clang: $(C_TESTS)/test_codec.c $(C_CODEC)
 	@mkdir -p $(@D)
 	$(C_CLANG) $(C_WARN) -O2 $(GCU_CFLAGS) -o $@ $< $(GCU_SRCS)
 
+# The stream parser with all its counters, for tests/c/test_c_stream_matches_python.py.
+$(C_OUT)/stream_tool: $(C_TESTS)/stream_tool.c $(C_CODEC)
+	@mkdir -p $(@D)
+	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(GCU_SRCS)
+
 $(C_OUT)/example: $(C_TESTS)/example.c $(C_CODEC)
 	@mkdir -p $(@D)
 	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(GCU_SRCS)
@@ -68,12 +94,13 @@ $(C_OUT)/example: $(C_TESTS)/example.c $(C_CODEC)
 # The golden packets, one hex line each, for test_codec.
 $(C_OUT)/golden.hex: conformance/vectors/packets.yaml
 	@mkdir -p $(@D)
-	sed -n 's/^ *hex: *"\([0-9a-fA-F]*\)".*/\1/p' $< > $@
+	@sed -n 's/^ *hex: *"\([0-9a-fA-F]*\)".*/\1/p' $< > $@
 
-c-test: $(C_OBJECTS) $(C_OUT)/test_codec $(C_OUT)/test_codec_clang $(C_OUT)/example $(C_OUT)/golden.hex $(C_OUT)/conformance-driver $(C_OUT)/conformance-driver-clang
+c-test: $(C_OBJECTS) $(C_NEWEST_OBJECTS) $(C_OUT)/test_codec $(C_OUT)/test_codec_clang $(C_OUT)/test_codec_newest $(C_OUT)/stream_tool $(C_OUT)/example $(C_OUT)/golden.hex $(C_OUT)/conformance-driver $(C_OUT)/conformance-driver-clang
 	@test "$(GCU_SRCS)" = "generated/c/gcu.c" || { echo "gcu.mk: GCU_SRCS is '$(GCU_SRCS)'"; exit 1; }
 	$(C_OUT)/test_codec $(C_OUT)/golden.hex
 	$(C_OUT)/test_codec_clang $(C_OUT)/golden.hex
+	$(C_OUT)/test_codec_newest $(C_OUT)/golden.hex
 	$(C_OUT)/example | diff -u $(C_TESTS)/example.expected -
 	$(C_OUT)/conformance-driver < $(C_TESTS)/driver_smoke.jsonl > $(C_OUT)/driver_smoke.out
 	@test "$$(wc -l < $(C_OUT)/driver_smoke.out)" -eq "$$(grep -c '[^ ]' $(C_TESTS)/driver_smoke.jsonl)" || { echo "driver: one answer per request expected"; exit 1; }
@@ -82,8 +109,54 @@ c-test: $(C_OBJECTS) $(C_OUT)/test_codec $(C_OUT)/test_codec_clang $(C_OUT)/exam
 	$(C_OUT)/cmake/example | diff -u $(C_TESTS)/example.expected -
 	@$(MAKE) --no-print-directory c-size
 
-# No writable data in the codec (reentrant: no global mutable state), and its size.
-c-size: $(C_OUT)/arm/gcu.o $(C_OUT)/arm/gcu_reflect.o
-	@$(C_ARM_SIZE) -A $(C_OUT)/arm/gcu.o | awk '$$1 ~ /^\.(data|bss)/ && $$2 > 0 { print "gcu.o has writable data: " $$0; bad = 1 } END { exit bad }'
-	@$(C_ARM_SIZE) $(C_OUT)/arm/gcu.o $(C_OUT)/arm/gcu_reflect.o
+# No writable data in the codec (reentrant: no global mutable state), and its size, with every
+# protocol version and with the newest only (GCU_NEWEST_ONLY).
+c-size: $(C_OUT)/arm/gcu.o $(C_OUT)/arm/gcu_reflect.o $(C_OUT)/arm-newest/gcu.o
+	@for o in $(C_OUT)/arm/gcu.o $(C_OUT)/arm-newest/gcu.o; do \
+		$(C_ARM_SIZE) -A $$o | awk -v o=$$o '$$1 ~ /^\.(data|bss)/ && $$2 > 0 { print o " has writable data: " $$0; bad = 1 } END { exit bad }' || exit 1; \
+	done
+	@$(C_ARM_SIZE) $(C_OUT)/arm/gcu.o $(C_OUT)/arm/gcu_reflect.o $(C_OUT)/arm-newest/gcu.o
 	@$(C_ARM_SIZE) -A $(C_OUT)/arm/gcu.o | awk '$$1 == ".text" { t = $$2 } $$1 ~ /^\.rodata/ { r += $$2 } END { printf "C codec for Cortex-M4 (-Os): .text %d bytes, .rodata %d bytes (tables and names), no .data/.bss\n", t, r }'
+	@$(C_ARM_SIZE) -A $(C_OUT)/arm-newest/gcu.o | awk '$$1 == ".text" { t = $$2 } $$1 ~ /^\.rodata/ { r += $$2 } END { printf "  newest protocol only ($(GCU_NEWEST_ONLY)): .text %d bytes, .rodata %d bytes\n", t, r }'
+
+# ---- Fuzzing (`make fuzz-c`, also run by `make fuzz`) ----------------------------------------
+# libFuzzer targets in fuzz/c/, built with clang under AddressSanitizer and
+# UndefinedBehaviorSanitizer (every UB report aborts, so it is a crash), run for
+# FUZZ_SECONDS each on the seed corpus of the conformance vectors. New inputs go to
+# build/c/fuzz/corpus-<target>, a crashing input to build/c/fuzz/<target>-crash-*.
+FUZZERS += fuzz-c
+C_FUZZ_OUT := $(C_OUT)/fuzz
+C_FUZZ_TARGETS := decode stream
+C_FUZZ_FLAGS := -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+
+.PHONY: fuzz-c c-fuzzers
+c-fuzzers: $(foreach t,$(C_FUZZ_TARGETS),$(C_FUZZ_OUT)/fuzz_$(t))
+
+$(C_FUZZ_OUT)/fuzz_%: fuzz/c/fuzz_%.c $(C_CODEC)
+	@mkdir -p $(@D)
+	$(C_CLANG) $(C_WARN) $(C_FUZZ_FLAGS) $(GCU_CFLAGS) -o $@ $< $(GCU_SRCS)
+
+fuzz-c: build/fuzz/corpus-seed c-fuzzers
+	@for target in $(C_FUZZ_TARGETS); do \
+		mkdir -p $(C_FUZZ_OUT)/corpus-$$target; \
+		$(C_FUZZ_OUT)/fuzz_$$target $(C_FUZZ_OUT)/corpus-$$target build/fuzz/corpus-seed \
+			-max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -artifact_prefix=$(C_FUZZ_OUT)/$$target- \
+			2> $(C_FUZZ_OUT)/$$target.log \
+			|| { tail -40 $(C_FUZZ_OUT)/$$target.log; echo "c $$target: CRASH (input in $(C_FUZZ_OUT)/$$target-*)"; exit 1; }; \
+		echo "c $$target: $$(grep -h 'stat::number_of_executed_units' $(C_FUZZ_OUT)/$$target.log | tr -s ' ' | cut -d' ' -f2) executions, no crash"; \
+	done
+
+# ---- Benchmark (`make bench-c`) --------------------------------------------------------------
+# The generated codec against the hand-written baseline of bench/c (both -O2, gcc), verified
+# against the golden packets first, timed interleaved, plus stream parser and CRC throughput
+# and callgrind instruction counts per decode. stdout is ONE JSON line (every build step is
+# quiet; run it as `make --no-print-directory -s bench-c`).
+C_BENCH_CFLAGS := -std=c99 -O2 -Wall -Wextra -Werror
+
+.PHONY: bench-c
+bench-c: $(C_OUT)/bench/bench_c $(C_OUT)/golden.hex
+	@bench/c/run.sh $(C_OUT)/bench/bench_c $(C_OUT)/golden.hex $(C_OUT)/bench
+
+$(C_OUT)/bench/bench_c: bench/c/bench.c bench/c/handwritten.c bench/c/handwritten.h $(C_CODEC)
+	@mkdir -p $(@D)
+	@$(C_GCC) $(C_BENCH_CFLAGS) $(GCU_CFLAGS) -Ibench/c -o $@ bench/c/bench.c bench/c/handwritten.c $(GCU_SRCS) >&2

@@ -4,7 +4,9 @@
  * The codec of gcu.h. Values cross the wire only through the helpers below
  * (little-endian, sign by arithmetic rather than by conversion), so the code
  * has no implementation-defined behaviour, no type punning and no alignment
- * assumptions.
+ * assumptions. The code of each protocol version follows the shared code; an
+ * older version's frame or command that is the same as the newest one's uses
+ * the newest one's code.
  */
 #include "gcu.h"
 
@@ -23,6 +25,7 @@ static void put_u16(uint8_t *p, uint16_t v)
     p[1] = (uint8_t)(v >> 8);
 }
 
+
 static uint32_t get_u32(const uint8_t *p)
 {
     return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
@@ -36,30 +39,36 @@ static void put_u32(uint8_t *p, uint32_t v)
     p[3] = (uint8_t)(v >> 24);
 }
 
+
+
 static int8_t s8_of(uint8_t u)
 {
     return (int8_t)(u < 0x80u ? (int)u : (int)u - 0x100);
 }
+
+
 
 static int16_t s16_of(uint16_t u)
 {
     return (int16_t)(u < 0x8000u ? (int32_t)u : (int32_t)u - (int32_t)0x10000L);
 }
 
+
+
 static int32_t s32_of(uint32_t u)
 {
     return u < 0x80000000u ? (int32_t)u : -(int32_t)(0xFFFFFFFFu - u) - 1;
 }
 
+
 static bool any_nonzero(const uint8_t *p, size_t n)
 {
+    unsigned acc = 0; /* no early exit, so that compilers vectorise the loop */
     size_t i;
     for (i = 0; i < n; i++) {
-        if (p[i] != 0u) {
-            return true;
-        }
+        acc |= p[i];
     }
-    return false;
+    return acc != 0u;
 }
 
 /* ---- CRC ---------------------------------------------------------------- */
@@ -102,17 +111,165 @@ static const uint16_t CRC_TABLE[256] = {
 
 uint16_t gcu_crc16_update(uint16_t crc, const uint8_t *data, size_t len)
 {
+    /* c may carry bits above bit 15: none is ever read back (the index takes bits 8-15, the result bits 0-15) */
+    unsigned c = crc;
     size_t i;
     for (i = 0; i < len; i++) {
-        crc = (uint16_t)(((unsigned)crc << 8) ^ (unsigned)CRC_TABLE[((unsigned)crc >> 8) ^ (unsigned)data[i]]);
+        c = (c << 8) ^ (unsigned)CRC_TABLE[((c >> 8) ^ (unsigned)data[i]) & 0xFFu];
     }
-    return crc;
+    return (uint16_t)c;
 }
 
 uint16_t gcu_crc16(const uint8_t *data, size_t len)
 {
     return gcu_crc16_update(GCU_CRC16_INIT, data, len);
 }
+
+/* ---- Command tables ----------------------------------------------------- */
+
+#define HAS_STATE 0x01u      /* the GCU may answer with one execution state byte */
+#define FAILED_CAMERAS 0x02u /* any non-zero state not named is a failed-camera mask */
+
+typedef struct {
+    uint8_t order;
+    uint8_t param_size;
+    uint8_t flags;
+    const char *name;
+} command_row;
+
+typedef struct {
+    uint8_t order;
+    uint8_t value;
+    const char *name;
+} state_row;
+
+/* The row of `order` in rows[0..count-1] (sorted by order), or NULL. */
+static const command_row *find_row(const command_row *rows, size_t count, uint8_t order)
+{
+    size_t lo = 0, hi = count;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2u;
+        if (rows[mid].order < order) {
+            lo = mid + 1u;
+        } else {
+            hi = mid;
+        }
+    }
+    return lo < count && rows[lo].order == order ? &rows[lo] : NULL;
+}
+
+static const state_row *find_state_row(const state_row *rows, size_t count, uint8_t order, uint8_t state)
+{
+    size_t i;
+    for (i = 0; i < count; i++) {
+        if (rows[i].order == order && rows[i].value == state) {
+            return &rows[i];
+        }
+    }
+    return NULL;
+}
+
+static const char *state_name_of(const command_row *row, const state_row *named)
+{
+    if (row == NULL) {
+        return NULL;
+    }
+    if (named != NULL) {
+        return named->name;
+    }
+    return (row->flags & FAILED_CAMERAS) != 0u ? "failed_cameras" : NULL;
+}
+
+static uint8_t failed_cameras_of(const command_row *row, const state_row *named, uint8_t state)
+{
+    if (row == NULL || (row->flags & FAILED_CAMERAS) == 0u || named != NULL) {
+        return 0u;
+    }
+    return state;
+}
+
+/* The parameter byte count of an undefined order's raw payload, or GCU_ERR_INVALID_VALUE. */
+static int raw_size(const gcu_raw_payload *raw)
+{
+    return raw->len > GCU_MAX_PAYLOAD ? GCU_ERR_INVALID_VALUE : (int)raw->len;
+}
+
+/* The execution state byte count of a feedback of an order with `row`, or GCU_ERR_INVALID_VALUE. */
+static int feedback_size(const command_row *row, const gcu_feedback *fb)
+{
+    if (row == NULL) {
+        if (fb->has_state || fb->raw.len > GCU_MAX_PAYLOAD) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        return (int)fb->raw.len;
+    }
+    if (fb->raw.len != 0u) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    if (!fb->has_state) {
+        return 0;
+    }
+    return (row->flags & HAS_STATE) != 0u ? 1 : GCU_ERR_INVALID_VALUE;
+}
+
+static void encode_feedback(const gcu_feedback *fb, uint8_t *d)
+{
+    if (fb->has_state) {
+        d[0] = fb->state;
+    } else {
+        memcpy(d, fb->raw.data, fb->raw.len);
+    }
+}
+
+static int decode_feedback(const command_row *row, uint8_t order, const uint8_t *d, size_t n, gcu_feedback *fb)
+{
+    fb->order = order;
+    fb->has_state = false;
+    fb->state = 0;
+    fb->raw.len = 0;
+    if (row == NULL) {
+        memcpy(fb->raw.data, d, n);
+        fb->raw.len = (uint8_t)n;
+        return GCU_OK;
+    }
+    if (n == 0u) {
+        return GCU_OK;
+    }
+    if (n != 1u || (row->flags & HAS_STATE) == 0u) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    fb->has_state = true;
+    fb->state = d[0];
+    return GCU_OK;
+}
+
+/* Header, length, version, order and CRC around a packet whose frames and payload are written. */
+static void finish(uint8_t *buf, uint8_t header0, uint8_t header1, size_t length, uint8_t version, uint8_t order)
+{
+    uint16_t crc;
+    buf[0] = header0;
+    buf[1] = header1;
+    put_u16(buf + GCU_LENGTH_OFFSET, (uint16_t)length);
+    buf[GCU_VERSION_OFFSET] = version;
+    buf[GCU_ORDER_OFFSET] = order;
+    crc = gcu_crc16(buf, length - 2u);
+    buf[length - 2u] = (uint8_t)(crc >> 8);
+    buf[length - 1u] = (uint8_t)(crc & 0xFFu);
+}
+
+/* Appendix 8 style support tables: is `pod_code` one of the model columns set in row_bits? */
+static bool supported_in(const uint8_t *models, size_t nmodels, const uint8_t *row_bits, uint8_t pod_code)
+{
+    size_t col;
+    for (col = 0; col < nmodels; col++) {
+        if (models[col] == pod_code) {
+            return (((unsigned)row_bits[col / 8u] >> (col % 8u)) & 1u) != 0u;
+        }
+    }
+    return false;
+}
+
+/* ==== Protocol V0.2 (version byte 2, document V2.0.6) ==================================== */
 
 /* ---- Enum membership (command parameters) ------------------------------- */
 
@@ -525,16 +682,6 @@ static bool pack_gcu_sub(const gcu_gcu_sub *f, uint8_t *b)
 
 /* ---- Commands ----------------------------------------------------------- */
 
-#define HAS_STATE 0x01u      /* the GCU may answer with one execution state byte */
-#define FAILED_CAMERAS 0x02u /* any non-zero state not named is a failed-camera mask */
-
-typedef struct {
-    uint8_t order;
-    uint8_t param_size;
-    uint8_t flags;
-    const char *name;
-} command_row;
-
 static const command_row COMMANDS[] = {
     {0x00, 0, 0, "null"},
     {0x01, 0, HAS_STATE, "calibration"},
@@ -575,20 +722,8 @@ static const command_row COMMANDS[] = {
 
 static const command_row *find_command(uint8_t order)
 {
-    size_t i;
-    for (i = 0; i < sizeof COMMANDS / sizeof COMMANDS[0]; i++) {
-        if (COMMANDS[i].order == order) {
-            return &COMMANDS[i];
-        }
-    }
-    return NULL;
+    return find_row(COMMANDS, sizeof COMMANDS / sizeof COMMANDS[0], order);
 }
-
-typedef struct {
-    uint8_t order;
-    uint8_t value;
-    const char *name;
-} state_row;
 
 static const state_row STATES[] = {
     {0x01, 0x00, "success"},
@@ -658,13 +793,64 @@ static const state_row STATES[] = {
 
 static const state_row *find_state(uint8_t order, uint8_t state)
 {
-    size_t i;
-    for (i = 0; i < sizeof STATES / sizeof STATES[0]; i++) {
-        if (STATES[i].order == order && STATES[i].value == state) {
-            return &STATES[i];
-        }
+    return find_state_row(STATES, sizeof STATES / sizeof STATES[0], order, state);
+}
+
+/* osd_coordinate: the ranges and enums of its parameters. */
+static bool valid_osd_coordinate(const gcu_osd_coordinate_params *p)
+{
+    return is_osd_coord_source(p->coord);
+}
+
+/* osd_coordinate (order 0x06): its 1 parameter byte at d, checked before anything is written. */
+static int encode_osd_coordinate(const gcu_osd_coordinate_params *p, uint8_t *d)
+{
+    if (!valid_osd_coordinate(p)) {
+        return GCU_ERR_INVALID_VALUE;
     }
-    return NULL;
+    d[0] = p->coord;
+    return GCU_OK;
+}
+
+static int decode_osd_coordinate(const uint8_t *d, gcu_osd_coordinate_params *p)
+{
+    p->coord = d[0];
+    return valid_osd_coordinate(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
+/* image_reverse: the ranges and enums of its parameters. */
+static bool valid_image_reverse(const gcu_image_reverse_params *p)
+{
+    return is_image_reverse_mode(p->reverse);
+}
+
+/* image_reverse (order 0x07): its 1 parameter byte at d, checked before anything is written. */
+static int encode_image_reverse(const gcu_image_reverse_params *p, uint8_t *d)
+{
+    if (!valid_image_reverse(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = p->reverse;
+    return GCU_OK;
+}
+
+static int decode_image_reverse(const uint8_t *d, gcu_image_reverse_params *p)
+{
+    p->reverse = d[0];
+    return valid_image_reverse(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
+/* time_zone (order 0x08): its 1 parameter byte at d, checked before anything is written. */
+static int encode_time_zone(const gcu_time_zone_params *p, uint8_t *d)
+{
+    d[0] = (uint8_t)p->zone;
+    return GCU_OK;
+}
+
+static int decode_time_zone(const uint8_t *d, gcu_time_zone_params *p)
+{
+    p->zone = s8_of(d[0]);
+    return GCU_OK;
 }
 
 /* gaze_guide: the ranges and enums of its parameters. */
@@ -672,6 +858,26 @@ static bool valid_gaze_guide(const gcu_gaze_guide_params *p)
 {
     return p->lon >= -1800000000 && p->lon <= 1800000000
         && p->lat >= -900000000 && p->lat <= 900000000;
+}
+
+/* gaze_guide (order 0x15): its 12 parameter bytes at d, checked before anything is written. */
+static int encode_gaze_guide(const gcu_gaze_guide_params *p, uint8_t *d)
+{
+    if (!valid_gaze_guide(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    put_u32(d, (uint32_t)p->lon);
+    put_u32(d + 4, (uint32_t)p->lat);
+    put_u32(d + 8, (uint32_t)p->alt);
+    return GCU_OK;
+}
+
+static int decode_gaze_guide(const uint8_t *d, gcu_gaze_guide_params *p)
+{
+    p->lon = s32_of(get_u32(d));
+    p->lat = s32_of(get_u32(d + 4));
+    p->alt = s32_of(get_u32(d + 8));
+    return valid_gaze_guide(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
 }
 
 /* track: the ranges and enums of its parameters. */
@@ -684,6 +890,34 @@ static bool valid_track(const gcu_track_params *p)
         && p->y1 <= 10000;
 }
 
+/* track (order 0x17): its 10 parameter bytes at d, checked before anything is written. */
+static int encode_track(const gcu_track_params *p, uint8_t *d)
+{
+    if (!valid_track(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = 0x01;
+    d[1] = p->action;
+    put_u16(d + 2, p->x0);
+    put_u16(d + 4, p->y0);
+    put_u16(d + 6, p->x1);
+    put_u16(d + 8, p->y1);
+    return GCU_OK;
+}
+
+static int decode_track(const uint8_t *d, gcu_track_params *p)
+{
+    if (d[0] != 0x01) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    p->action = d[1];
+    p->x0 = get_u16(d + 2);
+    p->y0 = get_u16(d + 4);
+    p->x1 = get_u16(d + 6);
+    p->y1 = get_u16(d + 8);
+    return valid_track(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
 /* click_to_aim: the ranges and enums of its parameters. */
 static bool valid_click_to_aim(const gcu_click_to_aim_params *p)
 {
@@ -691,16 +925,95 @@ static bool valid_click_to_aim(const gcu_click_to_aim_params *p)
         && p->y <= 10000;
 }
 
-/* osd_coordinate: the ranges and enums of its parameters. */
-static bool valid_osd_coordinate(const gcu_osd_coordinate_params *p)
+/* click_to_aim (order 0x1A): its 5 parameter bytes at d, checked before anything is written. */
+static int encode_click_to_aim(const gcu_click_to_aim_params *p, uint8_t *d)
 {
-    return is_osd_coord_source(p->coord);
+    if (!valid_click_to_aim(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = 0x01;
+    put_u16(d + 1, p->x);
+    put_u16(d + 3, p->y);
+    return GCU_OK;
 }
 
-/* image_reverse: the ranges and enums of its parameters. */
-static bool valid_image_reverse(const gcu_image_reverse_params *p)
+static int decode_click_to_aim(const uint8_t *d, gcu_click_to_aim_params *p)
 {
-    return is_image_reverse_mode(p->reverse);
+    if (d[0] != 0x01) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    p->x = get_u16(d + 1);
+    p->y = get_u16(d + 3);
+    return valid_click_to_aim(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
+/* shutter (order 0x20): its 1 parameter byte at d, checked before anything is written. */
+static int encode_shutter(uint8_t *d)
+{
+    d[0] = 0x01;
+    return GCU_OK;
+}
+
+static int decode_shutter(const uint8_t *d)
+{
+    if (d[0] != 0x01) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    return GCU_OK;
+}
+
+/* record (order 0x21): its 1 parameter byte at d, checked before anything is written. */
+static int encode_record(uint8_t *d)
+{
+    d[0] = 0x01;
+    return GCU_OK;
+}
+
+static int decode_record(const uint8_t *d)
+{
+    if (d[0] != 0x01) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    return GCU_OK;
+}
+
+/* zoom_in (order 0x22): its 1 parameter byte at d, checked before anything is written. */
+static int encode_zoom_in(const gcu_zoom_in_params *p, uint8_t *d)
+{
+    d[0] = p->cameras;
+    return GCU_OK;
+}
+
+static int decode_zoom_in(const uint8_t *d, gcu_zoom_in_params *p)
+{
+    p->cameras = d[0];
+    return GCU_OK;
+}
+
+/* zoom_out (order 0x23): its 1 parameter byte at d, checked before anything is written. */
+static int encode_zoom_out(const gcu_zoom_out_params *p, uint8_t *d)
+{
+    d[0] = p->cameras;
+    return GCU_OK;
+}
+
+static int decode_zoom_out(const uint8_t *d, gcu_zoom_out_params *p)
+{
+    p->cameras = d[0];
+    return GCU_OK;
+}
+
+/* zoom_stop (order 0x24): its 1 parameter byte at d, checked before anything is written. */
+static int encode_zoom_stop(const gcu_zoom_stop_params *p, uint8_t *d)
+{
+    d[0] = p->cameras;
+    return GCU_OK;
+}
+
+static int decode_zoom_stop(const uint8_t *d, gcu_zoom_stop_params *p)
+{
+    p->cameras = d[0];
+    return GCU_OK;
 }
 
 /* zoom_to: the ranges and enums of its parameters. */
@@ -709,16 +1022,89 @@ static bool valid_zoom_to(const gcu_zoom_to_params *p)
     return ((p->zoom <= -10) || (p->zoom >= 1 && p->zoom <= 10000));
 }
 
+/* zoom_to (order 0x25): its 3 parameter bytes at d, checked before anything is written. */
+static int encode_zoom_to(const gcu_zoom_to_params *p, uint8_t *d)
+{
+    if (!valid_zoom_to(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = p->cameras;
+    put_u16(d + 1, (uint16_t)p->zoom);
+    return GCU_OK;
+}
+
+static int decode_zoom_to(const uint8_t *d, gcu_zoom_to_params *p)
+{
+    p->cameras = d[0];
+    p->zoom = s16_of(get_u16(d + 1));
+    return valid_zoom_to(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
+/* focus (order 0x26): its 1 parameter byte at d, checked before anything is written. */
+static int encode_focus(uint8_t *d)
+{
+    d[0] = 0x01;
+    return GCU_OK;
+}
+
+static int decode_focus(const uint8_t *d)
+{
+    if (d[0] != 0x01) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    return GCU_OK;
+}
+
 /* palette: the ranges and enums of its parameters. */
 static bool valid_palette(const gcu_palette_params *p)
 {
     return p->palette <= 10;
 }
 
+/* palette (order 0x2A): its 2 parameter bytes at d, checked before anything is written. */
+static int encode_palette(const gcu_palette_params *p, uint8_t *d)
+{
+    if (!valid_palette(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = 0x02;
+    d[1] = p->palette;
+    return GCU_OK;
+}
+
+static int decode_palette(const uint8_t *d, gcu_palette_params *p)
+{
+    if (d[0] != 0x02) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    p->palette = d[1];
+    return valid_palette(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
 /* night_vision: the ranges and enums of its parameters. */
 static bool valid_night_vision(const gcu_night_vision_params *p)
 {
     return is_night_vision_mode(p->mode);
+}
+
+/* night_vision (order 0x2B): its 2 parameter bytes at d, checked before anything is written. */
+static int encode_night_vision(const gcu_night_vision_params *p, uint8_t *d)
+{
+    if (!valid_night_vision(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = 0x01;
+    d[1] = p->mode;
+    return GCU_OK;
+}
+
+static int decode_night_vision(const uint8_t *d, gcu_night_vision_params *p)
+{
+    if (d[0] != 0x01) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    p->mode = d[1];
+    return valid_night_vision(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
 }
 
 /* area_temp: the ranges and enums of its parameters. */
@@ -731,16 +1117,92 @@ static bool valid_area_temp(const gcu_area_temp_params *p)
         && p->y1 <= 10000;
 }
 
+/* area_temp (order 0x30): its 10 parameter bytes at d, checked before anything is written. */
+static int encode_area_temp(const gcu_area_temp_params *p, uint8_t *d)
+{
+    if (!valid_area_temp(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = 0x02;
+    d[1] = p->action;
+    put_u16(d + 2, p->x0);
+    put_u16(d + 4, p->y0);
+    put_u16(d + 6, p->x1);
+    put_u16(d + 8, p->y1);
+    return GCU_OK;
+}
+
+static int decode_area_temp(const uint8_t *d, gcu_area_temp_params *p)
+{
+    if (d[0] != 0x02) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    p->action = d[1];
+    p->x0 = get_u16(d + 2);
+    p->y0 = get_u16(d + 4);
+    p->x1 = get_u16(d + 6);
+    p->y1 = get_u16(d + 8);
+    return valid_area_temp(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
 /* temp_alert: the ranges and enums of its parameters. */
 static bool valid_temp_alert(const gcu_temp_alert_params *p)
 {
     return is_on_off(p->action);
 }
 
+/* temp_alert (order 0x31): its 6 parameter bytes at d, checked before anything is written. */
+static int encode_temp_alert(const gcu_temp_alert_params *p, uint8_t *d)
+{
+    if (!valid_temp_alert(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = 0x02;
+    d[1] = p->action;
+    put_u16(d + 2, (uint16_t)p->high);
+    put_u16(d + 4, (uint16_t)p->low);
+    return GCU_OK;
+}
+
+static int decode_temp_alert(const uint8_t *d, gcu_temp_alert_params *p)
+{
+    if (d[0] != 0x02) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    p->action = d[1];
+    p->high = s16_of(get_u16(d + 2));
+    p->low = s16_of(get_u16(d + 4));
+    return valid_temp_alert(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
 /* isotherm: the ranges and enums of its parameters. */
 static bool valid_isotherm(const gcu_isotherm_params *p)
 {
     return is_isotherm_mode(p->mode);
+}
+
+/* isotherm (order 0x32): its 6 parameter bytes at d, checked before anything is written. */
+static int encode_isotherm(const gcu_isotherm_params *p, uint8_t *d)
+{
+    if (!valid_isotherm(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = 0x02;
+    d[1] = p->mode;
+    put_u16(d + 2, (uint16_t)p->high);
+    put_u16(d + 4, (uint16_t)p->low);
+    return GCU_OK;
+}
+
+static int decode_isotherm(const uint8_t *d, gcu_isotherm_params *p)
+{
+    if (d[0] != 0x02) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    p->mode = d[1];
+    p->high = s16_of(get_u16(d + 2));
+    p->low = s16_of(get_u16(d + 4));
+    return valid_isotherm(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
 }
 
 /* spot_temp: the ranges and enums of its parameters. */
@@ -751,10 +1213,50 @@ static bool valid_spot_temp(const gcu_spot_temp_params *p)
         && p->y <= 10000;
 }
 
+/* spot_temp (order 0x33): its 6 parameter bytes at d, checked before anything is written. */
+static int encode_spot_temp(const gcu_spot_temp_params *p, uint8_t *d)
+{
+    if (!valid_spot_temp(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = 0x02;
+    d[1] = p->action;
+    put_u16(d + 2, p->x);
+    put_u16(d + 4, p->y);
+    return GCU_OK;
+}
+
+static int decode_spot_temp(const uint8_t *d, gcu_spot_temp_params *p)
+{
+    if (d[0] != 0x02) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    p->action = d[1];
+    p->x = get_u16(d + 2);
+    p->y = get_u16(d + 4);
+    return valid_spot_temp(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
 /* osd: the ranges and enums of its parameters. */
 static bool valid_osd(const gcu_osd_params *p)
 {
     return is_on_off(p->display);
+}
+
+/* osd (order 0x73): its 1 parameter byte at d, checked before anything is written. */
+static int encode_osd(const gcu_osd_params *p, uint8_t *d)
+{
+    if (!valid_osd(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = p->display;
+    return GCU_OK;
+}
+
+static int decode_osd(const uint8_t *d, gcu_osd_params *p)
+{
+    p->display = d[0];
+    return valid_osd(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
 }
 
 /* pip: the ranges and enums of its parameters. */
@@ -763,10 +1265,42 @@ static bool valid_pip(const gcu_pip_params *p)
     return p->mode <= 4;
 }
 
+/* pip (order 0x74): its 1 parameter byte at d, checked before anything is written. */
+static int encode_pip(const gcu_pip_params *p, uint8_t *d)
+{
+    if (!valid_pip(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = p->mode;
+    return GCU_OK;
+}
+
+static int decode_pip(const uint8_t *d, gcu_pip_params *p)
+{
+    p->mode = d[0];
+    return valid_pip(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
 /* detection: the ranges and enums of its parameters. */
 static bool valid_detection(const gcu_detection_params *p)
 {
     return is_on_off(p->enable);
+}
+
+/* detection (order 0x75): its 1 parameter byte at d, checked before anything is written. */
+static int encode_detection(const gcu_detection_params *p, uint8_t *d)
+{
+    if (!valid_detection(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = p->enable;
+    return GCU_OK;
+}
+
+static int decode_detection(const uint8_t *d, gcu_detection_params *p)
+{
+    p->enable = d[0];
+    return valid_detection(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
 }
 
 /* digital_zoom: the ranges and enums of its parameters. */
@@ -775,215 +1309,111 @@ static bool valid_digital_zoom(const gcu_digital_zoom_params *p)
     return is_on_off(p->enable);
 }
 
+/* digital_zoom (order 0x76): its 1 parameter byte at d, checked before anything is written. */
+static int encode_digital_zoom(const gcu_digital_zoom_params *p, uint8_t *d)
+{
+    if (!valid_digital_zoom(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = p->enable;
+    return GCU_OK;
+}
+
+static int decode_digital_zoom(const uint8_t *d, gcu_digital_zoom_params *p)
+{
+    p->enable = d[0];
+    return valid_digital_zoom(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
+/* lighting (order 0x80): its 1 parameter byte at d, checked before anything is written. */
+static int encode_lighting(const gcu_lighting_params *p, uint8_t *d)
+{
+    d[0] = p->intensity;
+    return GCU_OK;
+}
+
+static int decode_lighting(const uint8_t *d, gcu_lighting_params *p)
+{
+    p->intensity = d[0];
+    return GCU_OK;
+}
+
 /* ranging: the ranges and enums of its parameters. */
 static bool valid_ranging(const gcu_ranging_params *p)
 {
     return is_ranging_mode(p->mode);
 }
 
+/* ranging (order 0x81): its 1 parameter byte at d, checked before anything is written. */
+static int encode_ranging(const gcu_ranging_params *p, uint8_t *d)
+{
+    if (!valid_ranging(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = p->mode;
+    return GCU_OK;
+}
+
+static int decode_ranging(const uint8_t *d, gcu_ranging_params *p)
+{
+    p->mode = d[0];
+    return valid_ranging(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
 /* The bytes of a command's parameters at d (validated before anything is written). */
 static int encode_params(const gcu_command *cmd, uint8_t *d)
 {
     switch (cmd->order) {
-    case GCU_ORDER_OSD_COORDINATE: {
-        const gcu_osd_coordinate_params *p = &cmd->params.osd_coordinate;
-        if (!valid_osd_coordinate(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = p->coord;
-        return GCU_OK;
-    }
-    case GCU_ORDER_IMAGE_REVERSE: {
-        const gcu_image_reverse_params *p = &cmd->params.image_reverse;
-        if (!valid_image_reverse(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = p->reverse;
-        return GCU_OK;
-    }
-    case GCU_ORDER_TIME_ZONE: {
-        const gcu_time_zone_params *p = &cmd->params.time_zone;
-        d[0] = (uint8_t)p->zone;
-        return GCU_OK;
-    }
-    case GCU_ORDER_GAZE_GUIDE: {
-        const gcu_gaze_guide_params *p = &cmd->params.gaze_guide;
-        if (!valid_gaze_guide(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        put_u32(d, (uint32_t)p->lon);
-        put_u32(d + 4, (uint32_t)p->lat);
-        put_u32(d + 8, (uint32_t)p->alt);
-        return GCU_OK;
-    }
-    case GCU_ORDER_TRACK: {
-        const gcu_track_params *p = &cmd->params.track;
-        if (!valid_track(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = 0x01;
-        d[1] = p->action;
-        put_u16(d + 2, p->x0);
-        put_u16(d + 4, p->y0);
-        put_u16(d + 6, p->x1);
-        put_u16(d + 8, p->y1);
-        return GCU_OK;
-    }
-    case GCU_ORDER_CLICK_TO_AIM: {
-        const gcu_click_to_aim_params *p = &cmd->params.click_to_aim;
-        if (!valid_click_to_aim(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = 0x01;
-        put_u16(d + 1, p->x);
-        put_u16(d + 3, p->y);
-        return GCU_OK;
-    }
-    case GCU_ORDER_SHUTTER: {
-        d[0] = 0x01;
-        return GCU_OK;
-    }
-    case GCU_ORDER_RECORD: {
-        d[0] = 0x01;
-        return GCU_OK;
-    }
-    case GCU_ORDER_ZOOM_IN: {
-        const gcu_zoom_in_params *p = &cmd->params.zoom_in;
-        d[0] = p->cameras;
-        return GCU_OK;
-    }
-    case GCU_ORDER_ZOOM_OUT: {
-        const gcu_zoom_out_params *p = &cmd->params.zoom_out;
-        d[0] = p->cameras;
-        return GCU_OK;
-    }
-    case GCU_ORDER_ZOOM_STOP: {
-        const gcu_zoom_stop_params *p = &cmd->params.zoom_stop;
-        d[0] = p->cameras;
-        return GCU_OK;
-    }
-    case GCU_ORDER_ZOOM_TO: {
-        const gcu_zoom_to_params *p = &cmd->params.zoom_to;
-        if (!valid_zoom_to(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = p->cameras;
-        put_u16(d + 1, (uint16_t)p->zoom);
-        return GCU_OK;
-    }
-    case GCU_ORDER_FOCUS: {
-        d[0] = 0x01;
-        return GCU_OK;
-    }
-    case GCU_ORDER_PALETTE: {
-        const gcu_palette_params *p = &cmd->params.palette;
-        if (!valid_palette(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = 0x02;
-        d[1] = p->palette;
-        return GCU_OK;
-    }
-    case GCU_ORDER_NIGHT_VISION: {
-        const gcu_night_vision_params *p = &cmd->params.night_vision;
-        if (!valid_night_vision(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = 0x01;
-        d[1] = p->mode;
-        return GCU_OK;
-    }
-    case GCU_ORDER_AREA_TEMP: {
-        const gcu_area_temp_params *p = &cmd->params.area_temp;
-        if (!valid_area_temp(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = 0x02;
-        d[1] = p->action;
-        put_u16(d + 2, p->x0);
-        put_u16(d + 4, p->y0);
-        put_u16(d + 6, p->x1);
-        put_u16(d + 8, p->y1);
-        return GCU_OK;
-    }
-    case GCU_ORDER_TEMP_ALERT: {
-        const gcu_temp_alert_params *p = &cmd->params.temp_alert;
-        if (!valid_temp_alert(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = 0x02;
-        d[1] = p->action;
-        put_u16(d + 2, (uint16_t)p->high);
-        put_u16(d + 4, (uint16_t)p->low);
-        return GCU_OK;
-    }
-    case GCU_ORDER_ISOTHERM: {
-        const gcu_isotherm_params *p = &cmd->params.isotherm;
-        if (!valid_isotherm(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = 0x02;
-        d[1] = p->mode;
-        put_u16(d + 2, (uint16_t)p->high);
-        put_u16(d + 4, (uint16_t)p->low);
-        return GCU_OK;
-    }
-    case GCU_ORDER_SPOT_TEMP: {
-        const gcu_spot_temp_params *p = &cmd->params.spot_temp;
-        if (!valid_spot_temp(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = 0x02;
-        d[1] = p->action;
-        put_u16(d + 2, p->x);
-        put_u16(d + 4, p->y);
-        return GCU_OK;
-    }
-    case GCU_ORDER_OSD: {
-        const gcu_osd_params *p = &cmd->params.osd;
-        if (!valid_osd(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = p->display;
-        return GCU_OK;
-    }
-    case GCU_ORDER_PIP: {
-        const gcu_pip_params *p = &cmd->params.pip;
-        if (!valid_pip(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = p->mode;
-        return GCU_OK;
-    }
-    case GCU_ORDER_DETECTION: {
-        const gcu_detection_params *p = &cmd->params.detection;
-        if (!valid_detection(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = p->enable;
-        return GCU_OK;
-    }
-    case GCU_ORDER_DIGITAL_ZOOM: {
-        const gcu_digital_zoom_params *p = &cmd->params.digital_zoom;
-        if (!valid_digital_zoom(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = p->enable;
-        return GCU_OK;
-    }
-    case GCU_ORDER_LIGHTING: {
-        const gcu_lighting_params *p = &cmd->params.lighting;
-        d[0] = p->intensity;
-        return GCU_OK;
-    }
-    case GCU_ORDER_RANGING: {
-        const gcu_ranging_params *p = &cmd->params.ranging;
-        if (!valid_ranging(p)) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        d[0] = p->mode;
-        return GCU_OK;
-    }
+    case GCU_ORDER_OSD_COORDINATE:
+        return encode_osd_coordinate(&cmd->params.osd_coordinate, d);
+    case GCU_ORDER_IMAGE_REVERSE:
+        return encode_image_reverse(&cmd->params.image_reverse, d);
+    case GCU_ORDER_TIME_ZONE:
+        return encode_time_zone(&cmd->params.time_zone, d);
+    case GCU_ORDER_GAZE_GUIDE:
+        return encode_gaze_guide(&cmd->params.gaze_guide, d);
+    case GCU_ORDER_TRACK:
+        return encode_track(&cmd->params.track, d);
+    case GCU_ORDER_CLICK_TO_AIM:
+        return encode_click_to_aim(&cmd->params.click_to_aim, d);
+    case GCU_ORDER_SHUTTER:
+        return encode_shutter(d);
+    case GCU_ORDER_RECORD:
+        return encode_record(d);
+    case GCU_ORDER_ZOOM_IN:
+        return encode_zoom_in(&cmd->params.zoom_in, d);
+    case GCU_ORDER_ZOOM_OUT:
+        return encode_zoom_out(&cmd->params.zoom_out, d);
+    case GCU_ORDER_ZOOM_STOP:
+        return encode_zoom_stop(&cmd->params.zoom_stop, d);
+    case GCU_ORDER_ZOOM_TO:
+        return encode_zoom_to(&cmd->params.zoom_to, d);
+    case GCU_ORDER_FOCUS:
+        return encode_focus(d);
+    case GCU_ORDER_PALETTE:
+        return encode_palette(&cmd->params.palette, d);
+    case GCU_ORDER_NIGHT_VISION:
+        return encode_night_vision(&cmd->params.night_vision, d);
+    case GCU_ORDER_AREA_TEMP:
+        return encode_area_temp(&cmd->params.area_temp, d);
+    case GCU_ORDER_TEMP_ALERT:
+        return encode_temp_alert(&cmd->params.temp_alert, d);
+    case GCU_ORDER_ISOTHERM:
+        return encode_isotherm(&cmd->params.isotherm, d);
+    case GCU_ORDER_SPOT_TEMP:
+        return encode_spot_temp(&cmd->params.spot_temp, d);
+    case GCU_ORDER_OSD:
+        return encode_osd(&cmd->params.osd, d);
+    case GCU_ORDER_PIP:
+        return encode_pip(&cmd->params.pip, d);
+    case GCU_ORDER_DETECTION:
+        return encode_detection(&cmd->params.detection, d);
+    case GCU_ORDER_DIGITAL_ZOOM:
+        return encode_digital_zoom(&cmd->params.digital_zoom, d);
+    case GCU_ORDER_LIGHTING:
+        return encode_lighting(&cmd->params.lighting, d);
+    case GCU_ORDER_RANGING:
+        return encode_ranging(&cmd->params.ranging, d);
     case GCU_ORDER_NULL:
     case GCU_ORDER_CALIBRATION:
     case GCU_ORDER_NEUTRAL:
@@ -1015,176 +1445,56 @@ static int decode_params(uint8_t order, const uint8_t *d, size_t n, gcu_command 
         return GCU_ERR_BAD_PARAMS;
     }
     switch (order) {
-    case GCU_ORDER_OSD_COORDINATE: {
-        gcu_osd_coordinate_params *p = &cmd->params.osd_coordinate;
-        p->coord = d[0];
-        return valid_osd_coordinate(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_IMAGE_REVERSE: {
-        gcu_image_reverse_params *p = &cmd->params.image_reverse;
-        p->reverse = d[0];
-        return valid_image_reverse(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_TIME_ZONE: {
-        gcu_time_zone_params *p = &cmd->params.time_zone;
-        p->zone = s8_of(d[0]);
-        return GCU_OK;
-    }
-    case GCU_ORDER_GAZE_GUIDE: {
-        gcu_gaze_guide_params *p = &cmd->params.gaze_guide;
-        p->lon = s32_of(get_u32(d));
-        p->lat = s32_of(get_u32(d + 4));
-        p->alt = s32_of(get_u32(d + 8));
-        return valid_gaze_guide(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_TRACK: {
-        gcu_track_params *p = &cmd->params.track;
-        if (d[0] != 0x01) {
-            return GCU_ERR_BAD_PARAMS;
-        }
-        p->action = d[1];
-        p->x0 = get_u16(d + 2);
-        p->y0 = get_u16(d + 4);
-        p->x1 = get_u16(d + 6);
-        p->y1 = get_u16(d + 8);
-        return valid_track(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_CLICK_TO_AIM: {
-        gcu_click_to_aim_params *p = &cmd->params.click_to_aim;
-        if (d[0] != 0x01) {
-            return GCU_ERR_BAD_PARAMS;
-        }
-        p->x = get_u16(d + 1);
-        p->y = get_u16(d + 3);
-        return valid_click_to_aim(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_SHUTTER: {
-        if (d[0] != 0x01) {
-            return GCU_ERR_BAD_PARAMS;
-        }
-        return GCU_OK;
-    }
-    case GCU_ORDER_RECORD: {
-        if (d[0] != 0x01) {
-            return GCU_ERR_BAD_PARAMS;
-        }
-        return GCU_OK;
-    }
-    case GCU_ORDER_ZOOM_IN: {
-        gcu_zoom_in_params *p = &cmd->params.zoom_in;
-        p->cameras = d[0];
-        return GCU_OK;
-    }
-    case GCU_ORDER_ZOOM_OUT: {
-        gcu_zoom_out_params *p = &cmd->params.zoom_out;
-        p->cameras = d[0];
-        return GCU_OK;
-    }
-    case GCU_ORDER_ZOOM_STOP: {
-        gcu_zoom_stop_params *p = &cmd->params.zoom_stop;
-        p->cameras = d[0];
-        return GCU_OK;
-    }
-    case GCU_ORDER_ZOOM_TO: {
-        gcu_zoom_to_params *p = &cmd->params.zoom_to;
-        p->cameras = d[0];
-        p->zoom = s16_of(get_u16(d + 1));
-        return valid_zoom_to(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_FOCUS: {
-        if (d[0] != 0x01) {
-            return GCU_ERR_BAD_PARAMS;
-        }
-        return GCU_OK;
-    }
-    case GCU_ORDER_PALETTE: {
-        gcu_palette_params *p = &cmd->params.palette;
-        if (d[0] != 0x02) {
-            return GCU_ERR_BAD_PARAMS;
-        }
-        p->palette = d[1];
-        return valid_palette(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_NIGHT_VISION: {
-        gcu_night_vision_params *p = &cmd->params.night_vision;
-        if (d[0] != 0x01) {
-            return GCU_ERR_BAD_PARAMS;
-        }
-        p->mode = d[1];
-        return valid_night_vision(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_AREA_TEMP: {
-        gcu_area_temp_params *p = &cmd->params.area_temp;
-        if (d[0] != 0x02) {
-            return GCU_ERR_BAD_PARAMS;
-        }
-        p->action = d[1];
-        p->x0 = get_u16(d + 2);
-        p->y0 = get_u16(d + 4);
-        p->x1 = get_u16(d + 6);
-        p->y1 = get_u16(d + 8);
-        return valid_area_temp(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_TEMP_ALERT: {
-        gcu_temp_alert_params *p = &cmd->params.temp_alert;
-        if (d[0] != 0x02) {
-            return GCU_ERR_BAD_PARAMS;
-        }
-        p->action = d[1];
-        p->high = s16_of(get_u16(d + 2));
-        p->low = s16_of(get_u16(d + 4));
-        return valid_temp_alert(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_ISOTHERM: {
-        gcu_isotherm_params *p = &cmd->params.isotherm;
-        if (d[0] != 0x02) {
-            return GCU_ERR_BAD_PARAMS;
-        }
-        p->mode = d[1];
-        p->high = s16_of(get_u16(d + 2));
-        p->low = s16_of(get_u16(d + 4));
-        return valid_isotherm(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_SPOT_TEMP: {
-        gcu_spot_temp_params *p = &cmd->params.spot_temp;
-        if (d[0] != 0x02) {
-            return GCU_ERR_BAD_PARAMS;
-        }
-        p->action = d[1];
-        p->x = get_u16(d + 2);
-        p->y = get_u16(d + 4);
-        return valid_spot_temp(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_OSD: {
-        gcu_osd_params *p = &cmd->params.osd;
-        p->display = d[0];
-        return valid_osd(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_PIP: {
-        gcu_pip_params *p = &cmd->params.pip;
-        p->mode = d[0];
-        return valid_pip(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_DETECTION: {
-        gcu_detection_params *p = &cmd->params.detection;
-        p->enable = d[0];
-        return valid_detection(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_DIGITAL_ZOOM: {
-        gcu_digital_zoom_params *p = &cmd->params.digital_zoom;
-        p->enable = d[0];
-        return valid_digital_zoom(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
-    case GCU_ORDER_LIGHTING: {
-        gcu_lighting_params *p = &cmd->params.lighting;
-        p->intensity = d[0];
-        return GCU_OK;
-    }
-    case GCU_ORDER_RANGING: {
-        gcu_ranging_params *p = &cmd->params.ranging;
-        p->mode = d[0];
-        return valid_ranging(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
-    }
+    case GCU_ORDER_OSD_COORDINATE:
+        return decode_osd_coordinate(d, &cmd->params.osd_coordinate);
+    case GCU_ORDER_IMAGE_REVERSE:
+        return decode_image_reverse(d, &cmd->params.image_reverse);
+    case GCU_ORDER_TIME_ZONE:
+        return decode_time_zone(d, &cmd->params.time_zone);
+    case GCU_ORDER_GAZE_GUIDE:
+        return decode_gaze_guide(d, &cmd->params.gaze_guide);
+    case GCU_ORDER_TRACK:
+        return decode_track(d, &cmd->params.track);
+    case GCU_ORDER_CLICK_TO_AIM:
+        return decode_click_to_aim(d, &cmd->params.click_to_aim);
+    case GCU_ORDER_SHUTTER:
+        return decode_shutter(d);
+    case GCU_ORDER_RECORD:
+        return decode_record(d);
+    case GCU_ORDER_ZOOM_IN:
+        return decode_zoom_in(d, &cmd->params.zoom_in);
+    case GCU_ORDER_ZOOM_OUT:
+        return decode_zoom_out(d, &cmd->params.zoom_out);
+    case GCU_ORDER_ZOOM_STOP:
+        return decode_zoom_stop(d, &cmd->params.zoom_stop);
+    case GCU_ORDER_ZOOM_TO:
+        return decode_zoom_to(d, &cmd->params.zoom_to);
+    case GCU_ORDER_FOCUS:
+        return decode_focus(d);
+    case GCU_ORDER_PALETTE:
+        return decode_palette(d, &cmd->params.palette);
+    case GCU_ORDER_NIGHT_VISION:
+        return decode_night_vision(d, &cmd->params.night_vision);
+    case GCU_ORDER_AREA_TEMP:
+        return decode_area_temp(d, &cmd->params.area_temp);
+    case GCU_ORDER_TEMP_ALERT:
+        return decode_temp_alert(d, &cmd->params.temp_alert);
+    case GCU_ORDER_ISOTHERM:
+        return decode_isotherm(d, &cmd->params.isotherm);
+    case GCU_ORDER_SPOT_TEMP:
+        return decode_spot_temp(d, &cmd->params.spot_temp);
+    case GCU_ORDER_OSD:
+        return decode_osd(d, &cmd->params.osd);
+    case GCU_ORDER_PIP:
+        return decode_pip(d, &cmd->params.pip);
+    case GCU_ORDER_DETECTION:
+        return decode_detection(d, &cmd->params.detection);
+    case GCU_ORDER_DIGITAL_ZOOM:
+        return decode_digital_zoom(d, &cmd->params.digital_zoom);
+    case GCU_ORDER_LIGHTING:
+        return decode_lighting(d, &cmd->params.lighting);
+    case GCU_ORDER_RANGING:
+        return decode_ranging(d, &cmd->params.ranging);
     default:
         return GCU_OK; /* no parameters */
     }
@@ -1194,58 +1504,7 @@ static int decode_params(uint8_t order, const uint8_t *d, size_t n, gcu_command 
 static int command_size(const gcu_command *cmd)
 {
     const command_row *row = find_command(cmd->order);
-    if (row == NULL) {
-        return cmd->params.raw.len > GCU_MAX_PAYLOAD ? GCU_ERR_INVALID_VALUE : (int)cmd->params.raw.len;
-    }
-    return (int)row->param_size;
-}
-
-/* The execution state byte count of a feedback, or GCU_ERR_INVALID_VALUE. */
-static int feedback_size(const gcu_feedback *fb)
-{
-    const command_row *row = find_command(fb->order);
-    if (row == NULL) {
-        if (fb->has_state || fb->raw.len > GCU_MAX_PAYLOAD) {
-            return GCU_ERR_INVALID_VALUE;
-        }
-        return (int)fb->raw.len;
-    }
-    if (fb->raw.len != 0u) {
-        return GCU_ERR_INVALID_VALUE;
-    }
-    if (!fb->has_state) {
-        return 0;
-    }
-    return (row->flags & HAS_STATE) != 0u ? 1 : GCU_ERR_INVALID_VALUE;
-}
-
-static void encode_feedback(const gcu_feedback *fb, uint8_t *d)
-{
-    if (fb->has_state) {
-        d[0] = fb->state;
-    } else {
-        memcpy(d, fb->raw.data, fb->raw.len);
-    }
-}
-
-static int decode_feedback(uint8_t order, const uint8_t *d, size_t n, gcu_feedback *fb)
-{
-    const command_row *row = find_command(order);
-    fb->order = order;
-    if (row == NULL) {
-        memcpy(fb->raw.data, d, n);
-        fb->raw.len = (uint8_t)n;
-        return GCU_OK;
-    }
-    if (n == 0u) {
-        return GCU_OK;
-    }
-    if (n != 1u || (row->flags & HAS_STATE) == 0u) {
-        return GCU_ERR_BAD_PARAMS;
-    }
-    fb->has_state = true;
-    fb->state = d[0];
-    return GCU_OK;
+    return row == NULL ? raw_size(&cmd->params.raw) : (int)row->param_size;
 }
 
 const char *gcu_command_name(uint8_t order)
@@ -1256,82 +1515,15 @@ const char *gcu_command_name(uint8_t order)
 
 const char *gcu_state_name(uint8_t order, uint8_t state)
 {
-    const command_row *row = find_command(order);
-    const state_row *named = find_state(order, state);
-    if (row == NULL) {
-        return NULL;
-    }
-    if (named != NULL) {
-        return named->name;
-    }
-    return (row->flags & FAILED_CAMERAS) != 0u ? "failed_cameras" : NULL;
+    return state_name_of(find_command(order), find_state(order, state));
 }
 
 uint8_t gcu_failed_cameras(uint8_t order, uint8_t state)
 {
-    const command_row *row = find_command(order);
-    if (row == NULL || (row->flags & FAILED_CAMERAS) == 0u || find_state(order, state) != NULL) {
-        return 0u;
-    }
-    return state;
+    return failed_cameras_of(find_command(order), find_state(order, state), state);
 }
 
 /* ---- Packets ------------------------------------------------------------ */
-
-static bool version_ok(uint8_t version)
-{
-    return version == GCU_VERSION;
-}
-
-/* Header, length, version, order and CRC around a packet whose frames and payload are written. */
-static void finish(uint8_t *buf, uint8_t header0, uint8_t header1, size_t length, uint8_t version, uint8_t order)
-{
-    uint16_t crc;
-    buf[0] = header0;
-    buf[1] = header1;
-    put_u16(buf + GCU_LENGTH_OFFSET, (uint16_t)length);
-    buf[GCU_VERSION_OFFSET] = version;
-    buf[GCU_ORDER_OFFSET] = order;
-    crc = gcu_crc16(buf, length - 2u);
-    buf[length - 2u] = (uint8_t)(crc >> 8);
-    buf[length - 1u] = (uint8_t)(crc & 0xFFu);
-}
-
-int gcu_check_frame(const uint8_t *data, size_t len)
-{
-    size_t length;
-    uint16_t crc;
-    if (data == NULL && len > 0u) {
-        return GCU_ERR_INVALID_VALUE;
-    }
-    if (len >= 1u && data[0] != GCU_HOST_HEADER_0 && data[0] != GCU_GCU_HEADER_0) {
-        return GCU_ERR_BAD_HEADER;
-    }
-    if (len >= 2u && data[1] != (data[0] == GCU_HOST_HEADER_0 ? GCU_HOST_HEADER_1 : GCU_GCU_HEADER_1)) {
-        return GCU_ERR_BAD_HEADER;
-    }
-    if (len < 4u) {
-        return GCU_ERR_TRUNCATED;
-    }
-    length = get_u16(data + GCU_LENGTH_OFFSET);
-    if (length < GCU_MIN_LENGTH || length > GCU_MAX_LENGTH) {
-        return GCU_ERR_BAD_LENGTH;
-    }
-    if (len < length) {
-        return GCU_ERR_TRUNCATED;
-    }
-    if (len > length) {
-        return GCU_ERR_BAD_LENGTH;
-    }
-    crc = gcu_crc16(data, length - 2u);
-    if (data[length - 2u] != (uint8_t)(crc >> 8) || data[length - 1u] != (uint8_t)(crc & 0xFFu)) {
-        return GCU_ERR_BAD_CRC;
-    }
-    if (!version_ok(data[GCU_VERSION_OFFSET])) {
-        return GCU_ERR_UNSUPPORTED_VERSION;
-    }
-    return GCU_OK;
-}
 
 void gcu_host_packet_init(gcu_host_packet *pkt)
 {
@@ -1353,7 +1545,7 @@ int gcu_encode_host(const gcu_host_packet *pkt, uint8_t *buf, size_t size)
     if (n < 0) {
         return n;
     }
-    if (!version_ok(pkt->version)) {
+    if (pkt->version != GCU_VERSION) {
         return GCU_ERR_INVALID_VALUE;
     }
     length = (size_t)GCU_MIN_LENGTH + (size_t)n;
@@ -1376,15 +1568,16 @@ int gcu_encode_host(const gcu_host_packet *pkt, uint8_t *buf, size_t size)
     return (int)length;
 }
 
-/* The fields of a framed host packet (gcu_check_frame passed). */
+/* The fields of a framed host packet of V0.2 (gcu_check_frame passed). */
 static int decode_host_body(const uint8_t *data, size_t len, gcu_host_packet *out)
 {
-    memset(out, 0, sizeof *out);
     out->version = data[GCU_VERSION_OFFSET];
     unpack_host_main(data, &out->main);
     out->has_sub = any_nonzero(data + GCU_SUB_OFFSET, GCU_SUB_SIZE);
     if (out->has_sub) {
         unpack_host_sub(data, &out->sub);
+    } else {
+        memset(&out->sub, 0, sizeof out->sub);
     }
     return decode_params(data[GCU_ORDER_OFFSET], data + GCU_PAYLOAD_OFFSET, len - GCU_MIN_LENGTH, &out->command);
 }
@@ -1401,6 +1594,9 @@ int gcu_decode_host(const uint8_t *data, size_t len, gcu_host_packet *out)
     }
     if (data[0] != GCU_HOST_HEADER_0) {
         return GCU_ERR_BAD_HEADER;
+    }
+    if (data[GCU_VERSION_OFFSET] != GCU_VERSION) {
+        return GCU_ERR_UNSUPPORTED_VERSION;
     }
     return decode_host_body(data, len, out);
 }
@@ -1420,11 +1616,11 @@ int gcu_encode_gcu(const gcu_gcu_packet *pkt, uint8_t *buf, size_t size)
     if (pkt == NULL || buf == NULL) {
         return GCU_ERR_INVALID_VALUE;
     }
-    n = feedback_size(&pkt->feedback);
+    n = feedback_size(find_command(pkt->feedback.order), &pkt->feedback);
     if (n < 0) {
         return n;
     }
-    if (!version_ok(pkt->version)) {
+    if (pkt->version != GCU_VERSION) {
         return GCU_ERR_INVALID_VALUE;
     }
     length = (size_t)GCU_MIN_LENGTH + (size_t)n;
@@ -1444,17 +1640,18 @@ int gcu_encode_gcu(const gcu_gcu_packet *pkt, uint8_t *buf, size_t size)
     return (int)length;
 }
 
-/* The fields of a framed gcu packet (gcu_check_frame passed). */
+/* The fields of a framed gcu packet of V0.2 (gcu_check_frame passed). */
 static int decode_gcu_body(const uint8_t *data, size_t len, gcu_gcu_packet *out)
 {
-    memset(out, 0, sizeof *out);
     out->version = data[GCU_VERSION_OFFSET];
     unpack_gcu_main(data, &out->main);
     out->has_sub = any_nonzero(data + GCU_SUB_OFFSET, GCU_SUB_SIZE);
     if (out->has_sub) {
         unpack_gcu_sub(data, &out->sub);
+    } else {
+        memset(&out->sub, 0, sizeof out->sub);
     }
-    return decode_feedback(data[GCU_ORDER_OFFSET], data + GCU_PAYLOAD_OFFSET, len - GCU_MIN_LENGTH, &out->feedback);
+    return decode_feedback(find_command(data[GCU_ORDER_OFFSET]), data[GCU_ORDER_OFFSET], data + GCU_PAYLOAD_OFFSET, len - GCU_MIN_LENGTH, &out->feedback);
 }
 
 int gcu_decode_gcu(const uint8_t *data, size_t len, gcu_gcu_packet *out)
@@ -1470,109 +1667,13 @@ int gcu_decode_gcu(const uint8_t *data, size_t len, gcu_gcu_packet *out)
     if (data[0] != GCU_GCU_HEADER_0) {
         return GCU_ERR_BAD_HEADER;
     }
+    if (data[GCU_VERSION_OFFSET] != GCU_VERSION) {
+        return GCU_ERR_UNSUPPORTED_VERSION;
+    }
     return decode_gcu_body(data, len, out);
 }
 
-int gcu_encode(const gcu_packet *pkt, uint8_t *buf, size_t size)
-{
-    if (pkt == NULL) {
-        return GCU_ERR_INVALID_VALUE;
-    }
-    switch (pkt->direction) {
-    case GCU_DIRECTION_HOST:
-        return gcu_encode_host(&pkt->u.host, buf, size);
-    case GCU_DIRECTION_GCU:
-        return gcu_encode_gcu(&pkt->u.gcu, buf, size);
-    default:
-        return GCU_ERR_INVALID_VALUE;
-    }
-}
-
-int gcu_decode(const uint8_t *data, size_t len, gcu_packet *out)
-{
-    int rc;
-    if (out == NULL) {
-        return GCU_ERR_INVALID_VALUE;
-    }
-    rc = gcu_check_frame(data, len);
-    if (rc != GCU_OK) {
-        return rc;
-    }
-    if (data[0] == GCU_HOST_HEADER_0) {
-        out->direction = GCU_DIRECTION_HOST;
-        return decode_host_body(data, len, &out->u.host);
-    }
-    out->direction = GCU_DIRECTION_GCU;
-    return decode_gcu_body(data, len, &out->u.gcu);
-}
-
-/* ---- GPS time ----------------------------------------------------------- */
-
-/* Day of year of each month's first day (1-based, non-leap), and month lengths. */
-static const uint16_t DAY_OF_YEAR[12] = {1, 32, 60, 91, 121, 152, 182, 213, 244, 274, 305, 335};
-static const uint8_t MONTH_DAYS[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-
-static bool is_leap(int32_t year)
-{
-    return year % 4 == 0 && (year % 100 != 0 || year % 400 == 0);
-}
-
-int gcu_epoch2time(const int32_t ep[6], int64_t *seconds)
-{
-    int32_t year, mon, day, hour, min, sec, last;
-    int64_t days;
-    if (ep == NULL || seconds == NULL) {
-        return GCU_ERR_INVALID_VALUE;
-    }
-    year = ep[0];
-    mon = ep[1];
-    day = ep[2];
-    hour = ep[3];
-    min = ep[4];
-    sec = ep[5];
-    if (year < GCU_GPS_MIN_YEAR || year > GCU_GPS_MAX_YEAR || mon < 1 || mon > 12) {
-        return GCU_ERR_INVALID_VALUE;
-    }
-    last = (int32_t)MONTH_DAYS[mon - 1] + ((mon == 2 && is_leap(year)) ? 1 : 0);
-    if (day < 1 || day > last || hour < 0 || hour > 23 || min < 0 || min > 59 || sec < 0 || sec > 59) {
-        return GCU_ERR_INVALID_VALUE;
-    }
-    /* every operand below is non-negative and small: no overflow, exact division */
-    days = (int64_t)(year - 1970) * 365 + (year - 1969) / 4 - (year - 1901) / 100 + (year - 1601) / 400
-        + (int64_t)DAY_OF_YEAR[mon - 1] + day - 2;
-    if (mon >= 3 && is_leap(year)) {
-        days += 1;
-    }
-    *seconds = days * 86400 + (int64_t)hour * 3600 + (int64_t)min * 60 + sec;
-    return GCU_OK;
-}
-
-int gcu_gpst2time(int32_t week, int32_t sec, int64_t *seconds)
-{
-    if (seconds == NULL || week < 0 || week > GCU_GPS_MAX_WEEK || sec < 0 || sec > GCU_GPS_SECONDS_PER_WEEK - 1) {
-        return GCU_ERR_INVALID_VALUE;
-    }
-    *seconds = (int64_t)GCU_GPS_EPOCH + (int64_t)GCU_GPS_SECONDS_PER_WEEK * week + sec;
-    return GCU_OK;
-}
-
-int gcu_time2gps(int64_t seconds, int16_t *week, uint32_t *msec)
-{
-    int64_t t, w;
-    if (week == NULL || msec == NULL || seconds < (int64_t)GCU_GPS_EPOCH) {
-        return GCU_ERR_INVALID_VALUE;
-    }
-    t = seconds - (int64_t)GCU_GPS_EPOCH; /* in [0, INT64_MAX - GCU_GPS_EPOCH]: no overflow */
-    w = t / GCU_GPS_SECONDS_PER_WEEK;
-    if (w > GCU_GPS_MAX_WEEK) {
-        return GCU_ERR_INVALID_VALUE;
-    }
-    *week = (int16_t)w;
-    *msec = (uint32_t)(t % GCU_GPS_SECONDS_PER_WEEK) * 1000u;
-    return GCU_OK;
-}
-
-/* ---- Pod models --------------------------------------------------------- */
+/* ---- Pod models and supported commands ---------------------------------- */
 
 const char *gcu_model_name(uint8_t pod_code)
 {
@@ -1654,22 +1755,874 @@ static const support_row SUPPORT[] = {
 
 bool gcu_supports(uint8_t pod_code, uint8_t order)
 {
-    size_t i, col;
+    size_t i;
     if (find_command(order) == NULL) {
         return false;
     }
     for (i = 0; i < sizeof SUPPORT / sizeof SUPPORT[0]; i++) {
-        if (SUPPORT[i].order != order) {
-            continue;
+        if (SUPPORT[i].order == order) {
+            return supported_in(SUPPORT_MODELS, sizeof SUPPORT_MODELS, SUPPORT[i].models, pod_code);
         }
-        for (col = 0; col < sizeof SUPPORT_MODELS; col++) {
-            if (SUPPORT_MODELS[col] == pod_code) {
-                return (((unsigned)SUPPORT[i].models[col / 8u] >> (col % 8u)) & 1u) != 0u;
-            }
-        }
-        return false;
     }
     return true;
+}
+
+/* ==== Protocol V0.1 (version byte 1, document V2.0.2) ==================================== */
+#ifndef GCU_NO_V0_1
+
+/* ---- Enum membership (command parameters) ------------------------------- */
+
+/* ---- Bitfields ---------------------------------------------------------- */
+
+/* ---- Frames (offsets are absolute packet offsets) ----------------------- */
+
+static void unpack_v0_1_gcu_main(const uint8_t *b, gcu_v0_1_gcu_main *f)
+{
+    f->mode = b[5];
+    unpack_gcu_main_pod_status(get_u16(b + 6), &f->camera_status);
+    f->miss_horizontal = s16_of(get_u16(b + 8));
+    f->miss_vertical = s16_of(get_u16(b + 10));
+    f->rel_angle_x = s16_of(get_u16(b + 12));
+    f->rel_angle_y = s16_of(get_u16(b + 14));
+    f->rel_angle_z = s16_of(get_u16(b + 16));
+    f->abs_roll = s16_of(get_u16(b + 18));
+    f->abs_pitch = s16_of(get_u16(b + 20));
+    f->abs_yaw = get_u16(b + 22);
+    f->ang_vel_x = s16_of(get_u16(b + 24));
+    f->ang_vel_y = s16_of(get_u16(b + 26));
+    f->ang_vel_z = s16_of(get_u16(b + 28));
+    memcpy(f->reserved_30_36, b + 30, 7);
+}
+
+static bool pack_v0_1_gcu_main(const gcu_v0_1_gcu_main *f, uint8_t *b)
+{
+    uint16_t bits_camera_status;
+    if (!pack_gcu_main_pod_status(&f->camera_status, &bits_camera_status)) {
+        return false;
+    }
+    b[5] = f->mode;
+    put_u16(b + 6, bits_camera_status);
+    put_u16(b + 8, (uint16_t)f->miss_horizontal);
+    put_u16(b + 10, (uint16_t)f->miss_vertical);
+    put_u16(b + 12, (uint16_t)f->rel_angle_x);
+    put_u16(b + 14, (uint16_t)f->rel_angle_y);
+    put_u16(b + 16, (uint16_t)f->rel_angle_z);
+    put_u16(b + 18, (uint16_t)f->abs_roll);
+    put_u16(b + 20, (uint16_t)f->abs_pitch);
+    put_u16(b + 22, f->abs_yaw);
+    put_u16(b + 24, (uint16_t)f->ang_vel_x);
+    put_u16(b + 26, (uint16_t)f->ang_vel_y);
+    put_u16(b + 28, (uint16_t)f->ang_vel_z);
+    memcpy(b + 30, f->reserved_30_36, 7);
+    return true;
+}
+
+static void unpack_v0_1_gcu_sub(const uint8_t *b, gcu_v0_1_gcu_sub *f)
+{
+    f->header = b[37];
+    f->hw_version = b[38];
+    f->fw_version = b[39];
+    f->pod_code = b[40];
+    memcpy(f->reserved_41_42, b + 41, 2);
+    f->target_distance = s32_of(get_u32(b + 43));
+    f->target_lon = s32_of(get_u32(b + 47));
+    f->target_lat = s32_of(get_u32(b + 51));
+    f->target_alt = s32_of(get_u32(b + 55));
+    f->zoom_cam1 = get_u16(b + 59);
+    f->zoom_cam2 = get_u16(b + 61);
+    memcpy(f->reserved_63_68, b + 63, 6);
+}
+
+static bool pack_v0_1_gcu_sub(const gcu_v0_1_gcu_sub *f, uint8_t *b)
+{
+    b[37] = f->header;
+    b[38] = f->hw_version;
+    b[39] = f->fw_version;
+    b[40] = f->pod_code;
+    memcpy(b + 41, f->reserved_41_42, 2);
+    put_u32(b + 43, (uint32_t)f->target_distance);
+    put_u32(b + 47, (uint32_t)f->target_lon);
+    put_u32(b + 51, (uint32_t)f->target_lat);
+    put_u32(b + 55, (uint32_t)f->target_alt);
+    put_u16(b + 59, f->zoom_cam1);
+    put_u16(b + 61, f->zoom_cam2);
+    memcpy(b + 63, f->reserved_63_68, 6);
+    return true;
+}
+
+/* ---- Commands ----------------------------------------------------------- */
+
+static const command_row COMMANDS_V0_1[] = {
+    {0x00, 0, 0, "null"},
+    {0x01, 0, HAS_STATE, "calibration"},
+    {0x03, 0, HAS_STATE, "neutral"},
+    {0x10, 0, HAS_STATE, "fpv"},
+    {0x11, 0, HAS_STATE, "head_lock"},
+    {0x12, 0, HAS_STATE, "head_follow"},
+    {0x13, 0, HAS_STATE, "orthoview"},
+    {0x14, 0, HAS_STATE, "euler_control"},
+    {0x15, 12, HAS_STATE, "gaze_guide"},
+    {0x16, 0, HAS_STATE, "gaze_lock"},
+    {0x17, 10, HAS_STATE, "track"},
+    {0x1A, 5, HAS_STATE, "click_to_aim"},
+    {0x20, 1, HAS_STATE | FAILED_CAMERAS, "shutter"},
+    {0x21, 1, HAS_STATE | FAILED_CAMERAS, "record"},
+    {0x22, 1, HAS_STATE | FAILED_CAMERAS, "zoom_in"},
+    {0x23, 1, HAS_STATE | FAILED_CAMERAS, "zoom_out"},
+    {0x24, 1, HAS_STATE | FAILED_CAMERAS, "zoom_stop"},
+    {0x25, 3, HAS_STATE | FAILED_CAMERAS, "zoom_to"},
+    {0x26, 1, HAS_STATE, "focus"},
+    {0x2A, 2, HAS_STATE, "palette"},
+    {0x2B, 2, HAS_STATE, "night_vision"},
+    {0x73, 1, HAS_STATE, "osd"},
+    {0x74, 1, HAS_STATE, "pip"},
+    {0x80, 1, HAS_STATE, "lighting"},
+    {0x81, 1, HAS_STATE, "ranging"}
+};
+
+static const command_row *find_v0_1_command(uint8_t order)
+{
+    return find_row(COMMANDS_V0_1, sizeof COMMANDS_V0_1 / sizeof COMMANDS_V0_1[0], order);
+}
+
+static const state_row *find_v0_1_state(uint8_t order, uint8_t state)
+{
+    return find_state(order, state); /* the execution states of V0.2, order by order */
+}
+
+/* palette: the ranges and enums of its parameters. */
+static bool valid_v0_1_palette(const gcu_v0_1_palette_params *p)
+{
+    return p->palette <= 100;
+}
+
+/* palette (order 0x2A): its 2 parameter bytes at d, checked before anything is written. */
+static int encode_v0_1_palette(const gcu_v0_1_palette_params *p, uint8_t *d)
+{
+    if (!valid_v0_1_palette(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = 0x02;
+    d[1] = p->palette;
+    return GCU_OK;
+}
+
+static int decode_v0_1_palette(const uint8_t *d, gcu_v0_1_palette_params *p)
+{
+    if (d[0] != 0x02) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    p->palette = d[1];
+    return valid_v0_1_palette(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
+/* pip: the ranges and enums of its parameters. */
+static bool valid_v0_1_pip(const gcu_v0_1_pip_params *p)
+{
+    return p->mode <= 0;
+}
+
+/* pip (order 0x74): its 1 parameter byte at d, checked before anything is written. */
+static int encode_v0_1_pip(const gcu_v0_1_pip_params *p, uint8_t *d)
+{
+    if (!valid_v0_1_pip(p)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    d[0] = p->mode;
+    return GCU_OK;
+}
+
+static int decode_v0_1_pip(const uint8_t *d, gcu_v0_1_pip_params *p)
+{
+    p->mode = d[0];
+    return valid_v0_1_pip(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+}
+
+/* The bytes of a command's parameters at d (validated before anything is written). */
+static int encode_v0_1_params(const gcu_v0_1_command *cmd, uint8_t *d)
+{
+    switch (cmd->order) {
+    case GCU_V0_1_ORDER_GAZE_GUIDE:
+        return encode_gaze_guide(&cmd->params.gaze_guide, d);
+    case GCU_V0_1_ORDER_TRACK:
+        return encode_track(&cmd->params.track, d);
+    case GCU_V0_1_ORDER_CLICK_TO_AIM:
+        return encode_click_to_aim(&cmd->params.click_to_aim, d);
+    case GCU_V0_1_ORDER_SHUTTER:
+        return encode_shutter(d);
+    case GCU_V0_1_ORDER_RECORD:
+        return encode_record(d);
+    case GCU_V0_1_ORDER_ZOOM_IN:
+        return encode_zoom_in(&cmd->params.zoom_in, d);
+    case GCU_V0_1_ORDER_ZOOM_OUT:
+        return encode_zoom_out(&cmd->params.zoom_out, d);
+    case GCU_V0_1_ORDER_ZOOM_STOP:
+        return encode_zoom_stop(&cmd->params.zoom_stop, d);
+    case GCU_V0_1_ORDER_ZOOM_TO:
+        return encode_zoom_to(&cmd->params.zoom_to, d);
+    case GCU_V0_1_ORDER_FOCUS:
+        return encode_focus(d);
+    case GCU_V0_1_ORDER_PALETTE:
+        return encode_v0_1_palette(&cmd->params.palette, d);
+    case GCU_V0_1_ORDER_NIGHT_VISION:
+        return encode_night_vision(&cmd->params.night_vision, d);
+    case GCU_V0_1_ORDER_OSD:
+        return encode_osd(&cmd->params.osd, d);
+    case GCU_V0_1_ORDER_PIP:
+        return encode_v0_1_pip(&cmd->params.pip, d);
+    case GCU_V0_1_ORDER_LIGHTING:
+        return encode_lighting(&cmd->params.lighting, d);
+    case GCU_V0_1_ORDER_RANGING:
+        return encode_ranging(&cmd->params.ranging, d);
+    case GCU_V0_1_ORDER_NULL:
+    case GCU_V0_1_ORDER_CALIBRATION:
+    case GCU_V0_1_ORDER_NEUTRAL:
+    case GCU_V0_1_ORDER_FPV:
+    case GCU_V0_1_ORDER_HEAD_LOCK:
+    case GCU_V0_1_ORDER_HEAD_FOLLOW:
+    case GCU_V0_1_ORDER_ORTHOVIEW:
+    case GCU_V0_1_ORDER_EULER_CONTROL:
+    case GCU_V0_1_ORDER_GAZE_LOCK:
+        return GCU_OK;
+    default:
+        memcpy(d, cmd->params.raw.data, cmd->params.raw.len);
+        return GCU_OK;
+    }
+}
+
+/* Decode the n parameter bytes at d of `order` into cmd->params. */
+static int decode_v0_1_params(uint8_t order, const uint8_t *d, size_t n, gcu_v0_1_command *cmd)
+{
+    const command_row *row = find_v0_1_command(order);
+    cmd->order = order;
+    if (row == NULL) {
+        memcpy(cmd->params.raw.data, d, n);
+        cmd->params.raw.len = (uint8_t)n;
+        return GCU_OK;
+    }
+    if (n != row->param_size) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    switch (order) {
+    case GCU_V0_1_ORDER_GAZE_GUIDE:
+        return decode_gaze_guide(d, &cmd->params.gaze_guide);
+    case GCU_V0_1_ORDER_TRACK:
+        return decode_track(d, &cmd->params.track);
+    case GCU_V0_1_ORDER_CLICK_TO_AIM:
+        return decode_click_to_aim(d, &cmd->params.click_to_aim);
+    case GCU_V0_1_ORDER_SHUTTER:
+        return decode_shutter(d);
+    case GCU_V0_1_ORDER_RECORD:
+        return decode_record(d);
+    case GCU_V0_1_ORDER_ZOOM_IN:
+        return decode_zoom_in(d, &cmd->params.zoom_in);
+    case GCU_V0_1_ORDER_ZOOM_OUT:
+        return decode_zoom_out(d, &cmd->params.zoom_out);
+    case GCU_V0_1_ORDER_ZOOM_STOP:
+        return decode_zoom_stop(d, &cmd->params.zoom_stop);
+    case GCU_V0_1_ORDER_ZOOM_TO:
+        return decode_zoom_to(d, &cmd->params.zoom_to);
+    case GCU_V0_1_ORDER_FOCUS:
+        return decode_focus(d);
+    case GCU_V0_1_ORDER_PALETTE:
+        return decode_v0_1_palette(d, &cmd->params.palette);
+    case GCU_V0_1_ORDER_NIGHT_VISION:
+        return decode_night_vision(d, &cmd->params.night_vision);
+    case GCU_V0_1_ORDER_OSD:
+        return decode_osd(d, &cmd->params.osd);
+    case GCU_V0_1_ORDER_PIP:
+        return decode_v0_1_pip(d, &cmd->params.pip);
+    case GCU_V0_1_ORDER_LIGHTING:
+        return decode_lighting(d, &cmd->params.lighting);
+    case GCU_V0_1_ORDER_RANGING:
+        return decode_ranging(d, &cmd->params.ranging);
+    default:
+        return GCU_OK; /* no parameters */
+    }
+}
+
+/* The parameter byte count of a command, or GCU_ERR_INVALID_VALUE. */
+static int v0_1_command_size(const gcu_v0_1_command *cmd)
+{
+    const command_row *row = find_v0_1_command(cmd->order);
+    return row == NULL ? raw_size(&cmd->params.raw) : (int)row->param_size;
+}
+
+const char *gcu_v0_1_command_name(uint8_t order)
+{
+    const command_row *row = find_v0_1_command(order);
+    return row == NULL ? NULL : row->name;
+}
+
+const char *gcu_v0_1_state_name(uint8_t order, uint8_t state)
+{
+    return state_name_of(find_v0_1_command(order), find_v0_1_state(order, state));
+}
+
+uint8_t gcu_v0_1_failed_cameras(uint8_t order, uint8_t state)
+{
+    return failed_cameras_of(find_v0_1_command(order), find_v0_1_state(order, state), state);
+}
+
+/* ---- Packets ------------------------------------------------------------ */
+
+void gcu_v0_1_host_packet_init(gcu_v0_1_host_packet *pkt)
+{
+    if (pkt != NULL) {
+        memset(pkt, 0, sizeof *pkt);
+        pkt->version = GCU_V0_1_VERSION;
+    }
+}
+
+int gcu_v0_1_encode_host(const gcu_v0_1_host_packet *pkt, uint8_t *buf, size_t size)
+{
+    int n;
+    size_t length;
+    int rc;
+    if (pkt == NULL || buf == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    n = v0_1_command_size(&pkt->command);
+    if (n < 0) {
+        return n;
+    }
+    if (pkt->version != GCU_V0_1_VERSION) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    length = (size_t)GCU_MIN_LENGTH + (size_t)n;
+    if (size < length) {
+        return GCU_ERR_BUFFER_TOO_SMALL;
+    }
+    rc = encode_v0_1_params(&pkt->command, buf + GCU_PAYLOAD_OFFSET);
+    if (rc != GCU_OK) {
+        return rc;
+    }
+    if (!pack_host_main(&pkt->main, buf)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    if (!pkt->has_sub) {
+        memset(buf + GCU_SUB_OFFSET, 0, GCU_SUB_SIZE);
+    } else if (!pack_host_sub(&pkt->sub, buf)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    finish(buf, GCU_HOST_HEADER_0, GCU_HOST_HEADER_1, length, pkt->version, pkt->command.order);
+    return (int)length;
+}
+
+/* The fields of a framed host packet of V0.1 (gcu_check_frame passed). */
+static int decode_v0_1_host_body(const uint8_t *data, size_t len, gcu_v0_1_host_packet *out)
+{
+    out->version = data[GCU_VERSION_OFFSET];
+    unpack_host_main(data, &out->main);
+    out->has_sub = any_nonzero(data + GCU_SUB_OFFSET, GCU_SUB_SIZE);
+    if (out->has_sub) {
+        unpack_host_sub(data, &out->sub);
+    } else {
+        memset(&out->sub, 0, sizeof out->sub);
+    }
+    return decode_v0_1_params(data[GCU_ORDER_OFFSET], data + GCU_PAYLOAD_OFFSET, len - GCU_MIN_LENGTH, &out->command);
+}
+
+int gcu_v0_1_decode_host(const uint8_t *data, size_t len, gcu_v0_1_host_packet *out)
+{
+    int rc;
+    if (out == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    rc = gcu_check_frame(data, len);
+    if (rc != GCU_OK) {
+        return rc;
+    }
+    if (data[0] != GCU_HOST_HEADER_0) {
+        return GCU_ERR_BAD_HEADER;
+    }
+    if (data[GCU_VERSION_OFFSET] != GCU_V0_1_VERSION) {
+        return GCU_ERR_UNSUPPORTED_VERSION;
+    }
+    return decode_v0_1_host_body(data, len, out);
+}
+
+void gcu_v0_1_gcu_packet_init(gcu_v0_1_gcu_packet *pkt)
+{
+    if (pkt != NULL) {
+        memset(pkt, 0, sizeof *pkt);
+        pkt->version = GCU_V0_1_VERSION;
+    }
+}
+
+int gcu_v0_1_encode_gcu(const gcu_v0_1_gcu_packet *pkt, uint8_t *buf, size_t size)
+{
+    int n;
+    size_t length;
+    if (pkt == NULL || buf == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    n = feedback_size(find_v0_1_command(pkt->feedback.order), &pkt->feedback);
+    if (n < 0) {
+        return n;
+    }
+    if (pkt->version != GCU_V0_1_VERSION) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    length = (size_t)GCU_MIN_LENGTH + (size_t)n;
+    if (size < length) {
+        return GCU_ERR_BUFFER_TOO_SMALL;
+    }
+    encode_feedback(&pkt->feedback, buf + GCU_PAYLOAD_OFFSET);
+    if (!pack_v0_1_gcu_main(&pkt->main, buf)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    if (!pkt->has_sub) {
+        memset(buf + GCU_SUB_OFFSET, 0, GCU_SUB_SIZE);
+    } else if (!pack_v0_1_gcu_sub(&pkt->sub, buf)) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    finish(buf, GCU_GCU_HEADER_0, GCU_GCU_HEADER_1, length, pkt->version, pkt->feedback.order);
+    return (int)length;
+}
+
+/* The fields of a framed gcu packet of V0.1 (gcu_check_frame passed). */
+static int decode_v0_1_gcu_body(const uint8_t *data, size_t len, gcu_v0_1_gcu_packet *out)
+{
+    out->version = data[GCU_VERSION_OFFSET];
+    unpack_v0_1_gcu_main(data, &out->main);
+    out->has_sub = any_nonzero(data + GCU_SUB_OFFSET, GCU_SUB_SIZE);
+    if (out->has_sub) {
+        unpack_v0_1_gcu_sub(data, &out->sub);
+    } else {
+        memset(&out->sub, 0, sizeof out->sub);
+    }
+    return decode_feedback(find_v0_1_command(data[GCU_ORDER_OFFSET]), data[GCU_ORDER_OFFSET], data + GCU_PAYLOAD_OFFSET, len - GCU_MIN_LENGTH, &out->feedback);
+}
+
+int gcu_v0_1_decode_gcu(const uint8_t *data, size_t len, gcu_v0_1_gcu_packet *out)
+{
+    int rc;
+    if (out == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    rc = gcu_check_frame(data, len);
+    if (rc != GCU_OK) {
+        return rc;
+    }
+    if (data[0] != GCU_GCU_HEADER_0) {
+        return GCU_ERR_BAD_HEADER;
+    }
+    if (data[GCU_VERSION_OFFSET] != GCU_V0_1_VERSION) {
+        return GCU_ERR_UNSUPPORTED_VERSION;
+    }
+    return decode_v0_1_gcu_body(data, len, out);
+}
+
+/* ---- Pod models and supported commands ---------------------------------- */
+
+const char *gcu_v0_1_model_name(uint8_t pod_code)
+{
+    return gcu_model_name(pod_code); /* the same pod codes as V0.2 */
+}
+
+bool gcu_v0_1_supports(uint8_t pod_code, uint8_t order)
+{
+    (void)pod_code; /* no supported-command list: every model supports every order defined */
+    return find_v0_1_command(order) != NULL;
+}
+#endif /* GCU_NO_V0_1 */
+
+/* ==== Every protocol version ============================================= */
+
+static bool version_ok(uint8_t version)
+{
+    switch (version) {
+    case GCU_VERSION:
+#ifndef GCU_NO_V0_1
+    case GCU_V0_1_VERSION:
+#endif
+        return true;
+    default:
+        return false;
+    }
+}
+
+int gcu_check_frame(const uint8_t *data, size_t len)
+{
+    size_t length;
+    uint16_t crc;
+    if (data == NULL && len > 0u) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    if (len >= 1u && data[0] != GCU_HOST_HEADER_0 && data[0] != GCU_GCU_HEADER_0) {
+        return GCU_ERR_BAD_HEADER;
+    }
+    if (len >= 2u && data[1] != (data[0] == GCU_HOST_HEADER_0 ? GCU_HOST_HEADER_1 : GCU_GCU_HEADER_1)) {
+        return GCU_ERR_BAD_HEADER;
+    }
+    if (len < 4u) {
+        return GCU_ERR_TRUNCATED;
+    }
+    length = get_u16(data + GCU_LENGTH_OFFSET);
+    if (length < GCU_MIN_LENGTH || length > GCU_MAX_LENGTH) {
+        return GCU_ERR_BAD_LENGTH;
+    }
+    if (len < length) {
+        return GCU_ERR_TRUNCATED;
+    }
+    if (len > length) {
+        return GCU_ERR_BAD_LENGTH;
+    }
+    crc = gcu_crc16(data, length - 2u);
+    if (data[length - 2u] != (uint8_t)(crc >> 8) || data[length - 1u] != (uint8_t)(crc & 0xFFu)) {
+        return GCU_ERR_BAD_CRC;
+    }
+    if (!version_ok(data[GCU_VERSION_OFFSET])) {
+        return GCU_ERR_UNSUPPORTED_VERSION;
+    }
+    return GCU_OK;
+}
+
+/* ---- Stream parser ------------------------------------------------------ */
+
+/* The longest packet (header to CRC) that protocol `version` allows for `order`
+ * from the host or from the GCU; GCU_MAX_LENGTH for a version or an order it
+ * does not define (and for the versions left out with GCU_NO_*). */
+static size_t longest_packet(uint8_t version, bool host, uint8_t order)
+{
+    const command_row *row;
+    switch (version) {
+    case GCU_VERSION: /* V0.2 */
+        row = find_command(order);
+        break;
+#ifndef GCU_NO_V0_1
+    case GCU_V0_1_VERSION: /* V0.1 */
+        row = find_v0_1_command(order);
+        break;
+#endif
+    default:
+        return GCU_MAX_LENGTH;
+    }
+    if (row == NULL) {
+        return GCU_MAX_LENGTH;
+    }
+    return (size_t)GCU_MIN_LENGTH + (host ? (size_t)row->param_size : (row->flags & HAS_STATE) != 0u ? 1u : 0u);
+}
+
+static void stream_drop(gcu_stream *s, size_t n)
+{
+    s->skipped_bytes += (uint32_t)n;
+    if (!s->in_garbage) {
+        s->garbage_runs++;
+        s->in_garbage = true;
+    }
+}
+
+/* The offset of the first possible packet start in p[i..n-1]: a header byte
+ * pair; else a first header byte that ends the data (its pair may follow); else n.
+ * memchr finds the candidates, so garbage costs no per-byte work here. */
+static size_t find_header(const uint8_t *p, size_t i, size_t n)
+{
+    while (i < n) {
+        const uint8_t *at;
+        size_t j = n;
+        at = memchr(p + i, GCU_HOST_HEADER_0, j - i);
+        if (at != NULL) {
+            j = (size_t)(at - p);
+        }
+        at = memchr(p + i, GCU_GCU_HEADER_0, j - i);
+        if (at != NULL) {
+            j = (size_t)(at - p);
+        }
+        if (j + 1u >= n) {
+            return j;
+        }
+        if (p[j + 1u] == (p[j] == GCU_HOST_HEADER_0 ? GCU_HOST_HEADER_1 : GCU_GCU_HEADER_1)) {
+            return j;
+        }
+        i = j + 1u;
+    }
+    return n;
+}
+
+/* Scan p[0..n-1], dropping (and counting) garbage and rejected candidates. Returns
+ * true at a complete, CRC-valid packet p[*start .. *start + *length - 1]; false
+ * when the candidate at *start needs more bytes (nothing is left when *start == n). */
+static bool stream_scan(gcu_stream *s, const uint8_t *p, size_t n, size_t *start, size_t *length)
+{
+    size_t i = 0;
+    for (;;) {
+        size_t at = find_header(p, i, n), len;
+        uint16_t crc;
+        if (at > i) {
+            stream_drop(s, at - i);
+            i = at;
+        }
+        if (n - i < (size_t)GCU_LENGTH_OFFSET + 2u) {
+            break;
+        }
+        len = get_u16(p + i + GCU_LENGTH_OFFSET);
+        if (len < GCU_MIN_LENGTH || len > GCU_MAX_LENGTH) {
+            s->bad_lengths++;
+            stream_drop(s, 1u);
+            i++;
+            continue;
+        }
+        if (n - i <= (size_t)GCU_ORDER_OFFSET) {
+            break;
+        }
+        if (len > longest_packet(p[i + GCU_VERSION_OFFSET], p[i] == GCU_HOST_HEADER_0, p[i + GCU_ORDER_OFFSET])) {
+            s->bad_lengths++;
+            stream_drop(s, 1u);
+            i++;
+            continue;
+        }
+        if (n - i < len) {
+            break;
+        }
+        crc = gcu_crc16(p + i, len - 2u);
+        if (p[i + len - 2u] != (uint8_t)(crc >> 8) || p[i + len - 1u] != (uint8_t)(crc & 0xFFu)) {
+            s->crc_errors++;
+            stream_drop(s, 1u);
+            i++;
+            continue;
+        }
+        s->in_garbage = false;
+        s->packets++;
+        *start = i;
+        *length = len;
+        return true;
+    }
+    *start = i;
+    return false;
+}
+
+void gcu_stream_init(gcu_stream *s)
+{
+    if (s != NULL) {
+        memset(s, 0, sizeof *s);
+    }
+}
+
+size_t gcu_stream_pending(const gcu_stream *s)
+{
+    return s == NULL ? 0u : (size_t)(s->len - s->head);
+}
+
+size_t gcu_stream_next(gcu_stream *s, const uint8_t **data, size_t *len, const uint8_t **packet)
+{
+    const uint8_t *in;
+    size_t n, start = 0, plen = 0;
+    if (s == NULL || data == NULL || len == NULL || packet == NULL) {
+        return 0;
+    }
+    in = *data;
+    n = in == NULL ? 0u : *len;
+    for (;;) {
+        if (s->len > s->head) {
+            /* Bytes are held: add what fits behind them and scan them together. */
+            size_t held, take, used;
+            bool found;
+            if (s->head > 0u) {
+                memmove(s->buf, s->buf + s->head, (size_t)(s->len - s->head));
+                s->len = (uint16_t)(s->len - s->head);
+                s->head = 0;
+            }
+            held = s->len;
+            take = n < sizeof s->buf - held ? n : sizeof s->buf - held;
+            if (take > 0u) {
+                memcpy(s->buf + held, in, take);
+            }
+            s->len = (uint16_t)(held + take);
+            found = stream_scan(s, s->buf, s->len, &start, &plen);
+            used = found ? start + plen : start;
+            if (used >= held) {
+                /* Every byte held before is used up: give back the new bytes not
+                 * used yet, and go on in the caller's data. */
+                s->head = s->len = 0;
+                if (found) {
+                    *packet = start >= held ? in + (start - held) : s->buf + start;
+                }
+                in += used - held;
+                n -= used - held;
+                if (found) {
+                    break;
+                }
+                continue;
+            }
+            in += take;
+            n -= take;
+            s->head = (uint16_t)used;
+            if (found) {
+                *packet = s->buf + start;
+                break;
+            }
+            if (n == 0u) {
+                break;
+            }
+            continue;
+        }
+        s->head = s->len = 0;
+        if (n == 0u) {
+            break;
+        }
+        /* Nothing held: scan the caller's data in place. */
+        if (stream_scan(s, in, n, &start, &plen)) {
+            *packet = in + start;
+            in += start + plen;
+            n -= start + plen;
+            break;
+        }
+        /* Hold the incomplete candidate (fewer than GCU_MAX_LENGTH bytes). */
+        memcpy(s->buf, in + start, n - start);
+        s->len = (uint16_t)(n - start);
+        in += n;
+        n = 0;
+    }
+    *data = in;
+    *len = n;
+    return plen;
+}
+
+size_t gcu_stream_finish(gcu_stream *s, const uint8_t **packet)
+{
+    size_t start, plen;
+    if (s == NULL || packet == NULL) {
+        return 0;
+    }
+    while (s->len > s->head) {
+        if (stream_scan(s, s->buf + s->head, (size_t)(s->len - s->head), &start, &plen)) {
+            *packet = s->buf + s->head + start;
+            s->head = (uint16_t)(s->head + start + plen);
+            return plen;
+        }
+        s->head = (uint16_t)(s->head + start);
+        if (s->len > s->head) {
+            s->incomplete++;
+            stream_drop(s, 1u);
+            s->head++;
+        }
+    }
+    s->head = s->len = 0;
+    return 0;
+}
+
+int gcu_encode(const gcu_packet *pkt, uint8_t *buf, size_t size)
+{
+    if (pkt == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    /* the version byte is the first member of every packet struct of a direction */
+    switch (pkt->direction) {
+    case GCU_DIRECTION_HOST:
+#ifndef GCU_NO_V0_1
+        if (pkt->u.host.version == GCU_V0_1_VERSION) {
+            return gcu_v0_1_encode_host(&pkt->u.v0_1_host, buf, size);
+        }
+#endif
+        return gcu_encode_host(&pkt->u.host, buf, size);
+    case GCU_DIRECTION_GCU:
+#ifndef GCU_NO_V0_1
+        if (pkt->u.gcu.version == GCU_V0_1_VERSION) {
+            return gcu_v0_1_encode_gcu(&pkt->u.v0_1_gcu, buf, size);
+        }
+#endif
+        return gcu_encode_gcu(&pkt->u.gcu, buf, size);
+    default:
+        return GCU_ERR_INVALID_VALUE;
+    }
+}
+
+int gcu_decode(const uint8_t *data, size_t len, gcu_packet *out)
+{
+    int rc;
+    if (out == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    rc = gcu_check_frame(data, len);
+    if (rc != GCU_OK) {
+        return rc;
+    }
+    switch (data[GCU_VERSION_OFFSET]) {
+#ifndef GCU_NO_V0_1
+    case GCU_V0_1_VERSION:
+        if (data[0] == GCU_HOST_HEADER_0) {
+            out->direction = GCU_DIRECTION_HOST;
+            return decode_v0_1_host_body(data, len, &out->u.v0_1_host);
+        }
+        out->direction = GCU_DIRECTION_GCU;
+        return decode_v0_1_gcu_body(data, len, &out->u.v0_1_gcu);
+#endif
+    default: /* GCU_VERSION: gcu_check_frame lets no other version through */
+        if (data[0] == GCU_HOST_HEADER_0) {
+            out->direction = GCU_DIRECTION_HOST;
+            return decode_host_body(data, len, &out->u.host);
+        }
+        out->direction = GCU_DIRECTION_GCU;
+        return decode_gcu_body(data, len, &out->u.gcu);
+    }
+}
+
+/* ---- GPS time ----------------------------------------------------------- */
+
+/* Day of year of each month's first day (1-based, non-leap), and month lengths. */
+static const uint16_t DAY_OF_YEAR[12] = {1, 32, 60, 91, 121, 152, 182, 213, 244, 274, 305, 335};
+static const uint8_t MONTH_DAYS[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+
+static bool is_leap(int32_t year)
+{
+    return year % 4 == 0 && (year % 100 != 0 || year % 400 == 0);
+}
+
+int gcu_epoch2time(const int32_t ep[6], int64_t *seconds)
+{
+    int32_t year, mon, day, hour, min, sec, last;
+    int64_t days;
+    if (ep == NULL || seconds == NULL) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    year = ep[0];
+    mon = ep[1];
+    day = ep[2];
+    hour = ep[3];
+    min = ep[4];
+    sec = ep[5];
+    if (year < GCU_GPS_MIN_YEAR || year > GCU_GPS_MAX_YEAR || mon < 1 || mon > 12) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    last = (int32_t)MONTH_DAYS[mon - 1] + ((mon == 2 && is_leap(year)) ? 1 : 0);
+    if (day < 1 || day > last || hour < 0 || hour > 23 || min < 0 || min > 59 || sec < 0 || sec > 59) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    /* every operand below is non-negative and small: no overflow, exact division */
+    days = (int64_t)(year - 1970) * 365 + (year - 1969) / 4 - (year - 1901) / 100 + (year - 1601) / 400
+        + (int64_t)DAY_OF_YEAR[mon - 1] + day - 2;
+    if (mon >= 3 && is_leap(year)) {
+        days += 1;
+    }
+    *seconds = days * 86400 + (int64_t)hour * 3600 + (int64_t)min * 60 + sec;
+    return GCU_OK;
+}
+
+int gcu_gpst2time(int32_t week, int32_t sec, int64_t *seconds)
+{
+    if (seconds == NULL || week < 0 || week > GCU_GPS_MAX_WEEK || sec < 0 || sec > GCU_GPS_SECONDS_PER_WEEK - 1) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    *seconds = (int64_t)GCU_GPS_EPOCH + (int64_t)GCU_GPS_SECONDS_PER_WEEK * week + sec;
+    return GCU_OK;
+}
+
+int gcu_time2gps(int64_t seconds, int16_t *week, uint32_t *msec)
+{
+    int64_t t, w;
+    if (week == NULL || msec == NULL || seconds < (int64_t)GCU_GPS_EPOCH) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    t = seconds - (int64_t)GCU_GPS_EPOCH; /* in [0, INT64_MAX - GCU_GPS_EPOCH]: no overflow */
+    w = t / GCU_GPS_SECONDS_PER_WEEK;
+    if (w > GCU_GPS_MAX_WEEK) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    *week = (int16_t)w;
+    *msec = (uint32_t)(t % GCU_GPS_SECONDS_PER_WEEK) * 1000u;
+    return GCU_OK;
 }
 
 /* ---- Status codes ------------------------------------------------------- */

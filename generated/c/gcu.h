@@ -1,9 +1,15 @@
 /*
  * Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
  *
- * C99 codec of the XF GCU Private Protocol (document V2.0.6,
- * protocol V0.2): framing, CRC, the four 32-byte frames, every command.
+ * C99 codec of the XF GCU Private Protocol: framing, CRC, the four 32-byte frames, every command,
+ * a resynchronising stream parser, for every protocol version of the spec set:
+ * V0.2 (version byte 2, document V2.0.6): the gcu_* names.
+ * V0.1 (version byte 1, document V2.0.2): the gcu_v0_1_* names; leave it out with -DGCU_NO_V0_1.
  *
+ * - gcu_decode() reads the version byte and decodes with that version's layout,
+ *   losslessly; gcu_encode() writes the layout of the packet's own version byte.
+ *   A type of an older version that is the same as the newest one's is a typedef
+ *   of it, and shares its code.
  * - No allocation, no global mutable state (reentrant), no packed structs or
  *   type punning; only <stdint.h>, <stddef.h>, <stdbool.h> and <string.h>.
  * - Frame fields hold the raw integers of the wire (engineering units in the
@@ -37,7 +43,7 @@ extern "C" {
 
 /* ---- Packet layout ------------------------------------------------------ */
 
-#define GCU_VERSION 2 /* the protocol version byte this codec writes and reads (V0.2) */
+#define GCU_VERSION 2 /* the newest protocol version byte (V0.2): the gcu_* types */
 #define GCU_FINGERPRINT 0xA2C9799Eu /* the wire fingerprint of this revision (generator/compat.py) */
 #define GCU_MIN_LENGTH 72 /* a packet without parameters / execution state */
 #define GCU_MAX_LENGTH 257 /* the longest packet the document's CRC routine can check */
@@ -69,7 +75,37 @@ typedef enum {
     GCU_ERR_BUFFER_TOO_SMALL = -8     /* encode: the caller's buffer cannot hold the packet */
 } gcu_status;
 
-/* ---- Enumerations ------------------------------------------------------- */
+/* A camera bitmask (KK in parameters, NN in failed execution states): bit n
+ * set tags camera n+1. */
+#define GCU_CAMERA_1 0x01u /* Camera 1: the visible-light zoom camera by default */
+#define GCU_CAMERA_2 0x02u /* Camera 2: the thermal camera by default */
+#define GCU_CAMERA_3 0x04u
+#define GCU_CAMERA_4 0x08u
+#define GCU_CAMERA_5 0x10u
+#define GCU_CAMERA_6 0x20u
+#define GCU_CAMERA_7 0x40u
+#define GCU_CAMERA_8 0x80u
+
+/* The bytes after the order of an order the spec does not define. */
+typedef struct {
+    uint8_t len; /* at most GCU_MAX_PAYLOAD */
+    uint8_t data[GCU_MAX_PAYLOAD];
+} gcu_raw_payload;
+
+/* The GCU's order byte and execution state (every protocol version). */
+typedef struct {
+    uint8_t order;       /* an order code, or any other value (then raw) */
+    bool has_state;      /* false when the GCU sent no execution state */
+    uint8_t state;       /* the execution state byte, when has_state */
+    gcu_raw_payload raw; /* undefined orders only: bytes 70..S-3 (len 0 otherwise) */
+} gcu_feedback;
+
+typedef enum {
+    GCU_DIRECTION_HOST = 0,
+    GCU_DIRECTION_GCU = 1
+} gcu_direction;
+
+/* ---- Enumerations (V0.2) ------------------------------------------------ */
 
 /* Pod operating mode (GCU byte 5). The modes are entered with the order of
  * the same code.
@@ -169,7 +205,7 @@ typedef enum {
     GCU_RANGING_MODE_ON = 0x02 /* Ranging on (0x02, not 0x01: table and example agree) */
 } gcu_ranging_mode;
 
-/* Order codes (byte 69). */
+/* Order codes (byte 69) of V0.2. */
 typedef enum {
     GCU_ORDER_NULL = 0x00, /* Null */
     GCU_ORDER_CALIBRATION = 0x01, /* Calibration */
@@ -208,18 +244,7 @@ typedef enum {
     GCU_ORDER_RANGING = 0x81 /* Continuous ranging */
 } gcu_order;
 
-/* A camera bitmask (KK in parameters, NN in failed execution states): bit n
- * set tags camera n+1. */
-#define GCU_CAMERA_1 0x01u /* Camera 1: the visible-light zoom camera by default */
-#define GCU_CAMERA_2 0x02u /* Camera 2: the thermal camera by default */
-#define GCU_CAMERA_3 0x04u
-#define GCU_CAMERA_4 0x08u
-#define GCU_CAMERA_5 0x10u
-#define GCU_CAMERA_6 0x20u
-#define GCU_CAMERA_7 0x40u
-#define GCU_CAMERA_8 0x80u
-
-/* ---- Frames ------------------------------------------------------------- */
+/* ---- Frames (V0.2) ------------------------------------------------------ */
 
 /* host_main.status (byte 11): Status
  * One member per bit, reserved bits included; encode rejects a member wider than its bits. */
@@ -517,7 +542,7 @@ typedef struct {
     uint8_t reserved_67_68[2];
 } gcu_gcu_sub;
 
-/* ---- Commands (host: order and parameters) ------------------------------ */
+/* ---- Commands (V0.2; host: order and parameters) ------------------------- */
 
 /* Gaze (geo-coordinates guide) (order 0x15).
  * The pod constantly aims at the given geo-coordinate point while the
@@ -709,13 +734,7 @@ typedef struct {
     uint8_t mode;
 } gcu_ranging_params;
 
-/* The bytes after the order of an order the spec does not define. */
-typedef struct {
-    uint8_t len; /* at most GCU_MAX_PAYLOAD */
-    uint8_t data[GCU_MAX_PAYLOAD];
-} gcu_raw_payload;
-
-/* A host command: the order tags the union. Commands without named parameters
+/* A host command of V0.2: the order tags the union. Commands without named parameters
  * (null, calibration, neutral, angle_control, head_lock, head_follow, orthoview, euler_control, gaze_lock, fpv, shutter, record, focus)
  * have no member; an undefined order keeps its bytes in params.raw. */
 typedef struct {
@@ -747,7 +766,7 @@ typedef struct {
     } params;
 } gcu_command;
 
-/* ---- Feedback (GCU: order and execution state) -------------------------- */
+/* ---- Feedback (V0.2; GCU: order and execution state) --------------------- */
 
 /* Execution states of calibration (order 0x01). */
 typedef enum {
@@ -948,20 +967,12 @@ typedef enum {
     GCU_RANGING_STATE_FAIL = 0x01
 } gcu_ranging_state;
 
-/* The GCU's order byte and execution state. */
-typedef struct {
-    uint8_t order;       /* gcu_order, or any other value (then raw) */
-    bool has_state;      /* false when the GCU sent no execution state */
-    uint8_t state;       /* the execution state byte, when has_state */
-    gcu_raw_payload raw; /* undefined orders only: bytes 70..S-3 (len 0 otherwise) */
-} gcu_feedback;
-
-/* ---- Packets ------------------------------------------------------------ */
+/* ---- Packets (V0.2) ----------------------------------------------------- */
 
 /* From the host computer (flight controller, companion computer, ground
  * station) to the GCU. */
 typedef struct {
-    uint8_t version;    /* GCU_VERSION */
+    uint8_t version;    /* GCU_VERSION (the first member of every packet struct) */
     gcu_host_main main;
     bool has_sub;       /* false: bytes 37-68 are all zero */
     gcu_host_sub sub;
@@ -971,58 +982,658 @@ typedef struct {
 /* From the GCU (gimbal control unit of the pod) to the host, one answer per
  * valid host packet. */
 typedef struct {
-    uint8_t version;    /* GCU_VERSION */
+    uint8_t version;    /* GCU_VERSION (the first member of every packet struct) */
     gcu_gcu_main main;
     bool has_sub;       /* false: bytes 37-68 are all zero */
     gcu_gcu_sub sub;
     gcu_feedback feedback;
 } gcu_gcu_packet;
 
-typedef enum {
-    GCU_DIRECTION_HOST = 0,
-    GCU_DIRECTION_GCU = 1
-} gcu_direction;
-
-/* A packet of either direction. */
-typedef struct {
-    gcu_direction direction;
-    union {
-        gcu_host_packet host;
-        gcu_gcu_packet gcu;
-    } u;
-} gcu_packet;
-
-/* ---- Encoding and decoding ---------------------------------------------- */
-
 /* A host packet with every field zero, version GCU_VERSION and the null command. */
 void gcu_host_packet_init(gcu_host_packet *pkt);
 
-/* Write `pkt` into buf[0..size-1]: the number of bytes written, or a negative gcu_status. */
+/* Write `pkt` (version GCU_VERSION) into buf[0..size-1]: the number of bytes written, or a negative gcu_status. */
 int gcu_encode_host(const gcu_host_packet *pkt, uint8_t *buf, size_t size);
 
-/* Decode exactly one host packet (the other direction's packet is GCU_ERR_BAD_HEADER,
- * after the checks of gcu_check_frame). On error *out is unspecified. */
+/* Decode exactly one host packet of V0.2, after the checks of gcu_check_frame:
+ * the other direction's packet is GCU_ERR_BAD_HEADER, another version's GCU_ERR_UNSUPPORTED_VERSION.
+ * Every member the packet defines is written (the sub frame is all zero without one; of the
+ * params union, only the order's member, or raw for an undefined order). On error *out is unspecified. */
 int gcu_decode_host(const uint8_t *data, size_t len, gcu_host_packet *out);
 
 /* A gcu packet with every field zero, version GCU_VERSION. */
 void gcu_gcu_packet_init(gcu_gcu_packet *pkt);
 
-/* Write `pkt` into buf[0..size-1]: the number of bytes written, or a negative gcu_status. */
+/* Write `pkt` (version GCU_VERSION) into buf[0..size-1]: the number of bytes written, or a negative gcu_status. */
 int gcu_encode_gcu(const gcu_gcu_packet *pkt, uint8_t *buf, size_t size);
 
-/* Decode exactly one gcu packet (the other direction's packet is GCU_ERR_BAD_HEADER,
- * after the checks of gcu_check_frame). On error *out is unspecified. */
+/* Decode exactly one gcu packet of V0.2, after the checks of gcu_check_frame:
+ * the other direction's packet is GCU_ERR_BAD_HEADER, another version's GCU_ERR_UNSUPPORTED_VERSION.
+ * Every member the packet defines is written (the sub frame is all zero without one; of the
+ * params union, only the order's member, or raw for an undefined order). On error *out is unspecified. */
 int gcu_decode_gcu(const uint8_t *data, size_t len, gcu_gcu_packet *out);
 
-/* Either direction, as pkt->direction says. */
+/* The spec's name of an order of V0.2 ("zoom_to"), or NULL when it does not define it. */
+const char *gcu_command_name(uint8_t order);
+
+/* The name of an execution state of `order` ("success", "fail", "operating",
+ * "failed_cameras"), or NULL when the order has no such named state. */
+const char *gcu_state_name(uint8_t order, uint8_t state);
+
+/* The mask of the cameras that failed (GCU_CAMERA_*) when `state` is one, else 0. */
+uint8_t gcu_failed_cameras(uint8_t order, uint8_t state);
+
+/* The model name of a pod code ("D-90AI"), or NULL for a code the spec does not name. */
+const char *gcu_model_name(uint8_t pod_code);
+
+/* True if the model with `pod_code` supports `order` (Appendix 8): an order the
+ * spec does not define is supported by no model, a command the table does not
+ * list by every model, a listed command only by the models the table marks. */
+bool gcu_supports(uint8_t pod_code, uint8_t order);
+
+/* ==== Protocol V0.1 (document V2.0.2) ===================================== */
+
+/* Packets with version byte 1, in the layout of document V2.0.2: every
+ * name of this version has the prefix gcu_v0_1_ / GCU_V0_1_. Define GCU_NO_V0_1
+ * (for every file that includes gcu.h, e.g. in CFLAGS) to build without it:
+ * gcu_decode() then answers GCU_ERR_UNSUPPORTED_VERSION for these packets. */
+#ifndef GCU_NO_V0_1
+#define GCU_V0_1_VERSION 1 /* the protocol version byte of V0.1 */
+#define GCU_V0_1_FINGERPRINT 0x157BBBA0u /* the wire fingerprint of document V2.0.2 */
+
+/* ---- Enumerations (V0.1) ------------------------------------------------ */
+
+/* Pod operating mode (GCU byte 5). The modes are entered with the order of
+ * the same code.
+ * Stored in u8 fields; values the spec does not name are kept. */
+typedef enum {
+    GCU_V0_1_POD_MODE_FPV = 0x10, /* FPV (renamed angle control 1 in V2.0.5, angle control in V2.0.6) */
+    GCU_V0_1_POD_MODE_HEAD_LOCK = 0x11, /* Head lock */
+    GCU_V0_1_POD_MODE_HEAD_FOLLOW = 0x12, /* Head follow */
+    GCU_V0_1_POD_MODE_ORTHOVIEW = 0x13, /* Orthoview */
+    GCU_V0_1_POD_MODE_EULER_CONTROL = 0x14, /* Euler angle control */
+    GCU_V0_1_POD_MODE_GAZE = 0x16, /* Gaze */
+    GCU_V0_1_POD_MODE_TRACK = 0x17 /* Track */
+} gcu_v0_1_pod_mode;
+
+/* Request code of sub frame (host byte 30): the header of the sub frame the
+ * GCU should return.
+ * Stored in u8 fields; values the spec does not name are kept. */
+typedef enum {
+    GCU_V0_1_SUB_REQUEST_NONE = 0x00, /* No sub frame requested (an illegal header: the GCU answers with bytes 37-68 all 0x00) */
+    GCU_V0_1_SUB_REQUEST_SUB_FRAME_1 = 0x01 /* The GCU sub frame with header 0x01 */
+} gcu_v0_1_sub_request;
+
+/* Pod code (GCU byte 40), Appendix 7. Suffixes: (T) thermometry type; (TA)
+ * thermometry type + AI core; (V) view type; (VA) view type + AI core.
+ * Stored in u8 fields; values the spec does not name are kept. */
+typedef enum {
+    GCU_V0_1_POD_CODE_Z_6A = 0x00, /* Z-6A */
+    GCU_V0_1_POD_CODE_Z_6C = 0x02, /* Z-6C */
+    GCU_V0_1_POD_CODE_Z_8RB = 0x19, /* Z-8RB */
+    GCU_V0_1_POD_CODE_Z_8RC = 0x1A, /* Z-8RC */
+    GCU_V0_1_POD_CODE_Z_9B_V3 = 0x1F, /* Z-9B_V3 */
+    GCU_V0_1_POD_CODE_D_80AI = 0x28, /* D-80AI */
+    GCU_V0_1_POD_CODE_D_90AI = 0x29, /* D-90AI */
+    GCU_V0_1_POD_CODE_D_80PRO = 0x2C, /* D-80Pro */
+    GCU_V0_1_POD_CODE_D_90PRO_TA = 0x2D, /* D-90Pro(TA) */
+    GCU_V0_1_POD_CODE_Z_1PRO = 0x31, /* Z-1Pro */
+    GCU_V0_1_POD_CODE_Z_1MINI = 0x32, /* Z-1Mini */
+    GCU_V0_1_POD_CODE_Z_2MINI = 0x34, /* Z-2Mini */
+    GCU_V0_1_POD_CODE_D_125AI_T = 0x35, /* D-125AI(T) */
+    GCU_V0_1_POD_CODE_D_90DE = 0x37, /* D-90DE */
+    GCU_V0_1_POD_CODE_D_125AI_V = 0x39, /* D-125AI(V) */
+    GCU_V0_1_POD_CODE_Z_9B_V4_T = 0x3A, /* Z-9B_V4(T) */
+    GCU_V0_1_POD_CODE_Z_9B_V4_V = 0x3B, /* Z-9B_V4(V) */
+    GCU_V0_1_POD_CODE_D_90PRO_VA = 0x3C, /* D-90Pro(VA) */
+    GCU_V0_1_POD_CODE_D_90PRO_T = 0x3D, /* D-90Pro(T) */
+    GCU_V0_1_POD_CODE_D_90PRO_V = 0x3E /* D-90Pro(V) */
+} gcu_v0_1_pod_code;
+
+/* On off
+ * Stored in u8 fields; values the spec does not name are kept. */
+typedef enum {
+    GCU_V0_1_ON_OFF_OFF = 0x00,
+    GCU_V0_1_ON_OFF_ON = 0x01
+} gcu_v0_1_on_off;
+
+/* Track action
+ * Stored in u8 fields; values the spec does not name are kept. */
+typedef enum {
+    GCU_V0_1_TRACK_ACTION_EXIT = 0x00, /* Exit tracking */
+    GCU_V0_1_TRACK_ACTION_START = 0x01 /* Start tracking */
+} gcu_v0_1_track_action;
+
+/* Night vision mode
+ * Stored in u8 fields; values the spec does not name are kept. */
+typedef enum {
+    GCU_V0_1_NIGHT_VISION_MODE_OFF = 0x00,
+    GCU_V0_1_NIGHT_VISION_MODE_ON = 0x01,
+    GCU_V0_1_NIGHT_VISION_MODE_AUTO = 0x02
+} gcu_v0_1_night_vision_mode;
+
+/* Ranging mode
+ * Stored in u8 fields; values the spec does not name are kept. */
+typedef enum {
+    GCU_V0_1_RANGING_MODE_OFF = 0x00, /* Ranging off */
+    GCU_V0_1_RANGING_MODE_ON = 0x02 /* Ranging on (0x02, not 0x01: table and example agree) */
+} gcu_v0_1_ranging_mode;
+
+/* Order codes (byte 69) of V0.1. */
+typedef enum {
+    GCU_V0_1_ORDER_NULL = 0x00, /* Null */
+    GCU_V0_1_ORDER_CALIBRATION = 0x01, /* Calibration */
+    GCU_V0_1_ORDER_NEUTRAL = 0x03, /* Neutral */
+    GCU_V0_1_ORDER_FPV = 0x10, /* FPV */
+    GCU_V0_1_ORDER_HEAD_LOCK = 0x11, /* Head lock */
+    GCU_V0_1_ORDER_HEAD_FOLLOW = 0x12, /* Head follow */
+    GCU_V0_1_ORDER_ORTHOVIEW = 0x13, /* Orthoview */
+    GCU_V0_1_ORDER_EULER_CONTROL = 0x14, /* Euler angle control */
+    GCU_V0_1_ORDER_GAZE_GUIDE = 0x15, /* Gaze (geo-coordinates guide) */
+    GCU_V0_1_ORDER_GAZE_LOCK = 0x16, /* Gaze (geo-target lock) */
+    GCU_V0_1_ORDER_TRACK = 0x17, /* Track */
+    GCU_V0_1_ORDER_CLICK_TO_AIM = 0x1A, /* Click to aim */
+    GCU_V0_1_ORDER_SHUTTER = 0x20, /* Shutter */
+    GCU_V0_1_ORDER_RECORD = 0x21, /* Start/stop recording */
+    GCU_V0_1_ORDER_ZOOM_IN = 0x22, /* Zoom in continuously */
+    GCU_V0_1_ORDER_ZOOM_OUT = 0x23, /* Zoom out continuously */
+    GCU_V0_1_ORDER_ZOOM_STOP = 0x24, /* Zoom stop */
+    GCU_V0_1_ORDER_ZOOM_TO = 0x25, /* Zoom to specified rate */
+    GCU_V0_1_ORDER_FOCUS = 0x26, /* Focus */
+    GCU_V0_1_ORDER_PALETTE = 0x2A, /* Palette */
+    GCU_V0_1_ORDER_NIGHT_VISION = 0x2B, /* Night vision */
+    GCU_V0_1_ORDER_OSD = 0x73, /* OSD */
+    GCU_V0_1_ORDER_PIP = 0x74, /* Pic-in-pic */
+    GCU_V0_1_ORDER_LIGHTING = 0x80, /* Lighting */
+    GCU_V0_1_ORDER_RANGING = 0x81 /* Continuous ranging */
+} gcu_v0_1_order;
+
+/* ---- Frames (V0.1) ------------------------------------------------------ */
+
+/* host_main.status (byte 11): the same bits as gcu_host_main_status. */
+typedef gcu_host_main_status gcu_v0_1_host_main_status;
+#define GCU_V0_1_HOST_MAIN_STATUS_INS_VALID_SHIFT 0
+#define GCU_V0_1_HOST_MAIN_STATUS_INS_VALID_MASK 0x01u
+#define GCU_V0_1_HOST_MAIN_STATUS_RESERVED_B1_SHIFT 1
+#define GCU_V0_1_HOST_MAIN_STATUS_RESERVED_B1_MASK 0x02u
+#define GCU_V0_1_HOST_MAIN_STATUS_CONTROL_VALID_SHIFT 2
+#define GCU_V0_1_HOST_MAIN_STATUS_CONTROL_VALID_MASK 0x04u
+#define GCU_V0_1_HOST_MAIN_STATUS_RESERVED_B3_7_SHIFT 3
+#define GCU_V0_1_HOST_MAIN_STATUS_RESERVED_B3_7_MASK 0xF8u
+
+/* host_main of V0.1: the same fields as gcu_host_main. */
+typedef gcu_host_main gcu_v0_1_host_main;
+
+/* host_sub of V0.1: the same fields as gcu_host_sub. */
+typedef gcu_host_sub gcu_v0_1_host_sub;
+
+/* gcu_main.camera_status (bytes 6-7): the same bits as gcu_gcu_main_pod_status. */
+typedef gcu_gcu_main_pod_status gcu_v0_1_gcu_main_camera_status;
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_TRACKING_SUCCESS_SHIFT 0
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_TRACKING_SUCCESS_MASK 0x0001u
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_RESERVED_B1_6_SHIFT 1
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_RESERVED_B1_6_MASK 0x007Eu
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_RANGE_VALID_SHIFT 7
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_RANGE_VALID_MASK 0x0080u
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_RANGING_ON_SHIFT 8
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_RANGING_ON_MASK 0x0100u
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_NIGHT_VISION_ON_SHIFT 9
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_NIGHT_VISION_ON_MASK 0x0200u
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_LIGHTING_ON_SHIFT 10
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_LIGHTING_ON_MASK 0x0400u
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_RESERVED_B11_SHIFT 11
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_RESERVED_B11_MASK 0x0800u
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_UPWARD_POWER_ON_SHIFT 12
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_UPWARD_POWER_ON_MASK 0x1000u
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_RESERVED_B13_15_SHIFT 13
+#define GCU_V0_1_GCU_MAIN_CAMERA_STATUS_RESERVED_B13_15_MASK 0xE000u
+
+/* Main data frame from the GCU. Bytes 5-36. */
+typedef struct {
+    /* Byte 5, u8, gcu_v0_1_pod_mode. Pod operating mode. */
+    uint8_t mode;
+    /* Bytes 6-7, u16. Pod status (named camera status before V2.0.5). See erratum
+     * E-POD-STATUS-BYTE-ORDER. */
+    gcu_v0_1_gcu_main_camera_status camera_status;
+    /* Bytes 8-9, s16, range [-1000, 1000]. Horizontal target-missing; origin at the screen
+     * centre, rightward positive. */
+    int16_t miss_horizontal;
+    /* Bytes 10-11, s16, range [-1000, 1000]. Vertical target-missing; origin at the screen
+     * centre, downward positive. */
+    int16_t miss_vertical;
+    /* Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. X-axis angle of the
+     * camera relative to the carrier, [-18000,18000). From the motor encoders, independent
+     * of the carrier's INS. Camera coordinate system and rotate order per Appendix 4. */
+    int16_t rel_angle_x;
+    /* Bytes 14-15, s16, resolution 0.01 deg, range [-18000, 17999]. Y-axis angle of the
+     * camera relative to the carrier. */
+    int16_t rel_angle_y;
+    /* Bytes 16-17, s16, resolution 0.01 deg, range [-18000, 17999]. Z-axis angle of the
+     * camera relative to the carrier. */
+    int16_t rel_angle_z;
+    /* Bytes 18-19, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute roll angle of
+     * camera; depends on the carrier's INS data. */
+    int16_t abs_roll;
+    /* Bytes 20-21, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute pitch angle of
+     * camera, [-18000,18000). */
+    int16_t abs_pitch;
+    /* Bytes 22-23, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle of
+     * camera, [0,36000). */
+    uint16_t abs_yaw;
+    /* Bytes 24-25, s16, resolution 0.01 deg/s. X-axis absolute angular velocity of camera.
+     * See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION. */
+    int16_t ang_vel_x;
+    /* Bytes 26-27, s16, resolution 0.01 deg/s. Y-axis absolute angular velocity of camera.
+     * See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION. */
+    int16_t ang_vel_y;
+    /* Bytes 28-29, s16, resolution 0.01 deg/s. Z-axis absolute angular velocity of camera.
+     * See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION. */
+    int16_t ang_vel_z;
+    /* Bytes 30-36, bytes[7]. Reserved */
+    uint8_t reserved_30_36[7];
+} gcu_v0_1_gcu_main;
+
+/* Sub data frame from the GCU (header 0x01). Bytes 37-68 are all 0x00 when
+ * an illegal sub-frame header was requested. Bytes 37-68. */
+typedef struct {
+    /* Byte 37, u8. Sub-frame header, 0x01 */
+    uint8_t header;
+    /* Byte 38, u8, resolution 0.1. Hardware version (0x1F reads 3.1). See erratum
+     * E-VERSION-SCALE. */
+    uint8_t hw_version;
+    /* Byte 39, u8, resolution 0.1. Firmware version (0x32 reads 5.0). See erratum
+     * E-VERSION-SCALE. */
+    uint8_t fw_version;
+    /* Byte 40, u8, gcu_v0_1_pod_code. Pod code, Appendix 7. */
+    uint8_t pod_code;
+    /* Bytes 41-42, bytes[2]. Reserved (error code since V2.0.5) */
+    uint8_t reserved_41_42[2];
+    /* Bytes 43-46, s32, resolution 0.1 m. Distance from target, from the range finder. -1 m
+     * or 0 m means an invalid measurement. See erratum E-DISTANCE-INVALID-VALUE. */
+    int32_t target_distance;
+    /* Bytes 47-50, s32, resolution 1e-07 deg, range [-1800000000, 1800000000]. Longitude of
+     * target; depends on the carrier's INS data. */
+    int32_t target_lon;
+    /* Bytes 51-54, s32, resolution 1e-07 deg, range [-900000000, 900000000]. Latitude of
+     * target; depends on the carrier's INS data. See erratum E-A2-LATITUDE-BYTES. */
+    int32_t target_lat;
+    /* Bytes 55-58, s32, resolution 0.001 m. Altitude of target, resolution 1 mm; depends on
+     * the carrier's INS data. */
+    int32_t target_alt;
+    /* Bytes 59-60, u16, resolution 0.1 x. Current zoom rate of camera 1 (the visible-light
+     * zoom camera by default). */
+    uint16_t zoom_cam1;
+    /* Bytes 61-62, u16, resolution 0.1 x. Current zoom rate of camera 2 (the thermal camera
+     * by default). */
+    uint16_t zoom_cam2;
+    /* Bytes 63-68, bytes[6]. Reserved (thermal camera status, camera status and time zone
+     * since V2.0.5) */
+    uint8_t reserved_63_68[6];
+} gcu_v0_1_gcu_sub;
+
+/* ---- Commands (V0.1; host: order and parameters) ------------------------- */
+
+/* Gaze (geo-coordinates guide) (order 0x15): the same parameters as gcu_gaze_guide_params. */
+typedef gcu_gaze_guide_params gcu_v0_1_gaze_guide_params;
+
+/* Track (order 0x17): the same parameters as gcu_track_params. */
+typedef gcu_track_params gcu_v0_1_track_params;
+
+/* Click to aim (order 0x1A): the same parameters as gcu_click_to_aim_params. */
+typedef gcu_click_to_aim_params gcu_v0_1_click_to_aim_params;
+
+/* Zoom in continuously (order 0x22): the same parameters as gcu_zoom_in_params. */
+typedef gcu_zoom_in_params gcu_v0_1_zoom_in_params;
+
+/* Zoom out continuously (order 0x23): the same parameters as gcu_zoom_out_params. */
+typedef gcu_zoom_out_params gcu_v0_1_zoom_out_params;
+
+/* Zoom stop (order 0x24): the same parameters as gcu_zoom_stop_params. */
+typedef gcu_zoom_stop_params gcu_v0_1_zoom_stop_params;
+
+/* Zoom to specified rate (order 0x25): the same parameters as gcu_zoom_to_params. */
+typedef gcu_zoom_to_params gcu_v0_1_zoom_to_params;
+
+/* Palette (order 0x2A); constant parameter bytes are written and checked by the codec.
+ * The leading 0x02 and the fail state 0x02 read as the camera-2 (thermal)
+ * mask. */
+typedef struct {
+    /* u8, range [0, 100]. TT: desired palette mode; 0x00 - next palette option */
+    uint8_t palette;
+} gcu_v0_1_palette_params;
+
+/* Night vision (order 0x2B): the same parameters as gcu_night_vision_params. */
+typedef gcu_night_vision_params gcu_v0_1_night_vision_params;
+
+/* OSD (order 0x73): the same parameters as gcu_osd_params. */
+typedef gcu_osd_params gcu_v0_1_osd_params;
+
+/* Pic-in-pic (order 0x74). */
+typedef struct {
+    /* u8, range [0, 0]. TT: 0x00 - next pic-in-pic option (the only value before V2.0.5) */
+    uint8_t mode;
+} gcu_v0_1_pip_params;
+
+/* Lighting (order 0x80): the same parameters as gcu_lighting_params. */
+typedef gcu_lighting_params gcu_v0_1_lighting_params;
+
+/* Continuous ranging (order 0x81): the same parameters as gcu_ranging_params. */
+typedef gcu_ranging_params gcu_v0_1_ranging_params;
+
+/* A host command of V0.1: the order tags the union. Commands without named parameters
+ * (null, calibration, neutral, fpv, head_lock, head_follow, orthoview, euler_control, gaze_lock, shutter, record, focus)
+ * have no member; an undefined order keeps its bytes in params.raw. */
+typedef struct {
+    uint8_t order; /* gcu_v0_1_order, or any other value (then params.raw) */
+    union {
+        gcu_v0_1_gaze_guide_params gaze_guide;
+        gcu_v0_1_track_params track;
+        gcu_v0_1_click_to_aim_params click_to_aim;
+        gcu_v0_1_zoom_in_params zoom_in;
+        gcu_v0_1_zoom_out_params zoom_out;
+        gcu_v0_1_zoom_stop_params zoom_stop;
+        gcu_v0_1_zoom_to_params zoom_to;
+        gcu_v0_1_palette_params palette;
+        gcu_v0_1_night_vision_params night_vision;
+        gcu_v0_1_osd_params osd;
+        gcu_v0_1_pip_params pip;
+        gcu_v0_1_lighting_params lighting;
+        gcu_v0_1_ranging_params ranging;
+        gcu_raw_payload raw;
+    } params;
+} gcu_v0_1_command;
+
+/* ---- Feedback (V0.1; GCU: order and execution state) --------------------- */
+
+/* Execution states of calibration (order 0x01). */
+typedef enum {
+    GCU_V0_1_CALIBRATION_STATE_SUCCESS = 0x00,
+    GCU_V0_1_CALIBRATION_STATE_FAIL = 0x01,
+    GCU_V0_1_CALIBRATION_STATE_OPERATING = 0x02
+} gcu_v0_1_calibration_state;
+
+/* Execution states of neutral (order 0x03). */
+typedef enum {
+    GCU_V0_1_NEUTRAL_STATE_SUCCESS = 0x00,
+    GCU_V0_1_NEUTRAL_STATE_FAIL = 0x01
+} gcu_v0_1_neutral_state;
+
+/* Execution states of fpv (order 0x10). */
+typedef enum {
+    GCU_V0_1_FPV_STATE_SUCCESS = 0x00,
+    GCU_V0_1_FPV_STATE_FAIL = 0x01
+} gcu_v0_1_fpv_state;
+
+/* Execution states of head_lock (order 0x11). */
+typedef enum {
+    GCU_V0_1_HEAD_LOCK_STATE_SUCCESS = 0x00,
+    GCU_V0_1_HEAD_LOCK_STATE_FAIL = 0x01
+} gcu_v0_1_head_lock_state;
+
+/* Execution states of head_follow (order 0x12). */
+typedef enum {
+    GCU_V0_1_HEAD_FOLLOW_STATE_SUCCESS = 0x00,
+    GCU_V0_1_HEAD_FOLLOW_STATE_FAIL = 0x01
+} gcu_v0_1_head_follow_state;
+
+/* Execution states of orthoview (order 0x13). */
+typedef enum {
+    GCU_V0_1_ORTHOVIEW_STATE_SUCCESS = 0x00,
+    GCU_V0_1_ORTHOVIEW_STATE_FAIL = 0x01
+} gcu_v0_1_orthoview_state;
+
+/* Execution states of euler_control (order 0x14). */
+typedef enum {
+    GCU_V0_1_EULER_CONTROL_STATE_SUCCESS = 0x00,
+    GCU_V0_1_EULER_CONTROL_STATE_FAIL = 0x01
+} gcu_v0_1_euler_control_state;
+
+/* Execution states of gaze_guide (order 0x15). */
+typedef enum {
+    GCU_V0_1_GAZE_GUIDE_STATE_SUCCESS = 0x00,
+    GCU_V0_1_GAZE_GUIDE_STATE_FAIL = 0x01
+} gcu_v0_1_gaze_guide_state;
+
+/* Execution states of gaze_lock (order 0x16). */
+typedef enum {
+    GCU_V0_1_GAZE_LOCK_STATE_SUCCESS = 0x00,
+    GCU_V0_1_GAZE_LOCK_STATE_FAIL = 0x01
+} gcu_v0_1_gaze_lock_state;
+
+/* Execution states of track (order 0x17). */
+typedef enum {
+    GCU_V0_1_TRACK_STATE_SUCCESS = 0x00,
+    GCU_V0_1_TRACK_STATE_FAIL = 0x01
+} gcu_v0_1_track_state;
+
+/* Execution states of click_to_aim (order 0x1A). */
+typedef enum {
+    GCU_V0_1_CLICK_TO_AIM_STATE_SUCCESS = 0x00,
+    GCU_V0_1_CLICK_TO_AIM_STATE_FAIL = 0x01
+} gcu_v0_1_click_to_aim_state;
+
+/* Execution states of shutter (order 0x20); any other non-zero state is the mask of the cameras that failed (GCU_CAMERA_*). */
+typedef enum {
+    GCU_V0_1_SHUTTER_STATE_SUCCESS = 0x00
+} gcu_v0_1_shutter_state;
+
+/* Execution states of record (order 0x21); any other non-zero state is the mask of the cameras that failed (GCU_CAMERA_*). */
+typedef enum {
+    GCU_V0_1_RECORD_STATE_SUCCESS = 0x00
+} gcu_v0_1_record_state;
+
+/* Execution states of zoom_in (order 0x22); any other non-zero state is the mask of the cameras that failed (GCU_CAMERA_*). */
+typedef enum {
+    GCU_V0_1_ZOOM_IN_STATE_SUCCESS = 0x00
+} gcu_v0_1_zoom_in_state;
+
+/* Execution states of zoom_out (order 0x23); any other non-zero state is the mask of the cameras that failed (GCU_CAMERA_*). */
+typedef enum {
+    GCU_V0_1_ZOOM_OUT_STATE_SUCCESS = 0x00
+} gcu_v0_1_zoom_out_state;
+
+/* Execution states of zoom_stop (order 0x24); any other non-zero state is the mask of the cameras that failed (GCU_CAMERA_*). */
+typedef enum {
+    GCU_V0_1_ZOOM_STOP_STATE_SUCCESS = 0x00
+} gcu_v0_1_zoom_stop_state;
+
+/* Execution states of zoom_to (order 0x25); any other non-zero state is the mask of the cameras that failed (GCU_CAMERA_*). */
+typedef enum {
+    GCU_V0_1_ZOOM_TO_STATE_SUCCESS = 0x00
+} gcu_v0_1_zoom_to_state;
+
+/* Execution states of focus (order 0x26). */
+typedef enum {
+    GCU_V0_1_FOCUS_STATE_SUCCESS = 0x00,
+    GCU_V0_1_FOCUS_STATE_FAIL = 0x01
+} gcu_v0_1_focus_state;
+
+/* Execution states of palette (order 0x2A). */
+typedef enum {
+    GCU_V0_1_PALETTE_STATE_SUCCESS = 0x00,
+    GCU_V0_1_PALETTE_STATE_FAIL = 0x02
+} gcu_v0_1_palette_state;
+
+/* Execution states of night_vision (order 0x2B). */
+typedef enum {
+    GCU_V0_1_NIGHT_VISION_STATE_SUCCESS = 0x00,
+    GCU_V0_1_NIGHT_VISION_STATE_FAIL = 0x01
+} gcu_v0_1_night_vision_state;
+
+/* Execution states of osd (order 0x73). */
+typedef enum {
+    GCU_V0_1_OSD_STATE_SUCCESS = 0x00,
+    GCU_V0_1_OSD_STATE_FAIL = 0x01
+} gcu_v0_1_osd_state;
+
+/* Execution states of pip (order 0x74). */
+typedef enum {
+    GCU_V0_1_PIP_STATE_SUCCESS = 0x00,
+    GCU_V0_1_PIP_STATE_FAIL = 0x01
+} gcu_v0_1_pip_state;
+
+/* Execution states of lighting (order 0x80). */
+typedef enum {
+    GCU_V0_1_LIGHTING_STATE_SUCCESS = 0x00,
+    GCU_V0_1_LIGHTING_STATE_FAIL = 0x01
+} gcu_v0_1_lighting_state;
+
+/* Execution states of ranging (order 0x81). */
+typedef enum {
+    GCU_V0_1_RANGING_STATE_SUCCESS = 0x00,
+    GCU_V0_1_RANGING_STATE_FAIL = 0x01
+} gcu_v0_1_ranging_state;
+
+/* ---- Packets (V0.1) ----------------------------------------------------- */
+
+/* From the host computer (flight controller, companion computer, ground
+ * station) to the GCU. */
+typedef struct {
+    uint8_t version;    /* GCU_V0_1_VERSION (the first member of every packet struct) */
+    gcu_v0_1_host_main main;
+    bool has_sub;       /* false: bytes 37-68 are all zero */
+    gcu_v0_1_host_sub sub;
+    gcu_v0_1_command command;
+} gcu_v0_1_host_packet;
+
+/* From the GCU (gimbal control unit of the pod) to the host, one answer per
+ * valid host packet. */
+typedef struct {
+    uint8_t version;    /* GCU_V0_1_VERSION (the first member of every packet struct) */
+    gcu_v0_1_gcu_main main;
+    bool has_sub;       /* false: bytes 37-68 are all zero */
+    gcu_v0_1_gcu_sub sub;
+    gcu_feedback feedback;
+} gcu_v0_1_gcu_packet;
+
+/* A host packet with every field zero, version GCU_V0_1_VERSION and the null command. */
+void gcu_v0_1_host_packet_init(gcu_v0_1_host_packet *pkt);
+
+/* Write `pkt` (version GCU_V0_1_VERSION) into buf[0..size-1]: the number of bytes written, or a negative gcu_status. */
+int gcu_v0_1_encode_host(const gcu_v0_1_host_packet *pkt, uint8_t *buf, size_t size);
+
+/* Decode exactly one host packet of V0.1, after the checks of gcu_check_frame:
+ * the other direction's packet is GCU_ERR_BAD_HEADER, another version's GCU_ERR_UNSUPPORTED_VERSION.
+ * Every member the packet defines is written (the sub frame is all zero without one; of the
+ * params union, only the order's member, or raw for an undefined order). On error *out is unspecified. */
+int gcu_v0_1_decode_host(const uint8_t *data, size_t len, gcu_v0_1_host_packet *out);
+
+/* A gcu packet with every field zero, version GCU_V0_1_VERSION. */
+void gcu_v0_1_gcu_packet_init(gcu_v0_1_gcu_packet *pkt);
+
+/* Write `pkt` (version GCU_V0_1_VERSION) into buf[0..size-1]: the number of bytes written, or a negative gcu_status. */
+int gcu_v0_1_encode_gcu(const gcu_v0_1_gcu_packet *pkt, uint8_t *buf, size_t size);
+
+/* Decode exactly one gcu packet of V0.1, after the checks of gcu_check_frame:
+ * the other direction's packet is GCU_ERR_BAD_HEADER, another version's GCU_ERR_UNSUPPORTED_VERSION.
+ * Every member the packet defines is written (the sub frame is all zero without one; of the
+ * params union, only the order's member, or raw for an undefined order). On error *out is unspecified. */
+int gcu_v0_1_decode_gcu(const uint8_t *data, size_t len, gcu_v0_1_gcu_packet *out);
+
+/* The spec's name of an order of V0.1 ("zoom_to"), or NULL when it does not define it. */
+const char *gcu_v0_1_command_name(uint8_t order);
+
+/* The name of an execution state of `order` ("success", "fail", "operating",
+ * "failed_cameras"), or NULL when the order has no such named state. */
+const char *gcu_v0_1_state_name(uint8_t order, uint8_t state);
+
+/* The mask of the cameras that failed (GCU_CAMERA_*) when `state` is one, else 0. */
+uint8_t gcu_v0_1_failed_cameras(uint8_t order, uint8_t state);
+
+/* The model name of a pod code ("D-90AI"), or NULL for a code the spec does not name. */
+const char *gcu_v0_1_model_name(uint8_t pod_code);
+
+/* True if the model with `pod_code` supports `order`: V0.1 has no
+ * supported-command list, so every order it defines is supported by every model. */
+bool gcu_v0_1_supports(uint8_t pod_code, uint8_t order);
+#endif /* GCU_NO_V0_1 */
+
+/* ---- Packets of every version ------------------------------------------- */
+
+/* A packet of either direction and any protocol version. `direction` and the
+ * version byte tag the union: the version is the first member of every packet
+ * struct, so u.host.version (u.gcu.version) can be read whichever of the host
+ * (GCU) members is in use; GCU_VERSION: u.host, u.gcu; GCU_V0_1_VERSION: u.v0_1_host, u.v0_1_gcu. */
+typedef struct {
+    gcu_direction direction;
+    union {
+        gcu_host_packet host;
+        gcu_gcu_packet gcu;
+#ifndef GCU_NO_V0_1
+        gcu_v0_1_host_packet v0_1_host;
+        gcu_v0_1_gcu_packet v0_1_gcu;
+#endif
+    } u;
+} gcu_packet;
+
+/* ---- Encoding and decoding ---------------------------------------------- */
+
+/* Either direction, as pkt->direction says, in the layout of the packet's version byte. */
 int gcu_encode(const gcu_packet *pkt, uint8_t *buf, size_t size);
 
-/* Decode exactly one packet of either direction; GCU_OK or a gcu_status. */
+/* Decode exactly one packet of either direction and any protocol version built
+ * in; GCU_OK or a gcu_status. Check the version byte before reading the union. */
 int gcu_decode(const uint8_t *data, size_t len, gcu_packet *out);
 
-/* The checks of decoding up to the version (header, length, CRC, version):
- * GCU_OK when data[0..len-1] is one well-framed packet. */
+/* The checks of decoding up to the version (header, length, CRC, a version byte
+ * built in): GCU_OK when data[0..len-1] is one well-framed packet. */
 int gcu_check_frame(const uint8_t *data, size_t len);
+
+/* ---- Stream parser ------------------------------------------------------ */
+
+/* Recovers complete, CRC-valid packets from a noisy byte stream (a UART with
+ * garbage at power-up, lost bytes, a TCP read that splits a packet anywhere).
+ * Feed it chunks of any size, down to one byte; it does no allocation and holds
+ * at most one maximum-size packet (GCU_MAX_LENGTH bytes) of state in this
+ * caller-owned struct.
+ *
+ * A candidate packet starts at a header byte pair. It is rejected when its
+ * length field is impossible (below GCU_MIN_LENGTH, above GCU_MAX_LENGTH, or
+ * above the longest packet the spec allows for its protocol version, direction
+ * and order) or when its CRC does not match. On a rejection the parser drops ONE
+ * byte and rescans from the next, never skipping a whole claimed length, so a
+ * valid packet that starts inside rejected bytes is still found. A false header
+ * can claim up to GCU_MAX_LENGTH bytes and so hold back the packets behind it
+ * until they have arrived: the document forbids a bus idle inside a packet, so
+ * call gcu_stream_finish() at the end of the data or when the link goes idle.
+ *
+ *     const uint8_t *p = rx, *pkt;
+ *     size_t n = rx_len, len;
+ *     while ((len = gcu_stream_next(&stream, &p, &n, &pkt)) != 0)
+ *         handle(pkt, len);                   (gcu_decode(pkt, len, &packet) ...)
+ *
+ * The counters are public and only ever grow (modulo 2^32); the other members
+ * are the parser's own. */
+typedef struct {
+    uint32_t packets;       /* packets out */
+    uint32_t skipped_bytes; /* bytes dropped while resynchronising */
+    uint32_t garbage_runs;  /* maximal runs of dropped bytes between packets: a run counts once */
+    uint32_t crc_errors;    /* candidates rejected by their CRC */
+    uint32_t bad_lengths;   /* candidates rejected by an impossible length field */
+    uint32_t incomplete;    /* candidates cut off by gcu_stream_finish() */
+    uint16_t head;          /* private: buf[head..len-1] are the bytes held */
+    uint16_t len;
+    bool in_garbage;
+    uint8_t buf[GCU_MAX_LENGTH];
+} gcu_stream;
+
+/* A parser with nothing held and every counter 0. */
+void gcu_stream_init(gcu_stream *s);
+
+/* Take bytes from *data (advancing *data and decreasing *len) until a packet is
+ * complete: return its length and point *packet at its first byte, or return 0
+ * once every byte has been taken (then *len is 0). Call it again, with what is
+ * left, until it returns 0. *packet points into your data or into *s, and stays
+ * valid until the next call on *s (and while your data does). */
+size_t gcu_stream_next(gcu_stream *s, const uint8_t **data, size_t *len, const uint8_t **packet);
+
+/* End of data or bus idle: the incomplete candidate is rejected (counted in
+ * `incomplete`, one byte dropped) and the bytes held behind it are parsed. Call
+ * it until it returns 0; each packet it finds is returned as by gcu_stream_next(). */
+size_t gcu_stream_finish(gcu_stream *s, const uint8_t **packet);
+
+/* Bytes held while waiting for the rest of a candidate packet. */
+size_t gcu_stream_pending(const gcu_stream *s);
 
 /* ---- Helpers ------------------------------------------------------------ */
 
@@ -1054,24 +1665,6 @@ int gcu_gpst2time(int32_t week, int32_t sec, int64_t *time);
 /* GPS week and millisecond of week (the host sub frame's gnss_week and gnss_time_ms)
  * of a time from GCU_GPS_EPOCH to the end of week GCU_GPS_MAX_WEEK. */
 int gcu_time2gps(int64_t time, int16_t *week, uint32_t *msec);
-
-/* The model name of a pod code ("D-90AI"), or NULL for a code the spec does not name. */
-const char *gcu_model_name(uint8_t pod_code);
-
-/* True if the model with `pod_code` supports `order` (Appendix 8): an order the
- * spec does not define is supported by no model, a command the table does not
- * list by every model, a listed command only by the models the table marks. */
-bool gcu_supports(uint8_t pod_code, uint8_t order);
-
-/* The spec's name of an order ("zoom_to"), or NULL when the spec does not define it. */
-const char *gcu_command_name(uint8_t order);
-
-/* The name of an execution state of `order` ("success", "fail", "operating",
- * "failed_cameras"), or NULL when the order has no such named state. */
-const char *gcu_state_name(uint8_t order, uint8_t state);
-
-/* The mask of the cameras that failed (GCU_CAMERA_*) when `state` is one, else 0. */
-uint8_t gcu_failed_cameras(uint8_t order, uint8_t state);
 
 /* The kind of a status code as the conformance driver names it ("bad_crc"), "ok" for GCU_OK. */
 const char *gcu_error_kind(int code);

@@ -5,6 +5,7 @@
 #   CFLAGS += $(GCU_CFLAGS)
 #   SRCS   += $(GCU_SRCS)              # gcu.c: the codec
 #   # SRCS += $(GCU_REFLECT_SRCS)      # gcu_reflect.c: optional field tables
+#   # CFLAGS += $(GCU_NEWEST_ONLY)     # leave out the older protocol versions (smaller)
 # GCU_DIR is where this file is, unless you set it before including it.
 ifndef GCU_DIR
 GCU_DIR := $(patsubst %/,%,$(dir $(lastword $(MAKEFILE_LIST))))
@@ -15,3 +16,5 @@ GCU_HDRS := $(GCU_DIR)/gcu.h
 GCU_REFLECT_SRCS := $(GCU_DIR)/gcu_reflect.c
 GCU_REFLECT_HDRS := $(GCU_DIR)/gcu_reflect.h
 GCU_CFLAGS := -I$(GCU_DIR)
+# Every older protocol version left out: only V0.2 (version byte 2) is built.
+GCU_NEWEST_ONLY := -DGCU_NO_V0_1

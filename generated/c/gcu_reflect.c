@@ -7,6 +7,8 @@
 
 #include <string.h>
 
+/* ==== Protocol V0.2 ==== */
+
 static const gcu_bit_info host_main_status_bits[] = {
     {"ins_valid", offsetof(gcu_host_main_status, ins_valid), GCU_TYPE_U8, 0, 1, 1u, false},
     {"reserved_b1", offsetof(gcu_host_main_status, reserved_b1), GCU_TYPE_U8, 1, 1, 1u, true},
@@ -292,6 +294,211 @@ const gcu_direction_info gcu_directions_info[] = {
 
 const size_t gcu_directions_count = sizeof gcu_directions_info / sizeof gcu_directions_info[0];
 
+/* ==== Protocol V0.1 ==== */
+#ifndef GCU_NO_V0_1
+
+const gcu_frame_info gcu_v0_1_host_main_info = {
+    "host_main", sizeof(gcu_v0_1_host_main), host_main_fields, sizeof host_main_fields / sizeof host_main_fields[0]
+};
+
+const gcu_frame_info gcu_v0_1_host_sub_info = {
+    "host_sub", sizeof(gcu_v0_1_host_sub), host_sub_fields, sizeof host_sub_fields / sizeof host_sub_fields[0]
+};
+
+static const gcu_bit_info v0_1_gcu_main_camera_status_bits[] = {
+    {"tracking_success", offsetof(gcu_v0_1_gcu_main_camera_status, tracking_success), GCU_TYPE_U8, 0, 1, 1u, false},
+    {"reserved_b1_6", offsetof(gcu_v0_1_gcu_main_camera_status, reserved_b1_6), GCU_TYPE_U8, 1, 6, 63u, true},
+    {"range_valid", offsetof(gcu_v0_1_gcu_main_camera_status, range_valid), GCU_TYPE_U8, 7, 1, 1u, false},
+    {"ranging_on", offsetof(gcu_v0_1_gcu_main_camera_status, ranging_on), GCU_TYPE_U8, 8, 1, 1u, false},
+    {"night_vision_on", offsetof(gcu_v0_1_gcu_main_camera_status, night_vision_on), GCU_TYPE_U8, 9, 1, 1u, false},
+    {"lighting_on", offsetof(gcu_v0_1_gcu_main_camera_status, lighting_on), GCU_TYPE_U8, 10, 1, 1u, false},
+    {"reserved_b11", offsetof(gcu_v0_1_gcu_main_camera_status, reserved_b11), GCU_TYPE_U8, 11, 1, 1u, true},
+    {"upward_power_on", offsetof(gcu_v0_1_gcu_main_camera_status, upward_power_on), GCU_TYPE_U8, 12, 1, 1u, false},
+    {"reserved_b13_15", offsetof(gcu_v0_1_gcu_main_camera_status, reserved_b13_15), GCU_TYPE_U8, 13, 3, 7u, true}
+};
+
+static const gcu_field_info v0_1_gcu_main_fields[] = {
+    {"mode", GCU_KIND_ENUM, GCU_TYPE_U8, offsetof(gcu_v0_1_gcu_main, mode), 1, 0, 255, NULL, 0},
+    {"camera_status", GCU_KIND_BITS, GCU_TYPE_U16, offsetof(gcu_v0_1_gcu_main, camera_status), 2, 0, 65535, v0_1_gcu_main_camera_status_bits, 9},
+    {"miss_horizontal", GCU_KIND_INT, GCU_TYPE_S16, offsetof(gcu_v0_1_gcu_main, miss_horizontal), 2, -32768, 32767, NULL, 0},
+    {"miss_vertical", GCU_KIND_INT, GCU_TYPE_S16, offsetof(gcu_v0_1_gcu_main, miss_vertical), 2, -32768, 32767, NULL, 0},
+    {"rel_angle_x", GCU_KIND_INT, GCU_TYPE_S16, offsetof(gcu_v0_1_gcu_main, rel_angle_x), 2, -32768, 32767, NULL, 0},
+    {"rel_angle_y", GCU_KIND_INT, GCU_TYPE_S16, offsetof(gcu_v0_1_gcu_main, rel_angle_y), 2, -32768, 32767, NULL, 0},
+    {"rel_angle_z", GCU_KIND_INT, GCU_TYPE_S16, offsetof(gcu_v0_1_gcu_main, rel_angle_z), 2, -32768, 32767, NULL, 0},
+    {"abs_roll", GCU_KIND_INT, GCU_TYPE_S16, offsetof(gcu_v0_1_gcu_main, abs_roll), 2, -32768, 32767, NULL, 0},
+    {"abs_pitch", GCU_KIND_INT, GCU_TYPE_S16, offsetof(gcu_v0_1_gcu_main, abs_pitch), 2, -32768, 32767, NULL, 0},
+    {"abs_yaw", GCU_KIND_INT, GCU_TYPE_U16, offsetof(gcu_v0_1_gcu_main, abs_yaw), 2, 0, 65535, NULL, 0},
+    {"ang_vel_x", GCU_KIND_INT, GCU_TYPE_S16, offsetof(gcu_v0_1_gcu_main, ang_vel_x), 2, -32768, 32767, NULL, 0},
+    {"ang_vel_y", GCU_KIND_INT, GCU_TYPE_S16, offsetof(gcu_v0_1_gcu_main, ang_vel_y), 2, -32768, 32767, NULL, 0},
+    {"ang_vel_z", GCU_KIND_INT, GCU_TYPE_S16, offsetof(gcu_v0_1_gcu_main, ang_vel_z), 2, -32768, 32767, NULL, 0},
+    {"reserved_30_36", GCU_KIND_BYTES, GCU_TYPE_BYTES, offsetof(gcu_v0_1_gcu_main, reserved_30_36), 7, 0, 0, NULL, 0}
+};
+
+const gcu_frame_info gcu_v0_1_gcu_main_info = {
+    "gcu_main", sizeof(gcu_v0_1_gcu_main), v0_1_gcu_main_fields, sizeof v0_1_gcu_main_fields / sizeof v0_1_gcu_main_fields[0]
+};
+
+static const gcu_field_info v0_1_gcu_sub_fields[] = {
+    {"header", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_v0_1_gcu_sub, header), 1, 0, 255, NULL, 0},
+    {"hw_version", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_v0_1_gcu_sub, hw_version), 1, 0, 255, NULL, 0},
+    {"fw_version", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_v0_1_gcu_sub, fw_version), 1, 0, 255, NULL, 0},
+    {"pod_code", GCU_KIND_ENUM, GCU_TYPE_U8, offsetof(gcu_v0_1_gcu_sub, pod_code), 1, 0, 255, NULL, 0},
+    {"reserved_41_42", GCU_KIND_BYTES, GCU_TYPE_BYTES, offsetof(gcu_v0_1_gcu_sub, reserved_41_42), 2, 0, 0, NULL, 0},
+    {"target_distance", GCU_KIND_INT, GCU_TYPE_S32, offsetof(gcu_v0_1_gcu_sub, target_distance), 4, -2147483648LL, 2147483647, NULL, 0},
+    {"target_lon", GCU_KIND_INT, GCU_TYPE_S32, offsetof(gcu_v0_1_gcu_sub, target_lon), 4, -2147483648LL, 2147483647, NULL, 0},
+    {"target_lat", GCU_KIND_INT, GCU_TYPE_S32, offsetof(gcu_v0_1_gcu_sub, target_lat), 4, -2147483648LL, 2147483647, NULL, 0},
+    {"target_alt", GCU_KIND_INT, GCU_TYPE_S32, offsetof(gcu_v0_1_gcu_sub, target_alt), 4, -2147483648LL, 2147483647, NULL, 0},
+    {"zoom_cam1", GCU_KIND_INT, GCU_TYPE_U16, offsetof(gcu_v0_1_gcu_sub, zoom_cam1), 2, 0, 65535, NULL, 0},
+    {"zoom_cam2", GCU_KIND_INT, GCU_TYPE_U16, offsetof(gcu_v0_1_gcu_sub, zoom_cam2), 2, 0, 65535, NULL, 0},
+    {"reserved_63_68", GCU_KIND_BYTES, GCU_TYPE_BYTES, offsetof(gcu_v0_1_gcu_sub, reserved_63_68), 6, 0, 0, NULL, 0}
+};
+
+const gcu_frame_info gcu_v0_1_gcu_sub_info = {
+    "gcu_sub", sizeof(gcu_v0_1_gcu_sub), v0_1_gcu_sub_fields, sizeof v0_1_gcu_sub_fields / sizeof v0_1_gcu_sub_fields[0]
+};
+
+static const gcu_field_info v0_1_gaze_guide_params[] = {
+    {"lon", GCU_KIND_INT, GCU_TYPE_S32, offsetof(gcu_v0_1_command, params.gaze_guide.lon), 4, -2147483648LL, 2147483647, NULL, 0},
+    {"lat", GCU_KIND_INT, GCU_TYPE_S32, offsetof(gcu_v0_1_command, params.gaze_guide.lat), 4, -2147483648LL, 2147483647, NULL, 0},
+    {"alt", GCU_KIND_INT, GCU_TYPE_S32, offsetof(gcu_v0_1_command, params.gaze_guide.alt), 4, -2147483648LL, 2147483647, NULL, 0}
+};
+
+static const gcu_field_info v0_1_track_params[] = {
+    {"action", GCU_KIND_ENUM, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.track.action), 1, 0, 255, NULL, 0},
+    {"x0", GCU_KIND_INT, GCU_TYPE_U16, offsetof(gcu_v0_1_command, params.track.x0), 2, 0, 65535, NULL, 0},
+    {"y0", GCU_KIND_INT, GCU_TYPE_U16, offsetof(gcu_v0_1_command, params.track.y0), 2, 0, 65535, NULL, 0},
+    {"x1", GCU_KIND_INT, GCU_TYPE_U16, offsetof(gcu_v0_1_command, params.track.x1), 2, 0, 65535, NULL, 0},
+    {"y1", GCU_KIND_INT, GCU_TYPE_U16, offsetof(gcu_v0_1_command, params.track.y1), 2, 0, 65535, NULL, 0}
+};
+
+static const gcu_field_info v0_1_click_to_aim_params[] = {
+    {"x", GCU_KIND_INT, GCU_TYPE_U16, offsetof(gcu_v0_1_command, params.click_to_aim.x), 2, 0, 65535, NULL, 0},
+    {"y", GCU_KIND_INT, GCU_TYPE_U16, offsetof(gcu_v0_1_command, params.click_to_aim.y), 2, 0, 65535, NULL, 0}
+};
+
+static const gcu_field_info v0_1_zoom_in_params[] = {
+    {"cameras", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.zoom_in.cameras), 1, 0, 255, NULL, 0}
+};
+
+static const gcu_field_info v0_1_zoom_out_params[] = {
+    {"cameras", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.zoom_out.cameras), 1, 0, 255, NULL, 0}
+};
+
+static const gcu_field_info v0_1_zoom_stop_params[] = {
+    {"cameras", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.zoom_stop.cameras), 1, 0, 255, NULL, 0}
+};
+
+static const gcu_field_info v0_1_zoom_to_params[] = {
+    {"cameras", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.zoom_to.cameras), 1, 0, 255, NULL, 0},
+    {"zoom", GCU_KIND_INT, GCU_TYPE_S16, offsetof(gcu_v0_1_command, params.zoom_to.zoom), 2, -32768, 32767, NULL, 0}
+};
+
+static const gcu_field_info v0_1_palette_params[] = {
+    {"palette", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.palette.palette), 1, 0, 255, NULL, 0}
+};
+
+static const gcu_field_info v0_1_night_vision_params[] = {
+    {"mode", GCU_KIND_ENUM, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.night_vision.mode), 1, 0, 255, NULL, 0}
+};
+
+static const gcu_field_info v0_1_osd_params[] = {
+    {"display", GCU_KIND_ENUM, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.osd.display), 1, 0, 255, NULL, 0}
+};
+
+static const gcu_field_info v0_1_pip_params[] = {
+    {"mode", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.pip.mode), 1, 0, 255, NULL, 0}
+};
+
+static const gcu_field_info v0_1_lighting_params[] = {
+    {"intensity", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.lighting.intensity), 1, 0, 255, NULL, 0}
+};
+
+static const gcu_field_info v0_1_ranging_params[] = {
+    {"mode", GCU_KIND_ENUM, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.ranging.mode), 1, 0, 255, NULL, 0}
+};
+
+const gcu_command_info gcu_v0_1_commands_info[] = {
+    {"null", 0x00, false, 0x8C108F48u, NULL, 0},
+    {"calibration", 0x01, true, 0xE4BD5F7Eu, NULL, 0},
+    {"neutral", 0x03, true, 0x042F51C3u, NULL, 0},
+    {"fpv", 0x10, true, 0xF87279F6u, NULL, 0},
+    {"head_lock", 0x11, true, 0x6E008E48u, NULL, 0},
+    {"head_follow", 0x12, true, 0x497CCA24u, NULL, 0},
+    {"orthoview", 0x13, true, 0x627CE0CEu, NULL, 0},
+    {"euler_control", 0x14, true, 0xCA9FA60Cu, NULL, 0},
+    {"gaze_guide", 0x15, true, 0xDA2484AAu, v0_1_gaze_guide_params, 3},
+    {"gaze_lock", 0x16, true, 0x09F617E4u, NULL, 0},
+    {"track", 0x17, true, 0xE533B78Cu, v0_1_track_params, 5},
+    {"click_to_aim", 0x1A, true, 0x7A0A3E2Cu, v0_1_click_to_aim_params, 2},
+    {"shutter", 0x20, true, 0xF591406Cu, NULL, 0},
+    {"record", 0x21, true, 0x16897FFCu, NULL, 0},
+    {"zoom_in", 0x22, true, 0xA3E4A43Fu, v0_1_zoom_in_params, 1},
+    {"zoom_out", 0x23, true, 0x62E6AEFFu, v0_1_zoom_out_params, 1},
+    {"zoom_stop", 0x24, true, 0xF16002E6u, v0_1_zoom_stop_params, 1},
+    {"zoom_to", 0x25, true, 0xA8C13C61u, v0_1_zoom_to_params, 2},
+    {"focus", 0x26, true, 0x8A777CCCu, NULL, 0},
+    {"palette", 0x2A, true, 0xCAF7D145u, v0_1_palette_params, 1},
+    {"night_vision", 0x2B, true, 0xD699584Du, v0_1_night_vision_params, 1},
+    {"osd", 0x73, true, 0xB9FA7FB5u, v0_1_osd_params, 1},
+    {"pip", 0x74, true, 0x8B82A0D0u, v0_1_pip_params, 1},
+    {"lighting", 0x80, true, 0x08945BC9u, v0_1_lighting_params, 1},
+    {"ranging", 0x81, true, 0xFC9201C7u, v0_1_ranging_params, 1}
+};
+
+const size_t gcu_v0_1_commands_count = sizeof gcu_v0_1_commands_info / sizeof gcu_v0_1_commands_info[0];
+
+const gcu_direction_info gcu_v0_1_directions_info[] = {
+    {"host", GCU_DIRECTION_HOST, GCU_PAYLOAD_PARAMETERS, &gcu_v0_1_host_main_info, &gcu_v0_1_host_sub_info},
+    {"gcu", GCU_DIRECTION_GCU, GCU_PAYLOAD_EXECUTION_STATE, &gcu_v0_1_gcu_main_info, &gcu_v0_1_gcu_sub_info}
+};
+
+const size_t gcu_v0_1_directions_count = sizeof gcu_v0_1_directions_info / sizeof gcu_v0_1_directions_info[0];
+#endif
+
+const gcu_protocol_info gcu_protocols_info[] = {
+#ifndef GCU_NO_V0_1
+    {"v0_1", 1, 0x157BBBA0u, gcu_v0_1_commands_info, sizeof gcu_v0_1_commands_info / sizeof gcu_v0_1_commands_info[0],
+     gcu_v0_1_directions_info, sizeof gcu_v0_1_directions_info / sizeof gcu_v0_1_directions_info[0]},
+#endif
+    {"v0_2", 2, 0xA2C9799Eu, gcu_commands_info, sizeof gcu_commands_info / sizeof gcu_commands_info[0],
+     gcu_directions_info, sizeof gcu_directions_info / sizeof gcu_directions_info[0]},
+};
+
+const size_t gcu_protocols_count = sizeof gcu_protocols_info / sizeof gcu_protocols_info[0];
+
+const gcu_protocol_info *gcu_reflect_protocol(uint8_t version)
+{
+    size_t i;
+    for (i = 0; i < gcu_protocols_count; i++) {
+        if (gcu_protocols_info[i].version == version) {
+            return &gcu_protocols_info[i];
+        }
+    }
+    return NULL;
+}
+
+const gcu_command_info *gcu_reflect_protocol_command(const gcu_protocol_info *protocol, uint8_t order)
+{
+    size_t i;
+    for (i = 0; protocol != NULL && i < protocol->ncommands; i++) {
+        if (protocol->commands[i].order == order) {
+            return &protocol->commands[i];
+        }
+    }
+    return NULL;
+}
+
+const gcu_direction_info *gcu_reflect_protocol_direction(const gcu_protocol_info *protocol, const char *name)
+{
+    size_t i;
+    for (i = 0; protocol != NULL && name != NULL && i < protocol->ndirections; i++) {
+        if (strcmp(protocol->directions[i].name, name) == 0) {
+            return &protocol->directions[i];
+        }
+    }
+    return NULL;
+}
+
 const gcu_command_info *gcu_reflect_command(uint8_t order)
 {
     size_t i;
@@ -325,13 +532,25 @@ const gcu_direction_info *gcu_reflect_direction(gcu_direction direction)
     return NULL;
 }
 
+const gcu_protocol_info *gcu_packet_protocol(const gcu_packet *pkt)
+{
+    switch (pkt->direction) {
+    case GCU_DIRECTION_HOST:
+        return gcu_reflect_protocol(pkt->u.host.version);
+    case GCU_DIRECTION_GCU:
+        return gcu_reflect_protocol(pkt->u.gcu.version);
+    default:
+        return NULL;
+    }
+}
+
 uint8_t *gcu_packet_version(gcu_packet *pkt)
 {
     switch (pkt->direction) {
     case GCU_DIRECTION_HOST:
-        return &pkt->u.host.version;
+        return &pkt->u.host.version; /* the first member of every host packet struct */
     case GCU_DIRECTION_GCU:
-        return &pkt->u.gcu.version;
+        return &pkt->u.gcu.version; /* the first member of every gcu packet struct */
     default:
         return NULL;
     }
@@ -341,9 +560,19 @@ void *gcu_packet_main(gcu_packet *pkt)
 {
     switch (pkt->direction) {
     case GCU_DIRECTION_HOST:
-        return &pkt->u.host.main;
+#ifndef GCU_NO_V0_1
+        if (pkt->u.host.version == GCU_V0_1_VERSION) {
+            return &pkt->u.v0_1_host.main;
+        }
+#endif
+        return pkt->u.host.version == GCU_VERSION ? &pkt->u.host.main : NULL;
     case GCU_DIRECTION_GCU:
-        return &pkt->u.gcu.main;
+#ifndef GCU_NO_V0_1
+        if (pkt->u.gcu.version == GCU_V0_1_VERSION) {
+            return &pkt->u.v0_1_gcu.main;
+        }
+#endif
+        return pkt->u.gcu.version == GCU_VERSION ? &pkt->u.gcu.main : NULL;
     default:
         return NULL;
     }
@@ -353,9 +582,19 @@ bool *gcu_packet_has_sub(gcu_packet *pkt)
 {
     switch (pkt->direction) {
     case GCU_DIRECTION_HOST:
-        return &pkt->u.host.has_sub;
+#ifndef GCU_NO_V0_1
+        if (pkt->u.host.version == GCU_V0_1_VERSION) {
+            return &pkt->u.v0_1_host.has_sub;
+        }
+#endif
+        return pkt->u.host.version == GCU_VERSION ? &pkt->u.host.has_sub : NULL;
     case GCU_DIRECTION_GCU:
-        return &pkt->u.gcu.has_sub;
+#ifndef GCU_NO_V0_1
+        if (pkt->u.gcu.version == GCU_V0_1_VERSION) {
+            return &pkt->u.v0_1_gcu.has_sub;
+        }
+#endif
+        return pkt->u.gcu.version == GCU_VERSION ? &pkt->u.gcu.has_sub : NULL;
     default:
         return NULL;
     }
@@ -365,18 +604,33 @@ void *gcu_packet_sub(gcu_packet *pkt)
 {
     switch (pkt->direction) {
     case GCU_DIRECTION_HOST:
-        return &pkt->u.host.sub;
+#ifndef GCU_NO_V0_1
+        if (pkt->u.host.version == GCU_V0_1_VERSION) {
+            return &pkt->u.v0_1_host.sub;
+        }
+#endif
+        return pkt->u.host.version == GCU_VERSION ? &pkt->u.host.sub : NULL;
     case GCU_DIRECTION_GCU:
-        return &pkt->u.gcu.sub;
+#ifndef GCU_NO_V0_1
+        if (pkt->u.gcu.version == GCU_V0_1_VERSION) {
+            return &pkt->u.v0_1_gcu.sub;
+        }
+#endif
+        return pkt->u.gcu.version == GCU_VERSION ? &pkt->u.gcu.sub : NULL;
     default:
         return NULL;
     }
 }
 
-gcu_command *gcu_packet_command(gcu_packet *pkt)
+void *gcu_packet_command(gcu_packet *pkt)
 {
     if (pkt->direction == GCU_DIRECTION_HOST) {
-        return &pkt->u.host.command;
+#ifndef GCU_NO_V0_1
+        if (pkt->u.host.version == GCU_V0_1_VERSION) {
+            return &pkt->u.v0_1_host.command;
+        }
+#endif
+        return pkt->u.host.version == GCU_VERSION ? &pkt->u.host.command : NULL;
     }
     return NULL;
 }
@@ -384,7 +638,39 @@ gcu_command *gcu_packet_command(gcu_packet *pkt)
 gcu_feedback *gcu_packet_feedback(gcu_packet *pkt)
 {
     if (pkt->direction == GCU_DIRECTION_GCU) {
-        return &pkt->u.gcu.feedback;
+#ifndef GCU_NO_V0_1
+        if (pkt->u.gcu.version == GCU_V0_1_VERSION) {
+            return &pkt->u.v0_1_gcu.feedback;
+        }
+#endif
+        return pkt->u.gcu.version == GCU_VERSION ? &pkt->u.gcu.feedback : NULL;
     }
     return NULL;
+}
+
+uint8_t *gcu_packet_order(gcu_packet *pkt)
+{
+    void *cmd = gcu_packet_command(pkt);
+    gcu_feedback *fb = gcu_packet_feedback(pkt);
+    /* the order is the first member of every gcu_*command */
+    return cmd != NULL ? (uint8_t *)cmd : fb != NULL ? &fb->order : NULL;
+}
+
+gcu_raw_payload *gcu_packet_raw(gcu_packet *pkt)
+{
+    gcu_feedback *fb = gcu_packet_feedback(pkt);
+    if (fb != NULL) {
+        return &fb->raw;
+    }
+    switch (pkt->direction) {
+    case GCU_DIRECTION_HOST:
+#ifndef GCU_NO_V0_1
+        if (pkt->u.host.version == GCU_V0_1_VERSION) {
+            return &pkt->u.v0_1_host.command.params.raw;
+        }
+#endif
+        return pkt->u.host.version == GCU_VERSION ? &pkt->u.host.command.params.raw : NULL;
+    default:
+        return NULL;
+    }
 }

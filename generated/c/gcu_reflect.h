@@ -71,7 +71,7 @@ typedef struct {
 } gcu_frame_info;
 
 /* A command the spec defines. Its named parameters, in wire order, are at
- * offsets within gcu_command (inside gcu_command.params). */
+ * offsets within its protocol version's gcu_*command (inside params). */
 typedef struct {
     const char *name;        /* "zoom_to" */
     uint8_t order;
@@ -94,34 +94,75 @@ typedef struct {
     const gcu_frame_info *sub;
 } gcu_direction_info;
 
+/* One protocol version: its commands and directions (frames). */
+typedef struct {
+    const char *name;        /* "v0_1" */
+    uint8_t version;         /* its version byte */
+    uint32_t fingerprint;    /* the wire fingerprint of its revision */
+    const gcu_command_info *commands;
+    size_t ncommands;
+    const gcu_direction_info *directions;
+    size_t ndirections;
+} gcu_protocol_info;
+
+/* Protocol V0.2 (document V2.0.6). */
 extern const gcu_frame_info gcu_host_main_info;
 extern const gcu_frame_info gcu_host_sub_info;
 extern const gcu_frame_info gcu_gcu_main_info;
 extern const gcu_frame_info gcu_gcu_sub_info;
-
 extern const gcu_command_info gcu_commands_info[];
 extern const size_t gcu_commands_count;
-
 extern const gcu_direction_info gcu_directions_info[];
 extern const size_t gcu_directions_count;
 
-/* The command with this order, or NULL when the spec does not define it. */
+/* Protocol V0.1 (document V2.0.2): built unless GCU_NO_V0_1. */
+#ifndef GCU_NO_V0_1
+extern const gcu_frame_info gcu_v0_1_host_main_info;
+extern const gcu_frame_info gcu_v0_1_host_sub_info;
+extern const gcu_frame_info gcu_v0_1_gcu_main_info;
+extern const gcu_frame_info gcu_v0_1_gcu_sub_info;
+extern const gcu_command_info gcu_v0_1_commands_info[];
+extern const size_t gcu_v0_1_commands_count;
+extern const gcu_direction_info gcu_v0_1_directions_info[];
+extern const size_t gcu_v0_1_directions_count;
+#endif
+
+/* Every protocol version built in, oldest first. */
+extern const gcu_protocol_info gcu_protocols_info[];
+extern const size_t gcu_protocols_count;
+
+/* The protocol version with this version byte, or NULL. */
+const gcu_protocol_info *gcu_reflect_protocol(uint8_t version);
+
+/* The command of a protocol version with this order, or NULL when it does not define it. */
+const gcu_command_info *gcu_reflect_protocol_command(const gcu_protocol_info *protocol, uint8_t order);
+
+/* The direction of a protocol version with this name ("host"), or NULL. */
+const gcu_direction_info *gcu_reflect_protocol_direction(const gcu_protocol_info *protocol, const char *name);
+
+/* The newest version's command with this order, or NULL when it does not define it. */
 const gcu_command_info *gcu_reflect_command(uint8_t order);
 
-/* The direction of this name ("host"), or NULL. */
+/* The newest version's direction of this name ("host"), or NULL. */
 const gcu_direction_info *gcu_reflect_direction_named(const char *name);
 
-/* The direction of a gcu_direction value, or NULL. */
+/* The newest version's direction of a gcu_direction value, or NULL. */
 const gcu_direction_info *gcu_reflect_direction(gcu_direction direction);
 
-/* The parts of a packet of either direction; NULL when its direction has none
- * (a host packet has no feedback, a GCU packet no command). */
+/* The protocol version of a packet, by its direction and version byte (NULL if not built in). */
+const gcu_protocol_info *gcu_packet_protocol(const gcu_packet *pkt);
+
+/* The parts of a packet of either direction, in the layout of its version byte
+ * (set the direction and the version first); NULL when its direction has none
+ * (a host packet has no feedback, a GCU packet no command) or its version is not built in. */
 uint8_t *gcu_packet_version(gcu_packet *pkt);
 void *gcu_packet_main(gcu_packet *pkt);
 bool *gcu_packet_has_sub(gcu_packet *pkt);
 void *gcu_packet_sub(gcu_packet *pkt);
-gcu_command *gcu_packet_command(gcu_packet *pkt);
+void *gcu_packet_command(gcu_packet *pkt); /* the version's gcu_*command: the offsets of gcu_command_info.params */
 gcu_feedback *gcu_packet_feedback(gcu_packet *pkt);
+uint8_t *gcu_packet_order(gcu_packet *pkt);        /* the order byte of the command or feedback */
+gcu_raw_payload *gcu_packet_raw(gcu_packet *pkt);  /* the bytes of an undefined order */
 
 #ifdef __cplusplus
 }

@@ -56,14 +56,16 @@ def hex_mask(value: int, type_name: str) -> str:
     return f"0x{value:0{digits}X}u"
 
 
-def valid_expr(p: Any, expr: str) -> str:
+def valid_expr(p: Any, expr: str, newest: Any = None, prefix: str = "") -> str:
     """A C expression that is true when `expr` is a value the parameter accepts; "" when every value is.
 
     Bounds equal to the type's own limits are left out, so that no comparison is
-    always true (-Wtype-limits, -Wtautological-compare).
+    always true (-Wtype-limits, -Wtautological-compare). An enum is checked by
+    is_<prefix><enum>(), or by the newest spec's is_<enum>() when that enum has the same values.
     """
     if p.enum is not None:
-        return f"is_{p.enum.name}({expr})"
+        twin = twin_enum(p.enum, newest) if newest is not None and prefix else None
+        return f"is_{twin.name}({expr})" if twin is not None else f"is_{prefix}{p.enum.name}({expr})"
     lo_lim, hi_lim = _LIMITS[p.type]
     alternatives = []
     for lo, hi in p.checked_ranges:
@@ -126,7 +128,79 @@ def bitset_bytes(flags: Any) -> list[str]:
     return out
 
 
+# ---- Sharing between protocol versions ----------------------------------------------
+# An older protocol version's frame, bitfield, parameter struct or enum check that is the
+# same as one of the newest version (same names, C types, offsets, bits, ranges) is not
+# generated again: its type is a typedef of the newest one's and its code is the newest
+# one's code. Only what the C code and the reflection tables depend on is compared.
+
+
+def _bits_sig(f: Any) -> Any:
+    return (f.type, tuple((b.name, b.lsb, b.width, b.reserved) for b in f.bits))
+
+
+def _frame_sig(fr: Any) -> Any:
+    fields = tuple((f.name, f.offset, f.type, f.size, f.enum is not None, _bits_sig(f) if f.bits else None) for f in fr.fields)
+    return (fr.direction, fr.role, fr.offset, fr.size, fields)
+
+
+def _enum_sig(e: Any) -> Any:
+    return (e.type, tuple(sorted(v.value for v in e.values)))
+
+
+def _params_sig(c: Any) -> Any:
+    return tuple((p.name, p.offset, p.type, p.size, p.const, p.checked_ranges, _enum_sig(p.enum) if p.enum else None) for p in c.params)
+
+
+def twin_frame(fr: Any, newest: Any) -> Any:
+    """The frame of the newest spec that `fr` is the same as, or None."""
+    return next((n for n in newest.frames if _frame_sig(n) == _frame_sig(fr)), None)
+
+
+def twin_bits(f: Any, newest: Any) -> Any:
+    """(frame, field) of a bitfield of the newest spec with the same bits as field `f` (one at the same offset first), or None."""
+    found = [(fr, g) for fr in newest.frames for g in fr.fields if g.bits and _bits_sig(g) == _bits_sig(f)]
+    found.sort(key=lambda pair: pair[1].offset != f.offset)
+    return found[0] if found else None
+
+
+def twin_command(c: Any, newest: Any) -> Any:
+    """The command of the newest spec whose parameters are the same as those of `c` (the same order first, else any), or None."""
+    if not c.params:
+        return None
+    found = [n for n in newest.commands_by_order if _params_sig(n) == _params_sig(c)]
+    found.sort(key=lambda n: (n.order != c.order, n.name != c.name))
+    return found[0] if found else None
+
+
+def twin_enum(e: Any, newest: Any) -> Any:
+    """The command enum of the newest spec with the same values as `e`, or None."""
+    return next((n for n in newest.command_enums if _enum_sig(n) == _enum_sig(e)), None)
+
+
+def same_states(a: Any, newest: Any) -> bool:
+    """True when every command of `a` has the execution states of the newest spec's command with its order."""
+    by_order = {c.order: c for c in newest.commands}
+    return all(
+        c.order in by_order
+        and [(s.value, s.name) for s in c.states] == [(s.value, s.name) for s in by_order[c.order].states]
+        and c.failed_cameras == by_order[c.order].failed_cameras
+        for c in a.commands
+    )
+
+
+def same_models(a: Any, b: Any) -> bool:
+    """True when two specs name the same pod codes with the same model names."""
+    return [(v.value, v.model) for v in a.enum("pod_code").values] == [(v.value, v.model) for v in b.enum("pod_code").values]
+
+
 FILTERS = {
+    "twin_frame": twin_frame,
+    "twin_bits": twin_bits,
+    "twin_command": twin_command,
+    "twin_enum": twin_enum,
+    "same_models": same_models,
+    "same_states": same_states,
     "ctype": ctype,
     "bit_type": bit_type,
     "bit_ctype": bit_ctype,

@@ -29,8 +29,8 @@ int main(void)
     }
     printf("%d bytes, CRC %02x%02x\n", n, buf[n - 2], buf[n - 1]);
 
-    n = gcu_decode(reply_bytes, sizeof reply_bytes, &reply);
-    if (n != GCU_OK || reply.direction != GCU_DIRECTION_GCU) {
+    n = gcu_decode(reply_bytes, sizeof reply_bytes, &reply); /* any protocol version */
+    if (n != GCU_OK || reply.direction != GCU_DIRECTION_GCU || reply.u.gcu.version != GCU_VERSION) {
         printf("decode: %s\n", gcu_strerror(n));
         return 1;
     }

@@ -7,8 +7,8 @@ keys, escapes, whitespace in hex), thousands of randomly mutated PACKET objects
 for encode (wrong types, values just outside a range, missing and unknown keys,
 in every position, so the first error found must be the same), unknown orders
 with payloads of every length, every version byte, the whole support matrix and
-GPS-time edge values. Protocol V0.1 (version byte 1) and the stream op are left
-out: the C codec implements V0.2 only and has no stream parser yet.
+GPS-time edge values, and the stream op with chunk lists of every shape. Protocol
+V0.1 packets (version byte 1) are decoded, mutated and re-encoded like V0.2 ones.
 
 Run directly (`python tests/c/test_c_driver_matches_python.py`) it prints the numbers.
 """
@@ -34,6 +34,12 @@ def recrc(data: bytes | bytearray) -> bytes:
     out = bytearray(data)
     out[-2:] = binascii.crc_hqx(bytes(out[:-2]), 0).to_bytes(2, "big")
     return bytes(out)
+
+
+def as_v01(packet: bytes) -> bytes:
+    data = bytearray(packet)
+    data[4] = 1
+    return recrc(data)
 
 
 def with_payload(packet: bytes, order: int, payload: bytes) -> bytes:
@@ -63,16 +69,22 @@ def decode_requests(rng: random.Random) -> list[dict[str, Any]]:
         for k in range(0, len(g) + 2):
             reqs.append({"op": "decode", "data": (g + b"\x00")[:k].hex()})
         for version in range(256):
-            if version != 1:  # V0.1: the C codec implements V0.2 only
-                data = bytearray(g)
-                data[4] = version
+            data = bytearray(g)
+            data[4] = version
+            reqs.append({"op": "decode", "data": recrc(data).hex()})
+        # protocol V0.1: every single-byte change of the golden packet as a V0.1 packet, CRC fixed
+        v1 = bytearray(g)
+        v1[4] = 1
+        for i in range(5, len(g) - 2):
+            for value in rng.sample(range(256), 2):
+                data = bytearray(v1)
+                data[i] = value
                 reqs.append({"op": "decode", "data": recrc(data).hex()})
     host, gcu = GOLDEN[0], next(g for g in GOLDEN if g[0] == 0x8A)
-    for order in range(256):
-        for n in sorted({0, 1, 2, 3, 5, 6, 9, 10, 11, 12, 13, rng.randrange(0, 186), 185}):
-            payload = rng.randbytes(n)
-            reqs.append({"op": "decode", "data": with_payload(host, order, payload).hex()})
-            reqs.append({"op": "decode", "data": with_payload(gcu, order, payload).hex()})
+    for base in (host, gcu, as_v01(host), as_v01(gcu)):
+        for order in range(256):
+            for n in sorted({0, 1, 2, 3, 5, 6, 9, 10, 11, 12, 13, rng.randrange(0, 186), 185}):
+                reqs.append({"op": "decode", "data": with_payload(base, order, rng.randbytes(n)).hex()})
     return reqs
 
 
@@ -163,8 +175,6 @@ def mutate(pkt: dict[str, Any], rng: random.Random) -> dict[str, Any]:
         if isinstance(pkt.get("direction"), (list, dict)):
             # xfgcu.from_dict raises TypeError (unhashable) there, which kills the Python driver
             pkt["direction"] = "sideways"
-        if type(pkt.get("version")) is int and pkt["version"] == 1:
-            pkt["version"] = 3  # protocol V0.1: the C codec implements V0.2 only
     return pkt
 
 
@@ -269,6 +279,24 @@ def raw_lines() -> list[str]:
     ]
 
 
+def stream_requests(rng: random.Random) -> list[str]:
+    """The stream op: noisy streams in random chunkings, and chunk lists of every odd shape."""
+    lines = []
+    for _ in range(300):
+        parts = []
+        for _ in range(rng.randrange(1, 8)):
+            g = rng.choice(GOLDEN)
+            parts.append(rng.choice([g, g[: rng.randrange(len(g))], rng.randbytes(rng.randrange(40)), b"\xa8\xe5" + rng.randbytes(6)]))
+        data = b"".join(parts)
+        chunks = [rng.choice([0, 1, 2, 7, 70, 257, 1000]) for _ in range(rng.randrange(0, 12))]
+        lines.append(json.dumps({"op": "stream", "data": data.hex(), "chunks": chunks}))
+    g = GOLDEN[0].hex()
+    for chunks in ([], None, [1.0], [-1], [True], ["1"], [2**70], [-(2**70)], {}, "12", 3, [[1]], [0] * 50):
+        lines.append(json.dumps({"op": "stream", "data": g + g, "chunks": chunks}))
+    lines += ['{"op": "stream"}', '{"op": "stream", "data": 5}', '{"op": "stream", "data": "zz"}', '{"op": "stream", "data": ""}']
+    return lines
+
+
 def requests() -> tuple[list[str], int]:
     rng = random.Random(SEED)
     lines = raw_lines()
@@ -286,6 +314,7 @@ def requests() -> tuple[list[str], int]:
         + [rng.randrange(0, 2**36) for _ in range(300)]
     ):
         lines.append(json.dumps({"op": "time2gps", "time": t}))
+    lines += stream_requests(rng)
     for v in gps["epoch2time"]:
         for i in range(6):
             for delta in (-1, 0, 1):
@@ -298,8 +327,9 @@ def requests() -> tuple[list[str], int]:
 def encode_requests(decoded: list[dict[str, Any]]) -> list[str]:
     rng = random.Random(SEED + 1)
     pkts = [a["packet"] for a in decoded if a.get("ok") and "packet" in a]
-    golden = pkts[:: max(1, len(pkts) // 400)]
-    lines = [json.dumps({"op": "encode", "packet": p}) for p in pkts[:5000]]
+    v01 = [p for p in pkts if p["version"] == 1]
+    golden = pkts[:: max(1, len(pkts) // 400)] + v01[:: max(1, len(v01) // 200)]
+    lines = [json.dumps({"op": "encode", "packet": p}) for p in pkts[:: max(1, len(pkts) // 6000)]]
     lines += [json.dumps({"op": "encode", "packet": mutate(rng.choice(golden), rng)}) for _ in range(8000)]
     return lines
 

@@ -149,8 +149,10 @@ static void test_encode_rejects(const uint8_t *host, size_t host_n, const uint8_
     pkt.u.host.main.status.ins_valid = 2;
     CHECK(gcu_encode(&pkt, out, sizeof out) == GCU_ERR_INVALID_VALUE, "one-bit member 2");
     pkt = base_host;
+    pkt.u.host.version = 3;
+    CHECK(gcu_encode(&pkt, out, sizeof out) == GCU_ERR_INVALID_VALUE, "version 3");
     pkt.u.host.version = 1;
-    CHECK(gcu_encode(&pkt, out, sizeof out) == GCU_ERR_INVALID_VALUE, "version 1");
+    CHECK(gcu_encode_host(&pkt.u.host, out, sizeof out) == GCU_ERR_INVALID_VALUE, "gcu_encode_host writes V0.2 only");
     pkt = base_host;
     pkt.u.host.command.order = GCU_ORDER_ZOOM_TO;
     pkt.u.host.command.params.zoom_to.cameras = 1;
@@ -266,6 +268,126 @@ static void test_helpers(void)
     CHECK(strcmp(gcu_error_kind(GCU_ERR_BAD_CRC), "bad_crc") == 0, "kind");
 }
 
+/* The stream parser: every golden packet, between garbage and false headers, fed in chunks of
+ * every size from 1 to 300, each from its own exact-size buffer (freed right after the call,
+ * so ASan catches a pointer kept into the caller's data). tests/c/test_c_stream_matches_python.py
+ * compares every counter with the Python parser. */
+static void test_stream(uint8_t golden[][GCU_MAX_LENGTH], const size_t *sizes, size_t count)
+{
+    static uint8_t data[128 * (GCU_MAX_LENGTH + 16)];
+    size_t n = 0, i, chunk, total = 0, pos;
+    gcu_stream s;
+    const uint8_t *p = NULL, *pkt = NULL;
+    size_t len = 5;
+    for (i = 0; i < count; i++) {
+        static const uint8_t noise[] = {0xA8, 0x00, 0x8A, 0x5E, 0x48, 0x00, 0xA8, 0xE5, 0xFF, 0x01};
+        memcpy(data + n, noise, i % sizeof noise);
+        n += i % sizeof noise;
+        memcpy(data + n, golden[i], sizes[i]);
+        n += sizes[i];
+        total += sizes[i];
+    }
+    gcu_stream_init(&s);
+    CHECK(gcu_stream_next(NULL, &p, &len, &pkt) == 0 && gcu_stream_next(&s, NULL, &len, &pkt) == 0, "NULL arguments");
+    CHECK(gcu_stream_next(&s, &p, &len, &pkt) == 0 && len == 0 && gcu_stream_pending(&s) == 0, "NULL data takes nothing");
+    CHECK(gcu_stream_finish(NULL, &pkt) == 0 && gcu_stream_finish(&s, NULL) == 0 && gcu_stream_pending(NULL) == 0, "finish NULL");
+    for (chunk = 1; chunk <= 300; chunk += chunk < 80 ? 1 : 37) {
+        size_t packets = 0, bytes = 0;
+        gcu_stream_init(&s);
+        for (pos = 0; pos < n; pos += chunk) {
+            size_t take = n - pos < chunk ? n - pos : chunk;
+            uint8_t *buf = copy(data + pos, take);
+            p = buf;
+            while ((len = gcu_stream_next(&s, &p, &take, &pkt)) != 0) {
+                CHECK(gcu_check_frame(pkt, len) == GCU_OK, "chunk %zu: a packet out is well framed", chunk);
+                packets++;
+                bytes += len;
+            }
+            CHECK(take == 0 && gcu_stream_pending(&s) < GCU_MAX_LENGTH, "chunk %zu: every byte taken", chunk);
+            free(buf);
+        }
+        while ((len = gcu_stream_finish(&s, &pkt)) != 0) {
+            packets++;
+            bytes += len;
+        }
+        CHECK(packets == count && bytes == total && s.packets == count, "chunk %zu: %zu of %zu packets", chunk, packets, count);
+        CHECK(s.skipped_bytes == n - total && gcu_stream_pending(&s) == 0, "chunk %zu: bytes conserved", chunk);
+    }
+    /* a parser goes on after finish(); a lone first header byte waits, then is incomplete */
+    p = golden[0];
+    len = sizes[0];
+    CHECK(gcu_stream_next(&s, &p, &len, &pkt) == sizes[0] && pkt == golden[0], "a whole packet is returned in place");
+    p = data;
+    len = 1;
+    data[0] = GCU_HOST_HEADER_0;
+    CHECK(gcu_stream_next(&s, &p, &len, &pkt) == 0 && gcu_stream_pending(&s) == 1, "a first header byte waits");
+    i = s.incomplete;
+    CHECK(gcu_stream_finish(&s, &pkt) == 0 && s.incomplete == i + 1 && gcu_stream_pending(&s) == 0, "and is incomplete at the end");
+}
+
+#ifdef GCU_NO_V0_1
+/* Built without protocol V0.1: its packets are an unsupported version. */
+static void test_v01(uint8_t golden[][GCU_MAX_LENGTH], const size_t *sizes, size_t count)
+{
+    size_t i;
+    gcu_packet pkt;
+    uint8_t out[GCU_MAX_LENGTH];
+    for (i = 0; i < count; i++) {
+        uint8_t data[GCU_MAX_LENGTH];
+        memcpy(data, golden[i], sizes[i]);
+        data[GCU_VERSION_OFFSET] = 1;
+        fix_crc(data, sizes[i]);
+        CHECK(gcu_decode(data, sizes[i], &pkt) == GCU_ERR_UNSUPPORTED_VERSION, "GCU_NO_V0_1: version 1 is unsupported");
+    }
+    CHECK(gcu_decode(golden[0], sizes[0], &pkt) == GCU_OK, "V0.2 still decodes");
+    pkt.u.host.version = 1;
+    CHECK(gcu_encode(&pkt, out, sizeof out) == GCU_ERR_INVALID_VALUE, "GCU_NO_V0_1: nor written");
+}
+#else
+/* Protocol V0.1 (version byte 1): the V0.2 golden packets with version byte 1 (CRC fixed)
+ * decode with the V0.1 layout, or are bad_params where V0.1 lacks the order or range. */
+static void test_v01(uint8_t golden[][GCU_MAX_LENGTH], const size_t *sizes, size_t count)
+{
+    size_t i, ok = 0;
+    gcu_packet pkt;
+    gcu_gcu_packet v2;
+    gcu_v0_1_gcu_packet v1;
+    uint8_t out[GCU_MAX_LENGTH];
+    for (i = 0; i < count; i++) {
+        uint8_t data[GCU_MAX_LENGTH];
+        int rc;
+        memcpy(data, golden[i], sizes[i]);
+        data[GCU_VERSION_OFFSET] = GCU_V0_1_VERSION;
+        fix_crc(data, sizes[i]);
+        rc = gcu_decode(data, sizes[i], &pkt);
+        CHECK(rc == GCU_OK || rc == GCU_ERR_BAD_PARAMS, "V0.1 packet %zu: %s", i, gcu_error_kind(rc));
+        if (rc == GCU_OK) {
+            ok++;
+            CHECK(pkt.u.host.version == GCU_V0_1_VERSION, "the version byte tags the union");
+            test_golden(data, sizes[i]); /* prefixes, length lies, every byte changed: as for V0.2 */
+            if (data[0] == GCU_GCU_HEADER_0) {
+                CHECK(gcu_decode_gcu(data, sizes[i], &v2) == GCU_ERR_UNSUPPORTED_VERSION, "gcu_decode_gcu reads V0.2 only");
+                CHECK(gcu_v0_1_decode_gcu(data, sizes[i], &v1) == GCU_OK, "gcu_v0_1_decode_gcu");
+                CHECK(v1.main.camera_status.tracking_success == pkt.u.v0_1_gcu.main.camera_status.tracking_success, "V0.1 names");
+                CHECK(gcu_v0_1_decode_gcu(golden[i], sizes[i], &v1) == GCU_ERR_UNSUPPORTED_VERSION, "and V0.1 reads V0.1 only");
+                CHECK(gcu_v0_1_encode_gcu(&v1, out, sizeof out) == (int)sizes[i] && memcmp(out, data, sizes[i]) == 0, "V0.1 encode");
+            }
+        }
+    }
+    CHECK(ok >= 40, "V0.1 packets decoded: %zu", ok);
+    CHECK(strcmp(gcu_v0_1_command_name(GCU_V0_1_ORDER_FPV), "fpv") == 0 && GCU_V0_1_ORDER_FPV == 0x10, "V0.1 fpv is order 0x10");
+    CHECK(strcmp(gcu_command_name(0x10), "angle_control") == 0 && GCU_ORDER_FPV == 0x1C, "V0.2 renamed it");
+    CHECK(gcu_v0_1_command_name(GCU_ORDER_AREA_TEMP) == NULL, "V0.1 has no area temperature");
+    CHECK(gcu_v0_1_supports(GCU_POD_CODE_D_90AI, GCU_V0_1_ORDER_TRACK) && !gcu_v0_1_supports(GCU_POD_CODE_D_90AI, 0x99),
+          "V0.1: every model supports every order defined");
+    CHECK(strcmp(gcu_v0_1_model_name(GCU_V0_1_POD_CODE_D_90AI), "D-90AI") == 0, "V0.1 model names");
+    gcu_v0_1_gcu_packet_init(&v1);
+    CHECK(v1.version == GCU_V0_1_VERSION && gcu_v0_1_encode_gcu(&v1, out, sizeof out) == GCU_MIN_LENGTH, "V0.1 init");
+    v1.version = GCU_VERSION;
+    CHECK(gcu_v0_1_encode_gcu(&v1, out, sizeof out) == GCU_ERR_INVALID_VALUE, "gcu_v0_1_encode_gcu writes V0.1 only");
+}
+#endif
+
 static int hex_value(int c)
 {
     return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
@@ -307,6 +429,8 @@ int main(int argc, char **argv)
     if (host < 128 && gcu < 128) {
         test_encode_rejects(golden[host], sizes[host], golden[gcu], sizes[gcu]);
     }
+    test_stream(golden, sizes, count);
+    test_v01(golden, sizes, count);
     test_gps_time();
     test_helpers();
     printf("test_codec: %zu golden packets, %ld checks, %d failures\n", count, checks, failures);

@@ -329,10 +329,10 @@ static bool frame_from_json(const gcu_frame_info *fi, const json_value *v, void 
     return true;
 }
 
-static bool params_from_json(const gcu_command_info *ci, const json_value *v, gcu_command *cmd, error *e)
+static bool params_from_json(const gcu_command_info *ci, const json_value *v, void *cmd, error *e)
 {
     int64_t values[GCU_MAX_PAYLOAD];
-    unsigned char *base = (unsigned char *)cmd;
+    unsigned char *base = cmd;
     size_t i;
     char path[64];
     if (!object(v, "params", e) || !no_unknown(v, params_know, ci, "params", e)) {
@@ -365,10 +365,23 @@ static bool params_from_json(const gcu_command_info *ci, const json_value *v, gc
 static const char *const PACKET_KEYS_PARAMS[] = {"direction", "version", "main", "sub", "order", "command", "raw", "params", NULL};
 static const char *const PACKET_KEYS_STATE[] = {"direction", "version", "main", "sub", "order", "command", "raw", "state", NULL};
 
-/* xfgcu.from_dict: the packet a PACKET object describes. */
+/* The direction of a protocol version by its gcu_direction value. */
+static const gcu_direction_info *direction_of(const gcu_protocol_info *proto, gcu_direction direction)
+{
+    size_t i;
+    for (i = 0; proto != NULL && i < proto->ndirections; i++) {
+        if (proto->directions[i].direction == direction) {
+            return &proto->directions[i];
+        }
+    }
+    return NULL;
+}
+
+/* xfgcu.from_dict: the packet a PACKET object describes, in the layout of its version. */
 static bool packet_from_json(const json_value *d, gcu_packet *pkt, error *e)
 {
     const json_value *v;
+    const gcu_protocol_info *proto = NULL;
     const gcu_direction_info *dir = NULL;
     const gcu_command_info *ci;
     gcu_raw_payload *raw_dest;
@@ -382,20 +395,24 @@ static bool packet_from_json(const json_value *d, gcu_packet *pkt, error *e)
         return fail(e, MISSING, "packet.version: missing");
     }
     v = json_get(d, "version");
-    if (v == NULL || v->type != JSON_INT || v->big || v->integer != GCU_VERSION) {
-        return fail(e, INVALID, "version: not a protocol version this codec writes (%d)", GCU_VERSION);
+    if (v != NULL && v->type == JSON_INT && !v->big && v->integer >= 0 && v->integer <= 255) {
+        proto = gcu_reflect_protocol((uint8_t)v->integer);
+    }
+    if (proto == NULL) {
+        return fail(e, INVALID, "version: not a protocol version this codec writes");
     }
     if (!object(d, "packet", e) || !take(d, "direction", "packet", &v, e)) {
         return false;
     }
     if (v->type == JSON_STRING && strlen(v->string) == v->length) {
-        dir = gcu_reflect_direction_named(v->string);
+        dir = gcu_reflect_protocol_direction(proto, v->string);
     }
     if (dir == NULL) {
         return fail(e, INVALID, "direction: not a direction of the spec");
     }
     memset(pkt, 0, sizeof *pkt);
     pkt->direction = dir->direction;
+    *gcu_packet_version(pkt) = proto->version; /* it picks the layout the accessors below use */
     if (!no_unknown(d, names_know, dir->payload == GCU_PAYLOAD_PARAMETERS ? PACKET_KEYS_PARAMS : PACKET_KEYS_STATE, "packet", e)) {
         return false;
     }
@@ -416,14 +433,14 @@ static bool packet_from_json(const json_value *d, gcu_packet *pkt, error *e)
     if (!take(d, "order", "packet", &v, e) || !integer(v, "order", 0, 255, &order, e)) {
         return false;
     }
-    ci = gcu_reflect_command((uint8_t)order);
+    ci = gcu_reflect_protocol_command(proto, (uint8_t)order);
     if (!take(d, "command", "packet", &v, e)) {
         return false;
     }
     if (ci == NULL ? v->type != JSON_NULL : (v->type != JSON_STRING || !json_equals(v->string, v->length, ci->name))) {
         return fail(e, INVALID, "command: does not match order 0x%02X (%s)", (unsigned)order, ci ? ci->name : "undefined");
     }
-    raw_dest = dir->payload == GCU_PAYLOAD_PARAMETERS ? &gcu_packet_command(pkt)->params.raw : &gcu_packet_feedback(pkt)->raw;
+    raw_dest = gcu_packet_raw(pkt);
     v = json_get(d, "raw");
     if (v != NULL && v->type == JSON_NULL) {
         v = NULL;
@@ -447,8 +464,8 @@ static bool packet_from_json(const json_value *d, gcu_packet *pkt, error *e)
         free(data);
     }
     if (dir->payload == GCU_PAYLOAD_PARAMETERS) {
-        gcu_command *cmd = gcu_packet_command(pkt);
-        cmd->order = (uint8_t)order;
+        void *cmd = gcu_packet_command(pkt);
+        *gcu_packet_order(pkt) = (uint8_t)order;
         if (!take(d, "params", "packet", &v, e)) {
             return false;
         }
@@ -515,10 +532,11 @@ static void frame_to_json(json_out *o, const gcu_frame_info *fi, const void *fra
 
 static void packet_to_json(json_out *o, gcu_packet *pkt)
 {
-    const gcu_direction_info *dir = gcu_reflect_direction(pkt->direction);
+    const gcu_protocol_info *proto = gcu_packet_protocol(pkt);
+    const gcu_direction_info *dir = direction_of(proto, pkt->direction);
     const gcu_command_info *ci;
-    const gcu_raw_payload *raw;
-    uint8_t order;
+    const gcu_raw_payload *raw = gcu_packet_raw(pkt);
+    uint8_t order = *gcu_packet_order(pkt);
     size_t i;
     json_out_raw(o, "{\"direction\":");
     json_out_string(o, dir->name, strlen(dir->name));
@@ -532,15 +550,7 @@ static void packet_to_json(json_out *o, gcu_packet *pkt)
     } else {
         json_out_raw(o, "null");
     }
-    if (dir->payload == GCU_PAYLOAD_PARAMETERS) {
-        const gcu_command *cmd = gcu_packet_command(pkt);
-        order = cmd->order;
-        raw = &cmd->params.raw;
-    } else {
-        order = gcu_packet_feedback(pkt)->order;
-        raw = &gcu_packet_feedback(pkt)->raw;
-    }
-    ci = gcu_reflect_command(order);
+    ci = gcu_reflect_protocol_command(proto, order);
     json_out_raw(o, ",\"order\":");
     json_out_int(o, order);
     json_out_raw(o, ",\"command\":");
@@ -781,6 +791,66 @@ static void op_supports(json_out *o, const json_value *req)
                                                                                     : "{\"ok\":true,\"supported\":false}");
 }
 
+/* xfgcu.StreamParser, as the Python driver runs it: the data in the given chunk sizes
+ * (what they leave as one last chunk), then finish(). */
+static void op_stream(json_out *o, const json_value *req)
+{
+    const json_value *data = need(o, req, "data");
+    const json_value *chunks;
+    uint8_t *bytes;
+    size_t n, pos = 0, i, count = 0;
+    error e = {NULL, ""};
+    gcu_stream s;
+    const uint8_t *pkt;
+    size_t len;
+    if (data == NULL) {
+        return;
+    }
+    if (!hex_bytes(data, "data", &bytes, &n, &e)) {
+        answer_error(o, e.kind, e.message);
+        return;
+    }
+    chunks = json_get(req, "chunks");
+    if (chunks != NULL && chunks->type == JSON_NULL) {
+        chunks = NULL;
+    }
+    if (chunks != NULL) {
+        bool ok = chunks->type == JSON_ARRAY;
+        for (i = 0; ok && i < chunks->length; i++) {
+            ok = chunks->items[i].type == JSON_INT && chunks->items[i].integer >= 0; /* a big integer by its sign */
+        }
+        if (!ok) {
+            free(bytes);
+            answer_error(o, BAD_REQUEST, "chunks: a list of non-negative integers");
+            return;
+        }
+    }
+    gcu_stream_init(&s);
+    json_out_raw(o, "{\"ok\":true,\"frames\":[");
+    for (i = 0; i <= (chunks != NULL ? chunks->length : 0u); i++) {
+        const uint8_t *p = bytes + pos;
+        size_t left = n - pos, take = left;
+        if (chunks != NULL && i < chunks->length && !chunks->items[i].big && (uint64_t)chunks->items[i].integer < (uint64_t)left) {
+            take = (size_t)chunks->items[i].integer;
+        }
+        pos += take;
+        while ((len = gcu_stream_next(&s, &p, &take, &pkt)) != 0u) {
+            json_out_raw(o, count++ ? "," : "");
+            json_out_hex(o, pkt, len);
+        }
+    }
+    while ((len = gcu_stream_finish(&s, &pkt)) != 0u) {
+        json_out_raw(o, count++ ? "," : "");
+        json_out_hex(o, pkt, len);
+    }
+    json_out_raw(o, "],\"skipped_bytes\":");
+    json_out_int(o, s.skipped_bytes);
+    json_out_raw(o, ",\"crc_errors\":");
+    json_out_int(o, s.crc_errors);
+    json_out_raw(o, "}");
+    free(bytes);
+}
+
 static void op_fingerprint(json_out *o, const json_value *req)
 {
     size_t i;
@@ -812,6 +882,7 @@ static void answer(json_out *o, const json_value *req)
         {"gpst2time", op_gpst2time},
         {"time2gps", op_time2gps},
         {"supports", op_supports},
+        {"stream", op_stream},
         {"fingerprint", op_fingerprint},
     };
     const json_value *op = json_get(req, "op");

@@ -102,7 +102,9 @@ static bool parse_number(reader *r, json_value *out)
         big = true;
     }
     out->big = big;
-    if (!big) {
+    if (big) {
+        out->integer = negative ? INT64_MIN : INT64_MAX; /* saturated: only its sign is meaningful */
+    } else {
         out->integer = negative ? (magnitude == (uint64_t)INT64_MAX + 1u ? INT64_MIN : -(int64_t)magnitude) : (int64_t)magnitude;
     }
     return true;

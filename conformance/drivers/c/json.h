@@ -24,7 +24,7 @@ struct json_value {
     json_type type;
     bool boolean;        /* JSON_BOOL */
     int64_t integer;     /* JSON_INT, when !big */
-    bool big;            /* JSON_INT outside int64: outside every range the driver checks */
+    bool big;            /* JSON_INT outside int64: outside every range the driver checks (integer: INT64_MIN or INT64_MAX, by sign) */
     char *string;        /* JSON_STRING: NUL-terminated, but may hold NUL bytes */
     size_t length;       /* JSON_STRING: bytes; JSON_ARRAY / JSON_OBJECT: elements */
     json_value *items;   /* JSON_ARRAY */
