@@ -16,6 +16,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 BENCHES = {
     "python": [sys.executable, str(ROOT / "bench" / "python_bench.py")],
+    "c": ["make", "--no-print-directory", "-s", "bench-c"],
 }
 
 
