@@ -4,11 +4,15 @@ from __future__ import annotations
 
 import binascii
 import itertools
+from collections.abc import Iterator
 from typing import Any
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from conformance.harness import Driver, languages, packets, vectors
+from conformance.tests.test_properties import packet_dicts
 
 LANGS = languages()
 GOLDEN = [bytes.fromhex(v["hex"]) for v in packets()]
@@ -60,3 +64,50 @@ def test_drivers_agree(a: str, b: str) -> None:
         if strip(x) != strip(y)
     ]
     assert not diffs, "\n".join(diffs[:20])
+
+
+@pytest.fixture(scope="module")
+def all_drivers() -> Iterator[list[Driver]]:
+    drivers = [Driver(lang) for lang in LANGS]
+    yield drivers
+    for d in drivers:
+        d.close()
+
+
+def _corrupt(data: bytes, how: int, where: int, value: int) -> bytes:
+    """One of: bit flip, truncation, insertion, length-field lie, body mutation with the CRC recomputed."""
+    b = bytearray(data)
+    i = where % len(b)
+    if how == 0:
+        b[i] ^= 1 << (value % 8)
+    elif how == 1:
+        del b[i:]
+    elif how == 2:
+        b.insert(i, value)
+    elif how == 3:
+        b[2:4] = (value * 7 % 300).to_bytes(2, "little")
+    else:
+        b[5 + i % max(1, len(b) - 7)] = value
+        b[-2:] = binascii.crc_hqx(bytes(b[:-2]), 0).to_bytes(2, "big")
+    return bytes(b)
+
+
+@pytest.mark.skipif(len(LANGS) < 2, reason="only one codec has a driver so far")
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(
+    pkt=st.one_of(packet_dicts("host"), packet_dicts("gcu")),
+    how=st.integers(0, 4),
+    where=st.integers(0, 300),
+    value=st.integers(0, 255),
+)
+def test_random_packets_and_corruptions_agree(all_drivers: list[Driver], pkt: dict[str, Any], how: int, where: int, value: int) -> None:
+    encoded = [d.one({"op": "encode", "packet": pkt}) for d in all_drivers]
+    assert all(strip(e) == strip(encoded[0]) for e in encoded), encoded
+    assert encoded[0]["ok"], encoded[0]
+    data = bytes.fromhex(encoded[0]["data"])
+    for blob in (data, _corrupt(data, how, where, value)):
+        answers = [strip(d.one({"op": "decode", "data": blob.hex()})) for d in all_drivers]
+        assert all(a == answers[0] for a in answers), (blob.hex(), answers)
+        if answers[0]["ok"]:
+            again = [d.one({"op": "encode", "packet": answers[0]["packet"]}) for d in all_drivers]
+            assert all(a.get("data") == blob.hex() for a in again), again
