@@ -17,6 +17,7 @@ ROOT = Path(__file__).resolve().parent.parent
 BENCHES = {
     "python": [sys.executable, str(ROOT / "bench" / "python_bench.py")],
     "c": ["make", "--no-print-directory", "-s", "bench-c"],
+    "rust": ["make", "--no-print-directory", "-s", "bench-rust"],
 }
 
 

@@ -47,11 +47,68 @@ pub fn crc16(data: &[u8]) -> u16 {
 
 /// Continues a CRC (before any final xor) over more bytes: `crc16_update(crc16_update(CRC_INIT, a), b)`
 /// is the CRC of `a` followed by `b`.
+///
+/// Four bytes at a time ("slice-by-4"): the four table lookups of a word do not wait for one
+/// another, where the byte-at-a-time loop waits for one table load per byte; about 3x faster
+/// on a desktop CPU. The 0-3 bytes left over go through [`CRC_TABLE`] one at a time. The three
+/// extra tables take 1536 bytes; the `small-crc` feature leaves them out and goes one byte at a
+/// time throughout (the same results).
 pub fn crc16_update(crc: u16, data: &[u8]) -> u16 {
+    #[cfg(not(feature = "small-crc"))]
+    let (crc, data) = by_words(crc, data);
     data.iter().fold(crc, |crc, &b| {
         let index = usize::from((crc >> 8) as u8 ^ b);
         crc.wrapping_shl(8) ^ CRC_TABLE.get(index).copied().unwrap_or(0)
     })
+}
+
+/// The CRC over the whole 4-byte words of `data`, and the bytes left over.
+#[cfg(not(feature = "small-crc"))]
+#[inline(always)]
+fn by_words(crc: u16, data: &[u8]) -> (u16, &[u8]) {
+    let mut words = data.chunks_exact(4);
+    let crc = (&mut words).fold(crc, |crc, word| {
+        let [a, b, c, d]: [u8; 4] = word.try_into().unwrap_or([0; 4]);
+        // The last two bytes' lookups do not depend on `crc`: combine them first, off the
+        // critical path, then add the two that do.
+        let independent = slice(1, c) ^ slice(0, d);
+        let [hi, lo] = crc.to_be_bytes();
+        (slice(3, hi ^ a) ^ slice(2, lo ^ b)) ^ independent
+    });
+    (crc, words.remainder())
+}
+
+/// `CRC_SLICES[k][i]`: the CRC register after byte `i` enters an all-zero register and `k`
+/// zero bytes follow it (`CRC_SLICES[0]` is [`CRC_TABLE`]).
+#[cfg(not(feature = "small-crc"))]
+const CRC_SLICES: [[u16; 256]; 4] = slice_tables();
+
+#[cfg(not(feature = "small-crc"))]
+#[inline(always)]
+fn slice(k: usize, byte: u8) -> u16 {
+    CRC_SLICES
+        .get(k)
+        .and_then(|t| t.get(usize::from(byte)))
+        .copied()
+        .unwrap_or(0)
+}
+
+// Evaluated by the compiler: an index out of bounds here would fail the build, not panic.
+#[cfg(not(feature = "small-crc"))]
+#[allow(clippy::indexing_slicing, clippy::arithmetic_side_effects)]
+const fn slice_tables() -> [[u16; 256]; 4] {
+    let mut tables = [CRC_TABLE; 4];
+    let mut k = 1;
+    while k < 4 {
+        let mut i = 0;
+        while i < 256 {
+            let prev = tables[k - 1][i];
+            tables[k][i] = prev.wrapping_shl(8) ^ CRC_TABLE[(prev >> 8) as usize];
+            i += 1;
+        }
+        k += 1;
+    }
+    tables
 }
 
 #[cfg(test)]
@@ -89,6 +146,18 @@ mod tests {
         }
         let data: [u8; 300] = core::array::from_fn(|i| (i * 7 + 3) as u8);
         assert_eq!(crc16(&data), nibble_crc(&data));
+        // Every split into words and a remainder, at every start (with and without `small-crc`).
+        for start in 0..4 {
+            for len in 0..40 {
+                let part = &data[start..start + len];
+                assert_eq!(crc16(part), nibble_crc(part), "start {start}, length {len}");
+                let (a, b) = part.split_at(len / 3);
+                assert_eq!(
+                    crc16_update(crc16_update(CRC_INIT, a), b),
+                    crc16_update(CRC_INIT, part)
+                );
+            }
+        }
         assert_eq!(crc16(b"123456789"), CRC_CHECK);
         assert_eq!(crc16(&[]), CRC_INIT);
     }

@@ -7,7 +7,7 @@
 //! state (S - 72 bytes), CRC-16 big-endian. The CRC covers bytes 0..S-3.
 //! Every packet [`decode`] accepts, [`encode`] turns back into the same bytes.
 
-use super::commands::{Command, Feedback, MAX_PAYLOAD};
+use super::commands::{Command, Feedback};
 use super::frames::{GcuMain, GcuSub, HostMain, HostSub};
 use crate::crc::crc16;
 use crate::error::{Error, Invalid, Reason};
@@ -17,7 +17,7 @@ use crate::framing::{
     check_frame, Direction, FRAME, GCU_HEADER, HOST_HEADER, LENGTH_AT, MAIN_AT, MIN_LENGTH,
     ORDER_AT, PAYLOAD_AT, SUB_AT, VERSION_AT,
 };
-use crate::wire::{byte, put, take};
+use crate::wire::{byte, put};
 
 /// The protocol version byte of this module (V0.1).
 pub const VERSION: u8 = 1;
@@ -141,48 +141,44 @@ impl HostPacket {
     /// assert_eq!(xfgcu::v0_1::decode_host(&buf[..n]).unwrap(), pkt);
     /// ```
     pub fn encode(&self, out: &mut [u8]) -> Result<usize, Error> {
-        let mut payload = [0u8; MAX_PAYLOAD];
-        let n = self.command.write_params(&mut payload)?;
-        let sub = self.sub.map(|s| s.to_bytes());
-        assemble(
-            out,
-            Direction::Host,
-            self.version,
-            &self.main.to_bytes(),
-            sub.as_ref(),
-            self.command.order(),
-            payload.get(..n).unwrap_or(&[]),
-        )
+        self.command.validate()?;
+        let length = check_room(out, self.version, self.command.params_len())?;
+        let out = out.get_mut(..length).unwrap_or(&mut []);
+        put(out, 0, &HOST_HEADER);
+        put(out, MAIN_AT, &self.main.to_bytes());
+        match &self.sub {
+            Some(sub) => put(out, SUB_AT, &sub.to_bytes()),
+            None => put(out, SUB_AT, &[0; FRAME]),
+        }
+        put(out, ORDER_AT, &[self.command.order()]);
+        self.command
+            .write_params(out.get_mut(PAYLOAD_AT..).unwrap_or(&mut []));
+        Ok(seal(out, self.version))
     }
 }
 
 impl GcuPacket {
     /// Encodes into `out` (at least [`MAX_LENGTH`] bytes always suffice); returns the packet's length.
     pub fn encode(&self, out: &mut [u8]) -> Result<usize, Error> {
-        let mut payload = [0u8; MAX_PAYLOAD];
-        let n = self.feedback.write_payload(&mut payload)?;
-        let sub = self.sub.map(|s| s.to_bytes());
-        assemble(
-            out,
-            Direction::Gcu,
-            self.version,
-            &self.main.to_bytes(),
-            sub.as_ref(),
-            self.feedback.order(),
-            payload.get(..n).unwrap_or(&[]),
-        )
+        self.feedback.validate()?;
+        let length = check_room(out, self.version, self.feedback.payload_len())?;
+        let out = out.get_mut(..length).unwrap_or(&mut []);
+        put(out, 0, &GCU_HEADER);
+        put(out, MAIN_AT, &self.main.to_bytes());
+        match &self.sub {
+            Some(sub) => put(out, SUB_AT, &sub.to_bytes()),
+            None => put(out, SUB_AT, &[0; FRAME]),
+        }
+        put(out, ORDER_AT, &[self.feedback.order()]);
+        self.feedback
+            .write_payload(out.get_mut(PAYLOAD_AT..).unwrap_or(&mut []));
+        Ok(seal(out, self.version))
     }
 }
 
-fn assemble(
-    out: &mut [u8],
-    direction: Direction,
-    version: u8,
-    main: &[u8; FRAME],
-    sub: Option<&[u8; FRAME]>,
-    order: u8,
-    payload: &[u8],
-) -> Result<usize, Error> {
+/// The length of a packet with `payload` bytes after its order byte, once `version` is this
+/// module's and `out` has room for it.
+fn check_room(out: &[u8], version: u8, payload: usize) -> Result<usize, Error> {
     if version != VERSION {
         return Err(Error::InvalidValue(Invalid {
             field: "version",
@@ -190,28 +186,30 @@ fn assemble(
             reason: Reason::UnsupportedVersion,
         }));
     }
-    let length = MIN_LENGTH.saturating_add(payload.len());
+    let length = MIN_LENGTH.saturating_add(payload);
     if out.len() < length {
         return Err(Error::BufferTooSmall {
             needed: length,
             len: out.len(),
         });
     }
+    Ok(length)
+}
+
+/// Writes the length field, the version byte and the CRC of the packet that fills `out`;
+/// returns its length.
+fn seal(out: &mut [u8], version: u8) -> usize {
+    let length = out.len();
     let crc_at = length.saturating_sub(2);
-    put(out, 0, &direction.header());
     put(
         out,
         LENGTH_AT,
         &u16::try_from(length).unwrap_or(u16::MAX).to_le_bytes(),
     );
     put(out, VERSION_AT, &[version]);
-    put(out, MAIN_AT, main);
-    put(out, SUB_AT, sub.unwrap_or(&[0; FRAME]));
-    put(out, ORDER_AT, &[order]);
-    put(out, PAYLOAD_AT, payload);
     let crc = crc16(out.get(..crc_at).unwrap_or(&[]));
     put(out, crc_at, &crc.to_be_bytes());
-    Ok(length)
+    length
 }
 
 /// Encodes `packet` into `out`; returns the packet's length.
@@ -249,9 +247,10 @@ pub fn decode(data: &[u8]) -> Result<Packet, Error> {
 /// Decodes a packet that passed [`check_frame`] with this module's version byte.
 pub(crate) fn decode_body(data: &[u8], direction: Direction) -> Result<Packet, Error> {
     let version = byte(data, VERSION_AT);
-    let main: [u8; FRAME] = take(data, MAIN_AT);
-    let sub: [u8; FRAME] = take(data, SUB_AT);
-    let has_sub = sub != [0; FRAME];
+    // The frames are read in place (a copy to the stack first costs store-forwarding stalls).
+    let main = frame_at(data, MAIN_AT);
+    let sub = frame_at(data, SUB_AT);
+    let has_sub = sub != &[0; FRAME];
     let order = byte(data, ORDER_AT);
     let payload = data
         .get(PAYLOAD_AT..data.len().saturating_sub(2))
@@ -259,17 +258,24 @@ pub(crate) fn decode_body(data: &[u8], direction: Direction) -> Result<Packet, E
     Ok(match direction {
         Direction::Host => Packet::Host(HostPacket {
             version,
-            main: HostMain::from_bytes(&main),
-            sub: has_sub.then(|| HostSub::from_bytes(&sub)),
+            main: HostMain::from_bytes(main),
+            sub: has_sub.then(|| HostSub::from_bytes(sub)),
             command: Command::read_params(order, payload)?,
         }),
         Direction::Gcu => Packet::Gcu(GcuPacket {
             version,
-            main: GcuMain::from_bytes(&main),
-            sub: has_sub.then(|| GcuSub::from_bytes(&sub)),
+            main: GcuMain::from_bytes(main),
+            sub: has_sub.then(|| GcuSub::from_bytes(sub)),
             feedback: Feedback::read_payload(order, payload)?,
         }),
     })
+}
+
+/// The frame of `data` at `at`, borrowed (all zero past the end: callers check lengths first).
+fn frame_at(data: &[u8], at: usize) -> &[u8; FRAME] {
+    data.get(at..at.saturating_add(FRAME))
+        .and_then(|s| s.try_into().ok())
+        .unwrap_or(&[0; FRAME])
 }
 
 /// Decodes one packet that must come from the host: [`Error::BadHeader`] for a GCU packet,

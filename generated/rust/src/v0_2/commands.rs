@@ -762,6 +762,7 @@ impl GazeGuide {
         put(out, 8, &self.alt.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             lon: i32::from_le_bytes(take(p, 0)),
@@ -900,6 +901,7 @@ impl Track {
         put(out, 8, &self.y1.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x01 {
@@ -970,6 +972,7 @@ impl ClickToAim {
         put(out, 3, &self.y.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x01 {
@@ -1025,6 +1028,7 @@ impl OsdCoordinate {
         put(out, 0, &self.coord.raw().to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             coord: OsdCoordSource::from_raw(u8::from_le_bytes(take(p, 0))),
@@ -1070,6 +1074,7 @@ impl ImageReverse {
         put(out, 0, &self.reverse.raw().to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             reverse: ImageReverseMode::from_raw(u8::from_le_bytes(take(p, 0))),
@@ -1108,6 +1113,7 @@ impl TimeZone {
         put(out, 0, &self.zone.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             zone: i8::from_le_bytes(take(p, 0)),
@@ -1146,6 +1152,7 @@ impl ZoomIn {
         put(out, 0, &self.cameras.0.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
@@ -1184,6 +1191,7 @@ impl ZoomOut {
         put(out, 0, &self.cameras.0.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
@@ -1222,6 +1230,7 @@ impl ZoomStop {
         put(out, 0, &self.cameras.0.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
@@ -1275,6 +1284,7 @@ impl ZoomTo {
         put(out, 1, &self.zoom.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
@@ -1323,6 +1333,7 @@ impl Palette {
         put(out, 1, &self.palette.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
@@ -1378,6 +1389,7 @@ impl NightVision {
         put(out, 1, &self.mode.raw().to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x01 {
@@ -1472,6 +1484,7 @@ impl AreaTemp {
         put(out, 8, &self.y1.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
@@ -1539,6 +1552,7 @@ impl TempAlert {
         put(out, 4, &self.low.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
@@ -1646,6 +1660,7 @@ impl Isotherm {
         put(out, 4, &self.low.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
@@ -1763,6 +1778,7 @@ impl SpotTemp {
         put(out, 4, &self.y.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
@@ -1821,6 +1837,7 @@ impl Osd {
         put(out, 0, &self.display.raw().to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             display: OnOff::from_raw(u8::from_le_bytes(take(p, 0))),
@@ -1865,6 +1882,7 @@ impl Pip {
         put(out, 0, &self.mode.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             mode: u8::from_le_bytes(take(p, 0)),
@@ -1910,6 +1928,7 @@ impl Detection {
         put(out, 0, &self.enable.raw().to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             enable: OnOff::from_raw(u8::from_le_bytes(take(p, 0))),
@@ -1955,6 +1974,7 @@ impl DigitalZoom {
         put(out, 0, &self.enable.raw().to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             enable: OnOff::from_raw(u8::from_le_bytes(take(p, 0))),
@@ -1996,6 +2016,7 @@ impl Lighting {
         put(out, 0, &self.intensity.to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             intensity: u8::from_le_bytes(take(p, 0)),
@@ -2041,6 +2062,7 @@ impl Ranging {
         put(out, 0, &self.mode.raw().to_le_bytes());
     }
 
+    #[inline]
     fn read(p: &[u8]) -> Result<Self, Error> {
         let value = Self {
             mode: RangingMode::from_raw(u8::from_le_bytes(take(p, 0))),
@@ -2241,9 +2263,52 @@ impl Command {
         }
     }
 
-    /// Validates, then writes the parameter bytes into `out` (at least [`MAX_PAYLOAD`] bytes); returns their count.
-    pub(crate) fn write_params(&self, out: &mut [u8]) -> Result<usize, Error> {
-        self.validate()?;
+    /// The number of parameter bytes: the order's size, or an unknown order's payload length.
+    pub(crate) fn params_len(&self) -> usize {
+        match self {
+            Self::Null => 0,
+            Self::Calibration => 0,
+            Self::Neutral => 0,
+            Self::OsdCoordinate(_) => 1,
+            Self::ImageReverse(_) => 1,
+            Self::TimeZone(_) => 1,
+            Self::AngleControl => 0,
+            Self::HeadLock => 0,
+            Self::HeadFollow => 0,
+            Self::Orthoview => 0,
+            Self::EulerControl => 0,
+            Self::GazeGuide(_) => 12,
+            Self::GazeLock => 0,
+            Self::Track(_) => 10,
+            Self::ClickToAim(_) => 5,
+            Self::Fpv => 0,
+            Self::Shutter => 1,
+            Self::Record => 1,
+            Self::ZoomIn(_) => 1,
+            Self::ZoomOut(_) => 1,
+            Self::ZoomStop(_) => 1,
+            Self::ZoomTo(_) => 3,
+            Self::Focus => 1,
+            Self::Palette(_) => 2,
+            Self::NightVision(_) => 2,
+            Self::AreaTemp(_) => 10,
+            Self::TempAlert(_) => 6,
+            Self::Isotherm(_) => 6,
+            Self::SpotTemp(_) => 6,
+            Self::Osd(_) => 1,
+            Self::Pip(_) => 1,
+            Self::Detection(_) => 1,
+            Self::DigitalZoom(_) => 1,
+            Self::Lighting(_) => 1,
+            Self::Ranging(_) => 1,
+            Self::Unknown { payload, .. } => payload.len(),
+        }
+    }
+
+    /// Writes the parameter bytes (constant bytes included) into `out`, which the caller has
+    /// validated the command for and sized to at least [`Command::params_len`]; nothing is
+    /// written past the end of `out`.
+    pub(crate) fn write_params(&self, out: &mut [u8]) {
         match self {
             Self::OsdCoordinate(p) => p.write(out),
             Self::ImageReverse(p) => p.write(out),
@@ -2279,43 +2344,114 @@ impl Command {
             Self::Unknown { payload, .. } => put(out, 0, payload.as_slice()),
             _ => {}
         }
-        Ok(match self.known_order() {
-            Some(order) => order.param_size(),
-            None => match self {
-                Self::Unknown { payload, .. } => payload.len(),
-                _ => 0,
-            },
-        })
     }
 
-    /// The command of `order` from its parameter bytes; [`Error::BadParams`] if they do not fit.
+    /// The command of `order` from its parameter bytes; [`Error::BadParams`] if they do not
+    /// fit: the order's size first, then its constant bytes, then its ranges and enums. One
+    /// match on the raw order byte, every arm knowing its size.
+    #[inline]
     pub(crate) fn read_params(order: u8, p: &[u8]) -> Result<Self, Error> {
-        let Some(known) = Order::from_raw(order) else {
-            return Payload::from_slice(p)
-                .map(|payload| Self::Unknown { order, payload })
-                .map_err(|_| bad_size("payload", p.len(), MAX_PAYLOAD));
-        };
-        if p.len() != known.param_size() {
-            return Err(bad_size(known.name(), p.len(), known.param_size()));
-        }
-        match known {
-            Order::Null => Ok(Self::Null),
-            Order::Calibration => Ok(Self::Calibration),
-            Order::Neutral => Ok(Self::Neutral),
-            Order::OsdCoordinate => OsdCoordinate::read(p).map(Self::OsdCoordinate),
-            Order::ImageReverse => ImageReverse::read(p).map(Self::ImageReverse),
-            Order::TimeZone => TimeZone::read(p).map(Self::TimeZone),
-            Order::AngleControl => Ok(Self::AngleControl),
-            Order::HeadLock => Ok(Self::HeadLock),
-            Order::HeadFollow => Ok(Self::HeadFollow),
-            Order::Orthoview => Ok(Self::Orthoview),
-            Order::EulerControl => Ok(Self::EulerControl),
-            Order::GazeGuide => GazeGuide::read(p).map(Self::GazeGuide),
-            Order::GazeLock => Ok(Self::GazeLock),
-            Order::Track => Track::read(p).map(Self::Track),
-            Order::ClickToAim => ClickToAim::read(p).map(Self::ClickToAim),
-            Order::Fpv => Ok(Self::Fpv),
-            Order::Shutter => {
+        Ok(match order {
+            0x00 => {
+                if !p.is_empty() {
+                    return Err(bad_size("null", p.len(), 0));
+                }
+                Self::Null
+            }
+            0x01 => {
+                if !p.is_empty() {
+                    return Err(bad_size("calibration", p.len(), 0));
+                }
+                Self::Calibration
+            }
+            0x03 => {
+                if !p.is_empty() {
+                    return Err(bad_size("neutral", p.len(), 0));
+                }
+                Self::Neutral
+            }
+            0x06 => {
+                if p.len() != 1 {
+                    return Err(bad_size("osd_coordinate", p.len(), 1));
+                }
+                Self::OsdCoordinate(OsdCoordinate::read(p)?)
+            }
+            0x07 => {
+                if p.len() != 1 {
+                    return Err(bad_size("image_reverse", p.len(), 1));
+                }
+                Self::ImageReverse(ImageReverse::read(p)?)
+            }
+            0x08 => {
+                if p.len() != 1 {
+                    return Err(bad_size("time_zone", p.len(), 1));
+                }
+                Self::TimeZone(TimeZone::read(p)?)
+            }
+            0x10 => {
+                if !p.is_empty() {
+                    return Err(bad_size("angle_control", p.len(), 0));
+                }
+                Self::AngleControl
+            }
+            0x11 => {
+                if !p.is_empty() {
+                    return Err(bad_size("head_lock", p.len(), 0));
+                }
+                Self::HeadLock
+            }
+            0x12 => {
+                if !p.is_empty() {
+                    return Err(bad_size("head_follow", p.len(), 0));
+                }
+                Self::HeadFollow
+            }
+            0x13 => {
+                if !p.is_empty() {
+                    return Err(bad_size("orthoview", p.len(), 0));
+                }
+                Self::Orthoview
+            }
+            0x14 => {
+                if !p.is_empty() {
+                    return Err(bad_size("euler_control", p.len(), 0));
+                }
+                Self::EulerControl
+            }
+            0x15 => {
+                if p.len() != 12 {
+                    return Err(bad_size("gaze_guide", p.len(), 12));
+                }
+                Self::GazeGuide(GazeGuide::read(p)?)
+            }
+            0x16 => {
+                if !p.is_empty() {
+                    return Err(bad_size("gaze_lock", p.len(), 0));
+                }
+                Self::GazeLock
+            }
+            0x17 => {
+                if p.len() != 10 {
+                    return Err(bad_size("track", p.len(), 10));
+                }
+                Self::Track(Track::read(p)?)
+            }
+            0x1A => {
+                if p.len() != 5 {
+                    return Err(bad_size("click_to_aim", p.len(), 5));
+                }
+                Self::ClickToAim(ClickToAim::read(p)?)
+            }
+            0x1C => {
+                if !p.is_empty() {
+                    return Err(bad_size("fpv", p.len(), 0));
+                }
+                Self::Fpv
+            }
+            0x20 => {
+                if p.len() != 1 {
+                    return Err(bad_size("shutter", p.len(), 1));
+                }
                 let raw = u8::from_le_bytes(take(p, 0));
                 if raw != 0x01 {
                     return Err(Error::BadParams(Invalid {
@@ -2325,9 +2461,12 @@ impl Command {
                     }));
                 }
 
-                Ok(Self::Shutter)
+                Self::Shutter
             }
-            Order::Record => {
+            0x21 => {
+                if p.len() != 1 {
+                    return Err(bad_size("record", p.len(), 1));
+                }
                 let raw = u8::from_le_bytes(take(p, 0));
                 if raw != 0x01 {
                     return Err(Error::BadParams(Invalid {
@@ -2337,13 +2476,36 @@ impl Command {
                     }));
                 }
 
-                Ok(Self::Record)
+                Self::Record
             }
-            Order::ZoomIn => ZoomIn::read(p).map(Self::ZoomIn),
-            Order::ZoomOut => ZoomOut::read(p).map(Self::ZoomOut),
-            Order::ZoomStop => ZoomStop::read(p).map(Self::ZoomStop),
-            Order::ZoomTo => ZoomTo::read(p).map(Self::ZoomTo),
-            Order::Focus => {
+            0x22 => {
+                if p.len() != 1 {
+                    return Err(bad_size("zoom_in", p.len(), 1));
+                }
+                Self::ZoomIn(ZoomIn::read(p)?)
+            }
+            0x23 => {
+                if p.len() != 1 {
+                    return Err(bad_size("zoom_out", p.len(), 1));
+                }
+                Self::ZoomOut(ZoomOut::read(p)?)
+            }
+            0x24 => {
+                if p.len() != 1 {
+                    return Err(bad_size("zoom_stop", p.len(), 1));
+                }
+                Self::ZoomStop(ZoomStop::read(p)?)
+            }
+            0x25 => {
+                if p.len() != 3 {
+                    return Err(bad_size("zoom_to", p.len(), 3));
+                }
+                Self::ZoomTo(ZoomTo::read(p)?)
+            }
+            0x26 => {
+                if p.len() != 1 {
+                    return Err(bad_size("focus", p.len(), 1));
+                }
                 let raw = u8::from_le_bytes(take(p, 0));
                 if raw != 0x01 {
                     return Err(Error::BadParams(Invalid {
@@ -2353,21 +2515,86 @@ impl Command {
                     }));
                 }
 
-                Ok(Self::Focus)
+                Self::Focus
             }
-            Order::Palette => Palette::read(p).map(Self::Palette),
-            Order::NightVision => NightVision::read(p).map(Self::NightVision),
-            Order::AreaTemp => AreaTemp::read(p).map(Self::AreaTemp),
-            Order::TempAlert => TempAlert::read(p).map(Self::TempAlert),
-            Order::Isotherm => Isotherm::read(p).map(Self::Isotherm),
-            Order::SpotTemp => SpotTemp::read(p).map(Self::SpotTemp),
-            Order::Osd => Osd::read(p).map(Self::Osd),
-            Order::Pip => Pip::read(p).map(Self::Pip),
-            Order::Detection => Detection::read(p).map(Self::Detection),
-            Order::DigitalZoom => DigitalZoom::read(p).map(Self::DigitalZoom),
-            Order::Lighting => Lighting::read(p).map(Self::Lighting),
-            Order::Ranging => Ranging::read(p).map(Self::Ranging),
-        }
+            0x2A => {
+                if p.len() != 2 {
+                    return Err(bad_size("palette", p.len(), 2));
+                }
+                Self::Palette(Palette::read(p)?)
+            }
+            0x2B => {
+                if p.len() != 2 {
+                    return Err(bad_size("night_vision", p.len(), 2));
+                }
+                Self::NightVision(NightVision::read(p)?)
+            }
+            0x30 => {
+                if p.len() != 10 {
+                    return Err(bad_size("area_temp", p.len(), 10));
+                }
+                Self::AreaTemp(AreaTemp::read(p)?)
+            }
+            0x31 => {
+                if p.len() != 6 {
+                    return Err(bad_size("temp_alert", p.len(), 6));
+                }
+                Self::TempAlert(TempAlert::read(p)?)
+            }
+            0x32 => {
+                if p.len() != 6 {
+                    return Err(bad_size("isotherm", p.len(), 6));
+                }
+                Self::Isotherm(Isotherm::read(p)?)
+            }
+            0x33 => {
+                if p.len() != 6 {
+                    return Err(bad_size("spot_temp", p.len(), 6));
+                }
+                Self::SpotTemp(SpotTemp::read(p)?)
+            }
+            0x73 => {
+                if p.len() != 1 {
+                    return Err(bad_size("osd", p.len(), 1));
+                }
+                Self::Osd(Osd::read(p)?)
+            }
+            0x74 => {
+                if p.len() != 1 {
+                    return Err(bad_size("pip", p.len(), 1));
+                }
+                Self::Pip(Pip::read(p)?)
+            }
+            0x75 => {
+                if p.len() != 1 {
+                    return Err(bad_size("detection", p.len(), 1));
+                }
+                Self::Detection(Detection::read(p)?)
+            }
+            0x76 => {
+                if p.len() != 1 {
+                    return Err(bad_size("digital_zoom", p.len(), 1));
+                }
+                Self::DigitalZoom(DigitalZoom::read(p)?)
+            }
+            0x80 => {
+                if p.len() != 1 {
+                    return Err(bad_size("lighting", p.len(), 1));
+                }
+                Self::Lighting(Lighting::read(p)?)
+            }
+            0x81 => {
+                if p.len() != 1 {
+                    return Err(bad_size("ranging", p.len(), 1));
+                }
+                Self::Ranging(Ranging::read(p)?)
+            }
+            _ => {
+                let payload = Payload::from_slice(p)
+                    .map_err(|_| bad_size("payload", p.len(), MAX_PAYLOAD))?;
+                Self::Unknown { order, payload }
+            }
+        })
     }
 }
 
@@ -2480,28 +2707,33 @@ impl Feedback {
         }
     }
 
-    pub(crate) fn write_payload(&self, out: &mut [u8]) -> Result<usize, Error> {
-        self.validate()?;
+    /// The number of bytes after the order byte: 1 with an execution state, or an unknown
+    /// order's payload length.
+    pub(crate) fn payload_len(&self) -> usize {
         match self {
-            Self::Known {
-                state: Some(raw), ..
-            } => {
-                put(out, 0, &[*raw]);
-                Ok(1)
-            }
-            Self::Known { state: None, .. } => Ok(0),
-            Self::Unknown { raw, .. } => {
-                put(out, 0, raw.as_slice());
-                Ok(raw.len())
-            }
+            Self::Known { state, .. } => usize::from(state.is_some()),
+            Self::Unknown { raw, .. } => raw.len(),
         }
     }
 
+    /// Writes the bytes after the order byte into `out` (validated, and sized to at least
+    /// [`Feedback::payload_len`]); nothing is written past the end of `out`.
+    pub(crate) fn write_payload(&self, out: &mut [u8]) {
+        match self {
+            Self::Known {
+                state: Some(raw), ..
+            } => put(out, 0, &[*raw]),
+            Self::Known { state: None, .. } => {}
+            Self::Unknown { raw, .. } => put(out, 0, raw.as_slice()),
+        }
+    }
+
+    /// The feedback of `order` from the bytes after it; [`Error::BadParams`] if they do not fit.
+    #[inline]
     pub(crate) fn read_payload(order: u8, p: &[u8]) -> Result<Self, Error> {
         let Some(known) = Order::from_raw(order) else {
-            return Payload::from_slice(p)
-                .map(|raw| Self::Unknown { order, raw })
-                .map_err(|_| bad_size("raw", p.len(), MAX_PAYLOAD));
+            let raw = Payload::from_slice(p).map_err(|_| bad_size("raw", p.len(), MAX_PAYLOAD))?;
+            return Ok(Self::Unknown { order, raw });
         };
         match p {
             [] => Ok(Self::Known {
