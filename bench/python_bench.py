@@ -37,8 +37,6 @@ def verify() -> None:
         h = base.handwritten_decode(data)
         assert base.handwritten_encode(h) == data
         main = ours["main"]
-        flat = [v for v in main.values() if not isinstance(v, dict)]
-        assert [v for v in c.main.values() if not isinstance(v, (dict, c.__class__))][1:] or True
         for key, value in main.items():
             got = c.main[key]
             if isinstance(value, dict):
@@ -47,7 +45,7 @@ def verify() -> None:
                 assert got.hex() == value, key
             else:
                 assert got == value, key
-        assert len(h[1]) == len(main) and flat
+        assert len(h[1]) == len(main)
         if ours["command"] and "params" in ours and ours["params"]:
             assert {k: c.params[k] for k in ours["params"]} == ours["params"]
         corrupted = data[:-1] + bytes([data[-1] ^ 1])

@@ -26,10 +26,6 @@ HostPackets = (
     v0_1.HostPacket,
     v0_2.HostPacket,
 )
-GcuPackets = (
-    v0_1.GcuPacket,
-    v0_2.GcuPacket,
-)
 
 
 _DECODE_BODY = {1: v0_1.packet.decode_body, 2: v0_2.packet.decode_body}

@@ -24,7 +24,6 @@ from collections.abc import Iterator
 from .crc import crc16
 from .framing import GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH, ORDER_OFFSET
 
-_ORDER = ORDER_OFFSET
 # The longest packet the spec allows for each defined order: (version byte, is host) -> {order: length}.
 # Orders a version does not define may carry up to MAX_LENGTH bytes.
 _LIMITS: dict[tuple[int, bool], dict[int, int]] = {
@@ -231,10 +230,10 @@ class StreamParser:
                 self.bad_lengths += 1
                 self._drop(1)
                 continue
-            if len(buf) <= _ORDER:
+            if len(buf) <= ORDER_OFFSET:
                 return
             limit = _LIMITS.get((buf[4], buf[0] == HOST_HEADER[0]), _NO_LIMITS).get(
-                buf[_ORDER], MAX_LENGTH
+                buf[ORDER_OFFSET], MAX_LENGTH
             )
             if length > limit:
                 self.bad_lengths += 1
