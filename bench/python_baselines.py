@@ -196,52 +196,88 @@ _HOST_MAIN = struct.Struct("<hhhBhhHhhhhhhB6s")
 _HOST_SUB = struct.Struct("<BiiiBIhi8s")
 _GCU_MAIN = struct.Struct("<BHhhhhhhhHhhh7s")
 _GCU_SUB = struct.Struct("<BBBBHiiiiHHBHb2s")
-_P: dict[int, struct.Struct] = {
-    0x06: struct.Struct("<B"),
-    0x07: struct.Struct("<B"),
-    0x08: struct.Struct("<b"),
-    0x15: struct.Struct("<iii"),
-    0x17: struct.Struct("<BBHHHH"),
-    0x1A: struct.Struct("<BHH"),
-    0x20: struct.Struct("<B"),
-    0x21: struct.Struct("<B"),
-    0x22: struct.Struct("<B"),
-    0x23: struct.Struct("<B"),
-    0x24: struct.Struct("<B"),
-    0x25: struct.Struct("<Bh"),
-    0x26: struct.Struct("<B"),
-    0x2A: struct.Struct("<BB"),
-    0x2B: struct.Struct("<BB"),
-    0x30: struct.Struct("<BBHHHH"),
-    0x31: struct.Struct("<BBhh"),
-    0x32: struct.Struct("<BBhh"),
-    0x33: struct.Struct("<BBHH"),
-    0x73: struct.Struct("<B"),
-    0x74: struct.Struct("<B"),
-    0x75: struct.Struct("<B"),
-    0x76: struct.Struct("<B"),
-    0x80: struct.Struct("<B"),
-    0x81: struct.Struct("<B"),
+# order -> (parameter format, check of the unpacked parameters or None). The checks are
+# the document's: fixed bytes, enum values and ranges (V2.0.6 section 4 and appendices).
+_P: dict[int, tuple[struct.Struct, Any]] = {
+    0x06: (struct.Struct("<B"), lambda p: p[0] <= 1),  # osd_coordinate
+    0x07: (struct.Struct("<B"), lambda p: p[0] <= 1),  # image_reverse
+    0x08: (struct.Struct("<b"), None),  # time_zone
+    0x15: (struct.Struct("<iii"), lambda p: -1800000000 <= p[0] <= 1800000000 and -900000000 <= p[1] <= 900000000),
+    0x17: (struct.Struct("<BBHHHH"), lambda p: p[0] == 1 and p[1] <= 1 and max(p[2:]) <= 10000),  # track
+    0x1A: (struct.Struct("<BHH"), lambda p: p[0] == 1 and p[1] <= 10000 and p[2] <= 10000),  # click_to_aim
+    0x20: (struct.Struct("<B"), lambda p: p[0] == 1),  # shutter
+    0x21: (struct.Struct("<B"), lambda p: p[0] == 1),  # record
+    0x22: (struct.Struct("<B"), None),  # zoom_in
+    0x23: (struct.Struct("<B"), None),  # zoom_out
+    0x24: (struct.Struct("<B"), None),  # zoom_stop
+    0x25: (struct.Struct("<Bh"), lambda p: p[1] <= -10 or 1 <= p[1] <= 10000),  # zoom_to
+    0x26: (struct.Struct("<B"), lambda p: p[0] == 1),  # focus
+    0x2A: (struct.Struct("<BB"), lambda p: p[0] == 2 and p[1] <= 10),  # palette
+    0x2B: (struct.Struct("<BB"), lambda p: p[0] == 1 and p[1] <= 2),  # night_vision
+    0x30: (struct.Struct("<BBHHHH"), lambda p: p[0] == 2 and p[1] <= 1 and max(p[2:]) <= 10000),  # area_temp
+    0x31: (struct.Struct("<BBhh"), lambda p: p[0] == 2 and p[1] <= 1),  # temp_alert
+    0x32: (struct.Struct("<BBhh"), lambda p: p[0] == 2 and p[1] <= 1),  # isotherm
+    0x33: (struct.Struct("<BBHH"), lambda p: p[0] == 2 and p[1] <= 1 and p[2] <= 10000 and p[3] <= 10000),  # spot_temp
+    0x73: (struct.Struct("<B"), lambda p: p[0] <= 1),  # osd
+    0x74: (struct.Struct("<B"), lambda p: p[0] <= 4),  # pip
+    0x75: (struct.Struct("<B"), lambda p: p[0] <= 1),  # detection
+    0x76: (struct.Struct("<B"), lambda p: p[0] <= 1),  # digital_zoom
+    0x80: (struct.Struct("<B"), None),  # lighting
+    0x81: (struct.Struct("<B"), lambda p: p[0] in (0, 2)),  # ranging
 }
 _NONE = struct.Struct("<")
+_NO_PARAMS = (_NONE, None)
+# the orders without parameters; every defined order but null may answer with an execution state
+_NO_PARAM_ORDERS = frozenset((0x00, 0x01, 0x03, 0x10, 0x11, 0x12, 0x13, 0x14, 0x16, 0x1C))
+_HEADER = {0xA8: 0xE5, 0x8A: 0x5E}
+_NO_SUB = bytes(32)
 
 
 def handwritten_decode(data: bytes) -> tuple[Any, ...]:
-    """(is_host, main tuple with bitfields split, sub tuple or None, order, params tuple or state)."""
+    """(is_host, main tuple with bitfields split, sub tuple or None, order, params tuple or state).
+
+    A careful decoder: it accepts exactly the packets xfgcu accepts (both header
+    bytes, 72 <= length <= 257, the CRC, version byte 2, the parameter size of
+    the order, its fixed bytes, enum values and ranges). An undefined order keeps
+    its bytes. Every rejection is a ValueError.
+    """
     n = len(data)
-    if n < 72 or data[0] not in (0xA8, 0x8A) or (data[2] | data[3] << 8) != n:
+    if n < 72 or n > 257 or _HEADER.get(data[0]) != data[1] or (data[2] | data[3] << 8) != n:
         raise ValueError("bad frame")
     if binascii.crc_hqx(data[: n - 2], 0) != (data[n - 2] << 8 | data[n - 1]):
         raise ValueError("bad CRC")
+    if data[4] != 2:
+        raise ValueError("unsupported version")
     host = data[0] == 0xA8
-    has_sub = any(data[37:69])
+    has_sub = data[37:69] != _NO_SUB
     order = data[69]
     if host:
+        spec = _P.get(order)
+        if spec is None:
+            if order not in _NO_PARAM_ORDERS:
+                params: Any = bytes(data[70 : n - 2])  # an undefined order: its bytes as they are
+            elif n != 72:
+                raise ValueError("bad parameter size")
+            else:
+                params = ()
+        else:
+            fmt, check = spec
+            if n - 72 != fmt.size:
+                raise ValueError("bad parameter size")
+            params = fmt.unpack_from(data, 70)
+            if check is not None and not check(params):
+                raise ValueError("bad parameter")
         m = _HOST_MAIN.unpack_from(data, 5)
         st = m[3]
         main = (*m[:3], (st & 1, (st >> 1) & 1, (st >> 2) & 1, st >> 3), *m[4:])
         sub = _HOST_SUB.unpack_from(data, 37) if has_sub else None
-        return True, main, sub, order, _P.get(order, _NONE).unpack_from(data, 70)
+        return True, main, sub, order, params
+    if order in _P or order in _NO_PARAM_ORDERS:
+        if n > 73 or (n == 73 and order == 0x00):
+            raise ValueError("bad execution state")
+        state: Any = data[70] if n == 73 else None
+    else:
+        state = bytes(data[70 : n - 2])  # an undefined order: its bytes as they are
     m = _GCU_MAIN.unpack_from(data, 5)
     ps = m[1]
     main = (
@@ -271,16 +307,24 @@ def handwritten_decode(data: bytes) -> tuple[Any, ...]:
             ),
             *s[13:],
         )
-    return False, main, sub, order, (data[70] if n > 72 else None)
+    return False, main, sub, order, state
 
 
-def _state_bytes(state: int | None) -> bytes:
+def _state_bytes(state: int | bytes | None) -> bytes:
+    if isinstance(state, bytes):
+        return state
     return b"" if state is None else bytes((state,))
+
+
+def _param_bytes(order: int, params: tuple[int, ...] | bytes) -> bytes:
+    if isinstance(params, bytes):
+        return params  # an undefined order's bytes
+    return _P.get(order, _NO_PARAMS)[0].pack(*params)
 
 
 def handwritten_encode(pkt: tuple[Any, ...]) -> bytes:
     host, main, sub, order, payload = pkt
-    params = _P.get(order, _NONE).pack(*payload) if host else _state_bytes(payload)
+    params = _param_bytes(order, payload) if host else _state_bytes(payload)
     n = 72 + len(params)
     buf = bytearray(n)
     buf[0:5] = (b"\xa8\xe5" if host else b"\x8a\x5e") + bytes((n & 0xFF, n >> 8, 2))

@@ -10,7 +10,10 @@ from __future__ import annotations
 
 import json
 import random
+import re
+import shutil
 import statistics
+import subprocess
 import sys
 import time
 from collections.abc import Callable
@@ -77,7 +80,40 @@ def compare(pairs: dict[str, tuple[Callable[[Any], Any], list[Any]]], repeats: i
     return {k: statistics.median(v) for k, v in samples.items()}
 
 
+DECODERS: dict[str, Callable[[bytes], Any]] = {"ours": xfgcu.decode, "handwritten": base.handwritten_decode}
+
+
+def instructions_per_decode(name: str) -> float | None:
+    """Instructions per golden-packet decode under callgrind: stable where times are not.
+
+    Two runs, of 2 and 12 rounds over the golden packets; their difference leaves out
+    the interpreter's start-up and the imports. None without valgrind.
+    """
+    if shutil.which("valgrind") is None:
+        return None
+    totals = []
+    for rounds in (2, 12):
+        child = [sys.executable, __file__, "--decode-rounds", name, str(rounds)]
+        done = subprocess.run(
+            ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", *child],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        found = re.search(r"Collected : (\d+)", done.stderr)
+        if found is None:
+            raise RuntimeError(f"no callgrind total for {name}: {done.stderr[-500:]}")
+        totals.append(int(found.group(1)))
+    return (totals[1] - totals[0]) / (10 * len(GOLDEN))
+
+
 def main() -> int:
+    if sys.argv[1:2] == ["--decode-rounds"]:  # the child that instructions_per_decode counts
+        decode, rounds = DECODERS[sys.argv[2]], int(sys.argv[3])
+        for _ in range(rounds):
+            for data in GOLDEN:
+                decode(data)
+        return 0
     verify()
     ours_pk = [xfgcu.decode(d) for d in GOLDEN]
     cons_pk = [base.construct_decode(d) for d in GOLDEN]
@@ -91,8 +127,8 @@ def main() -> int:
             "construct-encode": (base.construct_encode, cons_pk),
             "handwritten-encode": (base.handwritten_encode, hand_pk),
         },
-        repeats=7,
-        loops=20,
+        repeats=61,  # many short interleaved rounds: the median holds on a shared machine
+        loops=4,
     )
     rng = random.Random(1)
     clean = b"".join(GOLDEN) * 20
@@ -145,6 +181,10 @@ def main() -> int:
         "python-stream-garbage50-MBps": stream["garbage50"],
         "python-crc-MBps": len(blob) / crc_ns * 1e3,
     }
+    for name in DECODERS:
+        count = instructions_per_decode(name)
+        if count is not None:
+            absolute[f"python-decode-instructions-{name}"] = count
     print(json.dumps({"ratios": ratios, "absolute": absolute}))
     return 0
 

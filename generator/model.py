@@ -176,6 +176,15 @@ class Crc:
         """True when binascii.crc_hqx computes this CRC (poly 0x1021, MSB first, no xor-out)."""
         return self.poly == 0x1021 and not self.reflect_in and not self.reflect_out and self.xor_out == 0
 
+    @property
+    def zero_residue(self) -> bool:
+        """True when the CRC over a packet's bytes including its CRC field is 0, so a check needs no slice.
+
+        That holds for an unreflected CRC with no xor-out whose value follows the
+        bytes it covers, high byte first.
+        """
+        return not self.reflect_in and not self.reflect_out and self.xor_out == 0 and self.byte_order == "big"
+
 
 @dataclass(frozen=True)
 class SupportRow:

@@ -198,3 +198,34 @@ def test_strict_encode_checks_documented_frame_ranges() -> None:
     with pytest.raises(InvalidValue, match=r"host_main\.carrier_pitch: 9500 is outside the documented range \[-9000, 9000\]"):
         encode(pkt, strict=True)
     assert pkt.main.range_violations() and not HostMain().range_violations()
+
+
+def test_decoded_objects_have_every_field() -> None:
+    """decode builds packets without their __init__: every dataclass field must still be set."""
+    import dataclasses
+
+    import yaml
+
+    root = Path(__file__).resolve().parent.parent
+    vectors = yaml.safe_load((root / "conformance" / "vectors" / "packets.yaml").read_text())["vectors"]
+    seen = set()
+    for v in vectors:
+        v2 = bytes.fromhex(v["hex"])
+        body = bytearray(v2[:-2])
+        body[4] = 1  # the same packet as protocol V0.1
+        crc = binascii.crc_hqx(bytes(body), 0)
+        for data in (v2, bytes(body) + bytes((crc >> 8, crc & 0xFF))):
+            try:
+                pkt = xfgcu.decode(data)
+            except xfgcu.GcuError:
+                assert data[4] == 1  # a V0.2 command V0.1 does not have
+                continue
+            for obj in (pkt, pkt.main, pkt.sub, getattr(pkt, "command", None), getattr(pkt, "feedback", None)):
+                if obj is None:
+                    continue
+                seen.add((data[4], type(obj).__name__))
+                for f in dataclasses.fields(obj):
+                    getattr(obj, f.name)  # AttributeError if decode left a slot empty
+    for version in (1, 2):
+        for name in ("HostPacket", "GcuPacket", "HostMain", "GcuMain", "HostSub", "GcuSub", "Feedback"):
+            assert (version, name) in seen

@@ -11,12 +11,14 @@ V0.2; build older ones from their subpackage (xfgcu.v0_1.HostPacket).
 
 from __future__ import annotations
 
+from binascii import crc_hqx
 from types import ModuleType
 from typing import Any, TypeAlias
 
 from . import v0_1, v0_2
+from .crc import INIT
 from .errors import BadHeader, InvalidValue, MissingField
-from .framing import Buffer, check_frame, is_host
+from .framing import MAX_LENGTH, MIN_LENGTH, SECOND_BYTE, VERSIONS, Buffer, check_frame, is_host
 
 BY_VERSION: dict[int, ModuleType] = {1: v0_1, 2: v0_2}
 """The subpackage of each protocol version byte."""
@@ -33,7 +35,19 @@ _DECODE_BODY = {1: v0_1.packet.decode_body, 2: v0_2.packet.decode_body}
 
 def decode(data: Buffer) -> Packet:
     """Decode exactly one packet, of either direction and any implemented version."""
-    packet: Packet = _DECODE_BODY[check_frame(data)](data)
+    try:  # check_frame's fast path, inlined: this is the hot call
+        n = len(data)
+        good = (
+            isinstance(data, (bytes, bytearray, memoryview))
+            and SECOND_BYTE.get(data[0]) == data[1]
+            and data[2] | data[3] << 8 == n
+            and MIN_LENGTH <= n <= MAX_LENGTH
+            and crc_hqx(data, INIT) == 0  # the CRC over the bytes and their CRC field is 0
+            and data[4] in VERSIONS
+        )
+    except Exception:  # noqa: BLE001 - check_frame names what went wrong
+        good = False
+    packet: Packet = _DECODE_BODY[data[4] if good else check_frame(data)](data)
     return packet
 
 

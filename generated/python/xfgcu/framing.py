@@ -15,7 +15,9 @@ byte of a protocol version this package implements (unsupported_version).
 
 from __future__ import annotations
 
-from .crc import crc16
+from binascii import crc_hqx
+
+from .crc import INIT, crc16
 from .errors import BadCrc, BadHeader, BadLength, Truncated, UnsupportedVersion
 
 Buffer = bytes | bytearray | memoryview
@@ -32,11 +34,31 @@ PAYLOAD_OFFSET = 70
 
 def check_frame(data: Buffer) -> int:
     """Check header, length, CRC and version of one packet; return its version byte."""
+    # The common case, a good packet, in one expression; any failure is diagnosed
+    # by _first_failure, which checks in the documented order and raises.
+    try:
+        n = len(data)
+        if (
+            isinstance(data, (bytes, bytearray, memoryview))
+            and SECOND_BYTE.get(data[0]) == data[1]
+            and data[2] | data[3] << 8 == n
+            and MIN_LENGTH <= n <= MAX_LENGTH
+            and crc_hqx(data, INIT) == 0  # the CRC over the bytes and their CRC field is 0
+            and data[4] in VERSIONS
+        ):
+            return data[4]
+    except Exception:  # noqa: BLE001 - whatever went wrong, _first_failure names it
+        pass
+    return _first_failure(data)
+
+
+def _first_failure(data: Buffer) -> int:
+    """check_frame, one check at a time: raise the first that fails."""
     if not isinstance(data, (bytes, bytearray, memoryview)):
         raise TypeError(f"expected bytes, bytearray or memoryview, got {type(data).__name__}")
     n = len(data)
     if n >= 4:
-        second = _SECOND.get(data[0])
+        second = SECOND_BYTE.get(data[0])
         if second is None or data[1] != second:
             _bad_header(data)
     else:
@@ -61,16 +83,17 @@ def check_frame(data: Buffer) -> int:
     return data[4]
 
 
-_SECOND = {HOST_HEADER[0]: HOST_HEADER[1], GCU_HEADER[0]: GCU_HEADER[1]}
+SECOND_BYTE = {HOST_HEADER[0]: HOST_HEADER[1], GCU_HEADER[0]: GCU_HEADER[1]}
+"""The second header byte that goes with each first one."""
 
 
 def _bad_header(data: Buffer) -> None:
     """Raise BadHeader if a header byte that is present is wrong."""
-    if len(data) >= 1 and data[0] not in _SECOND:
+    if len(data) >= 1 and data[0] not in SECOND_BYTE:
         raise BadHeader(
             f"byte 0 is 0x{data[0]:02X}: not a packet header (0x{HOST_HEADER[0]:02X} or 0x{GCU_HEADER[0]:02X})"
         )
-    if len(data) >= 2 and data[1] != _SECOND[data[0]]:
+    if len(data) >= 2 and data[1] != SECOND_BYTE[data[0]]:
         raise BadHeader(f"bytes 0-1 are {bytes(data[:2]).hex(' ')}: not a packet header")
 
 

@@ -11,6 +11,7 @@ An order the spec does not define is kept as UnknownCommand / Feedback.raw.
 from __future__ import annotations
 
 import struct
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import ClassVar, TypeAlias
 
@@ -19,6 +20,7 @@ from .._enum import CameraMask, OpenEnum, lookup
 from ..errors import BadParams, GcuError, InvalidValue
 from .enums import NightVisionMode, OnOff, RangingMode, TrackAction
 
+Buffer = bytes | bytearray | memoryview
 MAX_PAYLOAD = 185
 _VALUES_ON_OFF = frozenset(OnOff.__members__.values())
 _ON_OFF = lookup(OnOff)
@@ -86,10 +88,16 @@ class Null:
         return b""
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Null:
-        if len(payload) != 0:
-            raise BadParams(f"null: {len(payload)} parameter bytes, expected 0")
-        return _NULL  # no parameters, no state: one shared instance
+    def unpack_params(cls, payload: Buffer) -> Null:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Null:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 0:
+            raise BadParams(f"null: {size} parameter bytes, expected 0")
+        return _NULL  # no parameters to keep: one shared instance
 
 
 @dataclass(slots=True)
@@ -118,10 +126,16 @@ class Calibration:
         return b""
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Calibration:
-        if len(payload) != 0:
-            raise BadParams(f"calibration: {len(payload)} parameter bytes, expected 0")
-        return _CALIBRATION  # no parameters, no state: one shared instance
+    def unpack_params(cls, payload: Buffer) -> Calibration:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Calibration:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 0:
+            raise BadParams(f"calibration: {size} parameter bytes, expected 0")
+        return _CALIBRATION  # no parameters to keep: one shared instance
 
 
 @dataclass(slots=True)
@@ -153,10 +167,16 @@ class Neutral:
         return b""
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Neutral:
-        if len(payload) != 0:
-            raise BadParams(f"neutral: {len(payload)} parameter bytes, expected 0")
-        return _NEUTRAL  # no parameters, no state: one shared instance
+    def unpack_params(cls, payload: Buffer) -> Neutral:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Neutral:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 0:
+            raise BadParams(f"neutral: {size} parameter bytes, expected 0")
+        return _NEUTRAL  # no parameters to keep: one shared instance
 
 
 @dataclass(slots=True)
@@ -187,10 +207,16 @@ class Fpv:
         return b""
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Fpv:
-        if len(payload) != 0:
-            raise BadParams(f"fpv: {len(payload)} parameter bytes, expected 0")
-        return _FPV  # no parameters, no state: one shared instance
+    def unpack_params(cls, payload: Buffer) -> Fpv:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Fpv:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 0:
+            raise BadParams(f"fpv: {size} parameter bytes, expected 0")
+        return _FPV  # no parameters to keep: one shared instance
 
 
 @dataclass(slots=True)
@@ -219,10 +245,16 @@ class HeadLock:
         return b""
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> HeadLock:
-        if len(payload) != 0:
-            raise BadParams(f"head_lock: {len(payload)} parameter bytes, expected 0")
-        return _HEAD_LOCK  # no parameters, no state: one shared instance
+    def unpack_params(cls, payload: Buffer) -> HeadLock:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> HeadLock:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 0:
+            raise BadParams(f"head_lock: {size} parameter bytes, expected 0")
+        return _HEAD_LOCK  # no parameters to keep: one shared instance
 
 
 @dataclass(slots=True)
@@ -253,10 +285,16 @@ class HeadFollow:
         return b""
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> HeadFollow:
-        if len(payload) != 0:
-            raise BadParams(f"head_follow: {len(payload)} parameter bytes, expected 0")
-        return _HEAD_FOLLOW  # no parameters, no state: one shared instance
+    def unpack_params(cls, payload: Buffer) -> HeadFollow:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> HeadFollow:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 0:
+            raise BadParams(f"head_follow: {size} parameter bytes, expected 0")
+        return _HEAD_FOLLOW  # no parameters to keep: one shared instance
 
 
 @dataclass(slots=True)
@@ -288,10 +326,16 @@ class Orthoview:
         return b""
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Orthoview:
-        if len(payload) != 0:
-            raise BadParams(f"orthoview: {len(payload)} parameter bytes, expected 0")
-        return _ORTHOVIEW  # no parameters, no state: one shared instance
+    def unpack_params(cls, payload: Buffer) -> Orthoview:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Orthoview:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 0:
+            raise BadParams(f"orthoview: {size} parameter bytes, expected 0")
+        return _ORTHOVIEW  # no parameters to keep: one shared instance
 
 
 @dataclass(slots=True)
@@ -320,10 +364,16 @@ class EulerControl:
         return b""
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> EulerControl:
-        if len(payload) != 0:
-            raise BadParams(f"euler_control: {len(payload)} parameter bytes, expected 0")
-        return _EULER_CONTROL  # no parameters, no state: one shared instance
+    def unpack_params(cls, payload: Buffer) -> EulerControl:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> EulerControl:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 0:
+            raise BadParams(f"euler_control: {size} parameter bytes, expected 0")
+        return _EULER_CONTROL  # no parameters to keep: one shared instance
 
 
 @dataclass(slots=True)
@@ -372,16 +422,21 @@ class GazeGuide:
         return self.STRUCT.pack(self.lon, self.lat, self.alt)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> GazeGuide:
-        if len(payload) != 12:
-            raise BadParams(f"gaze_guide: {len(payload)} parameter bytes, expected 12")
-        v = cls.STRUCT.unpack(payload)
-        if not (-1800000000 <= v[0] <= 1800000000):
-            raise BadParams(f"gaze_guide.lon: {v[0]} is outside [-1800000000, 1800000000]")
-        if not (-900000000 <= v[1] <= 900000000):
-            raise BadParams(f"gaze_guide.lat: {v[1]} is outside [-900000000, 900000000]")
+    def unpack_params(cls, payload: Buffer) -> GazeGuide:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
 
-        return cls(v[0], v[1], v[2])
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> GazeGuide:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 12:
+            raise BadParams(f"gaze_guide: {size} parameter bytes, expected 12")
+        (lon, lat, alt) = cls.STRUCT.unpack_from(data, offset)
+        if not (-1800000000 <= lon <= 1800000000):
+            raise BadParams(f"gaze_guide.lon: {lon} is outside [-1800000000, 1800000000]")
+        if not (-900000000 <= lat <= 900000000):
+            raise BadParams(f"gaze_guide.lat: {lat} is outside [-900000000, 900000000]")
+        return cls(lon, lat, alt)
 
 
 @dataclass(slots=True)
@@ -413,10 +468,16 @@ class GazeLock:
         return b""
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> GazeLock:
-        if len(payload) != 0:
-            raise BadParams(f"gaze_lock: {len(payload)} parameter bytes, expected 0")
-        return _GAZE_LOCK  # no parameters, no state: one shared instance
+    def unpack_params(cls, payload: Buffer) -> GazeLock:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> GazeLock:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 0:
+            raise BadParams(f"gaze_lock: {size} parameter bytes, expected 0")
+        return _GAZE_LOCK  # no parameters to keep: one shared instance
 
 
 @dataclass(slots=True)
@@ -476,23 +537,29 @@ class Track:
         return self.STRUCT.pack(0x01, self.action, self.x0, self.y0, self.x1, self.y1)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Track:
-        if len(payload) != 10:
-            raise BadParams(f"track: {len(payload)} parameter bytes, expected 10")
-        v = cls.STRUCT.unpack(payload)
-        if v[0] != 0x01:
-            raise BadParams(f"track: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        if v[1] not in _VALUES_TRACK_ACTION:
-            raise BadParams(f"track.action: 0x{v[1]:02X} is not one of 0x00, 0x01")
-        if not (0 <= v[2] <= 10000):
-            raise BadParams(f"track.x0: {v[2]} is outside [0, 10000]")
-        if not (0 <= v[3] <= 10000):
-            raise BadParams(f"track.y0: {v[3]} is outside [0, 10000]")
-        if not (0 <= v[4] <= 10000):
-            raise BadParams(f"track.x1: {v[4]} is outside [0, 10000]")
-        if not (0 <= v[5] <= 10000):
-            raise BadParams(f"track.y1: {v[5]} is outside [0, 10000]")
-        return cls(_TRACK_ACTION[v[1]], v[2], v[3], v[4], v[5])
+    def unpack_params(cls, payload: Buffer) -> Track:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Track:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 10:
+            raise BadParams(f"track: {size} parameter bytes, expected 10")
+        (byte0, action, x0, y0, x1, y1) = cls.STRUCT.unpack_from(data, offset)
+        if byte0 != 0x01:
+            raise BadParams(f"track: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
+        if action not in _VALUES_TRACK_ACTION:
+            raise BadParams(f"track.action: 0x{action:02X} is not one of 0x00, 0x01")
+        if not (0 <= x0 <= 10000):
+            raise BadParams(f"track.x0: {x0} is outside [0, 10000]")
+        if not (0 <= y0 <= 10000):
+            raise BadParams(f"track.y0: {y0} is outside [0, 10000]")
+        if not (0 <= x1 <= 10000):
+            raise BadParams(f"track.x1: {x1} is outside [0, 10000]")
+        if not (0 <= y1 <= 10000):
+            raise BadParams(f"track.y1: {y1} is outside [0, 10000]")
+        return cls(_TRACK_ACTION[action], x0, y0, x1, y1)
 
 
 @dataclass(slots=True)
@@ -534,17 +601,23 @@ class ClickToAim:
         return self.STRUCT.pack(0x01, self.x, self.y)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> ClickToAim:
-        if len(payload) != 5:
-            raise BadParams(f"click_to_aim: {len(payload)} parameter bytes, expected 5")
-        v = cls.STRUCT.unpack(payload)
-        if v[0] != 0x01:
-            raise BadParams(f"click_to_aim: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        if not (0 <= v[1] <= 10000):
-            raise BadParams(f"click_to_aim.x: {v[1]} is outside [0, 10000]")
-        if not (0 <= v[2] <= 10000):
-            raise BadParams(f"click_to_aim.y: {v[2]} is outside [0, 10000]")
-        return cls(v[1], v[2])
+    def unpack_params(cls, payload: Buffer) -> ClickToAim:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> ClickToAim:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 5:
+            raise BadParams(f"click_to_aim: {size} parameter bytes, expected 5")
+        (byte0, x, y) = cls.STRUCT.unpack_from(data, offset)
+        if byte0 != 0x01:
+            raise BadParams(f"click_to_aim: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
+        if not (0 <= x <= 10000):
+            raise BadParams(f"click_to_aim.x: {x} is outside [0, 10000]")
+        if not (0 <= y <= 10000):
+            raise BadParams(f"click_to_aim.y: {y} is outside [0, 10000]")
+        return cls(x, y)
 
 
 @dataclass(slots=True)
@@ -575,13 +648,19 @@ class Shutter:
         return self.STRUCT.pack(0x01)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Shutter:
-        if len(payload) != 1:
-            raise BadParams(f"shutter: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
-        if v[0] != 0x01:
-            raise BadParams(f"shutter: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        return cls()
+    def unpack_params(cls, payload: Buffer) -> Shutter:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Shutter:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 1:
+            raise BadParams(f"shutter: {size} parameter bytes, expected 1")
+        (byte0,) = cls.STRUCT.unpack_from(data, offset)
+        if byte0 != 0x01:
+            raise BadParams(f"shutter: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
+        return _SHUTTER  # no parameters to keep: one shared instance
 
 
 @dataclass(slots=True)
@@ -614,13 +693,19 @@ class Record:
         return self.STRUCT.pack(0x01)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Record:
-        if len(payload) != 1:
-            raise BadParams(f"record: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
-        if v[0] != 0x01:
-            raise BadParams(f"record: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        return cls()
+    def unpack_params(cls, payload: Buffer) -> Record:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Record:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 1:
+            raise BadParams(f"record: {size} parameter bytes, expected 1")
+        (byte0,) = cls.STRUCT.unpack_from(data, offset)
+        if byte0 != 0x01:
+            raise BadParams(f"record: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
+        return _RECORD  # no parameters to keep: one shared instance
 
 
 @dataclass(slots=True)
@@ -650,12 +735,17 @@ class ZoomIn:
         return self.STRUCT.pack(self.cameras)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> ZoomIn:
-        if len(payload) != 1:
-            raise BadParams(f"zoom_in: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
+    def unpack_params(cls, payload: Buffer) -> ZoomIn:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
 
-        return cls(v[0])
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> ZoomIn:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 1:
+            raise BadParams(f"zoom_in: {size} parameter bytes, expected 1")
+        (cameras,) = cls.STRUCT.unpack_from(data, offset)
+        return cls(cameras)
 
 
 @dataclass(slots=True)
@@ -685,12 +775,17 @@ class ZoomOut:
         return self.STRUCT.pack(self.cameras)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> ZoomOut:
-        if len(payload) != 1:
-            raise BadParams(f"zoom_out: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
+    def unpack_params(cls, payload: Buffer) -> ZoomOut:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
 
-        return cls(v[0])
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> ZoomOut:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 1:
+            raise BadParams(f"zoom_out: {size} parameter bytes, expected 1")
+        (cameras,) = cls.STRUCT.unpack_from(data, offset)
+        return cls(cameras)
 
 
 @dataclass(slots=True)
@@ -720,12 +815,17 @@ class ZoomStop:
         return self.STRUCT.pack(self.cameras)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> ZoomStop:
-        if len(payload) != 1:
-            raise BadParams(f"zoom_stop: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
+    def unpack_params(cls, payload: Buffer) -> ZoomStop:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
 
-        return cls(v[0])
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> ZoomStop:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 1:
+            raise BadParams(f"zoom_stop: {size} parameter bytes, expected 1")
+        (cameras,) = cls.STRUCT.unpack_from(data, offset)
+        return cls(cameras)
 
 
 @dataclass(slots=True)
@@ -769,14 +869,19 @@ class ZoomTo:
         return self.STRUCT.pack(self.cameras, self.zoom)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> ZoomTo:
-        if len(payload) != 3:
-            raise BadParams(f"zoom_to: {len(payload)} parameter bytes, expected 3")
-        v = cls.STRUCT.unpack(payload)
+    def unpack_params(cls, payload: Buffer) -> ZoomTo:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
 
-        if not (-32768 <= v[1] <= -10 or 1 <= v[1] <= 10000):
-            raise BadParams(f"zoom_to.zoom: {v[1]} is outside [-32768, -10] or [1, 10000]")
-        return cls(v[0], v[1])
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> ZoomTo:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 3:
+            raise BadParams(f"zoom_to: {size} parameter bytes, expected 3")
+        (cameras, zoom) = cls.STRUCT.unpack_from(data, offset)
+        if not (-32768 <= zoom <= -10 or 1 <= zoom <= 10000):
+            raise BadParams(f"zoom_to.zoom: {zoom} is outside [-32768, -10] or [1, 10000]")
+        return cls(cameras, zoom)
 
 
 @dataclass(slots=True)
@@ -804,13 +909,19 @@ class Focus:
         return self.STRUCT.pack(0x01)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Focus:
-        if len(payload) != 1:
-            raise BadParams(f"focus: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
-        if v[0] != 0x01:
-            raise BadParams(f"focus: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        return cls()
+    def unpack_params(cls, payload: Buffer) -> Focus:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Focus:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 1:
+            raise BadParams(f"focus: {size} parameter bytes, expected 1")
+        (byte0,) = cls.STRUCT.unpack_from(data, offset)
+        if byte0 != 0x01:
+            raise BadParams(f"focus: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
+        return _FOCUS  # no parameters to keep: one shared instance
 
 
 @dataclass(slots=True)
@@ -844,15 +955,21 @@ class Palette:
         return self.STRUCT.pack(0x02, self.palette)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Palette:
-        if len(payload) != 2:
-            raise BadParams(f"palette: {len(payload)} parameter bytes, expected 2")
-        v = cls.STRUCT.unpack(payload)
-        if v[0] != 0x02:
-            raise BadParams(f"palette: parameter byte 0 is 0x{v[0]:02X}, expected 0x02")
-        if not (0 <= v[1] <= 100):
-            raise BadParams(f"palette.palette: {v[1]} is outside [0, 100]")
-        return cls(v[1])
+    def unpack_params(cls, payload: Buffer) -> Palette:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Palette:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 2:
+            raise BadParams(f"palette: {size} parameter bytes, expected 2")
+        (byte0, palette) = cls.STRUCT.unpack_from(data, offset)
+        if byte0 != 0x02:
+            raise BadParams(f"palette: parameter byte 0 is 0x{byte0:02X}, expected 0x02")
+        if not (0 <= palette <= 100):
+            raise BadParams(f"palette.palette: {palette} is outside [0, 100]")
+        return cls(palette)
 
 
 @dataclass(slots=True)
@@ -883,15 +1000,21 @@ class NightVision:
         return self.STRUCT.pack(0x01, self.mode)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> NightVision:
-        if len(payload) != 2:
-            raise BadParams(f"night_vision: {len(payload)} parameter bytes, expected 2")
-        v = cls.STRUCT.unpack(payload)
-        if v[0] != 0x01:
-            raise BadParams(f"night_vision: parameter byte 0 is 0x{v[0]:02X}, expected 0x01")
-        if v[1] not in _VALUES_NIGHT_VISION_MODE:
-            raise BadParams(f"night_vision.mode: 0x{v[1]:02X} is not one of 0x00, 0x01, 0x02")
-        return cls(_NIGHT_VISION_MODE[v[1]])
+    def unpack_params(cls, payload: Buffer) -> NightVision:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> NightVision:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 2:
+            raise BadParams(f"night_vision: {size} parameter bytes, expected 2")
+        (byte0, mode) = cls.STRUCT.unpack_from(data, offset)
+        if byte0 != 0x01:
+            raise BadParams(f"night_vision: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
+        if mode not in _VALUES_NIGHT_VISION_MODE:
+            raise BadParams(f"night_vision.mode: 0x{mode:02X} is not one of 0x00, 0x01, 0x02")
+        return cls(_NIGHT_VISION_MODE[mode])
 
 
 @dataclass(slots=True)
@@ -925,13 +1048,19 @@ class Osd:
         return self.STRUCT.pack(self.display)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Osd:
-        if len(payload) != 1:
-            raise BadParams(f"osd: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
-        if v[0] not in _VALUES_ON_OFF:
-            raise BadParams(f"osd.display: 0x{v[0]:02X} is not one of 0x00, 0x01")
-        return cls(_ON_OFF[v[0]])
+    def unpack_params(cls, payload: Buffer) -> Osd:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Osd:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 1:
+            raise BadParams(f"osd: {size} parameter bytes, expected 1")
+        (display,) = cls.STRUCT.unpack_from(data, offset)
+        if display not in _VALUES_ON_OFF:
+            raise BadParams(f"osd.display: 0x{display:02X} is not one of 0x00, 0x01")
+        return cls(_ON_OFF[display])
 
 
 @dataclass(slots=True)
@@ -962,13 +1091,19 @@ class Pip:
         return self.STRUCT.pack(self.mode)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Pip:
-        if len(payload) != 1:
-            raise BadParams(f"pip: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
-        if not (0 <= v[0] <= 0):
-            raise BadParams(f"pip.mode: {v[0]} is outside [0, 0]")
-        return cls(v[0])
+    def unpack_params(cls, payload: Buffer) -> Pip:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Pip:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 1:
+            raise BadParams(f"pip: {size} parameter bytes, expected 1")
+        (mode,) = cls.STRUCT.unpack_from(data, offset)
+        if not (0 <= mode <= 0):
+            raise BadParams(f"pip.mode: {mode} is outside [0, 0]")
+        return cls(mode)
 
 
 @dataclass(slots=True)
@@ -1002,12 +1137,17 @@ class Lighting:
         return self.STRUCT.pack(self.intensity)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Lighting:
-        if len(payload) != 1:
-            raise BadParams(f"lighting: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
+    def unpack_params(cls, payload: Buffer) -> Lighting:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
 
-        return cls(v[0])
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Lighting:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 1:
+            raise BadParams(f"lighting: {size} parameter bytes, expected 1")
+        (intensity,) = cls.STRUCT.unpack_from(data, offset)
+        return cls(intensity)
 
 
 @dataclass(slots=True)
@@ -1038,13 +1178,19 @@ class Ranging:
         return self.STRUCT.pack(self.mode)
 
     @classmethod
-    def unpack_params(cls, payload: bytes) -> Ranging:
-        if len(payload) != 1:
-            raise BadParams(f"ranging: {len(payload)} parameter bytes, expected 1")
-        v = cls.STRUCT.unpack(payload)
-        if v[0] not in _VALUES_RANGING_MODE:
-            raise BadParams(f"ranging.mode: 0x{v[0]:02X} is not one of 0x00, 0x02")
-        return cls(_RANGING_MODE[v[0]])
+    def unpack_params(cls, payload: Buffer) -> Ranging:
+        """Decode the parameter bytes; raise BadParams if they do not fit."""
+        return cls._unpack_at(payload, 0, len(payload))
+
+    @classmethod
+    def _unpack_at(cls, data: Buffer, offset: int, size: int) -> Ranging:
+        """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
+        if size != 1:
+            raise BadParams(f"ranging: {size} parameter bytes, expected 1")
+        (mode,) = cls.STRUCT.unpack_from(data, offset)
+        if mode not in _VALUES_RANGING_MODE:
+            raise BadParams(f"ranging.mode: 0x{mode:02X} is not one of 0x00, 0x02")
+        return cls(_RANGING_MODE[mode])
 
 
 @dataclass(slots=True)
@@ -1163,6 +1309,9 @@ _HEAD_FOLLOW = HeadFollow()
 _ORTHOVIEW = Orthoview()
 _EULER_CONTROL = EulerControl()
 _GAZE_LOCK = GazeLock()
+_SHUTTER = Shutter()
+_RECORD = Record()
+_FOCUS = Focus()
 
 # order -> (named states, any non-zero state is a failed-camera mask, an execution state may be present)
 STATES: dict[int, tuple[dict[int, str], bool, bool]] = {
@@ -1220,12 +1369,18 @@ ENTERS_MODE: dict[int, int] = {
 }
 
 
-def command_from_params(order: int, payload: bytes) -> Command:
+# order -> the decoder of its parameters: (data, offset, size) -> command
+_UNPACK: dict[int, Callable[[Buffer, int, int], Command]] = {
+    order: cls._unpack_at for order, cls in COMMANDS.items()
+}
+
+
+def command_from_params(order: int, payload: Buffer) -> Command:
     """Decode the parameters of `order`; raise BadParams if they do not fit."""
-    cls = COMMANDS.get(order)
-    if cls is None:
+    unpack = _UNPACK.get(order)
+    if unpack is None:
         return UnknownCommand(order, bytes(payload))
-    return cls.unpack_params(payload)
+    return unpack(payload, 0, len(payload))
 
 
 @dataclass(slots=True)
@@ -1269,7 +1424,7 @@ class Feedback:
         return b"" if self.state is None else bytes((self.state,))
 
     @classmethod
-    def from_payload(cls, order: int, payload: bytes) -> Feedback:
+    def from_payload(cls, order: int, payload: Buffer) -> Feedback:
         known = STATES.get(order)
         if known is None:
             return cls(order, None, bytes(payload))

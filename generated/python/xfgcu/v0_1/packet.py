@@ -24,8 +24,20 @@ from ..framing import (
     Buffer,
     check_frame,
 )
-from .commands import Command, Feedback, Null, command_from_params
-from .frames import GcuMain, GcuSub, HostMain, HostSub
+from .commands import _UNPACK, Command, Feedback, Null, UnknownCommand
+from .frames import (
+    _GCU_MAIN,
+    _HOST_MAIN,
+    _POD_MODE,
+    _SUB_REQUEST,
+    GcuMain,
+    GcuMainCameraStatus,
+    GcuSub,
+    HostMain,
+    HostMainStatus,
+    HostSub,
+    _new,
+)
 
 VERSION = 1
 """The protocol version byte of these packets (V0.1)."""
@@ -114,24 +126,43 @@ def encode(packet: Packet, *, strict: bool = False) -> bytes:
 
 
 def decode_body(data: Buffer) -> Packet:
-    """Decode a packet whose framing check_frame has accepted with this version byte."""
+    """Decode a packet whose framing check_frame has accepted with this version byte.
+
+    The frames are decoded inline, as their unpack_from methods do: this is the hot path.
+    """
     length = len(data)
-    payload = bytes(data[PAYLOAD_OFFSET : length - 2])
     order = data[ORDER_OFFSET]
     has_sub = data[37] != 0 or data[_SUB] != _NO_SUB  # the header byte decides it cheaply
     if data[0] == HOST_HEADER[0]:
-        return HostPacket(
-            HostMain.unpack_from(data),
-            HostSub.unpack_from(data) if has_sub else None,
-            command_from_params(order, payload),
-            data[4],
+        raw = _HOST_MAIN.unpack_from(data, 5)
+        main = HostMain(*raw)  # then the fields that hold more than the raw integer:
+        status_bits = _new(HostMainStatus)
+        status_bits.raw = raw[3]
+        main.status = status_bits
+        main.sub_request = _SUB_REQUEST[raw[13]]
+        unpack = _UNPACK.get(order)
+        host = _new(HostPacket)  # every field is set here: cheaper than the dataclass __init__
+        host.main = main
+        host.sub = HostSub.unpack_from(data) if has_sub else None
+        host.command = (
+            unpack(data, PAYLOAD_OFFSET, length - MIN_LENGTH)
+            if unpack is not None
+            else UnknownCommand(order, bytes(data[PAYLOAD_OFFSET : length - 2]))
         )
-    return GcuPacket(
-        GcuMain.unpack_from(data),
-        GcuSub.unpack_from(data) if has_sub else None,
-        Feedback.from_payload(order, payload),
-        data[4],
-    )
+        host.version = data[4]
+        return host
+    raw = _GCU_MAIN.unpack_from(data, 5)
+    gcu_main = GcuMain(*raw)  # then the fields that hold more than the raw integer:
+    camera_status_bits = _new(GcuMainCameraStatus)
+    camera_status_bits.raw = raw[1]
+    gcu_main.camera_status = camera_status_bits
+    gcu_main.mode = _POD_MODE[raw[0]]
+    gcu = _new(GcuPacket)
+    gcu.main = gcu_main
+    gcu.sub = GcuSub.unpack_from(data) if has_sub else None
+    gcu.feedback = Feedback.from_payload(order, data[PAYLOAD_OFFSET : length - 2])
+    gcu.version = data[4]
+    return gcu
 
 
 def decode(data: Buffer) -> Packet:

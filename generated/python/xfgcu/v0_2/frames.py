@@ -3,10 +3,11 @@
 Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
 
 Fields hold the raw integers of the wire; properties named <field>_<unit>
-give engineering units (and set the raw value, rounded). Bitfields are small
-dataclasses with one attribute per bit, reserved bits included, so decoding
-loses nothing. Ranges the document gives for frame fields are recorded in
-FIELDS but not enforced: only what a field's type can hold is.
+give engineering units (and set the raw value, rounded). Bitfields are views
+over their raw integer with one property per bit field, reserved bits
+included, so decoding loses nothing. Ranges the document gives for frame
+fields are recorded in FIELDS but not enforced: only what a field's type can
+hold is.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from ..errors import InvalidValue
 from .enums import PodCode, PodMode, SubRequest
 
 Buffer = bytes | bytearray | memoryview
+_new = object.__new__
 _POD_MODE = lookup(PodMode)
 _SUB_REQUEST = lookup(SubRequest)
 _POD_CODE = lookup(PodCode)
@@ -197,40 +199,13 @@ class HostMain:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 5) -> HostMain:
-        (
-            roll_control,
-            pitch_control,
-            yaw_control,
-            status,
-            carrier_roll,
-            carrier_pitch,
-            carrier_yaw,
-            carrier_accel_north,
-            carrier_accel_east,
-            carrier_accel_up,
-            carrier_vel_north,
-            carrier_vel_east,
-            carrier_vel_up,
-            sub_request,
-            reserved_31_36,
-        ) = _HOST_MAIN.unpack_from(data, offset)
-        return cls(
-            roll_control,
-            pitch_control,
-            yaw_control,
-            HostMainStatus.from_int(status),
-            carrier_roll,
-            carrier_pitch,
-            carrier_yaw,
-            carrier_accel_north,
-            carrier_accel_east,
-            carrier_accel_up,
-            carrier_vel_north,
-            carrier_vel_east,
-            carrier_vel_up,
-            _SUB_REQUEST[sub_request],
-            reserved_31_36,
-        )
+        raw = _HOST_MAIN.unpack_from(data, offset)
+        frame = cls(*raw)  # then the fields that hold more than the raw integer:
+        status_bits = _new(HostMainStatus)
+        status_bits.raw = raw[3]
+        frame.status = status_bits
+        frame.sub_request = _SUB_REQUEST[raw[13]]
+        return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
         _check.raw_bytes(InvalidValue, "host_main.reserved_31_36", self.reserved_31_36, 6)
@@ -428,28 +403,8 @@ class HostSub:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 37) -> HostSub:
-        (
-            header,
-            carrier_lon,
-            carrier_lat,
-            carrier_alt,
-            satellites,
-            gnss_time_ms,
-            gnss_week,
-            relative_height,
-            reserved_61_68,
-        ) = _HOST_SUB.unpack_from(data, offset)
-        return cls(
-            header,
-            carrier_lon,
-            carrier_lat,
-            carrier_alt,
-            satellites,
-            gnss_time_ms,
-            gnss_week,
-            relative_height,
-            reserved_61_68,
-        )
+        frame = cls(*_HOST_SUB.unpack_from(data, offset))
+        return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
         _check.raw_bytes(InvalidValue, "host_sub.reserved_61_68", self.reserved_61_68, 8)
@@ -780,38 +735,13 @@ class GcuMain:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 5) -> GcuMain:
-        (
-            mode,
-            pod_status,
-            miss_horizontal,
-            miss_vertical,
-            rel_angle_x,
-            rel_angle_y,
-            rel_angle_z,
-            abs_roll,
-            abs_pitch,
-            abs_yaw,
-            ang_vel_x,
-            ang_vel_y,
-            ang_vel_z,
-            reserved_30_36,
-        ) = _GCU_MAIN.unpack_from(data, offset)
-        return cls(
-            _POD_MODE[mode],
-            GcuMainPodStatus.from_int(pod_status),
-            miss_horizontal,
-            miss_vertical,
-            rel_angle_x,
-            rel_angle_y,
-            rel_angle_z,
-            abs_roll,
-            abs_pitch,
-            abs_yaw,
-            ang_vel_x,
-            ang_vel_y,
-            ang_vel_z,
-            reserved_30_36,
-        )
+        raw = _GCU_MAIN.unpack_from(data, offset)
+        frame = cls(*raw)  # then the fields that hold more than the raw integer:
+        pod_status_bits = _new(GcuMainPodStatus)
+        pod_status_bits.raw = raw[1]
+        frame.pod_status = pod_status_bits
+        frame.mode = _POD_MODE[raw[0]]
+        return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
         _check.raw_bytes(InvalidValue, "gcu_main.reserved_30_36", self.reserved_30_36, 7)
@@ -1455,40 +1385,19 @@ class GcuSub:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 37) -> GcuSub:
-        (
-            header,
-            hw_version,
-            fw_version,
-            pod_code,
-            error_code,
-            target_distance,
-            target_lon,
-            target_lat,
-            target_alt,
-            zoom_cam1,
-            zoom_cam2,
-            thermal_status,
-            camera_status,
-            time_zone,
-            reserved_67_68,
-        ) = _GCU_SUB.unpack_from(data, offset)
-        return cls(
-            header,
-            hw_version,
-            fw_version,
-            _POD_CODE[pod_code],
-            GcuSubErrorCode.from_int(error_code),
-            target_distance,
-            target_lon,
-            target_lat,
-            target_alt,
-            zoom_cam1,
-            zoom_cam2,
-            GcuSubThermalStatus.from_int(thermal_status),
-            GcuSubCameraStatus.from_int(camera_status),
-            time_zone,
-            reserved_67_68,
-        )
+        raw = _GCU_SUB.unpack_from(data, offset)
+        frame = cls(*raw)  # then the fields that hold more than the raw integer:
+        error_code_bits = _new(GcuSubErrorCode)
+        error_code_bits.raw = raw[4]
+        frame.error_code = error_code_bits
+        thermal_status_bits = _new(GcuSubThermalStatus)
+        thermal_status_bits.raw = raw[11]
+        frame.thermal_status = thermal_status_bits
+        camera_status_bits = _new(GcuSubCameraStatus)
+        camera_status_bits.raw = raw[12]
+        frame.camera_status = camera_status_bits
+        frame.pod_code = _POD_CODE[raw[3]]
+        return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
         _check.raw_bytes(InvalidValue, "gcu_sub.reserved_67_68", self.reserved_67_68, 2)
