@@ -18,6 +18,7 @@ BENCHES = {
     "python": [sys.executable, str(ROOT / "bench" / "python_bench.py")],
     "c": ["make", "--no-print-directory", "-s", "bench-c"],
     "rust": ["make", "--no-print-directory", "-s", "bench-rust"],
+    "rust-fast-crc": ["make", "--no-print-directory", "-s", "bench-rust", "RUST_BENCH_FEATURES=fast-crc"],
 }
 
 

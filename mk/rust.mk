@@ -7,9 +7,9 @@ RUST_DRIVER := --manifest-path conformance/drivers/rust/Cargo.toml
 RUST_EMBEDDED := thumbv7em-none-eabihf
 
 DRIVERS += rust-driver
-LANG_TESTS += rust-test
+LANG_TESTS += rust-test rust-size
 
-.PHONY: rust-driver rust-test rust-fmt rust-clippy rust-unit rust-doc rust-embedded
+.PHONY: rust-driver rust-test rust-fmt rust-clippy rust-unit rust-doc rust-embedded rust-size
 
 ## rust-driver: build the Rust conformance driver (conformance/driver rust)
 # Not --locked: the driver's Cargo.lock records the generated crate's version (the document
@@ -23,6 +23,8 @@ rust-test: rust-fmt rust-clippy rust-unit rust-doc rust-embedded
 rust-fmt:
 	cargo fmt --check $(RUST_CRATE)
 	cargo fmt --check $(RUST_DRIVER)
+	cargo fmt --check --manifest-path bench/rust/Cargo.toml
+	cargo fmt --check --manifest-path bench/rust-size/Cargo.toml
 
 rust-clippy:
 	$(RUST_CARGO) clippy --locked $(RUST_CRATE) --all-targets -- -D warnings
@@ -40,6 +42,26 @@ rust-doc:
 rust-embedded:
 	$(RUST_CARGO) build --locked --release $(RUST_CRATE) --target $(RUST_EMBEDDED)
 
+## rust-size: the flash the crate takes in a Cortex-M4 firmware (opt-level "s", LTO, panic=abort)
+# bench/rust-size is a staticlib whose C-ABI functions decode a packet, encode it again and run
+# the stream parser: every decoder and encoder is reachable. Counted: the .text and .rodata of
+# its link-time-optimised object, that is the crate and the parts of core it uses; memcpy and
+# the like come from compiler_builtins, which every firmware links anyway. Three builds: every
+# protocol version, the newest only, and every version with fast-crc.
+RUST_SIZE_DIR := $(CURDIR)/build/rust-size
+ARM_SIZE ?= arm-none-eabi-size
+ARM_AR ?= arm-none-eabi-ar
+rust-size:
+	@for features in "" newest-only fast-crc; do \
+	  CARGO_TARGET_DIR=$(RUST_SIZE_DIR)/$${features:-default} cargo build --quiet --release \
+	    --manifest-path bench/rust-size/Cargo.toml --target $(RUST_EMBEDDED) $${features:+--features $$features} || exit 1; \
+	  objs=$(RUST_SIZE_DIR)/$${features:-default}/objs; rm -rf $$objs; mkdir -p $$objs; \
+	  (cd $$objs && $(ARM_AR) x ../$(RUST_EMBEDDED)/release/libxfgcu_size.a) || exit 1; \
+	  $(ARM_SIZE) -A $$objs/xfgcu_size-*.o | awk -v f="$${features:-default}" \
+	    '$$1 ~ /^\.text/ { t += $$2 } $$1 ~ /^\.rodata/ { r += $$2 } $$1 ~ /^\.(data|bss)/ && $$2 > 0 { w += $$2 } \
+	     END { printf "Rust crate for Cortex-M4 (opt-level s, LTO), %s: .text %d bytes, .rodata %d bytes, .data/.bss %d\n", f, t, r, w; exit w > 0 }' || exit 1; \
+	done
+
 # ---- benchmark (issue 7) and fuzzing (issue 5) ---------------------------------------------
 # bench/rust and fuzz/rust are cargo projects of their own (path dependency on generated/rust).
 # Not --locked, like the driver: their Cargo.lock pins every dependency, but it also records the
@@ -55,9 +77,13 @@ FUZZERS += fuzz-rust
 
 ## bench-rust: xfgcu against deku and a hand-written codec (Criterion); the last stdout line is JSON
 # Criterion's report goes to stdout before it; build messages and the summary table to stderr.
+# RUST_BENCH_FEATURES=fast-crc times the crate with that feature (results named rust-fast-crc-...).
+RUST_BENCH_FEATURES ?=
+# One target directory for both: a change of features rebuilds only xfgcu and the bench itself.
 bench-rust:
-	@CARGO_TARGET_DIR=$(RUST_BENCH_DIR) cargo build --quiet --release --manifest-path bench/rust/Cargo.toml
-	@CRITERION_HOME=$(RUST_BENCH_DIR)/criterion $(RUST_BENCH_DIR)/release/xfgcu-bench
+	@CARGO_TARGET_DIR=$(RUST_BENCH_DIR) cargo build --quiet --release \
+	  --manifest-path bench/rust/Cargo.toml $(if $(RUST_BENCH_FEATURES),--features $(RUST_BENCH_FEATURES))
+	@CRITERION_HOME=$(RUST_BENCH_DIR)/criterion-$(or $(RUST_BENCH_FEATURES),default) $(RUST_BENCH_DIR)/release/xfgcu-bench
 
 ## fuzz-rust: the cargo-fuzz targets of fuzz/rust (nightly, AddressSanitizer), FUZZ_SECONDS each
 # The targets are built by cargo-fuzz and run directly, so that crash artifacts land in

@@ -1,4 +1,4 @@
-//! The Rust benchmark (issue 7): the generated crate `xfgcu` (default features) against a
+//! The Rust benchmark (issue 7): the generated crate `xfgcu` (default features, or `fast-crc`) against a
 //! `deku` description of the same packets and a careful hand-written `from_le_bytes` codec,
 //! both written here (`model`, `deku_codec`, `handwritten`).
 //!
@@ -339,27 +339,49 @@ fn main() {
         let (o, b) = (per_packet(ours), per_packet(base));
         serde_json::json!({"name": name, "ours_ns": o, "baseline": baseline, "baseline_ns": b, "speedup": b / o})
     };
+    // The crate's default CRC is the byte table; `--features fast-crc` times slice-by-4, under
+    // names of their own, so that bench/run.py can hold both runs.
+    let lang = if cfg!(feature = "fast-crc") {
+        "rust-fast-crc"
+    } else {
+        "rust"
+    };
     let ratios = vec![
-        ratio("rust-decode/deku", "decode-ours", DEKU, "decode-deku"),
         ratio(
-            "rust-decode/handwritten",
+            &format!("{lang}-decode/deku"),
+            "decode-ours",
+            DEKU,
+            "decode-deku",
+        ),
+        ratio(
+            &format!("{lang}-decode/handwritten"),
             "decode-ours",
             HANDWRITTEN,
             "decode-handwritten",
         ),
         ratio(
-            "rust-encode/handwritten",
+            &format!("{lang}-encode/handwritten"),
             "encode-ours",
             HANDWRITTEN,
             "encode-handwritten",
         ),
-        ratio("rust-encode/deku", "encode-ours", DEKU, "encode-deku"),
+        ratio(
+            &format!("{lang}-encode/deku"),
+            "encode-ours",
+            DEKU,
+            "encode-deku",
+        ),
     ];
-    let absolute = serde_json::json!({
-        "rust-stream-clean-MBps": mbps("stream-clean", clean.len()),
-        "rust-stream-garbage50-MBps": mbps("stream-garbage50", noisy.len()),
-        "rust-crc-MBps": mbps("crc", blob.len()),
-    });
+    let mut absolute = serde_json::Map::new();
+    absolute.insert(
+        format!("{lang}-stream-clean-MBps"),
+        mbps("stream-clean", clean.len()).into(),
+    );
+    absolute.insert(
+        format!("{lang}-stream-garbage50-MBps"),
+        mbps("stream-garbage50", noisy.len()).into(),
+    );
+    absolute.insert(format!("{lang}-crc-MBps"), mbps("crc", blob.len()).into());
     eprintln!(
         "\n{:28} {:>9} {:>12} {:>8}  baseline (median of {rounds} rounds)",
         "comparison", "ours ns", "baseline ns", "speedup"
@@ -374,7 +396,7 @@ fn main() {
             r["baseline"].as_str().unwrap_or("")
         );
     }
-    for (k, v) in absolute.as_object().into_iter().flatten() {
+    for (k, v) in &absolute {
         eprintln!("{k:28} {:9.1}", v.as_f64().unwrap_or(0.0));
     }
     println!(

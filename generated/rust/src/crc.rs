@@ -48,13 +48,13 @@ pub fn crc16(data: &[u8]) -> u16 {
 /// Continues a CRC (before any final xor) over more bytes: `crc16_update(crc16_update(CRC_INIT, a), b)`
 /// is the CRC of `a` followed by `b`.
 ///
-/// Four bytes at a time ("slice-by-4"): the four table lookups of a word do not wait for one
-/// another, where the byte-at-a-time loop waits for one table load per byte; about 3x faster
-/// on a desktop CPU. The 0-3 bytes left over go through [`CRC_TABLE`] one at a time. The three
-/// extra tables take 1536 bytes; the `small-crc` feature leaves them out and goes one byte at a
-/// time throughout (the same results).
+/// By default one byte at a time through [`CRC_TABLE`] (512 bytes). With the `fast-crc`
+/// feature, four bytes at a time ("slice-by-4"): the four table lookups of a word do not wait
+/// for one another, where the byte-at-a-time loop waits for one table load per byte; about 3x
+/// faster on a desktop CPU, for three more tables (1536 bytes of flash). The 0-3 bytes left
+/// over go through [`CRC_TABLE`] one at a time. The results are the same.
 pub fn crc16_update(crc: u16, data: &[u8]) -> u16 {
-    #[cfg(not(feature = "small-crc"))]
+    #[cfg(feature = "fast-crc")]
     let (crc, data) = by_words(crc, data);
     data.iter().fold(crc, |crc, &b| {
         let index = usize::from((crc >> 8) as u8 ^ b);
@@ -63,7 +63,7 @@ pub fn crc16_update(crc: u16, data: &[u8]) -> u16 {
 }
 
 /// The CRC over the whole 4-byte words of `data`, and the bytes left over.
-#[cfg(not(feature = "small-crc"))]
+#[cfg(feature = "fast-crc")]
 #[inline(always)]
 fn by_words(crc: u16, data: &[u8]) -> (u16, &[u8]) {
     let mut words = data.chunks_exact(4);
@@ -80,10 +80,10 @@ fn by_words(crc: u16, data: &[u8]) -> (u16, &[u8]) {
 
 /// `CRC_SLICES[k][i]`: the CRC register after byte `i` enters an all-zero register and `k`
 /// zero bytes follow it (`CRC_SLICES[0]` is [`CRC_TABLE`]).
-#[cfg(not(feature = "small-crc"))]
+#[cfg(feature = "fast-crc")]
 const CRC_SLICES: [[u16; 256]; 4] = slice_tables();
 
-#[cfg(not(feature = "small-crc"))]
+#[cfg(feature = "fast-crc")]
 #[inline(always)]
 fn slice(k: usize, byte: u8) -> u16 {
     CRC_SLICES
@@ -94,7 +94,7 @@ fn slice(k: usize, byte: u8) -> u16 {
 }
 
 // Evaluated by the compiler: an index out of bounds here would fail the build, not panic.
-#[cfg(not(feature = "small-crc"))]
+#[cfg(feature = "fast-crc")]
 #[allow(clippy::indexing_slicing, clippy::arithmetic_side_effects)]
 const fn slice_tables() -> [[u16; 256]; 4] {
     let mut tables = [CRC_TABLE; 4];
@@ -146,7 +146,7 @@ mod tests {
         }
         let data: [u8; 300] = core::array::from_fn(|i| (i * 7 + 3) as u8);
         assert_eq!(crc16(&data), nibble_crc(&data));
-        // Every split into words and a remainder, at every start (with and without `small-crc`).
+        // Every split into words and a remainder, at every start (with and without `fast-crc`).
         for start in 0..4 {
             for len in 0..40 {
                 let part = &data[start..start + len];
