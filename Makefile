@@ -50,7 +50,7 @@ diff: $(STAMP)
 	@test -n "$(FROM)" -a -n "$(TO)" || { echo "usage: make diff FROM=<revision> TO=<revision>"; exit 2; }
 	@$(PY) -m generator diff $(FROM) $(TO)
 
-## gate: a committed revision's wire format may not change in place (compared with BASE, default HEAD~1)
+## gate: a released revision (spec/released.yaml) keeps its wire format; BASE (default HEAD~1) explains a change
 BASE ?= HEAD~1
 gate: $(STAMP)
 	$(PY) -m generator gate --base $(BASE)

@@ -8,7 +8,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from . import compat
+from . import compat, release
 from .loader import SpecErrors, load_spec
 from .model import Spec
 from .render import ROOT, TEMPLATES, render
@@ -35,12 +35,54 @@ def revision_file(name: str) -> Path:
     return ROOT / "spec" / f"gcu-v{name}.yaml"
 
 
+LOCK = ROOT / "spec" / "released.yaml"
+
+
 def gate(base: str) -> int:
-    """Compare every spec file with its version at `base`; only documentation may change in place."""
-    if subprocess.run(["git", "rev-parse", "--verify", "--quiet", f"{base}^{{commit}}"], cwd=ROOT, capture_output=True).returncode:
-        print(f"gate: no git revision {base!r} to compare with; nothing to check")
-        return 0
+    """Released revisions keep their release digest; only documentation may change in place.
+
+    spec/released.yaml is the authority. The comparison with `base` (git) explains
+    what changed when a digest does not match.
+    """
+    try:
+        released = release.read(LOCK, display="spec/released.yaml")
+    except SpecError as exc:
+        print(exc, file=sys.stderr)
+        return 1
     failed = 0
+    explained = _changes_since(base)
+    names = {p.name for p in spec_files()}
+    for name in sorted(set(released) - names):
+        print(f"spec/released.yaml: {name} is released but spec/{name} is gone", file=sys.stderr)
+        failed += 1
+    for path in spec_files():
+        rel = path.relative_to(ROOT).as_posix()
+        if path.name not in released:
+            print(f"gate: {rel} is not released (not in spec/released.yaml): its wire format may still change")
+            continue
+        digest = compat.release_digest(load_or_exit(path))
+        if digest == released[path.name]:
+            continue
+        failed += 1
+        print(f"{rel}: release digest {digest:08x}, but spec/released.yaml records {released[path.name]:08x}", file=sys.stderr)
+        for v in explained.get(path.name, []):
+            print(f"{rel}: {v.kind} change to a released revision: {v}", file=sys.stderr)
+    if failed:
+        print(
+            "gate: a released revision's wire format may not change in place; add a new spec/gcu-v<doc>.yaml"
+            " (or, to correct a transcription error, re-record it with `python -m generator release FILE`)",
+            file=sys.stderr,
+        )
+        return 1
+    print(f"gate: every released revision has its recorded digest ({len(released)} in spec/released.yaml)")
+    return 0
+
+
+def _changes_since(base: str) -> dict[str, list[compat.Change]]:
+    """The non-documentation changes of each spec file since git revision `base` ({} without one)."""
+    if subprocess.run(["git", "rev-parse", "--verify", "--quiet", f"{base}^{{commit}}"], cwd=ROOT, capture_output=True).returncode:
+        return {}
+    out: dict[str, list[compat.Change]] = {}
     with tempfile.TemporaryDirectory() as tmp:
         # the whole spec/ folder at `base`, so that overlays find the revisions they extend
         listed = subprocess.run(["git", "ls-tree", "--name-only", f"{base}:spec"], cwd=ROOT, capture_output=True, text=True)
@@ -49,24 +91,30 @@ def gate(base: str) -> int:
                 shown = subprocess.run(["git", "show", f"{base}:spec/{name}"], cwd=ROOT, capture_output=True, text=True)
                 (Path(tmp) / name).write_text(shown.stdout, encoding="utf-8")
         for path in spec_files():
-            rel = path.relative_to(ROOT).as_posix()
             old_path = Path(tmp) / path.name
-            if not old_path.exists():
-                print(f"gate: {rel} is new since {base}")
-                continue
-            try:
-                old = load_spec(old_path, display_name=f"{base}:{rel}")
-            except (SpecErrors, SpecError):
-                print(f"gate: {base}:{rel} does not load; skipping it")
-                continue
-            violations = compat.gate(old, load_or_exit(path))
-            for v in violations:
-                print(f"{rel}: {v.kind} change to a released revision: {v}", file=sys.stderr)
-            failed += len(violations)
-    if failed:
-        print("gate: a released revision's wire format may not change in place; add a new spec/gcu-v<doc>.yaml", file=sys.stderr)
-        return 1
-    print(f"gate: no wire changes to released revisions since {base}")
+            if old_path.exists():
+                try:
+                    old = load_spec(old_path, display_name=f"{base}:spec/{path.name}")
+                except (SpecErrors, SpecError):
+                    continue
+                out[path.name] = compat.gate(old, load_or_exit(path))
+    return out
+
+
+def record_release(files: list[Path]) -> int:
+    """Record (or re-record) the release digest of each file in spec/released.yaml."""
+    released = release.read(LOCK, display="spec/released.yaml")
+    for f in files:
+        path = revision_file(str(f))
+        if path.resolve().parent != (ROOT / "spec").resolve() or not path.exists():
+            print(f"{f}: not a spec file in spec/", file=sys.stderr)
+            return 1
+        digest = compat.release_digest(load_or_exit(path))
+        before = released.get(path.name)
+        released[path.name] = digest
+        was = "new" if before is None else ("unchanged" if before == digest else f"was {before:08x}")
+        print(f"spec/released.yaml: {path.name} {digest:08x} ({was})")
+    release.write(LOCK, released)
     return 0
 
 
@@ -89,8 +137,10 @@ def main(argv: list[str] | None = None) -> int:
     dif = sub.add_parser("diff", help="changelog between two revisions (e.g. 2.0.5 2.0.6, or spec paths)")
     dif.add_argument("old")
     dif.add_argument("new")
-    gat = sub.add_parser("gate", help="fail if a committed revision's wire format changed in place")
-    gat.add_argument("--base", default="HEAD~1", help="the git revision to compare with (default HEAD~1)")
+    gat = sub.add_parser("gate", help="fail if a released revision's wire format changed in place")
+    gat.add_argument("--base", default="HEAD~1", help="the git revision that explains a change (default HEAD~1)")
+    rel = sub.add_parser("release", help="record the release digests of revisions in spec/released.yaml")
+    rel.add_argument("files", nargs="+", type=Path, help="spec files or revision numbers (2.0.6)")
     fp = sub.add_parser("fingerprint", help="print the wire fingerprints of a revision")
     fp.add_argument("revision", nargs="?")
     args = parser.parse_args(argv)
@@ -106,6 +156,8 @@ def main(argv: list[str] | None = None) -> int:
             return 0
         if args.cmd == "gate":
             return gate(args.base)
+        if args.cmd == "release":
+            return record_release(args.files)
         if args.cmd == "check":
             for f in args.files:
                 load_or_exit(f)

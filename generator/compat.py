@@ -70,6 +70,29 @@ def spec_fingerprint(spec: m.Spec) -> int:
     return _digest("|".join(parts))
 
 
+def release_digest(spec: m.Spec) -> int:
+    """32 bits over everything the gate guards: all that diff() reports as more than documentation.
+
+    spec/released.yaml records it for every released revision, so that an edit to one is
+    caught however many commits ago it was made (the git comparison only sees HEAD~1).
+    """
+
+    def field(f: m.Field) -> str:
+        bits = ",".join(f"{b.name}:{b.lsb}:{b.width}:{int(b.reserved)}" for b in f.bits)
+        enum = f.enum.name if f.enum else ""
+        return f"{f.name}@{f.offset}:{f.type}:{f.size}={f.const}{_ranges(f.ranges)}*{f.scale}{f.unit}<{enum}>[{bits}]"
+
+    parts = [f"v{spec.version}", f"crc{spec.crc.poly}:{spec.crc.init}:{spec.crc.xor_out}:{spec.crc.byte_order}"]
+    parts += [f"{d.name}:{d.header[0]:02x}{d.header[1]:02x}" for d in spec.directions]
+    parts += [f"len{spec.packet['min_length']}..{spec.packet['max_length']}"]
+    parts += [f"{fr.name}{{" + ";".join(field(f) for f in fr.fields) + "}" for fr in spec.frames]
+    parts += [f"enum {e.name}{{" + ",".join(f"{v.value}={v.name}" for v in e.values) + "}" for e in spec.enums]
+    for c in spec.commands_by_order:
+        states = ",".join(f"{s.value}={s.name}" for s in c.states)
+        parts.append(f"{c.name}#{c.order}(" + ";".join(field(p) for p in c.params) + f")[{states}]{int(c.failed_cameras)}")
+    return _digest("|".join(parts))
+
+
 # ---- changelog ----------------------------------------------------------------
 
 

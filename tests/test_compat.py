@@ -132,6 +132,8 @@ def test_each_rule(tmp_path: Path, old: str, new: str, kind: str, words: str) ->
         assert compat.gate(BASE, after), "a wire change must not pass the gate"
     if kind == compat.BREAKING:
         assert compat.spec_fingerprint(after) != compat.spec_fingerprint(BASE)
+    # the release digest of spec/released.yaml guards exactly what the gate guards
+    assert (compat.release_digest(after) == compat.release_digest(BASE)) == (kind == compat.DOCS)
 
 
 def test_identical_revisions_have_no_changes() -> None:
@@ -166,3 +168,42 @@ def test_gate_end_to_end_in_a_clone(tmp_path: Path) -> None:
     subprocess.run([*git, "commit", "-q", "-am", "wire"], check=True)
     done = gate()
     assert done.returncode == 1 and "order code 0x32 -> 0x34" in done.stderr
+    assert "gcu-v2.0.6.yaml: release digest" in done.stderr
+    # a later commit does not hide the edit: spec/released.yaml still records the old digest
+    (clone / "README.md").write_text("later\n", encoding="utf-8")
+    subprocess.run([*git, "commit", "-q", "-am", "later"], check=True)
+    done = gate()
+    assert done.returncode == 1 and "gcu-v2.0.6.yaml: release digest" in done.stderr
+    # V2.0.5 is an overlay on V2.0.6: it inherits the edit, and the gate says so too
+    assert "gcu-v2.0.5.yaml: release digest" in done.stderr
+    # re-recording the revisions (a deliberate correction) is the one way through
+    subprocess.run([sys.executable, "-m", "generator", "release", "2.0.5", "2.0.6"], cwd=clone, check=True, capture_output=True)
+    assert gate().returncode == 0
+
+
+def test_release_lock_errors_name_the_line(tmp_path: Path) -> None:
+    from generator import release
+    from generator.yamlsrc import SpecError
+
+    lock = tmp_path / "released.yaml"
+    for text, line, words in (
+        ('"gcu-v2.0.6.yaml": "0x1d5c9dc7"\n"gcu-v2.0.5.yaml": "12345678"\n', 2, "8 lowercase hex digits"),
+        ('"gcu-v2.0.6.yaml": "0x1d5c9dc7"\n"notes.yaml": "0x00000000"\n', 2, "not a spec file name"),
+        ("- gcu-v2.0.6.yaml\n", 1, "expected a mapping"),
+    ):
+        lock.write_text(text, encoding="utf-8")
+        with pytest.raises(SpecError) as err:
+            release.read(lock, display="released.yaml")
+        assert str(err.value).startswith(f"released.yaml:{line}: ") and words in str(err.value)
+    lock.write_text('"gcu-v2.0.6.yaml": "0x1d5c9dc7"\n', encoding="utf-8")
+    assert release.read(lock) == {"gcu-v2.0.6.yaml": 0x1D5C9DC7}
+
+
+def test_every_revision_is_released_with_its_digest() -> None:
+    """spec/released.yaml lists every revision, and the digests match (what `make gate` checks)."""
+    from generator import release
+
+    released = release.read(ROOT / "spec" / "released.yaml")
+    files = sorted(p.name for p in (ROOT / "spec").glob("gcu-v*.yaml"))
+    assert sorted(released) == files
+    assert released["gcu-v2.0.6.yaml"] == compat.release_digest(BASE)
