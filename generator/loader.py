@@ -36,6 +36,35 @@ def load_spec(path: str | Path, display_name: str | None = None) -> m.Spec:
     return _Builder(src).build()
 
 
+# The CRC coverage every generated codec implements: the packet's bytes before the CRC field.
+CRC_COVERS = "bytes 0 .. S-3"
+
+
+def _unknown_notes(data: dict[str, Any]) -> tuple[tuple[str, str], ...]:
+    """Every per-item `unknown` note (outside meta) as (dotted place, note): gcu_sub.pod_code, ..."""
+    out: list[tuple[str, str]] = []
+
+    def dotted(path: list[str]) -> str:
+        if path[:1] == ["frames"]:
+            path = path[1:]
+        return ".".join(p for p in path if p not in ("fields", "params", "values"))
+
+    def walk(node: Any, path: list[str]) -> None:
+        if isinstance(node, dict):
+            for key, value in node.items():
+                if key == "unknown" and isinstance(value, str) and path[:1] != ["meta"]:
+                    out.append((dotted(path), value))
+                else:
+                    walk(value, [*path, str(key)])
+        elif isinstance(node, list):
+            for i, item in enumerate(node):
+                name = item.get("name", item.get("id", i)) if isinstance(item, dict) else i
+                walk(item, [*path, str(name)])
+
+    walk(data, [])
+    return tuple(out)
+
+
 def _schema_errors(src: Located) -> list[SpecError]:
     schema = json.loads(SCHEMA_FILE.read_text(encoding="utf-8"))
     validator = jsonschema.Draft202012Validator(schema)
@@ -100,6 +129,7 @@ class _Builder:
             gps_time=d["gps_time"],
             support=support,
             errata=errata,
+            unknowns=_unknown_notes(d),
         )
 
     # ---- CRC -------------------------------------------------------------
@@ -123,6 +153,8 @@ class _Builder:
             self.fail(("crc", "check"), f"check is 0x{c['check']:04X}, the parameters give 0x{bitwise:04X}")
         elif nibble != c["check"]:
             self.fail(("crc", "nibble_table"), f"the document's nibble algorithm gives 0x{nibble:04X}, not check 0x{c['check']:04X}")
+        if c["covers"] != CRC_COVERS:
+            self.fail(("crc", "covers"), f"covers is {c['covers']!r}; the generated codecs implement {CRC_COVERS!r} only")
         return m.Crc(
             c["name"],
             poly,
@@ -134,6 +166,7 @@ class _Builder:
             c["byte_order"],
             tuple(c["nibble_table"]),
             table,
+            c["covers"],
         )
 
     # ---- enums -----------------------------------------------------------

@@ -170,6 +170,7 @@ class Crc:
     byte_order: str
     nibble_table: tuple[int, ...]
     table: tuple[int, ...]  # the 256-entry byte table, derived from poly
+    covers: str = "bytes 0 .. S-3"  # the bytes the CRC covers (the loader accepts only this)
 
     @property
     def is_xmodem(self) -> bool:
@@ -228,6 +229,8 @@ class Spec:
     gps_time: dict[str, Any]
     support: Support
     errata: tuple[Erratum, ...]
+    # the per-item `unknown` notes of a reconstructed revision: (dotted place, note)
+    unknowns: tuple[tuple[str, str], ...] = ()
 
     @property
     def version(self) -> int:

@@ -91,6 +91,15 @@ def test_unknowns_are_marked() -> None:
         assert "unknowns:" in text and text.count("unknown") >= 4
 
 
+def test_unknown_notes_reach_the_model() -> None:
+    """The per-item `unknown` notes are in the typed model, with the place they belong to."""
+    old = dict(load_spec(ROOT / "spec" / "gcu-v2.0.2.yaml").unknowns)
+    assert any(where.startswith("gcu_sub.") and "bytes 41-42" in note for where, note in old.items()), old
+    assert any("bytes 63-68" in note for note in old.values())
+    assert dict(load_spec(ROOT / "spec" / "gcu-v2.0.5.yaml").unknowns)
+    assert load_spec(ROOT / "spec" / "gcu-v2.0.6.yaml").unknowns == ()
+
+
 def test_protocol_versions() -> None:
     assert load_spec(ROOT / "spec" / "gcu-v2.0.2.yaml").version == 1
     assert load_spec(ROOT / "spec" / "gcu-v2.0.5.yaml").version == 2

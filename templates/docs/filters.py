@@ -265,33 +265,8 @@ def fp(value: int) -> str:
 
 
 def unknown_notes(spec: Any) -> list[tuple[str, str]]:
-    """Every per-item `unknown` note of the spec file as merged (the typed model drops them): (where, note)."""
-    from generator.overlay import load_merged
-
-    data = load_merged(ROOT / spec.file).data
-    out: list[tuple[str, str]] = []
-
-    def walk(node: Any, path: list[str]) -> None:
-        if isinstance(node, dict):
-            for key, value in node.items():
-                if key == "unknown" and isinstance(value, str) and path[:1] != ["meta"]:
-                    out.append((_dotted(path), value))
-                else:
-                    walk(value, [*path, str(key)])
-        elif isinstance(node, list):
-            for i, item in enumerate(node):
-                name = item.get("name", item.get("id", i)) if isinstance(item, dict) else i
-                walk(item, [*path, str(name)])
-
-    walk(data, [])
-    return out
-
-
-def _dotted(path: list[str]) -> str:
-    """A raw YAML path as the spec's dotted names: frames/gcu_sub/fields/pod_code -> gcu_sub.pod_code."""
-    if path[:1] == ["frames"]:
-        path = path[1:]
-    return ".".join(p for p in path if p not in ("fields", "params", "values"))
+    """Every per-item `unknown` note of the revision: (where, note)."""
+    return list(spec.unknowns)
 
 
 def affects_link(where: str, spec: Any) -> str:
