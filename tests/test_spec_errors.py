@@ -29,7 +29,12 @@ CASES = [
         r"duplicate key 'offset'",
     ),
     ("yaml-syntax", "  rate_hz: {min: 30, max: 50,", "  rate_hz: {min: 30, max: [50,", r"YAML syntax"),
-    ("crc-coverage", '  covers: "bytes 0 .. S-3"', '  covers: "bytes 2 .. S-3"', r"covers is 'bytes 2 \.\. S-3'; the generated codecs implement"),
+    (
+        "crc-coverage",
+        '  covers: "bytes 0 .. S-3"',
+        '  covers: "bytes 2 .. S-3"',
+        r"covers is 'bytes 2 \.\. S-3'; the generated codecs implement",
+    ),
     (
         "unknown-property",
         '        unit: m/s^2\n        doc: "Northward acceleration',
