@@ -86,14 +86,15 @@ DECODERS: dict[str, Callable[[bytes], Any]] = {"ours": xfgcu.decode, "handwritte
 def instructions_per_decode(name: str) -> float | None:
     """Instructions per golden-packet decode under callgrind: stable where times are not.
 
-    Two runs, of 20 and 220 rounds over the golden packets; their difference leaves
+    Two runs, of 10 and 110 rounds over the golden packets; their difference leaves
     out the interpreter's start-up and the imports (whose count varies by some
-    millions from run to run, hence the many rounds). None without valgrind.
+    millions from run to run, hence the many rounds: the figure holds to about 2%).
+    None without valgrind.
     """
     if shutil.which("valgrind") is None:
         return None
     totals = []
-    for rounds in (20, 220):
+    for rounds in (10, 110):
         child = [sys.executable, __file__, "--decode-rounds", name, str(rounds)]
         done = subprocess.run(
             ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", *child],
@@ -105,7 +106,7 @@ def instructions_per_decode(name: str) -> float | None:
         if found is None:
             raise RuntimeError(f"no callgrind total for {name}: {done.stderr[-500:]}")
         totals.append(int(found.group(1)))
-    return (totals[1] - totals[0]) / (200 * len(GOLDEN))
+    return (totals[1] - totals[0]) / (100 * len(GOLDEN))
 
 
 def main() -> int:

@@ -18,7 +18,9 @@ BENCHES = {
     "python": [sys.executable, str(ROOT / "bench" / "python_bench.py")],
     "c": ["make", "--no-print-directory", "-s", "bench-c"],
     "rust": ["make", "--no-print-directory", "-s", "bench-rust"],
-    "rust-fast-crc": ["make", "--no-print-directory", "-s", "bench-rust", "RUST_BENCH_FEATURES=fast-crc"],
+    # the same benchmark with the fast-crc feature, in 3 rounds (5 for the default build): make
+    # bench must stay under 3 minutes from a fresh clone
+    "rust-fast-crc": ["env", "XFGCU_BENCH_ROUNDS=3", "make", "--no-print-directory", "-s", "bench-rust", "RUST_BENCH_FEATURES=fast-crc"],
 }
 
 
