@@ -76,7 +76,8 @@ def compare(pairs: dict[str, tuple[Callable[[Any], Any], list[Any]]], repeats: i
         random.Random(r).shuffle(names)
         for name in names:
             fn, items = pairs[name]
-            samples[name].append(per_packet_ns(fn, items, loops))
+            # construct takes some 30 times longer: one pass over the packets is a long enough sample
+            samples[name].append(per_packet_ns(fn, items, 1 if name.startswith("construct") else loops))
     return {k: statistics.median(v) for k, v in samples.items()}
 
 
