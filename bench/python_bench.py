@@ -15,6 +15,7 @@ import shutil
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -81,22 +82,19 @@ def compare(pairs: dict[str, tuple[Callable[[Any], Any], list[Any]]], repeats: i
     return {k: statistics.median(v) for k, v in samples.items()}
 
 
-DECODERS: dict[str, Callable[[bytes], Any]] = {"ours": xfgcu.decode, "handwritten": base.handwritten_decode}
-
-
-def instructions_per_decode(name: str) -> float | None:
+def instructions_per_decode(name: str, hex_file: Path) -> float | None:
     """Instructions per golden-packet decode under callgrind: stable where times are not.
 
-    Two runs, of 10 and 110 rounds over the golden packets; their difference leaves
-    out the interpreter's start-up and the imports (whose count varies by some
-    millions from run to run, hence the many rounds: the figure holds to about 2%).
-    None without valgrind.
+    Two runs of bench/python_icount.py, of 10 and 60 rounds over the golden packets;
+    their difference leaves out the interpreter's start-up and imports (whose count
+    varies by a few hundred thousand from run to run: the figure holds to well under
+    1%). None without valgrind.
     """
     if shutil.which("valgrind") is None:
         return None
     totals = []
-    for rounds in (10, 110):
-        child = [sys.executable, __file__, "--decode-rounds", name, str(rounds)]
+    for rounds in (10, 60):
+        child = [sys.executable, str(ROOT / "bench" / "python_icount.py"), name, str(rounds), str(hex_file)]
         done = subprocess.run(
             ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", *child],
             capture_output=True,
@@ -107,16 +105,10 @@ def instructions_per_decode(name: str) -> float | None:
         if found is None:
             raise RuntimeError(f"no callgrind total for {name}: {done.stderr[-500:]}")
         totals.append(int(found.group(1)))
-    return (totals[1] - totals[0]) / (100 * len(GOLDEN))
+    return (totals[1] - totals[0]) / (50 * len(GOLDEN))
 
 
 def main() -> int:
-    if sys.argv[1:2] == ["--decode-rounds"]:  # the child that instructions_per_decode counts
-        decode, rounds = DECODERS[sys.argv[2]], int(sys.argv[3])
-        for _ in range(rounds):
-            for data in GOLDEN:
-                decode(data)
-        return 0
     verify()
     ours_pk = [xfgcu.decode(d) for d in GOLDEN]
     cons_pk = [base.construct_decode(d) for d in GOLDEN]
@@ -184,10 +176,13 @@ def main() -> int:
         "python-stream-garbage50-MBps": stream["garbage50"],
         "python-crc-MBps": len(blob) / crc_ns * 1e3,
     }
-    for name in DECODERS:
-        count = instructions_per_decode(name)
-        if count is not None:
-            absolute[f"python-decode-instructions-{name}"] = count
+    with tempfile.TemporaryDirectory() as tmp:
+        hex_file = Path(tmp) / "golden.hex"
+        hex_file.write_text("".join(data.hex() + "\n" for data in GOLDEN), encoding="utf-8")
+        for name in ("ours", "handwritten"):
+            count = instructions_per_decode(name, hex_file)
+            if count is not None:
+                absolute[f"python-decode-instructions-{name}"] = count
     print(json.dumps({"ratios": ratios, "absolute": absolute}))
     return 0
 

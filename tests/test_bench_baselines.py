@@ -10,8 +10,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "bench"))
 
-import python_baselines  # noqa: E402
 import python_bench  # noqa: E402
+import python_handwritten  # noqa: E402
 import xfgcu  # noqa: E402
 
 
@@ -34,7 +34,7 @@ def _mutants(rng: random.Random) -> list[bytes]:
             body = bytearray(data[:-2])
             kind = rng.randrange(5)
             if kind == 0:
-                body[69] = rng.choice((rng.randrange(256), *python_baselines._P, *python_baselines._NO_PARAM_ORDERS))
+                body[69] = rng.choice((rng.randrange(256), *python_handwritten._P, *python_handwritten._NO_PARAM_ORDERS))
             elif kind == 1 and len(body) > 70:
                 for _ in range(rng.randrange(1, 4)):
                     body[rng.randrange(70, len(body))] = rng.choice((0, 1, 2, 3, 0x10, 0x27, 0xFF, rng.randrange(256)))
@@ -63,10 +63,10 @@ def test_handwritten_baseline_accepts_exactly_what_the_codec_accepts() -> None:
     accepted = 0
     for data in mutants:
         ours = _accepts(xfgcu.v0_2.decode, data)  # the baseline reads V0.2 only
-        assert _accepts(python_baselines.handwritten_decode, data) == ours, data.hex()
+        assert _accepts(python_handwritten.handwritten_decode, data) == ours, data.hex()
         if ours:
             accepted += 1
-            back = python_baselines.handwritten_encode(python_baselines.handwritten_decode(data))
+            back = python_handwritten.handwritten_encode(python_handwritten.handwritten_decode(data))
             assert back == data, data.hex()
     # both outcomes are exercised, or the test shows nothing
     assert 500 < accepted < len(mutants) - 500, (accepted, len(mutants))
