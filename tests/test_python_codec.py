@@ -229,3 +229,19 @@ def test_decoded_objects_have_every_field() -> None:
     for version in (1, 2):
         for name in ("HostPacket", "GcuPacket", "HostMain", "GcuMain", "HostSub", "GcuSub", "Feedback"):
             assert (version, name) in seen
+
+
+def test_memoryviews_that_are_not_plain_bytes_get_a_type_error() -> None:
+    """A memoryview of 16-bit items, of signed bytes or with a step is refused by type, not misread."""
+    import yaml
+
+    root = Path(__file__).resolve().parent.parent
+    data = bytes.fromhex(yaml.safe_load((root / "conformance" / "vectors" / "packets.yaml").read_text())["vectors"][0]["hex"])
+    assert xfgcu.decode(memoryview(data)) == xfgcu.decode(data)
+    for view, words in (
+        (memoryview(data).cast("H"), "format 'H'"),
+        (memoryview(data).cast("b"), "format 'b'"),
+        (memoryview(data + data)[::2], "not contiguous"),
+    ):
+        with pytest.raises(TypeError, match=words):
+            xfgcu.decode(view)

@@ -56,6 +56,13 @@ def _first_failure(data: Buffer) -> int:
     """check_frame, one check at a time: raise the first that fails."""
     if not isinstance(data, (bytes, bytearray, memoryview)):
         raise TypeError(f"expected bytes, bytearray or memoryview, got {type(data).__name__}")
+    if isinstance(data, memoryview) and (
+        data.format != "B" or data.ndim != 1 or not data.contiguous
+    ):
+        raise TypeError(
+            "expected a contiguous one-dimensional memoryview of unsigned bytes (format 'B'),"
+            f" got format {data.format!r}, {data.ndim} dimension(s), {'' if data.contiguous else 'not '}contiguous"
+        )
     n = len(data)
     if n >= 4:
         second = SECOND_BYTE.get(data[0])
