@@ -27,12 +27,18 @@ from ..framing import (
 from .commands import _UNPACK, Command, Feedback, Null, UnknownCommand
 from .frames import (
     _GCU_MAIN,
+    _GCU_SUB,
     _HOST_MAIN,
+    _HOST_SUB,
+    _POD_CODE,
     _POD_MODE,
     _SUB_REQUEST,
     GcuMain,
     GcuMainPodStatus,
     GcuSub,
+    GcuSubCameraStatus,
+    GcuSubErrorCode,
+    GcuSubThermalStatus,
     HostMain,
     HostMainStatus,
     HostSub,
@@ -140,10 +146,13 @@ def decode_body(data: Buffer) -> Packet:
         status_bits.raw = raw[3]
         main.status = status_bits
         main.sub_request = _SUB_REQUEST[raw[13]]
+        host_sub: HostSub | None = None
+        if has_sub:
+            host_sub = HostSub(*_HOST_SUB.unpack_from(data, 37))
         unpack = _UNPACK.get(order)
         host = _new(HostPacket)  # every field is set here: cheaper than the dataclass __init__
         host.main = main
-        host.sub = HostSub.unpack_from(data) if has_sub else None
+        host.sub = host_sub
         host.command = (
             unpack(data, PAYLOAD_OFFSET, length - MIN_LENGTH)
             if unpack is not None
@@ -157,9 +166,23 @@ def decode_body(data: Buffer) -> Packet:
     pod_status_bits.raw = raw[1]
     gcu_main.pod_status = pod_status_bits
     gcu_main.mode = _POD_MODE[raw[0]]
+    gcu_sub: GcuSub | None = None
+    if has_sub:
+        raw = _GCU_SUB.unpack_from(data, 37)
+        gcu_sub = GcuSub(*raw)  # then the fields that hold more than the raw integer:
+        error_code_bits = _new(GcuSubErrorCode)
+        error_code_bits.raw = raw[4]
+        gcu_sub.error_code = error_code_bits
+        thermal_status_bits = _new(GcuSubThermalStatus)
+        thermal_status_bits.raw = raw[11]
+        gcu_sub.thermal_status = thermal_status_bits
+        camera_status_bits = _new(GcuSubCameraStatus)
+        camera_status_bits.raw = raw[12]
+        gcu_sub.camera_status = camera_status_bits
+        gcu_sub.pod_code = _POD_CODE[raw[3]]
     gcu = _new(GcuPacket)
     gcu.main = gcu_main
-    gcu.sub = GcuSub.unpack_from(data) if has_sub else None
+    gcu.sub = gcu_sub
     gcu.feedback = Feedback.from_payload(order, data[PAYLOAD_OFFSET : length - 2])
     gcu.version = data[4]
     return gcu
