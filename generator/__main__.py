@@ -50,23 +50,21 @@ def gate(base: str) -> int:
         print(exc, file=sys.stderr)
         return 1
     failed = 0
-    explained = _changes_since(base)
-    names = {p.name for p in spec_files()}
-    for name in sorted(set(released) - names):
+    current = {p.name: load_or_exit(p) for p in spec_files()}
+    for name in sorted(set(released) - set(current)):
         print(f"spec/released.yaml: {name} is released but spec/{name} is gone", file=sys.stderr)
         failed += 1
-    for path in spec_files():
-        rel = path.relative_to(ROOT).as_posix()
-        if path.name not in released:
-            print(f"gate: {rel} is not released (not in spec/released.yaml): its wire format may still change")
+    for name, spec in current.items():
+        if name not in released:
+            print(f"gate: spec/{name} is not released (not in spec/released.yaml): its wire format may still change")
             continue
-        digest = compat.release_digest(load_or_exit(path))
-        if digest == released[path.name]:
+        digest = compat.release_digest(spec)
+        if digest == released[name]:
             continue
         failed += 1
-        print(f"{rel}: release digest {digest:08x}, but spec/released.yaml records {released[path.name]:08x}", file=sys.stderr)
-        for v in explained.get(path.name, []):
-            print(f"{rel}: {v.kind} change to a released revision: {v}", file=sys.stderr)
+        print(f"spec/{name}: release digest {digest:08x}, but spec/released.yaml records {released[name]:08x}", file=sys.stderr)
+        for v in _changes_since(base, name, spec):
+            print(f"spec/{name}: {v.kind} change to a released revision: {v}", file=sys.stderr)
     if failed:
         print(
             "gate: a released revision's wire format may not change in place; add a new spec/gcu-v<doc>.yaml"
@@ -78,27 +76,25 @@ def gate(base: str) -> int:
     return 0
 
 
-def _changes_since(base: str) -> dict[str, list[compat.Change]]:
-    """The non-documentation changes of each spec file since git revision `base` ({} without one)."""
+def _changes_since(base: str, name: str, spec: Spec) -> list[compat.Change]:
+    """The non-documentation changes to spec/`name` since git revision `base` ([] without one)."""
     if subprocess.run(["git", "rev-parse", "--verify", "--quiet", f"{base}^{{commit}}"], cwd=ROOT, capture_output=True).returncode:
-        return {}
-    out: dict[str, list[compat.Change]] = {}
+        return []
     with tempfile.TemporaryDirectory() as tmp:
         # the whole spec/ folder at `base`, so that overlays find the revisions they extend
         listed = subprocess.run(["git", "ls-tree", "--name-only", f"{base}:spec"], cwd=ROOT, capture_output=True, text=True)
-        for name in listed.stdout.split():
-            if name.endswith(".yaml"):
-                shown = subprocess.run(["git", "show", f"{base}:spec/{name}"], cwd=ROOT, capture_output=True, text=True)
-                (Path(tmp) / name).write_text(shown.stdout, encoding="utf-8")
-        for path in spec_files():
-            old_path = Path(tmp) / path.name
-            if old_path.exists():
-                try:
-                    old = load_spec(old_path, display_name=f"{base}:spec/{path.name}")
-                except (SpecErrors, SpecError):
-                    continue
-                out[path.name] = compat.gate(old, load_or_exit(path))
-    return out
+        for other in listed.stdout.split():
+            if other.endswith(".yaml"):
+                shown = subprocess.run(["git", "show", f"{base}:spec/{other}"], cwd=ROOT, capture_output=True, text=True)
+                (Path(tmp) / other).write_text(shown.stdout, encoding="utf-8")
+        old_path = Path(tmp) / name
+        if not old_path.exists():
+            return []
+        try:
+            old = load_spec(old_path, display_name=f"{base}:spec/{name}")
+        except (SpecErrors, SpecError):
+            return []
+        return compat.gate(old, spec)
 
 
 def record_release(files: list[Path]) -> int:

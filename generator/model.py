@@ -170,7 +170,7 @@ class Crc:
     byte_order: str
     nibble_table: tuple[int, ...]
     table: tuple[int, ...]  # the 256-entry byte table, derived from poly
-    covers: str = "bytes 0 .. S-3"  # the bytes the CRC covers (the loader accepts only this)
+    covers: str  # the bytes the CRC covers (the loader accepts only loader.CRC_COVERS)
 
     @property
     def is_xmodem(self) -> bool:

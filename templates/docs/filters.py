@@ -264,11 +264,6 @@ def fp(value: int) -> str:
     return f"{value:08x}"
 
 
-def unknown_notes(spec: Any) -> list[tuple[str, str]]:
-    """Every per-item `unknown` note of the revision: (where, note)."""
-    return list(spec.unknowns)
-
-
 def affects_link(where: str, spec: Any) -> str:
     """A link to the section that an erratum's `affects` entry (or an unknown note) names, if the revision has it."""
     head, _, rest = where.partition(".")
@@ -363,7 +358,6 @@ FILTERS = {
     "chunks": chunks,
     "previous": previous,
     "fp": fp,
-    "unknown_notes": unknown_notes,
     "affects_link": affects_link,
     "model_list": model_list,
     "support_of": support_of,

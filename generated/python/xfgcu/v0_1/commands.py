@@ -18,9 +18,9 @@ from typing import ClassVar, TypeAlias
 from .. import _check
 from .._enum import CameraMask, OpenEnum, lookup
 from ..errors import BadParams, GcuError, InvalidValue
+from ..framing import Buffer
 from .enums import NightVisionMode, OnOff, RangingMode, TrackAction
 
-Buffer = bytes | bytearray | memoryview
 MAX_PAYLOAD = 185
 _VALUES_ON_OFF = frozenset(OnOff.__members__.values())
 _ON_OFF = lookup(OnOff)

@@ -19,9 +19,9 @@ from typing import Any, ClassVar
 from .. import _check
 from .._enum import lookup
 from ..errors import InvalidValue
+from ..framing import Buffer
 from .enums import PodCode, PodMode, SubRequest
 
-Buffer = bytes | bytearray | memoryview
 _new = object.__new__
 _POD_MODE = lookup(PodMode)
 _SUB_REQUEST = lookup(SubRequest)
@@ -737,10 +737,10 @@ class GcuMain:
     def unpack_from(cls, data: Buffer, offset: int = 5) -> GcuMain:
         raw = _GCU_MAIN.unpack_from(data, offset)
         frame = cls(*raw)  # then the fields that hold more than the raw integer:
+        frame.mode = _POD_MODE[raw[0]]
         camera_status_bits = _new(GcuMainCameraStatus)
         camera_status_bits.raw = raw[1]
         frame.camera_status = camera_status_bits
-        frame.mode = _POD_MODE[raw[0]]
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:

@@ -159,10 +159,10 @@ def decode_body(data: Buffer) -> Packet:
         return host
     raw = _GCU_MAIN.unpack_from(data, 5)
     gcu_main = GcuMain(*raw)  # then the fields that hold more than the raw integer:
+    gcu_main.mode = _POD_MODE[raw[0]]
     camera_status_bits = _new(GcuMainCameraStatus)
     camera_status_bits.raw = raw[1]
     gcu_main.camera_status = camera_status_bits
-    gcu_main.mode = _POD_MODE[raw[0]]
     gcu_sub: GcuSub | None = None
     if has_sub:
         raw = _GCU_SUB.unpack_from(data, 37)

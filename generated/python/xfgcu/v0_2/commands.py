@@ -18,6 +18,7 @@ from typing import ClassVar, TypeAlias
 from .. import _check
 from .._enum import CameraMask, OpenEnum, lookup
 from ..errors import BadParams, GcuError, InvalidValue
+from ..framing import Buffer
 from .enums import (
     ImageReverseMode,
     IsothermMode,
@@ -28,7 +29,6 @@ from .enums import (
     TrackAction,
 )
 
-Buffer = bytes | bytearray | memoryview
 MAX_PAYLOAD = 185
 _VALUES_ON_OFF = frozenset(OnOff.__members__.values())
 _ON_OFF = lookup(OnOff)

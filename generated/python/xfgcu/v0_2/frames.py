@@ -19,9 +19,9 @@ from typing import Any, ClassVar
 from .. import _check
 from .._enum import lookup
 from ..errors import InvalidValue
+from ..framing import Buffer
 from .enums import PodCode, PodMode, SubRequest
 
-Buffer = bytes | bytearray | memoryview
 _new = object.__new__
 _POD_MODE = lookup(PodMode)
 _SUB_REQUEST = lookup(SubRequest)
@@ -737,10 +737,10 @@ class GcuMain:
     def unpack_from(cls, data: Buffer, offset: int = 5) -> GcuMain:
         raw = _GCU_MAIN.unpack_from(data, offset)
         frame = cls(*raw)  # then the fields that hold more than the raw integer:
+        frame.mode = _POD_MODE[raw[0]]
         pod_status_bits = _new(GcuMainPodStatus)
         pod_status_bits.raw = raw[1]
         frame.pod_status = pod_status_bits
-        frame.mode = _POD_MODE[raw[0]]
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
@@ -1387,6 +1387,7 @@ class GcuSub:
     def unpack_from(cls, data: Buffer, offset: int = 37) -> GcuSub:
         raw = _GCU_SUB.unpack_from(data, offset)
         frame = cls(*raw)  # then the fields that hold more than the raw integer:
+        frame.pod_code = _POD_CODE[raw[3]]
         error_code_bits = _new(GcuSubErrorCode)
         error_code_bits.raw = raw[4]
         frame.error_code = error_code_bits
@@ -1396,7 +1397,6 @@ class GcuSub:
         camera_status_bits = _new(GcuSubCameraStatus)
         camera_status_bits.raw = raw[12]
         frame.camera_status = camera_status_bits
-        frame.pod_code = _POD_CODE[raw[3]]
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:

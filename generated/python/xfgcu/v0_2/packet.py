@@ -162,14 +162,15 @@ def decode_body(data: Buffer) -> Packet:
         return host
     raw = _GCU_MAIN.unpack_from(data, 5)
     gcu_main = GcuMain(*raw)  # then the fields that hold more than the raw integer:
+    gcu_main.mode = _POD_MODE[raw[0]]
     pod_status_bits = _new(GcuMainPodStatus)
     pod_status_bits.raw = raw[1]
     gcu_main.pod_status = pod_status_bits
-    gcu_main.mode = _POD_MODE[raw[0]]
     gcu_sub: GcuSub | None = None
     if has_sub:
         raw = _GCU_SUB.unpack_from(data, 37)
         gcu_sub = GcuSub(*raw)  # then the fields that hold more than the raw integer:
+        gcu_sub.pod_code = _POD_CODE[raw[3]]
         error_code_bits = _new(GcuSubErrorCode)
         error_code_bits.raw = raw[4]
         gcu_sub.error_code = error_code_bits
@@ -179,7 +180,6 @@ def decode_body(data: Buffer) -> Packet:
         camera_status_bits = _new(GcuSubCameraStatus)
         camera_status_bits.raw = raw[12]
         gcu_sub.camera_status = camera_status_bits
-        gcu_sub.pod_code = _POD_CODE[raw[3]]
     gcu = _new(GcuPacket)
     gcu.main = gcu_main
     gcu.sub = gcu_sub
