@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import binascii
+import copy
+import pickle
 import subprocess
 import sys
 from pathlib import Path
@@ -26,6 +28,7 @@ from xfgcu import (
     decode,
     encode,
 )
+from xfgcu.v0_2.frames import HostMainStatus
 
 from conformance.harness import packets
 
@@ -77,7 +80,7 @@ def test_unit_setters_round_to_the_resolution() -> None:
 
 def test_building_a_packet_from_typed_objects() -> None:
     pkt = HostPacket(HostMain(pitch_control=100, sub_request=xfgcu.SubRequest.SUB_FRAME_1))
-    pkt.main.status.control_valid = True
+    pkt.main.status = pkt.main.status.replace(control_valid=True)
     assert encode(pkt) == VEC["a5-pitch-control-100"]
     track = HostPacket(HostMain(sub_request=xfgcu.SubRequest.SUB_FRAME_1), command=Track(TrackAction.START, 100, 100, 105, 105))
     assert encode(track) == VEC["a5-track-start"]
@@ -91,11 +94,35 @@ def test_encode_errors_name_the_field() -> None:
     with pytest.raises(InvalidValue, match=r"host_sub\.reserved_61_68: expected 8 bytes"):
         encode(HostPacket(sub=HostSub(header=1, reserved_61_68=b"\x00")))
     with pytest.raises(InvalidValue, match=r"host_main\.status\.ins_valid"):
-        m = HostMain()
-        m.status.ins_valid = 2  # type: ignore[assignment]
-        encode(HostPacket(m))
+        HostMainStatus(ins_valid=2)  # type: ignore[arg-type]
     with pytest.raises(InvalidValue, match=r"osd\.display"):
         encode(HostPacket(command=xfgcu.Osd(OnOff(2))))
+
+
+def test_bitfields_are_immutable_ints() -> None:
+    s = HostMainStatus(ins_valid=True, control_valid=True)
+    assert isinstance(s, int) and s == 5 and s.raw == 5 and s.to_int() == 5
+    assert s.replace(ins_valid=False) == 4 and s == 5  # replace gives a copy
+    assert repr(s) == "HostMainStatus(ins_valid=True, reserved_b1=0, control_valid=True, reserved_b3_7=0)"
+    assert HostMainStatus(0xFF, reserved_b3_7=0) == 0x07
+    with pytest.raises(AttributeError):
+        s.ins_valid = False  # type: ignore[misc]
+    with pytest.raises(InvalidValue, match=r"host_main\.status: 256 is outside \[0, 255\]"):
+        HostMainStatus(256)
+    with pytest.raises(InvalidValue, match=r"host_main\.status: expected an integer, got bool"):
+        HostMainStatus(True)
+    with pytest.raises(InvalidValue, match=r"host_main\.status\.reserved_b3_7: 32 is outside \[0, 31\]"):
+        HostMainStatus(reserved_b3_7=32)
+    assert pickle.loads(pickle.dumps(s)) == s and type(copy.copy(s)) is HostMainStatus
+    # decoding shares one value per byte, as it shares enum members: no packet can change another's
+    first, second = decode(VEC["a5-pitch-control-100"]), decode(VEC["a5-pitch-control-100"])
+    assert first.main.status is second.main.status and first.main.status.control_valid
+    m = HostMain()
+    m.status = 300  # type: ignore[assignment]
+    with pytest.raises(InvalidValue, match=r"host_main\.status: 300 is outside \[0, 255\]"):
+        encode(HostPacket(m))
+    m.status = 5  # type: ignore[assignment]  # a plain int in range encodes like the bitfield
+    assert encode(HostPacket(m)) == encode(HostPacket(HostMain(status=s)))
 
 
 def test_unknown_enum_values_are_kept() -> None:
@@ -226,6 +253,9 @@ def test_decoded_objects_have_every_field() -> None:
                 seen.add((data[4], type(obj).__name__))
                 for f in dataclasses.fields(obj):
                     getattr(obj, f.name)  # AttributeError if decode left a slot empty
+                for name, kind, cls, *_ in getattr(obj, "FIELDS", ()):
+                    if kind in ("bits", "enum"):
+                        assert type(getattr(obj, name)) is cls, (type(obj).__name__, name)
     for version in (1, 2):
         for name in ("HostPacket", "GcuPacket", "HostMain", "GcuMain", "HostSub", "GcuSub", "Feedback"):
             assert (version, name) in seen

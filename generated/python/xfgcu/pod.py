@@ -670,14 +670,15 @@ class Pod:
 
     def main_frame(self) -> GcuMain:
         main = GcuMain(mode=PodMode(self.mode))
-        status = main.pod_status
         distance = self.distance_m()
-        status.tracking_success = self.tracking
-        status.range_valid = distance > 0
-        status.ranging_on = self.ranging
-        status.night_vision_on = self.night_vision == NightVisionMode.ON
-        status.lighting_on = self.lighting > 0
-        status.upward_power_on = self.profile.upward
+        main.pod_status = main.pod_status.replace(
+            tracking_success=self.tracking,
+            range_valid=distance > 0,
+            ranging_on=self.ranging,
+            night_vision_on=self.night_vision == NightVisionMode.ON,
+            lighting_on=self.lighting > 0,
+            upward_power_on=self.profile.upward,
+        )
         main.miss_horizontal, main.miss_vertical = self.miss
         roll, pitch, yaw = self.relative()
         main.rel_angle_x = _centi_wrapped(-pitch)
@@ -698,7 +699,7 @@ class Pod:
         sub = GcuSub(header=0x01, hw_version=p.hw_version, fw_version=p.fw_version)
         sub.pod_code = PodCode(self.code)
         sats = self.host_sub.satellites if self.host_sub is not None else 0
-        sub.error_code.gnss_unpositioned = sats < 4
+        sub.error_code = sub.error_code.replace(gnss_unpositioned=sats < 4)
         distance = self.distance_m()
         sub.target_distance = round(distance * 10)
         if distance > 0 and self._needs_ins():
@@ -708,24 +709,25 @@ class Pod:
             sub.target_alt = round(alt * 1000)
         sub.zoom_cam1 = round(self.zoom[0].x * 10)
         sub.zoom_cam2 = round(self.zoom[1].x * 10) if p.thermal else 0
-        thermal = sub.thermal_status
-        thermal.temp_measure_available = p.thermometry
-        thermal.area_temp_on = self.area_temp
-        thermal.temp_alert_on = self.temp_alert
-        thermal.isotherm_on = self.isotherm
-        thermal.spot_temp_on = self.spot_temp
-        if self.temp_alert:
-            high, low = self.alert_limits
-            thermal.high_temp_alert = p.scene_max_c > high
-            thermal.low_temp_alert = p.scene_min_c < low
-        camera = sub.camera_status
-        camera.pip_mode = self.pip_mode
-        camera.recording = self.recording
-        camera.image_reverse_off = self.image_reverse_off
-        camera.osd_target_coord = self.osd_target
-        camera.osd_on = self.osd_on
-        camera.digital_zoom_on = self.digital_zoom
-        camera.detection_on = self.detection
+        high, low = self.alert_limits
+        sub.thermal_status = sub.thermal_status.replace(
+            temp_measure_available=p.thermometry,
+            area_temp_on=self.area_temp,
+            temp_alert_on=self.temp_alert,
+            isotherm_on=self.isotherm,
+            spot_temp_on=self.spot_temp,
+            high_temp_alert=self.temp_alert and p.scene_max_c > high,
+            low_temp_alert=self.temp_alert and p.scene_min_c < low,
+        )
+        sub.camera_status = sub.camera_status.replace(
+            pip_mode=self.pip_mode,
+            recording=self.recording,
+            image_reverse_off=self.image_reverse_off,
+            osd_target_coord=self.osd_target,
+            osd_on=self.osd_on,
+            digital_zoom_on=self.digital_zoom,
+            detection_on=self.detection,
+        )
         sub.time_zone = self.time_zone
         return sub
 

@@ -325,7 +325,7 @@ class Client:
             m.carrier_vel_north = _s16(north * 10)
             m.carrier_vel_east = _s16(east * 10)
             m.carrier_vel_up = _s16(up * 10)
-            m.status.ins_valid = ins_valid
+            m.status = m.status.replace(ins_valid=ins_valid)
 
     def set_gnss(
         self,
@@ -372,7 +372,7 @@ class Client:
         with self._lock:
             m = self._inputs.main
             m.roll_control, m.pitch_control, m.yaw_control = _s16(roll), _s16(pitch), _s16(yaw)
-            m.status.control_valid = valid
+            m.status = m.status.replace(control_valid=valid)
 
     def set_rates(
         self,

@@ -3,8 +3,8 @@
 Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
 
 Fields hold the raw integers of the wire; properties named <field>_<unit>
-give engineering units (and set the raw value, rounded). Bitfields are views
-over their raw integer with one property per bit field, reserved bits
+give engineering units (and set the raw value, rounded). Bitfields are
+immutable int subclasses with one property per bit field, reserved bits
 included, so decoding loses nothing. Ranges the document gives for frame
 fields are recorded in FIELDS but not enforced: only what a field's type can
 hold is.
@@ -13,7 +13,7 @@ hold is.
 from __future__ import annotations
 
 import struct
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from .. import _check
@@ -23,6 +23,7 @@ from ..framing import Buffer
 from .enums import PodCode, PodMode, SubRequest
 
 _new = object.__new__
+_int_new = int.__new__  # a bitfield value from a decoded integer, which fits its type
 _POD_MODE = lookup(PodMode)
 _SUB_REQUEST = lookup(SubRequest)
 _POD_CODE = lookup(PodCode)
@@ -32,13 +33,15 @@ _GCU_MAIN = struct.Struct("<BHhhhhhhhHhhh7s")
 _GCU_SUB = struct.Struct("<BBBB2siiiiHH6s")
 
 
-class HostMainStatus:
+class HostMainStatus(int):
     """host_main.status (byte 11): Status
 
-    A view over the raw u8: one property per bit field, reserved bits included.
+    The raw u8, an int, with one property per bit field, reserved bits
+    included. Immutable, like enum.IntFlag: replace() gives a copy with some
+    bit fields changed.
     """
 
-    __slots__ = ("raw",)
+    __slots__ = ()
     BYTES: ClassVar[int] = 1
     # (name, lowest bit, width) of every bit field
     BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
@@ -48,36 +51,54 @@ class HostMainStatus:
         ("reserved_b3_7", 3, 5),
     )
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         raw: int = 0,
         *,
         ins_valid: bool | None = None,
         reserved_b1: int | None = None,
         control_valid: bool | None = None,
         reserved_b3_7: int | None = None,
-    ) -> None:
-        self.raw = raw
+    ) -> HostMainStatus:
+        value = _check.integer(InvalidValue, "host_main.status", raw, 0, 0xFF)
         if ins_valid is not None:
-            self.ins_valid = ins_valid
+            bits = _check.bit(InvalidValue, "host_main.status.ins_valid", ins_valid, 0x01)
+            value = (value & ~0x01) | bits
         if reserved_b1 is not None:
-            self.reserved_b1 = reserved_b1
+            bits = _check.bit(InvalidValue, "host_main.status.reserved_b1", reserved_b1, 0x01)
+            value = (value & ~0x02) | bits << 1
         if control_valid is not None:
-            self.control_valid = control_valid
+            bits = _check.bit(InvalidValue, "host_main.status.control_valid", control_valid, 0x01)
+            value = (value & ~0x04) | bits << 2
         if reserved_b3_7 is not None:
-            self.reserved_b3_7 = reserved_b3_7
+            bits = _check.bit(InvalidValue, "host_main.status.reserved_b3_7", reserved_b3_7, 0x1F)
+            value = (value & ~0xF8) | bits << 3
+        return int.__new__(cls, value)
 
-    @classmethod
-    def from_int(cls, raw: int) -> HostMainStatus:
-        view = cls.__new__(cls)
-        view.raw = raw
-        return view
+    def replace(
+        self,
+        *,
+        ins_valid: bool | None = None,
+        reserved_b1: int | None = None,
+        control_valid: bool | None = None,
+        reserved_b3_7: int | None = None,
+    ) -> HostMainStatus:
+        """A copy with the given bit fields changed."""
+        return HostMainStatus(
+            int(self),
+            ins_valid=ins_valid,
+            reserved_b1=reserved_b1,
+            control_valid=control_valid,
+            reserved_b3_7=reserved_b3_7,
+        )
+
+    @property
+    def raw(self) -> int:
+        """The u8 on the wire."""
+        return int(self)
 
     def to_int(self) -> int:
-        return _check.integer(InvalidValue, "host_main.status", self.raw, 0, 0xFF)
-
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, HostMainStatus) and other.raw == self.raw
+        return int(self)
 
     def __repr__(self) -> str:
         bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
@@ -86,42 +107,26 @@ class HostMainStatus:
     @property
     def ins_valid(self) -> bool:
         """B0: 0 - carrier's INS invalid; 1 - carrier's INS valid"""
-        return self.raw & 0x01 != 0
-
-    @ins_valid.setter
-    def ins_valid(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "host_main.status.ins_valid", value, 0x01)
-        self.raw = (self.raw & ~0x01) | bits
+        return self & 0x01 != 0
 
     @property
     def reserved_b1(self) -> int:
         """B1: Reserved, 0"""
-        return (self.raw >> 1) & 0x01
-
-    @reserved_b1.setter
-    def reserved_b1(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "host_main.status.reserved_b1", value, 0x01)
-        self.raw = (self.raw & ~0x02) | bits << 1
+        return (self >> 1) & 0x01
 
     @property
     def control_valid(self) -> bool:
         """B2: 0 - control values invalid; 1 - control values valid"""
-        return self.raw & 0x04 != 0
-
-    @control_valid.setter
-    def control_valid(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "host_main.status.control_valid", value, 0x01)
-        self.raw = (self.raw & ~0x04) | bits << 2
+        return self & 0x04 != 0
 
     @property
     def reserved_b3_7(self) -> int:
         """B3~B7: Reserved, 0"""
-        return (self.raw >> 3) & 0x1F
+        return (self >> 3) & 0x1F
 
-    @reserved_b3_7.setter
-    def reserved_b3_7(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "host_main.status.reserved_b3_7", value, 0x1F)
-        self.raw = (self.raw & ~0xF8) | bits << 3
+
+# every value of the byte, built once: decoding looks them up, as it looks up enum members
+_HOST_MAIN_STATUS_VALUES = tuple(map(HostMainStatus, range(256)))
 
 
 @dataclass(slots=True)
@@ -137,7 +142,7 @@ class HostMain:
     """Bytes 7-8, s16. Pitch control value; meaning per operating mode."""
     yaw_control: int = 0
     """Bytes 9-10, s16. Yaw control value; meaning per operating mode."""
-    status: HostMainStatus = field(default_factory=HostMainStatus)
+    status: HostMainStatus = HostMainStatus()
     """Byte 11, u8. Status"""
     carrier_roll: int = 0
     """Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute roll
@@ -201,9 +206,7 @@ class HostMain:
     def unpack_from(cls, data: Buffer, offset: int = 5) -> HostMain:
         raw = _HOST_MAIN.unpack_from(data, offset)
         frame = cls(*raw)  # then the fields that hold more than the raw integer:
-        status_bits = _new(HostMainStatus)
-        status_bits.raw = raw[3]
-        frame.status = status_bits
+        frame.status = _HOST_MAIN_STATUS_VALUES[raw[3]]
         frame.sub_request = _SUB_REQUEST[raw[13]]
         return frame
 
@@ -216,7 +219,7 @@ class HostMain:
                 self.roll_control,
                 self.pitch_control,
                 self.yaw_control,
-                self.status.raw,
+                self.status,
                 self.carrier_roll,
                 self.carrier_pitch,
                 self.carrier_yaw,
@@ -249,6 +252,7 @@ class HostMain:
         _check.integer(InvalidValue, "host_main.roll_control", self.roll_control, -32768, 32767)
         _check.integer(InvalidValue, "host_main.pitch_control", self.pitch_control, -32768, 32767)
         _check.integer(InvalidValue, "host_main.yaw_control", self.yaw_control, -32768, 32767)
+        _check.integer(InvalidValue, "host_main.status", self.status, 0, 255)
         _check.integer(InvalidValue, "host_main.carrier_roll", self.carrier_roll, -32768, 32767)
         _check.integer(InvalidValue, "host_main.carrier_pitch", self.carrier_pitch, -32768, 32767)
         _check.integer(InvalidValue, "host_main.carrier_yaw", self.carrier_yaw, 0, 65535)
@@ -269,9 +273,6 @@ class HostMain:
         )
         _check.integer(InvalidValue, "host_main.carrier_vel_up", self.carrier_vel_up, -32768, 32767)
         _check.integer(InvalidValue, "host_main.sub_request", self.sub_request, 0, 255)
-        if not isinstance(self.status, HostMainStatus):
-            raise InvalidValue("host_main.status: expected HostMainStatus")
-        self.status.to_int()
 
     @property
     def carrier_roll_deg(self) -> float:
@@ -502,13 +503,15 @@ class HostSub:
         self.relative_height = round(value * 1000)
 
 
-class GcuMainCameraStatus:
+class GcuMainCameraStatus(int):
     """gcu_main.camera_status (bytes 6-7): Pod status (named camera status before V2.0.5).
 
-    A view over the raw u16: one property per bit field, reserved bits included.
+    The raw u16, an int, with one property per bit field, reserved bits
+    included. Immutable, like enum.IntFlag: replace() gives a copy with some
+    bit fields changed.
     """
 
-    __slots__ = ("raw",)
+    __slots__ = ()
     BYTES: ClassVar[int] = 2
     # (name, lowest bit, width) of every bit field
     BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
@@ -523,8 +526,8 @@ class GcuMainCameraStatus:
         ("reserved_b13_15", 13, 3),
     )
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         raw: int = 0,
         *,
         tracking_success: bool | None = None,
@@ -536,38 +539,83 @@ class GcuMainCameraStatus:
         reserved_b11: int | None = None,
         upward_power_on: bool | None = None,
         reserved_b13_15: int | None = None,
-    ) -> None:
-        self.raw = raw
+    ) -> GcuMainCameraStatus:
+        value = _check.integer(InvalidValue, "gcu_main.camera_status", raw, 0, 0xFFFF)
         if tracking_success is not None:
-            self.tracking_success = tracking_success
+            bits = _check.bit(
+                InvalidValue, "gcu_main.camera_status.tracking_success", tracking_success, 0x01
+            )
+            value = (value & ~0x01) | bits
         if reserved_b1_6 is not None:
-            self.reserved_b1_6 = reserved_b1_6
+            bits = _check.bit(
+                InvalidValue, "gcu_main.camera_status.reserved_b1_6", reserved_b1_6, 0x3F
+            )
+            value = (value & ~0x7E) | bits << 1
         if range_valid is not None:
-            self.range_valid = range_valid
+            bits = _check.bit(InvalidValue, "gcu_main.camera_status.range_valid", range_valid, 0x01)
+            value = (value & ~0x80) | bits << 7
         if ranging_on is not None:
-            self.ranging_on = ranging_on
+            bits = _check.bit(InvalidValue, "gcu_main.camera_status.ranging_on", ranging_on, 0x01)
+            value = (value & ~0x100) | bits << 8
         if night_vision_on is not None:
-            self.night_vision_on = night_vision_on
+            bits = _check.bit(
+                InvalidValue, "gcu_main.camera_status.night_vision_on", night_vision_on, 0x01
+            )
+            value = (value & ~0x200) | bits << 9
         if lighting_on is not None:
-            self.lighting_on = lighting_on
+            bits = _check.bit(InvalidValue, "gcu_main.camera_status.lighting_on", lighting_on, 0x01)
+            value = (value & ~0x400) | bits << 10
         if reserved_b11 is not None:
-            self.reserved_b11 = reserved_b11
+            bits = _check.bit(
+                InvalidValue, "gcu_main.camera_status.reserved_b11", reserved_b11, 0x01
+            )
+            value = (value & ~0x800) | bits << 11
         if upward_power_on is not None:
-            self.upward_power_on = upward_power_on
+            bits = _check.bit(
+                InvalidValue, "gcu_main.camera_status.upward_power_on", upward_power_on, 0x01
+            )
+            value = (value & ~0x1000) | bits << 12
         if reserved_b13_15 is not None:
-            self.reserved_b13_15 = reserved_b13_15
+            bits = _check.bit(
+                InvalidValue, "gcu_main.camera_status.reserved_b13_15", reserved_b13_15, 0x07
+            )
+            value = (value & ~0xE000) | bits << 13
+        return int.__new__(cls, value)
 
-    @classmethod
-    def from_int(cls, raw: int) -> GcuMainCameraStatus:
-        view = cls.__new__(cls)
-        view.raw = raw
-        return view
+    def replace(
+        self,
+        *,
+        tracking_success: bool | None = None,
+        reserved_b1_6: int | None = None,
+        range_valid: bool | None = None,
+        ranging_on: bool | None = None,
+        night_vision_on: bool | None = None,
+        lighting_on: bool | None = None,
+        reserved_b11: int | None = None,
+        upward_power_on: bool | None = None,
+        reserved_b13_15: int | None = None,
+    ) -> GcuMainCameraStatus:
+        """A copy with the given bit fields changed."""
+        return GcuMainCameraStatus(
+            int(self),
+            tracking_success=tracking_success,
+            reserved_b1_6=reserved_b1_6,
+            range_valid=range_valid,
+            ranging_on=ranging_on,
+            night_vision_on=night_vision_on,
+            lighting_on=lighting_on,
+            reserved_b11=reserved_b11,
+            upward_power_on=upward_power_on,
+            reserved_b13_15=reserved_b13_15,
+        )
+
+    @property
+    def raw(self) -> int:
+        """The u16 on the wire."""
+        return int(self)
 
     def to_int(self) -> int:
-        return _check.integer(InvalidValue, "gcu_main.camera_status", self.raw, 0, 0xFFFF)
-
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, GcuMainCameraStatus) and other.raw == self.raw
+        return int(self)
 
     def __repr__(self) -> str:
         bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
@@ -576,92 +624,47 @@ class GcuMainCameraStatus:
     @property
     def tracking_success(self) -> bool:
         """B0: 0 - tracking fail; 1 - tracking success"""
-        return self.raw & 0x01 != 0
-
-    @tracking_success.setter
-    def tracking_success(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.camera_status.tracking_success", value, 0x01)
-        self.raw = (self.raw & ~0x01) | bits
+        return self & 0x01 != 0
 
     @property
     def reserved_b1_6(self) -> int:
         """B1~B6: Reserved"""
-        return (self.raw >> 1) & 0x3F
-
-    @reserved_b1_6.setter
-    def reserved_b1_6(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.camera_status.reserved_b1_6", value, 0x3F)
-        self.raw = (self.raw & ~0x7E) | bits << 1
+        return (self >> 1) & 0x3F
 
     @property
     def range_valid(self) -> bool:
         """B7: 0 - range and target coordinate invalid; 1 - valid"""
-        return self.raw & 0x80 != 0
-
-    @range_valid.setter
-    def range_valid(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.camera_status.range_valid", value, 0x01)
-        self.raw = (self.raw & ~0x80) | bits << 7
+        return self & 0x80 != 0
 
     @property
     def ranging_on(self) -> bool:
         """B8: 0 - ranging off; 1 - ranging on"""
-        return self.raw & 0x100 != 0
-
-    @ranging_on.setter
-    def ranging_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.camera_status.ranging_on", value, 0x01)
-        self.raw = (self.raw & ~0x100) | bits << 8
+        return self & 0x100 != 0
 
     @property
     def night_vision_on(self) -> bool:
         """B9: 0 - night vision off; 1 - night vision on"""
-        return self.raw & 0x200 != 0
-
-    @night_vision_on.setter
-    def night_vision_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.camera_status.night_vision_on", value, 0x01)
-        self.raw = (self.raw & ~0x200) | bits << 9
+        return self & 0x200 != 0
 
     @property
     def lighting_on(self) -> bool:
         """B10: 0 - lighting off; 1 - lighting on"""
-        return self.raw & 0x400 != 0
-
-    @lighting_on.setter
-    def lighting_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.camera_status.lighting_on", value, 0x01)
-        self.raw = (self.raw & ~0x400) | bits << 10
+        return self & 0x400 != 0
 
     @property
     def reserved_b11(self) -> int:
         """B11: Reserved (exposure mode before V0.1)"""
-        return (self.raw >> 11) & 0x01
-
-    @reserved_b11.setter
-    def reserved_b11(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.camera_status.reserved_b11", value, 0x01)
-        self.raw = (self.raw & ~0x800) | bits << 11
+        return (self >> 11) & 0x01
 
     @property
     def upward_power_on(self) -> bool:
         """B12: 0 - downward power-on; 1 - upward power-on"""
-        return self.raw & 0x1000 != 0
-
-    @upward_power_on.setter
-    def upward_power_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.camera_status.upward_power_on", value, 0x01)
-        self.raw = (self.raw & ~0x1000) | bits << 12
+        return self & 0x1000 != 0
 
     @property
     def reserved_b13_15(self) -> int:
         """B13~B15: Reserved"""
-        return (self.raw >> 13) & 0x07
-
-    @reserved_b13_15.setter
-    def reserved_b13_15(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.camera_status.reserved_b13_15", value, 0x07)
-        self.raw = (self.raw & ~0xE000) | bits << 13
+        return (self >> 13) & 0x07
 
 
 @dataclass(slots=True)
@@ -670,7 +673,7 @@ class GcuMain:
 
     mode: PodMode = PodMode(0)
     """Byte 5, u8. Pod operating mode."""
-    camera_status: GcuMainCameraStatus = field(default_factory=GcuMainCameraStatus)
+    camera_status: GcuMainCameraStatus = GcuMainCameraStatus()
     """Bytes 6-7, u16. Pod status (named camera status before V2.0.5). See erratum
     E-POD-STATUS-BYTE-ORDER."""
     miss_horizontal: int = 0
@@ -738,9 +741,7 @@ class GcuMain:
         raw = _GCU_MAIN.unpack_from(data, offset)
         frame = cls(*raw)  # then the fields that hold more than the raw integer:
         frame.mode = _POD_MODE[raw[0]]
-        camera_status_bits = _new(GcuMainCameraStatus)
-        camera_status_bits.raw = raw[1]
-        frame.camera_status = camera_status_bits
+        frame.camera_status = _int_new(GcuMainCameraStatus, raw[1])
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
@@ -750,7 +751,7 @@ class GcuMain:
                 buf,
                 offset,
                 self.mode,
-                self.camera_status.raw,
+                self.camera_status,
                 self.miss_horizontal,
                 self.miss_vertical,
                 self.rel_angle_x,
@@ -782,6 +783,7 @@ class GcuMain:
     def _diagnose(self) -> None:
         """Name the field that made packing fail."""
         _check.integer(InvalidValue, "gcu_main.mode", self.mode, 0, 255)
+        _check.integer(InvalidValue, "gcu_main.camera_status", self.camera_status, 0, 65535)
         _check.integer(
             InvalidValue, "gcu_main.miss_horizontal", self.miss_horizontal, -32768, 32767
         )
@@ -795,9 +797,6 @@ class GcuMain:
         _check.integer(InvalidValue, "gcu_main.ang_vel_x", self.ang_vel_x, -32768, 32767)
         _check.integer(InvalidValue, "gcu_main.ang_vel_y", self.ang_vel_y, -32768, 32767)
         _check.integer(InvalidValue, "gcu_main.ang_vel_z", self.ang_vel_z, -32768, 32767)
-        if not isinstance(self.camera_status, GcuMainCameraStatus):
-            raise InvalidValue("gcu_main.camera_status: expected GcuMainCameraStatus")
-        self.camera_status.to_int()
 
     @property
     def rel_angle_x_deg(self) -> float:

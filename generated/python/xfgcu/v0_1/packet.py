@@ -29,6 +29,7 @@ from .frames import (
     _GCU_MAIN,
     _GCU_SUB,
     _HOST_MAIN,
+    _HOST_MAIN_STATUS_VALUES,
     _HOST_SUB,
     _POD_CODE,
     _POD_MODE,
@@ -37,8 +38,8 @@ from .frames import (
     GcuMainCameraStatus,
     GcuSub,
     HostMain,
-    HostMainStatus,
     HostSub,
+    _int_new,
     _new,
 )
 
@@ -139,9 +140,7 @@ def decode_body(data: Buffer) -> Packet:
     if data[0] == HOST_HEADER[0]:
         raw = _HOST_MAIN.unpack_from(data, 5)
         main = HostMain(*raw)  # then the fields that hold more than the raw integer:
-        status_bits = _new(HostMainStatus)
-        status_bits.raw = raw[3]
-        main.status = status_bits
+        main.status = _HOST_MAIN_STATUS_VALUES[raw[3]]
         main.sub_request = _SUB_REQUEST[raw[13]]
         host_sub: HostSub | None = None
         if has_sub:
@@ -160,9 +159,7 @@ def decode_body(data: Buffer) -> Packet:
     raw = _GCU_MAIN.unpack_from(data, 5)
     gcu_main = GcuMain(*raw)  # then the fields that hold more than the raw integer:
     gcu_main.mode = _POD_MODE[raw[0]]
-    camera_status_bits = _new(GcuMainCameraStatus)
-    camera_status_bits.raw = raw[1]
-    gcu_main.camera_status = camera_status_bits
+    gcu_main.camera_status = _int_new(GcuMainCameraStatus, raw[1])
     gcu_sub: GcuSub | None = None
     if has_sub:
         raw = _GCU_SUB.unpack_from(data, 37)

@@ -3,8 +3,8 @@
 Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
 
 Fields hold the raw integers of the wire; properties named <field>_<unit>
-give engineering units (and set the raw value, rounded). Bitfields are views
-over their raw integer with one property per bit field, reserved bits
+give engineering units (and set the raw value, rounded). Bitfields are
+immutable int subclasses with one property per bit field, reserved bits
 included, so decoding loses nothing. Ranges the document gives for frame
 fields are recorded in FIELDS but not enforced: only what a field's type can
 hold is.
@@ -13,7 +13,7 @@ hold is.
 from __future__ import annotations
 
 import struct
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from .. import _check
@@ -23,6 +23,7 @@ from ..framing import Buffer
 from .enums import PodCode, PodMode, SubRequest
 
 _new = object.__new__
+_int_new = int.__new__  # a bitfield value from a decoded integer, which fits its type
 _POD_MODE = lookup(PodMode)
 _SUB_REQUEST = lookup(SubRequest)
 _POD_CODE = lookup(PodCode)
@@ -32,13 +33,15 @@ _GCU_MAIN = struct.Struct("<BHhhhhhhhHhhh7s")
 _GCU_SUB = struct.Struct("<BBBBHiiiiHHBHb2s")
 
 
-class HostMainStatus:
+class HostMainStatus(int):
     """host_main.status (byte 11): Status
 
-    A view over the raw u8: one property per bit field, reserved bits included.
+    The raw u8, an int, with one property per bit field, reserved bits
+    included. Immutable, like enum.IntFlag: replace() gives a copy with some
+    bit fields changed.
     """
 
-    __slots__ = ("raw",)
+    __slots__ = ()
     BYTES: ClassVar[int] = 1
     # (name, lowest bit, width) of every bit field
     BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
@@ -48,36 +51,54 @@ class HostMainStatus:
         ("reserved_b3_7", 3, 5),
     )
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         raw: int = 0,
         *,
         ins_valid: bool | None = None,
         reserved_b1: int | None = None,
         control_valid: bool | None = None,
         reserved_b3_7: int | None = None,
-    ) -> None:
-        self.raw = raw
+    ) -> HostMainStatus:
+        value = _check.integer(InvalidValue, "host_main.status", raw, 0, 0xFF)
         if ins_valid is not None:
-            self.ins_valid = ins_valid
+            bits = _check.bit(InvalidValue, "host_main.status.ins_valid", ins_valid, 0x01)
+            value = (value & ~0x01) | bits
         if reserved_b1 is not None:
-            self.reserved_b1 = reserved_b1
+            bits = _check.bit(InvalidValue, "host_main.status.reserved_b1", reserved_b1, 0x01)
+            value = (value & ~0x02) | bits << 1
         if control_valid is not None:
-            self.control_valid = control_valid
+            bits = _check.bit(InvalidValue, "host_main.status.control_valid", control_valid, 0x01)
+            value = (value & ~0x04) | bits << 2
         if reserved_b3_7 is not None:
-            self.reserved_b3_7 = reserved_b3_7
+            bits = _check.bit(InvalidValue, "host_main.status.reserved_b3_7", reserved_b3_7, 0x1F)
+            value = (value & ~0xF8) | bits << 3
+        return int.__new__(cls, value)
 
-    @classmethod
-    def from_int(cls, raw: int) -> HostMainStatus:
-        view = cls.__new__(cls)
-        view.raw = raw
-        return view
+    def replace(
+        self,
+        *,
+        ins_valid: bool | None = None,
+        reserved_b1: int | None = None,
+        control_valid: bool | None = None,
+        reserved_b3_7: int | None = None,
+    ) -> HostMainStatus:
+        """A copy with the given bit fields changed."""
+        return HostMainStatus(
+            int(self),
+            ins_valid=ins_valid,
+            reserved_b1=reserved_b1,
+            control_valid=control_valid,
+            reserved_b3_7=reserved_b3_7,
+        )
+
+    @property
+    def raw(self) -> int:
+        """The u8 on the wire."""
+        return int(self)
 
     def to_int(self) -> int:
-        return _check.integer(InvalidValue, "host_main.status", self.raw, 0, 0xFF)
-
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, HostMainStatus) and other.raw == self.raw
+        return int(self)
 
     def __repr__(self) -> str:
         bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
@@ -86,42 +107,26 @@ class HostMainStatus:
     @property
     def ins_valid(self) -> bool:
         """B0: 0 - carrier's INS invalid; 1 - carrier's INS valid"""
-        return self.raw & 0x01 != 0
-
-    @ins_valid.setter
-    def ins_valid(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "host_main.status.ins_valid", value, 0x01)
-        self.raw = (self.raw & ~0x01) | bits
+        return self & 0x01 != 0
 
     @property
     def reserved_b1(self) -> int:
         """B1: Reserved, 0"""
-        return (self.raw >> 1) & 0x01
-
-    @reserved_b1.setter
-    def reserved_b1(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "host_main.status.reserved_b1", value, 0x01)
-        self.raw = (self.raw & ~0x02) | bits << 1
+        return (self >> 1) & 0x01
 
     @property
     def control_valid(self) -> bool:
         """B2: 0 - control values invalid; 1 - control values valid"""
-        return self.raw & 0x04 != 0
-
-    @control_valid.setter
-    def control_valid(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "host_main.status.control_valid", value, 0x01)
-        self.raw = (self.raw & ~0x04) | bits << 2
+        return self & 0x04 != 0
 
     @property
     def reserved_b3_7(self) -> int:
         """B3~B7: Reserved, 0"""
-        return (self.raw >> 3) & 0x1F
+        return (self >> 3) & 0x1F
 
-    @reserved_b3_7.setter
-    def reserved_b3_7(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "host_main.status.reserved_b3_7", value, 0x1F)
-        self.raw = (self.raw & ~0xF8) | bits << 3
+
+# every value of the byte, built once: decoding looks them up, as it looks up enum members
+_HOST_MAIN_STATUS_VALUES = tuple(map(HostMainStatus, range(256)))
 
 
 @dataclass(slots=True)
@@ -137,7 +142,7 @@ class HostMain:
     """Bytes 7-8, s16. Pitch control value; meaning per operating mode."""
     yaw_control: int = 0
     """Bytes 9-10, s16. Yaw control value; meaning per operating mode."""
-    status: HostMainStatus = field(default_factory=HostMainStatus)
+    status: HostMainStatus = HostMainStatus()
     """Byte 11, u8. Status"""
     carrier_roll: int = 0
     """Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute roll
@@ -201,9 +206,7 @@ class HostMain:
     def unpack_from(cls, data: Buffer, offset: int = 5) -> HostMain:
         raw = _HOST_MAIN.unpack_from(data, offset)
         frame = cls(*raw)  # then the fields that hold more than the raw integer:
-        status_bits = _new(HostMainStatus)
-        status_bits.raw = raw[3]
-        frame.status = status_bits
+        frame.status = _HOST_MAIN_STATUS_VALUES[raw[3]]
         frame.sub_request = _SUB_REQUEST[raw[13]]
         return frame
 
@@ -216,7 +219,7 @@ class HostMain:
                 self.roll_control,
                 self.pitch_control,
                 self.yaw_control,
-                self.status.raw,
+                self.status,
                 self.carrier_roll,
                 self.carrier_pitch,
                 self.carrier_yaw,
@@ -249,6 +252,7 @@ class HostMain:
         _check.integer(InvalidValue, "host_main.roll_control", self.roll_control, -32768, 32767)
         _check.integer(InvalidValue, "host_main.pitch_control", self.pitch_control, -32768, 32767)
         _check.integer(InvalidValue, "host_main.yaw_control", self.yaw_control, -32768, 32767)
+        _check.integer(InvalidValue, "host_main.status", self.status, 0, 255)
         _check.integer(InvalidValue, "host_main.carrier_roll", self.carrier_roll, -32768, 32767)
         _check.integer(InvalidValue, "host_main.carrier_pitch", self.carrier_pitch, -32768, 32767)
         _check.integer(InvalidValue, "host_main.carrier_yaw", self.carrier_yaw, 0, 65535)
@@ -269,9 +273,6 @@ class HostMain:
         )
         _check.integer(InvalidValue, "host_main.carrier_vel_up", self.carrier_vel_up, -32768, 32767)
         _check.integer(InvalidValue, "host_main.sub_request", self.sub_request, 0, 255)
-        if not isinstance(self.status, HostMainStatus):
-            raise InvalidValue("host_main.status: expected HostMainStatus")
-        self.status.to_int()
 
     @property
     def carrier_roll_deg(self) -> float:
@@ -502,13 +503,15 @@ class HostSub:
         self.relative_height = round(value * 1000)
 
 
-class GcuMainPodStatus:
+class GcuMainPodStatus(int):
     """gcu_main.pod_status (bytes 6-7): Pod status (named camera status before V2.0.5).
 
-    A view over the raw u16: one property per bit field, reserved bits included.
+    The raw u16, an int, with one property per bit field, reserved bits
+    included. Immutable, like enum.IntFlag: replace() gives a copy with some
+    bit fields changed.
     """
 
-    __slots__ = ("raw",)
+    __slots__ = ()
     BYTES: ClassVar[int] = 2
     # (name, lowest bit, width) of every bit field
     BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
@@ -523,8 +526,8 @@ class GcuMainPodStatus:
         ("reserved_b13_15", 13, 3),
     )
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         raw: int = 0,
         *,
         tracking_success: bool | None = None,
@@ -536,38 +539,81 @@ class GcuMainPodStatus:
         reserved_b11: int | None = None,
         upward_power_on: bool | None = None,
         reserved_b13_15: int | None = None,
-    ) -> None:
-        self.raw = raw
+    ) -> GcuMainPodStatus:
+        value = _check.integer(InvalidValue, "gcu_main.pod_status", raw, 0, 0xFFFF)
         if tracking_success is not None:
-            self.tracking_success = tracking_success
+            bits = _check.bit(
+                InvalidValue, "gcu_main.pod_status.tracking_success", tracking_success, 0x01
+            )
+            value = (value & ~0x01) | bits
         if reserved_b1_6 is not None:
-            self.reserved_b1_6 = reserved_b1_6
+            bits = _check.bit(
+                InvalidValue, "gcu_main.pod_status.reserved_b1_6", reserved_b1_6, 0x3F
+            )
+            value = (value & ~0x7E) | bits << 1
         if range_valid is not None:
-            self.range_valid = range_valid
+            bits = _check.bit(InvalidValue, "gcu_main.pod_status.range_valid", range_valid, 0x01)
+            value = (value & ~0x80) | bits << 7
         if ranging_on is not None:
-            self.ranging_on = ranging_on
+            bits = _check.bit(InvalidValue, "gcu_main.pod_status.ranging_on", ranging_on, 0x01)
+            value = (value & ~0x100) | bits << 8
         if night_vision_on is not None:
-            self.night_vision_on = night_vision_on
+            bits = _check.bit(
+                InvalidValue, "gcu_main.pod_status.night_vision_on", night_vision_on, 0x01
+            )
+            value = (value & ~0x200) | bits << 9
         if lighting_on is not None:
-            self.lighting_on = lighting_on
+            bits = _check.bit(InvalidValue, "gcu_main.pod_status.lighting_on", lighting_on, 0x01)
+            value = (value & ~0x400) | bits << 10
         if reserved_b11 is not None:
-            self.reserved_b11 = reserved_b11
+            bits = _check.bit(InvalidValue, "gcu_main.pod_status.reserved_b11", reserved_b11, 0x01)
+            value = (value & ~0x800) | bits << 11
         if upward_power_on is not None:
-            self.upward_power_on = upward_power_on
+            bits = _check.bit(
+                InvalidValue, "gcu_main.pod_status.upward_power_on", upward_power_on, 0x01
+            )
+            value = (value & ~0x1000) | bits << 12
         if reserved_b13_15 is not None:
-            self.reserved_b13_15 = reserved_b13_15
+            bits = _check.bit(
+                InvalidValue, "gcu_main.pod_status.reserved_b13_15", reserved_b13_15, 0x07
+            )
+            value = (value & ~0xE000) | bits << 13
+        return int.__new__(cls, value)
 
-    @classmethod
-    def from_int(cls, raw: int) -> GcuMainPodStatus:
-        view = cls.__new__(cls)
-        view.raw = raw
-        return view
+    def replace(
+        self,
+        *,
+        tracking_success: bool | None = None,
+        reserved_b1_6: int | None = None,
+        range_valid: bool | None = None,
+        ranging_on: bool | None = None,
+        night_vision_on: bool | None = None,
+        lighting_on: bool | None = None,
+        reserved_b11: int | None = None,
+        upward_power_on: bool | None = None,
+        reserved_b13_15: int | None = None,
+    ) -> GcuMainPodStatus:
+        """A copy with the given bit fields changed."""
+        return GcuMainPodStatus(
+            int(self),
+            tracking_success=tracking_success,
+            reserved_b1_6=reserved_b1_6,
+            range_valid=range_valid,
+            ranging_on=ranging_on,
+            night_vision_on=night_vision_on,
+            lighting_on=lighting_on,
+            reserved_b11=reserved_b11,
+            upward_power_on=upward_power_on,
+            reserved_b13_15=reserved_b13_15,
+        )
+
+    @property
+    def raw(self) -> int:
+        """The u16 on the wire."""
+        return int(self)
 
     def to_int(self) -> int:
-        return _check.integer(InvalidValue, "gcu_main.pod_status", self.raw, 0, 0xFFFF)
-
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, GcuMainPodStatus) and other.raw == self.raw
+        return int(self)
 
     def __repr__(self) -> str:
         bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
@@ -576,92 +622,47 @@ class GcuMainPodStatus:
     @property
     def tracking_success(self) -> bool:
         """B0: 0 - tracking fail; 1 - tracking success"""
-        return self.raw & 0x01 != 0
-
-    @tracking_success.setter
-    def tracking_success(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.pod_status.tracking_success", value, 0x01)
-        self.raw = (self.raw & ~0x01) | bits
+        return self & 0x01 != 0
 
     @property
     def reserved_b1_6(self) -> int:
         """B1~B6: Reserved"""
-        return (self.raw >> 1) & 0x3F
-
-    @reserved_b1_6.setter
-    def reserved_b1_6(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.pod_status.reserved_b1_6", value, 0x3F)
-        self.raw = (self.raw & ~0x7E) | bits << 1
+        return (self >> 1) & 0x3F
 
     @property
     def range_valid(self) -> bool:
         """B7: 0 - range and target coordinate invalid; 1 - valid"""
-        return self.raw & 0x80 != 0
-
-    @range_valid.setter
-    def range_valid(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.pod_status.range_valid", value, 0x01)
-        self.raw = (self.raw & ~0x80) | bits << 7
+        return self & 0x80 != 0
 
     @property
     def ranging_on(self) -> bool:
         """B8: 0 - ranging off; 1 - ranging on"""
-        return self.raw & 0x100 != 0
-
-    @ranging_on.setter
-    def ranging_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.pod_status.ranging_on", value, 0x01)
-        self.raw = (self.raw & ~0x100) | bits << 8
+        return self & 0x100 != 0
 
     @property
     def night_vision_on(self) -> bool:
         """B9: 0 - night vision off; 1 - night vision on"""
-        return self.raw & 0x200 != 0
-
-    @night_vision_on.setter
-    def night_vision_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.pod_status.night_vision_on", value, 0x01)
-        self.raw = (self.raw & ~0x200) | bits << 9
+        return self & 0x200 != 0
 
     @property
     def lighting_on(self) -> bool:
         """B10: 0 - lighting off; 1 - lighting on"""
-        return self.raw & 0x400 != 0
-
-    @lighting_on.setter
-    def lighting_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.pod_status.lighting_on", value, 0x01)
-        self.raw = (self.raw & ~0x400) | bits << 10
+        return self & 0x400 != 0
 
     @property
     def reserved_b11(self) -> int:
         """B11: Reserved (exposure mode before V0.1)"""
-        return (self.raw >> 11) & 0x01
-
-    @reserved_b11.setter
-    def reserved_b11(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.pod_status.reserved_b11", value, 0x01)
-        self.raw = (self.raw & ~0x800) | bits << 11
+        return (self >> 11) & 0x01
 
     @property
     def upward_power_on(self) -> bool:
         """B12: 0 - downward power-on; 1 - upward power-on"""
-        return self.raw & 0x1000 != 0
-
-    @upward_power_on.setter
-    def upward_power_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.pod_status.upward_power_on", value, 0x01)
-        self.raw = (self.raw & ~0x1000) | bits << 12
+        return self & 0x1000 != 0
 
     @property
     def reserved_b13_15(self) -> int:
         """B13~B15: Reserved"""
-        return (self.raw >> 13) & 0x07
-
-    @reserved_b13_15.setter
-    def reserved_b13_15(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "gcu_main.pod_status.reserved_b13_15", value, 0x07)
-        self.raw = (self.raw & ~0xE000) | bits << 13
+        return (self >> 13) & 0x07
 
 
 @dataclass(slots=True)
@@ -670,7 +671,7 @@ class GcuMain:
 
     mode: PodMode = PodMode(0)
     """Byte 5, u8. Pod operating mode."""
-    pod_status: GcuMainPodStatus = field(default_factory=GcuMainPodStatus)
+    pod_status: GcuMainPodStatus = GcuMainPodStatus()
     """Bytes 6-7, u16. Pod status (named camera status before V2.0.5). See erratum
     E-POD-STATUS-BYTE-ORDER."""
     miss_horizontal: int = 0
@@ -738,9 +739,7 @@ class GcuMain:
         raw = _GCU_MAIN.unpack_from(data, offset)
         frame = cls(*raw)  # then the fields that hold more than the raw integer:
         frame.mode = _POD_MODE[raw[0]]
-        pod_status_bits = _new(GcuMainPodStatus)
-        pod_status_bits.raw = raw[1]
-        frame.pod_status = pod_status_bits
+        frame.pod_status = _int_new(GcuMainPodStatus, raw[1])
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
@@ -750,7 +749,7 @@ class GcuMain:
                 buf,
                 offset,
                 self.mode,
-                self.pod_status.raw,
+                self.pod_status,
                 self.miss_horizontal,
                 self.miss_vertical,
                 self.rel_angle_x,
@@ -782,6 +781,7 @@ class GcuMain:
     def _diagnose(self) -> None:
         """Name the field that made packing fail."""
         _check.integer(InvalidValue, "gcu_main.mode", self.mode, 0, 255)
+        _check.integer(InvalidValue, "gcu_main.pod_status", self.pod_status, 0, 65535)
         _check.integer(
             InvalidValue, "gcu_main.miss_horizontal", self.miss_horizontal, -32768, 32767
         )
@@ -795,9 +795,6 @@ class GcuMain:
         _check.integer(InvalidValue, "gcu_main.ang_vel_x", self.ang_vel_x, -32768, 32767)
         _check.integer(InvalidValue, "gcu_main.ang_vel_y", self.ang_vel_y, -32768, 32767)
         _check.integer(InvalidValue, "gcu_main.ang_vel_z", self.ang_vel_z, -32768, 32767)
-        if not isinstance(self.pod_status, GcuMainPodStatus):
-            raise InvalidValue("gcu_main.pod_status: expected GcuMainPodStatus")
-        self.pod_status.to_int()
 
     @property
     def rel_angle_x_deg(self) -> float:
@@ -881,13 +878,15 @@ class GcuMain:
         self.ang_vel_z = round(value * 100)
 
 
-class GcuSubErrorCode:
+class GcuSubErrorCode(int):
     """gcu_sub.error_code (bytes 41-42): Error code (since V2.0.5).
 
-    A view over the raw u16: one property per bit field, reserved bits included.
+    The raw u16, an int, with one property per bit field, reserved bits
+    included. Immutable, like enum.IntFlag: replace() gives a copy with some
+    bit fields changed.
     """
 
-    __slots__ = ("raw",)
+    __slots__ = ()
     BYTES: ClassVar[int] = 2
     # (name, lowest bit, width) of every bit field
     BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
@@ -899,8 +898,8 @@ class GcuSubErrorCode:
         ("gcu_hw_error", 15, 1),
     )
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         raw: int = 0,
         *,
         reserved_b0_6: int | None = None,
@@ -909,32 +908,62 @@ class GcuSubErrorCode:
         mavlink_freq_anomaly: bool | None = None,
         gnss_unpositioned: bool | None = None,
         gcu_hw_error: bool | None = None,
-    ) -> None:
-        self.raw = raw
+    ) -> GcuSubErrorCode:
+        value = _check.integer(InvalidValue, "gcu_sub.error_code", raw, 0, 0xFFFF)
         if reserved_b0_6 is not None:
-            self.reserved_b0_6 = reserved_b0_6
+            bits = _check.bit(InvalidValue, "gcu_sub.error_code.reserved_b0_6", reserved_b0_6, 0x7F)
+            value = (value & ~0x7F) | bits
         if pod_hw_error is not None:
-            self.pod_hw_error = pod_hw_error
+            bits = _check.bit(InvalidValue, "gcu_sub.error_code.pod_hw_error", pod_hw_error, 0x01)
+            value = (value & ~0x80) | bits << 7
         if reserved_b8_12 is not None:
-            self.reserved_b8_12 = reserved_b8_12
+            bits = _check.bit(
+                InvalidValue, "gcu_sub.error_code.reserved_b8_12", reserved_b8_12, 0x1F
+            )
+            value = (value & ~0x1F00) | bits << 8
         if mavlink_freq_anomaly is not None:
-            self.mavlink_freq_anomaly = mavlink_freq_anomaly
+            bits = _check.bit(
+                InvalidValue, "gcu_sub.error_code.mavlink_freq_anomaly", mavlink_freq_anomaly, 0x01
+            )
+            value = (value & ~0x2000) | bits << 13
         if gnss_unpositioned is not None:
-            self.gnss_unpositioned = gnss_unpositioned
+            bits = _check.bit(
+                InvalidValue, "gcu_sub.error_code.gnss_unpositioned", gnss_unpositioned, 0x01
+            )
+            value = (value & ~0x4000) | bits << 14
         if gcu_hw_error is not None:
-            self.gcu_hw_error = gcu_hw_error
+            bits = _check.bit(InvalidValue, "gcu_sub.error_code.gcu_hw_error", gcu_hw_error, 0x01)
+            value = (value & ~0x8000) | bits << 15
+        return int.__new__(cls, value)
 
-    @classmethod
-    def from_int(cls, raw: int) -> GcuSubErrorCode:
-        view = cls.__new__(cls)
-        view.raw = raw
-        return view
+    def replace(
+        self,
+        *,
+        reserved_b0_6: int | None = None,
+        pod_hw_error: bool | None = None,
+        reserved_b8_12: int | None = None,
+        mavlink_freq_anomaly: bool | None = None,
+        gnss_unpositioned: bool | None = None,
+        gcu_hw_error: bool | None = None,
+    ) -> GcuSubErrorCode:
+        """A copy with the given bit fields changed."""
+        return GcuSubErrorCode(
+            int(self),
+            reserved_b0_6=reserved_b0_6,
+            pod_hw_error=pod_hw_error,
+            reserved_b8_12=reserved_b8_12,
+            mavlink_freq_anomaly=mavlink_freq_anomaly,
+            gnss_unpositioned=gnss_unpositioned,
+            gcu_hw_error=gcu_hw_error,
+        )
+
+    @property
+    def raw(self) -> int:
+        """The u16 on the wire."""
+        return int(self)
 
     def to_int(self) -> int:
-        return _check.integer(InvalidValue, "gcu_sub.error_code", self.raw, 0, 0xFFFF)
-
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, GcuSubErrorCode) and other.raw == self.raw
+        return int(self)
 
     def __repr__(self) -> str:
         bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
@@ -943,71 +972,43 @@ class GcuSubErrorCode:
     @property
     def reserved_b0_6(self) -> int:
         """B0~B6: Reserved"""
-        return self.raw & 0x7F
-
-    @reserved_b0_6.setter
-    def reserved_b0_6(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.error_code.reserved_b0_6", value, 0x7F)
-        self.raw = (self.raw & ~0x7F) | bits
+        return self & 0x7F
 
     @property
     def pod_hw_error(self) -> bool:
         """B7: Pod hardware error"""
-        return self.raw & 0x80 != 0
-
-    @pod_hw_error.setter
-    def pod_hw_error(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.error_code.pod_hw_error", value, 0x01)
-        self.raw = (self.raw & ~0x80) | bits << 7
+        return self & 0x80 != 0
 
     @property
     def reserved_b8_12(self) -> int:
         """B8~B12: Reserved"""
-        return (self.raw >> 8) & 0x1F
-
-    @reserved_b8_12.setter
-    def reserved_b8_12(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.error_code.reserved_b8_12", value, 0x1F)
-        self.raw = (self.raw & ~0x1F00) | bits << 8
+        return (self >> 8) & 0x1F
 
     @property
     def mavlink_freq_anomaly(self) -> bool:
         """B13: MAVLink communication frequency anomaly"""
-        return self.raw & 0x2000 != 0
-
-    @mavlink_freq_anomaly.setter
-    def mavlink_freq_anomaly(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.error_code.mavlink_freq_anomaly", value, 0x01)
-        self.raw = (self.raw & ~0x2000) | bits << 13
+        return self & 0x2000 != 0
 
     @property
     def gnss_unpositioned(self) -> bool:
         """B14: GNSS unpositioned"""
-        return self.raw & 0x4000 != 0
-
-    @gnss_unpositioned.setter
-    def gnss_unpositioned(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.error_code.gnss_unpositioned", value, 0x01)
-        self.raw = (self.raw & ~0x4000) | bits << 14
+        return self & 0x4000 != 0
 
     @property
     def gcu_hw_error(self) -> bool:
         """B15: GCU hardware error"""
-        return self.raw & 0x8000 != 0
-
-    @gcu_hw_error.setter
-    def gcu_hw_error(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.error_code.gcu_hw_error", value, 0x01)
-        self.raw = (self.raw & ~0x8000) | bits << 15
+        return self & 0x8000 != 0
 
 
-class GcuSubThermalStatus:
+class GcuSubThermalStatus(int):
     """gcu_sub.thermal_status (byte 63): Thermal camera status (since V2.0.5).
 
-    A view over the raw u8: one property per bit field, reserved bits included.
+    The raw u8, an int, with one property per bit field, reserved bits
+    included. Immutable, like enum.IntFlag: replace() gives a copy with some
+    bit fields changed.
     """
 
-    __slots__ = ("raw",)
+    __slots__ = ()
     BYTES: ClassVar[int] = 1
     # (name, lowest bit, width) of every bit field
     BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
@@ -1021,8 +1022,8 @@ class GcuSubThermalStatus:
         ("temp_measure_available", 7, 1),
     )
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         raw: int = 0,
         *,
         low_temp_alert: bool | None = None,
@@ -1033,36 +1034,81 @@ class GcuSubThermalStatus:
         temp_alert_on: bool | None = None,
         area_temp_on: bool | None = None,
         temp_measure_available: bool | None = None,
-    ) -> None:
-        self.raw = raw
+    ) -> GcuSubThermalStatus:
+        value = _check.integer(InvalidValue, "gcu_sub.thermal_status", raw, 0, 0xFF)
         if low_temp_alert is not None:
-            self.low_temp_alert = low_temp_alert
+            bits = _check.bit(
+                InvalidValue, "gcu_sub.thermal_status.low_temp_alert", low_temp_alert, 0x01
+            )
+            value = (value & ~0x01) | bits
         if high_temp_alert is not None:
-            self.high_temp_alert = high_temp_alert
+            bits = _check.bit(
+                InvalidValue, "gcu_sub.thermal_status.high_temp_alert", high_temp_alert, 0x01
+            )
+            value = (value & ~0x02) | bits << 1
         if reserved_b2 is not None:
-            self.reserved_b2 = reserved_b2
+            bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.reserved_b2", reserved_b2, 0x01)
+            value = (value & ~0x04) | bits << 2
         if spot_temp_on is not None:
-            self.spot_temp_on = spot_temp_on
+            bits = _check.bit(
+                InvalidValue, "gcu_sub.thermal_status.spot_temp_on", spot_temp_on, 0x01
+            )
+            value = (value & ~0x08) | bits << 3
         if isotherm_on is not None:
-            self.isotherm_on = isotherm_on
+            bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.isotherm_on", isotherm_on, 0x01)
+            value = (value & ~0x10) | bits << 4
         if temp_alert_on is not None:
-            self.temp_alert_on = temp_alert_on
+            bits = _check.bit(
+                InvalidValue, "gcu_sub.thermal_status.temp_alert_on", temp_alert_on, 0x01
+            )
+            value = (value & ~0x20) | bits << 5
         if area_temp_on is not None:
-            self.area_temp_on = area_temp_on
+            bits = _check.bit(
+                InvalidValue, "gcu_sub.thermal_status.area_temp_on", area_temp_on, 0x01
+            )
+            value = (value & ~0x40) | bits << 6
         if temp_measure_available is not None:
-            self.temp_measure_available = temp_measure_available
+            bits = _check.bit(
+                InvalidValue,
+                "gcu_sub.thermal_status.temp_measure_available",
+                temp_measure_available,
+                0x01,
+            )
+            value = (value & ~0x80) | bits << 7
+        return int.__new__(cls, value)
 
-    @classmethod
-    def from_int(cls, raw: int) -> GcuSubThermalStatus:
-        view = cls.__new__(cls)
-        view.raw = raw
-        return view
+    def replace(
+        self,
+        *,
+        low_temp_alert: bool | None = None,
+        high_temp_alert: bool | None = None,
+        reserved_b2: int | None = None,
+        spot_temp_on: bool | None = None,
+        isotherm_on: bool | None = None,
+        temp_alert_on: bool | None = None,
+        area_temp_on: bool | None = None,
+        temp_measure_available: bool | None = None,
+    ) -> GcuSubThermalStatus:
+        """A copy with the given bit fields changed."""
+        return GcuSubThermalStatus(
+            int(self),
+            low_temp_alert=low_temp_alert,
+            high_temp_alert=high_temp_alert,
+            reserved_b2=reserved_b2,
+            spot_temp_on=spot_temp_on,
+            isotherm_on=isotherm_on,
+            temp_alert_on=temp_alert_on,
+            area_temp_on=area_temp_on,
+            temp_measure_available=temp_measure_available,
+        )
+
+    @property
+    def raw(self) -> int:
+        """The u8 on the wire."""
+        return int(self)
 
     def to_int(self) -> int:
-        return _check.integer(InvalidValue, "gcu_sub.thermal_status", self.raw, 0, 0xFF)
-
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, GcuSubThermalStatus) and other.raw == self.raw
+        return int(self)
 
     def __repr__(self) -> str:
         bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
@@ -1071,93 +1117,57 @@ class GcuSubThermalStatus:
     @property
     def low_temp_alert(self) -> bool:
         """B0: Low temperature alert"""
-        return self.raw & 0x01 != 0
-
-    @low_temp_alert.setter
-    def low_temp_alert(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.low_temp_alert", value, 0x01)
-        self.raw = (self.raw & ~0x01) | bits
+        return self & 0x01 != 0
 
     @property
     def high_temp_alert(self) -> bool:
         """B1: High temperature alert"""
-        return self.raw & 0x02 != 0
-
-    @high_temp_alert.setter
-    def high_temp_alert(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.high_temp_alert", value, 0x01)
-        self.raw = (self.raw & ~0x02) | bits << 1
+        return self & 0x02 != 0
 
     @property
     def reserved_b2(self) -> int:
         """B2: Reserved"""
-        return (self.raw >> 2) & 0x01
-
-    @reserved_b2.setter
-    def reserved_b2(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.reserved_b2", value, 0x01)
-        self.raw = (self.raw & ~0x04) | bits << 2
+        return (self >> 2) & 0x01
 
     @property
     def spot_temp_on(self) -> bool:
         """B3: 0 - spot temperature measurement off; 1 - on"""
-        return self.raw & 0x08 != 0
-
-    @spot_temp_on.setter
-    def spot_temp_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.spot_temp_on", value, 0x01)
-        self.raw = (self.raw & ~0x08) | bits << 3
+        return self & 0x08 != 0
 
     @property
     def isotherm_on(self) -> bool:
         """B4: 0 - isotherm off; 1 - on"""
-        return self.raw & 0x10 != 0
-
-    @isotherm_on.setter
-    def isotherm_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.isotherm_on", value, 0x01)
-        self.raw = (self.raw & ~0x10) | bits << 4
+        return self & 0x10 != 0
 
     @property
     def temp_alert_on(self) -> bool:
         """B5: 0 - temperature alert off; 1 - on"""
-        return self.raw & 0x20 != 0
-
-    @temp_alert_on.setter
-    def temp_alert_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.temp_alert_on", value, 0x01)
-        self.raw = (self.raw & ~0x20) | bits << 5
+        return self & 0x20 != 0
 
     @property
     def area_temp_on(self) -> bool:
         """B6: 0 - area temperature measurement off; 1 - on"""
-        return self.raw & 0x40 != 0
-
-    @area_temp_on.setter
-    def area_temp_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.thermal_status.area_temp_on", value, 0x01)
-        self.raw = (self.raw & ~0x40) | bits << 6
+        return self & 0x40 != 0
 
     @property
     def temp_measure_available(self) -> bool:
         """B7: 0 - temperature measurement unavailable; 1 - available"""
-        return self.raw & 0x80 != 0
-
-    @temp_measure_available.setter
-    def temp_measure_available(self, value: bool) -> None:
-        bits = _check.bit(
-            InvalidValue, "gcu_sub.thermal_status.temp_measure_available", value, 0x01
-        )
-        self.raw = (self.raw & ~0x80) | bits << 7
+        return self & 0x80 != 0
 
 
-class GcuSubCameraStatus:
+# every value of the byte, built once: decoding looks them up, as it looks up enum members
+_GCU_SUB_THERMAL_STATUS_VALUES = tuple(map(GcuSubThermalStatus, range(256)))
+
+
+class GcuSubCameraStatus(int):
     """gcu_sub.camera_status (bytes 64-65): Camera status (since V2.0.5).
 
-    A view over the raw u16: one property per bit field, reserved bits included.
+    The raw u16, an int, with one property per bit field, reserved bits
+    included. Immutable, like enum.IntFlag: replace() gives a copy with some
+    bit fields changed.
     """
 
-    __slots__ = ("raw",)
+    __slots__ = ()
     BYTES: ClassVar[int] = 2
     # (name, lowest bit, width) of every bit field
     BITS: ClassVar[tuple[tuple[str, int, int], ...]] = (
@@ -1172,8 +1182,8 @@ class GcuSubCameraStatus:
         ("detection_on", 15, 1),
     )
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         raw: int = 0,
         *,
         pip_mode: int | None = None,
@@ -1185,38 +1195,81 @@ class GcuSubCameraStatus:
         osd_on: bool | None = None,
         digital_zoom_on: bool | None = None,
         detection_on: bool | None = None,
-    ) -> None:
-        self.raw = raw
+    ) -> GcuSubCameraStatus:
+        value = _check.integer(InvalidValue, "gcu_sub.camera_status", raw, 0, 0xFFFF)
         if pip_mode is not None:
-            self.pip_mode = pip_mode
+            bits = _check.bit(InvalidValue, "gcu_sub.camera_status.pip_mode", pip_mode, 0x07)
+            value = (value & ~0x07) | bits
         if reserved_b3 is not None:
-            self.reserved_b3 = reserved_b3
+            bits = _check.bit(InvalidValue, "gcu_sub.camera_status.reserved_b3", reserved_b3, 0x01)
+            value = (value & ~0x08) | bits << 3
         if recording is not None:
-            self.recording = recording
+            bits = _check.bit(InvalidValue, "gcu_sub.camera_status.recording", recording, 0x01)
+            value = (value & ~0x10) | bits << 4
         if reserved_b5_10 is not None:
-            self.reserved_b5_10 = reserved_b5_10
+            bits = _check.bit(
+                InvalidValue, "gcu_sub.camera_status.reserved_b5_10", reserved_b5_10, 0x3F
+            )
+            value = (value & ~0x7E0) | bits << 5
         if image_reverse_off is not None:
-            self.image_reverse_off = image_reverse_off
+            bits = _check.bit(
+                InvalidValue, "gcu_sub.camera_status.image_reverse_off", image_reverse_off, 0x01
+            )
+            value = (value & ~0x800) | bits << 11
         if osd_target_coord is not None:
-            self.osd_target_coord = osd_target_coord
+            bits = _check.bit(
+                InvalidValue, "gcu_sub.camera_status.osd_target_coord", osd_target_coord, 0x01
+            )
+            value = (value & ~0x1000) | bits << 12
         if osd_on is not None:
-            self.osd_on = osd_on
+            bits = _check.bit(InvalidValue, "gcu_sub.camera_status.osd_on", osd_on, 0x01)
+            value = (value & ~0x2000) | bits << 13
         if digital_zoom_on is not None:
-            self.digital_zoom_on = digital_zoom_on
+            bits = _check.bit(
+                InvalidValue, "gcu_sub.camera_status.digital_zoom_on", digital_zoom_on, 0x01
+            )
+            value = (value & ~0x4000) | bits << 14
         if detection_on is not None:
-            self.detection_on = detection_on
+            bits = _check.bit(
+                InvalidValue, "gcu_sub.camera_status.detection_on", detection_on, 0x01
+            )
+            value = (value & ~0x8000) | bits << 15
+        return int.__new__(cls, value)
 
-    @classmethod
-    def from_int(cls, raw: int) -> GcuSubCameraStatus:
-        view = cls.__new__(cls)
-        view.raw = raw
-        return view
+    def replace(
+        self,
+        *,
+        pip_mode: int | None = None,
+        reserved_b3: int | None = None,
+        recording: bool | None = None,
+        reserved_b5_10: int | None = None,
+        image_reverse_off: bool | None = None,
+        osd_target_coord: bool | None = None,
+        osd_on: bool | None = None,
+        digital_zoom_on: bool | None = None,
+        detection_on: bool | None = None,
+    ) -> GcuSubCameraStatus:
+        """A copy with the given bit fields changed."""
+        return GcuSubCameraStatus(
+            int(self),
+            pip_mode=pip_mode,
+            reserved_b3=reserved_b3,
+            recording=recording,
+            reserved_b5_10=reserved_b5_10,
+            image_reverse_off=image_reverse_off,
+            osd_target_coord=osd_target_coord,
+            osd_on=osd_on,
+            digital_zoom_on=digital_zoom_on,
+            detection_on=detection_on,
+        )
+
+    @property
+    def raw(self) -> int:
+        """The u16 on the wire."""
+        return int(self)
 
     def to_int(self) -> int:
-        return _check.integer(InvalidValue, "gcu_sub.camera_status", self.raw, 0, 0xFFFF)
-
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, GcuSubCameraStatus) and other.raw == self.raw
+        return int(self)
 
     def __repr__(self) -> str:
         bits = ", ".join(f"{name}={getattr(self, name)!r}" for name, _, _ in self.BITS)
@@ -1225,93 +1278,48 @@ class GcuSubCameraStatus:
     @property
     def pip_mode(self) -> int:
         """B0~B2: Pic-in-pic mode (unsigned)"""
-        return self.raw & 0x07
-
-    @pip_mode.setter
-    def pip_mode(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.pip_mode", value, 0x07)
-        self.raw = (self.raw & ~0x07) | bits
+        return self & 0x07
 
     @property
     def reserved_b3(self) -> int:
         """B3: Reserved"""
-        return (self.raw >> 3) & 0x01
-
-    @reserved_b3.setter
-    def reserved_b3(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.reserved_b3", value, 0x01)
-        self.raw = (self.raw & ~0x08) | bits << 3
+        return (self >> 3) & 0x01
 
     @property
     def recording(self) -> bool:
         """B4: 0 - not recording; 1 - recording"""
-        return self.raw & 0x10 != 0
-
-    @recording.setter
-    def recording(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.recording", value, 0x01)
-        self.raw = (self.raw & ~0x10) | bits << 4
+        return self & 0x10 != 0
 
     @property
     def reserved_b5_10(self) -> int:
         """B5~B10: Reserved"""
-        return (self.raw >> 5) & 0x3F
-
-    @reserved_b5_10.setter
-    def reserved_b5_10(self, value: int) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.reserved_b5_10", value, 0x3F)
-        self.raw = (self.raw & ~0x7E0) | bits << 5
+        return (self >> 5) & 0x3F
 
     @property
     def image_reverse_off(self) -> bool:
         """B11: 0 - image auto reverse on; 1 - image auto reverse off (inverted, as the
         0x07 parameter)"""
-        return self.raw & 0x800 != 0
-
-    @image_reverse_off.setter
-    def image_reverse_off(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.image_reverse_off", value, 0x01)
-        self.raw = (self.raw & ~0x800) | bits << 11
+        return self & 0x800 != 0
 
     @property
     def osd_target_coord(self) -> bool:
         """B12: 0 - OSD displays the carrier's coordinate; 1 - the target's"""
-        return self.raw & 0x1000 != 0
-
-    @osd_target_coord.setter
-    def osd_target_coord(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.osd_target_coord", value, 0x01)
-        self.raw = (self.raw & ~0x1000) | bits << 12
+        return self & 0x1000 != 0
 
     @property
     def osd_on(self) -> bool:
         """B13: 0 - OSD off; 1 - OSD on"""
-        return self.raw & 0x2000 != 0
-
-    @osd_on.setter
-    def osd_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.osd_on", value, 0x01)
-        self.raw = (self.raw & ~0x2000) | bits << 13
+        return self & 0x2000 != 0
 
     @property
     def digital_zoom_on(self) -> bool:
         """B14: 0 - digital zoom off; 1 - on"""
-        return self.raw & 0x4000 != 0
-
-    @digital_zoom_on.setter
-    def digital_zoom_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.digital_zoom_on", value, 0x01)
-        self.raw = (self.raw & ~0x4000) | bits << 14
+        return self & 0x4000 != 0
 
     @property
     def detection_on(self) -> bool:
         """B15: 0 - target detection off; 1 - on"""
-        return self.raw & 0x8000 != 0
-
-    @detection_on.setter
-    def detection_on(self, value: bool) -> None:
-        bits = _check.bit(InvalidValue, "gcu_sub.camera_status.detection_on", value, 0x01)
-        self.raw = (self.raw & ~0x8000) | bits << 15
+        return self & 0x8000 != 0
 
 
 @dataclass(slots=True)
@@ -1329,7 +1337,7 @@ class GcuSub:
     E-VERSION-SCALE."""
     pod_code: PodCode = PodCode.Z_6A
     """Byte 40, u8. Pod code, Appendix 7."""
-    error_code: GcuSubErrorCode = field(default_factory=GcuSubErrorCode)
+    error_code: GcuSubErrorCode = GcuSubErrorCode()
     """Bytes 41-42, u16. Error code (since V2.0.5)."""
     target_distance: int = 0
     """Bytes 43-46, s32, resolution 0.1 m. Distance from target, from the range
@@ -1351,9 +1359,9 @@ class GcuSub:
     zoom_cam2: int = 0
     """Bytes 61-62, u16, resolution 0.1 x. Current zoom rate of camera 2 (the
     thermal camera by default)."""
-    thermal_status: GcuSubThermalStatus = field(default_factory=GcuSubThermalStatus)
+    thermal_status: GcuSubThermalStatus = GcuSubThermalStatus()
     """Byte 63, u8. Thermal camera status (since V2.0.5)."""
-    camera_status: GcuSubCameraStatus = field(default_factory=GcuSubCameraStatus)
+    camera_status: GcuSubCameraStatus = GcuSubCameraStatus()
     """Bytes 64-65, u16. Camera status (since V2.0.5)."""
     time_zone: int = 0
     """Byte 66, s8. Time zone, hours from UTC (since V2.0.5)."""
@@ -1388,15 +1396,9 @@ class GcuSub:
         raw = _GCU_SUB.unpack_from(data, offset)
         frame = cls(*raw)  # then the fields that hold more than the raw integer:
         frame.pod_code = _POD_CODE[raw[3]]
-        error_code_bits = _new(GcuSubErrorCode)
-        error_code_bits.raw = raw[4]
-        frame.error_code = error_code_bits
-        thermal_status_bits = _new(GcuSubThermalStatus)
-        thermal_status_bits.raw = raw[11]
-        frame.thermal_status = thermal_status_bits
-        camera_status_bits = _new(GcuSubCameraStatus)
-        camera_status_bits.raw = raw[12]
-        frame.camera_status = camera_status_bits
+        frame.error_code = _int_new(GcuSubErrorCode, raw[4])
+        frame.thermal_status = _GCU_SUB_THERMAL_STATUS_VALUES[raw[11]]
+        frame.camera_status = _int_new(GcuSubCameraStatus, raw[12])
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
@@ -1409,15 +1411,15 @@ class GcuSub:
                 self.hw_version,
                 self.fw_version,
                 self.pod_code,
-                self.error_code.raw,
+                self.error_code,
                 self.target_distance,
                 self.target_lon,
                 self.target_lat,
                 self.target_alt,
                 self.zoom_cam1,
                 self.zoom_cam2,
-                self.thermal_status.raw,
-                self.camera_status.raw,
+                self.thermal_status,
+                self.camera_status,
                 self.time_zone,
                 self.reserved_67_68,
             )
@@ -1442,6 +1444,7 @@ class GcuSub:
         _check.integer(InvalidValue, "gcu_sub.hw_version", self.hw_version, 0, 255)
         _check.integer(InvalidValue, "gcu_sub.fw_version", self.fw_version, 0, 255)
         _check.integer(InvalidValue, "gcu_sub.pod_code", self.pod_code, 0, 255)
+        _check.integer(InvalidValue, "gcu_sub.error_code", self.error_code, 0, 65535)
         _check.integer(
             InvalidValue, "gcu_sub.target_distance", self.target_distance, -2147483648, 2147483647
         )
@@ -1450,16 +1453,9 @@ class GcuSub:
         _check.integer(InvalidValue, "gcu_sub.target_alt", self.target_alt, -2147483648, 2147483647)
         _check.integer(InvalidValue, "gcu_sub.zoom_cam1", self.zoom_cam1, 0, 65535)
         _check.integer(InvalidValue, "gcu_sub.zoom_cam2", self.zoom_cam2, 0, 65535)
+        _check.integer(InvalidValue, "gcu_sub.thermal_status", self.thermal_status, 0, 255)
+        _check.integer(InvalidValue, "gcu_sub.camera_status", self.camera_status, 0, 65535)
         _check.integer(InvalidValue, "gcu_sub.time_zone", self.time_zone, -128, 127)
-        if not isinstance(self.error_code, GcuSubErrorCode):
-            raise InvalidValue("gcu_sub.error_code: expected GcuSubErrorCode")
-        self.error_code.to_int()
-        if not isinstance(self.thermal_status, GcuSubThermalStatus):
-            raise InvalidValue("gcu_sub.thermal_status: expected GcuSubThermalStatus")
-        self.thermal_status.to_int()
-        if not isinstance(self.camera_status, GcuSubCameraStatus):
-            raise InvalidValue("gcu_sub.camera_status: expected GcuSubCameraStatus")
-        self.camera_status.to_int()
 
     @property
     def hw_version_value(self) -> float:

@@ -28,7 +28,9 @@ from .commands import _UNPACK, Command, Feedback, Null, UnknownCommand
 from .frames import (
     _GCU_MAIN,
     _GCU_SUB,
+    _GCU_SUB_THERMAL_STATUS_VALUES,
     _HOST_MAIN,
+    _HOST_MAIN_STATUS_VALUES,
     _HOST_SUB,
     _POD_CODE,
     _POD_MODE,
@@ -38,10 +40,9 @@ from .frames import (
     GcuSub,
     GcuSubCameraStatus,
     GcuSubErrorCode,
-    GcuSubThermalStatus,
     HostMain,
-    HostMainStatus,
     HostSub,
+    _int_new,
     _new,
 )
 
@@ -142,9 +143,7 @@ def decode_body(data: Buffer) -> Packet:
     if data[0] == HOST_HEADER[0]:
         raw = _HOST_MAIN.unpack_from(data, 5)
         main = HostMain(*raw)  # then the fields that hold more than the raw integer:
-        status_bits = _new(HostMainStatus)
-        status_bits.raw = raw[3]
-        main.status = status_bits
+        main.status = _HOST_MAIN_STATUS_VALUES[raw[3]]
         main.sub_request = _SUB_REQUEST[raw[13]]
         host_sub: HostSub | None = None
         if has_sub:
@@ -163,23 +162,15 @@ def decode_body(data: Buffer) -> Packet:
     raw = _GCU_MAIN.unpack_from(data, 5)
     gcu_main = GcuMain(*raw)  # then the fields that hold more than the raw integer:
     gcu_main.mode = _POD_MODE[raw[0]]
-    pod_status_bits = _new(GcuMainPodStatus)
-    pod_status_bits.raw = raw[1]
-    gcu_main.pod_status = pod_status_bits
+    gcu_main.pod_status = _int_new(GcuMainPodStatus, raw[1])
     gcu_sub: GcuSub | None = None
     if has_sub:
         raw = _GCU_SUB.unpack_from(data, 37)
         gcu_sub = GcuSub(*raw)  # then the fields that hold more than the raw integer:
         gcu_sub.pod_code = _POD_CODE[raw[3]]
-        error_code_bits = _new(GcuSubErrorCode)
-        error_code_bits.raw = raw[4]
-        gcu_sub.error_code = error_code_bits
-        thermal_status_bits = _new(GcuSubThermalStatus)
-        thermal_status_bits.raw = raw[11]
-        gcu_sub.thermal_status = thermal_status_bits
-        camera_status_bits = _new(GcuSubCameraStatus)
-        camera_status_bits.raw = raw[12]
-        gcu_sub.camera_status = camera_status_bits
+        gcu_sub.error_code = _int_new(GcuSubErrorCode, raw[4])
+        gcu_sub.thermal_status = _GCU_SUB_THERMAL_STATUS_VALUES[raw[11]]
+        gcu_sub.camera_status = _int_new(GcuSubCameraStatus, raw[12])
     gcu = _new(GcuPacket)
     gcu.main = gcu_main
     gcu.sub = gcu_sub
