@@ -24,6 +24,7 @@ BY_VERSION: dict[int, ModuleType] = {1: v0_1, 2: v0_2}
 """The subpackage of each protocol version byte."""
 
 Packet: TypeAlias = v0_1.HostPacket | v0_1.GcuPacket | v0_2.HostPacket | v0_2.GcuPacket
+_second_byte = SECOND_BYTE.get  # bound once: see frames.py on why
 HostPackets = (
     v0_1.HostPacket,
     v0_2.HostPacket,
@@ -39,7 +40,7 @@ def decode(data: Buffer) -> Packet:
         n = len(data)
         good = (
             isinstance(data, (bytes, bytearray, memoryview))
-            and SECOND_BYTE.get(data[0]) == data[1]
+            and _second_byte(data[0]) == data[1]
             and data[2] | data[3] << 8 == n
             and MIN_LENGTH <= n <= MAX_LENGTH
             and crc_hqx(data, INIT) == 0  # the CRC over the bytes and their CRC field is 0

@@ -40,7 +40,7 @@ def check_frame(data: Buffer) -> int:
         n = len(data)
         if (
             isinstance(data, (bytes, bytearray, memoryview))
-            and SECOND_BYTE.get(data[0]) == data[1]
+            and _second_byte(data[0]) == data[1]
             and data[2] | data[3] << 8 == n
             and MIN_LENGTH <= n <= MAX_LENGTH
             and crc_hqx(data, INIT) == 0  # the CRC over the bytes and their CRC field is 0
@@ -92,6 +92,7 @@ def _first_failure(data: Buffer) -> int:
 
 SECOND_BYTE = {HOST_HEADER[0]: HOST_HEADER[1], GCU_HEADER[0]: GCU_HEADER[1]}
 """The second header byte that goes with each first one."""
+_second_byte = SECOND_BYTE.get
 
 
 def _bad_header(data: Buffer) -> None:

@@ -376,6 +376,9 @@ class EulerControl:
         return _EULER_CONTROL  # no parameters to keep: one shared instance
 
 
+_GAZE_GUIDE_STRUCT = struct.Struct("<iii")
+
+
 @dataclass(slots=True)
 class GazeGuide:
     """Gaze (geo-coordinates guide) (order 0x15).
@@ -397,7 +400,7 @@ class GazeGuide:
         ("lat", None),
         ("alt", None),
     )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<iii")
+    STRUCT: ClassVar[struct.Struct] = _GAZE_GUIDE_STRUCT
     lon: int
     """s32, [-1800000000, 1800000000], resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)"""
     lat: int
@@ -431,7 +434,7 @@ class GazeGuide:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 12:
             raise BadParams(f"gaze_guide: {size} parameter bytes, expected 12")
-        (lon, lat, alt) = cls.STRUCT.unpack_from(data, offset)
+        (lon, lat, alt) = _GAZE_GUIDE_STRUCT.unpack_from(data, offset)
         if not (-1800000000 <= lon <= 1800000000):
             raise BadParams(f"gaze_guide.lon: {lon} is outside [-1800000000, 1800000000]")
         if not (-900000000 <= lat <= 900000000):
@@ -480,6 +483,9 @@ class GazeLock:
         return _GAZE_LOCK  # no parameters to keep: one shared instance
 
 
+_TRACK_STRUCT = struct.Struct("<BBHHHH")
+
+
 @dataclass(slots=True)
 class Track:
     """Track (order 0x17).
@@ -502,7 +508,7 @@ class Track:
         ("x1", None),
         ("y1", None),
     )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBHHHH")
+    STRUCT: ClassVar[struct.Struct] = _TRACK_STRUCT
     action: TrackAction
     """u8. TT"""
     x0: int
@@ -546,7 +552,7 @@ class Track:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 10:
             raise BadParams(f"track: {size} parameter bytes, expected 10")
-        (byte0, action, x0, y0, x1, y1) = cls.STRUCT.unpack_from(data, offset)
+        (byte0, action, x0, y0, x1, y1) = _TRACK_STRUCT.unpack_from(data, offset)
         if byte0 != 0x01:
             raise BadParams(f"track: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         if action not in _VALUES_TRACK_ACTION:
@@ -560,6 +566,9 @@ class Track:
         if not (0 <= y1 <= 10000):
             raise BadParams(f"track.y1: {y1} is outside [0, 10000]")
         return cls(_TRACK_ACTION[action], x0, y0, x1, y1)
+
+
+_CLICK_TO_AIM_STRUCT = struct.Struct("<BHH")
 
 
 @dataclass(slots=True)
@@ -579,7 +588,7 @@ class ClickToAim:
         ("x", None),
         ("y", None),
     )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BHH")
+    STRUCT: ClassVar[struct.Struct] = _CLICK_TO_AIM_STRUCT
     x: int
     """u16, [0, 10000]. Target, horizontal screen coordinate"""
     y: int
@@ -610,7 +619,7 @@ class ClickToAim:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 5:
             raise BadParams(f"click_to_aim: {size} parameter bytes, expected 5")
-        (byte0, x, y) = cls.STRUCT.unpack_from(data, offset)
+        (byte0, x, y) = _CLICK_TO_AIM_STRUCT.unpack_from(data, offset)
         if byte0 != 0x01:
             raise BadParams(f"click_to_aim: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         if not (0 <= x <= 10000):
@@ -618,6 +627,9 @@ class ClickToAim:
         if not (0 <= y <= 10000):
             raise BadParams(f"click_to_aim.y: {y} is outside [0, 10000]")
         return cls(x, y)
+
+
+_SHUTTER_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -633,7 +645,7 @@ class Shutter:
     FINGERPRINT: ClassVar[int] = 0xF591406C
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _SHUTTER_STRUCT
 
     @property
     def order(self) -> int:
@@ -657,10 +669,13 @@ class Shutter:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"shutter: {size} parameter bytes, expected 1")
-        (byte0,) = cls.STRUCT.unpack_from(data, offset)
+        (byte0,) = _SHUTTER_STRUCT.unpack_from(data, offset)
         if byte0 != 0x01:
             raise BadParams(f"shutter: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         return _SHUTTER  # no parameters to keep: one shared instance
+
+
+_RECORD_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -678,7 +693,7 @@ class Record:
     FINGERPRINT: ClassVar[int] = 0x16897FFC
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _RECORD_STRUCT
 
     @property
     def order(self) -> int:
@@ -702,10 +717,13 @@ class Record:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"record: {size} parameter bytes, expected 1")
-        (byte0,) = cls.STRUCT.unpack_from(data, offset)
+        (byte0,) = _RECORD_STRUCT.unpack_from(data, offset)
         if byte0 != 0x01:
             raise BadParams(f"record: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         return _RECORD  # no parameters to keep: one shared instance
+
+
+_ZOOM_IN_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -718,7 +736,7 @@ class ZoomIn:
     FINGERPRINT: ClassVar[int] = 0xA3E4A43F
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _ZOOM_IN_STRUCT
     cameras: int
     """u8, camera mask (bit n = camera n+1). KK: cameras to operate"""
 
@@ -744,8 +762,11 @@ class ZoomIn:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"zoom_in: {size} parameter bytes, expected 1")
-        (cameras,) = cls.STRUCT.unpack_from(data, offset)
+        (cameras,) = _ZOOM_IN_STRUCT.unpack_from(data, offset)
         return cls(cameras)
+
+
+_ZOOM_OUT_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -758,7 +779,7 @@ class ZoomOut:
     FINGERPRINT: ClassVar[int] = 0x62E6AEFF
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _ZOOM_OUT_STRUCT
     cameras: int
     """u8, camera mask (bit n = camera n+1). KK: cameras to operate"""
 
@@ -784,8 +805,11 @@ class ZoomOut:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"zoom_out: {size} parameter bytes, expected 1")
-        (cameras,) = cls.STRUCT.unpack_from(data, offset)
+        (cameras,) = _ZOOM_OUT_STRUCT.unpack_from(data, offset)
         return cls(cameras)
+
+
+_ZOOM_STOP_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -798,7 +822,7 @@ class ZoomStop:
     FINGERPRINT: ClassVar[int] = 0xF16002E6
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _ZOOM_STOP_STRUCT
     cameras: int
     """u8, camera mask (bit n = camera n+1). KK: cameras to operate"""
 
@@ -824,8 +848,11 @@ class ZoomStop:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"zoom_stop: {size} parameter bytes, expected 1")
-        (cameras,) = cls.STRUCT.unpack_from(data, offset)
+        (cameras,) = _ZOOM_STOP_STRUCT.unpack_from(data, offset)
         return cls(cameras)
+
+
+_ZOOM_TO_STRUCT = struct.Struct("<Bh")
 
 
 @dataclass(slots=True)
@@ -847,7 +874,7 @@ class ZoomTo:
         ("cameras", None),
         ("zoom", None),
     )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<Bh")
+    STRUCT: ClassVar[struct.Struct] = _ZOOM_TO_STRUCT
     cameras: int
     """u8, camera mask (bit n = camera n+1). KK: cameras to operate"""
     zoom: int
@@ -878,10 +905,13 @@ class ZoomTo:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 3:
             raise BadParams(f"zoom_to: {size} parameter bytes, expected 3")
-        (cameras, zoom) = cls.STRUCT.unpack_from(data, offset)
+        (cameras, zoom) = _ZOOM_TO_STRUCT.unpack_from(data, offset)
         if not (-32768 <= zoom <= -10 or 1 <= zoom <= 10000):
             raise BadParams(f"zoom_to.zoom: {zoom} is outside [-32768, -10] or [1, 10000]")
         return cls(cameras, zoom)
+
+
+_FOCUS_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -894,7 +924,7 @@ class Focus:
     FINGERPRINT: ClassVar[int] = 0x8A777CCC
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _FOCUS_STRUCT
 
     @property
     def order(self) -> int:
@@ -918,10 +948,13 @@ class Focus:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"focus: {size} parameter bytes, expected 1")
-        (byte0,) = cls.STRUCT.unpack_from(data, offset)
+        (byte0,) = _FOCUS_STRUCT.unpack_from(data, offset)
         if byte0 != 0x01:
             raise BadParams(f"focus: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         return _FOCUS  # no parameters to keep: one shared instance
+
+
+_PALETTE_STRUCT = struct.Struct("<BB")
 
 
 @dataclass(slots=True)
@@ -937,7 +970,7 @@ class Palette:
     FINGERPRINT: ClassVar[int] = 0xCAF7D145
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("palette", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BB")
+    STRUCT: ClassVar[struct.Struct] = _PALETTE_STRUCT
     palette: int
     """u8, [0, 100]. TT: desired palette mode; 0x00 - next palette option"""
 
@@ -964,12 +997,15 @@ class Palette:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 2:
             raise BadParams(f"palette: {size} parameter bytes, expected 2")
-        (byte0, palette) = cls.STRUCT.unpack_from(data, offset)
+        (byte0, palette) = _PALETTE_STRUCT.unpack_from(data, offset)
         if byte0 != 0x02:
             raise BadParams(f"palette: parameter byte 0 is 0x{byte0:02X}, expected 0x02")
         if not (0 <= palette <= 100):
             raise BadParams(f"palette.palette: {palette} is outside [0, 100]")
         return cls(palette)
+
+
+_NIGHT_VISION_STRUCT = struct.Struct("<BB")
 
 
 @dataclass(slots=True)
@@ -982,7 +1018,7 @@ class NightVision:
     FINGERPRINT: ClassVar[int] = 0xD699584D
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("mode", NightVisionMode),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BB")
+    STRUCT: ClassVar[struct.Struct] = _NIGHT_VISION_STRUCT
     mode: NightVisionMode
     """u8. """
 
@@ -1009,12 +1045,15 @@ class NightVision:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 2:
             raise BadParams(f"night_vision: {size} parameter bytes, expected 2")
-        (byte0, mode) = cls.STRUCT.unpack_from(data, offset)
+        (byte0, mode) = _NIGHT_VISION_STRUCT.unpack_from(data, offset)
         if byte0 != 0x01:
             raise BadParams(f"night_vision: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         if mode not in _VALUES_NIGHT_VISION_MODE:
             raise BadParams(f"night_vision.mode: 0x{mode:02X} is not one of 0x00, 0x01, 0x02")
         return cls(_NIGHT_VISION_MODE[mode])
+
+
+_OSD_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -1030,7 +1069,7 @@ class Osd:
     FINGERPRINT: ClassVar[int] = 0xB9FA7FB5
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("display", OnOff),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _OSD_STRUCT
     display: OnOff
     """u8. TT: 0x01 OSD on, 0x00 OSD off (examples; the table has them swapped)"""
 
@@ -1057,10 +1096,13 @@ class Osd:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"osd: {size} parameter bytes, expected 1")
-        (display,) = cls.STRUCT.unpack_from(data, offset)
+        (display,) = _OSD_STRUCT.unpack_from(data, offset)
         if display not in _VALUES_ON_OFF:
             raise BadParams(f"osd.display: 0x{display:02X} is not one of 0x00, 0x01")
         return cls(_ON_OFF[display])
+
+
+_PIP_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -1073,7 +1115,7 @@ class Pip:
     FINGERPRINT: ClassVar[int] = 0x8B82A0D0
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("mode", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _PIP_STRUCT
     mode: int
     """u8, [0, 0]. TT: 0x00 - next pic-in-pic option (the only value before V2.0.5)"""
 
@@ -1100,10 +1142,13 @@ class Pip:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"pip: {size} parameter bytes, expected 1")
-        (mode,) = cls.STRUCT.unpack_from(data, offset)
+        (mode,) = _PIP_STRUCT.unpack_from(data, offset)
         if not (0 <= mode <= 0):
             raise BadParams(f"pip.mode: {mode} is outside [0, 0]")
         return cls(mode)
+
+
+_LIGHTING_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -1120,7 +1165,7 @@ class Lighting:
     FINGERPRINT: ClassVar[int] = 0x08945BC9
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("intensity", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _LIGHTING_STRUCT
     intensity: int
     """u8. TT: lighting intensity"""
 
@@ -1146,8 +1191,11 @@ class Lighting:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"lighting: {size} parameter bytes, expected 1")
-        (intensity,) = cls.STRUCT.unpack_from(data, offset)
+        (intensity,) = _LIGHTING_STRUCT.unpack_from(data, offset)
         return cls(intensity)
+
+
+_RANGING_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -1160,7 +1208,7 @@ class Ranging:
     FINGERPRINT: ClassVar[int] = 0xFC9201C7
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("mode", RangingMode),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _RANGING_STRUCT
     mode: RangingMode
     """u8. """
 
@@ -1187,7 +1235,7 @@ class Ranging:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"ranging: {size} parameter bytes, expected 1")
-        (mode,) = cls.STRUCT.unpack_from(data, offset)
+        (mode,) = _RANGING_STRUCT.unpack_from(data, offset)
         if mode not in _VALUES_RANGING_MODE:
             raise BadParams(f"ranging.mode: 0x{mode:02X} is not one of 0x00, 0x02")
         return cls(_RANGING_MODE[mode])
@@ -1373,6 +1421,7 @@ ENTERS_MODE: dict[int, int] = {
 _UNPACK: dict[int, Callable[[Buffer, int, int], Command]] = {
     order: cls._unpack_at for order, cls in COMMANDS.items()
 }
+_decoder_of = _UNPACK.get  # bound once, for packet.py: see frames.py on why
 
 
 def command_from_params(order: int, payload: Buffer) -> Command:

@@ -24,13 +24,9 @@ from ..framing import (
     Buffer,
     check_frame,
 )
-from .commands import _UNPACK, Command, Feedback, Null, UnknownCommand
+from .commands import Command, Feedback, Null, UnknownCommand, _decoder_of
 from .frames import (
-    _GCU_MAIN,
-    _GCU_SUB,
-    _HOST_MAIN,
     _HOST_MAIN_STATUS_VALUES,
-    _HOST_SUB,
     _POD_CODE,
     _POD_MODE,
     _SUB_REQUEST,
@@ -41,6 +37,10 @@ from .frames import (
     HostSub,
     _int_new,
     _new,
+    _unpack_gcu_main,
+    _unpack_gcu_sub,
+    _unpack_host_main,
+    _unpack_host_sub,
 )
 
 VERSION = 1
@@ -49,6 +49,7 @@ FINGERPRINT = 0x157BBBA0
 """The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py)."""
 _SUB = slice(37, 69)
 _NO_SUB = bytes(32)
+_feedback_from_payload = Feedback.from_payload  # bound once: see frames.py on why
 
 
 @dataclass(slots=True)
@@ -138,14 +139,14 @@ def decode_body(data: Buffer) -> Packet:
     order = data[ORDER_OFFSET]
     has_sub = data[37] != 0 or data[_SUB] != _NO_SUB  # the header byte decides it cheaply
     if data[0] == HOST_HEADER[0]:
-        raw = _HOST_MAIN.unpack_from(data, 5)
+        raw = _unpack_host_main(data, 5)
         main = HostMain(*raw)  # then the fields that hold more than the raw integer:
         main.status = _HOST_MAIN_STATUS_VALUES[raw[3]]
         main.sub_request = _SUB_REQUEST[raw[13]]
         host_sub: HostSub | None = None
         if has_sub:
-            host_sub = HostSub(*_HOST_SUB.unpack_from(data, 37))
-        unpack = _UNPACK.get(order)
+            host_sub = HostSub(*_unpack_host_sub(data, 37))
+        unpack = _decoder_of(order)
         host = _new(HostPacket)  # every field is set here: cheaper than the dataclass __init__
         host.main = main
         host.sub = host_sub
@@ -156,19 +157,19 @@ def decode_body(data: Buffer) -> Packet:
         )
         host.version = data[4]
         return host
-    raw = _GCU_MAIN.unpack_from(data, 5)
+    raw = _unpack_gcu_main(data, 5)
     gcu_main = GcuMain(*raw)  # then the fields that hold more than the raw integer:
     gcu_main.mode = _POD_MODE[raw[0]]
     gcu_main.camera_status = _int_new(GcuMainCameraStatus, raw[1])
     gcu_sub: GcuSub | None = None
     if has_sub:
-        raw = _GCU_SUB.unpack_from(data, 37)
+        raw = _unpack_gcu_sub(data, 37)
         gcu_sub = GcuSub(*raw)  # then the fields that hold more than the raw integer:
         gcu_sub.pod_code = _POD_CODE[raw[3]]
     gcu = _new(GcuPacket)
     gcu.main = gcu_main
     gcu.sub = gcu_sub
-    gcu.feedback = Feedback.from_payload(order, data[PAYLOAD_OFFSET : length - 2])
+    gcu.feedback = _feedback_from_payload(order, data[PAYLOAD_OFFSET : length - 2])
     gcu.version = data[4]
     return gcu
 

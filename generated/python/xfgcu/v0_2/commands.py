@@ -400,6 +400,9 @@ class EulerControl:
         return _EULER_CONTROL  # no parameters to keep: one shared instance
 
 
+_GAZE_GUIDE_STRUCT = struct.Struct("<iii")
+
+
 @dataclass(slots=True)
 class GazeGuide:
     """Gaze (geo-coordinates guide) (order 0x15).
@@ -421,7 +424,7 @@ class GazeGuide:
         ("lat", None),
         ("alt", None),
     )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<iii")
+    STRUCT: ClassVar[struct.Struct] = _GAZE_GUIDE_STRUCT
     lon: int
     """s32, [-1800000000, 1800000000], resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)"""
     lat: int
@@ -455,7 +458,7 @@ class GazeGuide:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 12:
             raise BadParams(f"gaze_guide: {size} parameter bytes, expected 12")
-        (lon, lat, alt) = cls.STRUCT.unpack_from(data, offset)
+        (lon, lat, alt) = _GAZE_GUIDE_STRUCT.unpack_from(data, offset)
         if not (-1800000000 <= lon <= 1800000000):
             raise BadParams(f"gaze_guide.lon: {lon} is outside [-1800000000, 1800000000]")
         if not (-900000000 <= lat <= 900000000):
@@ -504,6 +507,9 @@ class GazeLock:
         return _GAZE_LOCK  # no parameters to keep: one shared instance
 
 
+_TRACK_STRUCT = struct.Struct("<BBHHHH")
+
+
 @dataclass(slots=True)
 class Track:
     """Track (order 0x17).
@@ -526,7 +532,7 @@ class Track:
         ("x1", None),
         ("y1", None),
     )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBHHHH")
+    STRUCT: ClassVar[struct.Struct] = _TRACK_STRUCT
     action: TrackAction
     """u8. TT"""
     x0: int
@@ -570,7 +576,7 @@ class Track:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 10:
             raise BadParams(f"track: {size} parameter bytes, expected 10")
-        (byte0, action, x0, y0, x1, y1) = cls.STRUCT.unpack_from(data, offset)
+        (byte0, action, x0, y0, x1, y1) = _TRACK_STRUCT.unpack_from(data, offset)
         if byte0 != 0x01:
             raise BadParams(f"track: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         if action not in _VALUES_TRACK_ACTION:
@@ -584,6 +590,9 @@ class Track:
         if not (0 <= y1 <= 10000):
             raise BadParams(f"track.y1: {y1} is outside [0, 10000]")
         return cls(_TRACK_ACTION[action], x0, y0, x1, y1)
+
+
+_CLICK_TO_AIM_STRUCT = struct.Struct("<BHH")
 
 
 @dataclass(slots=True)
@@ -603,7 +612,7 @@ class ClickToAim:
         ("x", None),
         ("y", None),
     )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BHH")
+    STRUCT: ClassVar[struct.Struct] = _CLICK_TO_AIM_STRUCT
     x: int
     """u16, [0, 10000]. Target, horizontal screen coordinate"""
     y: int
@@ -634,7 +643,7 @@ class ClickToAim:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 5:
             raise BadParams(f"click_to_aim: {size} parameter bytes, expected 5")
-        (byte0, x, y) = cls.STRUCT.unpack_from(data, offset)
+        (byte0, x, y) = _CLICK_TO_AIM_STRUCT.unpack_from(data, offset)
         if byte0 != 0x01:
             raise BadParams(f"click_to_aim: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         if not (0 <= x <= 10000):
@@ -685,6 +694,9 @@ class Fpv:
         return _FPV  # no parameters to keep: one shared instance
 
 
+_OSD_COORDINATE_STRUCT = struct.Struct("<B")
+
+
 @dataclass(slots=True)
 class OsdCoordinate:
     """OSD coordinate (order 0x06)."""
@@ -695,7 +707,7 @@ class OsdCoordinate:
     FINGERPRINT: ClassVar[int] = 0x9D84AFD0
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("coord", OsdCoordSource),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _OSD_COORDINATE_STRUCT
     coord: OsdCoordSource
     """u8. """
 
@@ -722,10 +734,13 @@ class OsdCoordinate:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"osd_coordinate: {size} parameter bytes, expected 1")
-        (coord,) = cls.STRUCT.unpack_from(data, offset)
+        (coord,) = _OSD_COORDINATE_STRUCT.unpack_from(data, offset)
         if coord not in _VALUES_OSD_COORD_SOURCE:
             raise BadParams(f"osd_coordinate.coord: 0x{coord:02X} is not one of 0x00, 0x01")
         return cls(_OSD_COORD_SOURCE[coord])
+
+
+_IMAGE_REVERSE_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -740,7 +755,7 @@ class ImageReverse:
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("reverse", ImageReverseMode),
     )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _IMAGE_REVERSE_STRUCT
     reverse: ImageReverseMode
     """u8. """
 
@@ -767,10 +782,13 @@ class ImageReverse:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"image_reverse: {size} parameter bytes, expected 1")
-        (reverse,) = cls.STRUCT.unpack_from(data, offset)
+        (reverse,) = _IMAGE_REVERSE_STRUCT.unpack_from(data, offset)
         if reverse not in _VALUES_IMAGE_REVERSE_MODE:
             raise BadParams(f"image_reverse.reverse: 0x{reverse:02X} is not one of 0x00, 0x01")
         return cls(_IMAGE_REVERSE_MODE[reverse])
+
+
+_TIME_ZONE_STRUCT = struct.Struct("<b")
 
 
 @dataclass(slots=True)
@@ -783,7 +801,7 @@ class TimeZone:
     FINGERPRINT: ClassVar[int] = 0xBDED6B0A
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("zone", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<b")
+    STRUCT: ClassVar[struct.Struct] = _TIME_ZONE_STRUCT
     zone: int
     """s8. Hours from UTC (TT: S8)"""
 
@@ -809,8 +827,11 @@ class TimeZone:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"time_zone: {size} parameter bytes, expected 1")
-        (zone,) = cls.STRUCT.unpack_from(data, offset)
+        (zone,) = _TIME_ZONE_STRUCT.unpack_from(data, offset)
         return cls(zone)
+
+
+_SHUTTER_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -826,7 +847,7 @@ class Shutter:
     FINGERPRINT: ClassVar[int] = 0xF591406C
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _SHUTTER_STRUCT
 
     @property
     def order(self) -> int:
@@ -850,10 +871,13 @@ class Shutter:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"shutter: {size} parameter bytes, expected 1")
-        (byte0,) = cls.STRUCT.unpack_from(data, offset)
+        (byte0,) = _SHUTTER_STRUCT.unpack_from(data, offset)
         if byte0 != 0x01:
             raise BadParams(f"shutter: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         return _SHUTTER  # no parameters to keep: one shared instance
+
+
+_RECORD_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -871,7 +895,7 @@ class Record:
     FINGERPRINT: ClassVar[int] = 0x16897FFC
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _RECORD_STRUCT
 
     @property
     def order(self) -> int:
@@ -895,10 +919,13 @@ class Record:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"record: {size} parameter bytes, expected 1")
-        (byte0,) = cls.STRUCT.unpack_from(data, offset)
+        (byte0,) = _RECORD_STRUCT.unpack_from(data, offset)
         if byte0 != 0x01:
             raise BadParams(f"record: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         return _RECORD  # no parameters to keep: one shared instance
+
+
+_ZOOM_IN_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -911,7 +938,7 @@ class ZoomIn:
     FINGERPRINT: ClassVar[int] = 0xA3E4A43F
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _ZOOM_IN_STRUCT
     cameras: int
     """u8, camera mask (bit n = camera n+1). KK: cameras to operate"""
 
@@ -937,8 +964,11 @@ class ZoomIn:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"zoom_in: {size} parameter bytes, expected 1")
-        (cameras,) = cls.STRUCT.unpack_from(data, offset)
+        (cameras,) = _ZOOM_IN_STRUCT.unpack_from(data, offset)
         return cls(cameras)
+
+
+_ZOOM_OUT_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -951,7 +981,7 @@ class ZoomOut:
     FINGERPRINT: ClassVar[int] = 0x62E6AEFF
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _ZOOM_OUT_STRUCT
     cameras: int
     """u8, camera mask (bit n = camera n+1). KK: cameras to operate"""
 
@@ -977,8 +1007,11 @@ class ZoomOut:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"zoom_out: {size} parameter bytes, expected 1")
-        (cameras,) = cls.STRUCT.unpack_from(data, offset)
+        (cameras,) = _ZOOM_OUT_STRUCT.unpack_from(data, offset)
         return cls(cameras)
+
+
+_ZOOM_STOP_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -991,7 +1024,7 @@ class ZoomStop:
     FINGERPRINT: ClassVar[int] = 0xF16002E6
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _ZOOM_STOP_STRUCT
     cameras: int
     """u8, camera mask (bit n = camera n+1). KK: cameras to operate"""
 
@@ -1017,8 +1050,11 @@ class ZoomStop:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"zoom_stop: {size} parameter bytes, expected 1")
-        (cameras,) = cls.STRUCT.unpack_from(data, offset)
+        (cameras,) = _ZOOM_STOP_STRUCT.unpack_from(data, offset)
         return cls(cameras)
+
+
+_ZOOM_TO_STRUCT = struct.Struct("<Bh")
 
 
 @dataclass(slots=True)
@@ -1040,7 +1076,7 @@ class ZoomTo:
         ("cameras", None),
         ("zoom", None),
     )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<Bh")
+    STRUCT: ClassVar[struct.Struct] = _ZOOM_TO_STRUCT
     cameras: int
     """u8, camera mask (bit n = camera n+1). KK: cameras to operate"""
     zoom: int
@@ -1071,10 +1107,13 @@ class ZoomTo:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 3:
             raise BadParams(f"zoom_to: {size} parameter bytes, expected 3")
-        (cameras, zoom) = cls.STRUCT.unpack_from(data, offset)
+        (cameras, zoom) = _ZOOM_TO_STRUCT.unpack_from(data, offset)
         if not (-32768 <= zoom <= -10 or 1 <= zoom <= 10000):
             raise BadParams(f"zoom_to.zoom: {zoom} is outside [-32768, -10] or [1, 10000]")
         return cls(cameras, zoom)
+
+
+_FOCUS_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -1087,7 +1126,7 @@ class Focus:
     FINGERPRINT: ClassVar[int] = 0x8A777CCC
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _FOCUS_STRUCT
 
     @property
     def order(self) -> int:
@@ -1111,10 +1150,13 @@ class Focus:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"focus: {size} parameter bytes, expected 1")
-        (byte0,) = cls.STRUCT.unpack_from(data, offset)
+        (byte0,) = _FOCUS_STRUCT.unpack_from(data, offset)
         if byte0 != 0x01:
             raise BadParams(f"focus: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         return _FOCUS  # no parameters to keep: one shared instance
+
+
+_PALETTE_STRUCT = struct.Struct("<BB")
 
 
 @dataclass(slots=True)
@@ -1130,7 +1172,7 @@ class Palette:
     FINGERPRINT: ClassVar[int] = 0x765A2D33
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("palette", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BB")
+    STRUCT: ClassVar[struct.Struct] = _PALETTE_STRUCT
     palette: int
     """u8, [0, 10]. TT: desired palette mode; 0x00 - next palette option"""
 
@@ -1157,12 +1199,15 @@ class Palette:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 2:
             raise BadParams(f"palette: {size} parameter bytes, expected 2")
-        (byte0, palette) = cls.STRUCT.unpack_from(data, offset)
+        (byte0, palette) = _PALETTE_STRUCT.unpack_from(data, offset)
         if byte0 != 0x02:
             raise BadParams(f"palette: parameter byte 0 is 0x{byte0:02X}, expected 0x02")
         if not (0 <= palette <= 10):
             raise BadParams(f"palette.palette: {palette} is outside [0, 10]")
         return cls(palette)
+
+
+_NIGHT_VISION_STRUCT = struct.Struct("<BB")
 
 
 @dataclass(slots=True)
@@ -1175,7 +1220,7 @@ class NightVision:
     FINGERPRINT: ClassVar[int] = 0xD699584D
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("mode", NightVisionMode),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BB")
+    STRUCT: ClassVar[struct.Struct] = _NIGHT_VISION_STRUCT
     mode: NightVisionMode
     """u8. """
 
@@ -1202,12 +1247,15 @@ class NightVision:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 2:
             raise BadParams(f"night_vision: {size} parameter bytes, expected 2")
-        (byte0, mode) = cls.STRUCT.unpack_from(data, offset)
+        (byte0, mode) = _NIGHT_VISION_STRUCT.unpack_from(data, offset)
         if byte0 != 0x01:
             raise BadParams(f"night_vision: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         if mode not in _VALUES_NIGHT_VISION_MODE:
             raise BadParams(f"night_vision.mode: 0x{mode:02X} is not one of 0x00, 0x01, 0x02")
         return cls(_NIGHT_VISION_MODE[mode])
+
+
+_AREA_TEMP_STRUCT = struct.Struct("<BBHHHH")
 
 
 @dataclass(slots=True)
@@ -1230,7 +1278,7 @@ class AreaTemp:
         ("x1", None),
         ("y1", None),
     )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBHHHH")
+    STRUCT: ClassVar[struct.Struct] = _AREA_TEMP_STRUCT
     action: OnOff
     """u8. TT: area temperature measurement off/on"""
     x0: int
@@ -1274,7 +1322,7 @@ class AreaTemp:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 10:
             raise BadParams(f"area_temp: {size} parameter bytes, expected 10")
-        (byte0, action, x0, y0, x1, y1) = cls.STRUCT.unpack_from(data, offset)
+        (byte0, action, x0, y0, x1, y1) = _AREA_TEMP_STRUCT.unpack_from(data, offset)
         if byte0 != 0x02:
             raise BadParams(f"area_temp: parameter byte 0 is 0x{byte0:02X}, expected 0x02")
         if action not in _VALUES_ON_OFF:
@@ -1288,6 +1336,9 @@ class AreaTemp:
         if not (0 <= y1 <= 10000):
             raise BadParams(f"area_temp.y1: {y1} is outside [0, 10000]")
         return cls(_ON_OFF[action], x0, y0, x1, y1)
+
+
+_TEMP_ALERT_STRUCT = struct.Struct("<BBhh")
 
 
 @dataclass(slots=True)
@@ -1307,7 +1358,7 @@ class TempAlert:
         ("high", None),
         ("low", None),
     )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBhh")
+    STRUCT: ClassVar[struct.Struct] = _TEMP_ALERT_STRUCT
     action: OnOff
     """u8. TT: temperature alert off/on"""
     high: int
@@ -1342,12 +1393,15 @@ class TempAlert:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 6:
             raise BadParams(f"temp_alert: {size} parameter bytes, expected 6")
-        (byte0, action, high, low) = cls.STRUCT.unpack_from(data, offset)
+        (byte0, action, high, low) = _TEMP_ALERT_STRUCT.unpack_from(data, offset)
         if byte0 != 0x02:
             raise BadParams(f"temp_alert: parameter byte 0 is 0x{byte0:02X}, expected 0x02")
         if action not in _VALUES_ON_OFF:
             raise BadParams(f"temp_alert.action: 0x{action:02X} is not one of 0x00, 0x01")
         return cls(_ON_OFF[action], high, low)
+
+
+_ISOTHERM_STRUCT = struct.Struct("<BBhh")
 
 
 @dataclass(slots=True)
@@ -1367,7 +1421,7 @@ class Isotherm:
         ("high", None),
         ("low", None),
     )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBhh")
+    STRUCT: ClassVar[struct.Struct] = _ISOTHERM_STRUCT
     mode: IsothermMode
     """u8. TT"""
     high: int
@@ -1402,12 +1456,15 @@ class Isotherm:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 6:
             raise BadParams(f"isotherm: {size} parameter bytes, expected 6")
-        (byte0, mode, high, low) = cls.STRUCT.unpack_from(data, offset)
+        (byte0, mode, high, low) = _ISOTHERM_STRUCT.unpack_from(data, offset)
         if byte0 != 0x02:
             raise BadParams(f"isotherm: parameter byte 0 is 0x{byte0:02X}, expected 0x02")
         if mode not in _VALUES_ISOTHERM_MODE:
             raise BadParams(f"isotherm.mode: 0x{mode:02X} is not one of 0x00, 0x01")
         return cls(_ISOTHERM_MODE[mode], high, low)
+
+
+_SPOT_TEMP_STRUCT = struct.Struct("<BBHH")
 
 
 @dataclass(slots=True)
@@ -1424,7 +1481,7 @@ class SpotTemp:
         ("x", None),
         ("y", None),
     )
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<BBHH")
+    STRUCT: ClassVar[struct.Struct] = _SPOT_TEMP_STRUCT
     action: OnOff
     """u8. TT: spot temperature measurement off/on"""
     x: int
@@ -1460,7 +1517,7 @@ class SpotTemp:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 6:
             raise BadParams(f"spot_temp: {size} parameter bytes, expected 6")
-        (byte0, action, x, y) = cls.STRUCT.unpack_from(data, offset)
+        (byte0, action, x, y) = _SPOT_TEMP_STRUCT.unpack_from(data, offset)
         if byte0 != 0x02:
             raise BadParams(f"spot_temp: parameter byte 0 is 0x{byte0:02X}, expected 0x02")
         if action not in _VALUES_ON_OFF:
@@ -1470,6 +1527,9 @@ class SpotTemp:
         if not (0 <= y <= 10000):
             raise BadParams(f"spot_temp.y: {y} is outside [0, 10000]")
         return cls(_ON_OFF[action], x, y)
+
+
+_OSD_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -1485,7 +1545,7 @@ class Osd:
     FINGERPRINT: ClassVar[int] = 0xB9FA7FB5
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("display", OnOff),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _OSD_STRUCT
     display: OnOff
     """u8. TT: 0x01 OSD on, 0x00 OSD off (examples; the table has them swapped)"""
 
@@ -1512,10 +1572,13 @@ class Osd:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"osd: {size} parameter bytes, expected 1")
-        (display,) = cls.STRUCT.unpack_from(data, offset)
+        (display,) = _OSD_STRUCT.unpack_from(data, offset)
         if display not in _VALUES_ON_OFF:
             raise BadParams(f"osd.display: 0x{display:02X} is not one of 0x00, 0x01")
         return cls(_ON_OFF[display])
+
+
+_PIP_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -1528,7 +1591,7 @@ class Pip:
     FINGERPRINT: ClassVar[int] = 0xEE9220F6
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("mode", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _PIP_STRUCT
     mode: int
     """u8, [0, 4]. TT: desired pic-in-pic mode; 0x00 - next pic-in-pic option"""
 
@@ -1555,10 +1618,13 @@ class Pip:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"pip: {size} parameter bytes, expected 1")
-        (mode,) = cls.STRUCT.unpack_from(data, offset)
+        (mode,) = _PIP_STRUCT.unpack_from(data, offset)
         if not (0 <= mode <= 4):
             raise BadParams(f"pip.mode: {mode} is outside [0, 4]")
         return cls(mode)
+
+
+_DETECTION_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -1571,7 +1637,7 @@ class Detection:
     FINGERPRINT: ClassVar[int] = 0x17C901CB
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("enable", OnOff),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _DETECTION_STRUCT
     enable: OnOff
     """u8. """
 
@@ -1598,10 +1664,13 @@ class Detection:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"detection: {size} parameter bytes, expected 1")
-        (enable,) = cls.STRUCT.unpack_from(data, offset)
+        (enable,) = _DETECTION_STRUCT.unpack_from(data, offset)
         if enable not in _VALUES_ON_OFF:
             raise BadParams(f"detection.enable: 0x{enable:02X} is not one of 0x00, 0x01")
         return cls(_ON_OFF[enable])
+
+
+_DIGITAL_ZOOM_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -1614,7 +1683,7 @@ class DigitalZoom:
     FINGERPRINT: ClassVar[int] = 0xD1BE3FBA
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("enable", OnOff),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _DIGITAL_ZOOM_STRUCT
     enable: OnOff
     """u8. """
 
@@ -1641,10 +1710,13 @@ class DigitalZoom:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"digital_zoom: {size} parameter bytes, expected 1")
-        (enable,) = cls.STRUCT.unpack_from(data, offset)
+        (enable,) = _DIGITAL_ZOOM_STRUCT.unpack_from(data, offset)
         if enable not in _VALUES_ON_OFF:
             raise BadParams(f"digital_zoom.enable: 0x{enable:02X} is not one of 0x00, 0x01")
         return cls(_ON_OFF[enable])
+
+
+_LIGHTING_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -1661,7 +1733,7 @@ class Lighting:
     FINGERPRINT: ClassVar[int] = 0x08945BC9
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("intensity", None),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _LIGHTING_STRUCT
     intensity: int
     """u8. TT: lighting intensity"""
 
@@ -1687,8 +1759,11 @@ class Lighting:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"lighting: {size} parameter bytes, expected 1")
-        (intensity,) = cls.STRUCT.unpack_from(data, offset)
+        (intensity,) = _LIGHTING_STRUCT.unpack_from(data, offset)
         return cls(intensity)
+
+
+_RANGING_STRUCT = struct.Struct("<B")
 
 
 @dataclass(slots=True)
@@ -1701,7 +1776,7 @@ class Ranging:
     FINGERPRINT: ClassVar[int] = 0xFC9201C7
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("mode", RangingMode),)
-    STRUCT: ClassVar[struct.Struct] = struct.Struct("<B")
+    STRUCT: ClassVar[struct.Struct] = _RANGING_STRUCT
     mode: RangingMode
     """u8. """
 
@@ -1728,7 +1803,7 @@ class Ranging:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"ranging: {size} parameter bytes, expected 1")
-        (mode,) = cls.STRUCT.unpack_from(data, offset)
+        (mode,) = _RANGING_STRUCT.unpack_from(data, offset)
         if mode not in _VALUES_RANGING_MODE:
             raise BadParams(f"ranging.mode: 0x{mode:02X} is not one of 0x00, 0x02")
         return cls(_RANGING_MODE[mode])
@@ -1957,6 +2032,7 @@ ENTERS_MODE: dict[int, int] = {
 _UNPACK: dict[int, Callable[[Buffer, int, int], Command]] = {
     order: cls._unpack_at for order, cls in COMMANDS.items()
 }
+_decoder_of = _UNPACK.get  # bound once, for packet.py: see frames.py on why
 
 
 def command_from_params(order: int, payload: Buffer) -> Command:

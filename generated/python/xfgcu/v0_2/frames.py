@@ -31,6 +31,12 @@ _HOST_MAIN = struct.Struct("<hhhBhhHhhhhhhB6s")
 _HOST_SUB = struct.Struct("<BiiiBIhi8s")
 _GCU_MAIN = struct.Struct("<BHhhhhhhhHhhh7s")
 _GCU_SUB = struct.Struct("<BBBBHiiiiHHBHb2s")
+# Bound once. CPython compiles `name.method(...)` on a name another module imports as an
+# attribute load, which makes a bound method on every call; packet.py imports these instead.
+_unpack_host_main = _HOST_MAIN.unpack_from
+_unpack_host_sub = _HOST_SUB.unpack_from
+_unpack_gcu_main = _GCU_MAIN.unpack_from
+_unpack_gcu_sub = _GCU_SUB.unpack_from
 
 
 class HostMainStatus(int):
@@ -204,7 +210,7 @@ class HostMain:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 5) -> HostMain:
-        raw = _HOST_MAIN.unpack_from(data, offset)
+        raw = _unpack_host_main(data, offset)
         frame = cls(*raw)  # then the fields that hold more than the raw integer:
         frame.status = _HOST_MAIN_STATUS_VALUES[raw[3]]
         frame.sub_request = _SUB_REQUEST[raw[13]]
@@ -404,7 +410,7 @@ class HostSub:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 37) -> HostSub:
-        frame = cls(*_HOST_SUB.unpack_from(data, offset))
+        frame = cls(*_unpack_host_sub(data, offset))
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
@@ -736,7 +742,7 @@ class GcuMain:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 5) -> GcuMain:
-        raw = _GCU_MAIN.unpack_from(data, offset)
+        raw = _unpack_gcu_main(data, offset)
         frame = cls(*raw)  # then the fields that hold more than the raw integer:
         frame.mode = _POD_MODE[raw[0]]
         frame.pod_status = _int_new(GcuMainPodStatus, raw[1])
@@ -1393,7 +1399,7 @@ class GcuSub:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 37) -> GcuSub:
-        raw = _GCU_SUB.unpack_from(data, offset)
+        raw = _unpack_gcu_sub(data, offset)
         frame = cls(*raw)  # then the fields that hold more than the raw integer:
         frame.pod_code = _POD_CODE[raw[3]]
         frame.error_code = _int_new(GcuSubErrorCode, raw[4])
