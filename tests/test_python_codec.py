@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 from xfgcu import (
     GcuPacket,
     HostMain,
+    HostMainStatus,
     HostPacket,
     HostSub,
     InvalidValue,
@@ -28,7 +29,6 @@ from xfgcu import (
     decode,
     encode,
 )
-from xfgcu.v0_2.frames import HostMainStatus
 
 from conformance.harness import packets
 

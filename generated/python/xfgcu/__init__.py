@@ -91,7 +91,17 @@ from .v0_2.enums import (
     TrackAction,
     model_name,
 )
-from .v0_2.frames import GcuMain, GcuSub, HostMain, HostSub
+from .v0_2.frames import (
+    GcuMain,
+    GcuMainPodStatus,
+    GcuSub,
+    GcuSubCameraStatus,
+    GcuSubErrorCode,
+    GcuSubThermalStatus,
+    HostMain,
+    HostMainStatus,
+    HostSub,
+)
 from .v0_2.packet import FINGERPRINT, VERSION, GcuPacket, HostPacket
 from .v0_2.support import supports
 
@@ -121,11 +131,16 @@ __all__ = [
     "GazeLock",
     "GcuError",
     "GcuMain",
+    "GcuMainPodStatus",
     "GcuPacket",
     "GcuSub",
+    "GcuSubCameraStatus",
+    "GcuSubErrorCode",
+    "GcuSubThermalStatus",
     "HeadFollow",
     "HeadLock",
     "HostMain",
+    "HostMainStatus",
     "HostPacket",
     "HostSub",
     "ImageReverse",
