@@ -225,6 +225,10 @@ def test_strict_encode_checks_documented_frame_ranges() -> None:
     with pytest.raises(InvalidValue, match=r"host_main\.carrier_pitch: 9500 is outside the documented range \[-9000, 9000\]"):
         encode(pkt, strict=True)
     assert pkt.main.range_violations() and not HostMain().range_violations()
+    flag = HostPacket(HostMain(pitch_control=True))
+    assert encode(flag) == encode(HostPacket(HostMain(pitch_control=1)))  # a bool is an int, as struct packs it
+    with pytest.raises(InvalidValue, match=r"host_main\.pitch_control: expected an integer, got bool"):
+        encode(flag, strict=True)
 
 
 def test_decoded_objects_have_every_field() -> None:

@@ -243,14 +243,22 @@ class HostMain:
             raise
 
     def range_violations(self) -> list[str]:
-        """The fields whose values lie outside the ranges the document gives (not enforced by decode)."""
+        """The fields whose values lie outside the ranges the document gives (not enforced by decode).
+
+        A bool is named too: plain encode packs it as 0 or 1, as struct does.
+        """
         out = []
         for name, kind, _arg, _scale, _unit, ranges in self.FIELDS:
-            if kind in ("int", "enum") and ranges:
-                value = getattr(self, name)
-                if not any(lo <= value <= hi for lo, hi in ranges):
-                    spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
-                    out.append(f"host_main.{name}: {value} is outside the documented range {spans}")
+            value = getattr(self, name)
+            if kind != "bytes" and isinstance(value, bool):
+                out.append(f"host_main.{name}: expected an integer, got bool")
+            elif (
+                kind in ("int", "enum")
+                and ranges
+                and not any(lo <= value <= hi for lo, hi in ranges)
+            ):
+                spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
+                out.append(f"host_main.{name}: {value} is outside the documented range {spans}")
         return out
 
     def _diagnose(self) -> None:
@@ -434,14 +442,22 @@ class HostSub:
             raise
 
     def range_violations(self) -> list[str]:
-        """The fields whose values lie outside the ranges the document gives (not enforced by decode)."""
+        """The fields whose values lie outside the ranges the document gives (not enforced by decode).
+
+        A bool is named too: plain encode packs it as 0 or 1, as struct does.
+        """
         out = []
         for name, kind, _arg, _scale, _unit, ranges in self.FIELDS:
-            if kind in ("int", "enum") and ranges:
-                value = getattr(self, name)
-                if not any(lo <= value <= hi for lo, hi in ranges):
-                    spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
-                    out.append(f"host_sub.{name}: {value} is outside the documented range {spans}")
+            value = getattr(self, name)
+            if kind != "bytes" and isinstance(value, bool):
+                out.append(f"host_sub.{name}: expected an integer, got bool")
+            elif (
+                kind in ("int", "enum")
+                and ranges
+                and not any(lo <= value <= hi for lo, hi in ranges)
+            ):
+                spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
+                out.append(f"host_sub.{name}: {value} is outside the documented range {spans}")
         return out
 
     def _diagnose(self) -> None:
@@ -774,14 +790,22 @@ class GcuMain:
             raise
 
     def range_violations(self) -> list[str]:
-        """The fields whose values lie outside the ranges the document gives (not enforced by decode)."""
+        """The fields whose values lie outside the ranges the document gives (not enforced by decode).
+
+        A bool is named too: plain encode packs it as 0 or 1, as struct does.
+        """
         out = []
         for name, kind, _arg, _scale, _unit, ranges in self.FIELDS:
-            if kind in ("int", "enum") and ranges:
-                value = getattr(self, name)
-                if not any(lo <= value <= hi for lo, hi in ranges):
-                    spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
-                    out.append(f"gcu_main.{name}: {value} is outside the documented range {spans}")
+            value = getattr(self, name)
+            if kind != "bytes" and isinstance(value, bool):
+                out.append(f"gcu_main.{name}: expected an integer, got bool")
+            elif (
+                kind in ("int", "enum")
+                and ranges
+                and not any(lo <= value <= hi for lo, hi in ranges)
+            ):
+                spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
+                out.append(f"gcu_main.{name}: {value} is outside the documented range {spans}")
         return out
 
     def _diagnose(self) -> None:
@@ -1434,14 +1458,22 @@ class GcuSub:
             raise
 
     def range_violations(self) -> list[str]:
-        """The fields whose values lie outside the ranges the document gives (not enforced by decode)."""
+        """The fields whose values lie outside the ranges the document gives (not enforced by decode).
+
+        A bool is named too: plain encode packs it as 0 or 1, as struct does.
+        """
         out = []
         for name, kind, _arg, _scale, _unit, ranges in self.FIELDS:
-            if kind in ("int", "enum") and ranges:
-                value = getattr(self, name)
-                if not any(lo <= value <= hi for lo, hi in ranges):
-                    spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
-                    out.append(f"gcu_sub.{name}: {value} is outside the documented range {spans}")
+            value = getattr(self, name)
+            if kind != "bytes" and isinstance(value, bool):
+                out.append(f"gcu_sub.{name}: expected an integer, got bool")
+            elif (
+                kind in ("int", "enum")
+                and ranges
+                and not any(lo <= value <= hi for lo, hi in ranges)
+            ):
+                spans = " or ".join(f"[{lo}, {hi}]" for lo, hi in ranges)
+                out.append(f"gcu_sub.{name}: {value} is outside the documented range {spans}")
         return out
 
     def _diagnose(self) -> None:
