@@ -181,6 +181,13 @@ def test_bad_lengths_and_parameters_are_errors(tmp_path: Path) -> None:
     assert "bad parameters: zoom_to takes 3 byte(s), got 4" in errors
 
 
+def test_a_long_run_of_garbage_is_shown_in_pieces(tmp_path: Path) -> None:
+    noise = bytes(range(0x10, 0x50)) * 10  # 640 bytes, none of them a header byte
+    shown, errors = packets_shown(decode(tmp_path, noise + bytes.fromhex(VECTORS[0]["hex"])))
+    assert len(shown) == 1
+    assert [int(e.split(" ", 1)[0]) for e in errors] == [257, 257, 126]
+
+
 def test_protocol_v0_1_packets_use_the_v0_1_layout(tmp_path: Path) -> None:
     """The same packets with version byte 1 (V0.1 has no example of its own): the V0.1 tables decode them."""
     stream = bytearray()

@@ -917,8 +917,10 @@ class Decoder(srd.Decoder):
         self.put(spans[first][1], spans[last][2], self.out_ann, [cls, texts])
 
     def skip(self, rxtx: int) -> None:
-        """Drop the first pending byte: it starts no packet."""
+        """Drop the first pending byte: it starts no packet. A long run is shown in pieces, as it goes."""
         self.skipped[rxtx].append(self.pending[rxtx].pop(0))
+        if len(self.skipped[rxtx]) == MAX_LENGTH:
+            self.flush_skipped(rxtx)
 
     def flush_skipped(self, rxtx: int) -> None:
         run = self.skipped[rxtx]
