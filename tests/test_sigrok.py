@@ -24,6 +24,8 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from conformance.harness import packets, subset_mismatches
 from generator.render import ROOT
@@ -222,3 +224,56 @@ def test_units_and_names_read_as_the_document_gives_them(tmp_path: Path) -> None
         "state = 0 (success)",
     ):
         assert line in lines, line
+
+
+class _FakeSrd:
+    """A stand-in for libsigrokdecode's module, to run the decoder class in this interpreter."""
+
+    OUTPUT_ANN = 1
+    OUTPUT_PYTHON = 2
+
+    class Decoder:
+        def register(self, output_type: int, meta: Any = None) -> int:
+            return output_type
+
+        def put(self, startsample: int, endsample: int, output_id: int, data: list[Any]) -> None:
+            assert 0 <= startsample <= endsample, (startsample, endsample)
+            cls, texts = data
+            assert isinstance(cls, int) and texts and all(isinstance(t, str) and t for t in texts), data
+            self.shown.append((startsample, endsample, cls, texts[0]))  # type: ignore[attr-defined]
+
+
+def _decoder_class() -> Any:
+    import importlib.util
+    import sys
+
+    sys.modules.setdefault("sigrokdecode", _FakeSrd)  # type: ignore[arg-type]
+    spec = importlib.util.spec_from_file_location("_xfgcu_sigrok_pd", DECODERS / "xfgcu" / "pd.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.Decoder
+
+
+def _run(stream: bytes) -> list[tuple[int, int, int, str]]:
+    decoder = _decoder_class()()
+    decoder.shown = []
+    decoder.start()
+    for i, byte in enumerate(stream):
+        decoder.decode(10 * i, 10 * i + 9, ("DATA", i % 1, (byte, [])))
+    return list(decoder.shown)
+
+
+@given(st.lists(st.sampled_from(range(len(VECTORS))), max_size=4), st.binary(max_size=40), st.data())
+def test_any_bytes_and_any_crc_valid_packet_are_shown_without_a_crash(picks: list[int], noise: bytes, data: st.DataObject) -> None:
+    """Random bytes, and golden packets with random bytes changed and the CRC made good again: no exception, and every good packet is shown."""
+    stream = bytearray(noise)
+    packets = 0
+    for i in picks:
+        body = bytearray(bytes.fromhex(VECTORS[i]["hex"])[:-2])
+        for _ in range(data.draw(st.integers(0, 3))):
+            body[data.draw(st.integers(4, len(body) - 1))] = data.draw(st.integers(0, 255))
+        stream += with_crc(body)
+        packets += 1
+    shown = _run(bytes(stream))
+    assert sum(1 for *_, cls, _ in shown if cls == 0) >= packets  # Ann.PACKET: a stray header in the noise may add one
