@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import binascii
 import copy
+import json
 import pickle
 import subprocess
 import sys
@@ -171,6 +172,33 @@ def test_cli_decode_prints_units_and_names() -> None:
         [sys.executable, "-m", "xfgcu", "decode", "--json", A1.hex()], capture_output=True, text=True, env=env, check=True
     )
     assert '"pitch_control": 100' in as_json.stdout
+
+
+def test_cli_dump_finds_every_packet_in_a_raw_stream(tmp_path: Path) -> None:
+    vectors = packets()
+    stream = bytearray(b"\x00\xa8")
+    for v in vectors:
+        stream += bytes.fromhex(v["hex"]) + b"\x55"
+    bad_crc = bytearray(A1)
+    bad_crc[-1] ^= 1
+    v3 = bytearray(A1[:-2])
+    v3[4] = 3  # a version this package does not implement: framed well, but it does not decode
+    crc = binascii.crc_hqx(bytes(v3), 0)
+    stream += bad_crc + bytes(v3) + bytes((crc >> 8, crc & 0xFF)) + A2[:40]  # and a packet cut off at the end
+    log = tmp_path / "uart.bin"
+    log.write_bytes(bytes(stream))
+    env = {"PYTHONPATH": str(ROOT / "generated" / "python")}
+    done = subprocess.run([sys.executable, "-m", "xfgcu", "dump", "--json", str(log)], capture_output=True, text=True, env=env)
+    assert done.returncode == 1  # the version-3 packet
+    lines = [json.loads(line) for line in done.stdout.splitlines()]
+    assert [d["order"] for d in lines] == [v["expect"]["order"] for v in vectors]
+    assert "error: packet 63: unsupported_version" in done.stderr
+    # skipped: 2 leading + 62 separators + the 72 of the bad packet + the 40 cut off; the last separator and the bad packet are one run
+    assert "packets 63, skipped_bytes 176, garbage_runs 64, crc_errors 1, bad_lengths 0, incomplete 1" in done.stderr
+    piped = subprocess.run(
+        [sys.executable, "-m", "xfgcu", "dump", "-"], input=bytes.fromhex(vectors[0]["hex"]), capture_output=True, env=env, check=True
+    )
+    assert piped.stdout.decode().startswith("packet 1: host packet, protocol version 2")
 
 
 def test_docstring_examples() -> None:

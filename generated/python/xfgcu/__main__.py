@@ -1,4 +1,5 @@
 """Command line: `python -m xfgcu decode HEX...` prints packets in readable form;
+`python -m xfgcu dump FILE` does so for every packet in a raw byte stream (a UART log);
 `python -m xfgcu monitor --udp/--tcp/--serial ...` shows a GCU's live state
 (the monitor is hand-written: xfgcu/monitor.py).
 
@@ -10,12 +11,14 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from itertools import chain
 from typing import Any
 
 from . import BY_VERSION
 from ._enum import OpenEnum
 from .codec import HostPackets, Packet, decode, to_dict
 from .errors import DecodeError
+from .stream import StreamParser
 
 
 def describe(packet: Packet) -> str:
@@ -88,6 +91,46 @@ def _digits(scale: float) -> int:
     return digits
 
 
+def _dump(path: str, as_json: bool) -> int:
+    """Print every packet of a raw byte stream; 1 if one of them does not decode."""
+    parser = StreamParser()
+    failed = 0
+    count = 0
+    try:
+        source = sys.stdin.buffer if path == "-" else open(path, "rb")  # noqa: SIM115 - closed below
+    except OSError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    with source:
+        chunks = iter(lambda: source.read(65536), b"")
+        for chunk in chain(chunks, [None]):  # None: the end, where finish() gives what is held
+            for data in parser.finish() if chunk is None else parser.feed(chunk):
+                count += 1
+                try:
+                    packet = decode(data)
+                except DecodeError as exc:
+                    failed += 1
+                    print(
+                        f"error: packet {count}: {exc.kind}: {exc} ({data.hex()})", file=sys.stderr
+                    )
+                    continue
+                if as_json:
+                    print(json.dumps(to_dict(packet)))
+                else:
+                    print(f"packet {count}: {describe(packet)}\n")
+    counters = (
+        "packets",
+        "skipped_bytes",
+        "garbage_runs",
+        "crc_errors",
+        "bad_lengths",
+        "incomplete",
+    )
+    summary = ", ".join(f"{name} {getattr(parser, name)}" for name in counters)
+    print(f"{summary}; {failed} of the packets did not decode", file=sys.stderr)
+    return 1 if failed else 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         prog="python -m xfgcu", description="GCU Private Protocol tools"
@@ -97,6 +140,17 @@ def main(argv: list[str] | None = None) -> int:
     dec.add_argument("hex", nargs="+", help="packet bytes in hex; several arguments are joined")
     dec.add_argument(
         "--json", action="store_true", help="print the PACKET dictionary as JSON instead"
+    )
+    dump = sub.add_parser(
+        "dump",
+        help="decode every packet in a raw byte stream (a UART log), with the stream parser",
+        description="Read the bytes of FILE (- for standard input) as one stream, find every packet "
+        "as StreamParser does (one byte dropped on a bad header, length or CRC), print each, then the "
+        "parser's counters.",
+    )
+    dump.add_argument("file", help="the raw bytes; - reads standard input")
+    dump.add_argument(
+        "--json", action="store_true", help="print one PACKET dictionary per line, as JSON"
     )
     from . import monitor
 
@@ -110,6 +164,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.cmd == "monitor":
         return monitor.run(args)
+    if args.cmd == "dump":
+        return _dump(args.file, args.json)
     text = "".join(args.hex).replace(" ", "").replace(":", "")
     try:
         data = bytes.fromhex(text)
