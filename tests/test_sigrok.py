@@ -183,6 +183,16 @@ def test_bad_lengths_and_parameters_are_errors(tmp_path: Path) -> None:
     assert "bad parameters: zoom_to takes 3 byte(s), got 4" in errors
 
 
+def test_an_undefined_order_keeps_its_bytes(tmp_path: Path) -> None:
+    body = bytearray(bytes.fromhex(VECTORS[0]["hex"])[:-2])
+    body[2:4] = (len(body) + 4).to_bytes(2, "little")
+    body[69] = 0x77  # no command has this order
+    body += b"\x01\x02"
+    lines = decode(tmp_path, with_crc(body) + bytes.fromhex(VECTORS[0]["hex"]))
+    for line in ("host -> GCU, V0.2: order 0x77 (74 bytes)", "order = 0x77 (undefined)", "parameters = 0102 (undefined order)"):
+        assert line in lines, line
+
+
 def test_a_long_run_of_garbage_is_shown_in_pieces(tmp_path: Path) -> None:
     noise = bytes(range(0x10, 0x50)) * 10  # 640 bytes, none of them a header byte
     shown, errors = packets_shown(decode(tmp_path, noise + bytes.fromhex(VECTORS[0]["hex"])))

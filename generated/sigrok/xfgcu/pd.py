@@ -994,7 +994,8 @@ class Decoder(srd.Decoder):
                 value = struct.unpack_from("<" + fmt, data, foffset)[0]
                 text = _value_text(version, field, value)
                 self.put_span(spans, foffset, foffset + fsize - 1, Ann.FIELD, [f"{role}.{fname} = {text}", f"{fname} = {text}", text])
-        self.put_span(spans, ORDER_OFFSET, ORDER_OFFSET, Ann.FIELD, [f"order = 0x{order:02X} ({name})", name])
+        meaning = command[0] if command else "undefined"
+        self.put_span(spans, ORDER_OFFSET, ORDER_OFFSET, Ann.FIELD, [f"order = 0x{order:02X} ({meaning})", name])
         body = data[PAYLOAD_OFFSET : length - 2]
         if payload == "parameters":
             self.show_params(spans, version, command, body)
