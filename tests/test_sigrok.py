@@ -248,6 +248,11 @@ class _FakeSrd:
 
         def put(self, startsample: int, endsample: int, output_id: int, data: list[Any]) -> None:
             assert 0 <= startsample <= endsample, (startsample, endsample)
+            if output_id == _FakeSrd.OUTPUT_PYTHON:
+                kind, rxtx, packet = data
+                assert kind == "PACKET" and rxtx in (0, 1) and binascii.crc_hqx(packet, 0) == 0, data
+                self.packets.append(packet)  # type: ignore[attr-defined]
+                return
             cls, texts = data
             assert isinstance(cls, int) and texts and all(isinstance(t, str) and t for t in texts), data
             self.shown.append((startsample, endsample, cls, texts[0]))  # type: ignore[attr-defined]
@@ -265,12 +270,13 @@ def _decoder_class() -> Any:
     return module.Decoder
 
 
-def _run(stream: bytes) -> list[tuple[int, int, int, str]]:
+def _run(stream: bytes, packets: list[bytes] | None = None) -> list[tuple[int, int, int, str]]:
     decoder = _decoder_class()()
     decoder.shown = []
+    decoder.packets = [] if packets is None else packets
     decoder.start()
     for i, byte in enumerate(stream):
-        decoder.decode(10 * i, 10 * i + 9, ("DATA", i % 1, (byte, [])))
+        decoder.decode(10 * i, 10 * i + 9, ("DATA", 0, (byte, [])))
     return list(decoder.shown)
 
 
@@ -285,5 +291,7 @@ def test_any_bytes_and_any_crc_valid_packet_are_shown_without_a_crash(picks: lis
             body[data.draw(st.integers(4, len(body) - 1))] = data.draw(st.integers(0, 255))
         stream += with_crc(body)
         packets += 1
-    shown = _run(bytes(stream))
+    out: list[bytes] = []
+    shown = _run(bytes(stream), out)
     assert sum(1 for *_, cls, _ in shown if cls == 0) >= packets  # Ann.PACKET: a stray header in the noise may add one
+    assert len(out) == sum(1 for *_, cls, _ in shown if cls == 0)  # each shown packet is passed on to stacked decoders

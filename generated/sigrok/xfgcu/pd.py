@@ -7,7 +7,8 @@ does: a header pair, a length in [72, 257], then the CRC over the whole
 packet. On a bad header, length or CRC one byte is dropped and the scan goes on
 from the next, so one stray byte costs no packet. A good packet is shown field by
 field, in the layout of its version byte; the bytes between packets, a bad CRC
-and bad parameters are shown on the error row.
+and bad parameters are shown on the error row. A decoder stacked on this one gets
+["PACKET", rxtx, bytes] for each packet whose CRC is good.
 """
 
 import struct
@@ -880,7 +881,7 @@ class Decoder(srd.Decoder):
     desc = "Camera gimbal pod commands and telemetry (XF GCU Private Protocol)."
     license = "unknown"
     inputs = ["uart"]
-    outputs: list[str] = []
+    outputs = ["xfgcu"]
     tags = ["Embedded/industrial"]
     annotations = (
         ("packet", "Packet"),
@@ -905,6 +906,7 @@ class Decoder(srd.Decoder):
 
     def start(self) -> None:
         self.out_ann = self.register(srd.OUTPUT_ANN)
+        self.out_python = self.register(srd.OUTPUT_PYTHON)
 
     def decode(self, ss: int, es: int, data: tuple[str, int, Any]) -> None:
         ptype, rxtx, pdata = data
@@ -962,6 +964,8 @@ class Decoder(srd.Decoder):
                 continue
             self.flush_skipped(rxtx)
             self.show(buf[:length], data, header)
+            # for a decoder stacked on this one: ["PACKET", rxtx, the packet's bytes], CRC checked
+            self.put(buf[0][1], buf[length - 1][2], self.out_python, ["PACKET", rxtx, data])
             del buf[:length]
 
     def show(self, spans: list[Byte], data: bytes, header: tuple[int, str, str]) -> None:
