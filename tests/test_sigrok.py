@@ -63,7 +63,7 @@ def with_crc(body: bytes | bytearray) -> bytes:
     return bytes(body) + binascii.crc_hqx(bytes(body), 0).to_bytes(2, "big")
 
 
-def decode(tmp_path: Path, stream: bytes) -> list[str]:
+def decode(tmp_path: Path, stream: bytes, lines: str = "rx=0") -> list[str]:
     capture = tmp_path / "uart.bin"
     capture.write_bytes(uart(stream))
     done = subprocess.run(
@@ -74,7 +74,7 @@ def decode(tmp_path: Path, stream: bytes) -> list[str]:
             "-I",
             f"binary:numchannels=1:samplerate={BAUD * SAMPLES_PER_BIT}",
             "-P",
-            f"uart:rx=0:baudrate={BAUD},xfgcu",
+            f"uart:{lines}:baudrate={BAUD},xfgcu",
             "-A",
             "xfgcu",
         ],
@@ -191,6 +191,14 @@ def test_an_undefined_order_keeps_its_bytes(tmp_path: Path) -> None:
     lines = decode(tmp_path, with_crc(body) + bytes.fromhex(VECTORS[0]["hex"]))
     for line in ("host -> GCU, V0.2: order 0x77 (74 bytes)", "order = 0x77 (undefined)", "parameters = 0102 (undefined order)"):
         assert line in lines, line
+
+
+def test_rx_and_tx_are_scanned_apart(tmp_path: Path) -> None:
+    """The same line decoded as RX and as TX: each packet twice, none lost to the other direction's state."""
+    stream = b"".join(bytes.fromhex(v["hex"]) for v in VECTORS[:5])
+    shown, errors = packets_shown(decode(tmp_path, b"\xa8" + stream, lines="rx=0:tx=0"))
+    assert [p["command"] for p in shown] == [v["expect"]["command"] for v in VECTORS[:5] for _ in (0, 1)]
+    assert errors == ["1 byte(s) outside any packet: A8"] * 2
 
 
 def test_a_long_run_of_garbage_is_shown_in_pieces(tmp_path: Path) -> None:
