@@ -54,9 +54,10 @@ $(C_OUT)/clang/%.o: $(GCU_DIR)/%.c $(C_CODEC)
 	@mkdir -p $(@D)
 	$(C_CLANG) $(C_WARN) -O2 -c $< -o $@
 
-$(C_OUT)/arm/%.o: $(GCU_DIR)/%.c $(C_CODEC)
+# -fcallgraph-info=su also writes <object>.ci: each function's frame size and calls (see c-size).
+$(C_OUT)/arm/%.o: $(GCU_DIR)/%.c $(C_CODEC) mk/c.mk
 	@mkdir -p $(@D)
-	$(C_ARM_CC) $(C_WARN) $(C_ARM_FLAGS) -c $< -o $@
+	$(C_ARM_CC) $(C_WARN) $(C_ARM_FLAGS) -fcallgraph-info=su -c $< -o $@
 
 $(C_OUT)/gcc-newest/%.o: $(GCU_DIR)/%.c $(C_CODEC)
 	@mkdir -p $(@D)
@@ -66,9 +67,9 @@ $(C_OUT)/clang-newest/%.o: $(GCU_DIR)/%.c $(C_CODEC)
 	@mkdir -p $(@D)
 	$(C_CLANG) $(C_WARN) -O2 $(GCU_NEWEST_ONLY) -c $< -o $@
 
-$(C_OUT)/arm-newest/%.o: $(GCU_DIR)/%.c $(C_CODEC)
+$(C_OUT)/arm-newest/%.o: $(GCU_DIR)/%.c $(C_CODEC) mk/c.mk
 	@mkdir -p $(@D)
-	$(C_ARM_CC) $(C_WARN) $(C_ARM_FLAGS) $(GCU_NEWEST_ONLY) -c $< -o $@
+	$(C_ARM_CC) $(C_WARN) $(C_ARM_FLAGS) $(GCU_NEWEST_ONLY) -fcallgraph-info=su -c $< -o $@
 
 $(C_OUT)/test_codec_newest: $(C_TESTS)/test_codec.c $(C_CODEC)
 	@mkdir -p $(@D)
@@ -110,7 +111,10 @@ c-test: $(C_OBJECTS) $(C_NEWEST_OBJECTS) $(C_OUT)/test_codec $(C_OUT)/test_codec
 	@$(MAKE) --no-print-directory c-size
 
 # No writable data in the codec (reentrant: no global mutable state), and its size, with every
-# protocol version and with the newest only (GCU_NEWEST_ONLY).
+# protocol version and with the newest only (GCU_NEWEST_ONLY). Then the worst-case stack of
+# every public function on the Cortex-M4, from GCC's call graph: no recursion, no dynamic
+# frame, no indirect call, and at most C_STACK_LIMIT bytes.
+C_STACK_LIMIT ?= 256
 c-size: $(C_OUT)/arm/gcu.o $(C_OUT)/arm/gcu_reflect.o $(C_OUT)/arm-newest/gcu.o
 	@for o in $(C_OUT)/arm/gcu.o $(C_OUT)/arm-newest/gcu.o; do \
 		$(C_ARM_SIZE) -A $$o | awk -v o=$$o '$$1 ~ /^\.(data|bss)/ && $$2 > 0 { print o " has writable data: " $$0; bad = 1 } END { exit bad }' || exit 1; \
@@ -118,6 +122,8 @@ c-size: $(C_OUT)/arm/gcu.o $(C_OUT)/arm/gcu_reflect.o $(C_OUT)/arm-newest/gcu.o
 	@$(C_ARM_SIZE) $(C_OUT)/arm/gcu.o $(C_OUT)/arm/gcu_reflect.o $(C_OUT)/arm-newest/gcu.o
 	@$(C_ARM_SIZE) -A $(C_OUT)/arm/gcu.o | awk '$$1 == ".text" { t = $$2 } $$1 ~ /^\.rodata/ { r += $$2 } END { printf "C codec for Cortex-M4 (-Os): .text %d bytes, .rodata %d bytes (tables and names), no .data/.bss\n", t, r }'
 	@$(C_ARM_SIZE) -A $(C_OUT)/arm-newest/gcu.o | awk '$$1 == ".text" { t = $$2 } $$1 ~ /^\.rodata/ { r += $$2 } END { printf "  newest protocol only ($(GCU_NEWEST_ONLY)): .text %d bytes, .rodata %d bytes\n", t, r }'
+	@echo "C codec for Cortex-M4 (-Os): worst-case stack of the public functions (limit $(C_STACK_LIMIT) bytes)"
+	@$(PYTHON) tests/c/stack_usage.py $(C_STACK_LIMIT) $(C_OUT)/arm/gcu.ci $(C_OUT)/arm/gcu_reflect.ci
 
 # ---- Fuzzing (`make fuzz-c`, also run by `make fuzz`) ----------------------------------------
 # libFuzzer targets in fuzz/c/, built with clang under AddressSanitizer and
