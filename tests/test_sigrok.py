@@ -237,7 +237,7 @@ def test_units_and_names_read_as_the_document_gives_them(tmp_path: Path) -> None
         "GCU -> host, V0.2: shutter (73 bytes)",
         "main.mode = 18 (HEAD_FOLLOW)",
         "sub.target_distance = 5894 (589.4 m)",
-        "sub.pod_code = 41 (D_90AI)",
+        "sub.pod_code = 41 (D-90AI)",
         "order = 0x20 (shutter)",
         "state = 0 (success)",
     ):

@@ -337,32 +337,32 @@ FRAMES: dict[int, dict[str, tuple[tuple[str, int, int, tuple[Field, ...]], ...]]
     },
 }
 
-# version byte -> enum -> value -> name
+# version byte -> enum -> value -> name (a pod code's name is its model, as the document spells it)
 ENUMS: dict[int, dict[str, dict[int, str]]] = {
     1: {
         "pod_mode": {16: "FPV", 17: "HEAD_LOCK", 18: "HEAD_FOLLOW", 19: "ORTHOVIEW", 20: "EULER_CONTROL", 22: "GAZE", 23: "TRACK"},
         "sub_request": {0: "NONE", 1: "SUB_FRAME_1"},
         "pod_code": {
-            0: "Z_6A",
-            2: "Z_6C",
-            25: "Z_8RB",
-            26: "Z_8RC",
-            31: "Z_9B_V3",
-            40: "D_80AI",
-            41: "D_90AI",
-            44: "D_80PRO",
-            45: "D_90PRO_TA",
-            49: "Z_1PRO",
-            50: "Z_1MINI",
-            52: "Z_2MINI",
-            53: "D_125AI_T",
-            55: "D_90DE",
-            57: "D_125AI_V",
-            58: "Z_9B_V4_T",
-            59: "Z_9B_V4_V",
-            60: "D_90PRO_VA",
-            61: "D_90PRO_T",
-            62: "D_90PRO_V",
+            0: "Z-6A",
+            2: "Z-6C",
+            25: "Z-8RB",
+            26: "Z-8RC",
+            31: "Z-9B_V3",
+            40: "D-80AI",
+            41: "D-90AI",
+            44: "D-80Pro",
+            45: "D-90Pro(TA)",
+            49: "Z-1Pro",
+            50: "Z-1Mini",
+            52: "Z-2Mini",
+            53: "D-125AI(T)",
+            55: "D-90DE",
+            57: "D-125AI(V)",
+            58: "Z-9B_V4(T)",
+            59: "Z-9B_V4(V)",
+            60: "D-90Pro(VA)",
+            61: "D-90Pro(T)",
+            62: "D-90Pro(V)",
         },
         "on_off": {0: "OFF", 1: "ON"},
         "track_action": {0: "EXIT", 1: "START"},
@@ -382,26 +382,26 @@ ENUMS: dict[int, dict[str, dict[int, str]]] = {
         },
         "sub_request": {0: "NONE", 1: "SUB_FRAME_1"},
         "pod_code": {
-            0: "Z_6A",
-            2: "Z_6C",
-            25: "Z_8RB",
-            26: "Z_8RC",
-            31: "Z_9B_V3",
-            40: "D_80AI",
-            41: "D_90AI",
-            44: "D_80PRO",
-            45: "D_90PRO_TA",
-            49: "Z_1PRO",
-            50: "Z_1MINI",
-            52: "Z_2MINI",
-            53: "D_125AI_T",
-            55: "D_90DE",
-            57: "D_125AI_V",
-            58: "Z_9B_V4_T",
-            59: "Z_9B_V4_V",
-            60: "D_90PRO_VA",
-            61: "D_90PRO_T",
-            62: "D_90PRO_V",
+            0: "Z-6A",
+            2: "Z-6C",
+            25: "Z-8RB",
+            26: "Z-8RC",
+            31: "Z-9B_V3",
+            40: "D-80AI",
+            41: "D-90AI",
+            44: "D-80Pro",
+            45: "D-90Pro(TA)",
+            49: "Z-1Pro",
+            50: "Z-1Mini",
+            52: "Z-2Mini",
+            53: "D-125AI(T)",
+            55: "D-90DE",
+            57: "D-125AI(V)",
+            58: "Z-9B_V4(T)",
+            59: "Z-9B_V4(V)",
+            60: "D-90Pro(VA)",
+            61: "D-90Pro(T)",
+            62: "D-90Pro(V)",
         },
         "on_off": {0: "OFF", 1: "ON"},
         "track_action": {0: "EXIT", 1: "START"},
@@ -859,12 +859,12 @@ class Ann:
 
 def _value_text(version: int, field: Field, value: int | bytes) -> str:
     """How a field's value reads: raw first, then its meaning (units, enum name or bits)."""
-    _name, _offset, _size, _fmt, scale, decimals, unit, enum, bits = field
+    _name, _offset, size, _fmt, scale, decimals, unit, enum, bits = field
     if isinstance(value, bytes):
         return f"{value.hex().upper()} ({len(value)} bytes)"
     if bits:
         parts = ", ".join(f"{b}={(value >> lsb) & ((1 << width) - 1)}" for b, lsb, width in bits)
-        return f"0x{value:0{2 * field[2]}X} {{{parts}}}"
+        return f"0x{value:0{2 * size}X} {{{parts}}}"
     if enum is not None:
         return f"{value} ({ENUMS[version][enum].get(value, 'unknown')})"
     if scale is not None:
