@@ -1,11 +1,13 @@
 """Talk to conformance drivers, and load the vectors.
 
 A Driver runs `conformance/driver LANG` once and sends it batches of
-requests; answers come back in order, one JSON line each.
+requests; answers come back in order, one JSON line each. `seal` and
+`as_version` make CRC-valid variants of packets for the tests.
 """
 
 from __future__ import annotations
 
+import binascii
 import json
 import subprocess
 import threading
@@ -75,6 +77,18 @@ def vectors(name: str) -> Any:
 
 def packets() -> list[dict[str, Any]]:
     return list(vectors("packets")["vectors"])
+
+
+def seal(body: bytes | bytearray) -> bytes:
+    """`body` (a packet without its CRC field) followed by its CRC-16/XMODEM, high byte first."""
+    return bytes(body) + binascii.crc_hqx(bytes(body), 0).to_bytes(2, "big")
+
+
+def as_version(packet: bytes | bytearray, version: int) -> bytes:
+    """`packet` with version byte `version` and its CRC made right again."""
+    body = bytearray(packet[:-2])
+    body[4] = version
+    return seal(body)
 
 
 def subset_mismatches(expected: Any, actual: Any, path: str = "") -> list[str]:

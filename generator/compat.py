@@ -60,11 +60,17 @@ def frame_fingerprint(fr: m.Frame) -> int:
     return _digest(f"{fr.name}@{fr.offset}+{fr.size}{{" + ";".join(_field_wire(f) for f in fr.fields) + "}")
 
 
-def spec_fingerprint(spec: m.Spec) -> int:
-    """32 bits over everything that decides the bytes of a revision."""
+def _framing_parts(spec: m.Spec) -> list[str]:
+    """The version byte, CRC, headers and length bounds, as the digests below take them."""
     parts = [f"v{spec.version}", f"crc{spec.crc.poly}:{spec.crc.init}:{spec.crc.xor_out}:{spec.crc.byte_order}"]
     parts += [f"{d.name}:{d.header[0]:02x}{d.header[1]:02x}" for d in spec.directions]
     parts += [f"len{spec.packet['min_length']}..{spec.packet['max_length']}"]
+    return parts
+
+
+def spec_fingerprint(spec: m.Spec) -> int:
+    """32 bits over everything that decides the bytes of a revision."""
+    parts = _framing_parts(spec)
     parts += [f"{frame_fingerprint(fr):08x}" for fr in spec.frames]
     parts += [f"{command_fingerprint(c):08x}" for c in spec.commands_by_order]
     return _digest("|".join(parts))
@@ -82,9 +88,7 @@ def release_digest(spec: m.Spec) -> int:
         enum = f.enum.name if f.enum else ""
         return f"{f.name}@{f.offset}:{f.type}:{f.size}={f.const}{_ranges(f.ranges)}*{f.scale}{f.unit}<{enum}>[{bits}]"
 
-    parts = [f"v{spec.version}", f"crc{spec.crc.poly}:{spec.crc.init}:{spec.crc.xor_out}:{spec.crc.byte_order}"]
-    parts += [f"{d.name}:{d.header[0]:02x}{d.header[1]:02x}" for d in spec.directions]
-    parts += [f"len{spec.packet['min_length']}..{spec.packet['max_length']}"]
+    parts = _framing_parts(spec)
     parts += [f"{fr.name}{{" + ";".join(field(f) for f in fr.fields) + "}" for fr in spec.frames]
     parts += [f"enum {e.name}{{" + ",".join(f"{v.value}={v.name}" for v in e.values) + "}" for e in spec.enums]
     for c in spec.commands_by_order:

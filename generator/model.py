@@ -7,6 +7,7 @@ Nothing here knows about YAML (see loader.py) or about any target language
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from decimal import Decimal
 from typing import Any
 
 INT_TYPES: dict[str, tuple[int, bool]] = {
@@ -24,6 +25,15 @@ def type_limits(type_name: str) -> tuple[int, int]:
     size, signed = INT_TYPES[type_name]
     bits = size * 8
     return (-(1 << (bits - 1)), (1 << (bits - 1)) - 1) if signed else (0, (1 << bits) - 1)
+
+
+def scale_decimals(scale: float | None) -> int:
+    """The decimals a value in units shows: those of its resolution (0.01 -> 2, 0.1 -> 1, 1e-07 -> 7, none -> 0)."""
+    if scale is None:
+        return 0
+    exponent = Decimal(str(scale)).normalize().as_tuple().exponent
+    assert isinstance(exponent, int)
+    return max(0, -exponent)
 
 
 @dataclass(frozen=True)

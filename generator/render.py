@@ -99,6 +99,7 @@ def environment(lang: Language) -> jinja2.Environment:
         fmt=lambda f: lang.type_of(f, "struct"),
         suffix=lang.unit_suffix,
         scale_expr=scale_expr,
+        decimals=m.scale_decimals,
         wrap=_wrap,
         protocol_name=protocol_name,
         zip_supported=lambda models, flags: [str(v.value) for v, ok in zip(models, flags, strict=True) if ok],

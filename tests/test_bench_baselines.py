@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import binascii
 import random
 import sys
 from collections.abc import Callable
@@ -14,16 +13,18 @@ import python_bench  # noqa: E402
 import python_handwritten  # noqa: E402
 import xfgcu  # noqa: E402
 
+from conformance.harness import seal  # noqa: E402
+
 
 def test_python_baselines_agree_with_the_codec() -> None:
     python_bench.verify()
 
 
 def _with_crc(body: bytearray) -> bytes:
+    """`body` with its length field set for a CRC field after it, and that CRC."""
     n = len(body) + 2
     body[2], body[3] = n & 0xFF, n >> 8
-    crc = binascii.crc_hqx(bytes(body), 0)
-    return bytes(body) + bytes((crc >> 8, crc & 0xFF))
+    return seal(body)
 
 
 def _mutants(rng: random.Random) -> list[bytes]:

@@ -31,7 +31,7 @@ from xfgcu import (
     encode,
 )
 
-from conformance.harness import packets
+from conformance.harness import as_version, packets
 
 ROOT = Path(__file__).resolve().parent.parent
 VEC = {v["id"]: bytes.fromhex(v["hex"]) for v in packets()}
@@ -181,10 +181,8 @@ def test_cli_dump_finds_every_packet_in_a_raw_stream(tmp_path: Path) -> None:
         stream += bytes.fromhex(v["hex"]) + b"\x55"
     bad_crc = bytearray(A1)
     bad_crc[-1] ^= 1
-    v3 = bytearray(A1[:-2])
-    v3[4] = 3  # a version this package does not implement: framed well, but it does not decode
-    crc = binascii.crc_hqx(bytes(v3), 0)
-    stream += bad_crc + bytes(v3) + bytes((crc >> 8, crc & 0xFF)) + A2[:40]  # and a packet cut off at the end
+    v3 = as_version(A1, 3)  # a version this package does not implement: framed well, but it does not decode
+    stream += bad_crc + v3 + A2[:40]  # and a packet cut off at the end
     log = tmp_path / "uart.bin"
     log.write_bytes(bytes(stream))
     env = {"PYTHONPATH": str(ROOT / "generated" / "python")}
@@ -270,10 +268,7 @@ def test_decoded_objects_have_every_field() -> None:
     seen = set()
     for v in vectors:
         v2 = bytes.fromhex(v["hex"])
-        body = bytearray(v2[:-2])
-        body[4] = 1  # the same packet as protocol V0.1
-        crc = binascii.crc_hqx(bytes(body), 0)
-        for data in (v2, bytes(body) + bytes((crc >> 8, crc & 0xFF))):
+        for data in (v2, as_version(v2, 1)):  # and the same packet as protocol V0.1
             try:
                 pkt = xfgcu.decode(data)
             except xfgcu.GcuError:

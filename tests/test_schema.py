@@ -9,7 +9,6 @@ none belong) must be refused by the schema too.
 
 from __future__ import annotations
 
-import binascii
 import copy
 import json
 from typing import Any
@@ -20,7 +19,7 @@ import xfgcu
 from hypothesis import given
 from hypothesis import strategies as st
 
-from conformance.harness import packets
+from conformance.harness import as_version, packets, seal
 from generator.render import ROOT
 
 VECTORS = [bytes.fromhex(v["hex"]) for v in packets()]
@@ -33,12 +32,6 @@ SCHEMAS = {
 def test_the_schemas_are_valid_json_schemas() -> None:
     for validator in SCHEMAS.values():
         jsonschema.Draft202012Validator.check_schema(validator.schema)
-
-
-def as_version(data: bytes, version: int) -> bytes:
-    body = bytearray(data[:-2])
-    body[4] = version
-    return bytes(body) + binascii.crc_hqx(bytes(body), 0).to_bytes(2, "big")
 
 
 def test_every_golden_packet_fits_the_schema_of_its_version() -> None:
@@ -62,7 +55,7 @@ def test_whatever_decodes_fits_the_schema(index: int, changes: list[tuple[int, i
     for offset, value in changes:
         body[offset % len(body)] = value
     body[0:4] = VECTORS[index][0:4]  # keep the header and the length
-    data = bytes(body) + binascii.crc_hqx(bytes(body), 0).to_bytes(2, "big")
+    data = seal(body)
     try:
         packet = xfgcu.to_dict(xfgcu.decode(data))
     except xfgcu.DecodeError:

@@ -18,17 +18,16 @@ import binascii
 import os
 import random
 import re
-import shutil
 import subprocess
 from pathlib import Path
 from typing import Any
 
-import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from conformance.harness import packets, subset_mismatches
+from conformance.harness import packets, seal, subset_mismatches
 from generator.render import ROOT
+from tests.tools import installed
 
 DECODERS = ROOT / "generated" / "sigrok"
 VECTORS = packets()
@@ -40,13 +39,7 @@ BYTES = re.compile(r"([0-9A-F]*) \(\d+ bytes\)")
 
 
 def sigrok_cli() -> str:
-    path = shutil.which("sigrok-cli")
-    if path is None:
-        message = "sigrok-cli is not installed (Debian package sigrok-cli; .ci/setup.d/sigrok.sh installs it)"
-        if os.environ.get("CI") == "true":
-            pytest.fail(message)
-        pytest.skip(message)
-    return path
+    return installed("sigrok-cli", "Debian package sigrok-cli; .ci/setup.d/sigrok.sh installs it")
 
 
 def uart(data: bytes) -> bytes:
@@ -57,10 +50,6 @@ def uart(data: bytes) -> bytes:
             out += bytes((bit,)) * SAMPLES_PER_BIT
     out += b"\x01" * (16 * SAMPLES_PER_BIT)
     return bytes(out)
-
-
-def with_crc(body: bytes | bytearray) -> bytes:
-    return bytes(body) + binascii.crc_hqx(bytes(body), 0).to_bytes(2, "big")
 
 
 def decode(tmp_path: Path, stream: bytes, lines: str = "rx=0") -> list[str]:
@@ -175,7 +164,7 @@ def test_bad_lengths_and_parameters_are_errors(tmp_path: Path) -> None:
     data = bytearray(bytes.fromhex(zoom["hex"])[:-2])
     data[2:4] = (len(data) + 3).to_bytes(2, "little")  # one parameter byte more than zoom_to takes
     data += b"\x00"
-    long_zoom = with_crc(data)
+    long_zoom = seal(data)
     end = bytes.fromhex(VECTORS[0]["hex"])
     shown, errors = packets_shown(decode(tmp_path, b"\xa8\xe5\x00\x02" + long_zoom + end))
     assert [p["command"] for p in shown] == ["zoom_to", VECTORS[0]["expect"]["command"]]
@@ -188,7 +177,7 @@ def test_an_undefined_order_keeps_its_bytes(tmp_path: Path) -> None:
     body[2:4] = (len(body) + 4).to_bytes(2, "little")
     body[69] = 0x77  # no command has this order
     body += b"\x01\x02"
-    lines = decode(tmp_path, with_crc(body) + bytes.fromhex(VECTORS[0]["hex"]))
+    lines = decode(tmp_path, seal(body) + bytes.fromhex(VECTORS[0]["hex"]))
     for line in ("host -> GCU, V0.2: order 0x77 (74 bytes)", "order = 0x77 (undefined)", "parameters = 0102 (undefined order)"):
         assert line in lines, line
 
@@ -215,7 +204,7 @@ def test_protocol_v0_1_packets_use_the_v0_1_layout(tmp_path: Path) -> None:
     for v in [v for v in VECTORS if "main" in v["expect"]][:4]:
         body = bytearray(bytes.fromhex(v["hex"])[:-2])
         body[4] = 1
-        stream += with_crc(body)
+        stream += seal(body)
         sent.append(v)
     shown, errors = packets_shown(decode(tmp_path, bytes(stream)))
     assert not errors and len(shown) == len(sent)
@@ -297,7 +286,7 @@ def test_any_bytes_and_any_crc_valid_packet_are_shown_without_a_crash(picks: lis
         body = bytearray(bytes.fromhex(VECTORS[i]["hex"])[:-2])
         for _ in range(data.draw(st.integers(0, 3))):
             body[data.draw(st.integers(4, len(body) - 1))] = data.draw(st.integers(0, 255))
-        stream += with_crc(body)
+        stream += seal(body)
         packets += 1
     out: list[bytes] = []
     shown = _run(bytes(stream), out)

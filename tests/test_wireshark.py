@@ -14,10 +14,7 @@ installs it.
 
 from __future__ import annotations
 
-import binascii
 import json
-import os
-import shutil
 import subprocess
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -26,10 +23,11 @@ from typing import Any
 
 import pytest
 
-from conformance.harness import Driver, packets
+from conformance.harness import Driver, as_version, packets, seal
 from generator.__main__ import load_revisions
 from generator.render import ROOT, render
 from tests.pcap_writer import LINKTYPE_USER0, Host, Pcap, TcpStream, udp
+from tests.tools import installed
 
 LUA = ROOT / "generated" / "wireshark" / "gcu.lua"
 REVISIONS = load_revisions()
@@ -43,17 +41,6 @@ TCP_PORT = NEWEST[2].transport["tcp"]["port"]
 
 # Experts that no valid packet may carry.
 FAULTS = ("xfgcu.crc.bad", "xfgcu.params.bad", "xfgcu.length.bad", "xfgcu.truncated", "xfgcu.version.unsupported", "xfgcu.garbage.found")
-
-
-def with_crc(data: bytes | bytearray) -> bytes:
-    body = bytes(data[:-2])
-    return body + binascii.crc_hqx(body, 0).to_bytes(2, "big")
-
-
-def as_version(packet: bytes, version: int) -> bytes:
-    data = bytearray(packet)
-    data[4] = version
-    return with_crc(data)
 
 
 @dataclass
@@ -78,13 +65,7 @@ class Capture:
 
 
 def tshark_path() -> str:
-    path = shutil.which("tshark")
-    if path is None:
-        message = "tshark is not installed (Debian package tshark; .ci/setup.d/wireshark.sh installs it)"
-        if os.environ.get("CI") == "true":
-            pytest.fail(message)
-        pytest.skip(message)
-    return path
+    return installed("tshark", "Debian package tshark; .ci/setup.d/wireshark.sh installs it")
 
 
 def flatten(node: Any, out: Tree | None = None) -> Tree:
@@ -182,8 +163,8 @@ def ethernet(tshark: str, driver: Driver, tmp_path_factory: pytest.TempPathFacto
     damaged = [
         one(driver, "bad CRC byte", bytes(bad_crc), "xfgcu.crc.bad"),
         one(driver, "flipped main-frame bit", bytes(flipped), "xfgcu.crc.bad"),
-        one(driver, "wrong constant byte", with_crc(bad_const), "xfgcu.params.bad"),
-        one(driver, "undefined order", with_crc(unknown), "xfgcu.order.unknown"),
+        one(driver, "wrong constant byte", seal(bad_const[:-2]), "xfgcu.params.bad"),
+        one(driver, "undefined order", seal(unknown[:-2]), "xfgcu.order.unknown"),
         one(driver, "protocol version 9", as_version(good, 9), "xfgcu.version.unsupported"),
         one(driver, "truncated by 5 bytes", good[:-5], "xfgcu.truncated"),
     ]

@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import binascii
 import json
 
 import jsonschema
 
-from conformance.harness import ROOT, Driver, packets
+from conformance.harness import ROOT, Driver, as_version, packets
 
 SCHEMAS = {
     version: jsonschema.Draft202012Validator(json.loads((ROOT / "generated" / "schema" / f"packet-v0_{version}.schema.json").read_text()))
@@ -19,9 +18,7 @@ def test_every_decoded_golden_packet_fits_the_schema(driver: Driver) -> None:
     requests = []
     for v in packets():
         data = bytes.fromhex(v["hex"])
-        body = bytearray(data[:-2])
-        body[4] = 1  # and its V0.1 twin
-        twin = bytes(body) + binascii.crc_hqx(bytes(body), 0).to_bytes(2, "big")
+        twin = as_version(data, 1)
         requests += [{"op": "decode", "data": data.hex()}, {"op": "decode", "data": twin.hex()}]
     answers = driver.ask(requests)
     fitted = 0

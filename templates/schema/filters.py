@@ -50,6 +50,11 @@ def _param(p: Any) -> Schema:
     return _integer(lo, hi)
 
 
+def _payload_key(direction: Any) -> str:
+    """The PACKET key of what follows the order: params (host) or state (GCU)."""
+    return "params" if direction.payload == "parameters" else "state"
+
+
 def _orders(spec: Any, direction: Any) -> list[Schema]:
     """One alternative per defined order, then one for the orders the spec does not define."""
     out: list[Schema] = []
@@ -61,7 +66,7 @@ def _orders(spec: Any, direction: Any) -> list[Schema]:
             alt["properties"]["state"] = {"anyOf": [{"type": "null"}, _integer(0, 255)]} if c.has_state else {"type": "null"}
         alt["not"] = {"required": ["raw"]}
         out.append(alt)
-    payload = "params" if direction.payload == "parameters" else "state"
+    payload = _payload_key(direction)
     longest = spec.packet["max_length"] - spec.packet["min_length"]
     out.append(
         {
@@ -83,7 +88,7 @@ def packet_schema(spec: Any, banner: str) -> Schema:
     for d in spec.directions:
         for fr in (d.main, d.sub):
             defs[fr.name] = _object({f.name: _field(f) for f in fr.fields})
-        payload = "params" if d.payload == "parameters" else "state"
+        payload = _payload_key(d)
         properties: dict[str, Schema] = {
             "direction": {"const": d.name},
             "version": {"const": spec.version},

@@ -1,18 +1,12 @@
-"""Jinja filters of the sigrok protocol decoder (generator/render.py loads FILTERS)."""
+"""Jinja filters of the sigrok protocol decoder (generator/render.py loads FILTERS).
+
+The common filters (decimals, hex, ...) come from generator/render.py.
+"""
 
 from __future__ import annotations
 
-from decimal import Decimal
+from dataclasses import dataclass, field
 from typing import Any
-
-
-def decimals(scale: float | None) -> int:
-    """The decimals a value in units shows: those of its resolution (0.01 -> 2, 0.1 -> 1, 1e-07 -> 7)."""
-    if scale is None:
-        return 0
-    exponent = Decimal(str(scale)).normalize().as_tuple().exponent
-    assert isinstance(exponent, int)
-    return max(0, -exponent)
 
 
 def pylit(value: Any) -> str:
@@ -20,4 +14,43 @@ def pylit(value: Any) -> str:
     return repr(value)
 
 
-FILTERS = {"decimals": decimals, "pylit": pylit}
+@dataclass
+class FrameTables:
+    """The distinct field tables of the frames of every protocol version, each written once.
+
+    A frame whose fields are the same in several versions (the host frames of V0.1 and
+    V0.2) shares one table; its enum is named, and looked up in the packet's own version.
+    """
+
+    tables: list[tuple[str, Any]] = field(default_factory=list)  # (constant, a frame with that table)
+    by_frame: dict[tuple[int, str], str] = field(default_factory=dict)  # (version, frame name) -> constant
+
+    def const(self, version: int, frame: str) -> str:
+        return self.by_frame[(version, frame)]
+
+
+def _table_key(fr: Any) -> Any:
+    def row(f: Any) -> Any:
+        bits = tuple((b.name, b.lsb, b.width) for b in f.bits)
+        return (f.name, f.offset, f.size, f.type, f.scale, f.unit, f.enum.name if f.enum else None, bits)
+
+    fields = tuple(row(f) for f in fr.fields)
+    return (fr.role, fr.offset, fr.size, fields)
+
+
+def frame_tables(protocols: Any) -> FrameTables:
+    variants: dict[str, dict[Any, list[tuple[Any, Any]]]] = {}  # frame name -> table -> (spec, frame)
+    for p in protocols:
+        for fr in p.frames:
+            variants.setdefault(fr.name, {}).setdefault(_table_key(fr), []).append((p, fr))
+    out = FrameTables()
+    for name, tables in variants.items():
+        for users in tables.values():
+            versions = (str(p.meta["protocol_version_name"]).replace(".", "_") for p, _ in users)  # V0_1
+            const = name.upper() + ("" if len(tables) == 1 else "_" + "_".join(versions))
+            out.tables.append((const, users[-1][1]))
+            out.by_frame.update({(p.version, name): const for p, _ in users})
+    return out
+
+
+FILTERS = {"pylit": pylit, "frame_tables": frame_tables}

@@ -18,6 +18,8 @@ from typing import Any
 
 import yaml
 
+from generator.model import scale_decimals
+
 _LANG: dict[str, Any] = yaml.safe_load((Path(__file__).resolve().parent / "language.yaml").read_text(encoding="utf-8"))
 PROTO: str = _LANG["proto"]
 WORDS: dict[str, str] = _LANG["words"]
@@ -50,10 +52,8 @@ def _scale(scale: float | None) -> dict[str, Any]:
     """How Lua turns the raw value into units: divide by an integer where exact, else multiply; and the printf format."""
     if scale is None:
         return {}
-    d = Decimal(str(scale))
-    decimals = max(0, -d.normalize().as_tuple().exponent)  # type: ignore[operator]
     inverse = 1 / Decimal(str(scale))
-    out: dict[str, Any] = {"fmt": f"%.{decimals}f"}
+    out: dict[str, Any] = {"fmt": f"%.{scale_decimals(scale)}f"}
     if inverse == inverse.to_integral_value():
         out["div"] = int(inverse)
     else:

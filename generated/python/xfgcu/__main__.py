@@ -11,8 +11,8 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from itertools import chain
-from typing import Any
+from collections.abc import Iterator
+from typing import Any, BinaryIO
 
 from . import BY_VERSION
 from ._enum import OpenEnum
@@ -91,33 +91,34 @@ def _digits(scale: float) -> int:
     return digits
 
 
+def _packets(source: BinaryIO, parser: StreamParser) -> Iterator[bytes]:
+    """The packets of `source`, read in chunks, then those finish() gives at its end."""
+    for chunk in iter(lambda: source.read(65536), b""):
+        yield from parser.feed(chunk)
+    yield from parser.finish()
+
+
 def _dump(path: str, as_json: bool) -> int:
     """Print every packet of a raw byte stream; 1 if one of them does not decode."""
     parser = StreamParser()
     failed = 0
-    count = 0
     try:
         source = sys.stdin.buffer if path == "-" else open(path, "rb")  # noqa: SIM115 - closed below
     except OSError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     with source:
-        chunks = iter(lambda: source.read(65536), b"")
-        for chunk in chain(chunks, [None]):  # None: the end, where finish() gives what is held
-            for data in parser.finish() if chunk is None else parser.feed(chunk):
-                count += 1
-                try:
-                    packet = decode(data)
-                except DecodeError as exc:
-                    failed += 1
-                    print(
-                        f"error: packet {count}: {exc.kind}: {exc} ({data.hex()})", file=sys.stderr
-                    )
-                    continue
-                if as_json:
-                    print(json.dumps(to_dict(packet)))
-                else:
-                    print(f"packet {count}: {describe(packet)}\n")
+        for count, data in enumerate(_packets(source, parser), 1):
+            try:
+                packet = decode(data)
+            except DecodeError as exc:
+                failed += 1
+                print(f"error: packet {count}: {exc.kind}: {exc} ({data.hex()})", file=sys.stderr)
+                continue
+            if as_json:
+                print(json.dumps(to_dict(packet)))
+            else:
+                print(f"packet {count}: {describe(packet)}\n")
     counters = (
         "packets",
         "skipped_bytes",

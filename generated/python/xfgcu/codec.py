@@ -18,13 +18,12 @@ from typing import Any, TypeAlias
 from . import v0_1, v0_2
 from .crc import INIT
 from .errors import BadHeader, InvalidValue, MissingField
-from .framing import MAX_LENGTH, MIN_LENGTH, SECOND_BYTE, VERSIONS, Buffer, check_frame, is_host
+from .framing import MAX_LENGTH, MIN_LENGTH, VERSIONS, Buffer, _second_byte, check_frame, is_host
 
 BY_VERSION: dict[int, ModuleType] = {1: v0_1, 2: v0_2}
 """The subpackage of each protocol version byte."""
 
 Packet: TypeAlias = v0_1.HostPacket | v0_1.GcuPacket | v0_2.HostPacket | v0_2.GcuPacket
-_second_byte = SECOND_BYTE.get  # bound once: see frames.py on why
 HostPackets = (
     v0_1.HostPacket,
     v0_2.HostPacket,

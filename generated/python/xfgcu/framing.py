@@ -92,7 +92,7 @@ def _first_failure(data: Buffer) -> int:
 
 SECOND_BYTE = {HOST_HEADER[0]: HOST_HEADER[1], GCU_HEADER[0]: GCU_HEADER[1]}
 """The second header byte that goes with each first one."""
-_second_byte = SECOND_BYTE.get
+_second_byte = SECOND_BYTE.get  # bound once, for check_frame and codec.decode: see frames.py on why
 
 
 def _bad_header(data: Buffer) -> None:

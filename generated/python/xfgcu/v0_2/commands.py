@@ -2037,7 +2037,7 @@ _decoder_of = _UNPACK.get  # bound once, for packet.py: see frames.py on why
 
 def command_from_params(order: int, payload: Buffer) -> Command:
     """Decode the parameters of `order`; raise BadParams if they do not fit."""
-    unpack = _UNPACK.get(order)
+    unpack = _decoder_of(order)
     if unpack is None:
         return UnknownCommand(order, bytes(payload))
     return unpack(payload, 0, len(payload))
