@@ -4,14 +4,23 @@ Hand-written runtime (templates/python/xfgcu/monitor.py, copied into the package
 on the generated codec and xfgcu.client. The monitor is a
 host: it sends null commands at the chosen rate with the control values invalid and
 the carrier's INS marked invalid, requests sub frame 0x01, and shows every answer.
+
+Bad arguments (a rate of 0, a port out of range, a host that does not resolve) end
+with a message and exit status 2; a link that can never open (serial without pyserial)
+or a UDP port that cannot be bound ends with exit status 1. A link that cannot be
+opened yet (a refused TCP port, a missing device) is retried, and the screen says why
+it is down; when answers stop, it says what arrived instead.
 """
 
 from __future__ import annotations
 
 import argparse
 import contextlib
+import math
+import socket
 import sys
 import time
+from collections.abc import Callable
 from typing import TextIO
 
 from .client import Client, GcuState, GcuTimeout
@@ -20,14 +29,49 @@ from .transport import (
     TCP_GCU_PORT,
     UDP_GCU_PORT,
     Link,
+    LinkSetupError,
     SerialLink,
     TcpLink,
     UdpLink,
+    check_port,
+    resolve,
     split_address,
 )
 from .v0_2.enums import model_name
 
 _CLEAR_BELOW = "\x1b[J"
+
+
+def _number(
+    kind: Callable[[str], float], test: Callable[[float], bool], wanted: str
+) -> Callable[[str], float]:
+    def parse(text: str) -> float:
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not {wanted}") from None
+        if not math.isfinite(value) or not test(value):
+            raise argparse.ArgumentTypeError(f"{text!r} is not {wanted}")
+        return value
+
+    return parse
+
+
+_positive = _number(float, lambda v: v > 0, "a positive number")
+_not_negative = _number(float, lambda v: v >= 0, "a number >= 0")
+_count = _number(int, lambda v: v >= 0, "an integer >= 0")
+_baud = _number(int, lambda v: v > 0, "a positive integer")
+_port = _number(int, lambda v: 0 <= v <= 65535, "a port number (0-65535)")
+
+# (argument, its parser) for the numbers run() checks again when it is given a Namespace
+_CHECKS = (
+    ("rate", _positive),
+    ("stale", _positive),
+    ("interval", _not_negative),
+    ("count", _count),
+    ("baud", _baud),
+    ("local_port", _port),
+)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -49,48 +93,71 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--baud",
-        type=int,
+        type=_baud,
         default=DEFAULT_BAUDRATE,
         help=f"serial baud rate ({DEFAULT_BAUDRATE})",
     )
     parser.add_argument(
         "--local-port",
-        type=int,
+        type=_port,
         default=0,
         help="UDP port to send from and listen on (default: any free port)",
     )
     parser.add_argument(
+        "--accept-any",
+        action="store_true",
+        help="take UDP answers from any address (default: only from the GCU's)",
+    )
+    parser.add_argument(
         "--rate",
-        type=float,
+        type=_positive,
         default=30.0,
         help="packets per second sent to the GCU (30, the document's minimum)",
     )
     parser.add_argument(
         "--interval",
-        type=float,
+        type=_not_negative,
         default=0.2,
         help="seconds between screen updates (0.2)",
     )
     parser.add_argument(
         "--count",
-        type=int,
+        type=_count,
         default=0,
         help="stop after this many updates (default: run until Ctrl-C)",
     )
     parser.add_argument(
         "--stale",
-        type=float,
+        type=_positive,
         default=1.0,
         help="call the GCU silent after this many seconds without an answer (1.0)",
     )
 
 
+def check_args(args: argparse.Namespace) -> None:
+    """ValueError naming the first bad argument (argparse has checked them already; a
+    Namespace built by hand has not)."""
+    for name, parse in _CHECKS:
+        value = getattr(args, name, None)
+        try:
+            parse(str(value))
+        except argparse.ArgumentTypeError as exc:
+            raise ValueError(f"argument --{name.replace('_', '-')}: {exc}") from None
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ValueError(f"argument --{name.replace('_', '-')}: {value!r} is not a number")
+
+
 def make_link(args: argparse.Namespace) -> Link:
+    """The link the arguments name; ValueError for a bad address, OSError for a host
+    that does not resolve (checked here, so that a typo is an argument error)."""
     if args.udp is not None:
         host, port = split_address(args.udp, UDP_GCU_PORT)
-        return UdpLink(host, port, local_port=args.local_port)
+        resolve(host, port, socket.SOCK_DGRAM)
+        local_port = check_port(args.local_port, "--local-port", zero=True)
+        return UdpLink(host, port, local_port=local_port, accept_any=args.accept_any)
     if args.tcp is not None:
         host, port = split_address(args.tcp, TCP_GCU_PORT)
+        resolve(host, port, socket.SOCK_STREAM)
         return TcpLink(host, port)
     return SerialLink(args.serial, args.baud)
 
@@ -110,11 +177,11 @@ def render(client: Client, state: GcuState | None, stale: float) -> list[str]:
     head += f" bad CRC {s.crc_errors} reconnects {s.reconnects}"
     if state is None:
         why = "connecting" if not client.connected else "waiting for the first answer"
-        return [head, f"({why} ...)"]
+        return [head, f"({why} ...)", f"!! {client.diagnose()}"]
     age = state.age()
     lines = [head]
     if age > stale:
-        lines.append(f"!! no answer for {age:.1f} s: the GCU stopped answering")
+        lines.append(f"!! no answer for {age:.1f} s: {client.diagnose()}")
     m = state.main
     mode = m.mode
     lines.append(f"mode      {mode.name.lower():<14} (0x{int(mode):02X})")
@@ -149,17 +216,20 @@ def render(client: Client, state: GcuState | None, stale: float) -> list[str]:
 
 
 def run(args: argparse.Namespace, out: TextIO | None = None) -> int:
+    """Show the GCU until --count screens are shown or Ctrl-C: 0; 2 for a bad argument,
+    1 if the link cannot be set up (a message on stderr, either way)."""
     stream = out or sys.stdout
     tty = stream.isatty()
     try:
+        check_args(args)
         link = make_link(args)
-    except ValueError as exc:
+        client = Client(link, rate_hz=args.rate)
+    except (ValueError, OSError) as exc:  # OSError: a host that does not resolve
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    client = Client(link, rate_hz=args.rate)
     try:
         client.start()
-    except OSError as exc:
+    except (LinkSetupError, OSError) as exc:
         print(f"error: {link.name}: {exc}", file=sys.stderr)
         return 1
     shown = 0

@@ -28,14 +28,28 @@ later than a newer one (reordered by the network) can be taken for the newer one
 
 Each command's result is a `CommandResult` (its execution state), from `send()`
 (blocking), `submit()` (a concurrent.futures.Future) or `await send_async()`. A GCU
-that stops answering raises `GcuTimeout` (`CommandTimeout` for a command); a TCP or
-serial link that drops is reopened in the background (`stats.reconnects`).
+that stops answering raises `GcuTimeout` (`CommandTimeout` for a command), whose
+message says what was received instead (packets with a bad CRC, host-direction
+packets, stray bytes) and, when the link is down, why (the last error of the link).
+A TCP or serial link that drops, or cannot be opened, is reopened in the background
+(`stats.reconnects`), with an exponential backoff from `reconnect_s` up to
+`reconnect_max_s` while the attempts end without an answer.
+
+Over UDP each datagram is parsed on its own: it holds whole packets, never part of
+one, so two halves of a packet in two datagrams are not joined. Only datagrams from
+the GCU's address are taken, unless `accept_any=True`.
+
+The carrier's inputs are given in engineering units and turned into raw values by
+the codec's unit setters, then brought into each field's documented range (angles
+wrapped around the circle, everything else clamped), so the scales and ranges are
+the spec's, never typed here.
 """
 
 from __future__ import annotations
 
 import asyncio
 import concurrent.futures
+import math
 import threading
 import time
 from collections import deque
@@ -45,7 +59,7 @@ from typing import Any
 
 from .codec import decode, encode
 from .errors import DecodeError, GcuError
-from .gpstime import time2gps
+from .gpstime import gpst2time, time2gps
 from .stream import StreamParser
 from .transport import (
     DEFAULT_BAUDRATE,
@@ -53,6 +67,7 @@ from .transport import (
     UDP_GCU_PORT,
     Link,
     LinkClosed,
+    LinkSetupError,
     SerialLink,
     TcpLink,
     UdpLink,
@@ -164,11 +179,57 @@ class ClientStats:
     received: int = 0
     send_errors: int = 0
     crc_errors: int = 0
+    incomplete: int = 0
+    """Packets cut off: by the end of a datagram, or by a stream link going idle."""
     rejected: int = 0
-    """CRC-valid packets the codec rejected, or that were not GCU packets."""
+    """CRC-valid GCU packets the codec rejected."""
+    host_packets: int = 0
+    """CRC-valid packets in the host direction (an echo of the host's own, or another host's)."""
+    stray_bytes: int = 0
+    """Bytes that were not part of a valid packet (those of bad-CRC packets included)."""
+    foreign_datagrams: int = 0
+    """UDP datagrams from another address than the GCU's, dropped."""
     reconnects: int = 0
+    link_failures: int = 0
+    """Failed attempts to open the link, and connections lost before any answer."""
     commands: int = 0
     command_timeouts: int = 0
+
+
+@dataclass
+class _Noise:
+    """What arrived since the last valid answer, other than valid answers."""
+
+    crc_errors: int = 0
+    incomplete: int = 0
+    host_packets: int = 0
+    rejected: int = 0
+    last_rejection: str = ""
+    stray_bytes: int = 0
+    foreign: int = 0
+    send_errors: int = 0
+    last_send_error: str = ""
+
+    def describe(self) -> str:
+        """'3 packets with a bad CRC, 1 host-direction packet, ...', or '' if nothing came."""
+        parts = []
+        if self.crc_errors:
+            parts.append(f"{_count(self.crc_errors, 'packet')} with a bad CRC")
+        if self.incomplete:
+            cut = "cut off by the end of a datagram or an idle link"
+            parts.append(f"{_count(self.incomplete, 'incomplete packet')} ({cut})")
+        if self.host_packets:
+            echo = "an echo of the host's own packets, or another host's"
+            parts.append(f"{_count(self.host_packets, 'host-direction packet')} ({echo})")
+        if self.rejected:
+            rejected = f"{_count(self.rejected, 'GCU packet')} the codec rejected"
+            parts.append(f"{rejected} (last: {self.last_rejection})")
+        if self.stray_bytes:
+            parts.append(f"{_count(self.stray_bytes, 'byte')} outside valid packets in all")
+        if self.foreign:
+            dropped = "dropped; accept_any=True takes them"
+            parts.append(f"{_count(self.foreign, 'datagram')} from other addresses ({dropped})")
+        return ", ".join(parts)
 
 
 @dataclass
@@ -191,7 +252,9 @@ class Client:
     """A host: sends at `rate_hz`, keeps the newest GCU state, runs commands one at a time.
 
     `timeout` is the default for commands and waits. Callbacks added with `on_state` run
-    in the client's receive thread for every answer.
+    in the client's receive thread for every answer. A link that cannot be opened, or
+    that is lost before any answer, is tried again after `reconnect_s`, then twice as
+    long each time, up to `reconnect_max_s`; an answer resets the wait to `reconnect_s`.
     """
 
     def __init__(
@@ -202,14 +265,23 @@ class Client:
         sub_request: int = SubRequest.SUB_FRAME_1,
         timeout: float = 1.0,
         reconnect_s: float = 0.2,
+        reconnect_max_s: float = 5.0,
     ) -> None:
-        if rate_hz <= 0:
-            raise ValueError("rate_hz must be positive")
+        _check_positive("rate_hz", rate_hz)
+        _check_positive("timeout", timeout)
+        _check_positive("reconnect_s", reconnect_s)
+        _check_positive("reconnect_max_s", reconnect_max_s)
+        if reconnect_max_s < reconnect_s:
+            raise ValueError(
+                f"reconnect_max_s {reconnect_max_s!r} is below reconnect_s {reconnect_s!r}"
+            )
+        SubRequest(sub_request)  # ValueError for what is not a byte
         self.link = link
         self.rate_hz = rate_hz
         self.sub_request = sub_request
         self.timeout = timeout
         self.reconnect_s = reconnect_s
+        self.reconnect_max_s = reconnect_max_s
         self.stats = ClientStats()
         self._lock = threading.Lock()
         self._changed = threading.Condition(self._lock)
@@ -230,22 +302,35 @@ class Client:
         self._parser = StreamParser()
         self._pending_since: float | None = None
         self._null_sent_at: float | None = None
-        self._crc_base = 0
+        self._noise = _Noise()
+        self._failures = 0  # attempts in a row that ended without an answer
+        self._answered = False  # an answer arrived on the link since it was opened
+        self._foreign_seen = 0
+        self.link_error: Exception | None = None
+        """Why the link was last found down: the open that failed, or how it was lost."""
         self.last_error: Exception | None = None
         """The last unexpected error of the client's threads (None: none)."""
 
     # ---- construction ------------------------------------------------------------------
 
     @classmethod
-    def udp(cls, host: str = "127.0.0.1", port: int = UDP_GCU_PORT, **kw: Any) -> Client:
-        """A client for the GCU at `host`, UDP port `port` (2338); `local_port` binds the
-        host's own port (default: any free one). Other keywords go to Client()."""
-        local_port = int(kw.pop("local_port", 0))
-        return cls(UdpLink(host, port, local_port=local_port), **kw)
+    def udp(
+        cls,
+        host: str = "127.0.0.1",
+        port: int = UDP_GCU_PORT,
+        *,
+        local_port: int = 0,
+        accept_any: bool = False,
+        **kw: Any,
+    ) -> Client:
+        """A client for the GCU at `host`, UDP port `port` (`UDP_GCU_PORT`); `local_port`
+        binds the host's own port (default: any free one); `accept_any` takes answers from
+        any address, not only the GCU's. Other keywords go to Client()."""
+        return cls(UdpLink(host, port, local_port=local_port, accept_any=accept_any), **kw)
 
     @classmethod
     def tcp(cls, host: str = "127.0.0.1", port: int = TCP_GCU_PORT, **kw: Any) -> Client:
-        """A client for the GCU's TCP server at `host`, port `port` (2332)."""
+        """A client for the GCU's TCP server at `host`, port `port` (`TCP_GCU_PORT`)."""
         return cls(TcpLink(host, port), **kw)
 
     @classmethod
@@ -257,16 +342,22 @@ class Client:
 
     def start(self) -> Client:
         """Open the link and start sending. A TCP/serial link that cannot be opened yet
-        is retried in the background; a UDP socket that cannot be bound raises."""
+        is retried in the background (`link_error` says why it is down); a UDP socket
+        that cannot be bound or a host that does not resolve raises OSError, and so does
+        a link that can never open (LinkSetupError: pyserial is missing)."""
         if self._threads:
             return self
         try:
             self.link.open()
-            self._connected.set()
-            self._ever_connected = True
-        except OSError:
+        except LinkSetupError:
+            raise
+        except OSError as exc:
             if not self.link.reconnectable:
                 raise
+            self._failed(exc)
+        else:
+            self._connected.set()
+            self._ever_connected = True
         for target, name in ((self._send_loop, "send"), (self._recv_loop, "recv")):
             thread = threading.Thread(target=target, name=f"xfgcu-client-{name}", daemon=True)
             thread.start()
@@ -311,21 +402,35 @@ class Client:
         ins_valid: bool = True,
     ) -> None:
         """The carrier's attitude (Euler angles, deg), acceleration and velocity (north,
-        east, up), sent in every packet (host bytes 12-29, status bit B0)."""
+        east, up), sent in every packet (host bytes 12-29, status bit B0). Roll and yaw
+        wrap around the circle; pitch, accelerations and velocities are clamped to their
+        fields' ranges. ValueError for a value that is not a finite number."""
+        a_north, a_east, a_up = accel_mps2
+        v_north, v_east, v_up = vel_mps
+        _check_finite(
+            ("roll_deg", roll_deg),
+            ("pitch_deg", pitch_deg),
+            ("yaw_deg", yaw_deg),
+            *(("accel_mps2", value) for value in accel_mps2),
+            *(("vel_mps", value) for value in vel_mps),
+        )
+        m = HostMain()
+        m.carrier_roll_deg = roll_deg
+        m.carrier_pitch_deg = pitch_deg
+        m.carrier_yaw_deg = yaw_deg
+        m.carrier_accel_north_mps2 = a_north
+        m.carrier_accel_east_mps2 = a_east
+        m.carrier_accel_up_mps2 = a_up
+        m.carrier_vel_north_mps = v_north
+        m.carrier_vel_east_mps = v_east
+        m.carrier_vel_up_mps = v_up
+        for name in _CARRIER:
+            _fit(m, name, wrap=name in _WRAPPED)
         with self._lock:
-            m = self._inputs.main
-            m.carrier_roll = _wrap_centi(roll_deg)
-            m.carrier_pitch = round(max(-90.0, min(90.0, pitch_deg)) * 100)
-            m.carrier_yaw = round(yaw_deg * 100) % 36000
-            north, east, up = accel_mps2
-            m.carrier_accel_north = _s16(north * 100)
-            m.carrier_accel_east = _s16(east * 100)
-            m.carrier_accel_up = _s16(up * 100)
-            north, east, up = vel_mps
-            m.carrier_vel_north = _s16(north * 10)
-            m.carrier_vel_east = _s16(east * 10)
-            m.carrier_vel_up = _s16(up * 10)
-            m.status = m.status.replace(ins_valid=ins_valid)
+            main = self._inputs.main
+            for name in _CARRIER:
+                setattr(main, name, getattr(m, name))
+            main.status = main.status.replace(ins_valid=ins_valid)
 
     def set_gnss(
         self,
@@ -340,16 +445,30 @@ class Client:
         """The carrier's GNSS fix, sent in the host sub frame (bytes 37-68).
 
         `gps_time_s`: seconds since 1970 on the GPS time scale (default: the system clock,
-        which runs on UTC, 18 s behind GPS time; the document does no leap seconds)."""
+        which runs on UTC, 18 s behind GPS time; the document does no leap seconds).
+        Every value is clamped to its field's range; ValueError for one that is not a
+        finite number."""
         t = time.time() if gps_time_s is None else gps_time_s
-        week, msec = time2gps(int(t))
-        sub = HostSub(header=0x01, satellites=max(0, min(255, satellites)))
-        sub.carrier_lat = round(max(-90.0, min(90.0, lat_deg)) * 1e7)
-        sub.carrier_lon = round(max(-180.0, min(180.0, lon_deg)) * 1e7)
-        sub.carrier_alt = round(alt_m * 1000)
-        sub.gnss_time_ms = msec + int((t % 1) * 1000)
-        sub.gnss_week = week
-        sub.relative_height = round(relative_height_m * 1000)
+        _check_finite(
+            ("lat_deg", lat_deg),
+            ("lon_deg", lon_deg),
+            ("alt_m", alt_m),
+            ("relative_height_m", relative_height_m),
+            ("gps_time_s", t),
+        )
+        week, _ = time2gps(int(t))
+        # the one sub frame header, which is also the GCU sub frame's request code
+        sub = HostSub(
+            header=int(SubRequest.SUB_FRAME_1), satellites=int(satellites), gnss_week=week
+        )
+        sub.carrier_lat_deg = lat_deg
+        sub.carrier_lon_deg = lon_deg
+        sub.carrier_alt_m = alt_m
+        sub.relative_height_m = relative_height_m
+        # the time of week, truncated to the field's resolution (rounding could reach the next week)
+        sub.gnss_time_ms = int((t - gpst2time(week, 0)) * _raw_per_unit(HostSub, "gnss_time_ms"))
+        for name in _GNSS:
+            _fit(sub, name)
         with self._lock:
             self._inputs.sub = sub
 
@@ -366,13 +485,22 @@ class Client:
         *,
         valid: bool = True,
     ) -> None:
-        """Raw roll/pitch/yaw control values (host bytes 5-10) and the control-valid bit.
-        Their meaning depends on the mode (xfgcu.pod.CONTROL): angular velocity in
-        0.1 deg/s / zoom, Euler or relative angle in 0.01 deg."""
+        """Raw roll/pitch/yaw control values (host bytes 5-10) and the control-valid bit,
+        each clamped to its field. Their meaning depends on the mode (xfgcu.pod.CONTROL):
+        an angular velocity (divided by the zoom), a Euler angle or a relative angle, in
+        the raw units of the spec's `control_values`."""
+        _check_finite(("roll", roll), ("pitch", pitch), ("yaw", yaw))
+        m = HostMain(roll_control=round(roll), pitch_control=round(pitch), yaw_control=round(yaw))
+        for name in _CONTROLS:
+            _fit(m, name)
         with self._lock:
-            m = self._inputs.main
-            m.roll_control, m.pitch_control, m.yaw_control = _s16(roll), _s16(pitch), _s16(yaw)
-            m.status = m.status.replace(control_valid=valid)
+            main = self._inputs.main
+            main.roll_control, main.pitch_control, main.yaw_control = (
+                m.roll_control,
+                m.pitch_control,
+                m.yaw_control,
+            )
+            main.status = main.status.replace(control_valid=valid)
 
     def set_rates(
         self,
@@ -381,8 +509,10 @@ class Client:
         pitch_dps: float = 0.0,
         yaw_dps: float = 0.0,
     ) -> None:
-        """Angular velocity control values, deg/s at 1x zoom (the pod divides by its zoom)."""
-        self.set_control(*(_limit(round(v * 10), 1500) for v in (roll_dps, pitch_dps, yaw_dps)))
+        """Angular velocity control values, deg/s at 1x zoom (the pod divides by its zoom),
+        clamped to the documented range."""
+        values = (("roll_dps", roll_dps), ("pitch_dps", pitch_dps), ("yaw_dps", yaw_dps))
+        self.set_control(*_control_values("angular_velocity", values))
 
     def set_angles(
         self,
@@ -391,8 +521,10 @@ class Client:
         pitch_deg: float = 0.0,
         yaw_deg: float = 0.0,
     ) -> None:
-        """Euler or relative angle control values, deg (which one depends on the mode)."""
-        self.set_control(*(_limit(round(v * 100), 18000) for v in (roll_deg, pitch_deg, yaw_deg)))
+        """Euler or relative angle control values, deg (which one depends on the mode),
+        clamped to the documented range."""
+        values = (("roll_deg", roll_deg), ("pitch_deg", pitch_deg), ("yaw_deg", yaw_deg))
+        self.set_control(*_control_values("euler_angle", values))
 
     def release_control(self) -> None:
         """Control values invalid (status bit B2 clear)."""
@@ -491,15 +623,42 @@ class Client:
         with self._lock:
             self._listeners.append(callback)
 
-    def _silence(self, limit: float) -> str:
+    def diagnose(self) -> str:
+        """Why there is no (valid) answer, in a few words: the link and its last error,
+        or what was received instead since the last answer."""
+        with self._lock:
+            return self._diagnosis()
+
+    def _diagnosis(self) -> str:
+        """diagnose() with the lock held."""
         state = self._state
-        if not self.connected:
-            link = "the link is down (reconnecting)"
-        elif state is None:
-            link = "no answer yet"
+        if not self._connected.is_set():
+            return f"the link is down ({self._trouble()}); reconnecting"
+        last = "no answer yet" if state is None else f"the last answer came {state.age():.2f} s ago"
+        if self._failures:
+            last += f"; {self._trouble()}"
+        noise = self._noise
+        received = noise.describe()
+        if received:
+            why = f"no valid answer ({last}), but received {received}"
         else:
-            link = f"the last answer came {state.age():.2f} s ago"
-        return f"{self.link.name}: the GCU is not answering ({link}; waited {limit:.2f} s)"
+            why = f"the GCU is not answering ({last})"
+        if noise.send_errors:
+            why += f"; {_count(noise.send_errors, 'send')} failed (last: {noise.last_send_error})"
+        return why
+
+    def _trouble(self) -> str:
+        """The link's last error and how many attempts in a row failed."""
+        cause = "not opened yet" if self.link_error is None else str(self.link_error)
+        cause = cause.removeprefix(f"{self.link.name}: ")
+        if self._failures > 1:
+            cause += f"; {self._failures} attempts in a row ended without an answer"
+        return f"last error: {cause}"
+
+    def _silence(self, limit: float) -> str:
+        with self._lock:
+            why = self._diagnosis()
+        return f"{self.link.name}: {why}; waited {limit:.2f} s"
 
     # ---- the send loop -----------------------------------------------------------------
 
@@ -532,12 +691,15 @@ class Client:
                 return
         if not self._connected.is_set():
             return
-        self.stats.sent += 1
         try:
             self.link.send(data)
-        except OSError:
-            self.stats.sent -= 1
-            self.stats.send_errors += 1
+        except OSError as exc:
+            with self._lock:
+                self.stats.send_errors += 1
+                self._noise.send_errors += 1
+                self._noise.last_send_error = str(exc)
+        else:
+            self.stats.sent += 1
 
     def _next_command(self, now: float) -> Command:
         """The command for the next packet (the lock is held)."""
@@ -569,12 +731,8 @@ class Client:
         name = f"{pending.command.NAME} (order 0x{pending.command.order:02X})"
         state = self._state
         since = pending.submitted if pending.first_sent is None else pending.first_sent
-        if not self._connected.is_set():
-            why = "the link is down (reconnecting)"
-        elif state is None:
-            why = "the GCU is not answering (no answer yet)"
-        elif state.received_at < since:
-            why = f"the GCU is not answering (last answer {now - state.received_at:.2f} s ago)"
+        if not self._connected.is_set() or state is None or state.received_at < since:
+            why = self._diagnosis()
         elif pending.first_sent is None:
             why = "it was not sent: earlier commands, or the wait for a null command's answer"
             why += " before the same order again (the execute-once rule), took the time"
@@ -593,55 +751,115 @@ class Client:
                 continue
             try:
                 data = self.link.recv(_RECV_S)
-            except LinkClosed:
-                self._lost()
+            except LinkClosed as exc:
+                self._lost(exc)
                 continue
             now = time.monotonic()
-            frames = self._parser.feed(data) if data else []
-            if self._parser.pending:
-                if self._pending_since is None:
-                    self._pending_since = now
-                elif now - self._pending_since > _IDLE_S:
-                    frames += self._parser.finish()
-            if not self._parser.pending:
-                self._pending_since = None
-            self.stats.crc_errors = self._crc_base + self._parser.crc_errors
-            for frame in frames:
+            for frame in self._frames(data, now):
                 try:
                     self._answer(frame, now)
                 except Exception as exc:  # a failing on_state callback must not stop the client
                     self.last_error = exc
 
-    def _lost(self) -> None:
+    def _frames(self, data: bytes, now: float) -> list[bytes]:
+        """The CRC-valid packets in `data`; what was not one is counted."""
+        if self.link.datagrams:  # a datagram holds whole packets: parse it on its own
+            parser = StreamParser()
+            frames = parser.feed(data) + parser.finish() if data else []
+            self._count_noise(parser.crc_errors, parser.incomplete, parser.skipped_bytes)
+            return frames
+        parser = self._parser
+        crc_errors, incomplete, skipped = parser.crc_errors, parser.incomplete, parser.skipped_bytes
+        frames = parser.feed(data) if data else []
+        if parser.pending:
+            if self._pending_since is None:
+                self._pending_since = now
+            elif now - self._pending_since > _IDLE_S:
+                frames += parser.finish()
+        if not parser.pending:
+            self._pending_since = None
+        self._count_noise(
+            parser.crc_errors - crc_errors,
+            parser.incomplete - incomplete,
+            parser.skipped_bytes - skipped,
+        )
+        return frames
+
+    def _count_noise(self, crc_errors: int, incomplete: int, stray_bytes: int) -> None:
+        foreign = int(getattr(self.link, "foreign", 0))
+        foreign, self._foreign_seen = foreign - self._foreign_seen, foreign
+        if not (crc_errors or incomplete or stray_bytes or foreign):
+            return
+        with self._lock:
+            self.stats.crc_errors += crc_errors
+            self.stats.incomplete += incomplete
+            self.stats.stray_bytes += stray_bytes
+            self.stats.foreign_datagrams += foreign
+            self._noise.crc_errors += crc_errors
+            self._noise.incomplete += incomplete
+            self._noise.stray_bytes += stray_bytes
+            self._noise.foreign += foreign
+
+    def _failed(self, exc: Exception) -> None:
+        """An open failed, or a link was lost before any answer."""
+        with self._lock:
+            self.link_error = exc
+            self._failures += 1
+            self.stats.link_failures += 1
+
+    def _lost(self, exc: LinkClosed) -> None:
         self._connected.clear()
         self.link.close()
-        self._crc_base += self._parser.crc_errors
+        if self._answered:
+            with self._lock:
+                self.link_error = exc
+                self._failures = 0
+        else:
+            self._failed(exc)
         self._parser = StreamParser()
         self._pending_since = None
 
+    def backoff_s(self) -> float:
+        """How long the client waits before it tries to open the link again: `reconnect_s`
+        after a link that answered or a first failure, twice as long for each further
+        attempt in a row that ends without an answer, at most `reconnect_max_s`."""
+        doublings = min(max(self._failures - 1, 0), 60)
+        return min(self.reconnect_max_s, self.reconnect_s * 2.0**doublings)
+
     def _reopen(self) -> bool:
+        if self._stop.wait(self.backoff_s()):
+            return False
         try:
             self.link.open()
-        except OSError:
-            self._stop.wait(self.reconnect_s)
+        except OSError as exc:  # LinkSetupError included: it is shown, and tried more rarely
+            self._failed(exc)
             return False
         if self._ever_connected:
             self.stats.reconnects += 1
         self._ever_connected = True
+        self._answered = False
         self._connected.set()
         return True
 
     def _answer(self, frame: bytes, now: float) -> None:
         try:
             packet = decode(frame)
-        except DecodeError:
-            self.stats.rejected += 1
+        except DecodeError as exc:
+            with self._lock:
+                self.stats.rejected += 1
+                self._noise.rejected += 1
+                self._noise.last_rejection = str(exc)
             return
         if not isinstance(packet, GcuPacket):
-            self.stats.rejected += 1
+            with self._lock:
+                self.stats.host_packets += 1
+                self._noise.host_packets += 1
             return
         resolved: tuple[_Pending, CommandResult] | None = None
         with self._changed:
+            self._answered = True
+            self._failures = 0
+            self._noise = _Noise()
             self._seq += 1
             if packet.sub is not None:
                 self._sub = packet.sub
@@ -666,14 +884,90 @@ class Client:
             callback(state)
 
 
-def _s16(value: float) -> int:
-    return max(-32768, min(32767, round(value)))
+_CARRIER = (
+    "carrier_roll",
+    "carrier_pitch",
+    "carrier_yaw",
+    "carrier_accel_north",
+    "carrier_accel_east",
+    "carrier_accel_up",
+    "carrier_vel_north",
+    "carrier_vel_east",
+    "carrier_vel_up",
+)
+_WRAPPED = ("carrier_roll", "carrier_yaw")  # angles whose range is a whole turn
+_GNSS = (
+    "carrier_lat",
+    "carrier_lon",
+    "carrier_alt",
+    "satellites",
+    "gnss_time_ms",
+    "relative_height",
+)
+_CONTROLS = ("roll_control", "pitch_control", "yaw_control")
 
 
-def _limit(value: int, bound: int) -> int:
-    return max(-bound, min(bound, value))
+def _field(cls: Any, name: str) -> tuple[float | None, int, int]:
+    """(scale, lowest, highest) of a field, from the codec's FIELDS table."""
+    for field_name, _kind, _type, scale, _unit, ranges in cls.FIELDS:
+        if field_name == name:
+            return scale, min(lo for lo, _ in ranges), max(hi for _, hi in ranges)
+    raise KeyError(f"{cls.__name__} has no field {name!r}")
 
 
-def _wrap_centi(deg: float) -> int:
-    raw = round(((deg + 180.0) % 360.0 - 180.0) * 100)
-    return raw - 36000 if raw >= 18000 else raw
+def _per_unit(scale: float) -> float:
+    """Raw steps per unit: 1 / scale, an exact integer for a decimal resolution such as 0.01
+    (as the codec's unit setters multiply by)."""
+    per = 1 / scale
+    return float(round(per)) if abs(per - round(per)) < 1e-9 * per else per
+
+
+def _raw_per_unit(cls: Any, name: str) -> float:
+    scale = _field(cls, name)[0]
+    if scale is None:
+        raise KeyError(f"{cls.__name__}.{name} has no scale")
+    return _per_unit(scale)
+
+
+def _fit(frame: Any, name: str, *, wrap: bool = False) -> None:
+    """Bring a raw field into its documented range: around the circle (`wrap`, for an
+    angle whose range is one turn) or clamped."""
+    _, lo, hi = _field(type(frame), name)
+    raw = int(getattr(frame, name))
+    setattr(frame, name, lo + (raw - lo) % (hi - lo + 1) if wrap else max(lo, min(hi, raw)))
+
+
+# The spec's control values (spec `control_values`): (scale, lowest, highest) of the raw value.
+_CONTROL_VALUES: dict[str, tuple[float, int, int]] = {
+    "angular_velocity": (0.1, -1500, 1500),
+    "euler_angle": (0.01, -18000, 18000),
+    "relative_angle": (0.01, -18000, 18000),
+}
+
+
+def _control_values(kind: str, values: tuple[tuple[str, float], ...]) -> list[int]:
+    """Raw control values of `kind` for engineering values, clamped to the spec's range."""
+    _check_finite(*values)
+    scale, lo, hi = _CONTROL_VALUES[kind]
+    per_unit = _per_unit(scale)
+    return [max(lo, min(hi, round(value * per_unit))) for _, value in values]
+
+
+def _check_finite(*values: tuple[str, float]) -> None:
+    for name, value in values:
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, (int, float))
+            or not math.isfinite(value)
+        ):
+            raise ValueError(f"{name} {value!r}: expected a finite number")
+
+
+def _check_positive(name: str, value: float) -> None:
+    _check_finite((name, value))
+    if value <= 0:
+        raise ValueError(f"{name} {value!r}: must be positive")
+
+
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"

@@ -13,9 +13,11 @@ from __future__ import annotations
 
 import contextlib
 import importlib
+import ipaddress
 import select
 import socket
 import threading
+import time
 from typing import Any
 
 UDP_GCU_PORT = 2338
@@ -32,14 +34,22 @@ class LinkClosed(ConnectionError):
     """The link is gone: the TCP peer closed it, or the serial device went away."""
 
 
+class LinkSetupError(OSError):
+    """The link cannot be opened and trying again will not help (pyserial is missing)."""
+
+
 class Link:
     """A byte link to one GCU. `recv` and `send` may be called from different threads."""
 
     name = "link"
     reconnectable = False
     """True if `open` may be called again after LinkClosed (TCP, serial)."""
+    datagrams = False
+    """True if each `recv` returns one datagram that holds whole packets only (UDP);
+    False for a byte stream, whose packets may arrive in any number of pieces."""
 
     def open(self) -> None:
+        """Open the link; OSError with the cause if it cannot be (LinkSetupError if it never can)."""
         raise NotImplementedError
 
     def close(self) -> None:
@@ -57,14 +67,61 @@ class Link:
         return f"<{type(self).__name__} {self.name}>"
 
 
+def check_port(port: object, what: str = "port", *, zero: bool = False) -> int:
+    """`port` as an int in 1-65535 (0-65535 with `zero`, where 0 means any free port);
+    ValueError otherwise."""
+    low = 0 if zero else 1
+    if isinstance(port, bool) or not isinstance(port, int) or not low <= port <= 65535:
+        raise ValueError(f"{what} {port!r}: must be an integer in {low}-65535")
+    return port
+
+
+def check_host(host: object) -> str:
+    """`host` as a name or address, not empty and without spaces; ValueError otherwise.
+    (Whether it resolves is known only when the link opens: see `resolve`.)"""
+    if not isinstance(host, str) or not host or any(c.isspace() for c in host):
+        raise ValueError(f"host {host!r}: expected a host name or an IP address")
+    if all(part.isdigit() for part in host.split(".")):  # dotted digits: an IPv4 address
+        try:
+            ipaddress.IPv4Address(host)
+        except ValueError as exc:
+            raise ValueError(f"host {host!r}: not an IPv4 address ({exc})") from None
+    return host
+
+
 def split_address(text: str, default_port: int) -> tuple[str, int]:
-    """'host', 'host:port' or ':port' -> (host, port); the host defaults to 127.0.0.1."""
-    host, sep, port = text.rpartition(":")
-    if not sep:
-        return text or "127.0.0.1", default_port
-    if not port.isdigit():
-        raise ValueError(f"{text!r}: the port must be a number")
-    return host.strip("[]") or "127.0.0.1", int(port)
+    """'host', 'host:port', ':port', '[v6]:port' or a bare IPv6 address -> (host, port);
+    the host defaults to 127.0.0.1. ValueError names what is wrong."""
+    if text.startswith("["):
+        host, sep, rest = text[1:].partition("]")
+        if not sep or (rest and not rest.startswith(":")):
+            raise ValueError(f"{text!r}: expected [IPv6 address] or [IPv6 address]:port")
+        port_text = rest[1:] if rest else None
+    elif text.count(":") > 1:  # a bare IPv6 address: no port
+        host, port_text = text, None
+    else:
+        host, sep, port_text = text.partition(":")
+        if not sep:
+            port_text = None
+    if port_text is None:
+        port = default_port
+    elif not port_text.isdigit():
+        raise ValueError(f"{text!r}: the port {port_text!r} must be a number")
+    else:
+        port = int(port_text)
+    return check_host(host or "127.0.0.1"), check_port(port, f"{text!r}: port")
+
+
+def resolve(host: str, port: int, kind: int = socket.SOCK_DGRAM) -> tuple[int, tuple[Any, ...]]:
+    """(address family, socket address) of `host`; OSError naming the host if it does not
+    resolve. A numeric address never asks a name server."""
+    try:
+        infos = socket.getaddrinfo(host, port, type=kind)
+    except (socket.gaierror, UnicodeError) as exc:
+        reason = exc.strerror if isinstance(exc, socket.gaierror) else str(exc)
+        raise OSError(f"cannot resolve host {host!r}: {reason}") from exc
+    family, _, _, _, address = infos[0]
+    return int(family), tuple(address)
 
 
 class _SocketLink(Link):
@@ -95,9 +152,14 @@ class _SocketLink(Link):
 
 
 class UdpLink(_SocketLink):
-    """UDP: packets go to the GCU's port 2338; answers are taken from any port of any
-    sender (a GCU answers from 2337). `source` is where the last datagram came from.
-    Bind `local_port` (default: any free port) if the GCU answers to a fixed port."""
+    """UDP: packets go to the GCU's port (`UDP_GCU_PORT`); each datagram that comes back
+    holds whole packets. Answers are taken from any port of the GCU's address (a GCU
+    answers from a port of its own), and datagrams from other addresses are dropped and
+    counted (`foreign`), unless `accept_any` (or the address is 255.255.255.255).
+    `source` is where the last accepted datagram came from. Bind `local_port` (default:
+    any free port) if the GCU answers to a fixed port."""
+
+    datagrams = True
 
     def __init__(
         self,
@@ -106,50 +168,66 @@ class UdpLink(_SocketLink):
         *,
         local_host: str = "",
         local_port: int = 0,
+        accept_any: bool = False,
     ) -> None:
         super().__init__()
-        self.address = (host, port)
-        self.local = (local_host, local_port)
+        self.address = (check_host(host), check_port(port, "UDP port"))
+        if local_host:
+            check_host(local_host)
+        self.local = (local_host, check_port(local_port, "local UDP port", zero=True))
+        self.accept_any = accept_any or host == "255.255.255.255"
         self.source: tuple[str, int] | None = None
+        self.foreign = 0
+        """Datagrams dropped because they came from another address than the GCU's."""
         self.name = f"udp {host}:{port}"
+        self._target: tuple[Any, ...] = self.address
 
     def open(self) -> None:
-        sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        family, target = resolve(*self.address, kind=socket.SOCK_DGRAM)
+        sock = socket.socket(family, socket.SOCK_DGRAM)
         try:
             sock.setsockopt(socket.SOL_SOCKET, socket.SO_BROADCAST, 1)
-            sock.bind(self.local)
-        except OSError:
+            sock.bind((self.local[0] or ("::" if family == socket.AF_INET6 else ""), self.local[1]))
+        except OSError as exc:
             sock.close()
-            raise
+            raise OSError(f"cannot bind UDP port {self.local[1]}: {exc.strerror}") from exc
         with self._lock:
             self._sock = sock
+            self._target = target
 
     @property
     def local_address(self) -> tuple[str, int]:
-        name: tuple[str, int] = self._socket().getsockname()
-        return name
+        name = self._socket().getsockname()
+        return str(name[0]), int(name[1])
 
     def send(self, data: bytes) -> None:
         # ConnectionRefusedError: an ICMP port-unreachable for an earlier datagram; UDP goes on
         with contextlib.suppress(ConnectionRefusedError):
-            self._socket().sendto(data, self.address)
+            self._socket().sendto(data, self._target)
 
     def recv(self, timeout: float) -> bytes:
+        """The next datagram from the GCU's address within `timeout` (b"" if none)."""
         sock = self._socket()
-        if not self._wait_readable(sock, timeout):
-            return b""
-        try:
-            data, source = sock.recvfrom(65535)
-        except (BlockingIOError, ConnectionRefusedError):
-            return b""
-        except OSError as exc:
-            raise LinkClosed(f"{self.name}: {exc}") from exc
-        self.source = (source[0], source[1])
-        return data
+        deadline = time.monotonic() + timeout
+        while True:
+            if not self._wait_readable(sock, max(0.0, deadline - time.monotonic())):
+                return b""
+            try:
+                data, source = sock.recvfrom(65535)
+            except (BlockingIOError, ConnectionRefusedError):
+                return b""
+            except OSError as exc:
+                raise LinkClosed(f"{self.name}: {exc}") from exc
+            if self.accept_any or source[0] == self._target[0]:
+                self.source = (source[0], source[1])
+                return data
+            self.foreign += 1
+            if time.monotonic() >= deadline:
+                return b""
 
 
 class TcpLink(_SocketLink):
-    """TCP client to the GCU's server (port 2332). The GCU takes one client at a time."""
+    """TCP client to the GCU's server (`TCP_GCU_PORT`). The GCU takes one client at a time."""
 
     reconnectable = True
 
@@ -161,12 +239,22 @@ class TcpLink(_SocketLink):
         connect_timeout: float = 1.0,
     ) -> None:
         super().__init__()
-        self.address = (host, port)
+        self.address = (check_host(host), check_port(port, "TCP port"))
+        if not connect_timeout > 0:
+            raise ValueError(f"connect_timeout {connect_timeout!r}: must be positive")
         self.connect_timeout = connect_timeout
         self.name = f"tcp {host}:{port}"
 
     def open(self) -> None:
-        sock = socket.create_connection(self.address, timeout=self.connect_timeout)
+        _, target = resolve(*self.address, kind=socket.SOCK_STREAM)
+        try:
+            sock = socket.create_connection(target[:2], timeout=self.connect_timeout)
+        except ConnectionRefusedError as exc:
+            raise ConnectionRefusedError(
+                "connection refused (nothing listens on the port)"
+            ) from exc
+        except TimeoutError as exc:
+            raise TimeoutError(f"no connection within {self.connect_timeout:g} s") from exc
         sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         sock.settimeout(1.0)  # bounds sendall; recv waits in select
         with self._lock:
@@ -199,6 +287,10 @@ class SerialLink(Link):
     reconnectable = True
 
     def __init__(self, device: str, baudrate: int = DEFAULT_BAUDRATE) -> None:
+        if not isinstance(device, str) or not device:
+            raise ValueError(f"serial device {device!r}: expected a device path")
+        if isinstance(baudrate, bool) or not isinstance(baudrate, int) or baudrate <= 0:
+            raise ValueError(f"baud rate {baudrate!r}: must be a positive integer")
         self.device = device
         self.baudrate = baudrate
         self.name = f"serial {device} @ {baudrate}"
@@ -208,8 +300,8 @@ class SerialLink(Link):
     def open(self) -> None:
         try:
             serial: Any = importlib.import_module("serial")
-        except ImportError as exc:  # pragma: no cover - depends on the environment
-            raise OSError("serial links need pyserial: pip install pyserial") from exc
+        except ImportError as exc:
+            raise LinkSetupError("serial links need pyserial: pip install pyserial") from exc
         port = serial.Serial(self.device, self.baudrate, timeout=0.05, write_timeout=1.0)
         with self._lock:
             self._port = port
