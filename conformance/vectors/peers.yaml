@@ -125,7 +125,8 @@ vectors:
     repo: ArduPilot/ardupilot
     path: libraries/AP_Mount/AP_Mount_XFRobot.cpp
     commit: d420971136c6db2430273e91d117ad8c9044bcee
-    where: send_target_angles(), called from update() on every mount update (50 Hz on the vehicles' schedulers)
+    where: send_target_angles(), called through update() -> send_target_to_gimbal(); Copter schedules AP_Mount::update at 50 Hz (ArduCopter/Copter.cpp);
+      the older stored update() (00f02a67) sends on every update in the targeting modes and at least once a second otherwise
   means: 'Angle control 0x10: roll 0, pitch -30 deg, body-frame yaw 45 deg, with the vehicle''s INS (roll 2.5, pitch -1.2, heading 240 deg; accel
     NED 0.3/-0.2/-9.9 m/s^2 with gravity removed from up; velocity NED 5.0/-3.0/1.2 m/s) and GNSS (lat -35.3632621, lon 149.1652374, 584.09 m
     AMSL, 10.00 m above home, 12 satellites, week 2345, 345678900 ms)'
