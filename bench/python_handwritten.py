@@ -25,8 +25,8 @@ _P: dict[int, tuple[struct.Struct, Any]] = {
     0x15: (struct.Struct("<iii"), lambda p: -1800000000 <= p[0] <= 1800000000 and -900000000 <= p[1] <= 900000000),
     0x17: (struct.Struct("<BBHHHH"), lambda p: p[0] == 1 and p[1] <= 1 and max(p[2:]) <= 10000),  # track
     0x1A: (struct.Struct("<BHH"), lambda p: p[0] == 1 and p[1] <= 10000 and p[2] <= 10000),  # click_to_aim
-    0x20: (struct.Struct("<B"), lambda p: p[0] == 1),  # shutter
-    0x21: (struct.Struct("<B"), lambda p: p[0] == 1),  # record
+    0x20: (struct.Struct("<B"), None),  # shutter (camera mask, E-SHUTTER-RECORD-PARAM)
+    0x21: (struct.Struct("<B"), None),  # record (camera mask, E-SHUTTER-RECORD-PARAM)
     0x22: (struct.Struct("<B"), None),  # zoom_in
     0x23: (struct.Struct("<B"), None),  # zoom_out
     0x24: (struct.Struct("<B"), None),  # zoom_stop

@@ -757,7 +757,7 @@ commands:
     title: Shutter
     erratum: E-SHUTTER-RECORD-PARAM
     params:
-      - {const: 0x01, type: u8}
+      - {name: cameras, type: u8, camera_mask: true, doc: "KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)"}
     states: [{name: success, value: 0x00}]
     failed_cameras: true
   - name: record
@@ -765,9 +765,9 @@ commands:
     group: camera
     title: Start/stop recording
     erratum: E-SHUTTER-RECORD-PARAM
-    doc: "Toggles recording."
+    doc: "Starts or stops recording (the document's title is 'Start/stop recording'; whether the pod toggles or reads the byte as start/stop is open, see E-SHUTTER-RECORD-PARAM)."
     params:
-      - {const: 0x01, type: u8}
+      - {name: cameras, type: u8, camera_mask: true, doc: "KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)"}
     states: [{name: success, value: 0x00}]
     failed_cameras: true
   - name: zoom_in
@@ -1166,13 +1166,16 @@ errata:
     affects: [commands.temp_alert]
   - id: E-SHUTTER-RECORD-PARAM
     kind: wire
-    title: "Shutter 0x20 and record 0x21: the parameter cell is illegible"
+    title: "Shutter 0x20 and record 0x21: the parameter cell is illegible (camera mask KK, or a constant / start-stop byte)"
     readings:
-      - {source: "Command table (OCR)", says: "Shutter '020 o1 Duccess 000'; record 'st ooy oy 0N' - a one-byte parameter, success 0x00, fail 'NN'?"}
-      - {source: "Appendix 5, 'Shutter' and 'Start/stop recording'", says: "parameter 0x01 (CRC 5B 6C, 68 5D)"}
-      - {source: "Appendix 2", says: "GCU answer 20 00 = shutter success"}
-    evidence: "Both examples carry 0x01, as focus 0x26 ('0xO1') does. The zoom rows beside them take KK and fail with NN; the camera-mask reading would allow other cameras. The table cell cannot be read with certainty."
-    resolution: "A constant 0x01 byte (camera 1), success 0x00, and any non-zero state read as the NN failed-camera mask. A packet with another byte there is rejected (bad_params), so a pod that accepts other masks will show up in tests rather than be mis-decoded silently."
+      - {source: "Command table, camera function (seed lines 696-698, OCR)", says: "Shutter '020 o1 Duccess 000'; record 'st ooy oy 0N': a one-byte parameter, success 0x00, and a fail state that ends in 'N' (read as NN)"}
+      - {source: "Command table, zoom rows beside them (seed lines 700-711)", says: "zoom in 0x22, zoom out 0x23, zoom stop 0x24 take KK and fail with NN; 'The KK/NN(U8) is ordinal of operation triggered/failed cameras' follows the block that holds shutter and record"}
+      - {source: "Revision history V0.1 (seed lines 69-70)", says: "'Modify parameters of shutter, record, focus, palette and Night vision command': the parameters of 0x20 and 0x21 were changed once, without saying to what"}
+      - {source: "Appendix 5, 'Shutter' and 'Start/stop recording' (seed lines 1321-1330)", says: "parameter 0x01 (CRC 5B 6C, 68 5D), the same byte as 'Camera 1 continuously zooms in' (22 01)"}
+      - {source: "Appendix 2 (seed line 1119)", says: "GCU answer 20 00 = shutter success"}
+      - {source: "ArduPilot libraries/AP_Mount/AP_Mount_XFRobot.cpp (commit 00f02a67266abf4a5ac287a22ea9a98fdb38561f), outside the document", says: "take_picture sends 20 01; record_video sends 21 01 to start and 21 00 to stop (uint8_t(start_recording)), and reads execution state 0x00 as done, anything else as failed"}
+    evidence: "For a camera mask: the fail state reads as NN, and NN is defined only together with KK, in the note that closes this block of rows; the zoom rows beside them take KK; every example carries 0x01, which is camera 1 under the mask reading and is exactly the zoom examples' byte; the V0.1 history says these parameters changed, which fits a byte that became a mask. For a constant 0x01 or an on/off (start/stop) byte: the examples alone fit a constant; the record title 'Start/stop recording' and ArduPilot's 21 00 (stop) fit a start/stop byte, but ArduPilot's code is not the document and its author may have read the title. No reading is visible in the table cell, and no capture of a pod answering 21 00 is in hand. Both readings give the same bytes for every example (0x01)."
+    resolution: "The camera mask (KK), as zoom_in's: a u8 parameter 'cameras' whose every value decodes (0x00 included) and re-encodes unchanged, success 0x00, any non-zero state the NN failed-camera mask. ArduPilot's stop-recording packet (21 00) therefore decodes as record with an empty camera mask; what a real pod does with it (stop, toggle, or fail) is not documented. Before this correction the codecs read a constant 0x01 and rejected 21 00 as bad_params."
     affects: [commands.shutter, commands.record]
   - id: E-ANGULAR-RATE-CAPTION
     kind: semantic

@@ -155,7 +155,7 @@ def test_tcp_takes_one_client_at_a_time_and_the_client_reconnects(sim: Simulator
     after = client.wait_for(lambda s: client.stats.reconnects >= 1 and s.received_at > 0)
     seq = after.seq
     assert client.wait_for(lambda s: s.seq > seq + 3).mode == PodMode.HEAD_FOLLOW
-    assert client.send(Record()).ok  # commands work on the new connection
+    assert client.send(Record(cameras=0x01)).ok  # commands work on the new connection
     assert sim.snapshot().tcp_clients == 2
 
 
@@ -279,13 +279,13 @@ def test_execute_once_until_a_null_command(sim: Simulator, udp_host: Callable[[b
         assert answer.sub is not None
         return bool(answer.sub.camera_status.recording)
 
-    first = udp_host(packet(Record()))
+    first = udp_host(packet(Record(cameras=0x01)))
     assert recording(first) and first.feedback.order == Record.ORDER and first.feedback.state == 0
-    again = udp_host(packet(Record()))  # same order, no null between: not executed again
+    again = udp_host(packet(Record(cameras=0x01)))  # same order, no null between: not executed again
     assert recording(again) and again.feedback == first.feedback
     null = udp_host(packet(Null()))
     assert null.feedback.order == 0 and null.feedback.state is None
-    third = udp_host(packet(Record()))  # separated by a null command: executed
+    third = udp_host(packet(Record(cameras=0x01)))  # separated by a null command: executed
     assert not recording(third)
     stats = sim.snapshot()
     assert (stats.executed, stats.repeats) == (2, 1)
@@ -293,24 +293,24 @@ def test_execute_once_until_a_null_command(sim: Simulator, udp_host: Callable[[b
 
 def test_the_client_sends_the_same_order_twice(sim: Simulator, connect: ClientFactory) -> None:
     client = connect("tcp", sim)
-    assert client.send(Record()).ok
+    assert client.send(Record(cameras=0x01)).ok
     assert client.wait_for(lambda s: s.sub is not None and s.sub.camera_status.recording)
-    assert client.send(Record()).ok
+    assert client.send(Record(cameras=0x01)).ok
     assert client.wait_for(lambda s: s.sub is not None and not s.sub.camera_status.recording)
     assert sim.call(lambda: sim.pod.photos) == 0
     for _ in range(3):
-        assert client.send(Shutter()).ok
+        assert client.send(Shutter(cameras=0x01)).ok
     assert sim.call(lambda: sim.pod.photos) == 3
 
 
 def test_each_host_link_has_its_own_execute_once_state(sim: Simulator, udp_host: Callable[[bytes], GcuPacket]) -> None:
-    udp_host(packet(Shutter()))
+    udp_host(packet(Shutter(cameras=0x01)))
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as other:
         other.settimeout(WAIT)
         other.bind(("127.0.0.1", 0))
-        other.sendto(packet(Shutter()), sim.udp_address)  # another host: its first shutter
+        other.sendto(packet(Shutter(cameras=0x01)), sim.udp_address)  # another host: its first shutter
         other.recvfrom(1024)
-    udp_host(packet(Shutter()))  # the first host repeats its order: not executed
+    udp_host(packet(Shutter(cameras=0x01)))  # the first host repeats its order: not executed
     assert sim.call(lambda: sim.pod.photos) == 2
     assert sim.snapshot().repeats == 1
 
@@ -326,9 +326,9 @@ def test_sub_frame_request(udp_host: Callable[[bytes], GcuPacket]) -> None:
 
 
 def test_bad_crc_is_dropped_and_counted_over_udp(sim: Simulator, udp_host: Callable[[bytes], GcuPacket]) -> None:
-    bad = bytearray(packet(Record()))
+    bad = bytearray(packet(Record(cameras=0x01)))
     bad[-1] ^= 0xFF
-    good = packet(Shutter())
+    good = packet(Shutter(cameras=0x01))
     sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     sock.settimeout(WAIT)
     with sock:
@@ -347,10 +347,10 @@ def test_bad_crc_is_dropped_and_counted_over_udp(sim: Simulator, udp_host: Calla
 
 
 def test_bad_crc_is_dropped_and_counted_over_tcp(sim: Simulator) -> None:
-    bad = bytearray(packet(Record()))
+    bad = bytearray(packet(Record(cameras=0x01)))
     bad[40] ^= 0x55
     with socket.create_connection(sim.tcp_address, timeout=WAIT) as sock:
-        sock.sendall(bytes(bad) + packet(Shutter()))
+        sock.sendall(bytes(bad) + packet(Shutter(cameras=0x01)))
         reply = b""
         while len(reply) < 73:
             reply += sock.recv(1024)
@@ -365,7 +365,7 @@ def test_fault_injection_loss_and_corruption(kind: str, make_sim: SimFactory, co
     client = connect(kind, sim)
     assert client.send(HeadLock()).ok
     for _ in range(2):  # the same order twice, through lost and damaged answers
-        assert client.send(Record()).ok
+        assert client.send(Record(cameras=0x01)).ok
     assert client.send(ZoomTo(cameras=0x01, zoom=-100)).ok
     client.set_rates(pitch_dps=-20.0)
     state = client.wait_for(lambda s: s.zoom_x == 10.0 and s.pitch_deg < -1.0)  # -20/10x = -2 deg/s
@@ -380,7 +380,7 @@ def test_fault_injection_loss_and_corruption(kind: str, make_sim: SimFactory, co
 def test_delayed_answers(make_sim: SimFactory, connect: ClientFactory) -> None:
     sim = make_sim(PodCode.D_90AI, faults=Faults(delay=0.3, delay_s=0.03, seed=3))
     client = connect("udp", sim)
-    for command in (HeadLock(), EulerControl(), Shutter(), HeadFollow()):
+    for command in (HeadLock(), EulerControl(), Shutter(cameras=0x01), HeadFollow()):
         assert client.send(command).ok
     assert client.wait_for(lambda s: s.mode == PodMode.HEAD_FOLLOW)
     assert sim.snapshot().delayed > 0
@@ -391,7 +391,7 @@ def test_a_silent_pod_raises_a_clear_timeout(sim: Simulator, connect: ClientFact
     client.wait_state()
     sim.pause()
     with pytest.raises(CommandTimeout, match="not answering") as info:
-        client.send(Shutter())
+        client.send(Shutter(cameras=0x01))
     assert isinstance(info.value.command, Shutter)
     with pytest.raises(GcuTimeout, match="not answering"):
         client.wait_state()
@@ -399,7 +399,7 @@ def test_a_silent_pod_raises_a_clear_timeout(sim: Simulator, connect: ClientFact
         client.latest(max_age=0.2)
     sim.resume()
     assert client.wait_state(timeout=WAIT).seq > 0
-    assert client.send(Shutter(), timeout=WAIT).ok
+    assert client.send(Shutter(cameras=0x01), timeout=WAIT).ok
 
 
 def test_no_gcu_at_all(connect: ClientFactory) -> None:
@@ -409,7 +409,7 @@ def test_no_gcu_at_all(connect: ClientFactory) -> None:
         client = Client.udp("127.0.0.1", port, rate_hz=100.0, timeout=0.2).start()
         try:
             with pytest.raises(CommandTimeout, match="no answer yet"):
-                client.send(Shutter())
+                client.send(Shutter(cameras=0x01))
         finally:
             client.close()
 

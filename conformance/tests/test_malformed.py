@@ -85,7 +85,7 @@ def param_cases() -> list[tuple[str, bytes, str]]:
     mutate(0x74, 0, b"\x05", "pic-in-pic: 5 above 4")
     mutate(0x81, 0, b"\x01", "ranging: 1 is neither off (0) nor on (2)")
     mutate(0x73, 0, b"\x02", "OSD: 2 is neither off nor on")
-    mutate(0x20, 0, b"\x02", "shutter: constant 0x01 changed (erratum E-SHUTTER-RECORD-PARAM)")
+    mutate(0x26, 0, b"\x02", "focus: constant 0x01 changed")
     return out
 
 

@@ -448,14 +448,20 @@ vectors:
     direction: "host"
     hex: "a8e54900020000000000000000000000000000000000000000000000000001000000000000000000000000000000000000000000000000000000000000000000000000000020015b6c"
     ocr_fixes: "none; placement unique under the CRC"
-    expect: {order: 0x20, command: "shutter"}
+    expect:
+      order: 0x20
+      command: "shutter"
+      params: {cameras: 1}
   - id: "a5-record"
     source: "Appendix 5"
     caption: "Start/stop recording"
     direction: "host"
     hex: "a8e5490002000000000000000000000000000000000000000000000000000100000000000000000000000000000000000000000000000000000000000000000000000000002101685d"
     ocr_fixes: "none; placement unique under the CRC"
-    expect: {order: 0x21, command: "record"}
+    expect:
+      order: 0x21
+      command: "record"
+      params: {cameras: 1}
   - id: "a5-zoom-in-camera-1"
     source: "Appendix 5"
     caption: "Camera 1 continuously zooms in"

@@ -948,32 +948,28 @@ static int decode_click_to_aim(const uint8_t *d, gcu_click_to_aim_params *p)
 }
 
 /* shutter (order 0x20): its 1 parameter byte at d, checked before anything is written. */
-static int encode_shutter(uint8_t *d)
+static int encode_shutter(const gcu_shutter_params *p, uint8_t *d)
 {
-    d[0] = 0x01;
+    d[0] = p->cameras;
     return GCU_OK;
 }
 
-static int decode_shutter(const uint8_t *d)
+static int decode_shutter(const uint8_t *d, gcu_shutter_params *p)
 {
-    if (d[0] != 0x01) {
-        return GCU_ERR_BAD_PARAMS;
-    }
+    p->cameras = d[0];
     return GCU_OK;
 }
 
 /* record (order 0x21): its 1 parameter byte at d, checked before anything is written. */
-static int encode_record(uint8_t *d)
+static int encode_record(const gcu_record_params *p, uint8_t *d)
 {
-    d[0] = 0x01;
+    d[0] = p->cameras;
     return GCU_OK;
 }
 
-static int decode_record(const uint8_t *d)
+static int decode_record(const uint8_t *d, gcu_record_params *p)
 {
-    if (d[0] != 0x01) {
-        return GCU_ERR_BAD_PARAMS;
-    }
+    p->cameras = d[0];
     return GCU_OK;
 }
 
@@ -1377,9 +1373,9 @@ static int encode_params(const gcu_command *cmd, uint8_t *d)
     case GCU_ORDER_CLICK_TO_AIM:
         return encode_click_to_aim(&cmd->params.click_to_aim, d);
     case GCU_ORDER_SHUTTER:
-        return encode_shutter(d);
+        return encode_shutter(&cmd->params.shutter, d);
     case GCU_ORDER_RECORD:
-        return encode_record(d);
+        return encode_record(&cmd->params.record, d);
     case GCU_ORDER_ZOOM_IN:
         return encode_zoom_in(&cmd->params.zoom_in, d);
     case GCU_ORDER_ZOOM_OUT:
@@ -1458,9 +1454,9 @@ static int decode_params(uint8_t order, const uint8_t *d, size_t n, gcu_command 
     case GCU_ORDER_CLICK_TO_AIM:
         return decode_click_to_aim(d, &cmd->params.click_to_aim);
     case GCU_ORDER_SHUTTER:
-        return decode_shutter(d);
+        return decode_shutter(d, &cmd->params.shutter);
     case GCU_ORDER_RECORD:
-        return decode_record(d);
+        return decode_record(d, &cmd->params.record);
     case GCU_ORDER_ZOOM_IN:
         return decode_zoom_in(d, &cmd->params.zoom_in);
     case GCU_ORDER_ZOOM_OUT:
@@ -1949,9 +1945,9 @@ static int encode_v0_1_params(const gcu_v0_1_command *cmd, uint8_t *d)
     case GCU_V0_1_ORDER_CLICK_TO_AIM:
         return encode_click_to_aim(&cmd->params.click_to_aim, d);
     case GCU_V0_1_ORDER_SHUTTER:
-        return encode_shutter(d);
+        return encode_shutter(&cmd->params.shutter, d);
     case GCU_V0_1_ORDER_RECORD:
-        return encode_record(d);
+        return encode_record(&cmd->params.record, d);
     case GCU_V0_1_ORDER_ZOOM_IN:
         return encode_zoom_in(&cmd->params.zoom_in, d);
     case GCU_V0_1_ORDER_ZOOM_OUT:
@@ -2011,9 +2007,9 @@ static int decode_v0_1_params(uint8_t order, const uint8_t *d, size_t n, gcu_v0_
     case GCU_V0_1_ORDER_CLICK_TO_AIM:
         return decode_click_to_aim(d, &cmd->params.click_to_aim);
     case GCU_V0_1_ORDER_SHUTTER:
-        return decode_shutter(d);
+        return decode_shutter(d, &cmd->params.shutter);
     case GCU_V0_1_ORDER_RECORD:
-        return decode_record(d);
+        return decode_record(d, &cmd->params.record);
     case GCU_V0_1_ORDER_ZOOM_IN:
         return decode_zoom_in(d, &cmd->params.zoom_in);
     case GCU_V0_1_ORDER_ZOOM_OUT:

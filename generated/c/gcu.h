@@ -44,7 +44,7 @@ extern "C" {
 /* ---- Packet layout ------------------------------------------------------ */
 
 #define GCU_VERSION 2 /* the newest protocol version byte (V0.2): the gcu_* types */
-#define GCU_FINGERPRINT 0xA2C9799Eu /* the wire fingerprint of this revision (generator/compat.py) */
+#define GCU_FINGERPRINT 0xE21B3FFDu /* the wire fingerprint of this revision (generator/compat.py) */
 #define GCU_MIN_LENGTH 72 /* a packet without parameters / execution state */
 #define GCU_MAX_LENGTH 257 /* the longest packet the document's CRC routine can check */
 #define GCU_MAX_PAYLOAD 185 /* parameter / execution state bytes at most */
@@ -604,6 +604,23 @@ typedef struct {
     int8_t zone;
 } gcu_time_zone_params;
 
+/* Shutter (order 0x20). See erratum E-SHUTTER-RECORD-PARAM. */
+typedef struct {
+    /* u8, camera mask (GCU_CAMERA_*). KK: cameras to operate (the cell is illegible, see
+     * E-SHUTTER-RECORD-PARAM) */
+    uint8_t cameras;
+} gcu_shutter_params;
+
+/* Start/stop recording (order 0x21).
+ * Starts or stops recording (the document's title is 'Start/stop
+ * recording'; whether the pod toggles or reads the byte as start/stop is
+ * open, see E-SHUTTER-RECORD-PARAM). See erratum E-SHUTTER-RECORD-PARAM. */
+typedef struct {
+    /* u8, camera mask (GCU_CAMERA_*). KK: cameras to operate (the cell is illegible, see
+     * E-SHUTTER-RECORD-PARAM) */
+    uint8_t cameras;
+} gcu_record_params;
+
 /* Zoom in continuously (order 0x22). */
 typedef struct {
     /* u8, camera mask (GCU_CAMERA_*). KK: cameras to operate */
@@ -735,7 +752,7 @@ typedef struct {
 } gcu_ranging_params;
 
 /* A host command of V0.2: the order tags the union. Commands without named parameters
- * (null, calibration, neutral, angle_control, head_lock, head_follow, orthoview, euler_control, gaze_lock, fpv, shutter, record, focus)
+ * (null, calibration, neutral, angle_control, head_lock, head_follow, orthoview, euler_control, gaze_lock, fpv, focus)
  * have no member; an undefined order keeps its bytes in params.raw. */
 typedef struct {
     uint8_t order; /* gcu_order, or any other value (then params.raw) */
@@ -746,6 +763,8 @@ typedef struct {
         gcu_osd_coordinate_params osd_coordinate;
         gcu_image_reverse_params image_reverse;
         gcu_time_zone_params time_zone;
+        gcu_shutter_params shutter;
+        gcu_record_params record;
         gcu_zoom_in_params zoom_in;
         gcu_zoom_out_params zoom_out;
         gcu_zoom_stop_params zoom_stop;
@@ -1039,7 +1058,7 @@ bool gcu_supports(uint8_t pod_code, uint8_t order);
  * gcu_decode() then answers GCU_ERR_UNSUPPORTED_VERSION for these packets. */
 #ifndef GCU_NO_V0_1
 #define GCU_V0_1_VERSION 1 /* the protocol version byte of V0.1 */
-#define GCU_V0_1_FINGERPRINT 0x157BBBA0u /* the wire fingerprint of document V2.0.2 */
+#define GCU_V0_1_FINGERPRINT 0xE2EA918Fu /* the wire fingerprint of document V2.0.2 */
 
 /* ---- Enumerations (V0.1) ------------------------------------------------ */
 
@@ -1282,6 +1301,12 @@ typedef gcu_track_params gcu_v0_1_track_params;
 /* Click to aim (order 0x1A): the same parameters as gcu_click_to_aim_params. */
 typedef gcu_click_to_aim_params gcu_v0_1_click_to_aim_params;
 
+/* Shutter (order 0x20): the same parameters as gcu_shutter_params. */
+typedef gcu_shutter_params gcu_v0_1_shutter_params;
+
+/* Start/stop recording (order 0x21): the same parameters as gcu_record_params. */
+typedef gcu_record_params gcu_v0_1_record_params;
+
 /* Zoom in continuously (order 0x22): the same parameters as gcu_zoom_in_params. */
 typedef gcu_zoom_in_params gcu_v0_1_zoom_in_params;
 
@@ -1321,7 +1346,7 @@ typedef gcu_lighting_params gcu_v0_1_lighting_params;
 typedef gcu_ranging_params gcu_v0_1_ranging_params;
 
 /* A host command of V0.1: the order tags the union. Commands without named parameters
- * (null, calibration, neutral, fpv, head_lock, head_follow, orthoview, euler_control, gaze_lock, shutter, record, focus)
+ * (null, calibration, neutral, fpv, head_lock, head_follow, orthoview, euler_control, gaze_lock, focus)
  * have no member; an undefined order keeps its bytes in params.raw. */
 typedef struct {
     uint8_t order; /* gcu_v0_1_order, or any other value (then params.raw) */
@@ -1329,6 +1354,8 @@ typedef struct {
         gcu_v0_1_gaze_guide_params gaze_guide;
         gcu_v0_1_track_params track;
         gcu_v0_1_click_to_aim_params click_to_aim;
+        gcu_v0_1_shutter_params shutter;
+        gcu_v0_1_record_params record;
         gcu_v0_1_zoom_in_params zoom_in;
         gcu_v0_1_zoom_out_params zoom_out;
         gcu_v0_1_zoom_stop_params zoom_stop;

@@ -172,6 +172,14 @@ static const gcu_field_info click_to_aim_params[] = {
     {"y", GCU_KIND_INT, GCU_TYPE_U16, offsetof(gcu_command, params.click_to_aim.y), 2, 0, 65535, NULL, 0}
 };
 
+static const gcu_field_info shutter_params[] = {
+    {"cameras", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_command, params.shutter.cameras), 1, 0, 255, NULL, 0}
+};
+
+static const gcu_field_info record_params[] = {
+    {"cameras", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_command, params.record.cameras), 1, 0, 255, NULL, 0}
+};
+
 static const gcu_field_info zoom_in_params[] = {
     {"cameras", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_command, params.zoom_in.cameras), 1, 0, 255, NULL, 0}
 };
@@ -264,8 +272,8 @@ const gcu_command_info gcu_commands_info[] = {
     {"track", 0x17, true, 0xE533B78Cu, track_params, 5},
     {"click_to_aim", 0x1A, true, 0x7A0A3E2Cu, click_to_aim_params, 2},
     {"fpv", 0x1C, true, 0x5CD077B4u, NULL, 0},
-    {"shutter", 0x20, true, 0xF591406Cu, NULL, 0},
-    {"record", 0x21, true, 0x16897FFCu, NULL, 0},
+    {"shutter", 0x20, true, 0xD5BB766Au, shutter_params, 1},
+    {"record", 0x21, true, 0xE4EB9319u, record_params, 1},
     {"zoom_in", 0x22, true, 0xA3E4A43Fu, zoom_in_params, 1},
     {"zoom_out", 0x23, true, 0x62E6AEFFu, zoom_out_params, 1},
     {"zoom_stop", 0x24, true, 0xF16002E6u, zoom_stop_params, 1},
@@ -376,6 +384,14 @@ static const gcu_field_info v0_1_click_to_aim_params[] = {
     {"y", GCU_KIND_INT, GCU_TYPE_U16, offsetof(gcu_v0_1_command, params.click_to_aim.y), 2, 0, 65535, NULL, 0}
 };
 
+static const gcu_field_info v0_1_shutter_params[] = {
+    {"cameras", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.shutter.cameras), 1, 0, 255, NULL, 0}
+};
+
+static const gcu_field_info v0_1_record_params[] = {
+    {"cameras", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.record.cameras), 1, 0, 255, NULL, 0}
+};
+
 static const gcu_field_info v0_1_zoom_in_params[] = {
     {"cameras", GCU_KIND_INT, GCU_TYPE_U8, offsetof(gcu_v0_1_command, params.zoom_in.cameras), 1, 0, 255, NULL, 0}
 };
@@ -430,8 +446,8 @@ const gcu_command_info gcu_v0_1_commands_info[] = {
     {"gaze_lock", 0x16, true, 0x09F617E4u, NULL, 0},
     {"track", 0x17, true, 0xE533B78Cu, v0_1_track_params, 5},
     {"click_to_aim", 0x1A, true, 0x7A0A3E2Cu, v0_1_click_to_aim_params, 2},
-    {"shutter", 0x20, true, 0xF591406Cu, NULL, 0},
-    {"record", 0x21, true, 0x16897FFCu, NULL, 0},
+    {"shutter", 0x20, true, 0xD5BB766Au, v0_1_shutter_params, 1},
+    {"record", 0x21, true, 0xE4EB9319u, v0_1_record_params, 1},
     {"zoom_in", 0x22, true, 0xA3E4A43Fu, v0_1_zoom_in_params, 1},
     {"zoom_out", 0x23, true, 0x62E6AEFFu, v0_1_zoom_out_params, 1},
     {"zoom_stop", 0x24, true, 0xF16002E6u, v0_1_zoom_stop_params, 1},
@@ -457,10 +473,10 @@ const size_t gcu_v0_1_directions_count = sizeof gcu_v0_1_directions_info / sizeo
 
 const gcu_protocol_info gcu_protocols_info[] = {
 #ifndef GCU_NO_V0_1
-    {"v0_1", 1, 0x157BBBA0u, gcu_v0_1_commands_info, sizeof gcu_v0_1_commands_info / sizeof gcu_v0_1_commands_info[0],
+    {"v0_1", 1, 0xE2EA918Fu, gcu_v0_1_commands_info, sizeof gcu_v0_1_commands_info / sizeof gcu_v0_1_commands_info[0],
      gcu_v0_1_directions_info, sizeof gcu_v0_1_directions_info / sizeof gcu_v0_1_directions_info[0]},
 #endif
-    {"v0_2", 2, 0xA2C9799Eu, gcu_commands_info, sizeof gcu_commands_info / sizeof gcu_commands_info[0],
+    {"v0_2", 2, 0xE21B3FFDu, gcu_commands_info, sizeof gcu_commands_info / sizeof gcu_commands_info[0],
      gcu_directions_info, sizeof gcu_directions_info / sizeof gcu_directions_info[0]},
 };
 

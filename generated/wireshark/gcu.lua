@@ -233,6 +233,8 @@ def("xfgcu.cmd.track.x1", ProtoField.uint16("xfgcu.cmd.track.x1", "X1", base.DEC
 def("xfgcu.cmd.track.y1", ProtoField.uint16("xfgcu.cmd.track.y1", "Y1", base.DEC, nil, nil, "Target frame lower-right corner, vertical"))
 def("xfgcu.cmd.click_to_aim.x", ProtoField.uint16("xfgcu.cmd.click_to_aim.x", "X", base.DEC, nil, nil, "Target, horizontal screen coordinate"))
 def("xfgcu.cmd.click_to_aim.y", ProtoField.uint16("xfgcu.cmd.click_to_aim.y", "Y", base.DEC, nil, nil, "Target, vertical screen coordinate"))
+def("xfgcu.cmd.shutter.cameras", ProtoField.uint8("xfgcu.cmd.shutter.cameras", "Cameras", base.HEX, nil, nil, "KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)"))
+def("xfgcu.cmd.record.cameras", ProtoField.uint8("xfgcu.cmd.record.cameras", "Cameras", base.HEX, nil, nil, "KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)"))
 def("xfgcu.cmd.zoom_in.cameras", ProtoField.uint8("xfgcu.cmd.zoom_in.cameras", "Cameras", base.HEX, nil, nil, "KK: cameras to operate"))
 def("xfgcu.cmd.zoom_out.cameras", ProtoField.uint8("xfgcu.cmd.zoom_out.cameras", "Cameras", base.HEX, nil, nil, "KK: cameras to operate"))
 def("xfgcu.cmd.zoom_stop.cameras", ProtoField.uint8("xfgcu.cmd.zoom_stop.cameras", "Cameras", base.HEX, nil, nil, "KK: cameras to operate"))
@@ -476,12 +478,12 @@ LAYOUTS[2] = {
     [0x20] = { name = "shutter", title = "Shutter", size = 1, failed_cameras = true,
       states = { [0x00] = "success" },
       params = {
-        { const = 0x01, off = 0, size = 1, kind = "u8" },
+        { pf = F["xfgcu.cmd.shutter.cameras"], name = "cameras", off = 0, size = 1, kind = "u8", camera_mask = true },
       } },
     [0x21] = { name = "record", title = "Start/stop recording", size = 1, failed_cameras = true,
       states = { [0x00] = "success" },
       params = {
-        { const = 0x01, off = 0, size = 1, kind = "u8" },
+        { pf = F["xfgcu.cmd.record.cameras"], name = "cameras", off = 0, size = 1, kind = "u8", camera_mask = true },
       } },
     [0x22] = { name = "zoom_in", title = "Zoom in continuously", size = 1, failed_cameras = true,
       states = { [0x00] = "success" },
@@ -727,12 +729,12 @@ LAYOUTS[1] = {
     [0x20] = { name = "shutter", title = "Shutter", size = 1, failed_cameras = true,
       states = { [0x00] = "success" },
       params = {
-        { const = 0x01, off = 0, size = 1, kind = "u8" },
+        { pf = F["xfgcu.cmd.shutter.cameras"], name = "cameras", off = 0, size = 1, kind = "u8", camera_mask = true },
       } },
     [0x21] = { name = "record", title = "Start/stop recording", size = 1, failed_cameras = true,
       states = { [0x00] = "success" },
       params = {
-        { const = 0x01, off = 0, size = 1, kind = "u8" },
+        { pf = F["xfgcu.cmd.record.cameras"], name = "cameras", off = 0, size = 1, kind = "u8", camera_mask = true },
       } },
     [0x22] = { name = "zoom_in", title = "Zoom in continuously", size = 1, failed_cameras = true,
       states = { [0x00] = "success" },

@@ -435,13 +435,13 @@ COMMANDS: dict[int, dict[int, Command]] = {
         0x20: (
             "shutter",
             1,
-            (("byte70", 0, 1, "<B", None, 1),),
+            (("cameras", 0, 1, "<B", None, None),),
             {0: "success"},
         ),
         0x21: (
             "record",
             1,
-            (("byte70", 0, 1, "<B", None, 1),),
+            (("cameras", 0, 1, "<B", None, None),),
             {0: "success"},
         ),
         0x22: (
@@ -635,13 +635,13 @@ COMMANDS: dict[int, dict[int, Command]] = {
         0x20: (
             "shutter",
             1,
-            (("byte70", 0, 1, "<B", None, 1),),
+            (("cameras", 0, 1, "<B", None, None),),
             {0: "success"},
         ),
         0x21: (
             "record",
             1,
-            (("byte70", 0, 1, "<B", None, 1),),
+            (("cameras", 0, 1, "<B", None, None),),
             {0: "success"},
         ),
         0x22: (

@@ -248,7 +248,7 @@ def state_value(order: int, name: str) -> int:
 
 def fail_state(command: Command) -> int:
     """The execution state of a failure: 'fail', or for a failed-camera-mask command
-    the mask of the cameras it named (camera 1 for shutter and record)."""
+    the mask of the cameras it named (camera 1 when the mask names none)."""
     named, cameras, _ = STATES[command.order]
     if cameras:
         mask = int(getattr(command, "cameras", CameraMask.CAMERA_1))

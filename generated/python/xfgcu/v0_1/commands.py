@@ -642,10 +642,12 @@ class Shutter:
     ORDER: ClassVar[int] = 0x20
     NAME: ClassVar[str] = "shutter"
     PARAM_SIZE: ClassVar[int] = 1
-    FINGERPRINT: ClassVar[int] = 0xF591406C
+    FINGERPRINT: ClassVar[int] = 0xD5BB766A
     # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
     STRUCT: ClassVar[struct.Struct] = _SHUTTER_STRUCT
+    cameras: int
+    """u8, camera mask (bit n = camera n+1). KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)"""
 
     @property
     def order(self) -> int:
@@ -653,11 +655,11 @@ class Shutter:
 
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
-        return
+        _check.integer(err, "shutter.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
         self.validate()
-        return self.STRUCT.pack(0x01)
+        return self.STRUCT.pack(self.cameras)
 
     @classmethod
     def unpack_params(cls, payload: Buffer) -> Shutter:
@@ -669,10 +671,8 @@ class Shutter:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"shutter: {size} parameter bytes, expected 1")
-        (byte0,) = _SHUTTER_STRUCT.unpack_from(data, offset)
-        if byte0 != 0x01:
-            raise BadParams(f"shutter: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
-        return _SHUTTER  # no parameters to keep: one shared instance
+        (cameras,) = _SHUTTER_STRUCT.unpack_from(data, offset)
+        return cls(cameras)
 
 
 _RECORD_STRUCT = struct.Struct("<B")
@@ -682,7 +682,9 @@ _RECORD_STRUCT = struct.Struct("<B")
 class Record:
     """Start/stop recording (order 0x21).
 
-    Toggles recording.
+    Starts or stops recording (the document's title is 'Start/stop recording';
+    whether the pod toggles or reads the byte as start/stop is open, see
+    E-SHUTTER-RECORD-PARAM).
 
     See erratum E-SHUTTER-RECORD-PARAM.
     """
@@ -690,10 +692,12 @@ class Record:
     ORDER: ClassVar[int] = 0x21
     NAME: ClassVar[str] = "record"
     PARAM_SIZE: ClassVar[int] = 1
-    FINGERPRINT: ClassVar[int] = 0x16897FFC
+    FINGERPRINT: ClassVar[int] = 0xE4EB9319
     # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
     STRUCT: ClassVar[struct.Struct] = _RECORD_STRUCT
+    cameras: int
+    """u8, camera mask (bit n = camera n+1). KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)"""
 
     @property
     def order(self) -> int:
@@ -701,11 +705,11 @@ class Record:
 
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
-        return
+        _check.integer(err, "record.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
         self.validate()
-        return self.STRUCT.pack(0x01)
+        return self.STRUCT.pack(self.cameras)
 
     @classmethod
     def unpack_params(cls, payload: Buffer) -> Record:
@@ -717,10 +721,8 @@ class Record:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"record: {size} parameter bytes, expected 1")
-        (byte0,) = _RECORD_STRUCT.unpack_from(data, offset)
-        if byte0 != 0x01:
-            raise BadParams(f"record: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
-        return _RECORD  # no parameters to keep: one shared instance
+        (cameras,) = _RECORD_STRUCT.unpack_from(data, offset)
+        return cls(cameras)
 
 
 _ZOOM_IN_STRUCT = struct.Struct("<B")
@@ -1357,8 +1359,6 @@ _HEAD_FOLLOW = HeadFollow()
 _ORTHOVIEW = Orthoview()
 _EULER_CONTROL = EulerControl()
 _GAZE_LOCK = GazeLock()
-_SHUTTER = Shutter()
-_RECORD = Record()
 _FOCUS = Focus()
 
 # order -> (named states, any non-zero state is a failed-camera mask, an execution state may be present)

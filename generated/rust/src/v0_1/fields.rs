@@ -1067,6 +1067,28 @@ pub const fn params(order: Order) -> &'static [ParamInfo] {
                 unit: "",
             },
         ],
+        Order::Shutter => &[ParamInfo {
+            name: "cameras",
+            ty: "u8",
+            min: 0,
+            max: 255,
+            members: &[],
+            ranges: &[],
+            camera_mask: true,
+            scale: None,
+            unit: "",
+        }],
+        Order::Record => &[ParamInfo {
+            name: "cameras",
+            ty: "u8",
+            min: 0,
+            max: 255,
+            members: &[],
+            ranges: &[],
+            camera_mask: true,
+            scale: None,
+            unit: "",
+        }],
         Order::ZoomIn => &[ParamInfo {
             name: "cameras",
             ty: "u8",
@@ -1214,6 +1236,8 @@ impl Command {
                 i64::from(p.y1),
             ],
             Self::ClickToAim(p) => &[i64::from(p.x), i64::from(p.y)],
+            Self::Shutter(p) => &[i64::from(p.cameras.0)],
+            Self::Record(p) => &[i64::from(p.cameras.0)],
             Self::ZoomIn(p) => &[i64::from(p.cameras.0)],
             Self::ZoomOut(p) => &[i64::from(p.cameras.0)],
             Self::ZoomStop(p) => &[i64::from(p.cameras.0)],
@@ -1309,12 +1333,16 @@ impl Command {
                 }),
                 _ => return Err(wrong_count()),
             },
-            Order::Shutter => match values {
-                [] => Self::Shutter,
+            Order::Shutter => match *values {
+                [v0] => Self::Shutter(Shutter {
+                    cameras: CameraMask(int(v0, "shutter.cameras")?),
+                }),
                 _ => return Err(wrong_count()),
             },
-            Order::Record => match values {
-                [] => Self::Record,
+            Order::Record => match *values {
+                [v0] => Self::Record(Record {
+                    cameras: CameraMask(int(v0, "record.cameras")?),
+                }),
                 _ => return Err(wrong_count()),
             },
             Order::ZoomIn => match *values {

@@ -281,8 +281,8 @@ impl Order {
             Self::Track => 0xE533B78C,
             Self::ClickToAim => 0x7A0A3E2C,
             Self::Fpv => 0x5CD077B4,
-            Self::Shutter => 0xF591406C,
-            Self::Record => 0x16897FFC,
+            Self::Shutter => 0xD5BB766A,
+            Self::Record => 0xE4EB9319,
             Self::ZoomIn => 0xA3E4A43F,
             Self::ZoomOut => 0x62E6AEFF,
             Self::ZoomStop => 0xF16002E6,
@@ -1126,6 +1126,93 @@ impl TimeZone {
 impl From<TimeZone> for Command {
     fn from(params: TimeZone) -> Self {
         Self::TimeZone(params)
+    }
+}
+
+/// Shutter (order 0x20): the parameters.
+///
+/// See erratum E-SHUTTER-RECORD-PARAM.
+///
+/// Parameter bytes: 1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct Shutter {
+    /// u8, camera mask. KK: cameras to operate (the cell is illegible, see
+    /// E-SHUTTER-RECORD-PARAM)
+    pub cameras: CameraMask,
+}
+
+impl Shutter {
+    /// The order of this command.
+    pub const ORDER: Order = Order::Shutter;
+
+    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
+    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
+    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
+        Ok(())
+    }
+
+    fn write(&self, out: &mut [u8]) {
+        put(out, 0, &self.cameras.0.to_le_bytes());
+    }
+
+    #[inline]
+    fn read(p: &[u8]) -> Result<Self, Error> {
+        let value = Self {
+            cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
+        };
+        value.check(Error::BadParams)?;
+        Ok(value)
+    }
+}
+
+impl From<Shutter> for Command {
+    fn from(params: Shutter) -> Self {
+        Self::Shutter(params)
+    }
+}
+
+/// Start/stop recording (order 0x21): the parameters.
+///
+/// Starts or stops recording (the document's title is 'Start/stop recording'; whether the
+/// pod toggles or reads the byte as start/stop is open, see E-SHUTTER-RECORD-PARAM).
+///
+/// See erratum E-SHUTTER-RECORD-PARAM.
+///
+/// Parameter bytes: 1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct Record {
+    /// u8, camera mask. KK: cameras to operate (the cell is illegible, see
+    /// E-SHUTTER-RECORD-PARAM)
+    pub cameras: CameraMask,
+}
+
+impl Record {
+    /// The order of this command.
+    pub const ORDER: Order = Order::Record;
+
+    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
+    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
+    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
+        Ok(())
+    }
+
+    fn write(&self, out: &mut [u8]) {
+        put(out, 0, &self.cameras.0.to_le_bytes());
+    }
+
+    #[inline]
+    fn read(p: &[u8]) -> Result<Self, Error> {
+        let value = Self {
+            cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
+        };
+        value.check(Error::BadParams)?;
+        Ok(value)
+    }
+}
+
+impl From<Record> for Command {
+    fn from(params: Record) -> Self {
+        Self::Record(params)
     }
 }
 
@@ -2122,10 +2209,10 @@ pub enum Command {
     ClickToAim(ClickToAim),
     /// FPV (order 0x1C): no named parameters.
     Fpv,
-    /// Shutter (order 0x20): no named parameters (constant byte only).
-    Shutter,
-    /// Start/stop recording (order 0x21): no named parameters (constant byte only).
-    Record,
+    /// Shutter (order 0x20).
+    Shutter(Shutter),
+    /// Start/stop recording (order 0x21).
+    Record(Record),
     /// Zoom in continuously (order 0x22).
     ZoomIn(ZoomIn),
     /// Zoom out continuously (order 0x23).
@@ -2189,8 +2276,8 @@ impl Command {
             Self::Track(_) => 0x17,
             Self::ClickToAim(_) => 0x1A,
             Self::Fpv => 0x1C,
-            Self::Shutter => 0x20,
-            Self::Record => 0x21,
+            Self::Shutter(_) => 0x20,
+            Self::Record(_) => 0x21,
             Self::ZoomIn(_) => 0x22,
             Self::ZoomOut(_) => 0x23,
             Self::ZoomStop(_) => 0x24,
@@ -2235,6 +2322,8 @@ impl Command {
             Self::GazeGuide(p) => p.check(Error::InvalidValue),
             Self::Track(p) => p.check(Error::InvalidValue),
             Self::ClickToAim(p) => p.check(Error::InvalidValue),
+            Self::Shutter(p) => p.check(Error::InvalidValue),
+            Self::Record(p) => p.check(Error::InvalidValue),
             Self::ZoomIn(p) => p.check(Error::InvalidValue),
             Self::ZoomOut(p) => p.check(Error::InvalidValue),
             Self::ZoomStop(p) => p.check(Error::InvalidValue),
@@ -2282,8 +2371,8 @@ impl Command {
             Self::Track(_) => 10,
             Self::ClickToAim(_) => 5,
             Self::Fpv => 0,
-            Self::Shutter => 1,
-            Self::Record => 1,
+            Self::Shutter(_) => 1,
+            Self::Record(_) => 1,
             Self::ZoomIn(_) => 1,
             Self::ZoomOut(_) => 1,
             Self::ZoomStop(_) => 1,
@@ -2316,12 +2405,8 @@ impl Command {
             Self::GazeGuide(p) => p.write(out),
             Self::Track(p) => p.write(out),
             Self::ClickToAim(p) => p.write(out),
-            Self::Shutter => {
-                put(out, 0, &0x01u8.to_le_bytes());
-            }
-            Self::Record => {
-                put(out, 0, &0x01u8.to_le_bytes());
-            }
+            Self::Shutter(p) => p.write(out),
+            Self::Record(p) => p.write(out),
             Self::ZoomIn(p) => p.write(out),
             Self::ZoomOut(p) => p.write(out),
             Self::ZoomStop(p) => p.write(out),
@@ -2452,31 +2537,13 @@ impl Command {
                 if p.len() != 1 {
                     return Err(bad_size("shutter", p.len(), 1));
                 }
-                let raw = u8::from_le_bytes(take(p, 0));
-                if raw != 0x01 {
-                    return Err(Error::BadParams(Invalid {
-                        field: "shutter[0]",
-                        value: i64::from(raw),
-                        reason: Reason::WrongConstant(0x01),
-                    }));
-                }
-
-                Self::Shutter
+                Self::Shutter(Shutter::read(p)?)
             }
             0x21 => {
                 if p.len() != 1 {
                     return Err(bad_size("record", p.len(), 1));
                 }
-                let raw = u8::from_le_bytes(take(p, 0));
-                if raw != 0x01 {
-                    return Err(Error::BadParams(Invalid {
-                        field: "record[0]",
-                        value: i64::from(raw),
-                        reason: Reason::WrongConstant(0x01),
-                    }));
-                }
-
-                Self::Record
+                Self::Record(Record::read(p)?)
             }
             0x22 => {
                 if p.len() != 1 {
