@@ -91,7 +91,9 @@ transport:
   udp:
     source_port: 2337
     destination_port: 2338
-    destination: "LAN broadcast address by default (see E-UDP-PORT-ROLES for which side uses which port)"
+    destination: "LAN broadcast address by default"
+    # The document gives the GCU's own settings (E-UDP-PORT-ROLES): source_port is the
+    # GCU's port (it receives on it and sends from it), destination_port the port it sends to.
   tcp:
     role: server
     port: 2332
@@ -1200,9 +1202,11 @@ errata:
     kind: document
     title: "UDP ports: which side sends from and listens on 2337 and 2338"
     readings:
-      - {source: "Network Configuration", says: "UDP mode: the source port is 2337 and the default destination is the LAN broadcast address; the target port is 2338"}
-    evidence: "The sentence gives the GCU's settings without saying whether the GCU receives on 2337 (its own source port), answering to broadcast:2338, or receives on 2338 and answers from 2337. The document has no capture to settle it."
-    resolution: "The codecs do not depend on it. The dissector registers both ports; the virtual GCU listens on 2338 and answers from 2337, and takes both ports as options."
+      - {source: "Network Configuration (seed lines 186-189)", says: "'UDP mode: The source port is 2337 and the default destination is the LAN broadcast address. The target port is 2338.'"}
+      - {source: "Reading A, the GCU's own settings", says: "The section configures the GCU (the TCP sentence after it speaks of 'the opposite end' and 'the same as GCU', i.e. from the GCU's side): the GCU uses 2337 as its own port, receiving on it and sending from it, and sends its packets to port 2338 of the broadcast address. A host binds 2338 and sends to GCU:2337."}
+      - {source: "Reading B, the host's settings", says: "The host sends from port 2337 to port 2338 (of the broadcast address); the GCU listens on 2338 and answers from 2338 to the host's port 2337."}
+    evidence: "For A: a device's network section describes the device; a 'default destination' that is the LAN broadcast address is a device setting (a host addresses one GCU); the sentence on TCP in the same section is written from the GCU's side. Reading A predicts that a host with a connected UDP socket (sending from an ephemeral port to GCU:2337) never receives the answers, which go from 2337 to port 2338; ArduPilot's maintainers report that UDP does not fully work with real pods and recommend TCP, which fits A (their report is not a capture, and A is not proven by it). For B: the words 'source port' and 'target port' alone do not name the side, and a broadcasting host needs no GCU address. The document has no capture, and no capture of a real pod is in hand."
+    resolution: "Reading A. The spec keeps transport.udp.source_port 2337 (the GCU's own port) and destination_port 2338 (the port the GCU sends to). The codecs do not depend on it; the dissector registers both ports. The virtual GCU models this reading and has an option to answer to the source port of the packet it received, so that hosts with a connected socket can be tested."
     affects: [transport.udp]
   - id: E-CRC-LENGTH-TYPE
     kind: document
