@@ -161,7 +161,7 @@ def _unresolvable(monkeypatch: pytest.MonkeyPatch, name: str) -> None:
 def test_an_unresolvable_host_is_named(monkeypatch: pytest.MonkeyPatch, clients: list[Client]) -> None:
     _unresolvable(monkeypatch, "gcu.invalid")
     with pytest.raises(OSError, match="cannot resolve host 'gcu.invalid'"):
-        Client.udp("gcu.invalid").start()
+        Client.udp("gcu.invalid", local_port=0).start()
     client = Client.tcp("gcu.invalid", timeout=0.3, reconnect_s=0.05)
     clients.append(client.start())  # TCP is retried in the background: the name may appear
     with pytest.raises(CommandTimeout, match="cannot resolve host 'gcu.invalid'"):
@@ -237,7 +237,7 @@ def test_a_timeout_says_what_was_received_instead(clients: list[Client]) -> None
         return [_bad_crc(OK), data, garbage]  # a bad CRC, the host packet echoed, 40 stray bytes
 
     with UdpStub(hostile) as gcu:
-        client = Client.udp(*gcu.address, rate_hz=50.0, timeout=0.4)
+        client = Client.udp(*gcu.address, local_port=0, rate_hz=50.0, timeout=0.4)
         clients.append(client.start())
         with pytest.raises(CommandTimeout) as info:
             client.send(HeadLock())
@@ -255,7 +255,7 @@ def test_a_timeout_says_what_was_received_instead(clients: list[Client]) -> None
 
 def test_a_silent_gcu_still_reads_not_answering(clients: list[Client]) -> None:
     with UdpStub(lambda data: []) as gcu:
-        client = Client.udp(*gcu.address, rate_hz=50.0, timeout=0.3)
+        client = Client.udp(*gcu.address, local_port=0, rate_hz=50.0, timeout=0.3)
         clients.append(client.start())
         with pytest.raises(CommandTimeout, match=r"the GCU is not answering \(no answer yet\)"):
             client.send(HeadLock())
@@ -291,7 +291,7 @@ def test_tcp_garbage_is_reported(clients: list[Client]) -> None:
 
 def test_an_answer_split_over_two_datagrams_is_not_joined(clients: list[Client]) -> None:
     with UdpStub(lambda data: [OK[:40], OK[40:]]) as gcu:
-        client = Client.udp(*gcu.address, rate_hz=50.0, timeout=0.4)
+        client = Client.udp(*gcu.address, local_port=0, rate_hz=50.0, timeout=0.4)
         clients.append(client.start())
         with pytest.raises(GcuTimeout, match=r"incomplete packets \(cut off by the end of a datagram"):
             client.wait_state()
@@ -309,7 +309,7 @@ def test_a_datagram_may_hold_several_packets(clients: list[Client]) -> None:
         return [OK + OK]
 
     with UdpStub(twice_once) as gcu:
-        client = Client.udp(*gcu.address, rate_hz=50.0, timeout=WAIT)
+        client = Client.udp(*gcu.address, local_port=0, rate_hz=50.0, timeout=WAIT)
         clients.append(client.start())
         assert client.wait_for(lambda s: s.seq == 2).seq == 2
         assert client.stats.received == 2 and client.stats.stray_bytes == 0
@@ -379,7 +379,7 @@ def _inject(target: tuple[str, int], stop: threading.Event, source: str = "127.0
 def test_answers_from_another_address_are_dropped(clients: list[Client]) -> None:
     slow = Faults(delay=1.0, delay_s=0.03)  # every answer 30 ms late: the injector has time to strike
     with Simulator(udp_port=0, udp_source_port=0, tcp_port=None, faults=slow).start() as sim:
-        client = Client.udp(*sim.udp_address, rate_hz=50.0, timeout=WAIT)
+        client = Client.udp(*sim.udp_address, local_port=0, rate_hz=50.0, timeout=WAIT)
         clients.append(client.start())
         client.wait_state()
         stop = threading.Event()
@@ -399,7 +399,7 @@ def test_answers_from_another_address_are_dropped(clients: list[Client]) -> None
 
 def test_accept_any_takes_answers_from_any_address(clients: list[Client]) -> None:
     with UdpStub(lambda data: []) as silent:  # the GCU's address answers nothing
-        client = Client.udp(*silent.address, rate_hz=50.0, timeout=WAIT, accept_any=True)
+        client = Client.udp(*silent.address, local_port=0, rate_hz=50.0, timeout=WAIT, accept_any=True)
         clients.append(client.start())
         stop = threading.Event()
         injector = _inject(client.link.local_address, stop)  # type: ignore[attr-defined]
@@ -414,7 +414,7 @@ def test_accept_any_takes_answers_from_any_address(clients: list[Client]) -> Non
 
 def test_the_drop_is_named_in_the_timeout(clients: list[Client]) -> None:
     with UdpStub(lambda data: []) as silent:
-        client = Client.udp(*silent.address, rate_hz=50.0, timeout=0.5)
+        client = Client.udp(*silent.address, local_port=0, rate_hz=50.0, timeout=0.5)
         clients.append(client.start())
         stop = threading.Event()
         injector = _inject(client.link.local_address, stop)  # type: ignore[attr-defined]
@@ -434,7 +434,7 @@ def _first_packet(setup: Callable[[Client], None], **kw: Any) -> bytes:
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as capture:
         capture.bind(("127.0.0.1", 0))
         capture.settimeout(WAIT)
-        client = Client.udp(*capture.getsockname(), **kw)
+        client = Client.udp(*capture.getsockname(), local_port=0, **kw)
         setup(client)
         client.start()
         try:

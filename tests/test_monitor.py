@@ -120,7 +120,7 @@ def test_garbage_is_shown_instead_of_silence() -> None:
     screen = io.StringIO()
     with UdpStub(hostile) as gcu:
         host, port = gcu.address
-        assert monitor.run(_args(udp=f"{host}:{port}", count=1, stale=0.3), out=screen) == 0
+        assert monitor.run(_args(udp=f"{host}:{port}", local_port=0, count=1, stale=0.3), out=screen) == 0
     text = screen.getvalue()
     assert "packets with a bad CRC" in text and "host-direction packet" in text, text
 
@@ -144,5 +144,5 @@ def test_ipv6_loopback(capsys: pytest.CaptureFixture[str]) -> None:
     with stub:
         screen = io.StringIO()
         port = stub.address[1]
-        assert monitor.run(_args(udp=f"[::1]:{port}", count=1, stale=2.0), out=screen) == 0
+        assert monitor.run(_args(udp=f"[::1]:{port}", local_port=0, count=1, stale=2.0), out=screen) == 0
     assert answered and "answer    head_lock: success" in screen.getvalue(), screen.getvalue()

@@ -113,13 +113,14 @@ def split_address(text: str, default_port: int) -> tuple[str, int]:
 
 
 def resolve(host: str, port: int, kind: int = socket.SOCK_DGRAM) -> tuple[int, tuple[Any, ...]]:
-    """(address family, socket address) of `host`; OSError naming the host if it does not
-    resolve. A numeric address never asks a name server."""
+    """(address family, socket address) of `host`, IPv4 first if it has both; OSError
+    naming the host if it does not resolve. A numeric address never asks a name server."""
     try:
         infos = socket.getaddrinfo(host, port, type=kind)
     except (socket.gaierror, UnicodeError) as exc:
         reason = exc.strerror if isinstance(exc, socket.gaierror) else str(exc)
         raise OSError(f"cannot resolve host {host!r}: {reason}") from exc
+    infos.sort(key=lambda info: info[0] != socket.AF_INET)  # stable: the resolver's order otherwise
     family, _, _, _, address = infos[0]
     return int(family), tuple(address)
 
