@@ -6,7 +6,9 @@ its first byte), as V0.1 (version byte 1, CRC fixed) and in a DLT_USER0 serial
 capture with garbage between packets. tshark's JSON must show, for every packet, the
 values the Python codec decodes (conformance/driver python), field by field: every
 frame field and bit, every parameter, the command, the execution state, and a good CRC.
-Damaged packets must show the expert info the damage calls for.
+Damaged packets must show the expert info the damage calls for. On noisy streams (the
+generators of conformance/tests/test_stream.py: garbage, false headers, corrupted
+packets), over serial and TCP, tshark must find exactly the packets StreamParser finds.
 
 Without tshark the tests skip locally and fail in CI (CI=true): .ci/setup.d/wireshark.sh
 installs it.
@@ -15,6 +17,7 @@ installs it.
 from __future__ import annotations
 
 import json
+import random
 import subprocess
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -24,6 +27,7 @@ from typing import Any
 import pytest
 
 from conformance.harness import Driver, as_version, packets, seal
+from conformance.tests.test_stream import corrupted, false_header
 from generator.__main__ import load_revisions
 from generator.render import ROOT, render
 from tests.pcap_writer import LINKTYPE_USER0, Host, Pcap, TcpStream, udp
@@ -347,3 +351,115 @@ def test_serial_capture(serial: Capture) -> None:
     seen, checked = check_capture(serial)
     assert seen == 5 and checked >= 25 * seen
     assert serial.garbage == {1: ["00:a8:13"], 3: ["8a"]}
+
+
+# ---- noisy streams: the dissector finds what StreamParser finds ------------------------------
+
+GOLDEN = [bytes.fromhex(v["hex"]) for v in VECTORS]
+
+
+def noisy_stream(rng: random.Random, size: int) -> bytes:
+    """About `size` bytes: valid packets, each after random garbage, a false header or a corrupted packet."""
+    out = bytearray()
+    while len(out) < size:
+        kind = rng.randrange(4)
+        if kind == 0:
+            out += rng.randbytes(rng.randrange(1, 60))
+        elif kind == 1:
+            out += false_header(rng)
+        elif kind == 2:
+            out += corrupted(rng.choice(GOLDEN), rng)
+        out += rng.choice(GOLDEN)
+    return bytes(out)
+
+
+def stream_parser(data: bytes, finish: bool) -> list[bytes]:
+    from xfgcu import StreamParser
+
+    parser = StreamParser()
+    return parser.feed(data) + (parser.finish() if finish else [])
+
+
+def shown_bytes(pcap: Path) -> dict[int, list[tuple[Tree, bytes]]]:
+    """Frame number -> each xfgcu tree tshark shows in it, with the bytes it covers (tshark -x)."""
+    done = subprocess.run(
+        [tshark_path(), "-X", f"lua_script:{LUA}", "-r", str(pcap), "-T", "json", "-x", "--no-duplicate-keys"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert done.returncode == 0, done.stderr
+    assert "Lua: Error" not in done.stderr, done.stderr
+    out: dict[int, list[tuple[Tree, bytes]]] = {}
+    for frame in json.loads(done.stdout):
+        layers = frame["_source"]["layers"]
+        trees, raws = layers.get("xfgcu", []), layers.get("xfgcu_raw", [])
+        if isinstance(trees, dict):
+            trees, raws = [trees], [raws]
+        assert len(trees) == len(raws)
+        number = int(layers["frame"]["frame.number"])
+        out[number] = [(flatten(tree), bytes.fromhex(raw[0])) for tree, raw in zip(trees, raws, strict=True)]
+    return out
+
+
+def accepted(shown: list[tuple[Tree, bytes]]) -> list[bytes]:
+    """The packets among the trees: neither bytes outside any packet nor a rejected candidate."""
+    return [data for tree, data in shown if "xfgcu.garbage" not in tree and "xfgcu.rejected" not in tree]
+
+
+def test_a_false_header_does_not_hide_the_packets_inside_its_length(tshark: str, tmp_path: Path) -> None:
+    # the case of issue 15: a GCU header claiming 73 bytes, 4 bytes before a real GCU packet
+    gcu = next(p for p in GOLDEN if p[0] == 0x8A)
+    record = bytes.fromhex("8a5e4900") + gcu + bytes.fromhex("0011") + gcu
+    pcap = Pcap(linktype=LINKTYPE_USER0)
+    pcap.add(record)
+    pcap.write(tmp_path / "false.pcap")
+    shown = shown_bytes(tmp_path / "false.pcap")[1]
+    assert accepted(shown) == [gcu, gcu] == stream_parser(record, finish=True)
+    assert [d.hex() for t, d in shown if "xfgcu.garbage" in t] == ["8a5e4900", "0011"]
+
+
+def test_serial_noisy_streams_match_the_stream_parser(tshark: str, tmp_path: Path) -> None:
+    """Each DLT_USER0 record is a stream of its own (feed, then finish): one of 20 KB, then smaller ones."""
+    rng = random.Random(15)
+    records = [noisy_stream(rng, 20_000)] + [noisy_stream(rng, rng.randrange(100, 3000)) for _ in range(40)]
+    pcap = Pcap(linktype=LINKTYPE_USER0)
+    for r in records:
+        pcap.add(r)
+    pcap.write(tmp_path / "noisy.pcap")
+    shown = shown_bytes(tmp_path / "noisy.pcap")
+    total, rejected = 0, []
+    for number, record in enumerate(records, 1):
+        want = stream_parser(record, finish=True)
+        got = accepted(shown.get(number, []))
+        assert got == want, f"record {number}: tshark found {len(got)} packets, StreamParser {len(want)}"
+        total += len(want)
+        rejected += [t["xfgcu.rejected"][0] for t, _ in shown[number] if "xfgcu.rejected" in t]
+        assert b"".join(d for _, d in shown[number]) == record, "every byte is shown once, in order"
+    assert len(stream_parser(records[0], finish=True)) >= 50
+    assert total >= 300
+    # the corrupted packets and the false headers that fit in the bytes around them
+    assert {"bad CRC", "bad length"} <= set(rejected), set(rejected)
+
+
+def test_tcp_noisy_stream_matches_the_stream_parser(tshark: str, tmp_path: Path) -> None:
+    """A noisy TCP stream to port 2332 in segments of 1 to 1,400 bytes: the packets of StreamParser.feed()."""
+    rng = random.Random(2332)
+    data = noisy_stream(rng, 30_000)
+    pcap = Pcap()
+    tcp = TcpStream(pcap, HOST, 50124, GCU, TCP_PORT)
+    tcp.handshake()
+    off = 0
+    while off < len(data):
+        n = rng.choice([1, 2, 3, 5, 70, 100, 257, 600, 1400])
+        tcp.send("client", data[off : off + n])
+        off += n
+    tcp.close()
+    pcap.write(tmp_path / "tcp.pcap")
+    shown = shown_bytes(tmp_path / "tcp.pcap")
+    got = [p for number in sorted(shown) for p in accepted(shown[number])]
+    # without finish(): the end of a capture is not the end of the stream (TCP holds an
+    # incomplete candidate until more bytes come, as StreamParser does)
+    want = stream_parser(data, finish=False)
+    assert len(want) >= 80
+    assert got == want, f"tshark found {len(got)} packets, StreamParser {len(want)}"

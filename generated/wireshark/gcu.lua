@@ -11,6 +11,10 @@
 --   UDP ports 2337 and 2338, TCP port 2332 (packets split across TCP segments are
 --   reassembled; one segment may carry several packets), and by heuristic any other UDP or
 --   TCP port whose payload starts with a GCU header and a valid length. "Decode As..." works too.
+--   Packets are found as the stream parsers (StreamParser) find them: a candidate with an
+--   impossible length or a bad CRC is rejected and the scan goes on one byte further, so a false
+--   header never hides the packets inside its claimed length. A rejected candidate is shown
+--   marked xfgcu.rejected, with what is wrong with it.
 --   Serial captures: link type DLT_USER0 (147) is taken as a raw UART byte stream; every
 --   record is scanned for packets (bytes between packets are shown as garbage). Map another
 --   DLT_USER link type with Edit > Preferences > Protocols > DLT_USER, payload protocol
@@ -130,6 +134,7 @@ def("xfgcu.camera.camera_8", ProtoField.bool("xfgcu.camera.camera_8", "Camera 8"
 def("xfgcu.crc", ProtoField.uint16("xfgcu.crc", "CRC", base.HEX, nil, nil, "CRC-16/XMODEM of bytes 0 .. S-3, high byte first"))
 def("xfgcu.crc.computed", ProtoField.uint16("xfgcu.crc.computed", "Computed CRC", base.HEX, nil, nil, "The CRC of the bytes as received"))
 def("xfgcu.crc.status", ProtoField.uint8("xfgcu.crc.status", "CRC status", base.DEC, VS.crc_status, nil, "Good when the received CRC matches"))
+def("xfgcu.rejected", ProtoField.string("xfgcu.rejected", "Rejected candidate", base.ASCII, "Why the stream parsers skip these bytes (bad CRC, bad length, truncated, longer than its order allows) and scan on one byte further"))
 def("xfgcu.garbage", ProtoField.bytes("xfgcu.garbage", "Bytes outside any packet", base.SPACE, "Bytes before the next packet header"))
 def("xfgcu.host_main.roll_control", ProtoField.int16("xfgcu.host_main.roll_control", "Roll control", base.DEC, nil, nil, "Roll control value; its meaning depends on the pod operating mode (see control_values and each control mode command). Works only in modes that use it."))
 def("xfgcu.host_main.pitch_control", ProtoField.int16("xfgcu.host_main.pitch_control", "Pitch control", base.DEC, nil, nil, "Pitch control value; meaning per operating mode."))
@@ -992,10 +997,15 @@ local function add_state(tree, tvb, base, S, cmd)
 end
 
 -- One packet at `base`: S is its length field, `avail` the bytes present (less than S when
--- truncated). Returns the Info column text.
-local function dissect_packet(tvb, pinfo, tree, base, S, avail)
+-- truncated). `rejected`: why the stream parsers skip these bytes, for a candidate that is not
+-- a packet (nil for a packet). Returns the Info column text.
+local function dissect_packet(tvb, pinfo, tree, base, S, avail, rejected)
   local dir = HEADERS[tvb:range(base, 2):uint()]
   local root = tree:add(gcu, tvb:range(base, avail))
+  if rejected then
+    root:add(F["xfgcu.rejected"], tvb:range(base, avail), rejected):set_generated()
+    root:append_text(" (rejected: " .. rejected .. ")")
+  end
   root:add(F["xfgcu.header"], tvb:range(base, 2))
   root:add(F["xfgcu.direction"], tvb:range(base, 2), dir):set_generated()
   root:append_text(", " .. DIRECTION_TEXT[dir])
@@ -1074,11 +1084,82 @@ local function dissect_packet(tvb, pinfo, tree, base, S, avail)
   return info
 end
 
+-- The longest packet the spec allows for each defined order, as the stream parsers check it:
+-- LIMITS[version byte][first header byte][order]. Other orders may carry up to MAX_LEN bytes.
+local LIMITS = {
+  [1] = {
+    [0xA8] = { [0x00] = 72, [0x01] = 72, [0x03] = 72, [0x10] = 72, [0x11] = 72, [0x12] = 72, [0x13] = 72, [0x14] = 72, [0x15] = 84, [0x16] = 72, [0x17] = 82, [0x1A] = 77, [0x20] = 73, [0x21] = 73, [0x22] = 73, [0x23] = 73, [0x24] = 73, [0x25] = 75, [0x26] = 73, [0x2A] = 74, [0x2B] = 74, [0x73] = 73, [0x74] = 73, [0x80] = 73, [0x81] = 73 },
+    [0x8A] = { [0x00] = 72, [0x01] = 73, [0x03] = 73, [0x10] = 73, [0x11] = 73, [0x12] = 73, [0x13] = 73, [0x14] = 73, [0x15] = 73, [0x16] = 73, [0x17] = 73, [0x1A] = 73, [0x20] = 73, [0x21] = 73, [0x22] = 73, [0x23] = 73, [0x24] = 73, [0x25] = 73, [0x26] = 73, [0x2A] = 73, [0x2B] = 73, [0x73] = 73, [0x74] = 73, [0x80] = 73, [0x81] = 73 },
+  },
+  [2] = {
+    [0xA8] = { [0x00] = 72, [0x01] = 72, [0x03] = 72, [0x06] = 73, [0x07] = 73, [0x08] = 73, [0x10] = 72, [0x11] = 72, [0x12] = 72, [0x13] = 72, [0x14] = 72, [0x15] = 84, [0x16] = 72, [0x17] = 82, [0x1A] = 77, [0x1C] = 72, [0x20] = 73, [0x21] = 73, [0x22] = 73, [0x23] = 73, [0x24] = 73, [0x25] = 75, [0x26] = 73, [0x2A] = 74, [0x2B] = 74, [0x30] = 82, [0x31] = 78, [0x32] = 78, [0x33] = 78, [0x73] = 73, [0x74] = 73, [0x75] = 73, [0x76] = 73, [0x80] = 73, [0x81] = 73 },
+    [0x8A] = { [0x00] = 72, [0x01] = 73, [0x03] = 73, [0x06] = 73, [0x07] = 73, [0x08] = 73, [0x10] = 73, [0x11] = 73, [0x12] = 73, [0x13] = 73, [0x14] = 73, [0x15] = 73, [0x16] = 73, [0x17] = 73, [0x1A] = 73, [0x1C] = 73, [0x20] = 73, [0x21] = 73, [0x22] = 73, [0x23] = 73, [0x24] = 73, [0x25] = 73, [0x26] = 73, [0x2A] = 73, [0x2B] = 73, [0x30] = 73, [0x31] = 73, [0x32] = 73, [0x33] = 73, [0x73] = 73, [0x74] = 73, [0x75] = 73, [0x76] = 73, [0x80] = 73, [0x81] = 73 },
+  },
+}
+
+local function limit_of(tvb, off)
+  local by_dir = LIMITS[tvb:range(off + VERSION_OFF, 1):uint()]
+  local limit = by_dir and by_dir[tvb:range(off, 1):uint()][tvb:range(off + ORDER_OFF, 1):uint()]
+  return limit or MAX_LEN
+end
+
 local function find_header(tvb, off, len)
   for i = off, len - 2 do
     if HEADERS[tvb:range(i, 2):uint()] then return i end
   end
   return nil
+end
+
+-- The packets in tvb as the stream parsers (StreamParser) find them: a candidate starts at a
+-- header; an impossible length (outside [MIN_LEN, MAX_LEN] or above the longest its order
+-- allows) or a bad CRC rejects it, and the scan goes on ONE byte further, so that a false header
+-- never swallows the packets inside its claimed length. Returns the accepted packets as
+-- { off, S } pairs and, when the candidate at the end is incomplete and TCP can bring more
+-- bytes (`can_more`), its offset. Without more bytes to come (a serial record, a datagram) an
+-- incomplete candidate is rejected like any other, as StreamParser.finish() does.
+local function scan(tvb, len, can_more)
+  local found, i = {}, 0
+  while i < len do
+    local start = find_header(tvb, i, len)
+    if start == nil then
+      if can_more and FIRST_BYTES[tvb:range(len - 1, 1):uint()] then return found, len - 1 end
+      return found, nil
+    end
+    i = start
+    local avail = len - i
+    if avail < LENGTH_OFF + 2 then
+      if can_more then return found, i end
+      i = i + 1
+    else
+      local S = tvb:range(i + LENGTH_OFF, 2):le_uint()
+      if S < MIN_LEN or S > MAX_LEN then
+        i = i + 1
+      elseif avail <= ORDER_OFF then
+        if can_more then return found, i end
+        i = i + 1
+      elseif S > limit_of(tvb, i) then
+        i = i + 1
+      elseif avail < S then
+        if can_more then return found, i end
+        i = i + 1
+      elseif crc16(tvb, i, S - 2) == tvb:range(i + S - 2, 2):uint() then
+        found[#found + 1] = { i, S }
+        i = i + S
+      else
+        i = i + 1
+      end
+    end
+  end
+  return found, nil
+end
+
+-- Why the stream parsers reject the candidate of length field S at `off`, of which n bytes are here.
+local function rejection(tvb, off, S, n)
+  if S < MIN_LEN or S > MAX_LEN then return "bad length" end
+  if n < S then return "truncated" end
+  local limit = limit_of(tvb, off)
+  if S > limit then return string.format("longer than its order allows (%d bytes)", limit) end
+  return "bad CRC"
 end
 
 local function add_garbage(tree, tvb, off, n)
@@ -1087,51 +1168,50 @@ local function add_garbage(tree, tvb, off, n)
   item:add_proto_expert_info(E.garbage, string.format("%d byte%s outside any packet", n, n == 1 and "" or "s"))
 end
 
--- Every packet in `tvb`, with the bytes between them. On TCP, a packet that runs past the
--- end of the segment is reassembled (desegment_offset / desegment_len).
+-- The bytes [a, b) that no packet was accepted from. A rejected candidate that lies wholly inside
+-- them (or runs to the end of the data) is shown as a packet, marked rejected, with what is
+-- wrong with it (bad CRC, bad length, truncated); the other bytes as bytes outside any packet.
+local function add_rejected(tvb, pinfo, tree, a, b, at_end, infos)
+  local i, loose = a, a
+  while i < b do
+    local S = b - i >= LENGTH_OFF + 2 and HEADERS[tvb:range(i, 2):uint()] and tvb:range(i + LENGTH_OFF, 2):le_uint()
+    local n
+    if S and (S < MIN_LEN or S > MAX_LEN) then
+      n = LENGTH_OFF + 2
+    elseif S and (i + S <= b or at_end) then
+      n = math.min(S, b - i)
+    end
+    if n then
+      if i > loose then add_garbage(tree, tvb, loose, i - loose) end
+      infos[#infos + 1] = dissect_packet(tvb, pinfo, tree, i, S, n, rejection(tvb, i, S, n))
+      i = i + n
+      loose = i
+    else
+      i = i + 1
+    end
+  end
+  if b > loose then add_garbage(tree, tvb, loose, b - loose) end
+end
+
+-- Every packet in `tvb`, with the bytes between them. On TCP, a candidate that runs past the end
+-- of the segment is reassembled with the whole next segment, not just the bytes its length
+-- claims: if its CRC then fails, the scan goes on from its second byte, and a packet found
+-- there may run past the claimed end. (Reassembly to an exact length would cut the stream at
+-- the false candidate's end.)
 local function dissect_stream(tvb, pinfo, tree)
   local len = tvb:len()
-  local can_more = pinfo.can_desegment > 0
+  local found, hold = scan(tvb, len, pinfo.can_desegment > 0)
+  local stop = hold or len
   local off, infos = 0, {}
-  while off < len do
-    local start = find_header(tvb, off, len)
-    if start == nil then
-      if can_more and FIRST_BYTES[tvb:range(len - 1, 1):uint()] then
-        if len - 1 > off then add_garbage(tree, tvb, off, len - 1 - off) end
-        pinfo.desegment_offset = len - 1
-        pinfo.desegment_len = DESEGMENT_ONE_MORE_SEGMENT
-      else
-        add_garbage(tree, tvb, off, len - off)
-      end
-      break
-    end
-    if start > off then add_garbage(tree, tvb, off, start - off) end
-    off = start
-    if len - off < LENGTH_OFF + 2 then
-      if can_more then
-        pinfo.desegment_offset = off
-        pinfo.desegment_len = DESEGMENT_ONE_MORE_SEGMENT
-      else
-        infos[#infos + 1] = dissect_packet(tvb, pinfo, tree, off, 0, len - off)
-      end
-      break
-    end
-    local S = tvb:range(off + LENGTH_OFF, 2):le_uint()
-    if S < MIN_LEN or S > MAX_LEN then
-      infos[#infos + 1] = dissect_packet(tvb, pinfo, tree, off, S, LENGTH_OFF + 2)
-      off = off + LENGTH_OFF + 2 -- resynchronise on the next header
-    elseif len - off < S then
-      if can_more then
-        pinfo.desegment_offset = off
-        pinfo.desegment_len = S - (len - off)
-      else
-        infos[#infos + 1] = dissect_packet(tvb, pinfo, tree, off, S, len - off)
-      end
-      break
-    else
-      infos[#infos + 1] = dissect_packet(tvb, pinfo, tree, off, S, S)
-      off = off + S
-    end
+  for _, p in ipairs(found) do
+    if p[1] > off then add_rejected(tvb, pinfo, tree, off, p[1], false, infos) end
+    infos[#infos + 1] = dissect_packet(tvb, pinfo, tree, p[1], p[2], p[2], nil)
+    off = p[1] + p[2]
+  end
+  if stop > off then add_rejected(tvb, pinfo, tree, off, stop, hold == nil, infos) end
+  if hold then
+    pinfo.desegment_offset = hold
+    pinfo.desegment_len = DESEGMENT_ONE_MORE_SEGMENT
   end
   if #infos > 0 then
     pinfo.cols.protocol = "XF-GCU"
