@@ -1,4 +1,4 @@
-"""Command line: `python -m xfgcu decode HEX...` prints packets in readable form;
+"""Command line: `python -m xfgcu decode HEX...` prints packets in readable form, one per argument;
 `python -m xfgcu dump FILE` does so for every packet in a raw byte stream (a UART log);
 `python -m xfgcu monitor --udp/--tcp/--serial ...` shows a GCU's live state
 (the monitor is hand-written: xfgcu/monitor.py).
@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Iterator
 from typing import Any, BinaryIO
@@ -91,6 +92,67 @@ def _digits(scale: float) -> int:
     return digits
 
 
+_SEPARATORS = frozenset(" \t\r\n:-,")
+_HEX_DIGITS = frozenset("0123456789abcdefABCDEF")
+
+
+def parse_hex(text: str) -> bytes:
+    """The bytes of a hex string: `a8e548...`, `A8 E5 48`, `a8:e5:48`, `a8-e5`, `0xa8e548`, `0xA8, 0xE5`.
+
+    Spaces, colons, dashes and commas separate digits; a group of digits may start with 0x.
+    Raises ValueError saying which character, at which position (1-based), is not a hex
+    digit, or that the number of digits is odd.
+    """
+    digits: list[str] = []
+    group_start = True
+    i = 0
+    while i < len(text):
+        c = text[i]
+        if c in _SEPARATORS:
+            group_start = True
+        elif group_start and c == "0" and text[i + 1 : i + 2] in ("x", "X"):
+            group_start = False
+            i += 1
+        elif c in _HEX_DIGITS:
+            group_start = False
+            digits.append(c)
+        else:
+            raise ValueError(f"character {i + 1} is {c!r}, not a hex digit")
+        i += 1
+    if not digits:
+        raise ValueError("no hex digits")
+    if len(digits) % 2:
+        raise ValueError(f"{len(digits)} hex digits, an odd number: a byte is two digits")
+    return bytes.fromhex("".join(digits))
+
+
+def _decode(texts: list[str], as_json: bool) -> int:
+    """Decode each argument as one packet; 2 if one is not hex, else 1 if one does not decode."""
+    status = 0
+    for k, text in enumerate(texts, 1):
+        where = f"argument {k}: " if len(texts) > 1 else ""
+        try:
+            data = parse_hex(text)
+        except ValueError as exc:
+            print(f"error: {where}not a hex string: {exc}", file=sys.stderr)
+            status = 2
+            continue
+        try:
+            packet = decode(data)
+        except DecodeError as exc:
+            print(f"error: {where}{exc.kind}: {exc}", file=sys.stderr)
+            status = max(status, 1)
+            continue
+        if as_json:
+            print(json.dumps(to_dict(packet), indent=2))
+        else:
+            print(
+                f"{'packet ' + str(k) + ': ' if len(texts) > 1 else ''}{describe(packet)}"
+                + ("\n" if k < len(texts) else "")
+            )
+    return status
+
+
 def _packets(source: BinaryIO, parser: StreamParser) -> Iterator[bytes]:
     """The packets of `source`, read in chunks, then those finish() gives at its end."""
     for chunk in iter(lambda: source.read(65536), b""):
@@ -99,7 +161,7 @@ def _packets(source: BinaryIO, parser: StreamParser) -> Iterator[bytes]:
 
 
 def _dump(path: str, as_json: bool) -> int:
-    """Print every packet of a raw byte stream; 1 if one of them does not decode."""
+    """Print every packet of a raw byte stream; 1 if there is none or one of them does not decode."""
     parser = StreamParser()
     failed = 0
     try:
@@ -129,6 +191,12 @@ def _dump(path: str, as_json: bool) -> int:
     )
     summary = ", ".join(f"{name} {getattr(parser, name)}" for name in counters)
     print(f"{summary}; {failed} of the packets did not decode", file=sys.stderr)
+    if parser.packets == 0:
+        print(
+            f"error: no packet found in {'standard input' if path == '-' else path}",
+            file=sys.stderr,
+        )
+        return 1
     return 1 if failed else 0
 
 
@@ -137,8 +205,15 @@ def main(argv: list[str] | None = None) -> int:
         prog="python -m xfgcu", description="GCU Private Protocol tools"
     )
     sub = parser.add_subparsers(dest="cmd", required=True)
-    dec = sub.add_parser("decode", help="decode packets given in hex (spaces allowed)")
-    dec.add_argument("hex", nargs="+", help="packet bytes in hex; several arguments are joined")
+    dec = sub.add_parser(
+        "decode",
+        help="decode packets given in hex, one per argument",
+        description="Decode each argument as one packet. Spaces, colons, dashes and commas may separate "
+        "the digits, and a group of digits may start with 0x: quote a packet that holds spaces.",
+    )
+    dec.add_argument(
+        "hex", nargs="+", help="one packet's bytes in hex, e.g. a8e54800... or 'A8 E5 48 00 ...'"
+    )
     dec.add_argument(
         "--json", action="store_true", help="print the PACKET dictionary as JSON instead"
     )
@@ -147,7 +222,7 @@ def main(argv: list[str] | None = None) -> int:
         help="decode every packet in a raw byte stream (a UART log), with the stream parser",
         description="Read the bytes of FILE (- for standard input) as one stream, find every packet "
         "as StreamParser does (one byte dropped on a bad header, length or CRC), print each, then the "
-        "parser's counters.",
+        "parser's counters. Exits 1 when no packet is found or one does not decode.",
     )
     dump.add_argument("file", help="the raw bytes; - reads standard input")
     dump.add_argument(
@@ -163,24 +238,23 @@ def main(argv: list[str] | None = None) -> int:
     )
     monitor.add_arguments(mon)
     args = parser.parse_args(argv)
-    if args.cmd == "monitor":
-        return monitor.run(args)
-    if args.cmd == "dump":
-        return _dump(args.file, args.json)
-    text = "".join(args.hex).replace(" ", "").replace(":", "")
     try:
-        data = bytes.fromhex(text)
-    except ValueError:
-        print("error: not a hex string", file=sys.stderr)
-        return 2
-    try:
-        packet = decode(data)
-    except DecodeError as exc:
-        print(f"error: {exc.kind}: {exc}", file=sys.stderr)
-        return 1
-    print(json.dumps(to_dict(packet), indent=2) if args.json else describe(packet))
-    return 0
+        if args.cmd == "monitor":
+            return monitor.run(args)
+        if args.cmd == "dump":
+            return _dump(args.file, args.json)
+        return _decode(args.hex, args.json)
+    except BrokenPipeError:
+        # The reader went away (`... | head -1`): stop quietly. Point stdout at /dev/null so that
+        # the interpreter's final flush does not raise again.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 128 + 13  # as a program killed by SIGPIPE
+
+
+def run() -> None:
+    """The `xfgcu` console script."""
+    sys.exit(main())
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run()
