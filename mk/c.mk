@@ -108,6 +108,8 @@ c-test: $(C_OBJECTS) $(C_NEWEST_OBJECTS) $(C_OUT)/test_codec $(C_OUT)/test_codec
 	$(C_CMAKE) -S $(C_TESTS)/cmake -B $(C_OUT)/cmake -DGCU_DIR=$(abspath $(GCU_DIR)) -DCMAKE_BUILD_TYPE=Release > $(C_OUT)/cmake.log
 	$(C_CMAKE) --build $(C_OUT)/cmake >> $(C_OUT)/cmake.log
 	$(C_OUT)/cmake/example | diff -u $(C_TESTS)/example.expected -
+	@test ! -e $(C_OUT)/cmake/gcu/libgcu_reflect.a || { echo "cmake: a firmware consumer built gcu_reflect"; exit 1; }
+	$(C_CMAKE) --build $(C_OUT)/cmake --target gcu_reflect >> $(C_OUT)/cmake.log
 	@$(MAKE) --no-print-directory c-size
 
 # No writable data in the codec (reentrant: no global mutable state), and its size, with every

@@ -9,7 +9,7 @@ RUST_EMBEDDED := thumbv7em-none-eabihf
 DRIVERS += rust-driver
 LANG_TESTS += rust-test rust-size
 
-.PHONY: rust-driver rust-test rust-fmt rust-clippy rust-unit rust-doc rust-embedded rust-size
+.PHONY: rust-driver rust-test rust-fmt rust-clippy rust-unit rust-doc rust-embedded rust-size rust-package
 
 ## rust-driver: build the Rust conformance driver (conformance/driver rust)
 # Not --locked: the driver's Cargo.lock records the generated crate's version (the document
@@ -18,7 +18,7 @@ rust-driver:
 	$(RUST_CARGO) build --release $(RUST_DRIVER)
 
 ## rust-test: fmt, clippy, unit tests and doctests, docs, and the bare-metal build of the crate
-rust-test: rust-fmt rust-clippy rust-unit rust-doc rust-embedded
+rust-test: rust-fmt rust-clippy rust-unit rust-doc rust-embedded rust-package
 
 rust-fmt:
 	cargo fmt --check $(RUST_CRATE)
@@ -34,6 +34,11 @@ rust-clippy:
 rust-unit:
 	$(RUST_CARGO) test --locked $(RUST_CRATE)
 	$(RUST_CARGO) test --locked $(RUST_CRATE) --all-features
+	$(RUST_CARGO) run --locked --quiet $(RUST_CRATE) --example readme # the README's example, default features
+
+# The crate as crates.io would take it (packaged, then built from the package).
+rust-package:
+	$(RUST_CARGO) package --locked --allow-dirty --quiet $(RUST_CRATE)
 
 rust-doc:
 	RUSTDOCFLAGS="-D warnings" $(RUST_CARGO) doc --locked --no-deps --all-features $(RUST_CRATE)

@@ -1,5 +1,5 @@
 /*
- * Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+ * Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
  *
  * The codec of gcu.h. Values cross the wire only through the helpers below
  * (little-endian, sign by arithmetic rather than by conversion), so the code

@@ -1,5 +1,5 @@
 /*
- * Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+ * Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
  *
  * C99 codec of the XF GCU Private Protocol: framing, CRC, the four 32-byte frames, every command,
  * a resynchronising stream parser, for every protocol version of the spec set:

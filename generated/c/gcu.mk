@@ -1,4 +1,4 @@
-# Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+# Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 #
 # A Makefile fragment for firmware builds that do not use CMake:
 #   include path/to/generated/c/gcu.mk
@@ -10,7 +10,10 @@
 ifndef GCU_DIR
 GCU_DIR := $(patsubst %/,%,$(dir $(lastword $(MAKEFILE_LIST))))
 endif
-GCU_VERSION := 2.0.6
+# The codec's own version, and the document revision it implements. (Not GCU_VERSION: that is
+# gcu.h's macro for the protocol version byte.)
+GCU_CODEC_VERSION := 0.3.0
+GCU_DOCUMENT_REVISION := 2.0.6
 GCU_SRCS := $(GCU_DIR)/gcu.c
 GCU_HDRS := $(GCU_DIR)/gcu.h
 GCU_REFLECT_SRCS := $(GCU_DIR)/gcu_reflect.c

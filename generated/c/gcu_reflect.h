@@ -1,5 +1,5 @@
 /*
- * Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+ * Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
  *
  * Reflection tables of gcu.h: every frame field, bitfield member and named
  * command parameter by its spec name, with its wire type and where it lives in

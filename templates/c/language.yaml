@@ -1,7 +1,11 @@
 # C as data: what the templates in this folder need to know about the language.
 # Every public identifier starts with the prefix below (gcu_ / GCU_).
 package: gcu
-banner: "Generated from {spec} (document V{document}, protocol {protocol}) by generator/. Do not edit."
+banner: "Generated from {spec} (document V{document}, protocol {protocol}) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0"
+# The version of the C codec (CMake's project VERSION, gcu.mk's GCU_CODEC_VERSION): semantic versioning, bumped for
+# a codec fix as well as for a new spec revision. The document revision and protocol version
+# are the spec's (meta.document_version, meta.protocol_version_name), exposed as constants.
+version: "0.3.0"
 # Jinja delimiters that leave C's braces and shift operators alone:
 #   <% for ... %>   <$ expression $>   <# comment #>
 delimiters:

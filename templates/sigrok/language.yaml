@@ -2,7 +2,7 @@
 # a Python package that libsigrokdecode loads from its decoders folder. render.py reads
 # `package`, `banner`, `types` and `formatter`; filters.py reads the rest.
 package: xfgcu
-banner: "Generated from {spec} (document V{document}, protocol {protocol}) by generator/. Do not edit."
+banner: "Generated from {spec} (document V{document}, protocol {protocol}) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0"
 delimiters: {}
 reserved: []
 # Spec types -> struct format characters (the decoder unpacks fields with struct).

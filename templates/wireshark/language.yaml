@@ -1,7 +1,7 @@
 # The Wireshark Lua dissector as a target language: what the templates and
 # filters.py of this folder need to know. render.py reads `banner` and
 # `delimiters`; the rest is read by filters.py.
-banner: "Generated from {spec} (document V{document}, protocol {protocol}) by generator/. Do not edit."
+banner: "Generated from {spec} (document V{document}, protocol {protocol}) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0"
 # Jinja delimiters that leave Lua's table braces alone:
 #   <% for ... %>   <$ expression $>   <# comment #>
 delimiters:

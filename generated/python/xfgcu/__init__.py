@@ -1,6 +1,6 @@
 """GCU Private Protocol codec: protocols V0.1, V0.2; newest document V2.0.6.
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 The top-level names are the newest protocol version (V0.2); decode() reads any
 version and returns that version's packet classes (xfgcu.<version>.HostPacket).
@@ -105,6 +105,13 @@ from .v0_2.frames import (
 from .v0_2.packet import FINGERPRINT, VERSION, GcuPacket, HostPacket
 from .v0_2.support import supports
 
+__version__ = "0.3.0"
+"""The version of this package (semantic versioning: a codec fix bumps it too)."""
+DOCUMENT_REVISION = "2.0.6"
+"""The revision of the vendor document the top-level names follow (document V2.0.6)."""
+PROTOCOL_VERSION = "0.2"
+"""The protocol version of the top-level names (V0.2); its version byte is VERSION."""
+
 __all__ = [
     "AngleControl",
     "AreaTemp",
@@ -118,6 +125,7 @@ __all__ = [
     "CameraMask",
     "ClickToAim",
     "Command",
+    "DOCUMENT_REVISION",
     "DecodeError",
     "Detection",
     "DigitalZoom",
@@ -162,6 +170,7 @@ __all__ = [
     "Osd",
     "OsdCoordSource",
     "OsdCoordinate",
+    "PROTOCOL_VERSION",
     "Packet",
     "Palette",
     "Pip",

@@ -3,7 +3,7 @@
 `python -m xfgcu monitor --udp/--tcp/--serial ...` shows a GCU's live state
 (the monitor is hand-written: xfgcu/monitor.py).
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 """
 
 from __future__ import annotations

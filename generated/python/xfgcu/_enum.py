@@ -1,6 +1,6 @@
 """Open enums and the camera mask, shared by every protocol version.
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Enums are open: a value the spec does not name decodes to a pseudo-member
 named UNKNOWN_<value> (`.known` is False), so nothing on the wire is lost.

@@ -1,6 +1,6 @@
 """Encode and decode packets of every protocol version this package implements.
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 decode() reads the version byte and decodes with that version's layout
 (1 = V0.1 (document V2.0.2), 2 = V0.2 (document V2.0.6)); encode(), to_dict()

@@ -1,6 +1,6 @@
 """CRC-16/XMODEM (poly 0x1021, init 0x0000), sent high byte first.
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """A resynchronising stream parser: bytes in, complete CRC-valid packets out.
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Feed it chunks of any size; it holds at most one maximum-size packet
 (257 bytes) of state. A candidate packet starts at a header byte pair

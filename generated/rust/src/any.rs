@@ -2,7 +2,7 @@
 //! version's layout, and [`AnyPacket`] gives version-independent access to a packet of any
 //! version through [`crate::reflect`].
 //!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 use crate::error::{Error, Invalid, Reason};
 use crate::framing::{check_frame, Direction};

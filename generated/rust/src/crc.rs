@@ -1,6 +1,6 @@
 //! CRC-16/XMODEM (poly 0x1021, init 0x0000), sent big-endian.
 //!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 /// The generator polynomial.
 pub const CRC_POLY: u16 = 0x1021;

@@ -1,6 +1,6 @@
 //! Typed errors: one variant per error kind of the conformance contract.
 //!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 use core::fmt;
 
@@ -183,5 +183,6 @@ impl fmt::Display for Error {
     }
 }
 
-#[cfg(feature = "std")]
-impl std::error::Error for Error {}
+/// `core::error::Error`, which `std::error::Error` re-exports: `?` turns an [`Error`] into a
+/// `Box<dyn std::error::Error>` with or without the `std` feature.
+impl core::error::Error for Error {}

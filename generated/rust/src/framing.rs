@@ -1,6 +1,6 @@
 //! Framing shared by every protocol version: header, length, CRC, version byte.
 //!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 //!
 //! Layout (both directions): header (2 bytes), length S (u16, the whole packet), protocol
 //! version (1), main frame (32), sub frame (32), order (1), parameters or execution

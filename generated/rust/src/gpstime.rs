@@ -1,6 +1,6 @@
 //! GPS time and UTC conversion without leap seconds (the document's Appendix 6).
 //!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 //!
 //! The document's C routines return 0 or wrap around on bad input; these compute with
 //! checked integer arithmetic and return [`Error::InvalidValue`] instead (erratum

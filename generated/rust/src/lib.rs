@@ -1,9 +1,10 @@
 //! Codec for the XF GCU Private Protocol: protocol V0.2, document V2.0.6.
 //!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 //!
-//! `#![no_std]`, no allocation, no dependencies. The optional `std` feature adds
-//! `std::error::Error` for [`Error`].
+//! `#![no_std]`, no allocation, no dependencies. [`Error`] implements `core::error::Error`
+//! (the trait `std::error::Error` re-exports), so `?` works in a function returning
+//! `Result<_, Box<dyn std::error::Error>>`.
 //!
 //! Protocol versions: [`v0_1`] (V0.1, version byte 1, document V2.0.2), [`v0_2`] (V0.2, version byte 2, document V2.0.6).
 //! The top-level types are those of the newest, [`v0_2`]; [`decode`] reads that version only,
@@ -100,6 +101,12 @@ pub use gpstime::{
 pub use stream::StreamParser;
 /// The newest protocol version, V0.2: its types are the crate's top-level types.
 pub use v0_2::*;
+
+/// The revision of the vendor document the top-level types follow (document V2.0.6).
+/// The crate's own version is `CARGO_PKG_VERSION`: a codec fix bumps it, not this.
+pub const DOCUMENT_REVISION: &str = "2.0.6";
+/// The protocol version of the top-level types (V0.2); its version byte is [`VERSION`].
+pub const PROTOCOL_VERSION: &str = "0.2";
 
 /// The README's example, compiled and run as a doctest.
 #[cfg(doctest)]

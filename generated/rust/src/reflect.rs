@@ -2,7 +2,7 @@
 //! with get and set by index, so that generic code (a JSON mapping, a logger, a display)
 //! needs no code per field.
 //!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 //!
 //! ```
 //! use xfgcu::reflect::{Fields, Value};

@@ -9,7 +9,7 @@ version, every frame field (raw value, then units, enum name or bits), the order
 with its parameters or execution state, and the CRC on the Fields row; bytes
 outside any packet, bad CRCs and bad parameters on the Errors row.
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 """
 
 from .pd import Decoder

@@ -1,6 +1,6 @@
 """The XF GCU Private Protocol decoder, stacked on sigrok's UART decoder.
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Each UART direction (RX and TX) is scanned for packets as xfgcu.StreamParser
 does: a header pair, a length in [72, 257], then the CRC over the whole
@@ -807,7 +807,7 @@ class Decoder(srd.Decoder):
     name = "XF GCU"
     longname = "XF GCU Private Protocol"
     desc = "Camera gimbal pod commands and telemetry (XF GCU Private Protocol)."
-    license = "unknown"
+    license = "MIT OR Apache-2.0"  # SPDX; libsigrokdecode shows it as given
     inputs = ["uart"]
     outputs = ["xfgcu"]
     tags = ["Embedded/industrial"]

@@ -1,6 +1,6 @@
 """Protocol V0.1 (version byte 1), as document V2.0.2 defines it.
 
-Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 """
 
 from .commands import COMMANDS, STATES, Command, Feedback, Order, UnknownCommand

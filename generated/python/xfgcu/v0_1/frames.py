@@ -1,6 +1,6 @@
 """The four 32-byte frames of protocol V0.1: main and sub, from the host and from the GCU.
 
-Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Fields hold the raw integers of the wire; properties named <field>_<unit>
 give engineering units (and set the raw value, rounded). Bitfields are

@@ -1,6 +1,6 @@
 """Protocol V0.1 packets (document V2.0.2): encode and decode.
 
-Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Framing (header, length, CRC, version byte) is shared by every protocol version
 and lives in xfgcu.framing. Every packet `decode` accepts, `encode` turns back

@@ -1,6 +1,6 @@
 """Protocol V0.2 commands (host order byte 69 and parameters) and feedback (GCU order and execution state).
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 One dataclass per command holds its typed parameters; constant parameter
 bytes are written and checked by the codec and have no attribute. Parameter

@@ -1,6 +1,6 @@
 """Protocol V0.2 packets (document V2.0.6): encode and decode.
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Framing (header, length, CRC, version byte) is shared by every protocol version
 and lives in xfgcu.framing. Every packet `decode` accepts, `encode` turns back

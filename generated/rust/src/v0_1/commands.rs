@@ -1,7 +1,7 @@
 //! Commands (host order byte 69 and parameters) and feedback (GCU order and
 //! execution state).
 //!
-//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 //!
 //! Each command with named parameters has a struct; constant parameter bytes are written
 //! and checked by the codec and have no field. Parameter values are checked on both encode

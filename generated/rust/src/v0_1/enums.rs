@@ -1,7 +1,7 @@
 //! Enumerations of the protocol. Every enum is open: a value the spec does not name decodes
 //! to `Unknown(value)`, so nothing on the wire is lost.
 //!
-//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 use core::hash::{Hash, Hasher};
 

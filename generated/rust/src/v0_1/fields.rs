@@ -1,7 +1,7 @@
 //! The reflection of this protocol version's frames and commands: [`crate::reflect::Fields`]
 //! for each frame, the named parameters of each order, and raw parameter values.
 //!
-//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 use super::commands::*;
 #[allow(unused_imports)]

@@ -1,6 +1,6 @@
 //! Packets of protocol V0.1 (version byte 1): encode and decode.
 //!
-//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 //!
 //! Layout (both directions): header (2 bytes), length S (u16, the whole packet), protocol
 //! version (1), main frame (32), sub frame (32), order (1), parameters or execution

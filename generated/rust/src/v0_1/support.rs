@@ -1,6 +1,6 @@
 //! Which pod models support which commands (the document's Appendix 8).
 //!
-//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 //!
 //! This revision has no supported-command list (Appendix 8 came with V2.0.6): every command is taken as supported by every model. The OCR'd table was read by the rule in spec/gcu-v2.0.2.yaml
 //! (`support.reading_rule`); [`inferred`] gives the reason for each cell that was inferred

@@ -1,6 +1,6 @@
 //! Protocol V0.2 (version byte 2), as document V2.0.6 defines it.
 //!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 //!
 //! Frames, enums, commands, packets and the support matrix of this protocol version; the
 //! framing (header, length, CRC) is shared by every version (`crate::framing`).
