@@ -106,6 +106,7 @@ c-test: $(C_OBJECTS) $(C_NEWEST_OBJECTS) $(C_OUT)/test_codec $(C_OUT)/test_codec
 	$(C_OUT)/conformance-driver < $(C_TESTS)/driver_smoke.jsonl > $(C_OUT)/driver_smoke.out
 	@test "$$(wc -l < $(C_OUT)/driver_smoke.out)" -eq "$$(grep -c '[^ ]' $(C_TESTS)/driver_smoke.jsonl)" || { echo "driver: one answer per request expected"; exit 1; }
 	$(C_CMAKE) -S $(C_TESTS)/cmake -B $(C_OUT)/cmake -DGCU_DIR=$(abspath $(GCU_DIR)) -DCMAKE_BUILD_TYPE=Release > $(C_OUT)/cmake.log
+	@rm -f $(C_OUT)/cmake/gcu/libgcu_reflect.a
 	$(C_CMAKE) --build $(C_OUT)/cmake >> $(C_OUT)/cmake.log
 	$(C_OUT)/cmake/example | diff -u $(C_TESTS)/example.expected -
 	@test ! -e $(C_OUT)/cmake/gcu/libgcu_reflect.a || { echo "cmake: a firmware consumer built gcu_reflect"; exit 1; }
