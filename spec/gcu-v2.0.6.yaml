@@ -91,7 +91,9 @@ transport:
   udp:
     source_port: 2337
     destination_port: 2338
-    destination: "LAN broadcast address by default (see E-UDP-PORT-ROLES for which side uses which port)"
+    destination: "LAN broadcast address by default"
+    # The document gives the GCU's own settings (E-UDP-PORT-ROLES): source_port is the
+    # GCU's port (it receives on it and sends from it), destination_port the port it sends to.
   tcp:
     role: server
     port: 2332
@@ -757,7 +759,7 @@ commands:
     title: Shutter
     erratum: E-SHUTTER-RECORD-PARAM
     params:
-      - {const: 0x01, type: u8}
+      - {name: cameras, type: u8, camera_mask: true, doc: "KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)"}
     states: [{name: success, value: 0x00}]
     failed_cameras: true
   - name: record
@@ -765,9 +767,9 @@ commands:
     group: camera
     title: Start/stop recording
     erratum: E-SHUTTER-RECORD-PARAM
-    doc: "Toggles recording."
+    doc: "Starts or stops recording (the document's title is 'Start/stop recording'; whether the pod toggles or reads the byte as start/stop is open, see E-SHUTTER-RECORD-PARAM)."
     params:
-      - {const: 0x01, type: u8}
+      - {name: cameras, type: u8, camera_mask: true, doc: "KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)"}
     states: [{name: success, value: 0x00}]
     failed_cameras: true
   - name: zoom_in
@@ -1166,13 +1168,16 @@ errata:
     affects: [commands.temp_alert]
   - id: E-SHUTTER-RECORD-PARAM
     kind: wire
-    title: "Shutter 0x20 and record 0x21: the parameter cell is illegible"
+    title: "Shutter 0x20 and record 0x21: the parameter cell is illegible (camera mask KK, or a constant / start-stop byte)"
     readings:
-      - {source: "Command table (OCR)", says: "Shutter '020 o1 Duccess 000'; record 'st ooy oy 0N' - a one-byte parameter, success 0x00, fail 'NN'?"}
-      - {source: "Appendix 5, 'Shutter' and 'Start/stop recording'", says: "parameter 0x01 (CRC 5B 6C, 68 5D)"}
-      - {source: "Appendix 2", says: "GCU answer 20 00 = shutter success"}
-    evidence: "Both examples carry 0x01, as focus 0x26 ('0xO1') does. The zoom rows beside them take KK and fail with NN; the camera-mask reading would allow other cameras. The table cell cannot be read with certainty."
-    resolution: "A constant 0x01 byte (camera 1), success 0x00, and any non-zero state read as the NN failed-camera mask. A packet with another byte there is rejected (bad_params), so a pod that accepts other masks will show up in tests rather than be mis-decoded silently."
+      - {source: "Command table, camera function (seed lines 696-698, OCR)", says: "Shutter '020 o1 Duccess 000'; record 'st ooy oy 0N': a one-byte parameter, success 0x00, and a fail state that ends in 'N' (read as NN)"}
+      - {source: "Command table, zoom rows beside them (seed lines 700-711)", says: "zoom in 0x22, zoom out 0x23, zoom stop 0x24 take KK and fail with NN; 'The KK/NN(U8) is ordinal of operation triggered/failed cameras' follows the block that holds shutter and record"}
+      - {source: "Revision history V0.1 (seed lines 69-70)", says: "'Modify parameters of shutter, record, focus, palette and Night vision command': the parameters of 0x20 and 0x21 were changed once, without saying to what"}
+      - {source: "Appendix 5, 'Shutter' and 'Start/stop recording' (seed lines 1321-1330)", says: "parameter 0x01 (CRC 5B 6C, 68 5D), the same byte as 'Camera 1 continuously zooms in' (22 01)"}
+      - {source: "Appendix 2 (seed line 1119)", says: "GCU answer 20 00 = shutter success"}
+      - {source: "ArduPilot libraries/AP_Mount/AP_Mount_XFRobot.cpp (commit 00f02a67266abf4a5ac287a22ea9a98fdb38561f), outside the document", says: "take_picture sends 20 01; record_video sends 21 01 to start and 21 00 to stop (uint8_t(start_recording)), and reads execution state 0x00 as done, anything else as failed"}
+    evidence: "For a camera mask: the fail state reads as NN, and NN is defined only together with KK, in the note that closes this block of rows; the zoom rows beside them take KK; every example carries 0x01, which is camera 1 under the mask reading and is exactly the zoom examples' byte; the V0.1 history says these parameters changed, which fits a byte that became a mask. For a constant 0x01 or an on/off (start/stop) byte: the examples alone fit a constant; the record title 'Start/stop recording' and ArduPilot's 21 00 (stop) fit a start/stop byte, but ArduPilot's code is not the document and its author may have read the title. No reading is visible in the table cell, and no capture of a pod answering 21 00 is in hand. Both readings give the same bytes for every example (0x01)."
+    resolution: "The camera mask (KK), as zoom_in's: a u8 parameter 'cameras' whose every value decodes (0x00 included) and re-encodes unchanged, success 0x00, any non-zero state the NN failed-camera mask. ArduPilot's stop-recording packet (21 00) therefore decodes as record with an empty camera mask; what a real pod does with it (stop, toggle, or fail) is not documented. Before this correction the codecs read a constant 0x01 and rejected 21 00 as bad_params."
     affects: [commands.shutter, commands.record]
   - id: E-ANGULAR-RATE-CAPTION
     kind: semantic
@@ -1197,9 +1202,11 @@ errata:
     kind: document
     title: "UDP ports: which side sends from and listens on 2337 and 2338"
     readings:
-      - {source: "Network Configuration", says: "UDP mode: the source port is 2337 and the default destination is the LAN broadcast address; the target port is 2338"}
-    evidence: "The sentence gives the GCU's settings without saying whether the GCU receives on 2337 (its own source port), answering to broadcast:2338, or receives on 2338 and answers from 2337. The document has no capture to settle it."
-    resolution: "The codecs do not depend on it. The dissector registers both ports; the virtual GCU listens on 2338 and answers from 2337, and takes both ports as options."
+      - {source: "Network Configuration (seed lines 186-189)", says: "'UDP mode: The source port is 2337 and the default destination is the LAN broadcast address. The target port is 2338.'"}
+      - {source: "Reading A, the GCU's own settings", says: "The section configures the GCU (the TCP sentence after it speaks of 'the opposite end' and 'the same as GCU', i.e. from the GCU's side): the GCU uses 2337 as its own port, receiving on it and sending from it, and sends its packets to port 2338 of the broadcast address. A host binds 2338 and sends to GCU:2337."}
+      - {source: "Reading B, the host's settings", says: "The host sends from port 2337 to port 2338 (of the broadcast address); the GCU listens on 2338 and answers from 2338 to the host's port 2337."}
+    evidence: "For A: a device's network section describes the device; a 'default destination' that is the LAN broadcast address is a device setting (a host addresses one GCU); the sentence on TCP in the same section is written from the GCU's side. Reading A predicts that a host with a connected UDP socket (sending from an ephemeral port to GCU:2337) never receives the answers, which go from 2337 to port 2338; ArduPilot's maintainers report that UDP does not fully work with real pods and recommend TCP, which fits A (their report is not a capture, and A is not proven by it). For B: the words 'source port' and 'target port' alone do not name the side, and a broadcasting host needs no GCU address. The document has no capture, and no capture of a real pod is in hand."
+    resolution: "Reading A. The spec keeps transport.udp.source_port 2337 (the GCU's own port) and destination_port 2338 (the port the GCU sends to). The codecs do not depend on it; the dissector registers both ports. The virtual GCU models this reading and has an option to answer to the source port of the packet it received, so that hosts with a connected socket can be tested."
     affects: [transport.udp]
   - id: E-CRC-LENGTH-TYPE
     kind: document
