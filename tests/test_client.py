@@ -20,7 +20,7 @@ import pytest
 from xfgcu import Feedback, GcuPacket, HeadLock, HostMain, HostSub, decode, encode
 from xfgcu.client import Client, CommandTimeout, GcuTimeout
 from xfgcu.gpstime import gpst2time
-from xfgcu.sim import Faults, Simulator
+from xfgcu.sim import Simulator
 from xfgcu.transport import LinkSetupError, UdpLink
 
 WAIT = 5.0  # upper bound of every wait; the tests normally take a fraction of it
@@ -376,10 +376,21 @@ def _inject(target: tuple[str, int], stop: threading.Event, source: str = "127.0
     return thread
 
 
+NULL_ANSWER = encode(GcuPacket())
+"""A GCU answer to a null command."""
+
+
+def _late_gcu(data: bytes) -> list[bytes]:
+    """A GCU that answers each host packet 30 ms late (so an injector has time to strike):
+    head lock with success, anything else as a null command."""
+    time.sleep(0.03)
+    packet = decode(data)
+    return [OK if getattr(packet, "command", None) == HeadLock() else NULL_ANSWER]
+
+
 def test_answers_from_another_address_are_dropped(clients: list[Client]) -> None:
-    slow = Faults(delay=1.0, delay_s=0.03)  # every answer 30 ms late: the injector has time to strike
-    with Simulator(udp_port=0, udp_source_port=0, tcp_port=None, faults=slow).start() as sim:
-        client = Client.udp(*sim.udp_address, local_port=0, rate_hz=50.0, timeout=WAIT)
+    with UdpStub(_late_gcu) as gcu:
+        client = Client.udp(*gcu.address, local_port=0, rate_hz=20.0, timeout=WAIT)
         clients.append(client.start())
         client.wait_state()
         stop = threading.Event()
@@ -394,7 +405,7 @@ def test_answers_from_another_address_are_dropped(clients: list[Client]) -> None
             stop.set()
             injector.join(WAIT)
         assert client.stats.foreign_datagrams >= 20
-        assert isinstance(client.link, UdpLink) and client.link.source == sim.udp_source_address
+        assert isinstance(client.link, UdpLink) and client.link.source == gcu.address
 
 
 def test_accept_any_takes_answers_from_any_address(clients: list[Client]) -> None:
