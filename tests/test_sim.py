@@ -58,7 +58,7 @@ def make_sim() -> Iterator[SimFactory]:
 
     def make(model: int = PodCode.D_90AI, **kw: Any) -> Simulator:
         kw.setdefault("udp_port", 0)
-        kw.setdefault("udp_source_port", 0)
+        kw.setdefault("udp_reply", "source")  # the client's socket has a free port, not 2338
         kw.setdefault("tcp_port", 0)
         sim = Simulator(model, **kw).start()
         sims.append(sim)
@@ -103,7 +103,7 @@ def packet(command: object = None, sub_request: int = SubRequest.SUB_FRAME_1) ->
 
 @pytest.fixture
 def udp_host(sim: Simulator) -> Iterator[Callable[[bytes], GcuPacket]]:
-    """A raw UDP host: send bytes, get the decoded answer (which must come from port 2337's stand-in)."""
+    """A raw UDP host: send bytes, get the decoded answer (which must come from the GCU's port)."""
     sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     sock.bind(("127.0.0.1", 0))
     sock.settimeout(WAIT)
@@ -138,11 +138,11 @@ def test_client_and_sim_over_each_transport(kind: str, make_sim: SimFactory, con
     assert sim.snapshot().executed == 2
 
 
-def test_udp_answers_come_from_the_source_port(sim: Simulator, connect: ClientFactory) -> None:
+def test_udp_answers_come_from_the_port_the_gcu_listens_on(sim: Simulator, connect: ClientFactory) -> None:
     client = connect("udp", sim)
     client.wait_state()
-    assert sim.udp_source_address != sim.udp_address
-    assert client.link.source == sim.udp_source_address  # type: ignore[attr-defined]
+    assert sim.udp_source_address == sim.udp_address
+    assert client.link.source == sim.udp_address  # type: ignore[attr-defined]
 
 
 def test_tcp_takes_one_client_at_a_time_and_the_client_reconnects(sim: Simulator, connect: ClientFactory) -> None:

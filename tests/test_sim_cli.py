@@ -38,7 +38,7 @@ def test_help() -> None:
 
 @pytest.fixture
 def sim_process() -> Iterator[tuple[subprocess.Popen[bytes], dict[str, str]]]:
-    args = ["-m", "xfgcu.sim", "--model", "D-90Pro(TA)", "--udp-port", "0", "--udp-source-port", "0", "--tcp-port", "0", "--pty"]
+    args = ["-m", "xfgcu.sim", "--model", "D-90Pro(TA)", "--udp-port", "0", "--udp-reply", "source", "--tcp-port", "0", "--pty"]
     proc = subprocess.Popen([sys.executable, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=ENV)
     assert proc.stdout is not None
     out = b""
@@ -87,7 +87,7 @@ def _args(**kw: object) -> argparse.Namespace:
 
 
 def test_the_monitor_updates_in_place_on_a_terminal() -> None:
-    with Simulator(PodCode.D_90AI, udp_port=0, udp_source_port=0, tcp_port=None).start() as sim:
+    with Simulator(PodCode.D_90AI, udp_port=0, udp_reply="source", tcp_port=None).start() as sim:
         host, port = sim.udp_address
         screen = _Terminal()
         assert monitor.run(_args(udp=f"{host}:{port}", count=3, interval=0.01), out=screen) == 0

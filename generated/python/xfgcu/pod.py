@@ -50,10 +50,13 @@ the simulator's own choices):
 from __future__ import annotations
 
 import math
+from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 from ._enum import CameraMask
+from .facts import CONTROL_VALUES, PARAMS
 from .v0_2 import commands as c
 from .v0_2.commands import CONTROL as V02_CONTROL
 from .v0_2.commands import ENTERS_MODE, STATES, Command, Feedback, Order
@@ -86,10 +89,15 @@ MODE_OF = ENTERS_MODE
 """The operating mode each mode command leads to."""
 
 _FOLLOWING_YAW = (Order.HEAD_FOLLOW, Order.ORTHOVIEW)
-_SCREEN = 10000  # screen coordinates span [0, 10000]
-_METRES_PER_DEG = 111_320.0
-_RATE_LIMIT = 1500  # angular velocity control values: [-1500, 1500]
+_TURN_DEG = 360.0
+_METRES_PER_DEG = 111_320.0  # the model's flat earth: one degree of latitude
 _HOLD_S = 0.5  # longest step: a host that goes quiet does not make the pod jump
+
+# The spec's numbers, read from the generated facts and frames (never typed again here).
+_SCREEN = PARAMS[("click_to_aim", "x")][0][-1][1]
+"""Screen coordinates span [0, _SCREEN] (10000)."""
+_ZOOM_RATIO_FULL = PARAMS[("zoom_to", "zoom")][0][-1][1]
+"""A positive ZZ of zoom to is a fraction of the zoom range; this value is all of it (10000)."""
 
 
 def wrap180(deg: float) -> float:
@@ -99,6 +107,85 @@ def wrap180(deg: float) -> float:
 
 def _clamp(value: float, lo: float, hi: float) -> float:
     return lo if value < lo else hi if value > hi else value
+
+
+# ---- frame fields: their resolution and documented range, from the generated FIELDS --------
+
+_FrameInfo = tuple[float | None, tuple[tuple[int, int], ...], str]
+_FIELD_INFO: dict[tuple[type, str], _FrameInfo] = {
+    (frame, name): (scale, ranges, unit)
+    for frame in (HostMain, HostSub, GcuMain, GcuSub)
+    for name, kind, _arg, scale, unit, ranges in frame.FIELDS
+    if kind == "int"
+}
+
+
+def _factor(scale: float) -> float:
+    """Raw values per unit: 100 for a resolution of 0.01, exact when the inverse is whole."""
+    inverse = 1 / scale
+    return float(round(inverse)) if math.isclose(inverse, round(inverse)) else inverse
+
+
+def to_units(raw: float, scale: float | None) -> float:
+    """A raw value (frame field, command parameter or control value) in engineering units."""
+    return float(raw) if scale is None else raw / _factor(scale)
+
+
+def _turn(frame: type, name: str) -> int | None:
+    """The raw values of a full turn if the field is an angle whose range is the whole circle."""
+    scale, ranges, unit = _FIELD_INFO[(frame, name)]
+    if unit != "deg" or scale is None or len(ranges) != 1:
+        return None
+    turn = round(_TURN_DEG * _factor(scale))
+    lo, hi = ranges[0]
+    return turn if hi - lo + 1 >= turn else None
+
+
+def fit(frame: type, name: str, raw: float) -> int:
+    """`raw` made a value of the field `name` of `frame` (a frame class).
+
+    An angle whose documented range is the whole circle (yaw [0, 35999], roll and the
+    relative angles [-18000, 17999]) wraps into it, as a direction does; any other value is
+    clamped into its documented range (or the type's limits where the document gives none).
+    NaN counts as 0; infinities clamp. The result always encodes, also with strict=True.
+    """
+    scale, ranges, _ = _FIELD_INFO[(frame, name)]
+    del scale
+    if math.isnan(raw):
+        raw = 0.0
+    turn = _turn(frame, name)
+    if turn is not None and math.isfinite(raw):
+        lo = ranges[0][0]
+        return int(lo + (round(raw) - lo) % turn)
+    spans = [(lo, hi, _clamp(raw, lo, hi)) for lo, hi in ranges]
+    _, _, nearest = min(spans, key=lambda span: abs(span[2] - raw))
+    return int(round(nearest))
+
+
+_ZOOM_SCALE = _FIELD_INFO[(GcuSub, "zoom_cam1")][0]
+_FRAME_NAMES = {HostMain: "host_main", HostSub: "host_sub", GcuMain: "gcu_main", GcuSub: "gcu_sub"}
+
+
+def put(frame: Any, name: str, value: float) -> None:
+    """Set field `name` of `frame` from `value` in engineering units, kept inside the field."""
+    scale = _FIELD_INFO[(type(frame), name)][0]
+    raw = value if scale is None else value * _factor(scale)
+    setattr(frame, name, fit(type(frame), name, raw))
+
+
+def control_units(meaning: str, raw: int) -> float:
+    """A control value (host bytes 5-10) read as `meaning`, clamped to its range, in units."""
+    span, scale, _ = CONTROL_VALUES[meaning]
+    return to_units(raw if span is None else _clamp(raw, *span), scale)
+
+
+def param_units(command: str, name: str, raw: int) -> float:
+    """A command parameter in its engineering units (the spec's resolution)."""
+    return to_units(raw, PARAMS[(command, name)][1])
+
+
+_MISS_FULL = _FIELD_INFO[(GcuMain, "miss_horizontal")][1][0][1]
+"""The target-missing of a target at the edge of the screen (1000), the end of its range."""
 
 
 @dataclass(frozen=True)
@@ -222,10 +309,24 @@ class Zoom:
             self.x += _clamp(self.target - self.x, -move, move)
 
     def zoom_to(self, zz: int) -> None:
-        """ZZ < 0: the rate in 0.1x; ZZ > 0: the ratio of the maximum, 10000 = max."""
-        want = -zz / 10.0 if zz < 0 else self.max_x * zz / 10000.0
+        """ZZ < 0: the rate in 0.1x; ZZ > 0: the fraction of the maximum, 10000 = max.
+
+        A negative ZZ has the resolution of the GCU's zoom fields (0.1x, `_ZOOM_SCALE`).
+        """
+        want = to_units(-zz, _ZOOM_SCALE) if zz < 0 else self.max_x * zz / _ZOOM_RATIO_FULL
         self.direction = 0
         self.target = _clamp(want, 1.0, self.max_x)
+
+
+@dataclass(frozen=True)
+class Gnss:
+    """The carrier's GNSS data from the host's sub frame, as the pod reads them (deg, m)."""
+
+    lat: float
+    lon: float
+    alt: float
+    relative_height: float
+    satellites: int
 
 
 @dataclass
@@ -287,7 +388,9 @@ class Pod:
         self.ins_valid = False
         self.control = (0, 0, 0)
         self.control_valid = False
-        self.host_sub: HostSub | None = None
+        self.gnss: Gnss | None = None
+        self.adjusted: Counter[str] = Counter()
+        """Carrier values outside their documented ranges, by field: wrapped or clamped."""
         # activities
         self.calibrating_until: float | None = None
         self.calibrations = 0
@@ -404,14 +507,38 @@ class Pod:
         self.rates = (roll, pitch, yaw)
         self.miss = self._miss() if self.tracking else (0, 0)
 
+    def carrier_value(self, frame: HostMain | HostSub, name: str) -> float:
+        """A carrier value of the host's packet in engineering units, as the modelled pod reads it.
+
+        The document gives each carrier field a range, but a host may send more than that
+        (ArduPilot puts its signed yaw into the U16 yaw field: -120.00 deg arrives as 535.37
+        deg). The field is an angle, so the pod reads it as firmware doing trigonometry would:
+        yaw and roll wrap into their circle (535.37 -> 175.37 deg, not the -120 the host
+        meant, so the host's error shows in the reported absolute angles), pitch and latitude,
+        whose ranges are half circles, are clamped to them; longitude wraps. Each adjusted
+        value is counted in `adjusted` by field.
+        """
+        raw = getattr(frame, name)
+        value = fit(type(frame), name, raw)
+        if value != raw:
+            self.adjusted[f"{_FRAME_NAMES[type(frame)]}.{name}"] += 1
+        return to_units(value, _FIELD_INFO[(type(frame), name)][0])
+
     def take_inputs(self, main: HostMain, sub: HostSub | None) -> None:
         """The host's carrier data and control values (one host packet)."""
         self.ins_valid = main.status.ins_valid
         if self.ins_valid:
-            self.carrier = (main.carrier_roll_deg, main.carrier_pitch_deg, main.carrier_yaw_deg)
+            names = ("carrier_roll", "carrier_pitch", "carrier_yaw")
+            roll, pitch, yaw = (self.carrier_value(main, name) for name in names)
+            self.carrier = (roll, pitch, yaw)
         else:
             self.carrier = (0.0, 0.0, 0.0)
-        self.host_sub = sub
+        self.gnss = None
+        if sub is not None:
+            lat, lon, alt, height = (
+                self.carrier_value(sub, name) for name in ("carrier_lat", "carrier_lon", "carrier_alt", "relative_height")
+            )
+            self.gnss = Gnss(lat, lon, alt, height, sub.satellites)
         self.control = (main.roll_control, main.pitch_control, main.yaw_control)
         self.control_valid = main.status.control_valid
         if not self.control_valid or self.calibrating_until is not None or self.neutral:
@@ -423,7 +550,7 @@ class Pod:
         inputs = zip(self.axes, meanings, self.control, self.carrier, strict=True)
         for axis, meaning, raw, carrier in inputs:
             if meaning in (EULER, RELATIVE):
-                axis.target(meaning == EULER, _clamp(raw / 100.0, -180.0, 180.0), carrier)
+                axis.target(meaning == EULER, control_units(meaning, raw), carrier)
 
     # ---- derived values ----------------------------------------------------------------
 
@@ -442,7 +569,7 @@ class Pod:
 
     def rate_dps(self, raw: int) -> float:
         """An angular velocity control value in deg/s: 0.1 deg/s / the main screen's zoom."""
-        return _clamp(raw, -_RATE_LIMIT, _RATE_LIMIT) * 0.1 / self.zoom[0].x
+        return control_units(VELOCITY, raw) / self.zoom[0].x
 
     def fov(self) -> tuple[float, float]:
         """Horizontal and vertical field of view of camera 1, deg (16:9)."""
@@ -459,7 +586,7 @@ class Pod:
         """The rangefinder's reading, m; 0 when invalid (ranging off, or nothing in range)."""
         if not self.ranging:
             return 0.0
-        height = self.host_sub.relative_height_m if self.host_sub is not None else 0.0
+        height = self.gnss.relative_height if self.gnss is not None else 0.0
         if height <= 0:
             return self.profile.scene_distance_m
         pitch = self.absolute()[1]
@@ -470,18 +597,18 @@ class Pod:
     def _miss(self) -> tuple[int, int]:
         _, pitch, yaw = self.absolute()
         h, v = self.fov()
-        right = wrap180(self.track_target[0] - yaw) / (h / 2) * 1000
-        down = (pitch - self.track_target[1]) / (v / 2) * 1000
-        return round(_clamp(right, -1000, 1000)), round(_clamp(down, -1000, 1000))
+        right = wrap180(self.track_target[0] - yaw) / (h / 2) * _MISS_FULL
+        down = (pitch - self.track_target[1]) / (v / 2) * _MISS_FULL
+        return fit(GcuMain, "miss_horizontal", right), fit(GcuMain, "miss_vertical", down)
 
     def _aim_at_gaze_point(self) -> None:
-        if self.gaze_point is None or self.host_sub is None or not self.ins_valid:
+        if self.gaze_point is None or self.gnss is None or not self.ins_valid:
             return
         lat, lon, alt = self.gaze_point
-        sub = self.host_sub
-        north = (lat - sub.carrier_lat_deg) * _METRES_PER_DEG
-        east = (lon - sub.carrier_lon_deg) * _METRES_PER_DEG * math.cos(math.radians(lat))
-        up = alt - sub.carrier_alt_m
+        gnss = self.gnss
+        north = (lat - gnss.lat) * _METRES_PER_DEG
+        east = wrap180(lon - gnss.lon) * _METRES_PER_DEG * math.cos(math.radians(lat))
+        up = alt - gnss.alt
         yaw = math.degrees(math.atan2(east, north)) % 360.0
         pitch = math.degrees(math.atan2(up, math.hypot(north, east)))
         self.yaw.target(True, yaw, self.carrier[2])
@@ -513,7 +640,7 @@ class Pod:
             self.pitch.target(True, -90.0, self.carrier[1])
 
     def _needs_ins(self) -> bool:
-        return self.ins_valid and self.host_sub is not None
+        return self.ins_valid and self.gnss is not None
 
     # ---- commands ----------------------------------------------------------------------
 
@@ -541,7 +668,9 @@ class Pod:
                 if not self._needs_ins():
                     return fail
                 self._enter(Order.GAZE_GUIDE)
-                self.gaze_point = (lat * 1e-7, lon * 1e-7, alt / 1000.0)
+                lat_deg = _clamp(param_units("gaze_guide", "lat", lat), -90.0, 90.0)
+                lon_deg = wrap180(param_units("gaze_guide", "lon", lon))
+                self.gaze_point = (lat_deg, lon_deg, param_units("gaze_guide", "alt", alt))
                 return ok
             case c.GazeLock():
                 if not self._needs_ins():
@@ -626,13 +755,13 @@ class Pod:
                 if not self.profile.thermometry:
                     return fail
                 self.temp_alert = action == OnOff.ON
-                self.alert_limits = (high / 10.0, low / 10.0)
+                self.alert_limits = (param_units("temp_alert", "high", high), param_units("temp_alert", "low", low))
                 return ok
             case c.Isotherm(mode=isotherm, high=high, low=low):
                 if not self.profile.thermometry:
                     return fail
                 self.isotherm = isotherm == IsothermMode.INTERVAL
-                self.isotherm_limits = (high / 10.0, low / 10.0)
+                self.isotherm_limits = (param_units("isotherm", "high", high), param_units("isotherm", "low", low))
                 return ok
             case c.SpotTemp(action=action, x=x, y=y):
                 if not self.profile.thermometry:
@@ -681,34 +810,34 @@ class Pod:
         )
         main.miss_horizontal, main.miss_vertical = self.miss
         roll, pitch, yaw = self.relative()
-        main.rel_angle_x = _centi_wrapped(-pitch)
-        main.rel_angle_y = _centi_wrapped(roll)
-        main.rel_angle_z = _centi_wrapped(yaw)
+        put(main, "rel_angle_x", -pitch)
+        put(main, "rel_angle_y", roll)
+        put(main, "rel_angle_z", yaw)
         roll, pitch, yaw = self.absolute()
-        main.abs_roll = round(_clamp(roll, -90.0, 90.0) * 100)
-        main.abs_pitch = _centi_wrapped(pitch)
-        main.abs_yaw = round(yaw * 100) % 36000
+        put(main, "abs_roll", roll)  # clamped to the document's [-90, 90]
+        put(main, "abs_pitch", pitch)
+        put(main, "abs_yaw", yaw)
         roll_rate, pitch_rate, yaw_rate = self.rates
-        main.ang_vel_x = _centi_s16(-pitch_rate)
-        main.ang_vel_y = _centi_s16(roll_rate)
-        main.ang_vel_z = _centi_s16(yaw_rate)
+        put(main, "ang_vel_x", -pitch_rate)
+        put(main, "ang_vel_y", roll_rate)
+        put(main, "ang_vel_z", yaw_rate)
         return main
 
     def sub_frame(self) -> GcuSub:
         p = self.profile
         sub = GcuSub(header=0x01, hw_version=p.hw_version, fw_version=p.fw_version)
         sub.pod_code = PodCode(self.code)
-        sats = self.host_sub.satellites if self.host_sub is not None else 0
+        sats = self.gnss.satellites if self.gnss is not None else 0
         sub.error_code = sub.error_code.replace(gnss_unpositioned=sats < 4)
         distance = self.distance_m()
-        sub.target_distance = round(distance * 10)
+        put(sub, "target_distance", distance)
         if distance > 0 and self._needs_ins():
             lat, lon, alt = self._target_position(distance)
-            sub.target_lat = round(_clamp(lat, -90.0, 90.0) * 1e7)
-            sub.target_lon = round(wrap180(lon) * 1e7)
-            sub.target_alt = round(alt * 1000)
-        sub.zoom_cam1 = round(self.zoom[0].x * 10)
-        sub.zoom_cam2 = round(self.zoom[1].x * 10) if p.thermal else 0
+            put(sub, "target_lat", lat)
+            put(sub, "target_lon", wrap180(lon))
+            put(sub, "target_alt", alt)  # kept inside s32 mm however far the carrier's altitude is
+        put(sub, "zoom_cam1", self.zoom[0].x)
+        put(sub, "zoom_cam2", self.zoom[1].x if p.thermal else 0.0)
         high, low = self.alert_limits
         sub.thermal_status = sub.thermal_status.replace(
             temp_measure_available=p.thermometry,
@@ -732,23 +861,13 @@ class Pod:
         return sub
 
     def _target_position(self, distance: float) -> tuple[float, float, float]:
-        assert self.host_sub is not None
+        assert self.gnss is not None
         _, pitch, yaw = self.absolute()
         ground = distance * math.cos(math.radians(pitch))
         north = ground * math.cos(math.radians(yaw))
         east = ground * math.sin(math.radians(yaw))
-        lat = self.host_sub.carrier_lat_deg + north / _METRES_PER_DEG
+        lat = _clamp(self.gnss.lat + north / _METRES_PER_DEG, -90.0, 90.0)
         scale = _METRES_PER_DEG * max(math.cos(math.radians(lat)), 1e-6)
-        lon = self.host_sub.carrier_lon_deg + east / scale
-        alt = self.host_sub.carrier_alt_m + distance * math.sin(math.radians(pitch))
+        lon = self.gnss.lon + east / scale
+        alt = self.gnss.alt + distance * math.sin(math.radians(pitch))
         return lat, lon, alt
-
-
-def _centi_wrapped(deg: float) -> int:
-    """An angle as raw 0.01 deg in [-18000, 17999]."""
-    raw = round(wrap180(deg) * 100)
-    return raw - 36000 if raw >= 18000 else raw
-
-
-def _centi_s16(value: float) -> int:
-    return int(_clamp(round(value * 100), -32768, 32767))

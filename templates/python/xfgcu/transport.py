@@ -18,14 +18,12 @@ import socket
 import threading
 from typing import Any
 
-UDP_GCU_PORT = 2338
-"""The UDP port the GCU listens on (the host's target port)."""
-UDP_GCU_SOURCE_PORT = 2337
-"""The UDP port the GCU answers from."""
-TCP_GCU_PORT = 2332
-"""The GCU's TCP server port."""
-DEFAULT_BAUDRATE = 115200
-"""The first of the document's UART baud rates (the GCU adapts to any of them)."""
+# The ports and the baud rate are the spec's (generated xfgcu.facts, see E-UDP-PORT-ROLES):
+# the GCU listens for UDP on UDP_GCU_PORT and sends from it to UDP_HOST_PORT.
+from .facts import DEFAULT_BAUDRATE as DEFAULT_BAUDRATE
+from .facts import TCP_GCU_PORT as TCP_GCU_PORT
+from .facts import UDP_GCU_PORT as UDP_GCU_PORT
+from .facts import UDP_HOST_PORT as UDP_HOST_PORT
 
 
 class LinkClosed(ConnectionError):
