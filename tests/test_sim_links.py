@@ -1,0 +1,354 @@
+"""The virtual GCU on real links, as real hosts use them, and under hostile peers (issues 14 and 15).
+
+Every socket is on loopback and every port is a free one (port 0, or a socket the test owns
+standing for the host's port 2338): nothing here needs 2337 or 2338 to be free, and no
+answer goes to a port the test does not hold. Every wait is bounded.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import socket
+import time
+from collections.abc import Callable, Iterator
+from typing import Any
+
+import pytest
+from xfgcu import (
+    GcuPacket,
+    HostMain,
+    HostPacket,
+    Null,
+    PodCode,
+    Record,
+    Shutter,
+    StreamParser,
+    SubRequest,
+    ZoomTo,
+    crc16,
+    decode,
+    encode,
+    v0_1,
+)
+from xfgcu.sim import Faults, Simulator
+
+WAIT = 5.0
+
+
+def packet(command: object = None, sub_request: int = SubRequest.SUB_FRAME_1) -> bytes:
+    main = HostMain(sub_request=SubRequest(sub_request))
+    return encode(HostPacket(main, command=command or Null()))  # type: ignore[arg-type]
+
+
+def sealed(body: bytes | bytearray) -> bytes:
+    """`body` (everything but the CRC) with its CRC, sent high byte first."""
+    return bytes(body) + crc16(body).to_bytes(2, "big")
+
+
+def udp_socket(address: str = "127.0.0.1", timeout: float = WAIT) -> socket.socket:
+    sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    sock.bind((address, 0))
+    sock.settimeout(timeout)
+    return sock
+
+
+def answer_of(data: bytes) -> GcuPacket:
+    answer = decode(data)
+    assert isinstance(answer, GcuPacket)
+    return answer
+
+
+def wait_until(check: Callable[[], bool], what: str, timeout: float = WAIT) -> None:
+    deadline = time.monotonic() + timeout
+    while not check():
+        assert time.monotonic() < deadline, f"timed out waiting for {what}"
+        time.sleep(0.01)
+
+
+@pytest.fixture
+def make_sim() -> Iterator[Callable[..., Simulator]]:
+    sims: list[Simulator] = []
+
+    def make(**kw: Any) -> Simulator:
+        kw.setdefault("udp_port", 0)
+        kw.setdefault("tcp_port", 0)
+        sim = Simulator(PodCode.D_90AI, **kw).start()
+        sims.append(sim)
+        return sim
+
+    yield make
+    for sim in sims:
+        sim.stop()
+
+
+@pytest.fixture
+def host_port() -> Iterator[socket.socket]:
+    """The host's socket on its own port: it stands for port 2338."""
+    sock = udp_socket()
+    yield sock
+    sock.close()
+
+
+# ---- UDP port roles (E-UDP-PORT-ROLES) -----------------------------------------------
+
+
+def test_a_host_on_the_host_port_sends_to_the_gcu_port_and_gets_the_answers(
+    make_sim: Callable[..., Simulator], host_port: socket.socket
+) -> None:
+    sim = make_sim(udp_host_port=host_port.getsockname()[1])  # the default reply: to the host port
+    host_port.sendto(packet(Shutter()), sim.udp_address)
+    data, source = host_port.recvfrom(1024)
+    assert source == sim.udp_address  # the GCU answers from the port it listens on (2337)
+    assert answer_of(data).feedback.order == Shutter.ORDER
+    with udp_socket(timeout=0.3) as other:  # a host that sends from another port ...
+        other.sendto(packet(Record()), sim.udp_address)
+        data, source = host_port.recvfrom(1024)  # ... gets its answer on the host port
+        assert source == sim.udp_address and answer_of(data).feedback.order == Record.ORDER
+        with pytest.raises(TimeoutError):
+            other.recvfrom(1024)
+
+
+def test_a_connected_socket_gets_answers_only_with_udp_reply_source(make_sim: Callable[..., Simulator], host_port: socket.socket) -> None:
+    default = make_sim(udp_host_port=host_port.getsockname()[1])
+    with udp_socket(timeout=0.3) as connected:  # ArduPilot's UDP client: connect(), send(), recv()
+        connected.connect(default.udp_address)
+        connected.send(packet())
+        with pytest.raises(TimeoutError):
+            connected.recv(1024)  # the answer went to the host port
+        assert answer_of(host_port.recvfrom(1024)[0]).main is not None
+    source = make_sim(udp_reply="source")
+    with udp_socket() as connected:
+        connected.connect(source.udp_address)
+        for command in (Shutter(), Null(), Record()):
+            connected.send(packet(command))
+            assert answer_of(connected.recv(1024)).feedback.order == command.ORDER
+    other_reading = make_sim(udp_reply="source", udp_source_port=0)  # answers from another port
+    with udp_socket(timeout=0.3) as connected:
+        connected.connect(other_reading.udp_address)
+        connected.send(packet())
+        with pytest.raises(TimeoutError):
+            connected.recv(1024)  # the kernel drops a datagram from another port
+    assert other_reading.udp_source_address != other_reading.udp_address
+
+
+def test_a_datagram_is_read_as_a_stream_of_packets(make_sim: Callable[..., Simulator]) -> None:
+    sim = make_sim(udp_reply="source")
+    with udp_socket() as host:
+        coalesced = packet(Shutter()) + b"\x00\x11\x22" + packet(Null()) + packet(Record())
+        host.sendto(coalesced, sim.udp_address)
+        orders = [answer_of(host.recvfrom(1024)[0]).feedback.order for _ in range(3)]
+        assert orders == [Shutter.ORDER, 0, Record.ORDER]  # each answered, in order
+        host.sendto(packet(ZoomTo(cameras=1, zoom=-20))[:40], sim.udp_address)  # half a packet
+        host.sendto(packet(Null()), sim.udp_address)
+        assert answer_of(host.recvfrom(1024)[0]).feedback.order == 0
+    stats = sim.snapshot()
+    assert (stats.received, stats.answered, stats.executed) == (4, 4, 2)
+    assert stats.garbage_bytes == 3 + 40 and stats.rejected == {"truncated": 1}
+
+
+# ---- every dropped packet is counted by reason -----------------------------------------
+
+
+def _bad_packets() -> dict[str, bytes]:
+    good = packet(Shutter())
+    bad_crc = bytearray(good)
+    bad_crc[-1] ^= 0x01
+    zoom = bytearray(packet(ZoomTo(cameras=1, zoom=100)))[:-2]
+    zoom[-2:] = (0).to_bytes(2, "little")  # ZZ = 0 is in neither of zoom to's ranges
+    long_null = bytearray(packet(Null()))[:-2] + b"\x00\x00"  # a null command with 2 stray bytes
+    long_null[2:4] = (len(long_null) + 2).to_bytes(2, "little")
+    gcu = encode(
+        answer_of(
+            bytes.fromhex(
+                "8a5e4900021201800cfef401ddfc20004a18ffffa5034718ffff0100feff0000000000000001"
+                "1f3229000006170000"
+                "24f2df6516eeaa16a3a000002b011400000000080000"
+                "2000ec85"
+            )
+        )
+    )
+    old = bytearray(packet(Null()))[:-2]
+    old[4] = 1  # the same bytes as a protocol V0.1 packet, which decodes (as V0.1)
+    assert isinstance(decode(sealed(old)), v0_1.HostPacket)
+    return {
+        "bad_crc": bytes(bad_crc),
+        "bad_params": sealed(zoom),
+        "bad_length": sealed(long_null),
+        "not_host": gcu,
+        "unsupported_version": sealed(old),
+    }
+
+
+@pytest.mark.parametrize("kind", ["udp", "tcp"])
+def test_every_dropped_packet_is_counted_by_reason(kind: str, make_sim: Callable[..., Simulator]) -> None:
+    sim = make_sim(udp_reply="source")
+    bad = _bad_packets()
+    if kind == "udp":
+        with udp_socket() as host:
+            for data in bad.values():
+                host.sendto(data, sim.udp_address)
+            host.sendto(packet(Record()), sim.udp_address)
+            assert answer_of(host.recvfrom(1024)[0]).feedback.order == Record.ORDER  # the only answer
+    else:
+        with socket.create_connection(sim.tcp_address, timeout=WAIT) as conn:
+            conn.sendall(b"".join(bad.values()) + packet(Record()))
+            parser, frames = StreamParser(), []
+            while not frames:
+                frames = parser.feed(conn.recv(1024))
+            assert [answer_of(f).feedback.order for f in frames] == [Record.ORDER]
+    stats = sim.snapshot()
+    assert dict(stats.rejected) == dict.fromkeys(bad, 1)
+    assert (stats.received, stats.crc_errors, stats.bad_packets) == (1, 1, 4)
+    line = stats.line()
+    for reason in bad:
+        assert f"1 {reason}" in line
+
+
+# ---- --split and delays never interleave or reorder answers on a stream ----------------
+
+
+def _stream_answers(read: Callable[[], bytes], count: int) -> tuple[list[GcuPacket], StreamParser]:
+    parser, frames = StreamParser(), []
+    deadline = time.monotonic() + WAIT
+    while len(frames) < count:
+        assert time.monotonic() < deadline, f"{len(frames)} of {count} answers"
+        frames += parser.feed(read())
+    return [answer_of(f) for f in frames], parser
+
+
+@pytest.mark.parametrize("faults", [Faults(split=1.0, seed=1), Faults(split=0.5, delay=0.3, delay_s=0.01, seed=2)])
+def test_split_answers_arrive_whole_and_in_order_over_tcp(faults: Faults, make_sim: Callable[..., Simulator]) -> None:
+    sim = make_sim(faults=faults)
+    commands = [Shutter(), Null(), Record(), Null()] * 15
+    with socket.create_connection(sim.tcp_address, timeout=WAIT) as conn:
+        conn.sendall(b"".join(packet(c) for c in commands))  # back to back: 60 answers due at once
+        answers, parser = _stream_answers(lambda: conn.recv(4096), len(commands))
+    assert [a.feedback.order for a in answers] == [c.ORDER for c in commands]
+    assert (parser.skipped_bytes, parser.crc_errors, parser.bad_lengths) == (0, 0, 0)
+    assert sim.snapshot().split > 0
+
+
+def test_split_answers_arrive_whole_and_in_order_over_the_pty(make_sim: Callable[..., Simulator]) -> None:
+    import os
+    import tty
+
+    sim = make_sim(udp_port=None, tcp_port=None, pty=True, faults=Faults(split=1.0, seed=3))
+    assert sim.pty_path is not None
+    fd = os.open(sim.pty_path, os.O_RDWR | os.O_NOCTTY)
+    try:
+        tty.setraw(fd)
+        commands = [Shutter(), Null(), Record(), Null()] * 10
+        os.write(fd, b"".join(packet(c) for c in commands))
+
+        def read() -> bytes:
+            import select
+
+            ready, _, _ = select.select([fd], [], [], WAIT)
+            return os.read(fd, 4096) if ready else b""
+
+        answers, parser = _stream_answers(read, len(commands))
+    finally:
+        os.close(fd)
+    assert [a.feedback.order for a in answers] == [c.ORDER for c in commands]
+    assert (parser.skipped_bytes, parser.crc_errors) == (0, 0)
+
+
+# ---- no peer stalls another (issue 15) ------------------------------------------------
+
+
+def test_a_tcp_peer_that_never_reads_does_not_stall_a_udp_host(make_sim: Callable[..., Simulator]) -> None:
+    sim = make_sim(udp_reply="source", queue_bytes=8192)
+    hog = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    hog.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)  # and it never reads
+    hog.settimeout(WAIT)
+    hog.connect(sim.tcp_address)
+    burst = packet(Null()) * 100
+    worst = 0.0
+    deadline = time.monotonic() + 20.0
+    with hog, udp_socket(timeout=2.0) as host:
+        while not sim.snapshot().peer_drops["tcp_queue_full"]:
+            assert time.monotonic() < deadline, "the silent reader was never dropped"
+            with contextlib.suppress(OSError):  # the GCU closed it
+                hog.sendall(burst)
+            start = time.monotonic()
+            host.sendto(packet(), sim.udp_address)
+            host.recvfrom(1024)  # raises TimeoutError if the GCU stalls
+            worst = max(worst, time.monotonic() - start)
+    assert worst < 0.5, f"a UDP exchange took {worst:.3f} s"
+    stats = sim.snapshot()
+    assert stats.tcp_connected == 0 and stats.queued_bytes < 8192
+    with socket.create_connection(sim.tcp_address, timeout=WAIT) as conn:  # the slot is free again
+        conn.sendall(packet(Shutter()))
+        answers, _ = _stream_answers(lambda: conn.recv(1024), 1)
+        assert answers[0].feedback.order == Shutter.ORDER
+
+
+@pytest.mark.parametrize("trickle", [False, True])
+def test_an_idle_tcp_client_is_released(trickle: bool, make_sim: Callable[..., Simulator]) -> None:
+    sim = make_sim(tcp_idle_s=0.3)
+    start = time.monotonic()
+    with socket.create_connection(sim.tcp_address, timeout=WAIT) as idle:
+        idle.settimeout(0.1)
+        closed = b"x"
+        while closed:  # wait for the GCU to close it; a trickler sends one stray byte every 0.1 s
+            assert time.monotonic() - start < 3.0, "the idle client kept the slot"
+            if trickle:
+                with contextlib.suppress(OSError):
+                    idle.send(b"\x8a")
+            try:
+                closed = idle.recv(1024)
+            except TimeoutError:
+                continue
+            except ConnectionResetError:
+                closed = b""
+    assert time.monotonic() - start >= 0.3
+    assert sim.snapshot().peer_drops["tcp_idle_timeout"] == 1
+    with socket.create_connection(sim.tcp_address, timeout=WAIT) as conn:
+        conn.sendall(packet(Record()))
+        answers, _ = _stream_answers(lambda: conn.recv(1024), 1)
+        assert answers[0].feedback.order == Record.ORDER
+
+
+def test_the_number_of_tcp_clients_is_configurable(make_sim: Callable[..., Simulator]) -> None:
+    sim = make_sim(tcp_clients=2)
+    with socket.create_connection(sim.tcp_address, timeout=WAIT) as a, socket.create_connection(sim.tcp_address, timeout=WAIT) as b:
+        for conn, command in ((a, Shutter()), (b, Record())):
+            conn.sendall(packet(command))
+            answers, _ = _stream_answers(lambda conn=conn: conn.recv(1024), 1)  # type: ignore[misc]
+            assert answers[0].feedback.order == command.ORDER
+        with socket.create_connection(sim.tcp_address, timeout=WAIT) as third:
+            assert third.recv(16) == b""  # accepted and closed at once
+    stats = sim.snapshot()
+    assert (stats.tcp_clients, stats.tcp_refused) == (2, 1)
+
+
+def test_connect_and_close_loops_do_not_stall_connects(make_sim: Callable[..., Simulator]) -> None:
+    sim = make_sim(udp_port=None)
+    worst = 0.0
+    for _ in range(300):
+        start = time.monotonic()
+        conn = socket.create_connection(sim.tcp_address, timeout=WAIT)
+        worst = max(worst, time.monotonic() - start)
+        conn.close()
+    assert worst < 0.5, f"a connect took {worst:.3f} s"  # a full backlog delays a SYN by 1 s
+
+
+def test_the_udp_peer_table_is_bounded_and_holds_only_valid_hosts(make_sim: Callable[..., Simulator]) -> None:
+    sim = make_sim(udp_reply="source", udp_peers=16, tcp_port=None)
+    sources = [f"127.{1 + i // 250}.{i % 250}.{1 + i % 7}" for i in range(1000)]
+    for address in sources:  # 9 bytes of garbage from 1,000 loopback addresses
+        with udp_socket(address) as s:
+            s.sendto(b"\x8a\x5e\x49\x00\x02garb", sim.udp_address)
+    wait_until(lambda: sim.snapshot().garbage_bytes >= 9 * 1000, "the garbage to be read")
+    assert sim.snapshot().udp_peers == 0  # no record for a source that sent no valid packet
+    hosts = [udp_socket(address) for address in sources[:100]]
+    try:
+        for s in hosts:
+            s.sendto(packet(), sim.udp_address)
+        wait_until(lambda: sim.snapshot().received == 100, "100 valid packets")
+    finally:
+        for s in hosts:
+            s.close()
+    stats = sim.snapshot()
+    assert stats.udp_peers == 16 and stats.peer_drops["udp_evicted"] == 84
+    assert stats.answered == 100
