@@ -103,3 +103,69 @@ def test_the_monitor_says_when_there_is_no_gcu() -> None:
         port = closed.tcp_address[1]
     assert monitor.run(_args(tcp=f"127.0.0.1:{port}", count=1, stale=0.1), out=screen) == 0
     assert "(connecting ...)" in screen.getvalue()
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--udp-port", "70000"], "argument --udp-port: 70000 is not a port number (0-65535)"),
+        (["--tcp-port", "-1"], "-1 is not a port number (0-65535)"),
+        (["--tcp-clients", "0"], "0 is less than 1"),
+        (["--udp-reply", "broadcast"], "invalid choice: 'broadcast'"),
+        (["--drop", "2"], "2 is not a rate in [0, 1]"),
+        (["--tcp-idle-timeout", "nan"], "nan is not a number of seconds"),
+    ],
+)
+def test_bad_arguments_exit_2_with_a_message(args: list[str], message: str) -> None:
+    done = python("-m", "xfgcu.sim", *args)
+    assert done.returncode == 2 and message in done.stderr, done.stderr
+    assert "Traceback" not in done.stderr
+
+
+def test_a_busy_port_names_the_protocol_and_the_port() -> None:
+    import socket
+
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as udp, socket.socket() as tcp:
+        udp.bind(("127.0.0.1", 0))
+        tcp.bind(("127.0.0.1", 0))
+        tcp.listen(1)
+        busy_udp, busy_tcp = udp.getsockname()[1], tcp.getsockname()[1]
+        done = python("-m", "xfgcu.sim", "--udp-port", str(busy_udp), "--tcp-port", "0")
+        assert done.returncode == 2 and "Traceback" not in done.stderr
+        assert f"UDP 127.0.0.1:{busy_udp} is already in use" in done.stderr
+        done = python("-m", "xfgcu.sim", "--no-udp", "--tcp-port", str(busy_tcp))
+        assert done.returncode == 2 and f"TCP 127.0.0.1:{busy_tcp} is already in use" in done.stderr
+    done = python("-m", "xfgcu.sim", "--host", "192.0.2.1", "--udp-port", "0", "--no-tcp")
+    assert done.returncode == 2 and "'192.0.2.1' is not an address of this machine" in done.stderr
+
+
+def test_the_status_line_counts_what_was_dropped() -> None:
+    import socket
+
+    from xfgcu import HostMain, HostPacket, Null, encode
+
+    args = ["-m", "xfgcu.sim", "--udp-port", "0", "--udp-reply", "source", "--no-tcp", "--status", "0.1"]
+    proc = subprocess.Popen([sys.executable, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=ENV)
+    assert proc.stdout is not None
+    try:
+        out = b""
+        deadline = time.monotonic() + WAIT
+        with selectors.DefaultSelector() as sel, socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as host:
+            sel.register(proc.stdout, selectors.EVENT_READ)
+            good = encode(HostPacket(HostMain(), command=Null()))
+            sent = False
+            while b"1 bad_crc" not in out:
+                assert sel.select(deadline - time.monotonic()), f"no status line: {out!r}"
+                chunk = os.read(proc.stdout.fileno(), 4096)
+                assert chunk, f"the simulator exited: {out!r}"
+                out += chunk
+                if b"ready" in out and not sent:
+                    port = int(out.split(b"udp 127.0.0.1:")[1].split(b" ")[0])
+                    host.sendto(good[:-1] + bytes([good[-1] ^ 1]), ("127.0.0.1", port))
+                    host.sendto(good, ("127.0.0.1", port))
+                    sent = True
+        status = next(line for line in out.decode().splitlines() if "1 bad_crc" in line)
+        assert status.startswith("status: 1 packets, 1 answers") and "peers udp 1" in status
+    finally:
+        proc.kill()
+        proc.communicate(timeout=WAIT)

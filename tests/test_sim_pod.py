@@ -16,6 +16,7 @@ from xfgcu import (
     HeadLock,
     HostMain,
     HostPacket,
+    HostSub,
     Neutral,
     Null,
     Order,
@@ -201,3 +202,34 @@ def test_models_follow_the_support_matrix() -> None:
     assert not Profile.for_model(PodCode.D_90PRO_V).thermometry
     assert Profile.for_model(PodCode.Z_1PRO).zoom_max == 1.0
     assert Profile.for_model(PodCode.D_90AI).cameras == 0x03
+
+
+def test_carrier_values_outside_their_ranges_wrap_or_clamp() -> None:
+    """ArduPilot puts its signed yaw into the U16 yaw field: -120.00 deg arrives as 53537 (535.37 deg).
+
+    The modelled pod reads a carrier angle as an angle: yaw and roll wrap into their circle
+    (535.37 -> 175.37 deg, not the -120 deg the host meant, so the host's error shows in the
+    reported angles), pitch is clamped to [-90, 90]; each adjusted value is counted.
+    """
+    host = Host(Pod(PodCode.D_90AI))
+    host.ins = True
+    host.command(HeadFollow())  # yaw follows the carrier: the reported yaw is the carrier's
+    host.carrier = (200.0, 0.0, 535.37)  # roll 200 deg is outside [-180, 180) too
+    main = host.run(1.0).main
+    assert main.abs_yaw_deg == 175.37 and main.rel_angle_z_deg == 0.0
+    assert host.pod.carrier[0] == -160.0  # -160 deg: more than the roll joint's 45 deg can level
+    host.carrier = (0.0, 100.0, 0.0)  # pitch 100 deg: beyond the document's [-90, 90]
+    host.run(0.1)
+    assert host.pod.carrier[1] == 90.0
+    adjusted = host.pod.adjusted
+    assert adjusted["host_main.carrier_yaw"] == 50 and adjusted["host_main.carrier_roll"] == 50
+    assert adjusted["host_main.carrier_pitch"] == 5 and sum(adjusted.values()) == 105
+
+
+def test_gnss_values_outside_their_ranges() -> None:
+    pod = Pod(PodCode.D_90AI)
+    sub = HostSub(header=1, satellites=12)
+    sub.carrier_lat, sub.carrier_lon = 950_000_000, 1_900_000_000  # 95 deg, 190 deg
+    pod.take_inputs(HostMain(status=HostMainStatus(ins_valid=True)), sub)
+    assert pod.gnss is not None and (pod.gnss.lat, pod.gnss.lon) == (90.0, -170.0)
+    assert pod.adjusted == {"host_sub.carrier_lat": 1, "host_sub.carrier_lon": 1}

@@ -111,14 +111,6 @@ def _clamp(value: float, lo: float, hi: float) -> float:
 
 # ---- frame fields: their resolution and documented range, from the generated FIELDS --------
 
-_FrameInfo = tuple[float | None, tuple[tuple[int, int], ...], str]
-_FIELD_INFO: dict[tuple[type, str], _FrameInfo] = {
-    (frame, name): (scale, ranges, unit)
-    for frame in (HostMain, HostSub, GcuMain, GcuSub)
-    for name, kind, _arg, scale, unit, ranges in frame.FIELDS
-    if kind == "int"
-}
-
 
 def _factor(scale: float) -> float:
     """Raw values per unit: 100 for a resolution of 0.01, exact when the inverse is whole."""
@@ -131,14 +123,48 @@ def to_units(raw: float, scale: float | None) -> float:
     return float(raw) if scale is None else raw / _factor(scale)
 
 
-def _turn(frame: type, name: str) -> int | None:
-    """The raw values of a full turn if the field is an angle whose range is the whole circle."""
-    scale, ranges, unit = _FIELD_INFO[(frame, name)]
-    if unit != "deg" or scale is None or len(ranges) != 1:
-        return None
-    turn = round(_TURN_DEG * _factor(scale))
-    lo, hi = ranges[0]
-    return turn if hi - lo + 1 >= turn else None
+@dataclass(frozen=True)
+class _Field:
+    """What keeping a value inside one frame field takes, from the field's FIELDS entry."""
+
+    factor: float
+    """Raw values per engineering unit (1 for an unscaled field)."""
+    spans: tuple[tuple[int, int], ...]
+    """The documented ranges (the type's limits where the document gives none)."""
+    turn: int | None
+    """The raw values of a full turn, for an angle whose range is the whole circle."""
+
+    @classmethod
+    def of(cls, scale: float | None, unit: str, spans: tuple[tuple[int, int], ...]) -> _Field:
+        factor = 1.0 if scale is None else _factor(scale)
+        turn = round(_TURN_DEG * factor) if unit == "deg" and len(spans) == 1 else None
+        if turn is not None and spans[0][1] - spans[0][0] + 1 < turn:
+            turn = None  # a half circle (pitch, latitude): clamped, not wrapped
+        return cls(factor, spans, turn)
+
+    def fit(self, raw: float) -> int:
+        if raw != raw:  # NaN
+            raw = 0.0
+        finite = -math.inf < raw < math.inf
+        if self.turn is not None and finite:
+            lo = self.spans[0][0]
+            return lo + (round(raw) - lo) % self.turn
+        value = round(raw) if finite else raw
+        best: int | None = None
+        for lo, hi in self.spans:
+            inside = lo if value < lo else hi if value > hi else int(value)
+            if best is None or abs(inside - value) < abs(best - value):
+                best = inside
+        assert best is not None
+        return best
+
+
+_FIELDS: dict[tuple[type, str], _Field] = {
+    (frame, name): _Field.of(scale, unit, spans)
+    for frame in (HostMain, HostSub, GcuMain, GcuSub)
+    for name, kind, _arg, scale, unit, spans in frame.FIELDS
+    if kind == "int"
+}
 
 
 def fit(frame: type, name: str, raw: float) -> int:
@@ -149,28 +175,25 @@ def fit(frame: type, name: str, raw: float) -> int:
     clamped into its documented range (or the type's limits where the document gives none).
     NaN counts as 0; infinities clamp. The result always encodes, also with strict=True.
     """
-    scale, ranges, _ = _FIELD_INFO[(frame, name)]
-    del scale
-    if math.isnan(raw):
-        raw = 0.0
-    turn = _turn(frame, name)
-    if turn is not None and math.isfinite(raw):
-        lo = ranges[0][0]
-        return int(lo + (round(raw) - lo) % turn)
-    spans = [(lo, hi, _clamp(raw, lo, hi)) for lo, hi in ranges]
-    _, _, nearest = min(spans, key=lambda span: abs(span[2] - raw))
-    return int(round(nearest))
-
-
-_ZOOM_SCALE = _FIELD_INFO[(GcuSub, "zoom_cam1")][0]
-_FRAME_NAMES = {HostMain: "host_main", HostSub: "host_sub", GcuMain: "gcu_main", GcuSub: "gcu_sub"}
+    return _FIELDS[(frame, name)].fit(raw)
 
 
 def put(frame: Any, name: str, value: float) -> None:
     """Set field `name` of `frame` from `value` in engineering units, kept inside the field."""
-    scale = _FIELD_INFO[(type(frame), name)][0]
-    raw = value if scale is None else value * _factor(scale)
-    setattr(frame, name, fit(type(frame), name, raw))
+    info = _FIELDS[(type(frame), name)]
+    setattr(frame, name, info.fit(value * info.factor))
+
+
+def field_units(frame: Any, name: str, raw: int) -> float:
+    """A raw value of field `name` of `frame` in engineering units."""
+    return raw / _FIELDS[(type(frame), name)].factor
+
+
+_ZOOM_FACTOR = _FIELDS[(GcuSub, "zoom_cam1")].factor
+"""Raw zoom values per 1x (10: a resolution of 0.1x), the GCU's zoom fields' and a negative ZZ's."""
+_FRAME_NAMES = {HostMain: "host_main", HostSub: "host_sub", GcuMain: "gcu_main", GcuSub: "gcu_sub"}
+_MISS_FULL = _FIELDS[(GcuMain, "miss_horizontal")].spans[0][1]
+"""The target-missing of a target at the edge of the screen (1000), the end of its range."""
 
 
 def control_units(meaning: str, raw: int) -> float:
@@ -182,10 +205,6 @@ def control_units(meaning: str, raw: int) -> float:
 def param_units(command: str, name: str, raw: int) -> float:
     """A command parameter in its engineering units (the spec's resolution)."""
     return to_units(raw, PARAMS[(command, name)][1])
-
-
-_MISS_FULL = _FIELD_INFO[(GcuMain, "miss_horizontal")][1][0][1]
-"""The target-missing of a target at the edge of the screen (1000), the end of its range."""
 
 
 @dataclass(frozen=True)
@@ -311,9 +330,9 @@ class Zoom:
     def zoom_to(self, zz: int) -> None:
         """ZZ < 0: the rate in 0.1x; ZZ > 0: the fraction of the maximum, 10000 = max.
 
-        A negative ZZ has the resolution of the GCU's zoom fields (0.1x, `_ZOOM_SCALE`).
+        A negative ZZ has the resolution of the GCU's zoom fields (0.1x, `_ZOOM_FACTOR`).
         """
-        want = to_units(-zz, _ZOOM_SCALE) if zz < 0 else self.max_x * zz / _ZOOM_RATIO_FULL
+        want = -zz / _ZOOM_FACTOR if zz < 0 else self.max_x * zz / _ZOOM_RATIO_FULL
         self.direction = 0
         self.target = _clamp(want, 1.0, self.max_x)
 
@@ -522,7 +541,7 @@ class Pod:
         value = fit(type(frame), name, raw)
         if value != raw:
             self.adjusted[f"{_FRAME_NAMES[type(frame)]}.{name}"] += 1
-        return to_units(value, _FIELD_INFO[(type(frame), name)][0])
+        return field_units(frame, name, value)
 
     def take_inputs(self, main: HostMain, sub: HostSub | None) -> None:
         """The host's carrier data and control values (one host packet)."""
