@@ -169,3 +169,18 @@ def test_the_status_line_counts_what_was_dropped() -> None:
     finally:
         proc.kill()
         proc.communicate(timeout=WAIT)
+
+
+def test_the_monitor_on_the_host_port_reads_the_default_virtual_gcu() -> None:
+    """The real roles: the GCU answers to port 2338 of the sender; the monitor listens there."""
+    import socket
+
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as probe:  # a free port standing for 2338
+        probe.bind(("127.0.0.1", 0))
+        host_port = probe.getsockname()[1]
+    with Simulator(PodCode.D_90AI, udp_port=0, udp_host_port=host_port, tcp_port=None).start() as sim:
+        host, port = sim.udp_address
+        screen = io.StringIO()
+        args = _args(udp=f"{host}:{port}", local_port=host_port, count=2, interval=0.01)
+        assert monitor.run(args, out=screen) == 0
+    assert "mode      head_follow" in screen.getvalue()

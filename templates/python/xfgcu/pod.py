@@ -45,6 +45,20 @@ the simulator's own choices):
 - The execute-once rule (`Session`, one per host link): a command whose order equals the
   previous packet's order is not executed again; the answer repeats the execution state
   of the first execution (calibration reports its progress). A null command separates.
+- Carrier values outside the document's ranges (decode accepts whatever the field's type
+  holds, as real hosts send such values: ArduPilot's signed yaw in the U16 yaw field reads
+  535.37 deg for -120 deg). The pod reads an angle as an angle, as firmware that does
+  trigonometry with it would: yaw, roll and longitude wrap into their circle (535.37 ->
+  175.37 deg, not what the host meant, so its error shows in the reported angles instead
+  of being hidden), pitch and latitude, half circles, are clamped to their ends. Nothing is
+  rejected, since the document asks the pod to answer every correct packet; each adjusted
+  value is counted in `Pod.adjusted` (the simulator's status line shows them).
+- Every value the pod reports is kept inside its field (`put`, `fit`, from the generated
+  FIELDS: angles wrap, other values are clamped to the documented range), so every answer
+  encodes, also with strict=True, whatever the host sent.
+
+The numbers of the spec (control-value ranges and resolutions, parameter resolutions,
+screen and zoom spans, field ranges) come from the generated `xfgcu.facts` and FIELDS.
 """
 
 from __future__ import annotations
