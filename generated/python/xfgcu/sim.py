@@ -203,7 +203,9 @@ class SimStats:
 class _Peer:
     """One host link: its execute-once state and its ordered queue of pending writes."""
 
-    def __init__(self, kind: str, name: str, send: Callable[[bytes], int], conn: socket.socket | None = None) -> None:
+    def __init__(
+        self, kind: str, name: str, send: Callable[[bytes], int], conn: socket.socket | None = None
+    ) -> None:
         self.kind = kind
         self.conn = conn
         """The TCP client's socket."""
@@ -828,7 +830,9 @@ class Simulator:
 def _bind_error(proto: str, host: str, port: int, exc: OSError) -> SimError:
     where = f"{proto} {host}:{port}"
     if exc.errno == errno.EADDRINUSE:
-        return SimError(f"{where} is already in use (another program, or another virtual GCU, holds it)")
+        return SimError(
+            f"{where} is already in use (another program, or another virtual GCU, holds it)"
+        )
     if exc.errno == errno.EACCES:
         return SimError(f"{where}: permission denied (ports below 1024 need privileges)")
     if isinstance(exc, socket.gaierror) or exc.errno == errno.EADDRNOTAVAIL:
@@ -950,7 +954,9 @@ def build_parser() -> argparse.ArgumentParser:
     udp.add_argument("--no-udp", action="store_true", help="do not serve UDP")
     tcp = parser.add_argument_group("TCP")
     tcp.add_argument("--tcp-port", type=_port, default=TCP_GCU_PORT, help="TCP server port")
-    tcp.add_argument("--tcp-clients", type=_at_least_one, default=1, help="TCP clients served at once")
+    tcp.add_argument(
+        "--tcp-clients", type=_at_least_one, default=1, help="TCP clients served at once"
+    )
     tcp.add_argument(
         "--tcp-idle-timeout",
         type=_seconds,
@@ -974,7 +980,9 @@ def build_parser() -> argparse.ArgumentParser:
     faults.add_argument("--corrupt", type=_rate, default=0.0, metavar="RATE", help="change a byte")
     faults.add_argument("--split", type=_rate, default=0.0, metavar="RATE", help="send in 2 parts")
     faults.add_argument("--seed", type=int, default=None, help="seed of the fault generator")
-    parser.add_argument("-v", "--verbose", action="store_true", help="print each command executed, each peer")
+    parser.add_argument(
+        "-v", "--verbose", action="store_true", help="print each command executed, each peer"
+    )
     return parser
 
 

@@ -569,7 +569,8 @@ class Pod:
         self.gnss = None
         if sub is not None:
             lat, lon, alt, height = (
-                self.carrier_value(sub, name) for name in ("carrier_lat", "carrier_lon", "carrier_alt", "relative_height")
+                self.carrier_value(sub, name)
+                for name in ("carrier_lat", "carrier_lon", "carrier_alt", "relative_height")
             )
             self.gnss = Gnss(lat, lon, alt, height, sub.satellites)
         self.control = (main.roll_control, main.pitch_control, main.yaw_control)
@@ -788,13 +789,19 @@ class Pod:
                 if not self.profile.thermometry:
                     return fail
                 self.temp_alert = action == OnOff.ON
-                self.alert_limits = (param_units("temp_alert", "high", high), param_units("temp_alert", "low", low))
+                self.alert_limits = (
+                    param_units("temp_alert", "high", high),
+                    param_units("temp_alert", "low", low),
+                )
                 return ok
             case c.Isotherm(mode=isotherm, high=high, low=low):
                 if not self.profile.thermometry:
                     return fail
                 self.isotherm = isotherm == IsothermMode.INTERVAL
-                self.isotherm_limits = (param_units("isotherm", "high", high), param_units("isotherm", "low", low))
+                self.isotherm_limits = (
+                    param_units("isotherm", "high", high),
+                    param_units("isotherm", "low", low),
+                )
                 return ok
             case c.SpotTemp(action=action, x=x, y=y):
                 if not self.profile.thermometry:
