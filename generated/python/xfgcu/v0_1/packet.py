@@ -1,6 +1,6 @@
 """Protocol V0.1 packets (document V2.0.2): encode and decode.
 
-Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Framing (header, length, CRC, version byte) is shared by every protocol version
 and lives in xfgcu.framing. Every packet `decode` accepts, `encode` turns back
@@ -45,7 +45,7 @@ from .frames import (
 
 VERSION = 1
 """The protocol version byte of these packets (V0.1)."""
-FINGERPRINT = 0x157BBBA0
+FINGERPRINT = 0xE2EA918F
 """The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py)."""
 _SUB = slice(37, 69)
 _NO_SUB = bytes(32)

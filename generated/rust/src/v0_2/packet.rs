@@ -1,6 +1,6 @@
 //! Packets of protocol V0.2 (version byte 2): encode and decode.
 //!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 //!
 //! Layout (both directions): header (2 bytes), length S (u16, the whole packet), protocol
 //! version (1), main frame (32), sub frame (32), order (1), parameters or execution
@@ -23,7 +23,7 @@ use crate::wire::{byte, put};
 pub const VERSION: u8 = 2;
 /// The wire fingerprint of this revision: 32 bits over everything that decides its bytes
 /// (`python -m generator fingerprint` lists them; in the spirit of MAVLink's CRC_EXTRA).
-pub const FINGERPRINT: u32 = 0xA2C9799E;
+pub const FINGERPRINT: u32 = 0xE21B3FFD;
 
 /// A packet from the host computer to the GCU.
 ///
