@@ -96,12 +96,12 @@ def test_a_host_on_the_host_port_sends_to_the_gcu_port_and_gets_the_answers(
     make_sim: Callable[..., Simulator], host_port: socket.socket
 ) -> None:
     sim = make_sim(udp_host_port=host_port.getsockname()[1])  # the default reply: to the host port
-    host_port.sendto(packet(Shutter()), sim.udp_address)
+    host_port.sendto(packet(Shutter(cameras=0x01)), sim.udp_address)
     data, source = host_port.recvfrom(1024)
     assert source == sim.udp_address  # the GCU answers from the port it listens on (2337)
     assert answer_of(data).feedback.order == Shutter.ORDER
     with udp_socket(timeout=0.3) as other:  # a host that sends from another port ...
-        other.sendto(packet(Record()), sim.udp_address)
+        other.sendto(packet(Record(cameras=0x01)), sim.udp_address)
         data, source = host_port.recvfrom(1024)  # ... gets its answer on the host port
         assert source == sim.udp_address and answer_of(data).feedback.order == Record.ORDER
         with pytest.raises(TimeoutError):
@@ -119,7 +119,7 @@ def test_a_connected_socket_gets_answers_only_with_udp_reply_source(make_sim: Ca
     source = make_sim(udp_reply="source")
     with udp_socket() as connected:
         connected.connect(source.udp_address)
-        for command in (Shutter(), Null(), Record()):
+        for command in (Shutter(cameras=0x01), Null(), Record(cameras=0x01)):
             connected.send(packet(command))
             assert answer_of(connected.recv(1024)).feedback.order == command.ORDER
     other_reading = make_sim(udp_reply="source", udp_source_port=0)  # answers from another port
@@ -134,7 +134,7 @@ def test_a_connected_socket_gets_answers_only_with_udp_reply_source(make_sim: Ca
 def test_a_datagram_is_read_as_a_stream_of_packets(make_sim: Callable[..., Simulator]) -> None:
     sim = make_sim(udp_reply="source")
     with udp_socket() as host:
-        coalesced = packet(Shutter()) + b"\x00\x11\x22" + packet(Null()) + packet(Record())
+        coalesced = packet(Shutter(cameras=0x01)) + b"\x00\x11\x22" + packet(Null()) + packet(Record(cameras=0x01))
         host.sendto(coalesced, sim.udp_address)
         orders = [answer_of(host.recvfrom(1024)[0]).feedback.order for _ in range(3)]
         assert orders == [Shutter.ORDER, 0, Record.ORDER]  # each answered, in order
@@ -150,7 +150,7 @@ def test_a_datagram_is_read_as_a_stream_of_packets(make_sim: Callable[..., Simul
 
 
 def _bad_packets() -> dict[str, bytes]:
-    good = packet(Shutter())
+    good = packet(Shutter(cameras=0x01))
     bad_crc = bytearray(good)
     bad_crc[-1] ^= 0x01
     zoom = bytearray(packet(ZoomTo(cameras=1, zoom=100)))[:-2]
@@ -187,11 +187,11 @@ def test_every_dropped_packet_is_counted_by_reason(kind: str, make_sim: Callable
         with udp_socket() as host:
             for data in bad.values():
                 host.sendto(data, sim.udp_address)
-            host.sendto(packet(Record()), sim.udp_address)
+            host.sendto(packet(Record(cameras=0x01)), sim.udp_address)
             assert answer_of(host.recvfrom(1024)[0]).feedback.order == Record.ORDER  # the only answer
     else:
         with socket.create_connection(sim.tcp_address, timeout=WAIT) as conn:
-            conn.sendall(b"".join(bad.values()) + packet(Record()))
+            conn.sendall(b"".join(bad.values()) + packet(Record(cameras=0x01)))
             parser, frames = StreamParser(), []
             while not frames:
                 frames = parser.feed(conn.recv(1024))
@@ -219,7 +219,7 @@ def _stream_answers(read: Callable[[], bytes], count: int) -> tuple[list[GcuPack
 @pytest.mark.parametrize("faults", [Faults(split=1.0, seed=1), Faults(split=0.5, delay=0.3, delay_s=0.01, seed=2)])
 def test_split_answers_arrive_whole_and_in_order_over_tcp(faults: Faults, make_sim: Callable[..., Simulator]) -> None:
     sim = make_sim(faults=faults)
-    commands = [Shutter(), Null(), Record(), Null()] * 15
+    commands = [Shutter(cameras=0x01), Null(), Record(cameras=0x01), Null()] * 15
     with socket.create_connection(sim.tcp_address, timeout=WAIT) as conn:
         conn.sendall(b"".join(packet(c) for c in commands))  # back to back: 60 answers due at once
         answers, parser = _stream_answers(lambda: conn.recv(4096), len(commands))
@@ -237,7 +237,7 @@ def test_split_answers_arrive_whole_and_in_order_over_the_pty(make_sim: Callable
     fd = os.open(sim.pty_path, os.O_RDWR | os.O_NOCTTY)
     try:
         tty.setraw(fd)
-        commands = [Shutter(), Null(), Record(), Null()] * 10
+        commands = [Shutter(cameras=0x01), Null(), Record(cameras=0x01), Null()] * 10
         os.write(fd, b"".join(packet(c) for c in commands))
 
         def read() -> bytes:
@@ -278,7 +278,7 @@ def test_a_tcp_peer_that_never_reads_does_not_stall_a_udp_host(make_sim: Callabl
     stats = sim.snapshot()
     assert stats.tcp_connected == 0 and stats.queued_bytes < 8192
     with socket.create_connection(sim.tcp_address, timeout=WAIT) as conn:  # the slot is free again
-        conn.sendall(packet(Shutter()))
+        conn.sendall(packet(Shutter(cameras=0x01)))
         answers, _ = _stream_answers(lambda: conn.recv(1024), 1)
         assert answers[0].feedback.order == Shutter.ORDER
 
@@ -304,7 +304,7 @@ def test_an_idle_tcp_client_is_released(trickle: bool, make_sim: Callable[..., S
     assert time.monotonic() - start >= 0.3
     assert sim.snapshot().peer_drops["tcp_idle_timeout"] == 1
     with socket.create_connection(sim.tcp_address, timeout=WAIT) as conn:
-        conn.sendall(packet(Record()))
+        conn.sendall(packet(Record(cameras=0x01)))
         answers, _ = _stream_answers(lambda: conn.recv(1024), 1)
         assert answers[0].feedback.order == Record.ORDER
 
@@ -312,7 +312,7 @@ def test_an_idle_tcp_client_is_released(trickle: bool, make_sim: Callable[..., S
 def test_the_number_of_tcp_clients_is_configurable(make_sim: Callable[..., Simulator]) -> None:
     sim = make_sim(tcp_clients=2)
     with socket.create_connection(sim.tcp_address, timeout=WAIT) as a, socket.create_connection(sim.tcp_address, timeout=WAIT) as b:
-        for conn, command in ((a, Shutter()), (b, Record())):
+        for conn, command in ((a, Shutter(cameras=0x01)), (b, Record(cameras=0x01))):
             conn.sendall(packet(command))
             answers, _ = _stream_answers(lambda conn=conn: conn.recv(1024), 1)  # type: ignore[misc]
             assert answers[0].feedback.order == command.ORDER

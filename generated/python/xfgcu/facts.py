@@ -1,6 +1,6 @@
 """The spec's numbers that the hand-written runtime uses: ports, baud rates, rates, scales.
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 The links (`transport`), the simulator (`sim`) and its pod model (`pod`) read every port,
 rate, range and resolution they need from here, so that each number has one source: the
@@ -55,6 +55,8 @@ PARAMS: dict[tuple[str, str], tuple[tuple[tuple[int, int], ...], float | None, s
     ("osd_coordinate", "coord"): (((0, 255),), None, ""),
     ("image_reverse", "reverse"): (((0, 255),), None, ""),
     ("time_zone", "zone"): (((-128, 127),), None, "h"),
+    ("shutter", "cameras"): (((0, 255),), None, ""),
+    ("record", "cameras"): (((0, 255),), None, ""),
     ("zoom_in", "cameras"): (((0, 255),), None, ""),
     ("zoom_out", "cameras"): (((0, 255),), None, ""),
     ("zoom_stop", "cameras"): (((0, 255),), None, ""),
