@@ -352,3 +352,25 @@ def test_the_udp_peer_table_is_bounded_and_holds_only_valid_hosts(make_sim: Call
     stats = sim.snapshot()
     assert stats.udp_peers == 16 and stats.peer_drops["udp_evicted"] == 84
     assert stats.answered == 100
+
+
+def test_a_pty_nobody_reads_loses_answers_whole_and_stalls_nobody(make_sim: Callable[..., Simulator]) -> None:
+    import os
+    import tty
+
+    sim = make_sim(udp_reply="source", tcp_port=None, pty=True, queue_bytes=4096)
+    assert sim.pty_path is not None
+    fd = os.open(sim.pty_path, os.O_RDWR | os.O_NOCTTY)
+    try:
+        tty.setraw(fd)
+        with udp_socket(timeout=2.0) as host:
+            for _ in range(20):  # 1,500 host packets on the serial line, and no one reads the answers
+                os.write(fd, packet() * 75)
+                host.sendto(packet(), sim.udp_address)
+                host.recvfrom(1024)  # the UDP host still gets its answers
+            wait_until(lambda: sim.snapshot().answers_lost["pty_unread"] > 0, "answers to be lost")
+            answers, parser = _stream_answers(lambda: os.read(fd, 65536), 2)  # what was written is whole
+    finally:
+        os.close(fd)
+    assert parser.skipped_bytes == 0 and all(a.feedback.order == 0 for a in answers)
+    assert sim.snapshot().queued_bytes <= 4096
