@@ -39,8 +39,9 @@ NEWEST = {r.version: r for r in REVISIONS}  # protocol version byte -> its newes
 VECTORS = packets()
 HOST = Host("02:00:00:00:00:0a", "192.168.144.10")
 GCU = Host("02:00:00:00:00:6c", "192.168.144.108")
-UDP_HOST_PORT = NEWEST[2].transport["udp"]["source_port"]
-UDP_GCU_PORT = NEWEST[2].transport["udp"]["destination_port"]
+# E-UDP-PORT-ROLES: the document's UDP settings are the GCU's own (it uses 2337 and sends to 2338).
+UDP_GCU_PORT = NEWEST[2].transport["udp"]["source_port"]
+UDP_HOST_PORT = NEWEST[2].transport["udp"]["destination_port"]
 TCP_PORT = NEWEST[2].transport["tcp"]["port"]
 
 # Experts that no valid packet may carry.
