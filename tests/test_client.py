@@ -17,7 +17,7 @@ from collections.abc import Callable, Iterator
 from typing import Any
 
 import pytest
-from xfgcu import Feedback, GcuPacket, HeadLock, HostMain, HostSub, decode, encode
+from xfgcu import Feedback, GcuPacket, HeadLock, HostMain, HostSub, decode, encode, facts
 from xfgcu.client import Client, CommandTimeout, GcuTimeout
 from xfgcu.gpstime import gpst2time
 from xfgcu.sim import Simulator
@@ -536,3 +536,24 @@ def test_scales_come_from_the_codecs_unit_setters(monkeypatch: pytest.MonkeyPatc
     packet = _sent(setup)
     assert (packet.main.carrier_vel_north, packet.main.carrier_vel_east, packet.main.carrier_vel_up) == (2112, -2112, 100)
     assert packet.sub.gnss_time_ms == 3_000_250_000  # 3000.25 s in microseconds
+
+
+def test_control_values_come_from_the_facts(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Change the spec's angular-velocity control value (xfgcu.facts): the client follows."""
+    monkeypatch.setitem(facts.CONTROL_VALUES, "angular_velocity", ((-500, 500), 0.01, "deg/s"))
+    monkeypatch.setitem(facts.CONTROL_VALUES, "euler_angle", ((-900, 900), 0.1, "deg"))
+    rates = _sent(lambda client: client.set_rates(roll_dps=-2.0, pitch_dps=3.0, yaw_dps=10.0))
+    assert (rates.main.roll_control, rates.main.pitch_control, rates.main.yaw_control) == (-200, 300, 500)
+    angles = _sent(lambda client: client.set_angles(roll_deg=-1.5, pitch_deg=45.0, yaw_deg=120.0))
+    assert (angles.main.roll_control, angles.main.pitch_control, angles.main.yaw_control) == (-15, 450, 900)
+    assert angles.main.status.control_valid
+
+
+def test_the_default_ports_and_rate_are_the_facts() -> None:
+    """E-UDP-PORT-ROLES: a host binds UDP_HOST_PORT and sends to the GCU's UDP_GCU_PORT."""
+    client = Client.udp("127.0.0.1")
+    assert isinstance(client.link, UdpLink)
+    assert client.link.address == ("127.0.0.1", facts.UDP_GCU_PORT)
+    assert client.link.local == ("", facts.UDP_HOST_PORT)
+    assert client.rate_hz == facts.RATE_HZ_MIN
+    assert Client.tcp().link.address == ("127.0.0.1", facts.TCP_GCU_PORT)  # type: ignore[attr-defined]

@@ -59,12 +59,14 @@ from typing import Any
 
 from .codec import decode, encode
 from .errors import DecodeError, GcuError
+from .facts import CONTROL_VALUES, RATE_HZ_MIN
 from .gpstime import gpst2time, time2gps
 from .stream import StreamParser
 from .transport import (
     DEFAULT_BAUDRATE,
     TCP_GCU_PORT,
     UDP_GCU_PORT,
+    UDP_HOST_PORT,
     Link,
     LinkClosed,
     LinkSetupError,
@@ -77,7 +79,8 @@ from .v0_2.enums import PodMode, SubRequest
 from .v0_2.frames import GcuMain, GcuSub, HostMain, HostMainStatus, HostSub
 from .v0_2.packet import GcuPacket, HostPacket
 
-DEFAULT_RATE_HZ = 30.0
+DEFAULT_RATE_HZ = float(RATE_HZ_MIN)
+"""The document's lowest recommended rate of host packets."""
 _IDLE_S = 0.05  # a partial packet held this long is given up (the link went idle)
 _RECV_S = 0.05
 
@@ -319,13 +322,14 @@ class Client:
         host: str = "127.0.0.1",
         port: int = UDP_GCU_PORT,
         *,
-        local_port: int = 0,
+        local_port: int = UDP_HOST_PORT,
         accept_any: bool = False,
         **kw: Any,
     ) -> Client:
         """A client for the GCU at `host`, UDP port `port` (`UDP_GCU_PORT`); `local_port`
-        binds the host's own port (default: any free one); `accept_any` takes answers from
-        any address, not only the GCU's. Other keywords go to Client()."""
+        is the host's own port (`UDP_HOST_PORT`, where a GCU sends its answers; 0 for any
+        free one); `accept_any` takes answers from any address, not only the GCU's. Other
+        keywords go to Client()."""
         return cls(UdpLink(host, port, local_port=local_port, accept_any=accept_any), **kw)
 
     @classmethod
@@ -937,18 +941,14 @@ def _fit(frame: Any, name: str, *, wrap: bool = False) -> None:
     setattr(frame, name, lo + (raw - lo) % (hi - lo + 1) if wrap else max(lo, min(hi, raw)))
 
 
-# The spec's control values (spec `control_values`): (scale, lowest, highest) of the raw value.
-_CONTROL_VALUES: dict[str, tuple[float, int, int]] = {
-    "angular_velocity": (0.1, -1500, 1500),
-    "euler_angle": (0.01, -18000, 18000),
-    "relative_angle": (0.01, -18000, 18000),
-}
-
-
 def _control_values(kind: str, values: tuple[tuple[str, float], ...]) -> list[int]:
-    """Raw control values of `kind` for engineering values, clamped to the spec's range."""
+    """Raw control values of `kind` (spec `control_values`, xfgcu.facts) for engineering
+    values, clamped to the spec's range."""
     _check_finite(*values)
-    scale, lo, hi = _CONTROL_VALUES[kind]
+    span, scale, _unit = CONTROL_VALUES[kind]
+    if span is None or scale is None:
+        raise ValueError(f"{kind} control values have no range or resolution")
+    lo, hi = span
     per_unit = _per_unit(scale)
     return [max(lo, min(hi, round(value * per_unit))) for _, value in values]
 

@@ -2,8 +2,10 @@
 
 Hand-written runtime (templates/python/xfgcu/transport.py, copied into the package as is),
 for the generated codec. A link moves bytes only; framing is
-xfgcu.StreamParser's job. The ports are the document's (spec `transport`): the GCU
-listens for UDP on 2338 and answers from 2337, and is the TCP server on 2332.
+xfgcu.StreamParser's job. The ports are the spec's (xfgcu.facts, erratum
+E-UDP-PORT-ROLES): the GCU listens for UDP on UDP_GCU_PORT and sends from it to
+UDP_HOST_PORT, so a host binds UDP_HOST_PORT and sends to the GCU's UDP_GCU_PORT; the
+GCU is the TCP server on TCP_GCU_PORT.
 
 pyserial is imported only when a serial link is opened, so the package still needs
 nothing outside the standard library unless serial is used (`pip install pyserial`).
@@ -20,14 +22,12 @@ import threading
 import time
 from typing import Any
 
-UDP_GCU_PORT = 2338
-"""The UDP port the GCU listens on (the host's target port)."""
-UDP_GCU_SOURCE_PORT = 2337
-"""The UDP port the GCU answers from."""
-TCP_GCU_PORT = 2332
-"""The GCU's TCP server port."""
-DEFAULT_BAUDRATE = 115200
-"""The first of the document's UART baud rates (the GCU adapts to any of them)."""
+# The ports and the baud rate are the spec's (generated xfgcu.facts, see E-UDP-PORT-ROLES):
+# the GCU listens for UDP on UDP_GCU_PORT and sends from it to UDP_HOST_PORT.
+from .facts import DEFAULT_BAUDRATE as DEFAULT_BAUDRATE
+from .facts import TCP_GCU_PORT as TCP_GCU_PORT
+from .facts import UDP_GCU_PORT as UDP_GCU_PORT
+from .facts import UDP_HOST_PORT as UDP_HOST_PORT
 
 
 class LinkClosed(ConnectionError):
@@ -153,12 +153,12 @@ class _SocketLink(Link):
 
 
 class UdpLink(_SocketLink):
-    """UDP: packets go to the GCU's port (`UDP_GCU_PORT`); each datagram that comes back
-    holds whole packets. Answers are taken from any port of the GCU's address (a GCU
-    answers from a port of its own), and datagrams from other addresses are dropped and
-    counted (`foreign`), unless `accept_any` (or the address is 255.255.255.255).
-    `source` is where the last accepted datagram came from. Bind `local_port` (default:
-    any free port) if the GCU answers to a fixed port."""
+    """UDP: packets go to the GCU's port (`UDP_GCU_PORT`) from `local_port`, by default
+    `UDP_HOST_PORT`, the port a GCU sends to (0: any free port, for a GCU that answers to
+    the sender's port). Each datagram that comes back holds whole packets. Answers are
+    taken from any port of the GCU's address, and datagrams from other addresses are
+    dropped and counted (`foreign`), unless `accept_any` (or the address is
+    255.255.255.255). `source` is where the last accepted datagram came from."""
 
     datagrams = True
 
@@ -168,7 +168,7 @@ class UdpLink(_SocketLink):
         port: int = UDP_GCU_PORT,
         *,
         local_host: str = "",
-        local_port: int = 0,
+        local_port: int = UDP_HOST_PORT,
         accept_any: bool = False,
     ) -> None:
         super().__init__()

@@ -24,10 +24,12 @@ from collections.abc import Callable
 from typing import TextIO
 
 from .client import Client, GcuState, GcuTimeout
+from .facts import RATE_HZ_MIN
 from .transport import (
     DEFAULT_BAUDRATE,
     TCP_GCU_PORT,
     UDP_GCU_PORT,
+    UDP_HOST_PORT,
     Link,
     LinkSetupError,
     SerialLink,
@@ -100,8 +102,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--local-port",
         type=_port,
-        default=0,
-        help="UDP port to send from and listen on (default: any free port)",
+        default=UDP_HOST_PORT,
+        help=f"UDP port to send from and listen on ({UDP_HOST_PORT}, where a GCU sends; 0: any free port)",
     )
     parser.add_argument(
         "--accept-any",
@@ -111,8 +113,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--rate",
         type=_positive,
-        default=30.0,
-        help="packets per second sent to the GCU (30, the document's minimum)",
+        default=float(RATE_HZ_MIN),
+        help=f"packets per second sent to the GCU ({RATE_HZ_MIN}, the document's minimum)",
     )
     parser.add_argument(
         "--interval",
