@@ -58,9 +58,11 @@ def copied(path: Path) -> bool:
 
 
 def test_every_generated_file_carries_the_spdx_identifier() -> None:
-    """Every file rendered from a template; the hand-written files copied into the packages are their authors' to mark."""
+    """Every file rendered from a template, and every hand-written source file copied into a package."""
     files = [
-        p for p in GENERATED.rglob("*") if p.is_file() and "__pycache__" not in p.parts and ".ruff_cache" not in p.parts and not copied(p)
+        p
+        for p in GENERATED.rglob("*")
+        if p.is_file() and "__pycache__" not in p.parts and ".ruff_cache" not in p.parts and (not copied(p) or p.suffix == ".py")
     ]
     assert len(files) > 50
     missing = [

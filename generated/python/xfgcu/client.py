@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """A host client for a GCU (a real pod or `python -m xfgcu.sim`): the send loop and state.
 
 Hand-written runtime (templates/python/xfgcu/client.py, copied into the package as is);

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """The virtual GCU: `python -m xfgcu.sim` serves a modelled pod over UDP, TCP and a pty.
 
 Hand-written runtime (templates/python/xfgcu/sim.py, copied into the package as is); every

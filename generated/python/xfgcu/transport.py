@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """Host-side links to a GCU: UDP, TCP client and serial (pyserial).
 
 Hand-written runtime (templates/python/xfgcu/transport.py, copied into the package as is),

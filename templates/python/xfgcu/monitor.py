@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """`python -m xfgcu monitor`: the live state of a GCU, updating in place.
 
 Hand-written runtime (templates/python/xfgcu/monitor.py, copied into the package as is),

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """The modelled pod behind the virtual GCU (`python -m xfgcu.sim`).
 
 Hand-written runtime (templates/python/xfgcu/pod.py, copied into the package as is).
