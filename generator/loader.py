@@ -470,6 +470,7 @@ class _Builder:
                     e["evidence"],
                     e["resolution"],
                     tuple(e["affects"]),
+                    e.get("unknown", ""),
                 )
             )
         return tuple(out)

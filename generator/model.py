@@ -221,6 +221,7 @@ class Erratum:
     evidence: str
     resolution: str
     affects: tuple[str, ...]
+    unknown: str = ""  # a reconstructed revision: why the erratum may not apply to it
 
 
 @dataclass(frozen=True)

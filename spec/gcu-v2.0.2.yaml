@@ -21,7 +21,8 @@ meta:
     - {document_version: "2.0.2", date: "2023-10-12", protocol_version_name: "V0.1",
        summary: "byte order explained; carrier coordinate system; lighting bit B10; vertical target-missing direction corrected (downward positive); gaze feedback typo corrected; track/click-to-aim/external-track coordinates; appendices 1, 2, 3 and GPS time"}
   unknowns:
-    - {about: "External track mode command", why: "The V0.1 history adds an 'external tracking mode' command and V2.0.2 describes its target-missing coordinates (history 4.5), but neither its order code nor its parameters survive in V2.0.6, so it cannot be placed here."}
+    - {about: "External track mode command", why: "The V0.1 history adds an 'external tracking mode' command and V2.0.2 describes its target-missing coordinates (history 4.5), but neither its order code nor its parameters survive in V2.0.6, so it cannot be placed here. No later revision records its removal: the V2.0.5 and V2.0.6 histories do not mention it, yet V2.0.6's command table has no such row."}
+    - {about: "Protocol version byte 0x01", why: "The V0.1 history adds the protocol version byte (byte 4) but the document gives only the V0.2 value 0x02. 0x01 for V0.1 is an assumption from the version name and from V0.2 being 0x02. Outside evidence reported for it (an 'XF_SDK' said to send 0x01) could not be located or checked for this spec; a package of that name in the public code index (killernova/xf_sdk) is an unrelated speech SDK."}
     - {about: "Descriptions of FPV, head lock, head follow, Euler angle control", why: "V2.0.2 modified them (history 4.1) and V2.0.5 again (4.2); only the V2.0.6 texts are known."}
     - {about: "GCU sub frame bytes 41-42 and 63-68", why: "V2.0.5 added error code (41-42), thermal camera status (63), camera status (64-65) and time zone (66); what these bytes held before is not said. They are taken as reserved."}
     - {about: "Example packets", why: "V2.0.5 renewed Appendix 5; the V2.0.2 examples are not in hand, so no V0.1 golden packet is transcribed from the document."}
@@ -81,3 +82,24 @@ patch:
   - {op: set, at: errata/E-POD-STATUS-BYTE-ORDER/affects, value: [gcu_main.camera_status]}
   - {op: remove, at: errata/E-ISOTHERM-ORDER}
   - {op: remove, at: errata/E-TEMP-ALERT-TT-TEXT}
+  # Errata that rest on the thermometry examples: the commands came with V2.0.5 (history 4.5).
+  - {op: remove, at: errata/E-THERMOMETRY-EXAMPLE-SUBFRAME}
+  - {op: remove, at: errata/E-AREA-TEMP-EXAMPLE-STATUS}
+  - {op: remove, at: errata/E-SPOT-TEMP-OFF-COORDINATES}
+  - {op: remove, at: frames/host_sub/fields/header/erratum}
+  - {op: remove, at: frames/host_main/fields/status/erratum}
+  # Errata whose only evidence is an appendix added or renewed in V2.0.5 (history 5-7:
+  # Appendix 2 GCU example, Appendix 5 example packets, Appendix 7 pod codes).
+  - {op: set, at: errata/E-CAMERA-ANGULAR-VELOCITY-RESOLUTION/unknown, value: "The contradicting caption is in Appendix 2 (the GCU example), added in V2.0.5. Whether the V2.0.2 document contradicts its table at all is not known; the table's 0.01 deg/s is kept."}
+  - {op: set, at: errata/E-POD-STATUS-BYTE-ORDER/unknown, value: "The big-endian parse is in Appendix 2 (the GCU example), added in V2.0.5; V2.0.2 has no such example in hand. The little-endian rule (history 2023.10.12 item 1) is kept."}
+  - {op: set, at: errata/E-A2-HEADER-ROW/unknown, value: "Appendix 2 (the GCU example) came with V2.0.5: this erratum has no V2.0.2 counterpart in hand."}
+  - {op: set, at: errata/E-A2-LATITUDE-BYTES/unknown, value: "Appendix 2 (the GCU example) came with V2.0.5: this erratum has no V2.0.2 counterpart in hand."}
+  - {op: set, at: errata/E-VERSION-SCALE/unknown, value: "The 0.1 scale rests only on Appendix 2 (the GCU example), added in V2.0.5. How V2.0.2 reads bytes 38-39 is not known; the V2.0.5 reading is kept."}
+  - {op: set, at: errata/E-OSD-PARAM-MEANING/unknown, value: "Both the evidence (the Appendix 5 examples, renewed in V2.0.5) and the camera status bit B13 (added in V2.0.5) are later than V2.0.2; the V2.0.2 meaning of TT is not known. The V2.0.5 reading is kept."}
+  - {op: set, at: errata/E-ANGULAR-RATE-CAPTION/unknown, value: "The caption is in Appendix 5, renewed in V2.0.5; the V2.0.2 examples are not in hand."}
+  - {op: set, at: errata/E-SHUTTER-RECORD-PARAM/unknown, value: "The examples cited (Appendix 5, Appendix 2) came with V2.0.5, and the V0.1 history changed these parameters without saying to what; the camera-mask reading rests here on the V2.0.6 table alone."}
+  - {op: set, at: errata/E-NEUTRAL-ORTHOVIEW-ORDER/unknown, value: "The example packets that give 0x03 and 0x13 are in Appendix 5, renewed in V2.0.5. 0x13 is also the orthoview mode code; neutral 0x03 rests on the V2.0.5 example alone."}
+  - {op: set, at: errata/E-SUB-REQUEST-ZERO/unknown, value: "The ten examples are in Appendix 5, renewed in V2.0.5; the V2.0.2 examples are not in hand."}
+  - {op: set, at: errata/E-LIGHTING-OFF/unknown, value: "The 'Lighting off' example is in Appendix 5, renewed in V2.0.5; whether intensity 0 meant off in V2.0.2 is not documented."}
+  - {op: set, at: errata/E-ROLL-CONTROL-MODES/unknown, value: "In V2.0.2 FPV is the name of 0x10 and there is no 0x1C, so the host table's sentence agrees with the command table here; the inconsistency is in the V2.0.6 wording."}
+  - {op: set, at: errata/E-APPENDIX-NUMBERING/unknown, value: "In V2.0.2 the appendices were numbered as its history says (2: carrier, 3: camera coordinate system), so the frame tables' pointers were right then; the Appendix 4 cited here is V2.0.6's."}

@@ -27,6 +27,7 @@ meta:
   unknowns:
     - {about: "Pod codes (Appendix 7)", why: "V2.0.6 'renewed' Appendix 7 without saying how; the V2.0.6 codes are kept here."}
     - {about: "Descriptions of the pod-function commands", why: "V2.0.6 modified them (history 2.2) without saying from what; the V2.0.6 texts are kept."}
+    - {about: "External track mode command", why: "Added in V0.1 (history) and absent from V2.0.6's command table, but no revision history records its removal; whether V2.0.5 still had it, and with which order code, is not known."}
     - {about: "Errata", why: "The errata were found in the V2.0.6 document; whether V2.0.5 has the same contradictions is not known."}
 
 patch:

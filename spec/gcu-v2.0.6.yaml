@@ -225,6 +225,7 @@ frames:
       - name: roll_control
         offset: 5
         type: s16
+        erratum: E-ROLL-CONTROL-MODES
         doc: "Roll control value; its meaning depends on the pod operating mode (see control_values and each control mode command). Works only in modes that use it."
       - name: pitch_control
         offset: 7
@@ -237,6 +238,7 @@ frames:
       - name: status
         offset: 11
         type: u8
+        erratum: E-AREA-TEMP-EXAMPLE-STATUS
         doc: "Status"
         bits:
           - {name: ins_valid, lsb: 0, doc: "0 - carrier's INS invalid; 1 - carrier's INS valid"}
@@ -247,6 +249,7 @@ frames:
         offset: 12
         type: s16
         range: [-18000, 17999]
+        erratum: E-ROLL-PITCH-RANGES
         scale: 0.01
         unit: deg
         doc: "Absolute roll angle of carrier, Euler angle, [-18000,18000). Carrier coordinate system per Appendix 3 (the document's Appendix 2 reference)."
@@ -254,6 +257,7 @@ frames:
         offset: 14
         type: s16
         range: [-9000, 9000]
+        erratum: E-ROLL-PITCH-RANGES
         scale: 0.01
         unit: deg
         doc: "Absolute pitch angle of carrier, Euler angle, [-9000,9000]."
@@ -307,6 +311,7 @@ frames:
         offset: 30
         type: u8
         enum: sub_request
+        erratum: E-SUB-REQUEST-ZERO
         doc: "Request code of sub frame: the header of the requested sub data frame from the GCU."
       - name: reserved_31_36
         offset: 31
@@ -325,6 +330,7 @@ frames:
       - name: header
         offset: 37
         type: u8
+        erratum: E-THERMOMETRY-EXAMPLE-SUBFRAME
         doc: "Sub-frame header, 0x01"
       - name: carrier_lon
         offset: 38
@@ -437,6 +443,7 @@ frames:
         offset: 18
         type: s16
         range: [-9000, 9000]
+        erratum: E-ROLL-PITCH-RANGES
         scale: 0.01
         unit: deg
         doc: "Absolute roll angle of camera; depends on the carrier's INS data."
@@ -444,6 +451,7 @@ frames:
         offset: 20
         type: s16
         range: [-18000, 17999]
+        erratum: E-ROLL-PITCH-RANGES
         scale: 0.01
         unit: deg
         doc: "Absolute pitch angle of camera, [-18000,18000)."
@@ -628,6 +636,7 @@ commands:
     order: 0x03
     group: pod
     title: Neutral
+    erratum: E-NEUTRAL-ORTHOVIEW-ORDER
     doc: "Head lock and head follow: the pod returns its pitch and yaw to neutral without switching mode. Orthoview: returns its yaw to neutral. No response in angle control, Euler angle control, gaze, track and FPV modes. The control values should be invalid while this command is in progress."
     params: []
     states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
@@ -661,6 +670,7 @@ commands:
     order: 0x13
     group: pod
     title: Orthoview
+    erratum: E-NEUTRAL-ORTHOVIEW-ORDER
     enters_mode: orthoview
     control: {roll: invalid, pitch: invalid, yaw: angular_velocity}
     doc: "Pitch is held at -90 deg Euler angle. The yaw follows the carrier when its control value is 0 or invalid after switching from head follow."
@@ -678,6 +688,7 @@ commands:
     order: 0x15
     group: pod
     title: Gaze (geo-coordinates guide)
+    erratum: E-GAZE-GUIDE-CONTROL-VALUES
     enters_mode: gaze
     control: {roll: invalid, pitch: angular_velocity, yaw: angular_velocity}
     doc: "The pod constantly aims at the given geo-coordinate point while the control values are 0 or invalid; when they are valid and not 0 it switches to gaze (geo-target lock). Needs valid carrier INS data."
@@ -869,6 +880,7 @@ commands:
     order: 0x33
     group: camera
     title: Spot temperature measurement
+    erratum: E-SPOT-TEMP-OFF-COORDINATES
     params:
       - {const: 0x02, type: u8}
       - {name: action, type: u8, enum: on_off, doc: "TT: spot temperature measurement off/on"}
@@ -908,9 +920,10 @@ commands:
     order: 0x80
     group: camera
     title: Lighting
+    erratum: E-LIGHTING-OFF
     doc: "Turning the light on turns night vision on too; turning it off does not turn night vision off."
     params:
-      - {name: intensity, type: u8, range: [0, 255], doc: "TT: lighting intensity"}
+      - {name: intensity, type: u8, range: [0, 255], doc: "TT: lighting intensity; 0 switches the light off (the example)"}
     states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
   - name: ranging
     order: 0x81
@@ -1064,9 +1077,10 @@ errata:
     kind: semantic
     title: "Carrier velocity resolution: 0.1 m/s (table) or 0.01 m/s (Appendix 1)"
     readings:
-      - {source: "Main data frame from host, bytes 24-29", says: "S16, resolution 0.1 m/s (stated three times)"}
+      - {source: "Main data frame from host, bytes 24-29 (seed lines 273-276)", says: "S16, resolution 0.1 m/s, stated for each of the three axes"}
       - {source: "Appendix 1, bytes 24-29", says: "21.123 m/s -> 2112 (40 08), -21.123 m/s -> -2112 (C0 F7): resolution 0.01 m/s"}
-    evidence: "The Appendix 1 packet is CRC-valid, so the raw 2112 is certain; its caption's 21.123 m/s is not covered by the CRC. The accelerations in the same example use 0.01 (1.123 m/s^2 -> 112), which looks copied into the velocity rows. The table is explicit for all three axes, and an independent open-source driver of this protocol (ArduPilot's XFRobot backend) also sends decimetres per second."
+      - {source: "ArduPilot libraries/AP_Mount/AP_Mount_XFRobot.cpp (commit 00f02a67266abf4a5ac287a22ea9a98fdb38561f), outside the document", says: "sends velocity x 10 (decimetres per second) under the comment 'ToDo: check scale (cm/s or decimeter/s)'"}
+    evidence: "The Appendix 1 packet is CRC-valid, so the raw 2112 is certain; its caption's 21.123 m/s is not covered by the CRC. For 0.1 m/s: the table states it for all three axes. For 0.01 m/s: the example is the only worked case, and Appendix 1 truncates every value at a deliberate resolution (angles at 0.01 deg, accelerations 1.123 m/s^2 -> 112 at 0.01, relative height and altitude at 1 mm), so a 0.01 reading of the velocity rows is consistent with how the example was made; the caption may also have been copied from the acceleration rows. ArduPilot follows the table but its author marks the scale as unchecked, so it is no independent confirmation. No capture of a real pod settles it."
     resolution: "Raw values are unaffected. The engineering accessors use 0.1 m/s (the table). The Appendix 1 vector records the caption's claim as a doc_claim."
     affects: [host_main.carrier_vel_north, host_main.carrier_vel_east, host_main.carrier_vel_up]
   - id: E-CAMERA-ANGULAR-VELOCITY-RESOLUTION
@@ -1084,8 +1098,8 @@ errata:
     readings:
       - {source: "Packet structure", says: "This protocol uses little-endian byte order (except CRC): bytes 01 80 are 0x8001 = tracking success (B0) + reserved B15"}
       - {source: "Appendix 2, bytes 6-7", says: "01 80 = 0000 0001 1000 0000 = 'Ranging on. Range and target coordinate valid' (0x0180, B8 + B7)"}
-    evidence: "The packet is CRC-valid with bytes 01 80 at offsets 6-7. Every other multi-byte field of the same example decodes correctly little-endian (0C FE = -500, F4 01 = 500, 06 17 00 00 = 589.4 m)."
-    resolution: "Little-endian, as the document's general rule: the example decodes as 0x8001. The example's reading is recorded as a doc_claim; a pod that really sends 80 01 for ranging-on decodes as intended."
+    evidence: "The packet is CRC-valid with bytes 01 80 at offsets 6-7. For little-endian: the document's general rule, and every other multi-byte field of the same example decodes correctly little-endian (0C FE = -500, F4 01 = 500, 06 17 00 00 = 589.4 m). For the example's big-endian reading: the same packet's sub frame reports a ranging result, distance 589.4 m (positive, so not the '-1 m or 0 m' invalid value) and a target position (170.9175332 deg, 38.0300822 deg, 41.123 m), which is what 'ranging on, range and target coordinate valid' announces; under little-endian the same packet says ranging off and range invalid beside a valid range, reports tracking success in head-follow mode (byte 5 = 0x12) and sets reserved bit B15. The semantic evidence favours the example's reading; the byte-order rule favours little-endian. No capture of a real pod is in hand."
+    resolution: "Little-endian, as the document's general rule: the example decodes as 0x8001. The example's reading is recorded as a doc_claim; a pod that really sends 80 01 for ranging-on decodes as intended, and one that sends 01 80 for it would show up as tracking success + B15."
     affects: [gcu_main.pod_status]
   - id: E-OSD-PARAM-MEANING
     kind: semantic
@@ -1192,11 +1206,11 @@ errata:
     kind: semantic
     title: "Appendix 6 GPS-time routines: undefined and silently wrong cases"
     readings:
-      - {source: "Appendix 6 epoch2time", says: "returns 0 for a year outside 1970-2099 or a month outside 1-12 (indistinguishable from 1970-01-01 00:00:00); does not check day, hour, minute or second, so 2023-02-30 silently becomes 2023-03-02; floor() of an integer second"}
-      - {source: "Appendix 6 gpst2time", says: "int16_t week, uint32_t sec; 'if (sec < -1E9 || 1E9 < sec) sec = 0.0' (the first test can never be true for an unsigned value, an out-of-range second is silently replaced by 0); 86400*7*week is evaluated in int and overflows (undefined behaviour) for week > 3550; a negative week wraps the uint64_t result"}
-      - {source: "Appendix 6 time2gps", says: "t = time - gpst0 wraps for a time before the GPS epoch; *week = t / 604800 is silently truncated into int16_t; always returns 1"}
-    evidence: "Read off the C code as printed."
-    resolution: "Generated routines compute with exact integers and report invalid input instead: epoch2time accepts 1970 <= year <= 2099, month 1-12, day 1..days-in-month, hour 0-23, minute 0-59, second 0-59; gpst2time accepts 0 <= week <= 32767 and 0 <= sec <= 604799; time2gps accepts times from the GPS epoch up to the end of week 32767. Valid inputs give exactly the document's results."
+      - {source: "Appendix 6 epoch2time (seed lines 1528-1550)", says: "returns 0 for a year outside 1970-2099 or a month outside 1-12 (indistinguishable from 1970-01-01 00:00:00); does not check day, hour, minute or second, so 2023-02-30 silently becomes 2023-03-02; 'uint16_t days' is computed as ...+day-2, so day 0 of January 1970 gives -1, stored as days = 65535 (a time in 2149); floor() of an integer second"}
+      - {source: "Appendix 6 gpst2time (seed lines 1552-1563)", says: "int16_t week, uint32_t sec; 'if (sec < -1E9 || 1E9 < sec) sec = 0.0' (the first test can never be true for an unsigned value, a second above 1E9 is silently replaced by 0); in 't += 86400 * 7 * week + sec' the product is an int, which overflows (undefined behaviour) for week > 3550, and int + uint32_t is computed as a 32-bit unsigned value, so the sum wraps modulo 2^32 before it is added to the uint64_t t: a negative week adds about 2^32 seconds instead of going back, and week >= 7102 (week 7101 with sec >= 282496) wraps; sec is in seconds"}
+      - {source: "Appendix 6 time2gps (seed lines 1565-1576)", says: "t = time - gpst0 wraps for a time before the GPS epoch; *week = t / 604800 is silently truncated into int16_t; *msec = (t % 604800) * 1000 gives milliseconds, the unit of host bytes 51-54 (E-GNSS-TIME-UNIT), while gpst2time takes seconds, so the packet's value cannot be passed back to gpst2time unchanged; always returns 1"}
+    evidence: "Read off the C code as printed, with C's usual arithmetic conversions for a 32-bit int."
+    resolution: "Generated routines compute with exact integers and report invalid input instead: epoch2time accepts 1970 <= year <= 2099, month 1-12, day 1..days-in-month, hour 0-23, minute 0-59, second 0-59; gpst2time takes seconds of the week and accepts 0 <= week <= 32767 and 0 <= sec <= 604799; time2gps returns milliseconds of the week and accepts times from the GPS epoch up to the end of week 32767. Valid inputs give exactly the document's results."
     affects: [gps_time]
   - id: E-UDP-PORT-ROLES
     kind: document
@@ -1218,13 +1232,100 @@ errata:
     affects: [crc]
   - id: E-APPENDIX-NUMBERING
     kind: document
-    title: "Appendix numbers in the revision history do not match the document"
+    title: "Appendix numbers in the revision history and the frame tables do not match the document"
     readings:
       - {source: "Revision history V2.0.2", says: "appendix 2: carrier coordinate system; appendix 3: camera coordinate system; appendix 5: GPS time"}
-      - {source: "Document body (V2.0.6)", says: "Appendix 2: GCU example; 3: carrier coordinate system; 4: camera coordinate system and rotate order; 5: example packets; 6: GPS time; 7: pod codes; 8: supported commands. The host table still refers to 'Appendix 2' for the carrier coordinate system."}
-    evidence: "V2.0.5 inserted the GCU example as Appendix 2 and renumbered the rest."
-    resolution: "This spec cites the V2.0.6 numbering."
-    affects: []
+      - {source: "Document body (V2.0.6)", says: "Appendix 2: GCU example; 3: carrier coordinate system; 4: camera coordinate system and rotate order; 5: example packets; 6: GPS time; 7: pod codes; 8: supported commands."}
+      - {source: "Main data frame from host, bytes 12-17 (seed line 262)", says: "the carrier coordinate system 'as per Appendix 2' (Appendix 3 in V2.0.6)"}
+      - {source: "Main data frame from GCU, bytes 12-17 and 24-29 (seed lines 338-339 and 349-352)", says: "the camera coordinate system and rotate order 'as per Appendix 3' (Appendix 4 in V2.0.6; Appendix 3 is the carrier's)"}
+    evidence: "V2.0.5 inserted the GCU example as Appendix 2 and renumbered the rest; the frame tables kept the V2.0.2 numbers."
+    resolution: "This spec cites the V2.0.6 numbering: the carrier coordinate system is Appendix 3, the camera coordinate system and rotate order Appendix 4."
+    affects: [host_main.carrier_roll, gcu_main.rel_angle_x, gcu_main.ang_vel_x]
+  - id: E-GAZE-GUIDE-CONTROL-VALUES
+    kind: semantic
+    title: "Gaze 0x15 (geo-coordinates guide) lists no control values; the spec's are copied from 0x16"
+    readings:
+      - {source: "Command table, Gaze (geo-coordinates guide) 0x15 (seed lines 536-571)", says: "no 'Control values:' list; 'The pod constantly aims the target geo-coordinate point when the control values are 0 or invalid' and 'The pod will switch to Gaze (geo-target lock) if the control values are valid and not 0'"}
+      - {source: "Command table, Gaze (geo-target lock) 0x16 (seed lines 574-596)", says: "Control values: Roll - Invalid; Pitch - Desired angular velocity; Yaw - Desired angular velocity"}
+    evidence: "0x15 only says what 0 or invalid values do and that valid non-zero values switch the pod to 0x16, whose control values are angular velocities. What a non-zero roll value does under 0x15, or how pitch and yaw are scaled before the switch, is not written."
+    resolution: "The spec gives 0x15 the control-value meanings of 0x16 (roll invalid, pitch and yaw angular velocity), the mode the pod switches to when they are non-zero; this is an inference, not the document's text."
+    affects: [commands.gaze_guide]
+  - id: E-ROLL-CONTROL-MODES
+    kind: document
+    title: "Roll control 'only works in FPV mode and Euler angle control mode': FPV is the old name of 0x10"
+    readings:
+      - {source: "Main data frame from host, bytes 5-6 (seed lines 239-243)", says: "Roll control value, only works in FPV mode and Euler angle control mode and is invalid in other modes"}
+      - {source: "Command table (seed lines 493-498, 514-520, 670-684)", says: "angle control 0x10: roll = desired Euler angle; Euler angle control 0x14: roll = desired Euler angle; FPV 0x1C: the control values are desired relative angles (roll included)"}
+      - {source: "Revision history V2.0.5 2.1 and V2.0.6 1.1", says: "FPV (0x10) was renamed angle control 1 in V2.0.5 and angle control in V2.0.6; the new angle control 2 (0x1C) was renamed FPV in V2.0.6"}
+    evidence: "The host-table sentence dates from when 'FPV' named 0x10; since V2.0.6 'FPV' names 0x1C, which also uses roll. Read with today's names the sentence drops 0x10 (whose roll is a desired Euler angle in the command table) and means 0x1C only by accident."
+    resolution: "The command table decides per mode (control_values of each command): roll is used by angle control 0x10, Euler angle control 0x14 and FPV 0x1C, and invalid in the other modes. Codecs carry the raw value in every mode."
+    affects: [host_main.roll_control]
+  - id: E-ROLL-PITCH-RANGES
+    kind: document
+    title: "Roll and pitch ranges are swapped between the carrier and the camera tables"
+    readings:
+      - {source: "Main data frame from host, bytes 12-15 (seed lines 257-260)", says: "carrier roll S16 [-18000,18000), carrier pitch S16 [-9000,9000]"}
+      - {source: "Main data frame from GCU, bytes 18-21 (seed lines 343-344)", says: "camera roll S16 [-9000,9000], camera pitch S16 [-18000,18000)"}
+    evidence: "Both tables define Euler angles, of the carrier and of the camera, with the roll and pitch ranges exchanged. The carrier's is the usual Z-Y-X convention (pitch within +-90 deg); the camera's may follow from Appendix 4, which maps the camera's Y-axis angle to roll and its X-axis angle to pitch, or may be a transposition. No example exceeds +-90 deg on either axis."
+    resolution: "Each field keeps its own table's range. Frame ranges are documentation: decoders accept any value the type holds, strict encoding and range_violations() use the table's range."
+    affects: [host_main.carrier_roll, host_main.carrier_pitch, gcu_main.abs_roll, gcu_main.abs_pitch]
+  - id: E-NEUTRAL-ORTHOVIEW-ORDER
+    kind: wire
+    title: "Neutral and orthoview: the order cells are illegible; the orders come from the examples"
+    readings:
+      - {source: "Command table, Neutral (seed line 488)", says: "'Neutral s -': the order cell is not legible"}
+      - {source: "Command table, Orthoview (seed line 511)", says: "'Dtz illg': neither the name nor the order cell is legible"}
+      - {source: "Appendix 5, 'Neutral' and 'Orthoview (control values invalid)' (seed lines 1191-1196, 1260-1264)", says: "order 0x03 (CRC CD ?0, OCR 'CDT0') and order 0x13 (CRC DF 41)"}
+      - {source: "Pod operating mode (GCU byte 5, seed line 315)", says: "0x13 - Orthoview"}
+    evidence: "Both example packets are CRC-valid with these order bytes (the neutral CRC's low byte is OCR'd 'T0' and fixed by the CRC search). 0x13 is also the orthoview mode code, and every other mode command's order equals its mode code; 0x03 rests on the example alone, and fits between calibration 0x01 and the mode orders 0x10-0x1C."
+    resolution: "Neutral 0x03, orthoview 0x13 (the examples)."
+    affects: [commands.neutral, commands.orthoview]
+  - id: E-SUB-REQUEST-ZERO
+    kind: document
+    title: "Ten examples request sub frame 0x00, which the document does not define"
+    readings:
+      - {source: "Main data frame from host, byte 30 (seed line 279)", says: "request code of sub frame: the header of the requested sub data frame from the GCU; the only sub frame defined has header 0x01"}
+      - {source: "Sub data frame from GCU (seed line 460)", says: "Byte 37~68 are all 0x00 while an illegal sub frame header is requested"}
+      - {source: "Appendix 5", says: "byte 30 = 0x00 in ten CRC-valid examples: the three angle control examples, the two Euler angle control examples with control values, the three 'zoom to' examples with rates, 'OSD on' and 'OSD off'; every other example has 0x01"}
+    evidence: "The document defines no sub frame with header 0x00; under its rule 0x00 is an illegal header, which makes the GCU answer with bytes 37-68 all 0x00. The examples may mean 'no sub frame wanted' or may be inconsistently made."
+    resolution: "0x00 is the open enum value sub_request.none (no sub frame requested): codecs accept it, and the virtual GCU answers it with an all-zero sub frame, as for any illegal header."
+    affects: [host_main.sub_request]
+  - id: E-THERMOMETRY-EXAMPLE-SUBFRAME
+    kind: document
+    title: "Thermometry examples carry sub-frame header 0x01 with all-zero data"
+    readings:
+      - {source: "Sub data frame from host (seed line 308)", says: "Byte 37~68 are all 0x00 if there is no sub frame data"}
+      - {source: "Appendix 5, area temperature, temperature alert, isotherm and spot temperature on/off (seed lines 1403-1454)", says: "byte 37 = 0x01 and bytes 38-68 all 0x00 in all eight examples (CRC-valid); every other host example has byte 37 = 0x00"}
+    evidence: "A header 0x01 announces sub-frame data, but the data are all zero (carrier at 0 deg / 0 deg, 0 satellites, GPS week 0). Under the rule the eight packets should have byte 37 = 0x00."
+    resolution: "Codecs decode byte 37 as it comes: these packets decode as a present sub frame with header 0x01 and zero values, and re-encode unchanged. Nothing is rejected."
+    affects: [host_sub.header]
+  - id: E-AREA-TEMP-EXAMPLE-STATUS
+    kind: document
+    title: "Area-temperature examples set status B0 (carrier's INS valid) without INS data"
+    readings:
+      - {source: "Main data frame from host, byte 11 (seed lines 251-255)", says: "B0: 1 - carrier's INS valid; B2: control values valid"}
+      - {source: "Appendix 5, 'Area temperature measurement on/off' (seed lines 1403-1414)", says: "byte 11 = 0x01 in both examples (CRC-valid), with carrier attitude, velocity and position all 0; every other thermometry example has 0x00"}
+    evidence: "The two examples declare the INS valid while sending no INS data; the other six thermometry examples, made the same way, do not."
+    resolution: "Codecs keep the bit as sent; the vectors check the raw 0x01. A host should set B0 only with real INS data."
+    affects: [host_main.status]
+  - id: E-SPOT-TEMP-OFF-COORDINATES
+    kind: document
+    title: "The 'spot temperature measurement off' example keeps Y = 5000"
+    readings:
+      - {source: "Command table, spot temperature 0x33", says: "TT switches the measurement off (0x00) or on (0x01); X, Y give the measurement point"}
+      - {source: "Appendix 5 (seed lines 1443-1454)", says: "'on (X=4000, Y=5000)' carries 33 02 01 A0 0F 88 13; 'off' carries 33 02 00 00 00 88 13 (X = 0, Y = 5000), both CRC-valid"}
+    evidence: "The off example clears X but not Y; the document does not say what X and Y mean when TT = 0x00."
+    resolution: "The coordinates are kept as sent whatever TT is; codecs check their range [0, 10000] only."
+    affects: [commands.spot_temp]
+  - id: E-LIGHTING-OFF
+    kind: semantic
+    title: "'Lighting off' is intensity 0: only the example says so"
+    readings:
+      - {source: "Command table, Lighting 0x80 (seed lines 940-946)", says: "TT: U8, [0,255], lighting intensity; turning the light on turns night vision on, turning it off does not turn it off; no value is named 'off'"}
+      - {source: "Appendix 5, 'Lighting on (255)' and 'Lighting off' (seed lines 1501-1512)", says: "80 FF and 80 00, both CRC-valid"}
+    evidence: "The table gives only an intensity range; the example labels intensity 0 'off'."
+    resolution: "Intensity 0 switches the light off, 1-255 on at that intensity (the example)."
+    affects: [commands.lighting]
   - id: E-MODE-LIST-GAPS
     kind: document
     title: "Orders 0x15 and 0x1A have no operating mode of their own"

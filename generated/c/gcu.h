@@ -267,20 +267,21 @@ typedef struct {
  * incorrect data cause errors in the pod's attitude calculation. Bytes 5-36. */
 typedef struct {
     /* Bytes 5-6, s16. Roll control value; its meaning depends on the pod operating mode
-     * (see control_values and each control mode command). Works only in modes that use it. */
+     * (see control_values and each control mode command). Works only in modes that use it.
+     * See erratum E-ROLL-CONTROL-MODES. */
     int16_t roll_control;
     /* Bytes 7-8, s16. Pitch control value; meaning per operating mode. */
     int16_t pitch_control;
     /* Bytes 9-10, s16. Yaw control value; meaning per operating mode. */
     int16_t yaw_control;
-    /* Byte 11, u8. Status */
+    /* Byte 11, u8. Status See erratum E-AREA-TEMP-EXAMPLE-STATUS. */
     gcu_host_main_status status;
     /* Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute roll angle of
      * carrier, Euler angle, [-18000,18000). Carrier coordinate system per Appendix 3 (the
-     * document's Appendix 2 reference). */
+     * document's Appendix 2 reference). See erratum E-ROLL-PITCH-RANGES. */
     int16_t carrier_roll;
     /* Bytes 14-15, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute pitch angle of
-     * carrier, Euler angle, [-9000,9000]. */
+     * carrier, Euler angle, [-9000,9000]. See erratum E-ROLL-PITCH-RANGES. */
     int16_t carrier_pitch;
     /* Bytes 16-17, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle of
      * carrier, Euler angle, [0,36000). */
@@ -305,7 +306,7 @@ typedef struct {
      * See erratum E-CARRIER-VELOCITY-RESOLUTION. */
     int16_t carrier_vel_up;
     /* Byte 30, u8, gcu_sub_request. Request code of sub frame: the header of the requested
-     * sub data frame from the GCU. */
+     * sub data frame from the GCU. See erratum E-SUB-REQUEST-ZERO. */
     uint8_t sub_request;
     /* Bytes 31-36, bytes[6]. Reserved, 0x00 */
     uint8_t reserved_31_36[6];
@@ -314,7 +315,7 @@ typedef struct {
 /* Sub data frame from the host computer. Bytes 37-68 are all 0x00 if there
  * is no sub-frame data. Bytes 37-68. */
 typedef struct {
-    /* Byte 37, u8. Sub-frame header, 0x01 */
+    /* Byte 37, u8. Sub-frame header, 0x01 See erratum E-THERMOMETRY-EXAMPLE-SUBFRAME. */
     uint8_t header;
     /* Bytes 38-41, s32, resolution 1e-07 deg, range [-1800000000, 1800000000]. Longitude of
      * carrier. */
@@ -394,10 +395,10 @@ typedef struct {
      * camera relative to the carrier. */
     int16_t rel_angle_z;
     /* Bytes 18-19, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute roll angle of
-     * camera; depends on the carrier's INS data. */
+     * camera; depends on the carrier's INS data. See erratum E-ROLL-PITCH-RANGES. */
     int16_t abs_roll;
     /* Bytes 20-21, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute pitch angle of
-     * camera, [-18000,18000). */
+     * camera, [-18000,18000). See erratum E-ROLL-PITCH-RANGES. */
     int16_t abs_pitch;
     /* Bytes 22-23, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle of
      * camera, [0,36000). */
@@ -547,7 +548,7 @@ typedef struct {
 /* Gaze (geo-coordinates guide) (order 0x15).
  * The pod constantly aims at the given geo-coordinate point while the
  * control values are 0 or invalid; when they are valid and not 0 it
- * switches to gaze (geo-target lock). Needs valid carrier INS data. */
+ * switches to gaze (geo-target lock). Needs valid carrier INS data. See erratum E-GAZE-GUIDE-CONTROL-VALUES. */
 typedef struct {
     /* s32, resolution 1e-07 deg, range [-1800000000, 1800000000]. Longitude of the point of
      * interest (PP PP PP PP) */
@@ -703,7 +704,7 @@ typedef struct {
     int16_t low;
 } gcu_isotherm_params;
 
-/* Spot temperature measurement (order 0x33); constant parameter bytes are written and checked by the codec. */
+/* Spot temperature measurement (order 0x33); constant parameter bytes are written and checked by the codec. See erratum E-SPOT-TEMP-OFF-COORDINATES. */
 typedef struct {
     /* u8, gcu_on_off. TT: spot temperature measurement off/on */
     uint8_t action;
@@ -739,9 +740,9 @@ typedef struct {
 
 /* Lighting (order 0x80).
  * Turning the light on turns night vision on too; turning it off does not
- * turn night vision off. */
+ * turn night vision off. See erratum E-LIGHTING-OFF. */
 typedef struct {
-    /* u8. TT: lighting intensity */
+    /* u8. TT: lighting intensity; 0 switches the light off (the example) */
     uint8_t intensity;
 } gcu_lighting_params;
 
@@ -1231,10 +1232,10 @@ typedef struct {
      * camera relative to the carrier. */
     int16_t rel_angle_z;
     /* Bytes 18-19, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute roll angle of
-     * camera; depends on the carrier's INS data. */
+     * camera; depends on the carrier's INS data. See erratum E-ROLL-PITCH-RANGES. */
     int16_t abs_roll;
     /* Bytes 20-21, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute pitch angle of
-     * camera, [-18000,18000). */
+     * camera, [-18000,18000). See erratum E-ROLL-PITCH-RANGES. */
     int16_t abs_pitch;
     /* Bytes 22-23, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle of
      * camera, [0,36000). */

@@ -260,7 +260,7 @@ def("xfgcu.cmd.osd.display", ProtoField.uint8("xfgcu.cmd.osd.display", "Display"
 def("xfgcu.cmd.pip.mode", ProtoField.uint8("xfgcu.cmd.pip.mode", "Mode", base.DEC, nil, nil, "TT: desired pic-in-pic mode; 0x00 - next pic-in-pic option"))
 def("xfgcu.cmd.detection.enable", ProtoField.uint8("xfgcu.cmd.detection.enable", "Enable", base.HEX, VS.on_off, nil, ""))
 def("xfgcu.cmd.digital_zoom.enable", ProtoField.uint8("xfgcu.cmd.digital_zoom.enable", "Enable", base.HEX, VS.on_off, nil, ""))
-def("xfgcu.cmd.lighting.intensity", ProtoField.uint8("xfgcu.cmd.lighting.intensity", "Intensity", base.DEC, nil, nil, "TT: lighting intensity"))
+def("xfgcu.cmd.lighting.intensity", ProtoField.uint8("xfgcu.cmd.lighting.intensity", "Intensity", base.DEC, nil, nil, "TT: lighting intensity; 0 switches the light off (the example)"))
 def("xfgcu.cmd.ranging.mode", ProtoField.uint8("xfgcu.cmd.ranging.mode", "Mode", base.HEX, VS.ranging_mode, nil, ""))
 def("xfgcu.v1.gcu_main.mode", ProtoField.uint8("xfgcu.v1.gcu_main.mode", "Mode", base.HEX, VS.pod_mode_v1, nil, "Pod operating mode."))
 def("xfgcu.gcu_main.camera_status", ProtoField.uint16("xfgcu.gcu_main.camera_status", "Camera status", base.HEX, nil, nil, "Pod status (named camera status before V2.0.5)."))

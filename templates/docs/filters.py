@@ -268,6 +268,8 @@ def affects_link(where: str, spec: Any) -> str:
     """A link to the section that an erratum's `affects` entry (or an unknown note) names, if the revision has it."""
     head, _, rest = where.partition(".")
     item = rest.split(".")[0]
+    if head == "errata":
+        return f"[{code(where)}](#{anchor(item)})"
     exists = {
         "commands": {c.name for c in spec.commands},
         "enums": {e.name for e in spec.enums},

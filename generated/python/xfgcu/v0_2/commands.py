@@ -170,6 +170,8 @@ class Neutral:
     switching mode. Orthoview: returns its yaw to neutral. No response in angle
     control, Euler angle control, gaze, track and FPV modes. The control values
     should be invalid while this command is in progress.
+
+    See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
     """
 
     ORDER: ClassVar[int] = 0x03
@@ -329,6 +331,8 @@ class Orthoview:
     control value is 0 or invalid after switching from head follow.
 
     Control values: roll invalid, pitch invalid, yaw angular velocity.
+
+    See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
     """
 
     ORDER: ClassVar[int] = 0x13
@@ -412,6 +416,8 @@ class GazeGuide:
     (geo-target lock). Needs valid carrier INS data.
 
     Control values: roll invalid, pitch angular velocity, yaw angular velocity.
+
+    See erratum E-GAZE-GUIDE-CONTROL-VALUES.
     """
 
     ORDER: ClassVar[int] = 0x15
@@ -1471,7 +1477,10 @@ _SPOT_TEMP_STRUCT = struct.Struct("<BBHH")
 
 @dataclass(slots=True)
 class SpotTemp:
-    """Spot temperature measurement (order 0x33)."""
+    """Spot temperature measurement (order 0x33).
+
+    See erratum E-SPOT-TEMP-OFF-COORDINATES.
+    """
 
     ORDER: ClassVar[int] = 0x33
     NAME: ClassVar[str] = "spot_temp"
@@ -1727,6 +1736,8 @@ class Lighting:
 
     Turning the light on turns night vision on too; turning it off does not turn
     night vision off.
+
+    See erratum E-LIGHTING-OFF.
     """
 
     ORDER: ClassVar[int] = 0x80
@@ -1737,7 +1748,7 @@ class Lighting:
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("intensity", None),)
     STRUCT: ClassVar[struct.Struct] = _LIGHTING_STRUCT
     intensity: int
-    """u8. TT: lighting intensity"""
+    """u8. TT: lighting intensity; 0 switches the light off (the example)"""
 
     @property
     def order(self) -> int:

@@ -143,20 +143,22 @@ class HostMain:
     roll_control: int = 0
     """Bytes 5-6, s16. Roll control value; its meaning depends on the pod operating
     mode (see control_values and each control mode command). Works only in modes
-    that use it."""
+    that use it. See erratum E-ROLL-CONTROL-MODES."""
     pitch_control: int = 0
     """Bytes 7-8, s16. Pitch control value; meaning per operating mode."""
     yaw_control: int = 0
     """Bytes 9-10, s16. Yaw control value; meaning per operating mode."""
     status: HostMainStatus = HostMainStatus()
-    """Byte 11, u8. Status"""
+    """Byte 11, u8. Status See erratum E-AREA-TEMP-EXAMPLE-STATUS."""
     carrier_roll: int = 0
     """Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute roll
     angle of carrier, Euler angle, [-18000,18000). Carrier coordinate system per
-    Appendix 3 (the document's Appendix 2 reference)."""
+    Appendix 3 (the document's Appendix 2 reference). See erratum
+    E-ROLL-PITCH-RANGES."""
     carrier_pitch: int = 0
     """Bytes 14-15, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute pitch
-    angle of carrier, Euler angle, [-9000,9000]."""
+    angle of carrier, Euler angle, [-9000,9000]. See erratum
+    E-ROLL-PITCH-RANGES."""
     carrier_yaw: int = 0
     """Bytes 16-17, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle
     of carrier, Euler angle, [0,36000)."""
@@ -181,7 +183,7 @@ class HostMain:
     positive. See erratum E-CARRIER-VELOCITY-RESOLUTION."""
     sub_request: SubRequest = SubRequest.NONE
     """Byte 30, u8. Request code of sub frame: the header of the requested sub data
-    frame from the GCU."""
+    frame from the GCU. See erratum E-SUB-REQUEST-ZERO."""
     reserved_31_36: bytes = bytes(6)
     """Bytes 31-36, bytes[6]. Reserved, 0x00"""
 
@@ -376,7 +378,8 @@ class HostSub:
     no sub-frame data. Bytes 37-68."""
 
     header: int = 0
-    """Byte 37, u8. Sub-frame header, 0x01"""
+    """Byte 37, u8. Sub-frame header, 0x01 See erratum
+    E-THERMOMETRY-EXAMPLE-SUBFRAME."""
     carrier_lon: int = 0
     """Bytes 38-41, s32, resolution 1e-07 deg, range [-1800000000, 1800000000].
     Longitude of carrier."""
@@ -715,10 +718,11 @@ class GcuMain:
     of the camera relative to the carrier."""
     abs_roll: int = 0
     """Bytes 18-19, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute roll
-    angle of camera; depends on the carrier's INS data."""
+    angle of camera; depends on the carrier's INS data. See erratum
+    E-ROLL-PITCH-RANGES."""
     abs_pitch: int = 0
     """Bytes 20-21, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute pitch
-    angle of camera, [-18000,18000)."""
+    angle of camera, [-18000,18000). See erratum E-ROLL-PITCH-RANGES."""
     abs_yaw: int = 0
     """Bytes 22-23, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle
     of camera, [0,36000)."""

@@ -581,6 +581,8 @@ fn bad_size(field: &'static str, len: usize, expected: usize) -> Error {
 /// or invalid; when they are valid and not 0 it switches to gaze (geo-target lock). Needs
 /// valid carrier INS data.
 ///
+/// See erratum E-GAZE-GUIDE-CONTROL-VALUES.
+///
 /// Parameter bytes: 12.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct GazeGuide {
@@ -1329,10 +1331,12 @@ impl From<Pip> for Command {
 /// Turning the light on turns night vision on too; turning it off does not turn night
 /// vision off.
 ///
+/// See erratum E-LIGHTING-OFF.
+///
 /// Parameter bytes: 1.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct Lighting {
-    /// u8. TT: lighting intensity
+    /// u8. TT: lighting intensity; 0 switches the light off (the example)
     pub intensity: u8,
 }
 

@@ -721,6 +721,8 @@ fn bad_size(field: &'static str, len: usize, expected: usize) -> Error {
 /// or invalid; when they are valid and not 0 it switches to gaze (geo-target lock). Needs
 /// valid carrier INS data.
 ///
+/// See erratum E-GAZE-GUIDE-CONTROL-VALUES.
+///
 /// Parameter bytes: 12.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct GazeGuide {
@@ -1818,6 +1820,8 @@ impl From<Isotherm> for Command {
 
 /// Spot temperature measurement (order 0x33): the parameters.
 ///
+/// See erratum E-SPOT-TEMP-OFF-COORDINATES.
+///
 /// Parameter bytes: 6, constant byte 0 = 0x02.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct SpotTemp {
@@ -2082,10 +2086,12 @@ impl From<DigitalZoom> for Command {
 /// Turning the light on turns night vision on too; turning it off does not turn night
 /// vision off.
 ///
+/// See erratum E-LIGHTING-OFF.
+///
 /// Parameter bytes: 1.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct Lighting {
-    /// u8. TT: lighting intensity
+    /// u8. TT: lighting intensity; 0 switches the light off (the example)
     pub intensity: u8,
 }
 

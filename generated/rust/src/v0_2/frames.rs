@@ -99,20 +99,21 @@ impl HostMainStatus {
 pub struct HostMain {
     /// Bytes 5-6, s16. Roll control value; its meaning depends on the pod operating
     /// mode (see control\_values and each control mode command). Works only in modes
-    /// that use it.
+    /// that use it. See erratum E-ROLL-CONTROL-MODES.
     pub roll_control: i16,
     /// Bytes 7-8, s16. Pitch control value; meaning per operating mode.
     pub pitch_control: i16,
     /// Bytes 9-10, s16. Yaw control value; meaning per operating mode.
     pub yaw_control: i16,
-    /// Byte 11, u8. Status
+    /// Byte 11, u8. Status See erratum E-AREA-TEMP-EXAMPLE-STATUS.
     pub status: HostMainStatus,
     /// Bytes 12-13, s16, resolution 0.01 deg, range \[-18000, 17999\]. Absolute roll
     /// angle of carrier, Euler angle, \[-18000,18000). Carrier coordinate system per
-    /// Appendix 3 (the document's Appendix 2 reference).
+    /// Appendix 3 (the document's Appendix 2 reference). See erratum
+    /// E-ROLL-PITCH-RANGES.
     pub carrier_roll: i16,
     /// Bytes 14-15, s16, resolution 0.01 deg, range \[-9000, 9000\]. Absolute pitch
-    /// angle of carrier, Euler angle, \[-9000,9000\].
+    /// angle of carrier, Euler angle, \[-9000,9000\]. See erratum E-ROLL-PITCH-RANGES.
     pub carrier_pitch: i16,
     /// Bytes 16-17, u16, resolution 0.01 deg, range \[0, 35999\]. Absolute yaw angle of
     /// carrier, Euler angle, \[0,36000).
@@ -137,7 +138,7 @@ pub struct HostMain {
     /// positive. See erratum E-CARRIER-VELOCITY-RESOLUTION.
     pub carrier_vel_up: i16,
     /// Byte 30, u8. Request code of sub frame: the header of the requested sub data
-    /// frame from the GCU.
+    /// frame from the GCU. See erratum E-SUB-REQUEST-ZERO.
     pub sub_request: SubRequest,
     /// Bytes 31-36, bytes\[6\]. Reserved, 0x00
     pub reserved_31_36: [u8; 6],
@@ -387,7 +388,7 @@ impl HostMain {
 /// Bytes 37-68 of a host packet.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct HostSub {
-    /// Byte 37, u8. Sub-frame header, 0x01
+    /// Byte 37, u8. Sub-frame header, 0x01 See erratum E-THERMOMETRY-EXAMPLE-SUBFRAME.
     pub header: u8,
     /// Bytes 38-41, s32, resolution 1e-07 deg, range \[-1800000000, 1800000000\].
     /// Longitude of carrier.
@@ -741,10 +742,11 @@ pub struct GcuMain {
     /// the camera relative to the carrier.
     pub rel_angle_z: i16,
     /// Bytes 18-19, s16, resolution 0.01 deg, range \[-9000, 9000\]. Absolute roll
-    /// angle of camera; depends on the carrier's INS data.
+    /// angle of camera; depends on the carrier's INS data. See erratum
+    /// E-ROLL-PITCH-RANGES.
     pub abs_roll: i16,
     /// Bytes 20-21, s16, resolution 0.01 deg, range \[-18000, 17999\]. Absolute pitch
-    /// angle of camera, \[-18000,18000).
+    /// angle of camera, \[-18000,18000). See erratum E-ROLL-PITCH-RANGES.
     pub abs_pitch: i16,
     /// Bytes 22-23, u16, resolution 0.01 deg, range \[0, 35999\]. Absolute yaw angle of
     /// camera, \[0,36000).
