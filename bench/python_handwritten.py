@@ -22,7 +22,7 @@ _P: dict[int, tuple[struct.Struct, Any]] = {
     0x06: (struct.Struct("<B"), lambda p: p[0] <= 1),  # osd_coordinate
     0x07: (struct.Struct("<B"), lambda p: p[0] <= 1),  # image_reverse
     0x08: (struct.Struct("<b"), None),  # time_zone
-    0x15: (struct.Struct("<iii"), lambda p: -1800000000 <= p[0] <= 1800000000 and -900000000 <= p[1] <= 900000000),
+    0x15: (struct.Struct("<iii"), None),  # gaze_guide: the document states no lon/lat range
     0x17: (struct.Struct("<BBHHHH"), lambda p: p[0] == 1 and p[1] <= 1 and max(p[2:]) <= 10000),  # track
     0x1A: (struct.Struct("<BHH"), lambda p: p[0] == 1 and p[1] <= 10000 and p[2] <= 10000),  # click_to_aim
     0x20: (struct.Struct("<B"), None),  # shutter (camera mask, E-SHUTTER-RECORD-PARAM)

@@ -108,6 +108,7 @@ class _Builder:
         self.type_names(enums, frames, commands)
         self.packet(commands)
         self.gps_time()
+        attitude = self.attitude(frames_by_name) if "attitude" in d else None
         bits = [c["bit"] for c in d["camera_mask"]["cameras"]]
         if len(set(bits)) != len(bits):
             self.fail(("camera_mask", "cameras"), "camera_mask: a bit is listed twice")
@@ -130,6 +131,50 @@ class _Builder:
             support=support,
             errata=errata,
             unknowns=_unknown_notes(d),
+            attitude=attitude,
+        )
+
+    # ---- Appendix 4 ------------------------------------------------------
+    def attitude(self, frames: dict[str, m.Frame]) -> m.Attitude:
+        a = self.d["attitude"]
+        path: Path_ = ("attitude",)
+        axes = [i["axis"] for i in a["inputs"]]
+        if sorted(axes) != ["x", "y", "z"]:
+            self.fail(path + ("inputs",), "attitude: the inputs must be the x, y and z axes, once each")
+        if sorted(a["rotation_order"]) != ["x", "y", "z"]:
+            self.fail(path + ("rotation_order",), "attitude: the rotation order must name x, y and z once each")
+        outputs = []
+        scales = set()
+        for i, o in enumerate(a["outputs"]):
+            opath = path + ("outputs", i)
+            frame_name, _, field_name = o["field"].partition(".")
+            fr = frames.get(frame_name)
+            fld = next((f for f in fr.fields if f.name == field_name), None) if fr else None
+            if fld is None or fld.scale is None or fld.unit != "deg":
+                self.fail(opath + ("field",), f"attitude: {o['field']} is not a frame field in degrees")
+                continue
+            scales.add(fld.scale)
+            offset, wrap = o.get("offset", 0.0), o.get("wrap")
+            offset_raw = round(offset / fld.scale)
+            wrap_raw = None if wrap is None else round(wrap / fld.scale)
+            inexact = abs(offset_raw * fld.scale - offset) > 1e-9
+            if wrap is not None and wrap_raw is not None:
+                inexact = inexact or abs(wrap_raw * fld.scale - wrap) > 1e-9
+            if inexact:
+                self.fail(opath, f"attitude: offset and wrap of {o['name']} must be whole raw units of {o['field']}")
+            outputs.append(m.EulerOutput(o["name"], o["symbol"], o["field"], o["axis"], o["sign"], offset, wrap, offset_raw, wrap_raw))
+        if len(scales) > 1:
+            self.fail(path + ("outputs",), "attitude: the output fields must share one resolution")
+        return m.Attitude(
+            doc=a["doc"],
+            mounting=tuple(a["mounting"]),
+            rotation_order=tuple(a["rotation_order"]),
+            inputs=tuple(m.AxisInput(i["axis"], i["symbol"], i.get("doc", "")) for i in a["inputs"]),
+            outputs=tuple(outputs),
+            formulas=tuple(a["formulas"]),
+            assumptions=tuple(a["assumptions"]),
+            scale=scales.pop() if len(scales) == 1 else 0.01,
+            unknown=a.get("unknown", ""),
         )
 
     # ---- CRC -------------------------------------------------------------
@@ -192,7 +237,9 @@ class _Builder:
         return out
 
     # ---- frames and parameters -------------------------------------------
-    def field(self, raw: dict[str, Any], path: Path_, enums: dict[str, m.Enum], erratum_ids: set[str], offset: int, what: str) -> m.Field:
+    def field(
+        self, raw: dict[str, Any], path: Path_, enums: dict[str, m.Enum], erratum_ids: set[str], offset: int, what: str, param: bool = False
+    ) -> m.Field:
         ftype = raw["type"]
         name = raw.get("name", "")
         if ftype == "bytes":
@@ -223,6 +270,14 @@ class _Builder:
         erratum = raw.get("erratum", "")
         if erratum and erratum not in erratum_ids:
             self.fail(path + ("erratum",), f"{what}: unknown erratum {erratum!r}")
+        range_source = raw.get("range_source", "")
+        documented: tuple[tuple[int, int], ...] = ()
+        if range_source:
+            if "range" not in raw:
+                self.fail(path + ("range_source",), f"{what}: range_source without a range")
+            elif param:
+                # a parameter range is enforced by every codec: one the document does not state is documentation only
+                documented, ranges = ranges, (limits,)
         return m.Field(
             name=name,
             offset=offset,
@@ -238,6 +293,8 @@ class _Builder:
             const=const,
             camera_mask=raw.get("camera_mask", False),
             erratum=erratum,
+            range_source=range_source,
+            documented_ranges=documented,
         )
 
     def ranges(self, raw: dict[str, Any], path: Path_, limits: tuple[int, int], what: str) -> tuple[tuple[int, int], ...]:
@@ -364,7 +421,7 @@ class _Builder:
                     if p["name"] in pnames:
                         self.fail(ppath + ("name",), f"{what}: duplicate parameter name")
                     pnames.add(p["name"])
-                fld = self.field(p, ppath, enums, erratum_ids, offset, what)
+                fld = self.field(p, ppath, enums, erratum_ids, offset, what, param=True)
                 params.append(fld)
                 offset += fld.size
             states: list[m.State] = []

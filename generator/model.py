@@ -91,6 +91,11 @@ class Field:
     const: int | None = None
     camera_mask: bool = False
     erratum: str = ""
+    # Where `range` comes from when the document does not state it. A frame field keeps it
+    # in `ranges` (frame ranges are never enforced on decode); a command parameter keeps it
+    # only in `documented_ranges`, so that no codec enforces it.
+    range_source: str = ""
+    documented_ranges: tuple[tuple[int, int], ...] = ()
 
     @property
     def is_bytes(self) -> bool:
@@ -225,6 +230,45 @@ class Erratum:
 
 
 @dataclass(frozen=True)
+class AxisInput:
+    axis: str  # x | y | z
+    symbol: str  # the document's name: AngleX
+    doc: str = ""
+
+
+@dataclass(frozen=True)
+class EulerOutput:
+    """One Euler angle of Appendix 4: sign * angle_<axis> (+ offset, reduced into [0, wrap)).
+
+    `offset_raw` and `wrap_raw` are in the raw unit of `field` (0.01 deg); `field` is the
+    frame field that carries the angle, `frame.field`.
+    """
+
+    name: str  # roll | pitch | yaw
+    symbol: str  # CamPhi
+    field: str
+    axis: str
+    sign: int
+    offset: float = 0.0  # degrees
+    wrap: float | None = None  # degrees
+    offset_raw: int = 0
+    wrap_raw: int | None = None
+
+
+@dataclass(frozen=True)
+class Attitude:
+    doc: str
+    mounting: tuple[str, ...]
+    rotation_order: tuple[str, ...]
+    inputs: tuple[AxisInput, ...]
+    outputs: tuple[EulerOutput, ...]
+    formulas: tuple[str, ...]
+    assumptions: tuple[str, ...]
+    scale: float  # degrees per raw unit of the inputs and outputs
+    unknown: str = ""
+
+
+@dataclass(frozen=True)
 class Spec:
     file: str  # path of the spec file, relative to the repository root
     meta: dict[str, Any]
@@ -242,6 +286,7 @@ class Spec:
     errata: tuple[Erratum, ...]
     # the per-item `unknown` notes of a reconstructed revision: (dotted place, note)
     unknowns: tuple[tuple[str, str], ...] = ()
+    attitude: Attitude | None = None  # Appendix 4
 
     @property
     def version(self) -> int:

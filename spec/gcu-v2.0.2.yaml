@@ -78,6 +78,7 @@ patch:
   # Appendix 7 (pod codes) came with V2.0.5.
   - {op: set, at: enums/pod_code/unknown, value: "Appendix 7 came with V2.0.5; these are the V2.0.6 codes."}
   # What V2.0.5 inherited from V2.0.6 and does not fit here
+  - {op: set, at: attitude/unknown, value: "V2.0.2 gave the camera coordinate system as its Appendix 3 (history 2023.10.12 item 5); whether it already gave this rotate order and transformation is not known. V2.0.6's Appendix 4 is kept."}
   - {op: set, at: support/unknown, value: "Which models supported which commands in V2.0.2 is not documented."}
   - {op: set, at: errata/E-POD-STATUS-BYTE-ORDER/affects, value: [gcu_main.camera_status]}
   - {op: remove, at: errata/E-ISOTHERM-ORDER}

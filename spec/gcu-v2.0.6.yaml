@@ -336,6 +336,7 @@ frames:
         offset: 38
         type: s32
         range: [-1800000000, 1800000000]
+        range_source: "the document gives only 'S32. Resolution 1e-7deg' (seed line 293); the range of a longitude in degrees"
         scale: 1.0e-7
         unit: deg
         doc: "Longitude of carrier."
@@ -343,6 +344,7 @@ frames:
         offset: 42
         type: s32
         range: [-900000000, 900000000]
+        range_source: "the document gives only 'S32. Resolution 1e-7deg' (seed line 295); the range of a latitude in degrees"
         scale: 1.0e-7
         unit: deg
         doc: "Latitude of carrier."
@@ -360,6 +362,7 @@ frames:
         offset: 51
         type: u32
         range: [0, 604799999]
+        range_source: "the document gives only U32 (seed line 301); the milliseconds of one GPS week (E-GNSS-TIME-UNIT)"
         scale: 0.001
         unit: s
         erratum: E-GNSS-TIME-UNIT
@@ -540,6 +543,7 @@ frames:
         offset: 47
         type: s32
         range: [-1800000000, 1800000000]
+        range_source: "the document gives only 'S32. Resolution 1e-7deg' (seed line 375); the range of a longitude in degrees"
         scale: 1.0e-7
         unit: deg
         doc: "Longitude of target; depends on the carrier's INS data."
@@ -547,6 +551,7 @@ frames:
         offset: 51
         type: s32
         range: [-900000000, 900000000]
+        range_source: "the document gives only 'S32. Resolution 1e-7deg' (seed line 377); the range of a latitude in degrees"
         scale: 1.0e-7
         unit: deg
         erratum: E-A2-LATITUDE-BYTES
@@ -693,8 +698,10 @@ commands:
     control: {roll: invalid, pitch: angular_velocity, yaw: angular_velocity}
     doc: "The pod constantly aims at the given geo-coordinate point while the control values are 0 or invalid; when they are valid and not 0 it switches to gaze (geo-target lock). Needs valid carrier INS data."
     params:
-      - {name: lon, type: s32, range: [-1800000000, 1800000000], scale: 1.0e-7, unit: deg, doc: "Longitude of the point of interest (PP PP PP PP)"}
-      - {name: lat, type: s32, range: [-900000000, 900000000], scale: 1.0e-7, unit: deg, doc: "Latitude of the point of interest (QQ QQ QQ QQ)"}
+      - {name: lon, type: s32, range: [-1800000000, 1800000000], scale: 1.0e-7, unit: deg, doc: "Longitude of the point of interest (PP PP PP PP)",
+         range_source: "the document gives only 'S32. Revolution 1e-7deg' (seed line 557); the range of a longitude in degrees"}
+      - {name: lat, type: s32, range: [-900000000, 900000000], scale: 1.0e-7, unit: deg, doc: "Latitude of the point of interest (QQ QQ QQ QQ)",
+         range_source: "the document gives only 'S32. Revolution 1e-7deg' (seed line 560); the range of a latitude in degrees"}
       - {name: alt, type: s32, scale: 0.001, unit: m, doc: "Altitude of the point of interest, 1 mm (RR RR RR RR)"}
     states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
   - name: gaze_lock
@@ -932,6 +939,29 @@ commands:
     params:
       - {name: mode, type: u8, enum: ranging_mode}
     states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+
+# Appendix 4 (seed lines 1123-1163): the camera's coordinate system, its rotate order and the
+# transformation from the camera's X/Y/Z-axis absolute angles to its Euler angles (GCU bytes 18-23).
+attitude:
+  doc: "Appendix 4, definition of the camera's coordinate system and rotate order. The coordinate systems themselves are drawn in figures (downward and upward power-on) that the OCR text does not hold; Appendix 3 defines the carrier's coordinate system by a figure only."
+  mounting:
+    - "The control port of the pod points to the carrier's negative X direction."
+    - "The damping platform is parallel to the carrier's XOY plane."
+    - "The pod is mounted as close as possible to the carrier's centre of gravity."
+  rotation_order: [z, y, x]
+  inputs:
+    - {axis: x, symbol: AngleX, doc: "X-axis absolute angle of camera"}
+    - {axis: y, symbol: AngleY, doc: "Y-axis absolute angle of camera"}
+    - {axis: z, symbol: AngleZ, doc: "Z-axis absolute angle of camera"}
+  outputs:
+    - {name: roll, symbol: CamPhi, field: gcu_main.abs_roll, axis: y, sign: 1}
+    - {name: pitch, symbol: CamThe, field: gcu_main.abs_pitch, axis: x, sign: -1}
+    - {name: yaw, symbol: CamPsi, field: gcu_main.abs_yaw, axis: z, sign: 1, offset: 90, wrap: 360}
+  formulas: ["AngleZ += 90;", "WARP(AngleZ, 360);", "CamPhi = +AngleY;", "CamThe = -AngleX;", "CamPsi = +AngleZ;"]
+  assumptions:
+    - "WARP is not defined by the document. It is read as reducing the angle into [0, 360), the range of the absolute yaw (GCU bytes 22-23, [0,36000))."
+    - "The X/Y/Z-axis absolute angles are not fields of any frame: a GCU sends the result (bytes 18-23) and the X/Y/Z angles relative to the carrier (bytes 12-17). The conversion takes angles at the frames' resolution, 0.01 deg, and no range is applied to its results (the document gives none)."
+    - "The Appendix 2 example cannot check the formulas: its absolute angles include the carrier's attitude, which a GCU packet does not carry."
 
 gps_time:
   doc: "Appendix 6: GPS time and UTC conversion without leap seconds. The generated routines validate their input (see E-GPS-TIME-ROUTINES)."

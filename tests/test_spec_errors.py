@@ -115,6 +115,18 @@ CASES = [
         "      - {const: 0x101, type: u8}\n      - {name: action, type: u8, enum: track_action",
         r"constant 257 does not fit u8",
     ),
+    (
+        "attitude-output-not-an-angle",
+        "field: gcu_main.abs_roll, axis: y",
+        "field: gcu_main.mode, axis: y",
+        r"attitude: gcu_main.mode is not a frame field in degrees",
+    ),
+    (
+        "range-source-without-range",
+        "        range: [0, 604799999]\n        range_source:",
+        "        range_source:",
+        r"range_source without a range",
+    ),
 ]
 
 
@@ -161,3 +173,21 @@ def test_command_line_exit_code_and_format(tmp_path: Path) -> None:
     assert re.match(rf"^{re.escape(str(path))}:{line}: enums/|^{re.escape(str(path))}:{line}: enum pod_mode", done.stderr), done.stderr
     ok = subprocess.run([sys.executable, "-m", "generator", "check", str(SPEC)], cwd=ROOT, capture_output=True, text=True)
     assert ok.returncode == 0, ok.stderr
+
+
+def test_a_range_the_document_does_not_state_is_not_enforced_on_a_parameter() -> None:
+    """Gaze 0x15's longitude and latitude are only 'S32, 1e-7 deg' in the document: their
+    geographic ranges are documentation, so a codec decodes any S32 there."""
+    import xfgcu  # the generated package (conftest puts generated/python on the path)
+
+    spec = load_spec(SPEC)
+    gaze = next(c for c in spec.commands if c.name == "gaze_guide")
+    lon, lat, alt = gaze.params
+    assert lon.documented_ranges == ((-1800000000, 1800000000),) and lon.checked_ranges == ()
+    assert lat.documented_ranges == ((-900000000, 900000000),) and lat.checked_ranges == ()
+    host_sub = next(fr for fr in spec.frames if fr.name == "host_sub")
+    frame_lon = next(f for f in host_sub.fields if f.name == "carrier_lon")
+    assert frame_lon.range_source and frame_lon.ranges == ((-1800000000, 1800000000),)  # strict encoding keeps it
+    packet = xfgcu.HostPacket(xfgcu.HostMain(), command=xfgcu.GazeGuide(lon=2_000_000_000, lat=-2_000_000_000, alt=0))
+    again = xfgcu.decode(xfgcu.encode(packet))
+    assert again.command == xfgcu.GazeGuide(lon=2_000_000_000, lat=-2_000_000_000, alt=0)

@@ -853,19 +853,9 @@ static int decode_time_zone(const uint8_t *d, gcu_time_zone_params *p)
     return GCU_OK;
 }
 
-/* gaze_guide: the ranges and enums of its parameters. */
-static bool valid_gaze_guide(const gcu_gaze_guide_params *p)
-{
-    return p->lon >= -1800000000 && p->lon <= 1800000000
-        && p->lat >= -900000000 && p->lat <= 900000000;
-}
-
 /* gaze_guide (order 0x15): its 12 parameter bytes at d, checked before anything is written. */
 static int encode_gaze_guide(const gcu_gaze_guide_params *p, uint8_t *d)
 {
-    if (!valid_gaze_guide(p)) {
-        return GCU_ERR_INVALID_VALUE;
-    }
     put_u32(d, (uint32_t)p->lon);
     put_u32(d + 4, (uint32_t)p->lat);
     put_u32(d + 8, (uint32_t)p->alt);
@@ -877,7 +867,7 @@ static int decode_gaze_guide(const uint8_t *d, gcu_gaze_guide_params *p)
     p->lon = s32_of(get_u32(d));
     p->lat = s32_of(get_u32(d + 4));
     p->alt = s32_of(get_u32(d + 8));
-    return valid_gaze_guide(p) ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    return GCU_OK;
 }
 
 /* track: the ranges and enums of its parameters. */

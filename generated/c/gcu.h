@@ -44,7 +44,7 @@ extern "C" {
 /* ---- Packet layout ------------------------------------------------------ */
 
 #define GCU_VERSION 2 /* the newest protocol version byte (V0.2): the gcu_* types */
-#define GCU_FINGERPRINT 0xE21B3FFDu /* the wire fingerprint of this revision (generator/compat.py) */
+#define GCU_FINGERPRINT 0xE8A50FE7u /* the wire fingerprint of this revision (generator/compat.py) */
 #define GCU_MIN_LENGTH 72 /* a packet without parameters / execution state */
 #define GCU_MAX_LENGTH 257 /* the longest packet the document's CRC routine can check */
 #define GCU_MAX_PAYLOAD 185 /* parameter / execution state bytes at most */
@@ -550,11 +550,9 @@ typedef struct {
  * control values are 0 or invalid; when they are valid and not 0 it
  * switches to gaze (geo-target lock). Needs valid carrier INS data. See erratum E-GAZE-GUIDE-CONTROL-VALUES. */
 typedef struct {
-    /* s32, resolution 1e-07 deg, range [-1800000000, 1800000000]. Longitude of the point of
-     * interest (PP PP PP PP) */
+    /* s32, resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP) */
     int32_t lon;
-    /* s32, resolution 1e-07 deg, range [-900000000, 900000000]. Latitude of the point of
-     * interest (QQ QQ QQ QQ) */
+    /* s32, resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ) */
     int32_t lat;
     /* s32, resolution 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR) */
     int32_t alt;
@@ -1059,7 +1057,7 @@ bool gcu_supports(uint8_t pod_code, uint8_t order);
  * gcu_decode() then answers GCU_ERR_UNSUPPORTED_VERSION for these packets. */
 #ifndef GCU_NO_V0_1
 #define GCU_V0_1_VERSION 1 /* the protocol version byte of V0.1 */
-#define GCU_V0_1_FINGERPRINT 0xE2EA918Fu /* the wire fingerprint of document V2.0.2 */
+#define GCU_V0_1_FINGERPRINT 0x59FE0CEBu /* the wire fingerprint of document V2.0.2 */
 
 /* ---- Enumerations (V0.1) ------------------------------------------------ */
 

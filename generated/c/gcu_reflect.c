@@ -267,7 +267,7 @@ const gcu_command_info gcu_commands_info[] = {
     {"head_follow", 0x12, true, 0x497CCA24u, NULL, 0},
     {"orthoview", 0x13, true, 0x627CE0CEu, NULL, 0},
     {"euler_control", 0x14, true, 0xCA9FA60Cu, NULL, 0},
-    {"gaze_guide", 0x15, true, 0xDA2484AAu, gaze_guide_params, 3},
+    {"gaze_guide", 0x15, true, 0x0609D876u, gaze_guide_params, 3},
     {"gaze_lock", 0x16, true, 0x09F617E4u, NULL, 0},
     {"track", 0x17, true, 0xE533B78Cu, track_params, 5},
     {"click_to_aim", 0x1A, true, 0x7A0A3E2Cu, click_to_aim_params, 2},
@@ -442,7 +442,7 @@ const gcu_command_info gcu_v0_1_commands_info[] = {
     {"head_follow", 0x12, true, 0x497CCA24u, NULL, 0},
     {"orthoview", 0x13, true, 0x627CE0CEu, NULL, 0},
     {"euler_control", 0x14, true, 0xCA9FA60Cu, NULL, 0},
-    {"gaze_guide", 0x15, true, 0xDA2484AAu, v0_1_gaze_guide_params, 3},
+    {"gaze_guide", 0x15, true, 0x0609D876u, v0_1_gaze_guide_params, 3},
     {"gaze_lock", 0x16, true, 0x09F617E4u, NULL, 0},
     {"track", 0x17, true, 0xE533B78Cu, v0_1_track_params, 5},
     {"click_to_aim", 0x1A, true, 0x7A0A3E2Cu, v0_1_click_to_aim_params, 2},
@@ -473,10 +473,10 @@ const size_t gcu_v0_1_directions_count = sizeof gcu_v0_1_directions_info / sizeo
 
 const gcu_protocol_info gcu_protocols_info[] = {
 #ifndef GCU_NO_V0_1
-    {"v0_1", 1, 0xE2EA918Fu, gcu_v0_1_commands_info, sizeof gcu_v0_1_commands_info / sizeof gcu_v0_1_commands_info[0],
+    {"v0_1", 1, 0x59FE0CEBu, gcu_v0_1_commands_info, sizeof gcu_v0_1_commands_info / sizeof gcu_v0_1_commands_info[0],
      gcu_v0_1_directions_info, sizeof gcu_v0_1_directions_info / sizeof gcu_v0_1_directions_info[0]},
 #endif
-    {"v0_2", 2, 0xE21B3FFDu, gcu_commands_info, sizeof gcu_commands_info / sizeof gcu_commands_info[0],
+    {"v0_2", 2, 0xE8A50FE7u, gcu_commands_info, sizeof gcu_commands_info / sizeof gcu_commands_info[0],
      gcu_directions_info, sizeof gcu_directions_info / sizeof gcu_directions_info[0]},
 };
 

@@ -443,8 +443,8 @@ LAYOUTS[2] = {
       control = { roll_control = "invalid", pitch_control = "angular_velocity", yaw_control = "angular_velocity" },
       states = { [0x00] = "success", [0x01] = "fail" },
       params = {
-        { pf = F["xfgcu.cmd.gaze_guide.lon"], name = "lon", off = 0, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg", ranges = { { -1800000000, 1800000000 } } },
-        { pf = F["xfgcu.cmd.gaze_guide.lat"], name = "lat", off = 4, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg", ranges = { { -900000000, 900000000 } } },
+        { pf = F["xfgcu.cmd.gaze_guide.lon"], name = "lon", off = 0, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg" },
+        { pf = F["xfgcu.cmd.gaze_guide.lat"], name = "lat", off = 4, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg" },
         { pf = F["xfgcu.cmd.gaze_guide.alt"], name = "alt", off = 8, size = 4, kind = "s32", div = 1000, fmt = "%.3f", unit = "m" },
       } },
     [0x16] = { name = "gaze_lock", title = "Gaze (geo-target lock)", size = 0, failed_cameras = false,
@@ -699,8 +699,8 @@ LAYOUTS[1] = {
       control = { roll_control = "invalid", pitch_control = "angular_velocity", yaw_control = "angular_velocity" },
       states = { [0x00] = "success", [0x01] = "fail" },
       params = {
-        { pf = F["xfgcu.cmd.gaze_guide.lon"], name = "lon", off = 0, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg", ranges = { { -1800000000, 1800000000 } } },
-        { pf = F["xfgcu.cmd.gaze_guide.lat"], name = "lat", off = 4, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg", ranges = { { -900000000, 900000000 } } },
+        { pf = F["xfgcu.cmd.gaze_guide.lon"], name = "lon", off = 0, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg" },
+        { pf = F["xfgcu.cmd.gaze_guide.lat"], name = "lat", off = 4, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg" },
         { pf = F["xfgcu.cmd.gaze_guide.alt"], name = "alt", off = 8, size = 4, kind = "s32", div = 1000, fmt = "%.3f", unit = "m" },
       } },
     [0x16] = { name = "gaze_lock", title = "Gaze (geo-target lock)", size = 0, failed_cameras = false,

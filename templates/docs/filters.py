@@ -61,6 +61,9 @@ def notes(f: Any, where: str) -> str:
         parts.append("A [camera mask](#camera-mask).")
     if f.erratum:
         parts.append(f"Erratum [{f.erratum}](#{anchor(f.erratum)}).")
+    if f.range_source:
+        enforced = "documentation only, not enforced" if f.documented_ranges else "documentation and strict encoding only"
+        parts.append(f"Range not stated by the document ({enforced}): {md(f.range_source)}.")
     if len(parts) > 1 and parts[0][-1:] not in ".!?)":
         parts[0] += "."
     return " ".join(parts) or "-"
@@ -102,12 +105,13 @@ def raw_range(f: Any) -> str:
     if f.type == "bytes" or f.const is not None:
         return "-"
     parts = []
-    for lo, hi in f.checked_ranges:
+    for lo, hi in f.checked_ranges or f.documented_ranges:
         text = nb(str(lo) if lo == hi else f"{lo} … {hi}")
         if f.scale is not None:
             text += "<br>" + nb(f"({eng(lo, f.scale)} … {eng(hi, f.scale)} {f.unit})".replace(" )", ")"))
         parts.append(text)
-    return " or<br>".join(parts) if parts else "-"
+    text = " or<br>".join(parts) if parts else "-"
+    return f"{text}<br>(not stated)" if f.range_source else text
 
 
 def type_limits_text(f: Any) -> str:
@@ -287,6 +291,7 @@ def affects_link(where: str, spec: Any) -> str:
         "support": "support-matrix",
         "transport": "transport",
         "camera_mask": "camera-mask",
+        "attitude": "attitude",
     }
     target = targets.get(head, "frame-" + head)
     return f"[{code(where)}](#{anchor(target)})"

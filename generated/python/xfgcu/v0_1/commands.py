@@ -399,7 +399,7 @@ class GazeGuide:
     ORDER: ClassVar[int] = 0x15
     NAME: ClassVar[str] = "gaze_guide"
     PARAM_SIZE: ClassVar[int] = 12
-    FINGERPRINT: ClassVar[int] = 0xDA2484AA
+    FINGERPRINT: ClassVar[int] = 0x0609D876
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("lon", None),
@@ -408,9 +408,9 @@ class GazeGuide:
     )
     STRUCT: ClassVar[struct.Struct] = _GAZE_GUIDE_STRUCT
     lon: int
-    """s32, [-1800000000, 1800000000], resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)"""
+    """s32, resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)"""
     lat: int
-    """s32, [-900000000, 900000000], resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)"""
+    """s32, resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)"""
     alt: int
     """s32, resolution 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR)"""
 
@@ -421,9 +421,7 @@ class GazeGuide:
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
         _check.integer(err, "gaze_guide.lon", self.lon, -2147483648, 2147483647)
-        _check.ranges(err, "gaze_guide.lon", self.lon, ((-1800000000, 1800000000),))
         _check.integer(err, "gaze_guide.lat", self.lat, -2147483648, 2147483647)
-        _check.ranges(err, "gaze_guide.lat", self.lat, ((-900000000, 900000000),))
         _check.integer(err, "gaze_guide.alt", self.alt, -2147483648, 2147483647)
 
     def pack_params(self) -> bytes:
@@ -441,10 +439,6 @@ class GazeGuide:
         if size != 12:
             raise BadParams(f"gaze_guide: {size} parameter bytes, expected 12")
         (lon, lat, alt) = _GAZE_GUIDE_STRUCT.unpack_from(data, offset)
-        if not (-1800000000 <= lon <= 1800000000):
-            raise BadParams(f"gaze_guide.lon: {lon} is outside [-1800000000, 1800000000]")
-        if not (-900000000 <= lat <= 900000000):
-            raise BadParams(f"gaze_guide.lat: {lat} is outside [-900000000, 900000000]")
         return cls(lon, lat, alt)
 
 
@@ -895,7 +889,6 @@ class ZoomTo:
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
         _check.integer(err, "zoom_to.cameras", self.cameras, 0, 255)
-
         _check.integer(err, "zoom_to.zoom", self.zoom, -32768, 32767)
         _check.ranges(err, "zoom_to.zoom", self.zoom, ((-32768, -10), (1, 10000)))
 

@@ -45,7 +45,7 @@ from .frames import (
 
 VERSION = 1
 """The protocol version byte of these packets (V0.1)."""
-FINGERPRINT = 0xE2EA918F
+FINGERPRINT = 0x59FE0CEB
 """The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py)."""
 _SUB = slice(37, 69)
 _NO_SUB = bytes(32)

@@ -423,7 +423,7 @@ class GazeGuide:
     ORDER: ClassVar[int] = 0x15
     NAME: ClassVar[str] = "gaze_guide"
     PARAM_SIZE: ClassVar[int] = 12
-    FINGERPRINT: ClassVar[int] = 0xDA2484AA
+    FINGERPRINT: ClassVar[int] = 0x0609D876
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("lon", None),
@@ -432,9 +432,9 @@ class GazeGuide:
     )
     STRUCT: ClassVar[struct.Struct] = _GAZE_GUIDE_STRUCT
     lon: int
-    """s32, [-1800000000, 1800000000], resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)"""
+    """s32, resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)"""
     lat: int
-    """s32, [-900000000, 900000000], resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)"""
+    """s32, resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)"""
     alt: int
     """s32, resolution 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR)"""
 
@@ -445,9 +445,7 @@ class GazeGuide:
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
         _check.integer(err, "gaze_guide.lon", self.lon, -2147483648, 2147483647)
-        _check.ranges(err, "gaze_guide.lon", self.lon, ((-1800000000, 1800000000),))
         _check.integer(err, "gaze_guide.lat", self.lat, -2147483648, 2147483647)
-        _check.ranges(err, "gaze_guide.lat", self.lat, ((-900000000, 900000000),))
         _check.integer(err, "gaze_guide.alt", self.alt, -2147483648, 2147483647)
 
     def pack_params(self) -> bytes:
@@ -465,10 +463,6 @@ class GazeGuide:
         if size != 12:
             raise BadParams(f"gaze_guide: {size} parameter bytes, expected 12")
         (lon, lat, alt) = _GAZE_GUIDE_STRUCT.unpack_from(data, offset)
-        if not (-1800000000 <= lon <= 1800000000):
-            raise BadParams(f"gaze_guide.lon: {lon} is outside [-1800000000, 1800000000]")
-        if not (-900000000 <= lat <= 900000000):
-            raise BadParams(f"gaze_guide.lat: {lat} is outside [-900000000, 900000000]")
         return cls(lon, lat, alt)
 
 
@@ -1097,7 +1091,6 @@ class ZoomTo:
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
         _check.integer(err, "zoom_to.cameras", self.cameras, 0, 255)
-
         _check.integer(err, "zoom_to.zoom", self.zoom, -32768, 32767)
         _check.ranges(err, "zoom_to.zoom", self.zoom, ((-32768, -10), (1, 10000)))
 
@@ -1384,7 +1377,6 @@ class TempAlert:
         _check.member(err, "temp_alert.action", self.action, _VALUES_ON_OFF)
 
         _check.integer(err, "temp_alert.high", self.high, -32768, 32767)
-
         _check.integer(err, "temp_alert.low", self.low, -32768, 32767)
 
     def pack_params(self) -> bytes:
@@ -1447,7 +1439,6 @@ class Isotherm:
         _check.member(err, "isotherm.mode", self.mode, _VALUES_ISOTHERM_MODE)
 
         _check.integer(err, "isotherm.high", self.high, -32768, 32767)
-
         _check.integer(err, "isotherm.low", self.low, -32768, 32767)
 
     def pack_params(self) -> bytes:

@@ -48,7 +48,7 @@ from .frames import (
 
 VERSION = 2
 """The protocol version byte of these packets (V0.2)."""
-FINGERPRINT = 0xE21B3FFD
+FINGERPRINT = 0xE8A50FE7
 """The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py)."""
 _SUB = slice(37, 69)
 _NO_SUB = bytes(32)

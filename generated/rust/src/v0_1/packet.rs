@@ -23,7 +23,7 @@ use crate::wire::{byte, put};
 pub const VERSION: u8 = 1;
 /// The wire fingerprint of this revision: 32 bits over everything that decides its bytes
 /// (`python -m generator fingerprint` lists them; in the spirit of MAVLink's CRC_EXTRA).
-pub const FINGERPRINT: u32 = 0xE2EA918F;
+pub const FINGERPRINT: u32 = 0x59FE0CEB;
 
 /// A packet from the host computer to the GCU.
 ///

@@ -276,7 +276,7 @@ impl Order {
             Self::HeadFollow => 0x497CCA24,
             Self::Orthoview => 0x627CE0CE,
             Self::EulerControl => 0xCA9FA60C,
-            Self::GazeGuide => 0xDA2484AA,
+            Self::GazeGuide => 0x0609D876,
             Self::GazeLock => 0x09F617E4,
             Self::Track => 0xE533B78C,
             Self::ClickToAim => 0x7A0A3E2C,
@@ -726,11 +726,9 @@ fn bad_size(field: &'static str, len: usize, expected: usize) -> Error {
 /// Parameter bytes: 12.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct GazeGuide {
-    /// s32, resolution 1e-07 deg, range \[-1800000000, 1800000000\]. Longitude of the
-    /// point of interest (PP PP PP PP)
+    /// s32, resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)
     pub lon: i32,
-    /// s32, resolution 1e-07 deg, range \[-900000000, 900000000\]. Latitude of the
-    /// point of interest (QQ QQ QQ QQ)
+    /// s32, resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)
     pub lat: i32,
     /// s32, resolution 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR)
     pub alt: i32,
@@ -742,19 +740,7 @@ impl GazeGuide {
 
     /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
     /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !matches!(self.lon, -1_800_000_000..=1_800_000_000) {
-            return Err(wrap(Invalid::out_of_range(
-                "gaze_guide.lon",
-                i64::from(self.lon),
-            )));
-        }
-        if !matches!(self.lat, -900_000_000..=900_000_000) {
-            return Err(wrap(Invalid::out_of_range(
-                "gaze_guide.lat",
-                i64::from(self.lat),
-            )));
-        }
+    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
         Ok(())
     }
 

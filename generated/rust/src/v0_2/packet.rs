@@ -23,7 +23,7 @@ use crate::wire::{byte, put};
 pub const VERSION: u8 = 2;
 /// The wire fingerprint of this revision: 32 bits over everything that decides its bytes
 /// (`python -m generator fingerprint` lists them; in the spirit of MAVLink's CRC_EXTRA).
-pub const FINGERPRINT: u32 = 0xE21B3FFD;
+pub const FINGERPRINT: u32 = 0xE8A50FE7;
 
 /// A packet from the host computer to the GCU.
 ///
