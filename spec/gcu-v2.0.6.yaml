@@ -986,115 +986,126 @@ support:
     (T) models and 'O' on all the others. Ambiguous are non-circle glyphs ('g', 'S', 's', ':'), mixed
     tokens ('06'), and debris tokens that break the count ('|', ')', 'T', 'i', or an extra 'e'). Debris
     that is a label fragment or rule line is dropped. Table 2 was OCR'd from a rotated page: line k is
-    model k, read from Ranging (first glyph) up to Track (last glyph). Cells whose position depends on
-    how merged glyph runs are split are inferred.
+    model k, read from Ranging (first cell) up to Track (last cell), and its glyph runs are split under
+    one rule: 'l' is debris; a token of open glyphs ('O', '0') is rings, an 'O' with an adjacent '0'
+    ('O0', '0O') being one ring and every other open glyph a ring; a token of filled glyphs ('@€', '@6',
+    '&6', '@86', '€6') is one blob; a token mixing both ('06', '0@') is one ambiguous cell. This gives
+    17, 14, 17, 17, 17 and 17 cells for the 18 rows. A line with d cells too few lacks d rows, each lost
+    into a neighbouring token, so row r shows one of the cells r-d .. r; a cell is read only if all of
+    them have the same unambiguous class, and is inferred otherwise (spec/notes/appendix8-support-matrix.md).
   models: ["Z-6A", "Z-6C", "Z-8RB", "Z-8RC", "Z-9B_V3", "D-80AI", "D-90AI", "D-80Pro", "D-90Pro(TA)", "Z-1Pro", "Z-1Mini", "Z-2Mini", "D-125AI(T)", "D-90DE", "D-125AI(V)", "Z-9B_V4(T)", "Z-9B_V4(V)", "D-90Pro(VA)", "D-90Pro(T)", "D-90Pro(V)"]
   matrix:
     track:
       cells: "Y N Y N Y Y N N Y Y Y Y Y Y Y Y Y Y N N"
-      ocr: ["o", "O", "®", "O", "[", "[", "O", "", "o", "o", "o", "o", "®", "[", "[", "[", "[", "[", "O", "O"]
-      inferred:
-        "D-80Pro": "table 2: the line yields 17 glyphs, so in the front-anchored reading no glyph is left for Track; every 18-glyph parse ends with 'O' here, and no AI core"
+      ocr: ["o", "O", "®", "O", "[", "[", "O", "O", "o", "o", "o", "o", "®", "[", "[", "[", "[", "[", "O", "O"]
     osd_coordinate:
       cells: "N N N N N N N N Y Y Y Y Y N Y Y Y Y Y Y"
       ocr: ["O", "O", "O", "O", "O", "O", "O", "O", "o", "o", "o", "o", "[", "O", "[", "[", "o", "[", "[", "["]
     image_reverse:
       cells: "N N N N N N N N Y Y Y Y Y N Y Y Y Y Y Y"
-      ocr: ["0O", "O", "O", "O", "O", "O", "O", "O", "¢", "e", "e", "&", "e", "0", "e", "e", "e", "e", "o", "s"]
+      ocr: ["0O", "O", "O", "O", "O", "O", "O", "O", "¢/o", "e/o", "e/o", "&/o", "e", "0", "e", "e", "e", "e", "o", "s"]
       inferred:
         "D-90DE": "table 3: row label lost and 6 tokens 'e e 0 e e e' for 5 columns; taking the first 'e' as label debris puts '0' on D-90DE; if another 'e' is the extra one, '0' lands on D-125AI(V); D-90DE is the only N in the sibling rows OSD coord. and Time zone"
         "D-125AI(V)": "table 3: same 6-for-5 row; 'e' under the chosen alignment, '0' under the alternative; sibling rows OSD coord./Time zone are filled for D-125AI(V)"
         "D-90Pro(V)": "table 4: row 'T e o s' - 'T' taken as label debris; glyph 's' is ambiguous (not 'O'/'0'); OSD coord. and Time zone are filled for D-90Pro(V)"
     time_zone:
       cells: "N N N N N N N N Y Y Y Y Y N Y Y Y Y Y Y"
-      ocr: ["O", "O", "O", "O", "O", "O", "06", "O", "o", "o", "o", "o", "o", "O", "[", "o", "o", "o", "[", "o"]
+      ocr: ["O", "O", "O", "O", "O", "O", "06/O", "€6/O", "o/¢", "o/e", "o/e", "o/&", "o", "O", "[", "o", "o", "o", "[", "o"]
       inferred:
-        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); token is the mixed glyph '06' (or its '6' half); chose not supported because OSD coord. and Image reverse (added in the same revision) are clear 'O' in this column and D-80AI has N - doubtful, the glyph contains a filled-looking '6'"
-        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in the front-anchored 17-glyph reading but '6' (from '€6') if '€' counts as its own cell; OSD coord./Image reverse are 'O' here and D-80AI has N - doubtful"
+        "D-90AI": "table 2 line 1 (seed line 1696): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '06' or 'O' depending on which; N: 3 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N; the cell is the mixed token '06' in most placements; chose N as OSD coord. and Image reverse (added in the same revision) read N here - doubtful"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is '€6' or 'O' depending on which; N: 105 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N; chose N as OSD coord. and Image reverse (added in the same revision) read N here and D-80AI has N - doubtful"
     zoom_to:
       cells: "Y Y Y Y Y Y Y Y Y N N N Y Y Y Y Y Y Y Y"
-      ocr: ["g", "®", "®", "®", "e", "o", "6", "€6", "6", "O", "O", "O", "@", "S", "o", "o", "o", "e", ":", ":"]
+      ocr: ["g", "®", "®", "®", "e", "o", "6/06", "@/€6/O", "&6/o", "O/o", "O/o", "O/o", "@", "S", "o", "o", "o", "e", ":", ":"]
       inferred:
         "Z-6A": "glyph 'g' (preceded by a stray '|', 7 tokens for 6 columns) is not one of the circle glyphs; every open circle in the table is 'O'/'0', so a non-O blob is read as filled; also Z-6A has Focus (filled 'o')"
-        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '6' or '0'; the Appendix-2 example packet shows this D-90AI's camera 1 at 29.9x, i.e. a zoom camera"
+        "D-90AI": "table 2 line 1 (seed line 1696): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '6' or '06' depending on which; Y: 5 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y; the Appendix-2 example packet shows this D-90AI's camera 1 at 29.9x, i.e. a zoom camera"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is '@' or '€6' or 'O' depending on which; Y: 210 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
+        "Z-1Pro": "table 2 line 4 (seed line 1702): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or 'o' depending on which; N: 6 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Mini": "table 2 line 5 (seed line 1704): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or 'o' depending on which; N: 6 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-2Mini": "table 2 line 6 (seed line 1706): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or 'o' depending on which; N: 4 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
         "D-90DE": "table 3: glyph 'S' is not a circle glyph (ambiguous); not 'O'/'0', and D-90DE has Focus (filled '[')"
         "D-90Pro(T)": "table 4: row 'i e : :' - 'i' is label debris; glyph ':' is ambiguous; D-90Pro(T) has Focus and Digital zoom (filled)"
         "D-90Pro(V)": "table 4: same row; glyph ':' is ambiguous; D-90Pro(V) has Focus and Digital zoom (filled)"
     focus:
       cells: "Y Y Y Y Y Y Y Y Y N N Y Y Y Y Y Y Y Y Y"
-      ocr: ["o", "[", "[", "[", "o", "[", "6", "@", "&", "O", "O", "@€", "®", "[", "o", "[", "[", "®", "[", "["]
+      ocr: ["o", "[", "[", "[", "o", "[", "@6/6", "O/@/€6", "6/&6", "O", "O", "@€/O", "®", "[", "o", "[", "[", "®", "[", "["]
       inferred:
-        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@' in the front-anchored reading and 5 of 6 parses; D-80AI has Y"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O' or '@' or '€6' depending on which; Y: 140 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
+        "Z-2Mini": "table 2 line 6 (seed line 1706): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@€' or 'O' depending on which; Y: 4 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
     palette:
       cells: "N N N N Y N Y N Y N N N Y N Y Y Y Y Y Y"
-      ocr: ["O", "O", "O", "O", "L", "O", "@", "O", "6", "0O", "0O", "O", "[", "O", "[", "[", "[", "o", "[", "["]
+      ocr: ["O", "O", "O", "O", "L", "O", "@/@6", "0@/O/@/€6", "¢/6", "0O/O", "0O/O", "O/@€", "[", "O", "[", "[", "[", "o", "[", "["]
       inferred:
-        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in the front-anchored reading and 5 of 6 parses; D-80AI has no thermal camera either (palette N)"
-        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in 15 of 21 parses, '@' only if '@€' is split; note Pic-in-pic reads filled for this model, which suggests a second camera - doubtful"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is '0@' or 'O' or '@' or '€6' depending on which; N: 140 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N; D-80AI has no palette (table 1 'O')"
+        "Z-2Mini": "table 2 line 6 (seed line 1706): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or '@€' depending on which; N: 4 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N; doubtful, PiP is filled"
     night_vision:
       cells: "Y Y Y Y Y Y Y Y Y N N N Y Y Y Y Y Y Y Y"
-      ocr: ["o", "o", "[", "[", "[", "[", "@", "@", "¢", "0", "0", "O", "®", "o", "o", "[", "[", "®", "[", "["]
+      ocr: ["o", "o", "[", "[", "[", "[", "0/@", "0O/0@/O/@/€6", "6/¢", "0/0O", "0/0O", "0O/O", "®", "o", "o", "[", "[", "®", "[", "["]
       inferred:
-        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@' (filled) in 7 of 10 parses but '0' in the parse that treats both '@6' alike; chose filled because every other full-size pod in tables 1/3/4 has Night vision - doubtful"
-        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@' from token '0@' in the front-anchored 17-glyph reading (and in 4 of 6 18-glyph parses); D-80AI has Y"
+        "D-90AI": "table 2 line 1 (seed line 1696): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '0' or '@' depending on which; Y: 5 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is '0O' or '0@' or 'O' or '@' or '€6' depending on which; Y: 0 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y; kept Y because D-80AI (table 1) and every model outside the Z-1/Z-2 minis have night vision - doubtful, no such placement gives a filled glyph here"
     area_temp:
       cells: "N N N N N N N N Y N N N Y N N Y N N Y N"
-      ocr: ["O", "O", "O", "O", "O", "O", "0", "0", "6", "0", "0", "0", "o", "O", "O", "o", "O", "O", "o", "O"]
+      ocr: ["O", "O", "O", "O", "O", "O", "O0/0", "0/0O/0@/O/@", "6", "O0/0", "O0/0", "0O", "o", "O", "O", "o", "O", "O", "o", "O"]
       inferred:
-        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '0' in 9 of 10 parses; not a thermometry model (same example packet)"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is '0' or '0O' or '0@' or 'O' or '@' depending on which; N: 210 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
     temp_alert:
       cells: "N N N N N N N N Y N N N Y N N Y N N Y N"
-      ocr: ["O", "O", "O", "O", "O", "O", "O0", "O", "6", "O", "O", "0O", "o", "O", "O", "o", "O", "O", "o", "O"]
+      ocr: ["O", "O", "O", "O", "O", "O", "O/O0", "O0/0/0O/0@/O", "6", "O/O0", "O/O0", "O/0O", "o", "O", "O", "o", "O", "O", "o", "O"]
       inferred:
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in 69 of 70 parses; not a thermometry model"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in 69 of 70 parses; not a thermometry model"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O0' or '0' or '0O' or '0@' or 'O' depending on which; N: 210 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
     isotherm:
       cells: "N N N N N N N N Y N N N Y N N Y N N Y N"
-      ocr: ["O", "O", "O", "O", "O", "O", "O", "0", "6", "O", "O", "O", "o", "O", "O", "o", "O", "O", "o", "O"]
+      ocr: ["O", "O", "O", "O", "O", "O", "O", "O/O0/0/0O/0@", "6", "O", "O", "O", "o", "O", "O", "o", "O", "O", "o", "O"]
       inferred:
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in most parses; not a thermometry model"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in most parses; not a thermometry model"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O' or 'O0' or '0' or '0O' or '0@' depending on which; N: 210 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
     spot_temp:
       cells: "N N N N N N N N Y N N N Y N N Y N N Y N"
-      ocr: ["O", "O", "O", "O", "O", "O", "O", "0", "6", "O", "O", "O", "[", "O", "O", "o", "O", "O", "o", "O"]
+      ocr: ["O", "O", "O", "O", "O", "O", "@6/O", "O/O0/0/0O", "6", "@€/O", "@€/O", "@86/O", "[", "O", "O", "o", "O", "O", "o", "O"]
       inferred:
-        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' if '@6' is one blob, '6' if split; D-90AI is not a thermometry model and the Appendix-2 example packet from a D-90AI reports thermal status 0x00 (thermometry unavailable)"
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' or '@€'; not a thermometry model and no palette"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' or '@€'; not a thermometry model and no palette"
-        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in most parses, part of '@86' in others; not a thermometry model"
+        "D-90AI": "table 2 line 1 (seed line 1696): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@6' or 'O' depending on which; N: 8 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Pro": "table 2 line 4 (seed line 1702): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@€' or 'O' depending on which; N: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Mini": "table 2 line 5 (seed line 1704): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@€' or 'O' depending on which; N: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-2Mini": "table 2 line 6 (seed line 1706): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@86' or 'O' depending on which; N: 8 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
     osd:
       cells: "N N N N N Y Y N Y Y Y Y Y Y Y Y Y Y Y Y"
-      ocr: ["O", "O", "O", "O", "O", "[", "@6", "0", "6", "@€", "@€", "@86", "L", "[", "o", "o", "o", "L", "o", "o"]
+      ocr: ["O", "O", "O", "O", "O", "[", "@/@6", "@€/O/O0/0", "6", "O/@€", "O/@€", "@/@86", "L", "[", "o", "o", "o", "L", "o", "o"]
       inferred:
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@€' in 16 of 17 parses that keep thermometry open"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@€' in 16 of 17 parses that keep thermometry open"
-        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@86' in most parses, 'O' in a few"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is '@€' or 'O' or 'O0' or '0' depending on which; N: 209 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Pro": "table 2 line 4 (seed line 1702): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or '@€' depending on which; Y: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y; a public Z-1Mini SDK sends 'OSD off' (0x73) at start-up, which fits Y"
+        "Z-1Mini": "table 2 line 5 (seed line 1704): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or '@€' depending on which; Y: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y; a public Z-1Mini SDK sends 'OSD off' (0x73) at start-up, which fits Y"
     pip:
       cells: "N N N N Y Y Y N Y N N Y Y Y Y Y Y Y Y Y"
-      ocr: ["O", "O", "O", "O", "o", "o", "@", "O", "6", "O", "O", "@", "o", "[", "[", "[", "[", "[", "o", "o"]
+      ocr: ["O", "O", "O", "O", "o", "o", "O/@", "O/@€/O0", "6", "@€/O", "@€/O", "@", "o", "[", "[", "[", "[", "[", "o", "o"]
       inferred:
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' under the chosen split, '@€' under others; single-camera pod (no palette, no zoom)"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' under the chosen split, '@€' under others; single-camera pod (no palette, no zoom)"
+        "D-90AI": "table 2 line 1 (seed line 1696): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or '@' depending on which; Y: 8 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O' or '@€' or 'O0' depending on which; N: 202 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Pro": "table 2 line 4 (seed line 1702): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@€' or 'O' depending on which; N: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Mini": "table 2 line 5 (seed line 1704): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@€' or 'O' depending on which; N: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
     detection:
       cells: "N N N N N N N N Y Y Y Y Y N Y Y Y Y N N"
-      ocr: ["O", "O", "O", "O", "O", "O", "O", "O", "6", "@€", "@€", "@", "o", "O", "[", "o", "L", "o", "O", "O"]
+      ocr: ["O", "O", "O", "O", "O", "O", "O", "O/@€", "6", "O0/@€", "O0/@€", "O0/@", "o", "O", "[", "o", "L", "o", "O", "O"]
       inferred:
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@€' under the chosen split of 'OO0', 'O' under others; a public Z-1Mini SDK switches OSD (0x73) and target detection (0x75) off at start-up, which fits Y"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@€' under the chosen split of 'OO0', 'O' under others; a public Z-1Mini SDK switches OSD (0x73) and target detection (0x75) off at start-up, which fits Y"
-        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@' in 20 of 21 parses"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O' or '@€' depending on which; N: 184 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Pro": "table 2 line 4 (seed line 1702): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O0' or '@€' depending on which; Y: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y; a public Z-1Mini SDK switches target detection (0x75) off at start-up, which fits Y"
+        "Z-1Mini": "table 2 line 5 (seed line 1704): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O0' or '@€' depending on which; Y: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y; a public Z-1Mini SDK switches target detection (0x75) off at start-up, which fits Y"
+        "Z-2Mini": "table 2 line 6 (seed line 1706): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O0' or '@' depending on which; Y: 8 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
     digital_zoom:
       cells: "N N N N N N N N Y N N N Y N Y Y Y Y Y Y"
-      ocr: ["O", "O", "O", "O", "O", "O", "O", "O", "6", "O0", "O0", "O0", "[", "O", "[", "[", "[", "o", "[", "["]
+      ocr: ["O", "O", "O", "O", "O", "O", "O", "O/@€", "O/6", "O/O0", "O/O0", "O/O0", "[", "O", "[", "[", "[", "o", "[", "["]
       inferred:
-        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); the line has only 17 glyphs if '€' is a fragment of the neighbouring '@' (as elsewhere); 'O' under that reading, '€' only if '@€' is split into two cells; D-80AI has N"
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O0' if the leading 'OO0' run is two rings (the 'O0'/'0O' = one ring convention seen in table 1 'mage 0O'), '@€' if it is one; chose the former"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O0' if the leading 'OO0' run is two rings (the 'O0'/'0O' = one ring convention seen in table 1 'mage 0O'), '@€' if it is one; chose the former"
-        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O0' if the leading 'OO0' is two rings (same convention as Z-1Pro), '@' otherwise"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O' or '@€' depending on which; N: 150 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "D-90Pro(TA)": "table 2 line 3 (seed line 1700): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or '6' depending on which; Y: 15 of the 16 placements that keep each lacking row inside a run of same-class glyphs give Y; D-90Pro(VA/T/V) have Digital zoom filled in table 4"
         "D-90DE": "table 3: 6 tokens '[ ) O [ [ [' for 5 columns; dropping ')' as debris (or as the right half of the first '[') gives 'O' here; if ')' is D-90DE's cell the 'O' shifts to D-125AI(V); D-90DE lacks the other late-added features (OSD coord., Image reverse, Time zone, Detection)"
         "D-125AI(V)": "table 3: same 6-for-5 row; '[' under the chosen alignment, 'O' under the alternative; D-125AI(T) has Y and D-125AI(V) has focus/zoom"
     lighting:
       cells: "N N N N Y Y N Y N N N N N N N Y Y N N N"
-      ocr: ["O", "O", "O", "O", "[", "L", "O", "@€", "O", "O", "O", "O", "O", "O", "O", "[", "[", "O", "O", "O"]
+      ocr: ["O", "O", "O", "O", "[", "L", "®/O", "O/@€", "®/O", "O", "O", "O", "O", "O", "O", "[", "[", "O", "O", "O"]
+      inferred:
+        "D-90AI": "table 2 line 1 (seed line 1696): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '®' or 'O' depending on which; N: 8 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N; '®' only if Ranging is the lacking row"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O' or '@€' depending on which; Y: 115 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
+        "D-90Pro(TA)": "table 2 line 3 (seed line 1700): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '®' or 'O' depending on which; N: 15 of the 16 placements that keep each lacking row inside a run of same-class glyphs give N; D-90Pro(VA/T/V) read Lighting 'O O O' in table 4"
     ranging:
       cells: "N N Y Y Y N Y N Y N N N Y Y Y Y Y Y Y Y"
       ocr: ["O", "O", "[", "[", "[", "O", "®", "O", "®", "O", "O", "O", "[", "[", "o", "[", "[", "o", "o", "["]

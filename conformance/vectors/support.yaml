@@ -17,4 +17,6 @@ cases:
   - {pod: 0, order: 0x06, supported: false, why: "table 1, OSD coord., Z-6A: 'O'"}
   - {pod: 0, order: 0x26, supported: true, why: "table 1, Focus, Z-6A: 'o'"}
   - {pod: 31, order: 0x80, supported: true, why: "table 1, Lighting, Z-9B_V3: '['"}
+  - {pod: 45, order: 0x33, supported: true, why: "table 2, line 3 (D-90Pro(TA), 17 cells for 18 rows): Spot temp. is '6' wherever its one lacking row is"}
+  - {pod: 50, order: 0x81, supported: false, why: "table 2, line 5 (Z-1Mini, 17 cells for 18 rows): Ranging and Lighting are 'O' wherever its lacking row is"}
   - {pod: 41, order: 0x99, supported: false, why: "0x99 is no command of this revision"}
