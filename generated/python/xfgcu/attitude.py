@@ -1,6 +1,6 @@
 """The camera's Euler angles from its X/Y/Z-axis angles (the document's Appendix 4).
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Appendix 4, definition of the camera's coordinate system and rotate order. The
 coordinate systems themselves are drawn in figures (downward and upward

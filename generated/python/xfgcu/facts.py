@@ -42,8 +42,8 @@ CONTROL_VALUES: dict[str, tuple[tuple[int, int] | None, float | None, str]] = {
 
 # (command, parameter) -> (documented raw ranges, resolution or None, unit)
 PARAMS: dict[tuple[str, str], tuple[tuple[tuple[int, int], ...], float | None, str]] = {
-    ("gaze_guide", "lon"): (((-1800000000, 1800000000),), 1e-07, "deg"),
-    ("gaze_guide", "lat"): (((-900000000, 900000000),), 1e-07, "deg"),
+    ("gaze_guide", "lon"): (((-2147483648, 2147483647),), 1e-07, "deg"),
+    ("gaze_guide", "lat"): (((-2147483648, 2147483647),), 1e-07, "deg"),
     ("gaze_guide", "alt"): (((-2147483648, 2147483647),), 0.001, "m"),
     ("track", "action"): (((0, 255),), None, ""),
     ("track", "x0"): (((0, 10000),), None, ""),
