@@ -336,10 +336,13 @@ def test_connect_and_close_loops_do_not_stall_connects(make_sim: Callable[..., S
 def test_the_udp_peer_table_is_bounded_and_holds_only_valid_hosts(make_sim: Callable[..., Simulator]) -> None:
     sim = make_sim(udp_reply="source", udp_peers=16, tcp_port=None)
     sources = [f"127.{1 + i // 250}.{i % 250}.{1 + i % 7}" for i in range(1000)]
-    for address in sources:  # 9 bytes of garbage from 1,000 loopback addresses
-        with udp_socket(address) as s:
-            s.sendto(b"\x8a\x5e\x49\x00\x02garb", sim.udp_address)
-    wait_until(lambda: sim.snapshot().garbage_bytes >= 9 * 1000, "the garbage to be read")
+    # 9 bytes of garbage from 1,000 loopback addresses, 50 at a time: on a loaded machine a burst
+    # of 1,000 datagrams can overflow the socket's receive buffer, and the kernel drops the rest.
+    for first in range(0, len(sources), 50):
+        for address in sources[first : first + 50]:
+            with udp_socket(address) as s:
+                s.sendto(b"\x8a\x5e\x49\x00\x02garb", sim.udp_address)
+        wait_until(lambda n=first + 50: sim.snapshot().garbage_bytes >= 9 * n, "the garbage to be read", timeout=4 * WAIT)
     assert sim.snapshot().udp_peers == 0  # no record for a source that sent no valid packet
     hosts = [udp_socket(address) for address in sources[:100]]
     try:
