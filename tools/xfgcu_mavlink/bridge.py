@@ -77,6 +77,7 @@ _CASES = {
     (False, False): "rates, yaw in vehicle frame",
 }
 _RECENT = 32  # commands remembered to answer retransmissions
+_PEERS = 16  # MAVLink peers remembered (each new one is sent the information messages)
 _RETRANSMIT_S = 3.0
 _SETPOINT_TIMEOUT_S = 1.0  # a rate setpoint older than this stops the pod
 _MODE_RETRY_S = 1.0
@@ -257,6 +258,7 @@ class Bridge:
         self._primary: tuple[int, int] = (0, 0)
         self._secondary: tuple[int, int] = (0, 0)
         self._sent_info = False
+        self._peers: dict[tuple[int, int], float] = {}
         self.last_error: Exception | None = None
 
     # ---- life cycle ----------------------------------------------------------------------
@@ -347,6 +349,9 @@ class Bridge:
             return
         if self.carrier.feed(msg):
             return
+        if kind == "HEARTBEAT":
+            self._heartbeat_in(msg)
+            return
         if kind in ("COMMAND_LONG", "COMMAND_INT"):
             cmd = self._command_in(msg)
             if cmd is not None:
@@ -357,6 +362,24 @@ class Bridge:
                 self._setpoint_message(kind, msg)
                 return
         self.stats.mav_ignored += 1
+
+    def _heartbeat_in(self, msg: Any) -> None:
+        """A new peer (a ground station, an autopilot): tell it what the bridge is at once."""
+        peer = (msg.get_srcSystem(), msg.get_srcComponent())
+        if peer in self._peers:
+            return
+        if len(self._peers) >= _PEERS:
+            self._peers.pop(next(iter(self._peers)))
+        self._peers[peer] = time.monotonic()
+        self._event("peer", system=peer[0], component=peer[1], type=int(msg.type))
+        self._announce()
+
+    def _announce(self) -> None:
+        c = self.config
+        self._send(c.gimbal_compid, self.gimbal_device_information())
+        if c.manager:
+            self._send(c.gimbal_compid, self.gimbal_manager_information())
+        self._send(c.camera_compid, self.camera_information())
 
     def _own(self) -> tuple[int, int]:
         return (self.config.gimbal_compid, self.config.camera_compid)
@@ -762,6 +785,7 @@ class Bridge:
         except Exception as exc:  # OSError, or pymavlink's own errors on a closed link
             self.stats.mav_send_errors += 1
             self.last_error = exc
+            self._event("send_error", message=str(msg.get_type()), error=repr(exc))
 
     def _boot_ms(self) -> int:
         return int((time.monotonic() - self._started) * 1000) & 0xFFFFFFFF
@@ -879,7 +903,8 @@ class Bridge:
             caps |= mav.CAMERA_CAP_FLAGS_HAS_TRACKING_POINT | mav.CAMERA_CAP_FLAGS_HAS_TRACKING_RECTANGLE
         nan = float("nan")
         return mav.MAVLink_camera_information_message(
-            self._boot_ms(), b"XF", model.encode()[:32], fw, nan, nan, nan, 0, 0, 0, caps, 0, b"", self.config.gimbal_compid, 0
+            self._boot_ms(), _u8_array("XF", 32), _u8_array(model, 32), fw, nan, nan, nan, 0, 0, 0, caps, 0, b"",
+            self.config.gimbal_compid, 0,
         )
 
     def zoom_level(self) -> float:
@@ -947,8 +972,8 @@ class Bridge:
                     self._send(c.gimbal_compid, self.heartbeat(camera=False))
                     self._send(c.camera_compid, self.heartbeat(camera=True))
                     if not self._sent_info and self.pod_code is not None:
-                        self._sent_info = True
-                        self._send(c.gimbal_compid, self.gimbal_device_information())
+                        self._sent_info = True  # the model is known now: its limits and flags
+                        self._announce()
                 if now >= due["attitude"]:
                     due["attitude"] = now + att_period
                     self._send(c.gimbal_compid, self.gimbal_device_attitude_status())
@@ -1014,6 +1039,12 @@ def _with_cameras(cls: Callable[..., Command], cameras: int) -> Command:
     """Shutter() or Record(), with the camera mask where the protocol revision has one."""
     fields = {f.name for f in dataclasses.fields(cls)} if dataclasses.is_dataclass(cls) else set()  # type: ignore[arg-type]
     return cls(cameras=cameras) if "cameras" in fields else cls()
+
+
+def _u8_array(text: str, size: int) -> list[int]:
+    """A uint8_t[size] field (CAMERA_INFORMATION's names are bytes, not char arrays)."""
+    data = text.encode()[:size]
+    return list(data) + [0] * (size - len(data))
 
 
 def _version(value: float) -> int:
