@@ -194,3 +194,106 @@ def wait_until(predicate: Any, timeout: float, step: float = 0.02) -> bool:
             return True
         time.sleep(step)
     return bool(predicate())
+
+
+class Rig:
+    """Virtual GCU (TCP) <- client <- bridge -> fake autopilot (router) -> pymavlink ground station."""
+
+    def __init__(self, model: int | None = None, *, flight: Flight | None = None, autopilot_rate_hz: float = 20.0, **config: Any) -> None:
+        from xfgcu import PodCode
+        from xfgcu.client import Client
+        from xfgcu.sim import Simulator
+        from xfgcu_mavlink.bridge import Bridge, Config, MavLink
+
+        self.executed: list[tuple[Any, Any]] = []
+        self.sim = Simulator(PodCode.D_80AI if model is None else model, udp_port=None, tcp_port=0, on_execute=self._executed)
+        ground_port = free_udp_port()
+        self.autopilot = FakeAutopilot(ground_port, flight=flight, rate_hz=autopilot_rate_hz)
+        self.gcs = mavutil.mavlink_connection(f"udpin:127.0.0.1:{ground_port}", source_system=255, source_component=190)
+        self.sim.start()
+        self.autopilot.start()
+        self.client = Client.tcp(*self.sim.tcp_address, timeout=1.0)
+        self.link = MavLink(f"udpout:127.0.0.1:{self.autopilot.companion_port}", 1, (154, 100))
+        self.config = Config(**{"zoom_max": 30.0, **config})
+        self.bridge = Bridge(self.client, self.link, self.config)
+        self.received: list[Any] = []
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._reader = threading.Thread(target=self._read, name="gcs-reader", daemon=True)
+
+    def _executed(self, command: Any, feedback: Any) -> None:
+        self.executed.append((command, feedback))
+
+    def start(self) -> Rig:
+        self.bridge.start()
+        self._reader.start()
+        # the ground station talks first, so the autopilot knows where it is
+        self.gcs.mav.heartbeat_send(mav.MAV_TYPE_GCS, mav.MAV_AUTOPILOT_INVALID, 0, 0, mav.MAV_STATE_ACTIVE)
+        if not wait_until(lambda: self.client.state is not None and self.autopilot.router.bridge_addr is not None, 5.0):
+            raise RuntimeError("the rig did not come up")
+        if self.autopilot.flight.streaming and not wait_until(
+            lambda: self.bridge.carrier.position_valid(time.monotonic()) and self.bridge.carrier.ins_valid(time.monotonic()), 3.0
+        ):
+            raise RuntimeError("no carrier data reached the bridge")
+        return self
+
+    def stop(self) -> None:
+        self._stop.set()
+        self._reader.join(timeout=2)
+        self.bridge.stop()
+        self.autopilot.stop()
+        self.sim.stop()
+        self.gcs.close()
+
+    def __enter__(self) -> Rig:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.stop()
+
+    def _read(self) -> None:
+        while not self._stop.is_set():
+            try:
+                msg = self.gcs.recv_match(blocking=True, timeout=0.05)
+            except Exception:
+                continue
+            if msg is not None and msg.get_type() != "BAD_DATA":
+                with self._lock:
+                    self.received.append(msg)
+                    del self.received[:-5000]
+
+    def messages(self, kind: str, src_comp: int | None = None) -> list[Any]:
+        with self._lock:
+            return [m for m in self.received if m.get_type() == kind and (src_comp is None or m.get_srcComponent() == src_comp)]
+
+    def wait_message(self, kind: str, predicate: Any = None, timeout: float = 3.0, src_comp: int | None = None) -> Any:
+        found: list[Any] = []
+
+        def seen() -> bool:
+            found[:] = [m for m in self.messages(kind, src_comp) if predicate is None or predicate(m)]
+            return bool(found)
+
+        if not wait_until(seen, timeout):
+            raise AssertionError(f"no {kind} within {timeout} s")
+        return found[-1]
+
+    def command(self, target_comp: int, command: int, *params: float, timeout: float = 4.0, confirmation: int = 0) -> Any:
+        """COMMAND_LONG to the bridge; the COMMAND_ACK that answers it."""
+        with self._lock:
+            before = len(self.received)
+        p = list(params) + [0.0] * (7 - len(params))
+        self.gcs.mav.command_long_send(1, target_comp, command, confirmation, *p)
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            with self._lock:
+                acks = [m for m in self.received[before:] if m.get_type() == "COMMAND_ACK" and m.command == command]
+            if acks:
+                return acks[0]
+            time.sleep(0.01)
+        raise AssertionError(f"no COMMAND_ACK for command {command} within {timeout} s")
+
+    def orders(self) -> list[int]:
+        return [c.order for c, _f in self.executed]
+
+    def pod(self, fn: Any) -> Any:
+        return self.sim.call(lambda: fn(self.sim.pod))

@@ -723,6 +723,7 @@ class Bridge:
         """After a command that changes the pod's mode itself: the next setpoint re-enters its mode."""
         self._mode_order = None
         self._setpoint = None
+        self.client.release_control()  # valid control values would move the pod out of gaze or track
 
     def _captured(self) -> None:
         self.images += 1
