@@ -199,7 +199,16 @@ def wait_until(predicate: Any, timeout: float, step: float = 0.02) -> bool:
 class Rig:
     """Virtual GCU (TCP) <- client <- bridge -> fake autopilot (router) -> pymavlink ground station."""
 
-    def __init__(self, model: int | None = None, *, flight: Flight | None = None, autopilot_rate_hz: float = 20.0, **config: Any) -> None:
+    def __init__(
+        self,
+        model: int | None = None,
+        *,
+        flight: Flight | None = None,
+        autopilot_rate_hz: float = 20.0,
+        ground_station: bool = True,
+        **config: Any,
+    ) -> None:
+        """`ground_station=False`: no pymavlink ground station (another one, MAVSDK, takes its port)."""
         from xfgcu import PodCode
         from xfgcu.client import Client
         from xfgcu.sim import Simulator
@@ -209,7 +218,9 @@ class Rig:
         self.sim = Simulator(PodCode.D_80AI if model is None else model, udp_port=None, tcp_port=0, on_execute=self._executed)
         ground_port = free_udp_port()
         self.autopilot = FakeAutopilot(ground_port, flight=flight, rate_hz=autopilot_rate_hz)
-        self.gcs = mavutil.mavlink_connection(f"udpin:127.0.0.1:{ground_port}", source_system=255, source_component=190)
+        self.gcs: Any = None
+        if ground_station:
+            self.gcs = mavutil.mavlink_connection(f"udpin:127.0.0.1:{ground_port}", source_system=255, source_component=190)
         self.sim.start()
         self.autopilot.start()
         self.client = Client.tcp(*self.sim.tcp_address, timeout=1.0)
@@ -226,9 +237,9 @@ class Rig:
 
     def start(self) -> Rig:
         self.bridge.start()
-        self._reader.start()
-        # the ground station talks first, so the autopilot knows where it is
-        self.gcs.mav.heartbeat_send(mav.MAV_TYPE_GCS, mav.MAV_AUTOPILOT_INVALID, 0, 0, mav.MAV_STATE_ACTIVE)
+        if self.gcs is not None:
+            self._reader.start()
+            self.gcs.mav.heartbeat_send(mav.MAV_TYPE_GCS, mav.MAV_AUTOPILOT_INVALID, 0, 0, mav.MAV_STATE_ACTIVE)
         if not wait_until(lambda: self.client.state is not None and self.autopilot.router.bridge_addr is not None, 5.0):
             raise RuntimeError("the rig did not come up")
         if self.autopilot.flight.streaming and not wait_until(
@@ -239,11 +250,13 @@ class Rig:
 
     def stop(self) -> None:
         self._stop.set()
-        self._reader.join(timeout=2)
+        if self._reader.is_alive():
+            self._reader.join(timeout=2)
         self.bridge.stop()
         self.autopilot.stop()
         self.sim.stop()
-        self.gcs.close()
+        if self.gcs is not None:
+            self.gcs.close()
 
     def __enter__(self) -> Rig:
         return self.start()

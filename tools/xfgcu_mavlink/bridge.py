@@ -415,7 +415,7 @@ class Bridge:
         else:
             earth = self._yaw_earth(flags, mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK, mav.GIMBAL_MANAGER_FLAGS_YAW_IN_EARTH_FRAME)
             neutral = bool(flags & mav.GIMBAL_MANAGER_FLAGS_NEUTRAL)
-        if kind != "GIMBAL_DEVICE_SET_ATTITUDE" and msg.gimbal_device_id not in (0, self.config.gimbal_compid, 1):
+        if kind != "GIMBAL_DEVICE_SET_ATTITUDE" and msg.gimbal_device_id not in (0, self.config.gimbal_compid):
             self.stats.mav_ignored += 1
             return
         if neutral:
@@ -573,7 +573,7 @@ class Bridge:
             return Job(cmd, mapping.route(name, case), commands, compid, after)
 
         if c == mav.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW:
-            if p[6] not in (0, self.config.gimbal_compid, 1):
+            if p[6] not in (0, self.config.gimbal_compid):
                 return Outcome("MAV_RESULT_DENIED", 0, f"gimbal device id {p[6]:g} is not this gimbal")
             flags = int(p[4]) if math.isfinite(p[4]) else 0
             name = "MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW"
@@ -888,8 +888,8 @@ class Bridge:
         if last is not None and last.main.mode in (Order.HEAD_LOCK, Order.EULER_CONTROL):
             flags |= mav.GIMBAL_DEVICE_FLAGS_YAW_LOCK
         return mav.MAVLink_gimbal_device_attitude_status_message(
-            0, 0, self._boot_ms(), flags, q, *rates, self.failure_flags(state), delta_yaw, nan, self.config.gimbal_compid
-        )
+            0, 0, self._boot_ms(), flags, q, *rates, self.failure_flags(state), delta_yaw, nan, 0
+        )  # gimbal_device_id 0: the device is a MAVLink component of its own (the manager names its compid)
 
     def camera_information(self) -> Any:
         mav = self.mav
