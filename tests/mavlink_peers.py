@@ -9,6 +9,7 @@ forwards MAVLink between its instances. Every loop is bounded by `stop()` and ti
 
 from __future__ import annotations
 
+import contextlib
 import os
 import select
 import socket
@@ -128,10 +129,19 @@ class FakeAutopilot:
         msgs = [mav.MAVLink_heartbeat_message(mav.MAV_TYPE_QUADROTOR, mav.MAV_AUTOPILOT_PX4, 0, 0, mav.MAV_STATE_ACTIVE, 3)]
         if f.streaming:
             msgs += [
-                mav.MAVLink_attitude_message(boot_ms, math.radians(f.roll_deg), math.radians(f.pitch_deg), math.radians(f.yaw_deg), 0, 0, 0),
+                mav.MAVLink_attitude_message(
+                    boot_ms, math.radians(f.roll_deg), math.radians(f.pitch_deg), math.radians(f.yaw_deg), 0, 0, 0
+                ),
                 mav.MAVLink_global_position_int_message(
-                    boot_ms, round(f.lat_deg * 1e7), round(f.lon_deg * 1e7), round(f.alt_m * 1000), round(f.relative_alt_m * 1000),
-                    round(n * 100), round(e * 100), round(d * 100), 65535,
+                    boot_ms,
+                    round(f.lat_deg * 1e7),
+                    round(f.lon_deg * 1e7),
+                    round(f.alt_m * 1000),
+                    round(f.relative_alt_m * 1000),
+                    round(n * 100),
+                    round(e * 100),
+                    round(d * 100),
+                    65535,
                 ),  # fmt: skip
                 mav.MAVLink_gps_raw_int_message(
                     0, f.fix_type, round(f.lat_deg * 1e7), round(f.lon_deg * 1e7), round(f.alt_m * 1000), 100, 100, 0, 0, f.satellites
@@ -153,10 +163,8 @@ class FakeAutopilot:
             now = time.monotonic()
             if now >= due:
                 due = now + period
-                try:
+                with contextlib.suppress(OSError):
                     self._stream()
-                except OSError:
-                    pass
             ready, _, _ = select.select([self.companion, self.ground], [], [], max(0.0, min(period, due - now)))
             for sock in ready:
                 try:
@@ -167,10 +175,8 @@ class FakeAutopilot:
                     self.router.bridge_addr = addr
                     self.router.forwarded_down += 1
                     self._record(data)
-                    try:
+                    with contextlib.suppress(OSError):
                         self.ground.sendto(data, self.ground_addr)
-                    except OSError:
-                        pass
                 else:
                     self.router.ground_seen = True
                     if self.router.bridge_addr is not None:

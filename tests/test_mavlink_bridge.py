@@ -24,7 +24,7 @@ import pytest
 
 pytest.importorskip("pymavlink")
 
-from mavlink_peers import ROOT, Flight, Rig, mav, wait_until  # noqa: E402
+from mavlink_peers import ROOT, Rig, mav, wait_until  # noqa: E402
 from xfgcu import HostPacket, PodCode, PodMode, decode  # noqa: E402
 from xfgcu_mavlink.attitude import euler_to_quaternion, quaternion_to_euler, wrap180  # noqa: E402
 
@@ -155,10 +155,13 @@ def test_camera_commands_reach_the_pod_and_are_acknowledged(rig: Rig) -> None:
 
 
 def test_gimbal_manager_and_roi(rig: Rig) -> None:
-    ack = rig.command(GIMBAL, mav.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, -30, 45, math.nan, math.nan, mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK, 0, GIMBAL)
+    ack = rig.command(
+        GIMBAL, mav.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, -30, 45, math.nan, math.nan, mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK, 0, GIMBAL
+    )
     assert ack.result == ACCEPTED and ack.get_srcComponent() == GIMBAL
     assert rig.pod(lambda p: p.mode) == PodMode.EULER_CONTROL
     assert wait_until(lambda: rig.pod(lambda p: p.absolute()[1:]) == (pytest.approx(-30, abs=0.1), pytest.approx(45, abs=0.1)), 3.0)
+
     def settled(m: Any) -> bool:
         _, pitch, yaw = (math.degrees(a) for a in quaternion_to_euler(tuple(m.q)))
         return abs(pitch + 30) < 0.2 and abs(yaw - 45) < 0.2
@@ -175,7 +178,11 @@ def test_gimbal_manager_and_roi(rig: Rig) -> None:
     assert ack.result == ACCEPTED
     assert rig.pod(lambda p: p.mode) == PodMode.GAZE
     lat, lon, alt = rig.pod(lambda p: p.gaze_point)
-    assert (lat, lon, alt) == (pytest.approx(f.lat_deg + 0.001, abs=1e-6), pytest.approx(f.lon_deg, abs=1e-6), pytest.approx(f.alt_m - 30, abs=1e-3))
+    assert (lat, lon, alt) == (
+        pytest.approx(f.lat_deg + 0.001, abs=1e-6),
+        pytest.approx(f.lon_deg, abs=1e-6),
+        pytest.approx(f.alt_m - 30, abs=1e-3),
+    )
     assert wait_until(lambda: wrap180(rig.pod(lambda p: p.absolute()[2])) == pytest.approx(0.0, abs=0.5), 3.0)  # north of the carrier
     assert rig.pod(lambda p: p.mode) == PodMode.GAZE and rig.pod(lambda p: p.control_order) == 0x15
     assert rig.command(GIMBAL, mav.MAV_CMD_DO_SET_ROI_NONE).result == ACCEPTED
@@ -272,9 +279,10 @@ def test_floods_and_malformed_frames_leave_it_running(rig: Rig) -> None:
             bad[rng.randrange(10, len(bad))] ^= 0xFF
             data = bytes(bad)
         rig.autopilot.send_raw_to_bridge(data)
+    assert wait_until(lambda: rig.bridge.stats.mav_bad > 100, 5.0)
+    time.sleep(0.3)  # let it drain the socket
     for _ in range(300):  # a command flood: more than the queue holds
         rig.autopilot.send_raw_to_bridge(bytes(frame))
-    assert wait_until(lambda: rig.bridge.stats.mav_bad > 100, 5.0)
     assert wait_until(lambda: rig.bridge.stats.queue_full > 0, 5.0)
     assert wait_until(lambda: rig.bridge._jobs.qsize() == 0, 10.0)
     assert rig.bridge._jobs.qsize() <= rig.config.queue
@@ -282,8 +290,12 @@ def test_floods_and_malformed_frames_leave_it_running(rig: Rig) -> None:
     acks = rig.messages("COMMAND_ACK")
     assert any(a.result == mav.MAV_RESULT_TEMPORARILY_REJECTED for a in acks)
     focus = rig.pod(lambda p: p.focus_count)
-    assert 1 <= focus <= rig.config.queue + 2  # what was queued ran, the rest was refused
+    focus_acks = [a for a in acks if a.command == mav.MAV_CMD_SET_CAMERA_FOCUS]
+    accepted = sum(a.result == ACCEPTED for a in focus_acks)
+    assert accepted == focus < 300  # every accepted one ran once, the refused ones never
     assert rig.command(CAMERA, mav.MAV_CMD_IMAGE_START_CAPTURE, 0, 0, 1, 1).result == ACCEPTED
+    stats = rig.bridge.stats
+    assert sum(stats.acks.values()) == stats.commands > 100  # each command it got was answered (the kernel drops some of a flood)
     assert rig.bridge.last_error is None or not isinstance(rig.bridge.last_error, AssertionError)
 
 

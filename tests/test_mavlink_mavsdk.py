@@ -80,7 +80,9 @@ async def _drive(rig: Rig) -> None:
         assert wait_until(lambda: rig.pod(lambda p: p.absolute()[1:]) == (pytest.approx(-30, abs=0.1), pytest.approx(60, abs=0.1)), 3)
         # MAVSDK's own reading of GIMBAL_DEVICE_ATTITUDE_STATUS: the pod's absolute angles
         attitude = await first(
-            gimbal.subscribe_attitude(), lambda a: abs(a.euler_angle_north.pitch_deg + 30) < 0.2 and abs(a.euler_angle_north.yaw_deg - 60) < 0.2, 5
+            gimbal.subscribe_attitude(),
+            lambda a: abs(a.euler_angle_north.pitch_deg + 30) < 0.2 and abs(a.euler_angle_north.yaw_deg - 60) < 0.2,
+            5,
         )
         assert attitude.euler_angle_north.roll_deg == pytest.approx(0.0, abs=0.2)
         assert attitude.euler_angle_forward.yaw_deg == pytest.approx(60 - rig.autopilot.flight.yaw_deg, abs=0.2)

@@ -7,6 +7,7 @@ Runs the bridge until interrupted (Ctrl-C, SIGTERM), printing a status line ever
 from __future__ import annotations
 
 import argparse
+import contextlib
 import signal
 import sys
 import threading
@@ -36,7 +37,11 @@ def gcu_client(spec: str, **kw: Any) -> Client:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m xfgcu_mavlink", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--gcu", required=True, help="the GCU: tcp:HOST[:PORT], udp:HOST[:PORT] or serial:DEVICE[:BAUD]")
-    ap.add_argument("--mavlink", required=True, help="pymavlink connection: /dev/ttyS1, udpin:0.0.0.0:14540, udpout:HOST:PORT, tcp:HOST:PORT, tcpin:0.0.0.0:PORT")
+    ap.add_argument(
+        "--mavlink",
+        required=True,
+        help="pymavlink connection: /dev/ttyS1, udpin:0.0.0.0:14540, udpout:HOST:PORT, tcp:HOST:PORT, tcpin:0.0.0.0:PORT",
+    )
     ap.add_argument("--baud", type=int, default=921600, help="MAVLink serial baud rate (default 921600)")
     ap.add_argument("--sysid", type=int, default=1, help="MAVLink system id (the vehicle's; default 1)")
     ap.add_argument("--gimbal-compid", type=int, default=154, help="gimbal component id (default 154, MAV_COMP_ID_GIMBAL)")
@@ -48,7 +53,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--rate", type=float, default=30.0, help="GCU packets per second (default 30)")
     ap.add_argument("--attitude-hz", type=float, default=20.0, help="GIMBAL_DEVICE_ATTITUDE_STATUS rate (default 20)")
     ap.add_argument("--timeout", type=float, default=1.0, help="seconds to wait for the GCU's execution state (default 1)")
-    ap.add_argument("--leap-seconds", type=float, default=0.0, help="added to the autopilot's UTC for the GPS time (default 0, as the document's Appendix 6)")
+    ap.add_argument(
+        "--leap-seconds",
+        type=float,
+        default=0.0,
+        help="added to the autopilot's UTC for the GPS time (default 0, as the document's Appendix 6)",
+    )
     ap.add_argument("--status", type=float, default=1.0, help="status line every this many seconds (0: none)")
     ap.add_argument("--json", action="store_true", help="JSON log lines (events and status) instead of the status line")
     args = ap.parse_args(argv)
@@ -71,10 +81,8 @@ def main(argv: list[str] | None = None) -> int:
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
     with Bridge(client, link, config, out=sys.stdout if args.json else sys.stderr) as bridge:
-        try:
+        with contextlib.suppress(KeyboardInterrupt):
             stop.wait()
-        except KeyboardInterrupt:
-            pass
         bridge.print_status()
     return 0
 

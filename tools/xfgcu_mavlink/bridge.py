@@ -164,6 +164,8 @@ class Job:
     commands: list[Command]
     ack_compid: int
     after: Callable[[], None] | None = None
+    decide: Callable[[], Outcome | None] | None = None
+    """Run by the worker just before the commands: an outcome here answers without sending."""
 
 
 @dataclass
@@ -190,7 +192,7 @@ class MavLink:
         kw: dict[str, Any] = {"source_system": self.sysid, "robust_parsing": True}
         if self.url.startswith("tcp:"):
             kw["autoreconnect"] = True
-        if not self.url.split(":", 1)[0] in ("udpin", "udpout", "udp", "tcp", "tcpin", "udpbcast"):
+        if self.url.split(":", 1)[0] not in ("udpin", "udpout", "udp", "tcp", "tcpin", "udpbcast"):
             kw["baud"] = self.baud
         self.conn = self.mavutil.mavlink_connection(self.url, **kw)
 
@@ -245,6 +247,7 @@ class Bridge:
         self._jobs: queue.Queue[Job | None] = queue.Queue(maxsize=self.config.queue)
         self._recent: OrderedDict[tuple[int, int, int], tuple[float, Outcome | None, int]] = OrderedDict()
         self._recent_lock = threading.Lock()
+        self._count_lock = threading.Lock()
         self._stop = threading.Event()
         self._threads: list[threading.Thread] = []
         self._started = time.monotonic()
@@ -264,13 +267,13 @@ class Bridge:
     # ---- life cycle ----------------------------------------------------------------------
 
     def start(self) -> Bridge:
+        self._event("start", mavlink=self.link.url, gcu=self.client.link.name)
         self.client.start()
         self.link.open()
         for target, name in ((self._rx_loop, "rx"), (self._worker, "worker"), (self._tick_loop, "tick")):
             thread = threading.Thread(target=target, name=f"xfgcu-mavlink-{name}", daemon=True)
             thread.start()
             self._threads.append(thread)
-        self._event("start", mavlink=self.link.url, gcu=self.client.link.name)
         return self
 
     def stop(self) -> None:
@@ -357,10 +360,10 @@ class Bridge:
             if cmd is not None:
                 self.on_command(cmd)
             return
-        if kind in ("GIMBAL_DEVICE_SET_ATTITUDE", "GIMBAL_MANAGER_SET_ATTITUDE", "GIMBAL_MANAGER_SET_PITCHYAW"):
-            if self._for_us(msg.target_system, msg.target_component, gimbal=True):
-                self._setpoint_message(kind, msg)
-                return
+        setpoint = kind in ("GIMBAL_DEVICE_SET_ATTITUDE", "GIMBAL_MANAGER_SET_ATTITUDE", "GIMBAL_MANAGER_SET_PITCHYAW")
+        if setpoint and self._for_us(msg.target_system, msg.target_component, gimbal=True):
+            self._setpoint_message(kind, msg)
+            return
         self.stats.mav_ignored += 1
 
     def _heartbeat_in(self, msg: Any) -> None:
@@ -427,9 +430,7 @@ class Bridge:
         if kind == "GIMBAL_MANAGER_SET_PITCHYAW":
             sp = self.pitchyaw_setpoint(msg.pitch, msg.yaw, msg.pitch_rate, msg.yaw_rate, earth, radians=True)
         else:
-            sp = self.attitude_setpoint(
-                tuple(msg.q), (msg.angular_velocity_x, msg.angular_velocity_y, msg.angular_velocity_z), earth
-            )
+            sp = self.attitude_setpoint(tuple(msg.q), (msg.angular_velocity_x, msg.angular_velocity_y, msg.angular_velocity_z), earth)
         if sp is not None:
             self.stats.setpoints += 1
             mapping.route(kind, _CASES[(sp.angles, sp.yaw_earth)])  # every handled input has a row
@@ -523,12 +524,12 @@ class Bridge:
         now = time.monotonic()
         with self._recent_lock:
             recent = self._recent.get(key)
-            if recent is not None and cmd.confirmation > 0 and now - recent[0] < _RETRANSMIT_S:
-                self.stats.duplicates += 1  # a retransmission: never execute twice
-                outcome, compid = recent[1], recent[2]
-                if outcome is not None:
-                    self._ack(cmd, compid, outcome)
-                return
+        if recent is not None and cmd.confirmation > 0 and now - recent[0] < _RETRANSMIT_S:
+            self.stats.duplicates += 1  # a retransmission: never execute twice
+            outcome, compid = recent[1], recent[2]
+            if outcome is not None:  # answered already: answer again; still running: its answer comes
+                self._ack(cmd, compid, outcome)
+            return
         try:
             planned = self.plan(cmd)
         except (ValueError, OverflowError) as exc:
@@ -624,7 +625,13 @@ class Bridge:
                 mapping.route(name, "recording" if start else "not recording")
                 return accepted
             case = "not recording" if start else "recording"
-            return job(name, case, [_with_cameras(Record, self.config.cameras)], lambda: self._recorded(start))
+            planned = job(name, case, [_with_cameras(Record, self.config.cameras)], lambda: self._recorded(start))
+
+            def still_needed() -> Outcome | None:  # record toggles: look again when it is this job's turn
+                return accepted if self._recording() == start else None
+
+            planned.decide = still_needed
+            return planned
         if c == mav.MAV_CMD_SET_CAMERA_ZOOM:
             return self._zoom(cmd, job)
         if c == mav.MAV_CMD_SET_CAMERA_FOCUS:
@@ -643,7 +650,12 @@ class Bridge:
         if c == mav.MAV_CMD_SET_CAMERA_MODE:
             mapping.route("MAV_CMD_SET_CAMERA_MODE")
             return accepted
-        if c in (mav.MAV_CMD_REQUEST_MESSAGE, mav.MAV_CMD_REQUEST_CAMERA_INFORMATION, mav.MAV_CMD_REQUEST_CAMERA_SETTINGS, mav.MAV_CMD_REQUEST_CAMERA_CAPTURE_STATUS):
+        if c in (
+            mav.MAV_CMD_REQUEST_MESSAGE,
+            mav.MAV_CMD_REQUEST_CAMERA_INFORMATION,
+            mav.MAV_CMD_REQUEST_CAMERA_SETTINGS,
+            mav.MAV_CMD_REQUEST_CAMERA_CAPTURE_STATUS,
+        ):
             return self._request(cmd)
         return Outcome("MAV_RESULT_UNSUPPORTED", 0, f"command {c} is not carried out by this bridge")
 
@@ -750,6 +762,10 @@ class Bridge:
 
     def run(self, job: Job) -> Outcome:
         """Send a job's GCU commands in order; the outcome tells the truth of each answer."""
+        if job.decide is not None:
+            decided = job.decide()
+            if decided is not None:
+                return decided
         for command in job.commands:
             if not self.supported(command.order):
                 code = self.pod_code
@@ -761,7 +777,11 @@ class Bridge:
             except CommandTimeout as exc:
                 return Outcome("MAV_RESULT_FAILED", mapping.RESULT_PARAM2["timeout"], str(exc))
             if result.state_name == "failed_cameras" or (result.failed_cameras and not result.ok):
-                return Outcome("MAV_RESULT_FAILED", mapping.RESULT_PARAM2["failed_cameras"], f"{command.NAME}: cameras 0x{result.failed_cameras:02X} failed")
+                return Outcome(
+                    "MAV_RESULT_FAILED",
+                    mapping.RESULT_PARAM2["failed_cameras"],
+                    f"{command.NAME}: cameras 0x{result.failed_cameras:02X} failed",
+                )
             if not result.ok:
                 return Outcome("MAV_RESULT_FAILED", mapping.RESULT_PARAM2["fail"], f"{command.NAME}: {result.state_name}")
         if job.after is not None:
@@ -771,7 +791,8 @@ class Bridge:
     def _ack(self, cmd: CommandIn, compid: int, outcome: Outcome) -> None:
         if not outcome.result:
             return
-        self.stats.acks[outcome.result] = self.stats.acks.get(outcome.result, 0) + 1
+        with self._count_lock:  # two threads answer (rx and worker)
+            self.stats.acks[outcome.result] = self.stats.acks.get(outcome.result, 0) + 1
         result = getattr(self.mav, outcome.result)
         ack = self.mav.MAVLink_command_ack_message(cmd.command, result, 0, outcome.param2, cmd.src[0], cmd.src[1])
         self._send(compid, ack)
@@ -879,9 +900,7 @@ class Bridge:
             delta_yaw = nan
         else:
             main = last.main
-            q = euler_to_quaternion(
-                math.radians(main.abs_roll_deg), math.radians(main.abs_pitch_deg), math.radians(main.abs_yaw_deg)
-            )
+            q = euler_to_quaternion(math.radians(main.abs_roll_deg), math.radians(main.abs_pitch_deg), math.radians(main.abs_yaw_deg))
             rates = camera_rates_to_frd(main.ang_vel_x_dps, main.ang_vel_y_dps, main.ang_vel_z_dps)
             delta_yaw = math.radians(main.rel_angle_z_deg)
         flags = mav.GIMBAL_DEVICE_FLAGS_ROLL_LOCK | mav.GIMBAL_DEVICE_FLAGS_PITCH_LOCK | mav.GIMBAL_DEVICE_FLAGS_YAW_IN_EARTH_FRAME
@@ -904,8 +923,21 @@ class Bridge:
             caps |= mav.CAMERA_CAP_FLAGS_HAS_TRACKING_POINT | mav.CAMERA_CAP_FLAGS_HAS_TRACKING_RECTANGLE
         nan = float("nan")
         return mav.MAVLink_camera_information_message(
-            self._boot_ms(), _u8_array("XF", 32), _u8_array(model, 32), fw, nan, nan, nan, 0, 0, 0, caps, 0, b"",
-            self.config.gimbal_compid, 0,
+            self._boot_ms(),
+            _u8_array("XF", 32),
+            _u8_array(model, 32),
+            fw,
+            nan,
+            nan,
+            nan,
+            0,
+            0,
+            0,
+            caps,
+            0,
+            b"",
+            self.config.gimbal_compid,
+            0,
         )
 
     def zoom_level(self) -> float:
@@ -939,7 +971,7 @@ class Bridge:
             m = state.main
             q = euler_to_quaternion(math.radians(m.abs_roll_deg), math.radians(m.abs_pitch_deg), math.radians(m.abs_yaw_deg))
         else:
-            q = (float("nan"),) * 4  # type: ignore[assignment]
+            q = (float("nan"),) * 4
         utc = self.carrier.gps_time_s(time.monotonic()) or time.time()
         gpi = mav.MAVLink_global_position_int_message  # the scales of its fields, from the definition
         return mav.MAVLink_camera_image_captured_message(
@@ -1038,7 +1070,7 @@ class Bridge:
 
 def _with_cameras(cls: Callable[..., Command], cameras: int) -> Command:
     """Shutter() or Record(), with the camera mask where the protocol revision has one."""
-    fields = {f.name for f in dataclasses.fields(cls)} if dataclasses.is_dataclass(cls) else set()  # type: ignore[arg-type]
+    fields = {f.name for f in dataclasses.fields(cls)} if dataclasses.is_dataclass(cls) else set()
     return cls(cameras=cameras) if "cameras" in fields else cls()
 
 
@@ -1052,4 +1084,3 @@ def _version(value: float) -> int:
     """A version like 3.1 as MAVLink's (major in byte 0, minor in byte 1)."""
     major, _, minor = f"{value:g}".partition(".")
     return (int(major) & 0xFF) | (int(minor or 0) & 0xFF) << 8
-

@@ -38,7 +38,12 @@ class Route:
 _ANGLES_EARTH = "roll, pitch, yaw Euler angles"
 _ANGLES_VEHICLE = "roll, pitch Euler angles; yaw relative to the vehicle"
 _RATES = "pitch and yaw rates (times the zoom rate: the pod divides by it)"
-_SETPOINTS = ("GIMBAL_DEVICE_SET_ATTITUDE", "GIMBAL_MANAGER_SET_ATTITUDE", "GIMBAL_MANAGER_SET_PITCHYAW", "MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW")
+_SETPOINTS = (
+    "GIMBAL_DEVICE_SET_ATTITUDE",
+    "GIMBAL_MANAGER_SET_ATTITUDE",
+    "GIMBAL_MANAGER_SET_PITCHYAW",
+    "MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW",
+)
 
 
 def _setpoint_routes(name: str) -> tuple[Route, ...]:
@@ -68,7 +73,9 @@ ROUTES: tuple[Route, ...] = (
     Route("MAV_CMD_SET_CAMERA_ZOOM", "continuous stop", (Order.ZOOM_STOP,)),
     Route("MAV_CMD_SET_CAMERA_ZOOM", "range", (Order.ZOOM_TO,), "", "0-100 % of the zoom range as ZZ 1-10000"),
     Route("MAV_CMD_SET_CAMERA_ZOOM", "other zoom types", (), "", "unsupported"),
-    Route("MAV_CMD_SET_CAMERA_FOCUS", "auto", (Order.FOCUS,), "", "FOCUS_TYPE_AUTO, AUTO_SINGLE, AUTO_CONTINUOUS: the pod's one-shot focus"),
+    Route(
+        "MAV_CMD_SET_CAMERA_FOCUS", "auto", (Order.FOCUS,), "", "FOCUS_TYPE_AUTO, AUTO_SINGLE, AUTO_CONTINUOUS: the pod's one-shot focus"
+    ),
     Route("MAV_CMD_SET_CAMERA_FOCUS", "other focus types", (), "", "unsupported"),
     Route("MAV_CMD_CAMERA_TRACK_POINT", "", (Order.TRACK,), "", "a square of the given radius around the point"),
     Route("MAV_CMD_CAMERA_TRACK_RECTANGLE", "", (Order.TRACK,)),
@@ -115,7 +122,11 @@ class Field:
 
 
 TELEMETRY: tuple[Field, ...] = (
-    Field("gcu_main.abs_roll, abs_pitch, abs_yaw", "GIMBAL_DEVICE_ATTITUDE_STATUS.q", "Z-Y-X Euler angles -> quaternion, yaw in earth frame (flag YAW_IN_EARTH_FRAME)"),
+    Field(
+        "gcu_main.abs_roll, abs_pitch, abs_yaw",
+        "GIMBAL_DEVICE_ATTITUDE_STATUS.q",
+        "Z-Y-X Euler angles -> quaternion, yaw in earth frame (flag YAW_IN_EARTH_FRAME)",
+    ),
     Field("gcu_main.rel_angle_z", "GIMBAL_DEVICE_ATTITUDE_STATUS.delta_yaw", "yaw relative to the vehicle, rad"),
     Field("gcu_main.ang_vel_y", "GIMBAL_DEVICE_ATTITUDE_STATUS.angular_velocity_x", "+Y is the roll rate (Appendix 4), rad/s"),
     Field("gcu_main.ang_vel_x", "GIMBAL_DEVICE_ATTITUDE_STATUS.angular_velocity_y", "-X is the pitch rate (Appendix 4), rad/s"),
@@ -123,7 +134,9 @@ TELEMETRY: tuple[Field, ...] = (
     Field("gcu_sub.zoom_cam1", "CAMERA_SETTINGS.zoomLevel", "percent of the zoom range: (zoom - 1) / (max - 1) * 100"),
     Field("gcu_sub.camera_status.recording", "CAMERA_CAPTURE_STATUS.video_status", "1 while recording"),
     Field("gcu_sub.pod_code", "GIMBAL_DEVICE_INFORMATION.model_name, CAMERA_INFORMATION.model_name", "the model name (Appendix 7)"),
-    Field("gcu_sub.hw_version, fw_version", "GIMBAL_DEVICE_INFORMATION.hardware_version, firmware_version", "major in byte 0, minor in byte 1"),
+    Field(
+        "gcu_sub.hw_version, fw_version", "GIMBAL_DEVICE_INFORMATION.hardware_version, firmware_version", "major in byte 0, minor in byte 1"
+    ),
     Field("gcu_main.pod_status.tracking_success", "CAMERA_TRACKING_IMAGE_STATUS.tracking_status", "ACTIVE while tracking"),
 )
 
@@ -163,9 +176,12 @@ def _order_name(order: int) -> str:
 def render_markdown() -> str:
     """The tables as Markdown, as the README shows them."""
     out = ["| MAVLink | case | GCU orders | control values | note |", "|---|---|---|---|---|"]
+    rows: dict[tuple[str, tuple[int, ...], str, str], list[str]] = {}  # the setpoint rows share a line
     for r in ROUTES:
-        orders = ", ".join(_order_name(o) for o in r.orders) or "none"
-        out.append(f"| `{r.mavlink}` | {r.case or '-'} | {orders} | {r.control or '-'} | {r.note or '-'} |")
+        rows.setdefault((r.case, r.orders, r.control, r.note), []).append(f"`{r.mavlink}`")
+    for (case, orders, control, note), names in rows.items():
+        named = ", ".join(_order_name(o) for o in orders) or "none"
+        out.append(f"| {'<br>'.join(names)} | {case or '-'} | {named} | {control or '-'} | {note or '-'} |")
     out += ["", "| GCU field | MAVLink field | how |", "|---|---|---|"]
     out += [f"| `{f.gcu}` | `{f.mavlink}` | {f.how} |" for f in TELEMETRY]
     out += [f"| `gcu_sub.error_code.{bit}` | `failure_flags` {flag} | set while the bit is set |" for bit, flag in FAILURE_FLAGS]
