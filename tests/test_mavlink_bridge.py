@@ -306,6 +306,36 @@ def test_the_gcu_link_drops_and_comes_back(rig: Rig) -> None:
     assert "reconnects 1" in rig.bridge.status_line()
 
 
+def test_a_tcp_mavlink_link_drops_and_comes_back() -> None:
+    import socket
+
+    from xfgcu.client import Client
+    from xfgcu.sim import Simulator
+    from xfgcu_mavlink.bridge import Bridge, Config, MavLink
+
+    with socket.socket() as server, Simulator(PodCode.D_80AI, udp_port=None, tcp_port=0).start() as sim:
+        server.bind(("127.0.0.1", 0))
+        server.listen(2)
+        server.settimeout(5)
+        url = f"tcp:127.0.0.1:{server.getsockname()[1]}"
+        bridge = Bridge(Client.tcp(*sim.tcp_address), MavLink(url, 1, (GIMBAL, CAMERA)), Config()).start()
+        try:
+            for _ in range(2):  # the autopilot end closes the link; the bridge connects again
+                conn, _addr = server.accept()
+                with conn:
+                    conn.settimeout(3)
+                    parser = mav.MAVLink(None, 255, 190)
+                    kinds: set[str] = set()
+                    deadline = time.monotonic() + 3
+                    while time.monotonic() < deadline and "HEARTBEAT" not in kinds:
+                        chunk = conn.recv(4096)
+                        assert chunk, "the bridge closed the link"
+                        kinds |= {m.get_type() for m in parser.parse_buffer(chunk) or []}
+                    assert "HEARTBEAT" in kinds
+        finally:
+            bridge.stop()
+
+
 def test_cli_json_log_lines_and_status() -> None:
     from mavlink_peers import FakeAutopilot, free_udp_port
     from xfgcu.sim import Simulator

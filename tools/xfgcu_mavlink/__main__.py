@@ -80,7 +80,9 @@ def main(argv: list[str] | None = None) -> int:
     link = MavLink(args.mavlink, args.sysid, (args.gimbal_compid, args.camera_compid), baud=args.baud)
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
-    with Bridge(client, link, config, out=sys.stdout if args.json else sys.stderr) as bridge:
+    out = sys.stdout if args.json else sys.stderr
+    sys.stdout = sys.stderr  # pymavlink prints link events ("Attempting reconnect"): keep them out of the JSON lines
+    with Bridge(client, link, config, out=out) as bridge:
         with contextlib.suppress(KeyboardInterrupt):
             stop.wait()
         bridge.print_status()
