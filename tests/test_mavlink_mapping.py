@@ -287,8 +287,8 @@ ONE_OF_EACH: list[Command] = [
     HeadFollow(),
     Neutral(),
     GazeGuide(lon=0, lat=0, alt=0),
-    Shutter(),
-    Record(),
+    Shutter(cameras=1),
+    Record(cameras=1),
     ZoomIn(cameras=1),
     ZoomOut(cameras=1),
     ZoomStop(cameras=1),
@@ -309,7 +309,7 @@ def test_unsupported_wherever_the_support_matrix_says_the_model_cannot() -> None
         for command in ONE_OF_EACH:
             if supports(code, command.order):
                 continue
-            outcome = bridge.run(Job(cmd, mapping.ROUTES[0], [Shutter(), command] if command.order != 0x20 else [command], CAMERA))
+            outcome = bridge.run(Job(cmd, mapping.ROUTES[0], [Shutter(cameras=1), command] if command.order != 0x20 else [command], CAMERA))
             assert outcome.result == "MAV_RESULT_UNSUPPORTED", (name, command)
             assert name in outcome.why
             cases += 1

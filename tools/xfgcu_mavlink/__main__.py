@@ -48,7 +48,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--camera-compid", type=int, default=100, help="camera component id (default 100, MAV_COMP_ID_CAMERA)")
     ap.add_argument("--no-manager", action="store_true", help="gimbal device only (the autopilot is the gimbal manager: PX4 MNT_MODE_IN=4)")
     ap.add_argument("--model", help="pod model until the GCU reports it (D-90AI, or a pod code)")
-    ap.add_argument("--cameras", type=lambda s: int(s, 0), default=0x01, help="camera mask of zoom commands (default 0x01)")
+    ap.add_argument("--cameras", type=lambda s: int(s, 0), default=0x01, help="camera mask of zoom, shutter and record (default 0x01)")
     ap.add_argument("--zoom-max", type=float, help="camera 1's largest zoom rate, for CAMERA_SETTINGS.zoomLevel")
     ap.add_argument("--rate", type=float, default=30.0, help="GCU packets per second (default 30)")
     ap.add_argument("--attitude-hz", type=float, default=20.0, help="GIMBAL_DEVICE_ATTITUDE_STATUS rate (default 20)")

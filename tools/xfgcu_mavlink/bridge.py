@@ -102,7 +102,7 @@ class Config:
     tick_hz: float = 50.0
     command_timeout: float = 1.0
     cameras: int = int(CameraMask.CAMERA_1)
-    """The KK camera mask of zoom commands (and shutter/record where they take one)."""
+    """The KK camera mask of the zoom, shutter and record commands."""
     model: int | None = None
     """The pod code, if known before the GCU tells it (its sub frame)."""
     queue: int = 16
@@ -614,7 +614,7 @@ class Bridge:
             if p[2] != 1:
                 mapping.route("MAV_CMD_IMAGE_START_CAPTURE", "interval or several images")
                 return Outcome("MAV_RESULT_UNSUPPORTED", 0, "only single images")
-            return job("MAV_CMD_IMAGE_START_CAPTURE", "one image", [_with_cameras(Shutter, self.config.cameras)], self._captured)
+            return job("MAV_CMD_IMAGE_START_CAPTURE", "one image", [Shutter(cameras=self.config.cameras)], self._captured)
         if c in (mav.MAV_CMD_VIDEO_START_CAPTURE, mav.MAV_CMD_VIDEO_STOP_CAPTURE):
             start = c == mav.MAV_CMD_VIDEO_START_CAPTURE
             name = "MAV_CMD_VIDEO_START_CAPTURE" if start else "MAV_CMD_VIDEO_STOP_CAPTURE"
@@ -625,7 +625,7 @@ class Bridge:
                 mapping.route(name, "recording" if start else "not recording")
                 return accepted
             case = "not recording" if start else "recording"
-            planned = job(name, case, [_with_cameras(Record, self.config.cameras)], lambda: self._recorded(start))
+            planned = job(name, case, [Record(cameras=self.config.cameras)], lambda: self._recorded(start))
 
             def still_needed() -> Outcome | None:  # record toggles: look again when it is this job's turn
                 return accepted if self._recording() == start else None
@@ -1066,12 +1066,6 @@ class Bridge:
         if self.config.json_log:
             record = {"t": round(time.time(), 3), "event": event, **fields}
             print(json.dumps(record, default=str), file=self.out, flush=True)
-
-
-def _with_cameras(cls: Callable[..., Command], cameras: int) -> Command:
-    """Shutter() or Record(), with the camera mask where the protocol revision has one."""
-    fields = {f.name for f in dataclasses.fields(cls)} if dataclasses.is_dataclass(cls) else set()
-    return cls(cameras=cameras) if "cameras" in fields else cls()
 
 
 def _u8_array(text: str, size: int) -> list[int]:
