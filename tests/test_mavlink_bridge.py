@@ -262,6 +262,24 @@ def test_a_retransmitted_command_is_executed_once(rig: Rig) -> None:
     assert rig.bridge.stats.duplicates == 1
     assert rig.command(CAMERA, mav.MAV_CMD_IMAGE_START_CAPTURE, 0, 0, 1, 2).result == ACCEPTED  # a new command
     assert rig.pod(lambda p: p.photos) == 2
+    # a new command whose first transmission was lost arrives as a retransmission: it is new all the same
+    assert rig.command(CAMERA, mav.MAV_CMD_IMAGE_START_CAPTURE, 0, 0, 1, 3, confirmation=1).result == ACCEPTED
+    assert rig.pod(lambda p: p.photos) == 3
+
+
+def test_roi_as_command_int(rig: Rig) -> None:
+    f = rig.autopilot.flight
+    lat, lon = round(f.lat_deg * 1e7), round((f.lon_deg - 0.001) * 1e7)  # COMMAND_INT x, y: degE7
+    with rig._lock:
+        before = len(rig.received)
+    frame = mav.MAV_FRAME_GLOBAL
+    rig.gcs.mav.command_int_send(1, GIMBAL, frame, mav.MAV_CMD_DO_SET_ROI_LOCATION, 0, 0, 0, 0, 0, 0, lat, lon, f.alt_m)
+    assert wait_until(lambda: any(m.get_type() == "COMMAND_ACK" for m in rig.received[before:]), 3.0)
+    ack = next(m for m in rig.received[before:] if m.get_type() == "COMMAND_ACK")
+    assert (ack.command, ack.result) == (mav.MAV_CMD_DO_SET_ROI_LOCATION, ACCEPTED)
+    gaze = [c for c, _f in rig.executed if c.order == 0x15][-1]
+    assert (gaze.lat, gaze.lon, gaze.alt) == (lat, lon, round(f.alt_m * 1000))
+    assert wait_until(lambda: wrap180(rig.pod(lambda p: p.absolute()[2])) == pytest.approx(-90.0, abs=0.5), 3.0)  # due west
 
 
 def test_floods_and_malformed_frames_leave_it_running(rig: Rig) -> None:

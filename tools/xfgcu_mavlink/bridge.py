@@ -19,6 +19,7 @@ import json
 import math
 import os
 import queue
+import struct
 import sys
 import threading
 import time
@@ -156,6 +157,11 @@ class CommandIn:
     confirmation: int = 0
     int_frame: bool = False
 
+    @property
+    def key(self) -> tuple[int, int, int, bytes]:
+        """Sender, command and parameters: what a retransmission repeats (NaN packs the same each time)."""
+        return (self.src[0], self.src[1], self.command, struct.pack("<7d", *self.params))
+
 
 @dataclass
 class Job:
@@ -245,7 +251,7 @@ class Bridge:
         self.carrier = CarrierTracker(leap_seconds=self.config.leap_seconds)
         self.out = out or sys.stderr
         self._jobs: queue.Queue[Job | None] = queue.Queue(maxsize=self.config.queue)
-        self._recent: OrderedDict[tuple[int, int, int], tuple[float, Outcome | None, int]] = OrderedDict()
+        self._recent: OrderedDict[tuple[int, int, int, bytes], tuple[float, Outcome | None, int]] = OrderedDict()
         self._recent_lock = threading.Lock()
         self._count_lock = threading.Lock()
         self._stop = threading.Event()
@@ -520,7 +526,7 @@ class Bridge:
     def on_command(self, cmd: CommandIn) -> None:
         """Plan a command and queue it, or answer it at once."""
         self.stats.commands += 1
-        key = (cmd.src[0], cmd.src[1], cmd.command)
+        key = cmd.key
         now = time.monotonic()
         with self._recent_lock:
             recent = self._recent.get(key)
@@ -548,7 +554,7 @@ class Bridge:
             self._remember(key, now, outcome, compid)
             self._ack(cmd, compid, outcome)
 
-    def _remember(self, key: tuple[int, int, int], now: float, outcome: Outcome | None, compid: int) -> None:
+    def _remember(self, key: tuple[int, int, int, bytes], now: float, outcome: Outcome | None, compid: int) -> None:
         with self._recent_lock:
             self._recent[key] = (now, outcome, compid)
             self._recent.move_to_end(key)
@@ -757,7 +763,7 @@ class Bridge:
             except Exception as exc:
                 self.last_error = exc
                 outcome = Outcome("MAV_RESULT_FAILED", mapping.RESULT_PARAM2["fail"], repr(exc))
-            self._remember((job.cmd.src[0], job.cmd.src[1], job.cmd.command), time.monotonic(), outcome, job.ack_compid)
+            self._remember(job.cmd.key, time.monotonic(), outcome, job.ack_compid)
             self._ack(job.cmd, job.ack_compid, outcome)
 
     def run(self, job: Job) -> Outcome:

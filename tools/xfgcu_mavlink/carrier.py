@@ -10,7 +10,8 @@ definitions (`fieldunits_by_name`: degE7, mm, cm/s, ...), not typed here.
 
 Stale data is not sent as if it were current: the INS-valid bit is cleared when no
 attitude came for `attitude_timeout` seconds, and the sub frame is left out (all zero)
-when no position came for `position_timeout` seconds.
+when no position came for `position_timeout` seconds (velocity and acceleration are sent
+as 0 when none came for as long).
 
 Time: the document's Appendix 6 converts UTC to GPS week and second without leap seconds,
 and `xfgcu.client` does the same with the system clock; the tracker passes the autopilot's
@@ -92,7 +93,9 @@ class CarrierTracker:
         self.attitude_at: float | None = None
         self.vel_ned: tuple[float, float, float] = (0.0, 0.0, 0.0)
         self.accel_ned: tuple[float, float, float] = (0.0, 0.0, 0.0)
-        self._vel_time_s: float | None = None
+        self._vel_prev: dict[str, tuple[tuple[float, float, float], float]] = {}  # per message: (velocity, its time)
+        self.velocity_at: float | None = None
+        self.accel_at: float | None = None
         self.position: tuple[float, float, float, float] | None = None  # lat, lon deg, alt MSL m, relative m
         self.position_at: float | None = None
         self.satellites = 0
@@ -119,7 +122,7 @@ class CarrierTracker:
             self._attitude(tuple(math.degrees(a) for a in quaternion_to_euler(q)), now)  # type: ignore[arg-type]
             vel = (si(msg, "vx"), si(msg, "vy"), si(msg, "vz"))
             if all(math.isfinite(v) for v in vel):
-                self._velocity(vel, si(msg, "time_boot_us"))
+                self._velocity(kind, vel, si(msg, "time_boot_us"), now)
         elif kind == "GLOBAL_POSITION_INT":
             lat, lon = si(msg, "lat"), si(msg, "lon")
             if not (-90.0 <= lat <= 90.0 and -180.0 <= lon <= 180.0):
@@ -128,7 +131,7 @@ class CarrierTracker:
             self.position = (lat, lon, si(msg, "alt"), si(msg, "relative_alt"))
             self.position_at = now
             self.stats.position += 1
-            self._velocity((si(msg, "vx"), si(msg, "vy"), si(msg, "vz")), si(msg, "time_boot_ms"))
+            self._velocity(kind, (si(msg, "vx"), si(msg, "vy"), si(msg, "vz")), si(msg, "time_boot_ms"), now)
         elif kind == "GPS_RAW_INT":
             self.fix_type = int(msg.fix_type)
             self.satellites = int(msg.satellites_visible) if msg.satellites_visible != 255 else 0
@@ -146,19 +149,17 @@ class CarrierTracker:
         self.attitude_at = now
         self.stats.attitude += 1
 
-    def _velocity(self, vel: tuple[float, float, float], t: float) -> None:
-        prev, prev_t = self.vel_ned, self._vel_time_s
-        if prev_t is not None and 0.0 < t - prev_t <= 1.0:
-            dt = t - prev_t
-            self.accel_ned = (
-                (vel[0] - prev[0]) / dt,
-                (vel[1] - prev[1]) / dt,
-                (vel[2] - prev[2]) / dt,
-            )
-        else:
-            self.accel_ned = (0.0, 0.0, 0.0)
+    def _velocity(self, source: str, vel: tuple[float, float, float], t: float, now: float) -> None:
+        """A velocity (NED, m/s) at the autopilot's time `t` (s); the acceleration is the
+        difference from the previous velocity of the same message (so two sources do not mix)."""
+        prev = self._vel_prev.get(source)
+        if prev is not None and 0.0 < t - prev[1] <= 1.0:
+            dt = t - prev[1]
+            self.accel_ned = ((vel[0] - prev[0][0]) / dt, (vel[1] - prev[0][1]) / dt, (vel[2] - prev[0][2]) / dt)
+            self.accel_at = now
+        self._vel_prev[source] = (vel, t)
         self.vel_ned = vel
-        self._vel_time_s = t
+        self.velocity_at = now
 
     # ---- output --------------------------------------------------------------------------
 
@@ -182,9 +183,11 @@ class CarrierTracker:
         roll, pitch, yaw = self.euler_deg if valid and self.euler_deg is not None else (0.0, 0.0, 0.0)
         north, east, down = self.vel_ned
         an, ae, ad = self.accel_ned
+        if self.velocity_at is None or now - self.velocity_at > self.position_timeout:
+            north = east = down = 0.0
+        if self.accel_at is None or now - self.accel_at > 1.0:  # no two velocities a second apart
+            an = ae = ad = 0.0
         fresh = self.position_valid(now)
-        if not fresh:
-            north = east = down = an = ae = ad = 0.0
         sink.set_carrier(
             roll_deg=roll,
             pitch_deg=pitch,
