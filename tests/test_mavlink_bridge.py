@@ -194,6 +194,12 @@ def test_gimbal_manager_and_roi(rig: Rig) -> None:
     assert manager.gimbal_device_id == GIMBAL and manager.cap_flags & mav.GIMBAL_MANAGER_CAP_FLAGS_CAN_POINT_LOCATION_GLOBAL
     assert rig.command(GIMBAL, mav.MAV_CMD_DO_GIMBAL_MANAGER_CONFIGURE, -2, -2, -1, -1).result == ACCEPTED
     rig.wait_message("GIMBAL_MANAGER_STATUS", lambda m: (m.primary_control_sysid, m.primary_control_compid) == (255, 190))
+    assert rig.command(GIMBAL, mav.MAV_CMD_DO_GIMBAL_MANAGER_CONFIGURE, -1, -1, 7, 42).result == ACCEPTED  # primary unchanged
+    rig.wait_message(
+        "GIMBAL_MANAGER_STATUS", lambda m: (m.primary_control_sysid, m.primary_control_compid, m.secondary_control_sysid) == (255, 190, 7)
+    )
+    assert rig.command(GIMBAL, mav.MAV_CMD_DO_GIMBAL_MANAGER_CONFIGURE, -3, -3, -1, -1).result == ACCEPTED  # released
+    rig.wait_message("GIMBAL_MANAGER_STATUS", lambda m: (m.primary_control_sysid, m.secondary_control_compid) == (0, 42))
 
 
 def test_gimbal_device_set_attitude_as_px4_sends_it(rig: Rig) -> None:

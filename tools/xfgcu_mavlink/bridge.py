@@ -599,8 +599,8 @@ class Bridge:
             commands: list[Command] = [] if self._mode_order == order else [_MODE_COMMANDS[order]()]
             return job(name, _CASES[(sp.angles, sp.yaw_earth)], commands, hold)
         if c == mav.MAV_CMD_DO_GIMBAL_MANAGER_CONFIGURE:
-            self._primary = self._control_id(p[0], p[1], cmd.src)
-            self._secondary = self._control_id(p[2], p[3], cmd.src)
+            self._primary = self._control_id(p[0], p[1], cmd.src, self._primary)
+            self._secondary = self._control_id(p[2], p[3], cmd.src, self._secondary)
             mapping.route("MAV_CMD_DO_GIMBAL_MANAGER_CONFIGURE")
             return accepted
         if c == mav.MAV_CMD_DO_SET_ROI_LOCATION:
@@ -666,13 +666,16 @@ class Bridge:
         return Outcome("MAV_RESULT_UNSUPPORTED", 0, f"command {c} is not carried out by this bridge")
 
     @staticmethod
-    def _control_id(sysid: float, compid: float, src: tuple[int, int]) -> tuple[int, int]:
-        if sysid == -2 or compid == -2:  # take control for oneself
+    def _control_id(sysid: float, compid: float, src: tuple[int, int], current: tuple[int, int]) -> tuple[int, int]:
+        """MAV_CMD_DO_GIMBAL_MANAGER_CONFIGURE's sysid/compid pair: -1 unchanged, -2 the sender, -3 released."""
+        if sysid == -2 or compid == -2:
             return src
-        if sysid == -3 or compid == -3:  # release
+        if sysid == -3 or compid == -3:
             return (0, 0)
-        if sysid == -1 or not math.isfinite(sysid):  # leave unchanged: callers pass the old value instead
-            return src
+        if sysid == -1 or compid == -1 or not (math.isfinite(sysid) and math.isfinite(compid)):
+            return current
+        if not (0 <= sysid <= 255 and 0 <= compid <= 255):
+            raise ValueError(f"control by {sysid:g}/{compid:g}: not a MAVLink system and component")
         return (int(sysid), int(compid))
 
     def _zoom(self, cmd: CommandIn, job: Callable[..., Job]) -> Job | Outcome:
