@@ -59,6 +59,7 @@ def capture_host_packets(rig: Rig) -> list[HostPacket]:
 def test_carrier_data_reaches_the_pod_with_the_documents_scales(rig: Rig) -> None:
     f = rig.autopilot.flight
     packets = capture_host_packets(rig)
+    assert wait_until(lambda: bool(packets) and packets[-1].sub is not None, 3.0)
     assert wait_until(lambda: rig.pod(lambda p: p.host_sub is not None and p.ins_valid), 3.0)
     sub = rig.pod(lambda p: p.host_sub)
     assert sub.carrier_lat_deg == pytest.approx(f.lat_deg, abs=1e-7)
@@ -163,6 +164,8 @@ def test_gimbal_manager_and_roi(rig: Rig) -> None:
     assert wait_until(lambda: rig.pod(lambda p: p.absolute()[1:]) == (pytest.approx(-30, abs=0.1), pytest.approx(45, abs=0.1)), 3.0)
 
     def settled(m: Any) -> bool:
+        if any(math.isnan(c) for c in m.q):  # sent before the GCU's first answer
+            return False
         _, pitch, yaw = (math.degrees(a) for a in quaternion_to_euler(tuple(m.q)))
         return abs(pitch + 30) < 0.2 and abs(yaw - 45) < 0.2
 
@@ -243,7 +246,12 @@ def test_acknowledgements_tell_the_truth() -> None:
         assert 0x17 not in rig.orders()
         # fail: gaze needs the carrier's INS, and the autopilot stopped streaming
         rig.autopilot.flight.streaming = False
-        assert wait_until(lambda: not rig.pod(lambda p: p.ins_valid), 2.0)
+
+        def stale() -> bool:  # no attitude for 0.5 s, and the pod saw it (a late datagram can still arrive on a busy machine)
+            at = rig.bridge.carrier.attitude_at
+            return at is not None and time.monotonic() - at > 0.7 and not rig.pod(lambda p: p.ins_valid)
+
+        assert wait_until(stale, 3.0)
         f = rig.autopilot.flight
         ack = rig.command(GIMBAL, mav.MAV_CMD_DO_SET_ROI_LOCATION, 0, 0, 0, 0, f.lat_deg, f.lon_deg, f.alt_m)
         assert (ack.result, ack.result_param2) == (FAILED, 1)
@@ -314,8 +322,7 @@ def test_floods_and_malformed_frames_leave_it_running(rig: Rig) -> None:
     acks = rig.messages("COMMAND_ACK")
     assert any(a.result == mav.MAV_RESULT_TEMPORARILY_REJECTED for a in acks)
     focus = rig.pod(lambda p: p.focus_count)
-    focus_acks = [a for a in acks if a.command == mav.MAV_CMD_SET_CAMERA_FOCUS]
-    accepted = sum(a.result == ACCEPTED for a in focus_acks)
+    accepted = rig.bridge.stats.acks.get("MAV_RESULT_ACCEPTED", 0)  # acks the bridge sent (a few are lost on the way in a flood)
     assert accepted == focus < 300  # every accepted one ran once, the refused ones never
     assert rig.command(CAMERA, mav.MAV_CMD_IMAGE_START_CAPTURE, 0, 0, 1, 1).result == ACCEPTED
     stats = rig.bridge.stats
