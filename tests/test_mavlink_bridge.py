@@ -60,13 +60,22 @@ def test_carrier_data_reaches_the_pod_with_the_documents_scales(rig: Rig) -> Non
     f = rig.autopilot.flight
     packets = capture_host_packets(rig)
     assert wait_until(lambda: bool(packets) and packets[-1].sub is not None, 3.0)
-    assert wait_until(lambda: rig.pod(lambda p: p.host_sub is not None and p.ins_valid), 3.0)
-    sub = rig.pod(lambda p: p.host_sub)
+    assert wait_until(lambda: rig.pod(lambda p: p.gnss is not None and p.ins_valid), 3.0)
+    sub = packets[-1].sub  # on the wire
+    assert sub is not None
     assert sub.carrier_lat_deg == pytest.approx(f.lat_deg, abs=1e-7)
     assert sub.carrier_lon_deg == pytest.approx(f.lon_deg, abs=1e-7)
     assert sub.carrier_alt_m == pytest.approx(f.alt_m, abs=1e-3)
     assert sub.relative_height_m == pytest.approx(f.relative_alt_m, abs=1e-3)
     assert sub.satellites == f.satellites
+    gnss = rig.pod(lambda p: p.gnss)  # as the pod model reads it
+    assert (gnss.lat, gnss.lon, gnss.alt, gnss.relative_height, gnss.satellites) == (
+        pytest.approx(f.lat_deg, abs=1e-7),
+        pytest.approx(f.lon_deg, abs=1e-7),
+        pytest.approx(f.alt_m, abs=1e-3),
+        pytest.approx(f.relative_alt_m, abs=1e-3),
+        f.satellites,
+    )
     roll, pitch, yaw = rig.pod(lambda p: p.carrier)
     assert (roll, pitch, yaw) == (pytest.approx(5.0, abs=0.01), pytest.approx(-3.0, abs=0.01), pytest.approx(100.0, abs=0.01))
     main = packets[-1].main
