@@ -82,6 +82,7 @@ def connect() -> Iterator[ClientFactory]:
         kw.setdefault("rate_hz", 100.0)
         kw.setdefault("timeout", WAIT)
         if kind == "udp":
+            kw.setdefault("local_port", 0)  # a free port, not the host port 2338: clients run side by side
             client = Client.udp(*sim.udp_address, **kw)
         elif kind == "tcp":
             client = Client.tcp(*sim.tcp_address, **kw)
