@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """An XF pod as a MAVLink gimbal (Gimbal Protocol v2) and camera: `python -m xfgcu_mavlink`.
 
 A tool beside the codec, not part of it: the `xfgcu` package depends on nothing outside

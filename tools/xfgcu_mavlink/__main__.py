@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """python -m xfgcu_mavlink --gcu tcp:192.168.144.108 --mavlink /dev/ttyS1 [options]
 
 Runs the bridge until interrupted (Ctrl-C, SIGTERM), printing a status line every

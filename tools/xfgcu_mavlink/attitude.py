@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """Attitude conversions between MAVLink's conventions and the document's angles.
 
 MAVLink (common.xml, Gimbal Protocol v2): an attitude is a quaternion (w, x, y, z) that

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """The bridge: one GCU link (through xfgcu.client.Client) and one MAVLink link (pymavlink).
 
 Threads: `rx` reads MAVLink and dispatches (never blocks on the GCU), `worker` runs the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """The carrier's attitude, velocity, position and time from the autopilot's MAVLink messages.
 
 Every GCU host packet carries the carrier's attitude, acceleration and velocity (host bytes

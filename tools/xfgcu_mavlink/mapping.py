@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """The mapping tables: MAVLink messages and commands -> GCU orders, and GCU fields -> MAVLink.
 
 The tables are data. `bridge.py` looks every route up here by its key (the MAVLink name
@@ -12,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from xfgcu import Order
+from xfgcu.facts import PARAMS
 
 # ---- MAVLink -> GCU ----------------------------------------------------------------------
 
@@ -100,14 +102,17 @@ def routes_of_order(order: int) -> tuple[Route, ...]:
     return tuple(r for r in ROUTES if order in r.orders)
 
 
-# Screen coordinates of the track and click-to-aim commands span [0, 10000] (spec: track.x0
-# range), and zoom to ZZ > 0 is a ratio of the zoom range in [1, 10000] (spec: zoom_to.zoom).
-# tests/test_mavlink_mapping.py reads both from the spec.
-SCREEN_SPAN = 10000
-ZOOM_RATIO_SPAN = 10000
-# Gaze (geo-coordinates guide) parameters: their resolutions in the spec (gaze_guide.lon,
-# lat: 1e-7 deg; alt: 0.001 m). The generated command classes have no unit properties.
-GAZE_RESOLUTION = {"lon": 1e-7, "lat": 1e-7, "alt": 1e-3}
+# Screen coordinates of the track command span [0, SCREEN_SPAN]; zoom to ZZ > 0 is a ratio
+# of the zoom range in [1, ZOOM_RATIO_SPAN]; the gaze command's resolutions. All from the
+# spec, through the generated xfgcu.facts (the command classes have no unit properties).
+SCREEN_SPAN = PARAMS[("track", "x0")][0][0][1]
+ZOOM_RATIO_SPAN = max(hi for _lo, hi in PARAMS[("zoom_to", "zoom")][0])
+GAZE_RESOLUTION: dict[str, float] = {}
+for _name in ("lon", "lat", "alt"):
+    _scale = PARAMS[("gaze_guide", _name)][1]
+    if _scale is None:
+        raise AssertionError(f"gaze_guide.{_name} has no resolution in the spec")
+    GAZE_RESOLUTION[_name] = _scale
 
 # ---- GCU -> MAVLink ----------------------------------------------------------------------
 
