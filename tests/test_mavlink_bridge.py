@@ -162,6 +162,9 @@ def test_camera_commands_reach_the_pod_and_are_acknowledged(rig: Rig) -> None:
     assert camera_info.flags & mav.CAMERA_CAP_FLAGS_HAS_TRACKING_RECTANGLE
     assert rig.command(CAMERA, mav.MAV_CMD_REQUEST_MESSAGE, mav.MAVLINK_MSG_ID_STORAGE_INFORMATION).result == UNSUPPORTED
     assert rig.command(CAMERA, mav.MAV_CMD_DO_DIGICAM_CONTROL).result == UNSUPPORTED  # not in the tables
+    with pytest.raises(AssertionError, match="no COMMAND_ACK"):  # sent to all components: left to the autopilot
+        rig.command(0, mav.MAV_CMD_COMPONENT_ARM_DISARM, 1, timeout=0.5)
+    assert rig.command(0, mav.MAV_CMD_REQUEST_MESSAGE, mav.MAVLINK_MSG_ID_CAMERA_SETTINGS).result == ACCEPTED
 
 
 def test_gimbal_manager_and_roi(rig: Rig) -> None:

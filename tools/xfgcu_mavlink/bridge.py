@@ -180,6 +180,8 @@ class Outcome:
     result: str
     param2: int = 0
     why: str = ""
+    foreign: bool = False
+    """Not a command (or message) of this bridge: sent to all components, it is left to the others."""
 
 
 class MavLink:
@@ -542,6 +544,9 @@ class Bridge:
         except (ValueError, OverflowError) as exc:
             planned = Outcome("MAV_RESULT_DENIED", 0, str(exc))
         compid = self._ack_compid(cmd)
+        if isinstance(planned, Outcome) and planned.foreign and cmd.target_component == 0:
+            self.stats.mav_ignored += 1  # a broadcast for another component (the autopilot answers it)
+            return
         if isinstance(planned, Outcome):
             self._remember(key, now, planned, compid)
             self._ack(cmd, compid, planned)
@@ -664,7 +669,7 @@ class Bridge:
             mav.MAV_CMD_REQUEST_CAMERA_CAPTURE_STATUS,
         ):
             return self._request(cmd)
-        return Outcome("MAV_RESULT_UNSUPPORTED", 0, f"command {c} is not carried out by this bridge")
+        return Outcome("MAV_RESULT_UNSUPPORTED", 0, f"command {c} is not carried out by this bridge", foreign=True)
 
     @staticmethod
     def _control_id(sysid: float, compid: float, src: tuple[int, int], current: tuple[int, int]) -> tuple[int, int]:
@@ -717,7 +722,7 @@ class Bridge:
         builders = self._builders()
         if not math.isfinite(msg_id) or int(msg_id) not in builders:
             mapping.route("MAV_CMD_REQUEST_MESSAGE", "other messages")
-            return Outcome("MAV_RESULT_UNSUPPORTED", 0, f"message {msg_id:g} is not sent by this bridge")
+            return Outcome("MAV_RESULT_UNSUPPORTED", 0, f"message {msg_id:g} is not sent by this bridge", foreign=True)
         mapping.route("MAV_CMD_REQUEST_MESSAGE", "a message the bridge sends")
         compid, build = builders[int(msg_id)]
         outcome = Outcome("MAV_RESULT_ACCEPTED")

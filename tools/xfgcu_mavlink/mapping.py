@@ -160,6 +160,7 @@ ACKS: tuple[tuple[str, str, int], ...] = (
     ("the GCU's execution state is success (every order of the route)", "MAV_RESULT_ACCEPTED", 0),
     ("the support matrix: the pod's model cannot do an order of the route", "MAV_RESULT_UNSUPPORTED", 0),
     ("a MAVLink input the tables do not carry out", "MAV_RESULT_UNSUPPORTED", 0),
+    ("the same, sent to all components (target component 0)", "none: left to the others", 0),
     ("the GCU's execution state is fail", "MAV_RESULT_FAILED", 1),
     ("the GCU's execution state names failed cameras", "MAV_RESULT_FAILED", 3),
     ("no answer of the order within the timeout (silent pod, link down)", "MAV_RESULT_FAILED", 2),
