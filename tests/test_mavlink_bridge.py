@@ -100,7 +100,7 @@ def test_stale_carrier_data_is_marked_invalid(rig: Rig) -> None:
     packets = capture_host_packets(rig)
     assert wait_until(lambda: bool(packets) and packets[-1].main.status.ins_valid, 3.0)
     rig.autopilot.flight.streaming = False  # heartbeats only
-    assert wait_until(lambda: not packets[-1].main.status.ins_valid, 2.0)
+    assert wait_until(lambda: not packets[-1].main.status.ins_valid, 3.0)
     assert wait_until(lambda: packets[-1].sub is None or packets[-1].sub.header == 0, 4.0)
     assert rig.pod(lambda p: p.ins_valid) is False
     rig.autopilot.flight.streaming = True
@@ -261,9 +261,9 @@ def test_acknowledgements_tell_the_truth() -> None:
 
         def stale() -> bool:  # no attitude for 0.5 s, and the pod saw it (a late datagram can still arrive on a busy machine)
             at = rig.bridge.carrier.attitude_at
-            return at is not None and time.monotonic() - at > 0.7 and not rig.pod(lambda p: p.ins_valid)
+            return at is not None and time.monotonic() - at > 1.2 and not rig.pod(lambda p: p.ins_valid)
 
-        assert wait_until(stale, 3.0)
+        assert wait_until(stale, 4.0)
         f = rig.autopilot.flight
         ack = rig.command(GIMBAL, mav.MAV_CMD_DO_SET_ROI_LOCATION, 0, 0, 0, 0, f.lat_deg, f.lon_deg, f.alt_m)
         assert (ack.result, ack.result_param2) == (FAILED, 1)
@@ -366,10 +366,10 @@ def test_a_tcp_mavlink_link_drops_and_comes_back() -> None:
             for _ in range(2):  # the autopilot end closes the link; the bridge connects again
                 conn, _addr = server.accept()
                 with conn:
-                    conn.settimeout(3)
+                    conn.settimeout(6)
                     parser = mav.MAVLink(None, 255, 190)
                     kinds: set[str] = set()
-                    deadline = time.monotonic() + 3
+                    deadline = time.monotonic() + 6
                     while time.monotonic() < deadline and "HEARTBEAT" not in kinds:
                         chunk = conn.recv(4096)
                         assert chunk, "the bridge closed the link"

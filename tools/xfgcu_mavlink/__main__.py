@@ -60,6 +60,7 @@ def main(argv: list[str] | None = None) -> int:
         default=0.0,
         help="added to the autopilot's UTC for the GPS time (default 0, as the document's Appendix 6)",
     )
+    ap.add_argument("--ins-timeout", type=float, default=0.5, help="INS invalid after this long without ATTITUDE (default 0.5 s)")
     ap.add_argument("--status", type=float, default=1.0, help="status line every this many seconds (0: none)")
     ap.add_argument("--json", action="store_true", help="JSON log lines (events and status) instead of the status line")
     args = ap.parse_args(argv)
@@ -74,6 +75,7 @@ def main(argv: list[str] | None = None) -> int:
         model=parse_model(args.model) if args.model else None,
         zoom_max=args.zoom_max,
         leap_seconds=args.leap_seconds,
+        attitude_timeout=args.ins_timeout,
         status_s=args.status,
         json_log=args.json,
     )

@@ -111,6 +111,10 @@ class Config:
     zoom_max: float | None = None
     """Camera 1's largest zoom rate, for CAMERA_SETTINGS.zoomLevel (the document gives no optics)."""
     leap_seconds: float = 0.0
+    attitude_timeout: float = 0.5
+    """The carrier's INS is marked invalid when no attitude came for this long (s)."""
+    position_timeout: float = 2.0
+    """The host sub frame is left out when no position came for this long (s)."""
     status_s: float = 0.0
     """Print a status line every this many seconds (0: never)."""
     json_log: bool = False
@@ -251,7 +255,8 @@ class Bridge:
         self.config = config or Config()
         self.mav = link.mav
         self.stats = BridgeStats()
-        self.carrier = CarrierTracker(leap_seconds=self.config.leap_seconds)
+        c = self.config
+        self.carrier = CarrierTracker(attitude_timeout=c.attitude_timeout, position_timeout=c.position_timeout, leap_seconds=c.leap_seconds)
         self.out = out or sys.stderr
         self._jobs: queue.Queue[Job | None] = queue.Queue(maxsize=self.config.queue)
         self._recent: OrderedDict[tuple[int, int, int, bytes], tuple[float, Outcome | None, int]] = OrderedDict()
