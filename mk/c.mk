@@ -159,10 +159,14 @@ fuzz-c: build/fuzz/corpus-seed c-fuzzers
 # quiet; run it as `make --no-print-directory -s bench-c`).
 C_BENCH_CFLAGS := -std=c99 -O2 -Wall -Wextra -Werror
 
-.PHONY: bench-c
-bench-c: $(C_OUT)/bench/bench_c $(C_OUT)/golden.hex
-	@bench/c/run.sh $(C_OUT)/bench/bench_c $(C_OUT)/golden.hex $(C_OUT)/bench
+# Two builds, each with the same CRC in both codecs: the byte table (default) and slice-by-8
+# (-DGCU_CRC_SLICE8 -DHW_CRC_SLICE8, results named c-slice8-...). C_BENCH_CRC picks one.
+C_BENCH_CRC ?= table
 
-$(C_OUT)/bench/bench_c: bench/c/bench.c bench/c/handwritten.c bench/c/handwritten.h $(C_CODEC)
+.PHONY: bench-c
+bench-c: $(C_OUT)/bench/bench_c_$(C_BENCH_CRC) $(C_OUT)/golden.hex
+	@bench/c/run.sh $(C_OUT)/bench/bench_c_$(C_BENCH_CRC) $(C_OUT)/golden.hex $(C_OUT)/bench/$(C_BENCH_CRC)
+
+$(C_OUT)/bench/bench_c_table $(C_OUT)/bench/bench_c_slice8: $(C_OUT)/bench/bench_c_%: bench/c/bench.c bench/c/handwritten.c bench/c/handwritten.h $(C_CODEC)
 	@mkdir -p $(@D)
-	@$(C_GCC) $(C_BENCH_CFLAGS) $(GCU_CFLAGS) -Ibench/c -o $@ bench/c/bench.c bench/c/handwritten.c $(GCU_SRCS) >&2
+	@$(C_GCC) $(C_BENCH_CFLAGS) $(GCU_CFLAGS) $(if $(filter slice8,$*),-DGCU_CRC_SLICE8 -DHW_CRC_SLICE8) -Ibench/c -o $@ bench/c/bench.c bench/c/handwritten.c $(GCU_SRCS) >&2

@@ -31,6 +31,19 @@
 #define MAX_PACKETS 128
 #define REPEATS 31
 
+/* Both codecs use the same CRC: the byte table, or slice-by-8 in the build with
+ * -DGCU_CRC_SLICE8 -DHW_CRC_SLICE8 (results named c-slice8-...). */
+#if defined(GCU_CRC_SLICE8) != defined(HW_CRC_SLICE8)
+#error "build both codecs with the same CRC (GCU_CRC_SLICE8 and HW_CRC_SLICE8 together)"
+#endif
+#ifdef GCU_CRC_SLICE8
+#define PREFIX "c-slice8"
+#define BASELINE "hand-written shifts, slice-by-8 CRC"
+#else
+#define PREFIX "c"
+#define BASELINE "hand-written shifts, byte-table CRC"
+#endif
+
 static uint8_t golden[MAX_PACKETS][GCU_MAX_LENGTH];
 static size_t sizes[MAX_PACKETS];
 static size_t count;
@@ -167,6 +180,8 @@ static void same_host(const gcu_host_packet *o, const hw_packet *h)
         SAME(o->command.params.click_to_aim.x, h->params.click_to_aim.x);
         SAME(o->command.params.click_to_aim.y, h->params.click_to_aim.y);
         break;
+    case GCU_ORDER_SHUTTER: SAME(o->command.params.shutter.cameras, h->params.zoom.cameras); break;
+    case GCU_ORDER_RECORD: SAME(o->command.params.record.cameras, h->params.zoom.cameras); break;
     case GCU_ORDER_ZOOM_IN: SAME(o->command.params.zoom_in.cameras, h->params.zoom.cameras); break;
     case GCU_ORDER_ZOOM_OUT: SAME(o->command.params.zoom_out.cameras, h->params.zoom.cameras); break;
     case GCU_ORDER_ZOOM_STOP: SAME(o->command.params.zoom_stop.cameras, h->params.zoom.cameras); break;
@@ -294,12 +309,17 @@ static void same_gcu(const gcu_gcu_packet *o, const hw_packet *h)
 }
 
 /* Both codecs on data[0..n-1]: the same status; when accepted, the same fields and both re-encode to data. */
+static bool v0_2_only; /* --mutants: the baseline reads V0.2 only, so ours is held to V0.2 too */
+
 static void agree(const uint8_t *data, size_t n)
 {
     gcu_packet o;
     hw_packet h;
     uint8_t out[GCU_MAX_LENGTH];
     int ro = gcu_decode(data, n, &o), rh = hw_decode(data, n, &h);
+    if (v0_2_only && gcu_check_frame(data, n) == GCU_OK && data[GCU_VERSION_OFFSET] != GCU_VERSION) {
+        ro = GCU_ERR_UNSUPPORTED_VERSION; /* as gcu_decode_host / gcu_decode_gcu answer it */
+    }
     cur_data = data;
     cur_len = n;
     SAME(ro, rh);
@@ -375,6 +395,22 @@ static double time_decode_hw(size_t iters)
     for (it = 0; it < iters; it++) {
         for (i = 0; i < count; i++) {
             acc += (unsigned)hw_decode(golden[i], sizes[i], &hw_out);
+        }
+    }
+    sink += acc;
+    return (now_ns() - t0) / (double)(iters * count);
+}
+
+/* A bare CRC pass over every golden packet's bytes (the CRC field included): what a
+ * decode cannot go below. */
+static double time_crc_golden(size_t iters)
+{
+    double t0 = now_ns();
+    size_t it, i;
+    unsigned acc = 0;
+    for (it = 0; it < iters; it++) {
+        for (i = 0; i < count; i++) {
+            acc += gcu_crc16(golden[i], sizes[i]);
         }
     }
     sink += acc;
@@ -490,6 +526,39 @@ static double crc_mbps(void)
     return median(v, 9);
 }
 
+/* ---- Mutants: `bench_c GOLDEN_HEX --mutants FILE` ----------------------------------------- */
+
+/* Both codecs over every packet of FILE (hex, one a line): the same status, and when
+ * accepted the same fields and byte-identical re-encodes. Prints "MUTANTS ACCEPTED
+ * DIFFERENCES" on stdout; exit status 1 on any difference. */
+static int mutants(const char *path)
+{
+    static char line[2048];
+    size_t total = 0, accepted = 0;
+    FILE *f = fopen(path, "r");
+    if (f == NULL) {
+        perror(path);
+        return 2;
+    }
+    while (fgets(line, sizeof line, f) != NULL) {
+        uint8_t data[2 * GCU_MAX_LENGTH];
+        gcu_packet o;
+        size_t n = 0, j;
+        for (j = 0; hex_value(line[j]) >= 0 && hex_value(line[j + 1]) >= 0 && n < sizeof data; j += 2) {
+            data[n++] = (uint8_t)(hex_value(line[j]) << 4 | hex_value(line[j + 1]));
+        }
+        if (j == 0) {
+            continue;
+        }
+        agree(data, n);
+        total++;
+        accepted += gcu_decode(data, n, &o) == GCU_OK && data[GCU_VERSION_OFFSET] == GCU_VERSION;
+    }
+    fclose(f);
+    printf("%zu %zu %d\n", total, accepted, differences);
+    return differences > 0;
+}
+
 /* ---- Callgrind: decodes only, in functions to toggle collection on -------------------------- */
 
 #define CALLGRIND_PASSES 50
@@ -519,7 +588,7 @@ void callgrind_decode_hw(void)
 
 int main(int argc, char **argv)
 {
-    double dec_ours, dec_hw, enc_ours, enc_hw, clean, dirty, crc;
+    double dec_ours, dec_hw, enc_ours, enc_hw, clean, dirty, crc, dec_ours2, crc_golden;
     double ins_ours = -1, ins_hw = -1;
     size_t checks, i, n_clean = 0, n_dirty = 0, total = 0, found_clean, found_dirty, iters;
     uint8_t *clean_buf, *dirty_buf;
@@ -529,7 +598,12 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: %s GOLDEN_HEX [--instructions OURS HW | --callgrind ours|hw]\n", argv[0]);
         return 2;
     }
+    hw_crc_init();
     load(argv[1]);
+    if (argc == 4 && strcmp(argv[2], "--mutants") == 0) {
+        v0_2_only = true;
+        return mutants(argv[3]);
+    }
     if (argc == 4 && strcmp(argv[2], "--callgrind") == 0) {
         if (strcmp(argv[3], "ours") == 0) {
             callgrind_decode_ours();
@@ -561,6 +635,9 @@ int main(int argc, char **argv)
     interleaved(time_decode_ours, time_decode_hw, iters, &dec_ours, &dec_hw);
     iters = (size_t)(5e6 / (time_encode_ours(20) * (double)count)) + 1;
     interleaved(time_encode_ours, time_encode_hw, iters, &enc_ours, &enc_hw);
+    /* a full decode against a bare CRC pass over the same bytes, interleaved likewise */
+    iters = (size_t)(5e6 / (time_decode_ours(20) * (double)count)) + 1;
+    interleaved(time_decode_ours, time_crc_golden, iters, &dec_ours2, &crc_golden);
 
     clean_buf = malloc(stream_size + 2 * GCU_MAX_LENGTH);
     dirty_buf = malloc(stream_size + 2 * GCU_MAX_LENGTH);
@@ -591,12 +668,13 @@ int main(int argc, char **argv)
     free(dirty_buf);
 
     printf("{\"ratios\":["
-           "{\"name\":\"c-decode/handwritten\",\"ours_ns\":%.1f,\"baseline\":\"hand-written shifts\",\"baseline_ns\":%.1f,\"speedup\":%.3f},"
-           "{\"name\":\"c-encode/handwritten\",\"ours_ns\":%.1f,\"baseline\":\"hand-written shifts\",\"baseline_ns\":%.1f,\"speedup\":%.3f}],"
-           "\"absolute\":{\"c-stream-clean-MBps\":%.1f,\"c-stream-garbage50-MBps\":%.1f,\"c-crc-MBps\":%.1f",
-           dec_ours, dec_hw, dec_hw / dec_ours, enc_ours, enc_hw, enc_hw / enc_ours, clean, dirty, crc);
+           "{\"name\":\"" PREFIX "-decode/handwritten\",\"ours_ns\":%.1f,\"baseline\":\"" BASELINE "\",\"baseline_ns\":%.1f,\"speedup\":%.3f},"
+           "{\"name\":\"" PREFIX "-encode/handwritten\",\"ours_ns\":%.1f,\"baseline\":\"" BASELINE "\",\"baseline_ns\":%.1f,\"speedup\":%.3f}],"
+           "\"absolute\":{\"" PREFIX "-stream-clean-MBps\":%.1f,\"" PREFIX "-stream-garbage50-MBps\":%.1f,\"" PREFIX "-crc-MBps\":%.1f,"
+           "\"" PREFIX "-decode-over-bare-crc\":%.3f",
+           dec_ours, dec_hw, dec_hw / dec_ours, enc_ours, enc_hw, enc_hw / enc_ours, clean, dirty, crc, dec_ours2 / crc_golden);
     if (ins_ours >= 0 && ins_hw >= 0) {
-        printf(",\"c-decode-instructions\":%.1f,\"c-decode-handwritten-instructions\":%.1f", ins_ours, ins_hw);
+        printf(",\"" PREFIX "-decode-instructions\":%.1f,\"" PREFIX "-decode-handwritten-instructions\":%.1f", ins_ours, ins_hw);
     }
     printf("}}\n");
     return 0;

@@ -21,6 +21,38 @@ static const uint16_t CRC_TAB[256] = {
     0xfd2e, 0xed0f, 0xdd6c, 0xcd4d, 0xbdaa, 0xad8b, 0x9de8, 0x8dc9, 0x7c26, 0x6c07, 0x5c64, 0x4c45, 0x3ca2, 0x2c83, 0x1ce0, 0x0cc1,
     0xef1f, 0xff3e, 0xcf5d, 0xdf7c, 0xaf9b, 0xbfba, 0x8fd9, 0x9ff8, 0x6e17, 0x7e36, 0x4e55, 0x5e74, 0x2e93, 0x3eb2, 0x0ed1, 0x1ef0};
 
+#ifdef HW_CRC_SLICE8
+/* Slice-by-8: SLICE[k][i] is the register after byte i and k zero bytes; built by hw_crc_init(). */
+static uint16_t SLICE[8][256];
+
+void hw_crc_init(void)
+{
+    unsigned i, k;
+    for (i = 0; i < 256; i++) {
+        SLICE[0][i] = CRC_TAB[i];
+    }
+    for (k = 1; k < 8; k++) {
+        for (i = 0; i < 256; i++) {
+            SLICE[k][i] = (uint16_t)((SLICE[k - 1][i] << 8) ^ CRC_TAB[SLICE[k - 1][i] >> 8]);
+        }
+    }
+}
+
+uint16_t hw_crc16(const uint8_t *p, size_t n)
+{
+    unsigned crc = 0;
+    for (; n >= 8; n -= 8, p += 8) {
+        crc = SLICE[7][(crc >> 8) ^ p[0]] ^ SLICE[6][(crc & 0xFF) ^ p[1]] ^ SLICE[5][p[2]] ^ SLICE[4][p[3]] ^
+              SLICE[3][p[4]] ^ SLICE[2][p[5]] ^ SLICE[1][p[6]] ^ SLICE[0][p[7]];
+    }
+    while (n--) {
+        crc = ((crc << 8) & 0xFFFF) ^ CRC_TAB[(crc >> 8) ^ *p++];
+    }
+    return (uint16_t)crc;
+}
+#else
+void hw_crc_init(void) {}
+
 uint16_t hw_crc16(const uint8_t *p, size_t n)
 {
     uint16_t crc = 0;
@@ -29,6 +61,7 @@ uint16_t hw_crc16(const uint8_t *p, size_t n)
     }
     return crc;
 }
+#endif
 
 static inline uint16_t u16(const uint8_t *p) { return (uint16_t)(p[0] | p[1] << 8); }
 static inline int16_t s16(const uint8_t *p) { return (int16_t)u16(p); }
@@ -91,8 +124,8 @@ static int read_params(uint8_t order, const uint8_t *d, hw_params *q)
         q->click_to_aim.x = u16(d + 1);
         q->click_to_aim.y = u16(d + 3);
         return XY_OK(q->click_to_aim.x) && XY_OK(q->click_to_aim.y) ? HW_OK : HW_BAD_PARAMS;
-    case 0x20: case 0x21: case 0x26: return d[0] == 1 ? HW_OK : HW_BAD_PARAMS; /* shutter, record, focus */
-    case 0x22: case 0x23: case 0x24: q->zoom.cameras = d[0]; return HW_OK;
+    case 0x26: return d[0] == 1 ? HW_OK : HW_BAD_PARAMS; /* focus */
+    case 0x20: case 0x21: case 0x22: case 0x23: case 0x24: q->zoom.cameras = d[0]; return HW_OK; /* camera mask */
     case 0x25:
         q->zoom_to.cameras = d[0];
         q->zoom_to.zoom = s16(d + 1);
@@ -312,8 +345,8 @@ static int write_params(uint8_t order, const hw_params *q, uint8_t *d)
         w16(d + 1, q->click_to_aim.x);
         w16(d + 3, q->click_to_aim.y);
         return HW_OK;
-    case 0x20: case 0x21: case 0x26: d[0] = 1; return HW_OK;
-    case 0x22: case 0x23: case 0x24: d[0] = q->zoom.cameras; return HW_OK;
+    case 0x26: d[0] = 1; return HW_OK;
+    case 0x20: case 0x21: case 0x22: case 0x23: case 0x24: d[0] = q->zoom.cameras; return HW_OK;
     case 0x25:
         if (!(q->zoom_to.zoom <= -10 || (q->zoom_to.zoom >= 1 && q->zoom_to.zoom <= 10000))) return HW_INVALID;
         d[0] = q->zoom_to.cameras;

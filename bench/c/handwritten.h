@@ -73,7 +73,7 @@ typedef union {
     struct { int32_t lon, lat, alt; } gaze_guide;
     struct { uint8_t action; uint16_t x0, y0, x1, y1; } track;
     struct { uint16_t x, y; } click_to_aim;
-    struct { uint8_t cameras; } zoom; /* zoom_in, zoom_out, zoom_stop */
+    struct { uint8_t cameras; } zoom; /* shutter, record, zoom_in, zoom_out, zoom_stop: a camera mask */
     struct { uint8_t cameras; int16_t zoom; } zoom_to;
     struct { uint8_t palette; } palette;
     struct { uint8_t mode; } night_vision;
@@ -99,6 +99,9 @@ typedef struct {
     uint8_t state;
 } hw_packet;
 
+/* CRC-16/XMODEM: the byte table, or slice-by-8 when built with -DHW_CRC_SLICE8 (call
+ * hw_crc_init() once first, which builds its tables). */
+void hw_crc_init(void);
 uint16_t hw_crc16(const uint8_t *p, size_t n);
 int hw_decode(const uint8_t *p, size_t n, hw_packet *out);
 int hw_encode(const hw_packet *pkt, uint8_t *buf, size_t size); /* bytes written, or a negative HW_* */

@@ -29,6 +29,7 @@
  *   members wider than their bits, undefined versions and oversized raw
  *   payloads. Frame fields are otherwise limited only by their C types.
  *   On error the contents of the buffer are unspecified.
+ * - Build options: -DGCU_CRC_SLICE8 for the slice-by-8 CRC (3.5 KB more .rodata).
  */
 #ifndef GCU_H
 #define GCU_H
@@ -1667,7 +1668,10 @@ size_t gcu_stream_pending(const gcu_stream *s);
 #define GCU_CRC16_INIT 0x0000u
 #define GCU_CRC16_CHECK 0x31C3u /* CRC of "123456789" */
 
-/* CRC-16/XMODEM (poly 0x1021) of data[0..len-1], table-driven. */
+/* CRC-16/XMODEM (poly 0x1021) of data[0..len-1], table-driven: by default one
+ * byte at a time from a 512-byte table (small, for microcontrollers); built with
+ * -DGCU_CRC_SLICE8, eight bytes at a time from 4096 bytes of tables (slice-by-8,
+ * several times faster on a desktop CPU). The same results either way. */
 uint16_t gcu_crc16(const uint8_t *data, size_t len);
 
 /* Continue a CRC: gcu_crc16(d, n) == gcu_crc16_update(GCU_CRC16_INIT, d, n). */

@@ -194,7 +194,18 @@ def same_models(a: Any, b: Any) -> bool:
     return [(v.value, v.model) for v in a.enum("pod_code").values] == [(v.value, v.model) for v in b.enum("pod_code").values]
 
 
+def crc_slices(table: Any, count: int) -> list[tuple[int, ...]]:
+    """The tables of a slice-by-`count` MSB-first CRC-16: entry i of table k is the register after
+    byte i enters an all-zero register and k zero bytes follow it (table 0 is the byte table)."""
+    tables = [tuple(table)]
+    for _ in range(1, count):
+        prev = tables[-1]
+        tables.append(tuple(((v << 8) & 0xFFFF) ^ table[v >> 8] for v in prev))
+    return tables
+
+
 FILTERS = {
+    "crc_slices": crc_slices,
     "twin_frame": twin_frame,
     "twin_bits": twin_bits,
     "twin_command": twin_command,

@@ -49,10 +49,10 @@ pub fn crc16(data: &[u8]) -> u16 {
 /// is the CRC of `a` followed by `b`.
 ///
 /// By default one byte at a time through [`CRC_TABLE`] (512 bytes). With the `fast-crc`
-/// feature, four bytes at a time ("slice-by-4"): the four table lookups of a word do not wait
-/// for one another, where the byte-at-a-time loop waits for one table load per byte; about 3x
-/// faster on a desktop CPU, for three more tables (1536 bytes of flash). The 0-3 bytes left
-/// over go through [`CRC_TABLE`] one at a time. The results are the same.
+/// feature, eight bytes at a time ("slice-by-8"): the eight table lookups of a block do not
+/// wait for one another, where the byte-at-a-time loop waits for one table load per byte;
+/// several times faster on a desktop CPU, for seven more tables (3584 bytes of flash). The
+/// 0-7 bytes left over go through [`CRC_TABLE`] one at a time. The results are the same.
 pub fn crc16_update(crc: u16, data: &[u8]) -> u16 {
     #[cfg(feature = "fast-crc")]
     let (crc, data) = by_words(crc, data);
@@ -62,26 +62,27 @@ pub fn crc16_update(crc: u16, data: &[u8]) -> u16 {
     })
 }
 
-/// The CRC over the whole 4-byte words of `data`, and the bytes left over.
+/// The CRC over the whole 8-byte blocks of `data`, and the bytes left over.
 #[cfg(feature = "fast-crc")]
 #[inline(always)]
 fn by_words(crc: u16, data: &[u8]) -> (u16, &[u8]) {
-    let mut words = data.chunks_exact(4);
-    let crc = (&mut words).fold(crc, |crc, word| {
-        let [a, b, c, d]: [u8; 4] = word.try_into().unwrap_or([0; 4]);
-        // The last two bytes' lookups do not depend on `crc`: combine them first, off the
+    let mut blocks = data.chunks_exact(8);
+    let crc = (&mut blocks).fold(crc, |crc, block| {
+        let [a, b, c, d, e, f, g, h]: [u8; 8] = block.try_into().unwrap_or([0; 8]);
+        // The last six bytes' lookups do not depend on `crc`: combine them first, off the
         // critical path, then add the two that do.
-        let independent = slice(1, c) ^ slice(0, d);
+        let independent =
+            (slice(5, c) ^ slice(4, d)) ^ (slice(3, e) ^ slice(2, f)) ^ (slice(1, g) ^ slice(0, h));
         let [hi, lo] = crc.to_be_bytes();
-        (slice(3, hi ^ a) ^ slice(2, lo ^ b)) ^ independent
+        (slice(7, hi ^ a) ^ slice(6, lo ^ b)) ^ independent
     });
-    (crc, words.remainder())
+    (crc, blocks.remainder())
 }
 
 /// `CRC_SLICES[k][i]`: the CRC register after byte `i` enters an all-zero register and `k`
 /// zero bytes follow it (`CRC_SLICES[0]` is [`CRC_TABLE`]).
 #[cfg(feature = "fast-crc")]
-const CRC_SLICES: [[u16; 256]; 4] = slice_tables();
+const CRC_SLICES: [[u16; 256]; 8] = slice_tables();
 
 #[cfg(feature = "fast-crc")]
 #[inline(always)]
@@ -96,10 +97,10 @@ fn slice(k: usize, byte: u8) -> u16 {
 // Evaluated by the compiler: an index out of bounds here would fail the build, not panic.
 #[cfg(feature = "fast-crc")]
 #[allow(clippy::indexing_slicing, clippy::arithmetic_side_effects)]
-const fn slice_tables() -> [[u16; 256]; 4] {
-    let mut tables = [CRC_TABLE; 4];
+const fn slice_tables() -> [[u16; 256]; 8] {
+    let mut tables = [CRC_TABLE; 8];
     let mut k = 1;
-    while k < 4 {
+    while k < 8 {
         let mut i = 0;
         while i < 256 {
             let prev = tables[k - 1][i];
@@ -147,8 +148,8 @@ mod tests {
         let data: [u8; 300] = core::array::from_fn(|i| (i * 7 + 3) as u8);
         assert_eq!(crc16(&data), nibble_crc(&data));
         // Every split into words and a remainder, at every start (with and without `fast-crc`).
-        for start in 0..4 {
-            for len in 0..40 {
+        for start in 0..8 {
+            for len in 0..60 {
                 let part = &data[start..start + len];
                 assert_eq!(crc16(part), nibble_crc(part), "start {start}, length {len}");
                 let (a, b) = part.split_at(len / 3);
