@@ -28,6 +28,8 @@ sys.path.insert(0, str(ROOT / "bench"))
 import python_baselines as base  # noqa: E402
 import xfgcu  # noqa: E402
 import yaml  # noqa: E402
+from python_handwritten import FindScanner  # noqa: E402
+from xfgcu.stream import _LIMITS as _STREAM_LIMITS  # noqa: E402
 
 GOLDEN = [bytes.fromhex(v["hex"]) for v in yaml.safe_load((ROOT / "conformance" / "vectors" / "packets.yaml").read_text())["vectors"]]
 
@@ -132,15 +134,19 @@ def main() -> int:
         noisy += bytes(b for b in rng.randbytes(len(p)) if b not in (0xA8, 0x8A)) + p  # about 50% garbage
     stream: dict[str, float] = {}
     for name, data in (("clean", clean), ("garbage50", bytes(noisy))):
-        runs = []
-        for _ in range(5):
-            parser = xfgcu.StreamParser()
-            start = time.perf_counter_ns()
-            for i in range(0, len(data), 4096):
-                parser.feed(data[i : i + 4096])
-            runs.append(time.perf_counter_ns() - start)
-            assert parser.packets == len(GOLDEN) * 20
-        stream[name] = len(data) / statistics.median(runs) * 1e3  # MB/s
+        chunks = [data[i : i + 4096] for i in range(0, len(data), 4096)]
+        runs: dict[str, list[int]] = {"ours": [], "find": []}
+        for r in range(9):  # interleaved, the order alternating
+            for who in ("ours", "find") if r % 2 else ("find", "ours"):
+                parser: Any = xfgcu.StreamParser() if who == "ours" else FindScanner(_STREAM_LIMITS)
+                feed = parser.feed
+                start = time.perf_counter_ns()
+                for chunk in chunks:
+                    feed(chunk)
+                runs[who].append(time.perf_counter_ns() - start)
+                assert parser.packets == len(GOLDEN) * 20, (who, parser.packets)
+        stream[name] = len(data) / statistics.median(runs["ours"]) * 1e3  # MB/s
+        stream[name + "-find"] = len(data) / statistics.median(runs["find"]) * 1e3
     blob = bytes(range(256)) * 64
     crc_ns = compare({"crc": (xfgcu.crc16, [blob])}, repeats=7, loops=200)["crc"]
     ratios = [
@@ -159,7 +165,7 @@ def main() -> int:
         {
             "name": "python-decode/handwritten-struct",
             "ours_ns": t["ours-decode"],
-            "baseline": "struct.unpack_from",
+            "baseline": "struct.unpack_from, one crc_hqx pass, bitfields as ints",
             "baseline_ns": t["handwritten-decode"],
         },
         {
@@ -169,11 +175,23 @@ def main() -> int:
             "baseline_ns": t["handwritten-encode"],
         },
     ]
+    for name in ("clean", "garbage50"):
+        ratios.append(
+            {
+                "name": f"python-stream-{name}/bytes-find",
+                # ns per 1000 bytes of input
+                "ours_ns": 1e6 / stream[name],
+                "baseline": "bytes.find scanner (bench/python_handwritten.py)",
+                "baseline_ns": 1e6 / stream[name + "-find"],
+            }
+        )
     for r in ratios:
         r["speedup"] = r["baseline_ns"] / r["ours_ns"]
     absolute = {
         "python-stream-clean-MBps": stream["clean"],
         "python-stream-garbage50-MBps": stream["garbage50"],
+        "python-stream-find-clean-MBps": stream["clean-find"],
+        "python-stream-find-garbage50-MBps": stream["garbage50-find"],
         "python-crc-MBps": len(blob) / crc_ns * 1e3,
     }
     with tempfile.TemporaryDirectory() as tmp:

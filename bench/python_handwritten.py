@@ -1,171 +1,251 @@
-"""The hand-written baseline of the Python benchmark: struct.unpack_from, shifts and tuples.
+"""The hand-written baseline of the Python benchmark: what a performance-minded engineer writes by hand.
 
-What a careful user writes by hand for protocol V0.2: it checks what xfgcu
-checks and decodes every field, bit and parameter (see handwritten_decode).
-A module of its own, with only the standard library, so that the
-instruction-count child (bench/python_icount.py) starts quickly.
+For protocol V0.2, with the standard library only: precompiled struct.Struct
+formats, one CRC pass over the whole packet compared with 0 (binascii.crc_hqx,
+the CRC-16/XMODEM xfgcu uses), bitfields kept as the raw integers, the
+parameter checks as table lookups (a 256-entry validity table per one-byte
+parameter) and one if-chain for the multi-byte ones, no per-order dict of
+lambdas. It checks exactly what xfgcu checks (tests/test_bench_baselines.py
+proves the same accept/reject on CRC-valid mutants) and does no other work.
+A module of its own, so that the instruction-count child (bench/python_icount.py)
+starts quickly.
 """
 
 from __future__ import annotations
 
-import binascii
 import struct
+from binascii import crc_hqx
 from typing import Any
 
 _HOST_MAIN = struct.Struct("<hhhBhhHhhhhhhB6s")
 _HOST_SUB = struct.Struct("<BiiiBIhi8s")
 _GCU_MAIN = struct.Struct("<BHhhhhhhhHhhh7s")
 _GCU_SUB = struct.Struct("<BBBBHiiiiHHBHb2s")
-# order -> (parameter format, check of the unpacked parameters or None). The checks are
-# the document's: fixed bytes, enum values and ranges (V2.0.6 section 4 and appendices).
-_P: dict[int, tuple[struct.Struct, Any]] = {
-    0x06: (struct.Struct("<B"), lambda p: p[0] <= 1),  # osd_coordinate
-    0x07: (struct.Struct("<B"), lambda p: p[0] <= 1),  # image_reverse
-    0x08: (struct.Struct("<b"), None),  # time_zone
-    0x15: (struct.Struct("<iii"), lambda p: -1800000000 <= p[0] <= 1800000000 and -900000000 <= p[1] <= 900000000),
-    0x17: (struct.Struct("<BBHHHH"), lambda p: p[0] == 1 and p[1] <= 1 and max(p[2:]) <= 10000),  # track
-    0x1A: (struct.Struct("<BHH"), lambda p: p[0] == 1 and p[1] <= 10000 and p[2] <= 10000),  # click_to_aim
-    0x20: (struct.Struct("<B"), None),  # shutter (camera mask, E-SHUTTER-RECORD-PARAM)
-    0x21: (struct.Struct("<B"), None),  # record (camera mask, E-SHUTTER-RECORD-PARAM)
-    0x22: (struct.Struct("<B"), None),  # zoom_in
-    0x23: (struct.Struct("<B"), None),  # zoom_out
-    0x24: (struct.Struct("<B"), None),  # zoom_stop
-    0x25: (struct.Struct("<Bh"), lambda p: p[1] <= -10 or 1 <= p[1] <= 10000),  # zoom_to
-    0x26: (struct.Struct("<B"), lambda p: p[0] == 1),  # focus
-    0x2A: (struct.Struct("<BB"), lambda p: p[0] == 2 and p[1] <= 10),  # palette
-    0x2B: (struct.Struct("<BB"), lambda p: p[0] == 1 and p[1] <= 2),  # night_vision
-    0x30: (struct.Struct("<BBHHHH"), lambda p: p[0] == 2 and p[1] <= 1 and max(p[2:]) <= 10000),  # area_temp
-    0x31: (struct.Struct("<BBhh"), lambda p: p[0] == 2 and p[1] <= 1),  # temp_alert
-    0x32: (struct.Struct("<BBhh"), lambda p: p[0] == 2 and p[1] <= 1),  # isotherm
-    0x33: (struct.Struct("<BBHH"), lambda p: p[0] == 2 and p[1] <= 1 and p[2] <= 10000 and p[3] <= 10000),  # spot_temp
-    0x73: (struct.Struct("<B"), lambda p: p[0] <= 1),  # osd
-    0x74: (struct.Struct("<B"), lambda p: p[0] <= 4),  # pip
-    0x75: (struct.Struct("<B"), lambda p: p[0] <= 1),  # detection
-    0x76: (struct.Struct("<B"), lambda p: p[0] <= 1),  # digital_zoom
-    0x80: (struct.Struct("<B"), None),  # lighting
-    0x81: (struct.Struct("<B"), lambda p: p[0] in (0, 2)),  # ranging
-}
-_NONE = struct.Struct("<")
-_NO_PARAMS = (_NONE, None)
-# the orders without parameters; every defined order but null may answer with an execution state
-_NO_PARAM_ORDERS = frozenset((0x00, 0x01, 0x03, 0x10, 0x11, 0x12, 0x13, 0x14, 0x16, 0x1C))
-_HEADER = {0xA8: 0xE5, 0x8A: 0x5E}
+_unpack_host_main = _HOST_MAIN.unpack_from
+_unpack_host_sub = _HOST_SUB.unpack_from
+_unpack_gcu_main = _GCU_MAIN.unpack_from
+_unpack_gcu_sub = _GCU_SUB.unpack_from
+_pack_host_main = _HOST_MAIN.pack_into
+_pack_host_sub = _HOST_SUB.pack_into
+_pack_gcu_main = _GCU_MAIN.pack_into
+_pack_gcu_sub = _GCU_SUB.pack_into
+
+# Parameter bytes of every order V0.2 defines (document V2.0.6 section 4); -1: undefined.
+_SIZES = {0x00: 0, 0x01: 0, 0x03: 0, 0x10: 0, 0x11: 0, 0x12: 0, 0x13: 0, 0x14: 0, 0x16: 0, 0x1C: 0}
+_SIZES.update(dict.fromkeys((0x06, 0x07, 0x08, 0x20, 0x21, 0x22, 0x23, 0x24, 0x26, 0x73, 0x74, 0x75, 0x76, 0x80, 0x81), 1))
+_SIZES.update({0x2A: 2, 0x2B: 2, 0x25: 3, 0x1A: 5, 0x31: 6, 0x32: 6, 0x33: 6, 0x17: 10, 0x30: 10, 0x15: 12})
+SIZE: tuple[int, ...] = tuple(_SIZES.get(order, -1) for order in range(256))
+
+# One-byte parameters: for each order, a 256-byte table, 1 where the value is accepted.
+_ONE_BYTE_OK = {
+    0x06: range(2),  # osd_coordinate
+    0x07: range(2),  # image_reverse
+    0x26: (1,),  # focus: the constant 0x01
+    0x73: range(2),  # osd
+    0x74: range(5),  # pip
+    0x75: range(2),  # detection
+    0x76: range(2),  # digital_zoom
+    0x81: (0, 2),  # ranging
+}  # time_zone (s8), shutter, record and the zooms (camera masks), lighting: every value
+ONE_OK: tuple[bytes, ...] = tuple(bytes(v in _ONE_BYTE_OK.get(order, range(256)) for v in range(256)) for order in range(256))
+_EVERY = struct.Struct("<")
+FORMATS: tuple[struct.Struct, ...] = tuple(
+    struct.Struct(
+        {
+            0x15: "<iii",
+            0x17: "<BBHHHH",
+            0x1A: "<BHH",
+            0x25: "<Bh",
+            0x2A: "<BB",
+            0x2B: "<BB",
+            0x30: "<BBHHHH",
+            0x31: "<BBhh",
+            0x32: "<BBhh",
+            0x33: "<BBHH",
+        }[order]
+    )
+    if SIZE[order] > 1
+    else _EVERY
+    for order in range(256)
+)
+
+
+def _valid(order: int, p: tuple[int, ...]) -> bool:
+    """The constant bytes, enums and ranges of a multi-byte parameter set."""
+    if order == 0x15:  # gaze_guide
+        return -1800000000 <= p[0] <= 1800000000 and -900000000 <= p[1] <= 900000000
+    if order == 0x25:  # zoom_to
+        return p[1] <= -10 or 1 <= p[1] <= 10000
+    if order == 0x17:  # track
+        return p[0] == 1 and p[1] <= 1 and p[2] <= 10000 and p[3] <= 10000 and p[4] <= 10000 and p[5] <= 10000
+    if order == 0x30:  # area_temp
+        return p[0] == 2 and p[1] <= 1 and p[2] <= 10000 and p[3] <= 10000 and p[4] <= 10000 and p[5] <= 10000
+    if order == 0x1A:  # click_to_aim
+        return p[0] == 1 and p[1] <= 10000 and p[2] <= 10000
+    if order == 0x2A:  # palette
+        return p[0] == 2 and p[1] <= 10
+    if order == 0x2B:  # night_vision
+        return p[0] == 1 and p[1] <= 2
+    if order == 0x33:  # spot_temp
+        return p[0] == 2 and p[1] <= 1 and p[2] <= 10000 and p[3] <= 10000
+    return p[0] == 2 and p[1] <= 1  # temp_alert, isotherm
+
+
 _NO_SUB = bytes(32)
 
 
 def handwritten_decode(data: bytes) -> tuple[Any, ...]:
-    """(is_host, main tuple with bitfields split, sub tuple or None, order, params tuple or state).
+    """(is_host, main tuple, sub tuple or None, order, params) with bitfields as raw integers.
 
-    A careful decoder: it accepts exactly the packets xfgcu accepts (both header
-    bytes, 72 <= length <= 257, the CRC, version byte 2, the parameter size of
-    the order, its fixed bytes, enum values and ranges). An undefined order keeps
-    its bytes. Every rejection is a ValueError.
+    params: () without parameters, the int of a one-byte parameter, the tuple of a
+    multi-byte set, the bytes of an undefined order; from the GCU, the execution
+    state (int or None) or an undefined order's bytes. It accepts exactly the
+    packets xfgcu's V0.2 decoder accepts (both header bytes, 72 <= length <= 257
+    and equal to the size, the CRC, version byte 2, the parameter size of the
+    order, its constant bytes, enum values and ranges). Every rejection is a ValueError.
     """
     n = len(data)
-    if n < 72 or n > 257 or _HEADER.get(data[0]) != data[1] or (data[2] | data[3] << 8) != n:
-        raise ValueError("bad frame")
-    if binascii.crc_hqx(data[: n - 2], 0) != (data[n - 2] << 8 | data[n - 1]):
+    if not 72 <= n <= 257 or data[2] | data[3] << 8 != n:
+        raise ValueError("bad length")
+    first = data[0]
+    if first == 0xA8:
+        if data[1] != 0xE5:
+            raise ValueError("bad header")
+    elif first != 0x8A or data[1] != 0x5E:
+        raise ValueError("bad header")
+    if crc_hqx(data, 0):  # over the bytes and their CRC field: 0 when the CRC is right
         raise ValueError("bad CRC")
     if data[4] != 2:
         raise ValueError("unsupported version")
-    host = data[0] == 0xA8
-    has_sub = data[37:69] != _NO_SUB
     order = data[69]
-    if host:
-        spec = _P.get(order)
-        if spec is None:
-            if order not in _NO_PARAM_ORDERS:
-                params: Any = bytes(data[70 : n - 2])  # an undefined order: its bytes as they are
-            elif n != 72:
-                raise ValueError("bad parameter size")
-            else:
-                params = ()
-        else:
-            fmt, check = spec
-            if n - 72 != fmt.size:
-                raise ValueError("bad parameter size")
-            params = fmt.unpack_from(data, 70)
-            if check is not None and not check(params):
-                raise ValueError("bad parameter")
-        m = _HOST_MAIN.unpack_from(data, 5)
-        st = m[3]
-        main = (*m[:3], (st & 1, (st >> 1) & 1, (st >> 2) & 1, st >> 3), *m[4:])
-        sub = _HOST_SUB.unpack_from(data, 37) if has_sub else None
-        return True, main, sub, order, params
-    if order in _P or order in _NO_PARAM_ORDERS:
-        if n > 73 or (n == 73 and order == 0x00):
-            raise ValueError("bad execution state")
-        state: Any = data[70] if n == 73 else None
-    else:
-        state = bytes(data[70 : n - 2])  # an undefined order: its bytes as they are
-    m = _GCU_MAIN.unpack_from(data, 5)
-    ps = m[1]
-    main = (
-        m[0],
-        (ps & 1, (ps >> 1) & 0x3F, (ps >> 7) & 1, (ps >> 8) & 1, (ps >> 9) & 1, (ps >> 10) & 1, (ps >> 11) & 1, (ps >> 12) & 1, ps >> 13),
-        *m[2:],
-    )
+    size = SIZE[order]
     sub = None
-    if has_sub:
-        s = _GCU_SUB.unpack_from(data, 37)
-        ec, ts, cs = s[4], s[11], s[12]
-        sub = (
-            *s[:4],
-            (ec & 0x7F, (ec >> 7) & 1, (ec >> 8) & 0x1F, (ec >> 13) & 1, (ec >> 14) & 1, ec >> 15),
-            *s[5:11],
-            tuple((ts >> i) & 1 for i in range(8)),
-            (
-                cs & 7,
-                (cs >> 3) & 1,
-                (cs >> 4) & 1,
-                (cs >> 5) & 0x3F,
-                (cs >> 11) & 1,
-                (cs >> 12) & 1,
-                (cs >> 13) & 1,
-                (cs >> 14) & 1,
-                cs >> 15,
-            ),
-            *s[13:],
-        )
-    return False, main, sub, order, state
-
-
-def _state_bytes(state: int | bytes | None) -> bytes:
-    if isinstance(state, bytes):
-        return state
-    return b"" if state is None else bytes((state,))
-
-
-def _param_bytes(order: int, params: tuple[int, ...] | bytes) -> bytes:
-    if isinstance(params, bytes):
-        return params  # an undefined order's bytes
-    return _P.get(order, _NO_PARAMS)[0].pack(*params)
+    if first == 0xA8:
+        if size < 0:
+            params: Any = data[70 : n - 2]  # an undefined order: its bytes as they are
+        elif n - 72 != size:
+            raise ValueError("bad parameter size")
+        elif size == 1:
+            params = data[70]
+            if not ONE_OK[order][params]:
+                raise ValueError("bad parameter")
+        elif size:
+            params = FORMATS[order].unpack_from(data, 70)
+            if not _valid(order, params):
+                raise ValueError("bad parameter")
+        else:
+            params = ()
+        if data[37] or data[37:69] != _NO_SUB:
+            sub = _unpack_host_sub(data, 37)
+        return True, _unpack_host_main(data, 5), sub, order, params
+    if size < 0:
+        state: Any = data[70 : n - 2]  # an undefined order: its bytes as they are
+    elif n == 72:
+        state = None
+    elif n > 73 or order == 0:
+        raise ValueError("bad execution state")
+    else:
+        state = data[70]
+    if data[37] or data[37:69] != _NO_SUB:
+        sub = _unpack_gcu_sub(data, 37)
+    return False, _unpack_gcu_main(data, 5), sub, order, state
 
 
 def handwritten_encode(pkt: tuple[Any, ...]) -> bytes:
+    """The bytes of a packet in handwritten_decode's shape; ValueError for a parameter out of range."""
     host, main, sub, order, payload = pkt
-    params = _param_bytes(order, payload) if host else _state_bytes(payload)
-    n = 72 + len(params)
-    buf = bytearray(n)
-    buf[0:5] = (b"\xa8\xe5" if host else b"\x8a\x5e") + bytes((n & 0xFF, n >> 8, 2))
-    if host:
-        st = main[3]
-        _HOST_MAIN.pack_into(buf, 5, *main[:3], st[0] | st[1] << 1 | st[2] << 2 | st[3] << 3, *main[4:])
-        if sub is not None:
-            _HOST_SUB.pack_into(buf, 37, *sub)
+    if isinstance(payload, bytes):
+        n = 72 + len(payload)
+    elif host:
+        n = 72 + SIZE[order]
     else:
-        b = main[1]
-        ps = b[0] | b[1] << 1 | b[2] << 7 | b[3] << 8 | b[4] << 9 | b[5] << 10 | b[6] << 11 | b[7] << 12 | b[8] << 13
-        _GCU_MAIN.pack_into(buf, 5, main[0], ps, *main[2:])
+        n = 72 if payload is None else 73
+    buf = bytearray(n)
+    if host:
+        buf[0:5] = b"\xa8\xe5" + bytes((n & 0xFF, n >> 8, 2))
+        _pack_host_main(buf, 5, *main)
         if sub is not None:
-            e, t, k = sub[4], sub[11], sub[12]
-            ec = e[0] | e[1] << 7 | e[2] << 8 | e[3] << 13 | e[4] << 14 | e[5] << 15
-            ts = sum(bit << i for i, bit in enumerate(t))
-            cs = k[0] | k[1] << 3 | k[2] << 4 | k[3] << 5 | k[4] << 11 | k[5] << 12 | k[6] << 13 | k[7] << 14 | k[8] << 15
-            _GCU_SUB.pack_into(buf, 37, *sub[:4], ec, *sub[5:11], ts, cs, *sub[13:])
+            _pack_host_sub(buf, 37, *sub)
+        if isinstance(payload, bytes):
+            buf[70 : n - 2] = payload
+        elif n == 73:
+            if not ONE_OK[order][payload]:
+                raise ValueError("bad parameter")
+            buf[70] = payload
+        elif n > 73:
+            if not _valid(order, payload):
+                raise ValueError("bad parameter")
+            FORMATS[order].pack_into(buf, 70, *payload)
+    else:
+        buf[0:5] = b"\x8a\x5e" + bytes((n & 0xFF, n >> 8, 2))
+        _pack_gcu_main(buf, 5, *main)
+        if sub is not None:
+            _pack_gcu_sub(buf, 37, *sub)
+        if isinstance(payload, bytes):
+            buf[70 : n - 2] = payload
+        elif payload is not None:
+            buf[70] = payload
     buf[69] = order
-    buf[70 : 70 + len(params)] = params
-    crc = binascii.crc_hqx(memoryview(buf)[: n - 2], 0)
+    crc = crc_hqx(memoryview(buf)[: n - 2], 0)
     buf[n - 2] = crc >> 8
     buf[n - 1] = crc & 0xFF
     return bytes(buf)
+
+
+# ---- the stream scanner -------------------------------------------------------------------
+
+# The longest packet each V0.2 order allows from the host and from the GCU (72 + its size;
+# the GCU may add one state byte but for null); 257 for an undefined order or version.
+_HOST_LONGEST = tuple(72 + s if s >= 0 else 257 for s in SIZE)
+_GCU_LONGEST = tuple(257 if s < 0 else 72 if order == 0 else 73 for order, s in enumerate(SIZE))
+
+
+class FindScanner:
+    """A resynchronising scanner built on bytes.find: the same rules as xfgcu.StreamParser.
+
+    A candidate starts at a header pair; it is rejected (one byte dropped, rescan from
+    the next) when its length is below 72, above 257 or above the longest its order
+    allows, or when the CRC over the whole candidate is not 0. Counts packets only.
+    """
+
+    def __init__(self, limits: dict[tuple[int, bool], dict[int, int]]) -> None:
+        self._buf = bytearray()
+        self.packets = 0
+        # (version, is host) -> 256-entry tuple of the longest packet per order
+        self._longest = {key: tuple(orders.get(o, 257) for o in range(256)) for key, orders in limits.items()}
+
+    def feed(self, data: bytes) -> list[bytes]:
+        buf = self._buf
+        buf += data
+        out = []
+        find = buf.find
+        longest = self._longest
+        i = 0
+        end = len(buf)
+        while True:
+            a = find(b"\xa8\xe5", i)
+            b = find(b"\x8a\x5e", i, a if a >= 0 else end)
+            start = b if b >= 0 else a
+            if start < 0:
+                # keep a lone first header byte at the end: its pair may follow
+                i = end - 1 if end and buf[-1] in (0xA8, 0x8A) else end
+                break
+            if end - start < 70:
+                i = start
+                break
+            n = buf[start + 2] | buf[start + 3] << 8
+            table = longest.get((buf[start + 4], buf[start] == 0xA8))
+            if n < 72 or n > (257 if table is None else table[buf[start + 69]]):
+                i = start + 1
+                continue
+            if end - start < n:
+                i = start
+                break
+            if crc_hqx(memoryview(buf)[start : start + n], 0):
+                i = start + 1
+                continue
+            out.append(bytes(buf[start : start + n]))
+            i = start + n
+        del buf[:i]
+        self.packets += len(out)
+        return out

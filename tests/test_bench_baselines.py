@@ -2,52 +2,27 @@
 
 from __future__ import annotations
 
+import os
 import random
+import shutil
+import subprocess
 import sys
 from collections.abc import Callable
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "bench"))
+import pytest
 
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "bench"))
+
+import mutants  # noqa: E402
 import python_bench  # noqa: E402
 import python_handwritten  # noqa: E402
 import xfgcu  # noqa: E402
 
-from conformance.harness import seal  # noqa: E402
-
 
 def test_python_baselines_agree_with_the_codec() -> None:
     python_bench.verify()
-
-
-def _with_crc(body: bytearray) -> bytes:
-    """`body` with its length field set for a CRC field after it, and that CRC."""
-    n = len(body) + 2
-    body[2], body[3] = n & 0xFF, n >> 8
-    return seal(body)
-
-
-def _mutants(rng: random.Random) -> list[bytes]:
-    """CRC-valid variants of the golden packets: other orders, parameter bytes, sizes, versions and headers."""
-    out = []
-    for data in python_bench.GOLDEN:
-        for _ in range(60):
-            body = bytearray(data[:-2])
-            kind = rng.randrange(5)
-            if kind == 0:
-                body[69] = rng.choice((rng.randrange(256), *python_handwritten._P, *python_handwritten._NO_PARAM_ORDERS))
-            elif kind == 1 and len(body) > 70:
-                for _ in range(rng.randrange(1, 4)):
-                    body[rng.randrange(70, len(body))] = rng.choice((0, 1, 2, 3, 0x10, 0x27, 0xFF, rng.randrange(256)))
-            elif kind == 2:
-                del body[70:]
-                body += bytes(rng.randrange(256) for _ in range(rng.choice((0, 1, 2, 3, 5, 6, 10, 12, 13))))
-            elif kind == 3:
-                body[4] = rng.choice((0, 1, 2, 3))
-            else:
-                body[1] = rng.choice((0xE5, 0x5E, rng.randrange(256)))
-            out.append(_with_crc(body))
-    return out
 
 
 def _accepts(decode: Callable[[bytes], object], data: bytes) -> bool:
@@ -60,9 +35,9 @@ def _accepts(decode: Callable[[bytes], object], data: bytes) -> bool:
 
 def test_handwritten_baseline_accepts_exactly_what_the_codec_accepts() -> None:
     """The hand-written decoder is as careful as ours, so the benchmark times the same work."""
-    mutants = _mutants(random.Random(7))
+    cases = mutants.mutants(random.Random(7), python_bench.GOLDEN)
     accepted = 0
-    for data in mutants:
+    for data in cases:
         ours = _accepts(xfgcu.v0_2.decode, data)  # the baseline reads V0.2 only
         assert _accepts(python_handwritten.handwritten_decode, data) == ours, data.hex()
         if ours:
@@ -70,4 +45,53 @@ def test_handwritten_baseline_accepts_exactly_what_the_codec_accepts() -> None:
             back = python_handwritten.handwritten_encode(python_handwritten.handwritten_decode(data))
             assert back == data, data.hex()
     # both outcomes are exercised, or the test shows nothing
-    assert 500 < accepted < len(mutants) - 500, (accepted, len(mutants))
+    assert 500 < accepted < len(cases) - 500, (accepted, len(cases))
+
+
+def _mutant_file(tmp_path: Path) -> tuple[Path, int]:
+    cases = mutants.mutants(random.Random(7), python_bench.GOLDEN, per_packet=360)
+    path = tmp_path / "mutants.hex"
+    path.write_text("".join(m.hex() + "\n" for m in cases), encoding="utf-8")
+    return path, len(cases)
+
+
+def _check_counts(out: str, total: int) -> None:
+    got_total, accepted, differences = map(int, out.split())
+    assert (got_total, differences) == (total, 0)
+    assert 3000 < accepted < total - 3000, (accepted, total)  # both outcomes exercised
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="needs gcc")
+@pytest.mark.parametrize("crc", ["table", "slice8"])
+def test_c_baseline_accepts_exactly_what_the_codec_accepts(tmp_path: Path, crc: str) -> None:
+    """bench/c/handwritten.c against gcu_decode (held to V0.2), with either CRC build."""
+    path, total = _mutant_file(tmp_path)
+    binary = f"build/c/bench/bench_c_{crc}"
+    subprocess.run(["make", "--no-print-directory", "-s", binary, "build/c/golden.hex"], cwd=ROOT, check=True, timeout=600)
+    done = subprocess.run(
+        [str(ROOT / binary), str(ROOT / "build/c/golden.hex"), "--mutants", str(path)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert done.returncode == 0, done.stderr[-3000:]
+    _check_counts(done.stdout, total)
+
+
+@pytest.mark.skipif(shutil.which("cargo") is None, reason="needs cargo")
+@pytest.mark.parametrize("features", ["", "fast-crc"])
+def test_rust_baseline_accepts_exactly_what_the_crate_accepts(tmp_path: Path, features: str) -> None:
+    """bench/rust/src/handwritten.rs against xfgcu::decode (held to V0.2), with either CRC."""
+    path, total = _mutant_file(tmp_path)
+    target = ROOT / "build" / "rust-bench"
+    argv = ["cargo", "build", "--quiet", "--release", "--manifest-path", str(ROOT / "bench/rust/Cargo.toml")]
+    subprocess.run(
+        [*argv, *(["--features", features] if features else [])],
+        cwd=ROOT,
+        check=True,
+        timeout=1200,
+        env={**os.environ, "CARGO_TARGET_DIR": str(target)},
+    )
+    done = subprocess.run([str(target / "release" / "xfgcu-bench"), "--mutants", str(path)], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-3000:]
+    _check_counts(done.stdout, total)

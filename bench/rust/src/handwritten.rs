@@ -98,6 +98,9 @@ pub fn decode(data: &[u8]) -> Result<Packet, Reject> {
             reserved_61_68: arr(s, 24),
         };
         let command = command(order, p)?;
+        if !valid(&command) {
+            return Err(Reject::Params);
+        }
         Ok(Packet::Host(HostPacket {
             length,
             version,
@@ -180,10 +183,18 @@ pub fn decode(data: &[u8]) -> Result<Packet, Reject> {
             time_zone: s[29] as i8,
             reserved_67_68: arr(s, 30),
         };
-        let state = match p {
-            [] => None,
-            [state] => Some(*state),
-            _ => return Err(Reject::Params),
+        // A defined order answers with at most its execution state (none for null); an
+        // undefined one keeps whatever bytes it carries.
+        let mut raw = Vec::new();
+        let state = match (defined(order), p) {
+            (_, []) => None,
+            (true, [state]) if order != 0x00 => Some(*state),
+            (true, _) => return Err(Reject::Params),
+            (false, [state]) => Some(*state),
+            (false, more) => {
+                raw = more.to_vec();
+                None
+            }
         };
         Ok(Packet::Gcu(GcuPacket {
             length,
@@ -192,8 +203,60 @@ pub fn decode(data: &[u8]) -> Result<Packet, Reject> {
             sub,
             order,
             state,
+            raw,
             crc: sent,
         }))
+    }
+}
+
+/// True for the orders V0.2 defines.
+#[inline(always)]
+fn defined(order: u8) -> bool {
+    matches!(
+        order,
+        0x00 | 0x01 | 0x03 | 0x06 | 0x07 | 0x08 | 0x10..=0x17 | 0x1A | 0x1C | 0x20..=0x26
+            | 0x2A | 0x2B | 0x30..=0x33 | 0x73..=0x76 | 0x80 | 0x81
+    )
+}
+
+/// The document's ranges and enum values of the parameters (the constant bytes are
+/// checked while reading): the same checks as xfgcu's, for decode and encode alike.
+#[inline(always)]
+fn valid(c: &Command) -> bool {
+    let xy = |v: u16| v <= 10000;
+    match *c {
+        Command::OsdCoordinate { coord: v }
+        | Command::ImageReverse { reverse: v }
+        | Command::Osd { display: v }
+        | Command::Detection { enable: v }
+        | Command::DigitalZoom { enable: v } => v <= 1,
+        Command::GazeGuide { lon, lat, .. } => {
+            (-1_800_000_000..=1_800_000_000).contains(&lon)
+                && (-900_000_000..=900_000_000).contains(&lat)
+        }
+        Command::Track {
+            action,
+            x0,
+            y0,
+            x1,
+            y1,
+        }
+        | Command::AreaTemp {
+            action,
+            x0,
+            y0,
+            x1,
+            y1,
+        } => action <= 1 && xy(x0) && xy(y0) && xy(x1) && xy(y1),
+        Command::ClickToAim { x, y } => xy(x) && xy(y),
+        Command::ZoomTo { zoom, .. } => zoom <= -10 || (1..=10000).contains(&zoom),
+        Command::Palette { palette } => palette <= 10,
+        Command::NightVision { mode } => mode <= 2,
+        Command::TempAlert { action: v, .. } | Command::Isotherm { mode: v, .. } => v <= 1,
+        Command::SpotTemp { action, x, y } => action <= 1 && xy(x) && xy(y),
+        Command::Pip { mode } => mode <= 4,
+        Command::Ranging { mode } => mode == 0 || mode == 2,
+        _ => true,
     }
 }
 
@@ -264,13 +327,15 @@ fn command(order: u8, p: &[u8]) -> Result<Command, Reject> {
                 y: u16le(b, 3),
             }
         }
-        0x20 | 0x21 | 0x26 => {
+        0x20 => Command::Shutter {
+            cameras: sized::<1>(p)?[0],
+        },
+        0x21 => Command::Record {
+            cameras: sized::<1>(p)?[0],
+        },
+        0x26 => {
             konst(sized::<1>(p)?[0], 0x01)?;
-            match order {
-                0x20 => Command::Shutter(()),
-                0x21 => Command::Record(()),
-                _ => Command::Focus(()),
-            }
+            Command::Focus(())
         }
         0x22 => Command::ZoomIn {
             cameras: sized::<1>(p)?[0],
@@ -374,10 +439,15 @@ fn put32(b: &mut [u8], at: usize, v: [u8; 4]) {
 pub fn encode(packet: &Packet, out: &mut [u8]) -> Result<usize, Reject> {
     let (n, order) = match packet {
         Packet::Host(p) => (72 + params_len(&p.command), order_of(&p.command)),
-        Packet::Gcu(p) => (72 + usize::from(p.state.is_some()), p.order),
+        Packet::Gcu(p) => (72 + usize::from(p.state.is_some()) + p.raw.len(), p.order),
     };
     if out.len() < n {
         return Err(Reject::Frame);
+    }
+    if let Packet::Host(p) = packet {
+        if !valid(&p.command) {
+            return Err(Reject::Params);
+        }
     }
     let buf: &mut [u8; 72] = (&mut out[..72]).try_into().map_err(|_| Reject::Frame)?;
     buf[2..4].copy_from_slice(&(n as u16).to_le_bytes());
@@ -494,6 +564,7 @@ pub fn encode(packet: &Packet, out: &mut [u8]) -> Result<usize, Reject> {
             if let Some(state) = p.state {
                 out[70] = state;
             }
+            out[70..70 + p.raw.len()].copy_from_slice(&p.raw);
         }
     }
     let crc = crc16(&out[..n - 2]);
@@ -519,8 +590,8 @@ fn order_of(c: &Command) -> u8 {
         Command::Track { .. } => 0x17,
         Command::ClickToAim { .. } => 0x1A,
         Command::Fpv => 0x1C,
-        Command::Shutter(()) => 0x20,
-        Command::Record(()) => 0x21,
+        Command::Shutter { .. } => 0x20,
+        Command::Record { .. } => 0x21,
         Command::ZoomIn { .. } => 0x22,
         Command::ZoomOut { .. } => 0x23,
         Command::ZoomStop { .. } => 0x24,
@@ -570,6 +641,8 @@ fn write_params(c: &Command, b: &mut [u8]) {
     match c {
         Command::OsdCoordinate { coord: v }
         | Command::ImageReverse { reverse: v }
+        | Command::Shutter { cameras: v }
+        | Command::Record { cameras: v }
         | Command::ZoomIn { cameras: v }
         | Command::ZoomOut { cameras: v }
         | Command::ZoomStop { cameras: v }
@@ -618,7 +691,7 @@ fn write_params(c: &Command, b: &mut [u8]) {
             put16(b, 1, x.to_le_bytes());
             put16(b, 3, y.to_le_bytes());
         }
-        Command::Shutter(()) | Command::Record(()) | Command::Focus(()) => b[0] = 0x01,
+        Command::Focus(()) => b[0] = 0x01,
         Command::ZoomTo { cameras, zoom } => {
             b[0] = *cameras;
             put16(b, 1, zoom.to_le_bytes());

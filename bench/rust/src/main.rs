@@ -40,8 +40,12 @@ use std::time::Duration;
 
 /// The deku version the baseline is pinned to (Cargo.toml, Cargo.lock).
 const DEKU: &str = "deku 0.20.3";
-/// The hand-written baseline: `from_le_bytes` / `to_le_bytes`, CRC with the classic byte table.
-const HANDWRITTEN: &str = "from_le_bytes, bytewise CRC table";
+/// The hand-written baseline: `from_le_bytes` / `to_le_bytes`, with the same CRC as xfgcu in
+/// this build: the byte table, or slice-by-8 with `fast-crc` (model::crc16).
+#[cfg(not(feature = "fast-crc"))]
+const HANDWRITTEN: &str = "from_le_bytes, byte-table CRC";
+#[cfg(feature = "fast-crc")]
+const HANDWRITTEN: &str = "from_le_bytes, slice-by-8 CRC";
 /// The stream benchmarks: the golden packets REPEAT times, fed in CHUNK-byte chunks.
 const REPEAT: usize = 20;
 const CHUNK: usize = 4096;
@@ -183,9 +187,17 @@ fn main() {
     let blob: Vec<u8> = (0..=255u8).cycle().take(256 * 64).collect();
     assert_eq!(xfgcu::crc16(&blob), model::crc16(&blob));
 
+    // `xfgcu-bench --mutants FILE`: the accept/reject test of the hand-written baseline.
+    let args: Vec<String> = std::env::args().collect();
+    if args.len() == 3 && args[1] == "--mutants" {
+        let text = std::fs::read_to_string(&args[2]).expect("mutants file");
+        let (total, accepted, differences) = verify::mutants(&text);
+        println!("{total} {accepted} {differences}");
+        std::process::exit(i32::from(differences > 0));
+    }
+
     // `xfgcu-bench --profile NAME [PASSES]`: one workload alone, without Criterion, for 5 s
     // or for PASSES passes over its data (`perf record`, `valgrind --tool=callgrind`).
-    let args: Vec<String> = std::env::args().collect();
     if args.len() > 1 {
         let usage = "usage: xfgcu-bench [--profile NAME [PASSES]]";
         assert!(args.len() <= 4 && args[1] == "--profile", "{usage}");
@@ -259,6 +271,7 @@ fn main() {
         "stream-clean",
         "stream-garbage50",
         "crc",
+        "crc-golden",
     ];
     let packets = Throughput::Elements(golden.len() as u64);
     let mut buf = [0u8; 512];
@@ -324,6 +337,14 @@ fn main() {
                 "stream-garbage50" => group
                     .throughput(Throughput::Bytes(noisy.len() as u64))
                     .bench_function(id, |b| b.iter(|| stream(black_box(&noisy)))),
+                // a bare CRC pass over every golden packet: what a decode cannot go below
+                "crc-golden" => group.throughput(packets.clone()).bench_function(id, |b| {
+                    b.iter(|| {
+                        golden.iter().for_each(|d| {
+                            black_box(xfgcu::crc16(black_box(d)));
+                        })
+                    })
+                }),
                 _ => group
                     .throughput(Throughput::Bytes(blob.len() as u64))
                     .bench_function(id, |b| b.iter(|| xfgcu::crc16(black_box(&blob)))),
@@ -382,6 +403,10 @@ fn main() {
         mbps("stream-garbage50", noisy.len()).into(),
     );
     absolute.insert(format!("{lang}-crc-MBps"), mbps("crc", blob.len()).into());
+    absolute.insert(
+        format!("{lang}-decode-over-bare-crc"),
+        (per_iter("decode-ours") / per_iter("crc-golden")).into(),
+    );
     eprintln!(
         "\n{:28} {:>9} {:>12} {:>8}  baseline (median of {rounds} rounds)",
         "comparison", "ours ns", "baseline ns", "speedup"

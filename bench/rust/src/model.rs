@@ -288,9 +288,9 @@ pub enum Command {
     #[deku(id = 0x1C)]
     Fpv,
     #[deku(id = 0x20)]
-    Shutter(#[deku(magic = b"\x01")] ()),
+    Shutter { cameras: u8 },
     #[deku(id = 0x21)]
-    Record(#[deku(magic = b"\x01")] ()),
+    Record { cameras: u8 },
     #[deku(id = 0x22)]
     ZoomIn { cameras: u8 },
     #[deku(id = 0x23)]
@@ -405,6 +405,10 @@ pub struct GcuPacket {
     pub order: u8,
     #[deku(cond = "*length > 72")]
     pub state: Option<u8>,
+    /// The payload of an order V0.2 does not define, when longer than one byte (the
+    /// hand-written baseline keeps it, as xfgcu does; deku reads at most the state byte).
+    #[deku(skip)]
+    pub raw: Vec<u8>,
     #[deku(endian = "big")]
     pub crc: u16,
 }
@@ -447,10 +451,53 @@ pub const CRC_TABLE: [u16; 256] = {
     table
 };
 
+/// The CRC both baselines use: the byte table, or with the `fast-crc` feature (which also
+/// builds xfgcu with its fast CRC) slice-by-8, so that each pair times the same CRC.
+#[cfg(not(feature = "fast-crc"))]
 #[inline]
 pub fn crc16(data: &[u8]) -> u16 {
     let mut crc = 0u16;
     for &b in data {
+        crc = (crc << 8) ^ CRC_TABLE[usize::from((crc >> 8) as u8 ^ b)];
+    }
+    crc
+}
+
+/// `SLICES[k][i]`: the register after byte `i` and `k` zero bytes (slice-by-8).
+#[cfg(feature = "fast-crc")]
+const SLICES: [[u16; 256]; 8] = {
+    let mut t = [CRC_TABLE; 8];
+    let mut k = 1;
+    while k < 8 {
+        let mut i = 0;
+        while i < 256 {
+            let prev = t[k - 1][i];
+            t[k][i] = (prev << 8) ^ CRC_TABLE[(prev >> 8) as usize];
+            i += 1;
+        }
+        k += 1;
+    }
+    t
+};
+
+#[cfg(feature = "fast-crc")]
+#[inline]
+pub fn crc16(data: &[u8]) -> u16 {
+    let mut crc = 0u16;
+    let mut blocks = data.chunks_exact(8);
+    for b in &mut blocks {
+        let b: &[u8; 8] = b.try_into().unwrap();
+        let [hi, lo] = crc.to_be_bytes();
+        crc = SLICES[7][usize::from(hi ^ b[0])]
+            ^ SLICES[6][usize::from(lo ^ b[1])]
+            ^ SLICES[5][usize::from(b[2])]
+            ^ SLICES[4][usize::from(b[3])]
+            ^ SLICES[3][usize::from(b[4])]
+            ^ SLICES[2][usize::from(b[5])]
+            ^ SLICES[1][usize::from(b[6])]
+            ^ SLICES[0][usize::from(b[7])];
+    }
+    for &b in blocks.remainder() {
         crc = (crc << 8) ^ CRC_TABLE[usize::from((crc >> 8) as u8 ^ b)];
     }
     crc

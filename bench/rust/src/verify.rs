@@ -149,6 +149,10 @@ fn baseline(packet: &Packet) -> Flat {
                 out.insert("state".into(), p.state.map_or(-1, i64::from));
             } else if let Some(x) = p.state {
                 out.insert("payload[0]".into(), i64::from(x));
+            } else {
+                for (j, &x) in p.raw.iter().enumerate() {
+                    out.insert(format!("payload[{j}]"), i64::from(x));
+                }
             }
         }
     }
@@ -198,8 +202,14 @@ fn command(c: &Command, out: &mut Flat) {
             0x1A
         }
         C::Fpv => 0x1C,
-        C::Shutter(()) => 0x20,
-        C::Record(()) => 0x21,
+        C::Shutter { cameras } => {
+            params!(out; cameras);
+            0x20
+        }
+        C::Record { cameras } => {
+            params!(out; cameras);
+            0x21
+        }
         C::ZoomIn { cameras } => {
             params!(out; cameras);
             0x22
@@ -363,7 +373,7 @@ pub fn all(golden: &[Vec<u8>]) -> usize {
         let order = data[69];
         if data[0] == 0xA8
             && [
-                0x17, 0x1A, 0x20, 0x21, 0x26, 0x2A, 0x2B, 0x30, 0x31, 0x32, 0x33,
+                0x17, 0x1A, 0x26, 0x2A, 0x2B, 0x30, 0x31, 0x32, 0x33,
             ]
             .contains(&order)
         {
@@ -401,4 +411,44 @@ pub fn all(golden: &[Vec<u8>]) -> usize {
         }
     }
     fields
+}
+
+/// `xfgcu-bench --mutants FILE`: xfgcu and the hand-written baseline over every packet of
+/// FILE (hex, one a line; bench/mutants.py writes them): the same accept/reject on each,
+/// and on an accepted one the same values and byte-identical re-encodes in both. The
+/// baseline reads V0.2 only, so a packet of another version byte counts as rejected by
+/// xfgcu too. Returns (mutants, accepted, differences); each difference goes to stderr.
+pub fn mutants(text: &str) -> (usize, usize, usize) {
+    let (mut total, mut accepted, mut differences) = (0, 0, 0);
+    let mut buf = [0u8; 512];
+    for line in text.lines().map(str::trim).filter(|l| !l.is_empty()) {
+        let data: Vec<u8> = (0..line.len())
+            .step_by(2)
+            .map(|i| u8::from_str_radix(&line[i..i + 2], 16).expect("hex"))
+            .collect();
+        total += 1;
+        let ours_pkt = xfgcu::decode(&data).ok().filter(|_| data[4] == 2);
+        let hand = handwritten::decode(&data).ok();
+        match (&ours_pkt, &hand) {
+            (None, None) => {}
+            (Some(o), Some(h)) => {
+                accepted += 1;
+                let (expected, got) = (ours(o), baseline(h));
+                let n = handwritten::encode(h, &mut buf).expect("handwritten encodes");
+                if got != expected || buf[..n] != data[..] {
+                    differences += 1;
+                    eprintln!("{line}: decoded or re-encoded differently:\n{}", diff(&expected, &got));
+                }
+            }
+            _ => {
+                differences += 1;
+                eprintln!(
+                    "{line}: xfgcu {}, handwritten {:?}",
+                    if ours_pkt.is_some() { "accepts" } else { "rejects" },
+                    handwritten::decode(&data).err()
+                );
+            }
+        }
+    }
+    (total, accepted, differences)
 }
