@@ -19,9 +19,10 @@ held behind it are parsed.
 
 from __future__ import annotations
 
+from binascii import crc_hqx
 from collections.abc import Iterator
 
-from .crc import crc16
+from .crc import INIT
 from .framing import GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH, ORDER_OFFSET
 
 # The longest packet the spec allows for each defined order: (version byte, is host) -> {order: length}.
@@ -157,6 +158,13 @@ _LIMITS: dict[tuple[int, bool], dict[int, int]] = {
     },
 }
 _NO_LIMITS: dict[int, int] = {}
+# The same as 256-entry tuples, by version byte << 1 | is host: the parser's lookup.
+_LONGEST: dict[int, tuple[int, ...]] = {
+    version << 1 | host: tuple(orders.get(order, MAX_LENGTH) for order in range(256))
+    for (version, host), orders in _LIMITS.items()
+}
+# feed() parses its input this many bytes at a time (held bytes + one window at most in memory).
+_WINDOW = 1 << 16
 
 
 class StreamParser:
@@ -185,85 +193,84 @@ class StreamParser:
 
     def feed(self, data: bytes | bytearray | memoryview) -> list[bytes]:
         """Add bytes; return the complete packets they finish, in order."""
-        return list(self.iter_feed(data))
+        out: list[bytes] = []
+        view = memoryview(data)
+        buf = self._buf
+        for at in range(0, len(view), _WINDOW):
+            buf += view[at : at + _WINDOW]
+            self._parse(out)
+        return out
 
     def iter_feed(self, data: bytes | bytearray | memoryview) -> Iterator[bytes]:
-        view = memoryview(data)
-        room = MAX_LENGTH - len(self._buf)
-        while view:
-            # Never hold more than one maximum-size packet: take what fits, parse, repeat.
-            take, view = view[:room], view[room:]
-            self._buf += take
-            yield from self._parse()
-            room = MAX_LENGTH - len(self._buf)
+        """feed(), as an iterator."""
+        yield from self.feed(data)
 
     def finish(self) -> list[bytes]:
         """End of data or bus idle: reject the incomplete candidate and parse what is held behind it."""
         out: list[bytes] = []
         while True:
-            out += self._parse()
+            self._parse(out)
             if not self._buf:
                 return out
             self.incomplete += 1
-            self._drop(1)
+            self._skip(1)
+            del self._buf[:1]
 
-    def _drop(self, n: int) -> None:
-        del self._buf[:n]
+    def _skip(self, n: int) -> None:
+        """Count n dropped bytes."""
         self.skipped_bytes += n
         if not self._in_garbage:
             self.garbage_runs += 1
             self._in_garbage = True
 
-    def _parse(self) -> Iterator[bytes]:
+    def _parse(self, out: list[bytes]) -> None:
+        """Append the packets of the held bytes to `out`; keep only the incomplete candidate (if any)."""
         buf = self._buf
-        while buf:
-            start = _find_header(buf)
-            if start:
-                self._drop(start)
-                continue
-            if len(buf) < 2:
-                return  # a lone first header byte: wait for the second
-            if len(buf) < 4:
-                return
-            length = buf[2] | buf[3] << 8
-            if not MIN_LENGTH <= length <= MAX_LENGTH:
-                self.bad_lengths += 1
-                self._drop(1)
-                continue
-            if len(buf) <= ORDER_OFFSET:
-                return
-            limit = _LIMITS.get((buf[4], buf[0] == HOST_HEADER[0]), _NO_LIMITS).get(
-                buf[ORDER_OFFSET], MAX_LENGTH
-            )
-            if length > limit:
-                self.bad_lengths += 1
-                self._drop(1)
-                continue
-            if len(buf) < length:
-                return
-            got = buf[length - 2] << 8 | buf[length - 1]
-            if crc16(memoryview(buf)[: length - 2]) != got:
-                self.crc_errors += 1
-                self._drop(1)
-                continue
-            packet = bytes(buf[:length])
-            del buf[:length]
-            self._in_garbage = False
-            self.packets += 1
-            yield packet
-
-
-def _find_header(buf: bytearray) -> int:
-    """Offset of the first possible packet start: a header pair, or a first header byte at the end."""
-    n = len(buf)
-    first = n
-    for header in (HOST_HEADER, GCU_HEADER):
-        i = buf.find(header, 0, first + 1)
-        if i != -1:
-            first = i
-    if first == n and n and buf[-1] in _FIRST_BYTES:
-        return n - 1
-    return first
+        n = len(buf)
+        find = buf.find
+        i = 0
+        with memoryview(buf) as view:
+            while i < n:
+                # the first header pair at or after i; else a first header byte that ends the data
+                start = find(HOST_HEADER, i)
+                other = find(GCU_HEADER, i, n if start < 0 else start + 1)
+                if other >= 0:
+                    start = other
+                elif start < 0:
+                    start = n - 1 if buf[n - 1] in _FIRST_BYTES else n
+                if start > i:
+                    self._skip(start - i)
+                    i = start
+                if n - i < 4:
+                    break  # a lone first header byte, or too few bytes for the length: wait
+                length = buf[i + 2] | buf[i + 3] << 8
+                if not MIN_LENGTH <= length <= MAX_LENGTH:
+                    self.bad_lengths += 1
+                    self._skip(1)
+                    i += 1
+                    continue
+                if n - i <= ORDER_OFFSET:
+                    break
+                longest = _LONGEST.get(buf[i + 4] << 1 | (buf[i] == HOST_HEADER[0]))
+                if longest is not None and length > longest[buf[i + ORDER_OFFSET]]:
+                    self.bad_lengths += 1
+                    self._skip(1)
+                    i += 1
+                    continue
+                if n - i < length:
+                    break
+                if crc_hqx(
+                    view[i : i + length], INIT
+                ):  # the CRC over the bytes and their CRC field is 0
+                    self.crc_errors += 1
+                    self._skip(1)
+                    i += 1
+                    continue
+                out.append(bytes(view[i : i + length]))
+                i += length
+                self._in_garbage = False
+                self.packets += 1
+        del buf[:i]
 
 
 _FIRST_BYTES = (HOST_HEADER[0], GCU_HEADER[0])
