@@ -16,9 +16,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 BENCHES = {
     "python": [sys.executable, str(ROOT / "bench" / "python_bench.py")],
+    # each C build has the same CRC in both codecs: the byte table, then slice-by-8 (c-slice8-...)
     "c": ["make", "--no-print-directory", "-s", "bench-c"],
+    "c-slice8": ["make", "--no-print-directory", "-s", "bench-c", "C_BENCH_CRC=slice8"],
     "rust": ["make", "--no-print-directory", "-s", "bench-rust"],
-    # the same benchmark with the fast-crc feature, in 3 rounds (5 for the default build): make
+    # the same benchmark with fast-crc (slice-by-8 in the crate and the baselines), in 3 rounds (5 for the default build): make
     # bench must stay under 3 minutes from a fresh clone
     "rust-fast-crc": ["env", "XFGCU_BENCH_ROUNDS=3", "make", "--no-print-directory", "-s", "bench-rust", "RUST_BENCH_FEATURES=fast-crc"],
 }

@@ -372,10 +372,7 @@ pub fn all(golden: &[Vec<u8>]) -> usize {
         // ... a wrong constant parameter byte, and one parameter byte too many (CRC valid).
         let order = data[69];
         if data[0] == 0xA8
-            && [
-                0x17, 0x1A, 0x26, 0x2A, 0x2B, 0x30, 0x31, 0x32, 0x33,
-            ]
-            .contains(&order)
+            && [0x17, 0x1A, 0x26, 0x2A, 0x2B, 0x30, 0x31, 0x32, 0x33].contains(&order)
         {
             let mut bad = data.clone();
             bad[70] ^= 0x40;
@@ -437,14 +434,21 @@ pub fn mutants(text: &str) -> (usize, usize, usize) {
                 let n = handwritten::encode(h, &mut buf).expect("handwritten encodes");
                 if got != expected || buf[..n] != data[..] {
                     differences += 1;
-                    eprintln!("{line}: decoded or re-encoded differently:\n{}", diff(&expected, &got));
+                    eprintln!(
+                        "{line}: decoded or re-encoded differently:\n{}",
+                        diff(&expected, &got)
+                    );
                 }
             }
             _ => {
                 differences += 1;
                 eprintln!(
                     "{line}: xfgcu {}, handwritten {:?}",
-                    if ours_pkt.is_some() { "accepts" } else { "rejects" },
+                    if ours_pkt.is_some() {
+                        "accepts"
+                    } else {
+                        "rejects"
+                    },
                     handwritten::decode(&data).err()
                 );
             }

@@ -31,6 +31,7 @@ HostPackets = (
 
 
 _DECODE_BODY = {1: v0_1.packet.decode_body, 2: v0_2.packet.decode_body}
+_ENCODE = {1: v0_1.packet.encode, 2: v0_2.packet.encode}
 
 
 def decode(data: Buffer) -> Packet:
@@ -77,7 +78,12 @@ def _module(version: object) -> ModuleType:
 
 def encode(packet: Packet, *, strict: bool = False) -> bytes:
     """The bytes of `packet`, in the layout of its version; raises InvalidValue naming the first bad field."""
-    data: bytes = _module(getattr(packet, "version", None)).packet.encode(packet, strict=strict)
+    version = getattr(packet, "version", None)
+    # the common case, an int version byte, without the call to _module (which names a bad one)
+    encode_as = _ENCODE.get(version) if version.__class__ is int else None
+    if encode_as is None:
+        encode_as = _module(version).packet.encode
+    data: bytes = encode_as(packet, strict=strict)
     return data
 
 

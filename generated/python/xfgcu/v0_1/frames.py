@@ -217,7 +217,9 @@ class HostMain:
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
-        _check.raw_bytes(InvalidValue, "host_main.reserved_31_36", self.reserved_31_36, 6)
+        value = self.reserved_31_36
+        if value.__class__ is not bytes or len(value) != 6:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "host_main.reserved_31_36", value, 6)
         try:
             self.STRUCT.pack_into(
                 buf,
@@ -422,7 +424,9 @@ class HostSub:
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
-        _check.raw_bytes(InvalidValue, "host_sub.reserved_61_68", self.reserved_61_68, 8)
+        value = self.reserved_61_68
+        if value.__class__ is not bytes or len(value) != 8:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "host_sub.reserved_61_68", value, 8)
         try:
             self.STRUCT.pack_into(
                 buf,
@@ -767,7 +771,9 @@ class GcuMain:
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
-        _check.raw_bytes(InvalidValue, "gcu_main.reserved_30_36", self.reserved_30_36, 7)
+        value = self.reserved_30_36
+        if value.__class__ is not bytes or len(value) != 7:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "gcu_main.reserved_30_36", value, 7)
         try:
             self.STRUCT.pack_into(
                 buf,
@@ -979,8 +985,12 @@ class GcuSub:
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
-        _check.raw_bytes(InvalidValue, "gcu_sub.reserved_41_42", self.reserved_41_42, 2)
-        _check.raw_bytes(InvalidValue, "gcu_sub.reserved_63_68", self.reserved_63_68, 6)
+        value = self.reserved_41_42
+        if value.__class__ is not bytes or len(value) != 2:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "gcu_sub.reserved_41_42", value, 2)
+        value = self.reserved_63_68
+        if value.__class__ is not bytes or len(value) != 6:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "gcu_sub.reserved_63_68", value, 6)
         try:
             self.STRUCT.pack_into(
                 buf,

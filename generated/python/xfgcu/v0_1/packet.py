@@ -9,11 +9,12 @@ into the same bytes.
 
 from __future__ import annotations
 
+from binascii import crc_hqx
 from dataclasses import dataclass, field
 from typing import ClassVar, TypeAlias
 
 from .. import _check
-from ..crc import crc16
+from ..crc import INIT
 from ..errors import BadHeader, InvalidValue, UnsupportedVersion
 from ..framing import (
     GCU_HEADER,
@@ -103,8 +104,9 @@ def encode(packet: Packet, *, strict: bool = False) -> bytes:
         raise InvalidValue(
             f"expected a protocol V0.1 HostPacket or GcuPacket, got {type(packet).__module__}.{type(packet).__name__}"
         )
-    _check.integer(InvalidValue, "version", packet.version, 0, 255)
-    if packet.version != VERSION:
+    version = packet.version
+    if version.__class__ is not int or version != VERSION:  # the common case without a call
+        _check.integer(InvalidValue, "version", version, 0, 255)
         raise InvalidValue(
             f"version: {packet.version}, but this is a protocol V0.1 (version {VERSION}) packet"
         )
@@ -124,7 +126,7 @@ def encode(packet: Packet, *, strict: bool = False) -> bytes:
         packet.sub.pack_into(buf)
     buf[ORDER_OFFSET] = order
     buf[PAYLOAD_OFFSET : PAYLOAD_OFFSET + len(payload)] = payload
-    crc = crc16(memoryview(buf)[: length - 2])
+    crc = crc_hqx(memoryview(buf)[: length - 2], INIT)
     buf[length - 2] = crc >> 8
     buf[length - 1] = crc & 0xFF
     return bytes(buf)

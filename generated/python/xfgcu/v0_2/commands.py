@@ -445,6 +445,21 @@ class GazeGuide:
         _check.integer(err, "gaze_guide.alt", self.alt, -2147483648, 2147483647)
 
     def pack_params(self) -> bytes:
+        lon = self.lon
+        lat = self.lat
+        alt = self.alt
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            lon.__class__ is int
+            and -2147483648 <= lon <= 2147483647
+            and (-1800000000 <= lon <= 1800000000)
+            and lat.__class__ is int
+            and -2147483648 <= lat <= 2147483647
+            and (-900000000 <= lat <= 900000000)
+            and alt.__class__ is int
+            and -2147483648 <= alt <= 2147483647
+        ):
+            return _GAZE_GUIDE_STRUCT.pack(lon, lat, alt)
         self.validate()
         return self.STRUCT.pack(self.lon, self.lat, self.alt)
 
@@ -563,6 +578,29 @@ class Track:
         _check.ranges(err, "track.y1", self.y1, ((0, 10000),))
 
     def pack_params(self) -> bytes:
+        action = self.action
+        x0 = self.x0
+        y0 = self.y0
+        x1 = self.x1
+        y1 = self.y1
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            (action.__class__ is int or action.__class__ is TrackAction)
+            and action in _VALUES_TRACK_ACTION
+            and x0.__class__ is int
+            and 0 <= x0 <= 65535
+            and (0 <= x0 <= 10000)
+            and y0.__class__ is int
+            and 0 <= y0 <= 65535
+            and (0 <= y0 <= 10000)
+            and x1.__class__ is int
+            and 0 <= x1 <= 65535
+            and (0 <= x1 <= 10000)
+            and y1.__class__ is int
+            and 0 <= y1 <= 65535
+            and (0 <= y1 <= 10000)
+        ):
+            return _TRACK_STRUCT.pack(0x01, action, x0, y0, x1, y1)
         self.validate()
         return self.STRUCT.pack(0x01, self.action, self.x0, self.y0, self.x1, self.y1)
 
@@ -630,6 +668,18 @@ class ClickToAim:
         _check.ranges(err, "click_to_aim.y", self.y, ((0, 10000),))
 
     def pack_params(self) -> bytes:
+        x = self.x
+        y = self.y
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            x.__class__ is int
+            and 0 <= x <= 65535
+            and (0 <= x <= 10000)
+            and y.__class__ is int
+            and 0 <= y <= 65535
+            and (0 <= y <= 10000)
+        ):
+            return _CLICK_TO_AIM_STRUCT.pack(0x01, x, y)
         self.validate()
         return self.STRUCT.pack(0x01, self.x, self.y)
 
@@ -721,6 +771,12 @@ class OsdCoordinate:
         _check.member(err, "osd_coordinate.coord", self.coord, _VALUES_OSD_COORD_SOURCE)
 
     def pack_params(self) -> bytes:
+        coord = self.coord
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            coord.__class__ is int or coord.__class__ is OsdCoordSource
+        ) and coord in _VALUES_OSD_COORD_SOURCE:
+            return _OSD_COORDINATE_STRUCT.pack(coord)
         self.validate()
         return self.STRUCT.pack(self.coord)
 
@@ -769,6 +825,12 @@ class ImageReverse:
         _check.member(err, "image_reverse.reverse", self.reverse, _VALUES_IMAGE_REVERSE_MODE)
 
     def pack_params(self) -> bytes:
+        reverse = self.reverse
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            reverse.__class__ is int or reverse.__class__ is ImageReverseMode
+        ) and reverse in _VALUES_IMAGE_REVERSE_MODE:
+            return _IMAGE_REVERSE_STRUCT.pack(reverse)
         self.validate()
         return self.STRUCT.pack(self.reverse)
 
@@ -814,6 +876,10 @@ class TimeZone:
         _check.integer(err, "time_zone.zone", self.zone, -128, 127)
 
     def pack_params(self) -> bytes:
+        zone = self.zone
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if zone.__class__ is int and -128 <= zone <= 127:
+            return _TIME_ZONE_STRUCT.pack(zone)
         self.validate()
         return self.STRUCT.pack(self.zone)
 
@@ -860,6 +926,10 @@ class Shutter:
         _check.integer(err, "shutter.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _SHUTTER_STRUCT.pack(cameras)
         self.validate()
         return self.STRUCT.pack(self.cameras)
 
@@ -910,6 +980,10 @@ class Record:
         _check.integer(err, "record.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _RECORD_STRUCT.pack(cameras)
         self.validate()
         return self.STRUCT.pack(self.cameras)
 
@@ -953,6 +1027,10 @@ class ZoomIn:
         _check.integer(err, "zoom_in.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _ZOOM_IN_STRUCT.pack(cameras)
         self.validate()
         return self.STRUCT.pack(self.cameras)
 
@@ -996,6 +1074,10 @@ class ZoomOut:
         _check.integer(err, "zoom_out.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _ZOOM_OUT_STRUCT.pack(cameras)
         self.validate()
         return self.STRUCT.pack(self.cameras)
 
@@ -1039,6 +1121,10 @@ class ZoomStop:
         _check.integer(err, "zoom_stop.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _ZOOM_STOP_STRUCT.pack(cameras)
         self.validate()
         return self.STRUCT.pack(self.cameras)
 
@@ -1096,6 +1182,17 @@ class ZoomTo:
         _check.ranges(err, "zoom_to.zoom", self.zoom, ((-32768, -10), (1, 10000)))
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        zoom = self.zoom
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            cameras.__class__ is int
+            and 0 <= cameras <= 255
+            and zoom.__class__ is int
+            and -32768 <= zoom <= 32767
+            and (-32768 <= zoom <= -10 or 1 <= zoom <= 10000)
+        ):
+            return _ZOOM_TO_STRUCT.pack(cameras, zoom)
         self.validate()
         return self.STRUCT.pack(self.cameras, self.zoom)
 
@@ -1188,6 +1285,10 @@ class Palette:
         _check.ranges(err, "palette.palette", self.palette, ((0, 10),))
 
     def pack_params(self) -> bytes:
+        palette = self.palette
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if palette.__class__ is int and 0 <= palette <= 255 and (0 <= palette <= 10):
+            return _PALETTE_STRUCT.pack(0x02, palette)
         self.validate()
         return self.STRUCT.pack(0x02, self.palette)
 
@@ -1236,6 +1337,12 @@ class NightVision:
         _check.member(err, "night_vision.mode", self.mode, _VALUES_NIGHT_VISION_MODE)
 
     def pack_params(self) -> bytes:
+        mode = self.mode
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            mode.__class__ is int or mode.__class__ is NightVisionMode
+        ) and mode in _VALUES_NIGHT_VISION_MODE:
+            return _NIGHT_VISION_STRUCT.pack(0x01, mode)
         self.validate()
         return self.STRUCT.pack(0x01, self.mode)
 
@@ -1311,6 +1418,29 @@ class AreaTemp:
         _check.ranges(err, "area_temp.y1", self.y1, ((0, 10000),))
 
     def pack_params(self) -> bytes:
+        action = self.action
+        x0 = self.x0
+        y0 = self.y0
+        x1 = self.x1
+        y1 = self.y1
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            (action.__class__ is int or action.__class__ is OnOff)
+            and action in _VALUES_ON_OFF
+            and x0.__class__ is int
+            and 0 <= x0 <= 65535
+            and (0 <= x0 <= 10000)
+            and y0.__class__ is int
+            and 0 <= y0 <= 65535
+            and (0 <= y0 <= 10000)
+            and x1.__class__ is int
+            and 0 <= x1 <= 65535
+            and (0 <= x1 <= 10000)
+            and y1.__class__ is int
+            and 0 <= y1 <= 65535
+            and (0 <= y1 <= 10000)
+        ):
+            return _AREA_TEMP_STRUCT.pack(0x02, action, x0, y0, x1, y1)
         self.validate()
         return self.STRUCT.pack(0x02, self.action, self.x0, self.y0, self.x1, self.y1)
 
@@ -1382,6 +1512,19 @@ class TempAlert:
         _check.integer(err, "temp_alert.low", self.low, -32768, 32767)
 
     def pack_params(self) -> bytes:
+        action = self.action
+        high = self.high
+        low = self.low
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            (action.__class__ is int or action.__class__ is OnOff)
+            and action in _VALUES_ON_OFF
+            and high.__class__ is int
+            and -32768 <= high <= 32767
+            and low.__class__ is int
+            and -32768 <= low <= 32767
+        ):
+            return _TEMP_ALERT_STRUCT.pack(0x02, action, high, low)
         self.validate()
         return self.STRUCT.pack(0x02, self.action, self.high, self.low)
 
@@ -1445,6 +1588,19 @@ class Isotherm:
         _check.integer(err, "isotherm.low", self.low, -32768, 32767)
 
     def pack_params(self) -> bytes:
+        mode = self.mode
+        high = self.high
+        low = self.low
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            (mode.__class__ is int or mode.__class__ is IsothermMode)
+            and mode in _VALUES_ISOTHERM_MODE
+            and high.__class__ is int
+            and -32768 <= high <= 32767
+            and low.__class__ is int
+            and -32768 <= low <= 32767
+        ):
+            return _ISOTHERM_STRUCT.pack(0x02, mode, high, low)
         self.validate()
         return self.STRUCT.pack(0x02, self.mode, self.high, self.low)
 
@@ -1506,6 +1662,21 @@ class SpotTemp:
         _check.ranges(err, "spot_temp.y", self.y, ((0, 10000),))
 
     def pack_params(self) -> bytes:
+        action = self.action
+        x = self.x
+        y = self.y
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            (action.__class__ is int or action.__class__ is OnOff)
+            and action in _VALUES_ON_OFF
+            and x.__class__ is int
+            and 0 <= x <= 65535
+            and (0 <= x <= 10000)
+            and y.__class__ is int
+            and 0 <= y <= 65535
+            and (0 <= y <= 10000)
+        ):
+            return _SPOT_TEMP_STRUCT.pack(0x02, action, x, y)
         self.validate()
         return self.STRUCT.pack(0x02, self.action, self.x, self.y)
 
@@ -1561,6 +1732,10 @@ class Osd:
         _check.member(err, "osd.display", self.display, _VALUES_ON_OFF)
 
     def pack_params(self) -> bytes:
+        display = self.display
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (display.__class__ is int or display.__class__ is OnOff) and display in _VALUES_ON_OFF:
+            return _OSD_STRUCT.pack(display)
         self.validate()
         return self.STRUCT.pack(self.display)
 
@@ -1607,6 +1782,10 @@ class Pip:
         _check.ranges(err, "pip.mode", self.mode, ((0, 4),))
 
     def pack_params(self) -> bytes:
+        mode = self.mode
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if mode.__class__ is int and 0 <= mode <= 255 and (0 <= mode <= 4):
+            return _PIP_STRUCT.pack(mode)
         self.validate()
         return self.STRUCT.pack(self.mode)
 
@@ -1653,6 +1832,10 @@ class Detection:
         _check.member(err, "detection.enable", self.enable, _VALUES_ON_OFF)
 
     def pack_params(self) -> bytes:
+        enable = self.enable
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (enable.__class__ is int or enable.__class__ is OnOff) and enable in _VALUES_ON_OFF:
+            return _DETECTION_STRUCT.pack(enable)
         self.validate()
         return self.STRUCT.pack(self.enable)
 
@@ -1699,6 +1882,10 @@ class DigitalZoom:
         _check.member(err, "digital_zoom.enable", self.enable, _VALUES_ON_OFF)
 
     def pack_params(self) -> bytes:
+        enable = self.enable
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (enable.__class__ is int or enable.__class__ is OnOff) and enable in _VALUES_ON_OFF:
+            return _DIGITAL_ZOOM_STRUCT.pack(enable)
         self.validate()
         return self.STRUCT.pack(self.enable)
 
@@ -1748,6 +1935,10 @@ class Lighting:
         _check.integer(err, "lighting.intensity", self.intensity, 0, 255)
 
     def pack_params(self) -> bytes:
+        intensity = self.intensity
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if intensity.__class__ is int and 0 <= intensity <= 255:
+            return _LIGHTING_STRUCT.pack(intensity)
         self.validate()
         return self.STRUCT.pack(self.intensity)
 
@@ -1792,6 +1983,12 @@ class Ranging:
         _check.member(err, "ranging.mode", self.mode, _VALUES_RANGING_MODE)
 
     def pack_params(self) -> bytes:
+        mode = self.mode
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            mode.__class__ is int or mode.__class__ is RangingMode
+        ) and mode in _VALUES_RANGING_MODE:
+            return _RANGING_STRUCT.pack(mode)
         self.validate()
         return self.STRUCT.pack(self.mode)
 
@@ -2078,6 +2275,14 @@ class Feedback:
             _check.integer(err, "state", self.state, 0, 255)
 
     def payload(self) -> bytes:
+        state, order = self.state, self.order
+        if self.raw is None and order.__class__ is int:  # the common case without a call
+            known = STATES.get(order)
+            if known is not None:
+                if state is None:
+                    return b""
+                if known[2] and state.__class__ is int and 0 <= state <= 255:
+                    return bytes((state,))
         self.validate()
         if self.raw is not None:
             return bytes(self.raw)

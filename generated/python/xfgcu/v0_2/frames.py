@@ -217,7 +217,9 @@ class HostMain:
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
-        _check.raw_bytes(InvalidValue, "host_main.reserved_31_36", self.reserved_31_36, 6)
+        value = self.reserved_31_36
+        if value.__class__ is not bytes or len(value) != 6:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "host_main.reserved_31_36", value, 6)
         try:
             self.STRUCT.pack_into(
                 buf,
@@ -422,7 +424,9 @@ class HostSub:
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
-        _check.raw_bytes(InvalidValue, "host_sub.reserved_61_68", self.reserved_61_68, 8)
+        value = self.reserved_61_68
+        if value.__class__ is not bytes or len(value) != 8:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "host_sub.reserved_61_68", value, 8)
         try:
             self.STRUCT.pack_into(
                 buf,
@@ -765,7 +769,9 @@ class GcuMain:
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
-        _check.raw_bytes(InvalidValue, "gcu_main.reserved_30_36", self.reserved_30_36, 7)
+        value = self.reserved_30_36
+        if value.__class__ is not bytes or len(value) != 7:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "gcu_main.reserved_30_36", value, 7)
         try:
             self.STRUCT.pack_into(
                 buf,
@@ -1432,7 +1438,9 @@ class GcuSub:
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
-        _check.raw_bytes(InvalidValue, "gcu_sub.reserved_67_68", self.reserved_67_68, 2)
+        value = self.reserved_67_68
+        if value.__class__ is not bytes or len(value) != 2:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "gcu_sub.reserved_67_68", value, 2)
         try:
             self.STRUCT.pack_into(
                 buf,
