@@ -72,8 +72,8 @@ FORMATS: tuple[struct.Struct, ...] = tuple(
 
 def _valid(order: int, p: tuple[int, ...]) -> bool:
     """The constant bytes, enums and ranges of a multi-byte parameter set."""
-    if order == 0x15:  # gaze_guide
-        return -1800000000 <= p[0] <= 1800000000 and -900000000 <= p[1] <= 900000000
+    if order == 0x15:  # gaze_guide: the document states no lon/lat range
+        return True
     if order == 0x25:  # zoom_to
         return p[1] <= -10 or 1 <= p[1] <= 10000
     if order == 0x17:  # track

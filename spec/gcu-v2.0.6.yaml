@@ -225,6 +225,7 @@ frames:
       - name: roll_control
         offset: 5
         type: s16
+        erratum: E-ROLL-CONTROL-MODES
         doc: "Roll control value; its meaning depends on the pod operating mode (see control_values and each control mode command). Works only in modes that use it."
       - name: pitch_control
         offset: 7
@@ -237,6 +238,7 @@ frames:
       - name: status
         offset: 11
         type: u8
+        erratum: E-AREA-TEMP-EXAMPLE-STATUS
         doc: "Status"
         bits:
           - {name: ins_valid, lsb: 0, doc: "0 - carrier's INS invalid; 1 - carrier's INS valid"}
@@ -247,6 +249,7 @@ frames:
         offset: 12
         type: s16
         range: [-18000, 17999]
+        erratum: E-ROLL-PITCH-RANGES
         scale: 0.01
         unit: deg
         doc: "Absolute roll angle of carrier, Euler angle, [-18000,18000). Carrier coordinate system per Appendix 3 (the document's Appendix 2 reference)."
@@ -254,6 +257,7 @@ frames:
         offset: 14
         type: s16
         range: [-9000, 9000]
+        erratum: E-ROLL-PITCH-RANGES
         scale: 0.01
         unit: deg
         doc: "Absolute pitch angle of carrier, Euler angle, [-9000,9000]."
@@ -307,6 +311,7 @@ frames:
         offset: 30
         type: u8
         enum: sub_request
+        erratum: E-SUB-REQUEST-ZERO
         doc: "Request code of sub frame: the header of the requested sub data frame from the GCU."
       - name: reserved_31_36
         offset: 31
@@ -325,11 +330,13 @@ frames:
       - name: header
         offset: 37
         type: u8
+        erratum: E-THERMOMETRY-EXAMPLE-SUBFRAME
         doc: "Sub-frame header, 0x01"
       - name: carrier_lon
         offset: 38
         type: s32
         range: [-1800000000, 1800000000]
+        range_source: "the document gives only 'S32. Resolution 1e-7deg' (seed line 293); the range of a longitude in degrees"
         scale: 1.0e-7
         unit: deg
         doc: "Longitude of carrier."
@@ -337,6 +344,7 @@ frames:
         offset: 42
         type: s32
         range: [-900000000, 900000000]
+        range_source: "the document gives only 'S32. Resolution 1e-7deg' (seed line 295); the range of a latitude in degrees"
         scale: 1.0e-7
         unit: deg
         doc: "Latitude of carrier."
@@ -354,6 +362,7 @@ frames:
         offset: 51
         type: u32
         range: [0, 604799999]
+        range_source: "the document gives only U32 (seed line 301); the milliseconds of one GPS week (E-GNSS-TIME-UNIT)"
         scale: 0.001
         unit: s
         erratum: E-GNSS-TIME-UNIT
@@ -437,6 +446,7 @@ frames:
         offset: 18
         type: s16
         range: [-9000, 9000]
+        erratum: E-ROLL-PITCH-RANGES
         scale: 0.01
         unit: deg
         doc: "Absolute roll angle of camera; depends on the carrier's INS data."
@@ -444,6 +454,7 @@ frames:
         offset: 20
         type: s16
         range: [-18000, 17999]
+        erratum: E-ROLL-PITCH-RANGES
         scale: 0.01
         unit: deg
         doc: "Absolute pitch angle of camera, [-18000,18000)."
@@ -532,6 +543,7 @@ frames:
         offset: 47
         type: s32
         range: [-1800000000, 1800000000]
+        range_source: "the document gives only 'S32. Resolution 1e-7deg' (seed line 375); the range of a longitude in degrees"
         scale: 1.0e-7
         unit: deg
         doc: "Longitude of target; depends on the carrier's INS data."
@@ -539,6 +551,7 @@ frames:
         offset: 51
         type: s32
         range: [-900000000, 900000000]
+        range_source: "the document gives only 'S32. Resolution 1e-7deg' (seed line 377); the range of a latitude in degrees"
         scale: 1.0e-7
         unit: deg
         erratum: E-A2-LATITUDE-BYTES
@@ -628,6 +641,7 @@ commands:
     order: 0x03
     group: pod
     title: Neutral
+    erratum: E-NEUTRAL-ORTHOVIEW-ORDER
     doc: "Head lock and head follow: the pod returns its pitch and yaw to neutral without switching mode. Orthoview: returns its yaw to neutral. No response in angle control, Euler angle control, gaze, track and FPV modes. The control values should be invalid while this command is in progress."
     params: []
     states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
@@ -661,6 +675,7 @@ commands:
     order: 0x13
     group: pod
     title: Orthoview
+    erratum: E-NEUTRAL-ORTHOVIEW-ORDER
     enters_mode: orthoview
     control: {roll: invalid, pitch: invalid, yaw: angular_velocity}
     doc: "Pitch is held at -90 deg Euler angle. The yaw follows the carrier when its control value is 0 or invalid after switching from head follow."
@@ -678,12 +693,15 @@ commands:
     order: 0x15
     group: pod
     title: Gaze (geo-coordinates guide)
+    erratum: E-GAZE-GUIDE-CONTROL-VALUES
     enters_mode: gaze
     control: {roll: invalid, pitch: angular_velocity, yaw: angular_velocity}
     doc: "The pod constantly aims at the given geo-coordinate point while the control values are 0 or invalid; when they are valid and not 0 it switches to gaze (geo-target lock). Needs valid carrier INS data."
     params:
-      - {name: lon, type: s32, range: [-1800000000, 1800000000], scale: 1.0e-7, unit: deg, doc: "Longitude of the point of interest (PP PP PP PP)"}
-      - {name: lat, type: s32, range: [-900000000, 900000000], scale: 1.0e-7, unit: deg, doc: "Latitude of the point of interest (QQ QQ QQ QQ)"}
+      - {name: lon, type: s32, range: [-1800000000, 1800000000], scale: 1.0e-7, unit: deg, doc: "Longitude of the point of interest (PP PP PP PP)",
+         range_source: "the document gives only 'S32. Revolution 1e-7deg' (seed line 557); the range of a longitude in degrees"}
+      - {name: lat, type: s32, range: [-900000000, 900000000], scale: 1.0e-7, unit: deg, doc: "Latitude of the point of interest (QQ QQ QQ QQ)",
+         range_source: "the document gives only 'S32. Revolution 1e-7deg' (seed line 560); the range of a latitude in degrees"}
       - {name: alt, type: s32, scale: 0.001, unit: m, doc: "Altitude of the point of interest, 1 mm (RR RR RR RR)"}
     states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
   - name: gaze_lock
@@ -869,6 +887,7 @@ commands:
     order: 0x33
     group: camera
     title: Spot temperature measurement
+    erratum: E-SPOT-TEMP-OFF-COORDINATES
     params:
       - {const: 0x02, type: u8}
       - {name: action, type: u8, enum: on_off, doc: "TT: spot temperature measurement off/on"}
@@ -908,9 +927,10 @@ commands:
     order: 0x80
     group: camera
     title: Lighting
+    erratum: E-LIGHTING-OFF
     doc: "Turning the light on turns night vision on too; turning it off does not turn night vision off."
     params:
-      - {name: intensity, type: u8, range: [0, 255], doc: "TT: lighting intensity"}
+      - {name: intensity, type: u8, range: [0, 255], doc: "TT: lighting intensity; 0 switches the light off (the example)"}
     states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
   - name: ranging
     order: 0x81
@@ -919,6 +939,29 @@ commands:
     params:
       - {name: mode, type: u8, enum: ranging_mode}
     states: [{name: success, value: 0x00}, {name: fail, value: 0x01}]
+
+# Appendix 4 (seed lines 1123-1163): the camera's coordinate system, its rotate order and the
+# transformation from the camera's X/Y/Z-axis absolute angles to its Euler angles (GCU bytes 18-23).
+attitude:
+  doc: "Appendix 4, definition of the camera's coordinate system and rotate order. The coordinate systems themselves are drawn in figures (downward and upward power-on) that the OCR text does not hold; Appendix 3 defines the carrier's coordinate system by a figure only."
+  mounting:
+    - "The control port of the pod points to the carrier's negative X direction."
+    - "The damping platform is parallel to the carrier's XOY plane."
+    - "The pod is mounted as close as possible to the carrier's centre of gravity."
+  rotation_order: [z, y, x]
+  inputs:
+    - {axis: x, symbol: AngleX, doc: "X-axis absolute angle of camera"}
+    - {axis: y, symbol: AngleY, doc: "Y-axis absolute angle of camera"}
+    - {axis: z, symbol: AngleZ, doc: "Z-axis absolute angle of camera"}
+  outputs:
+    - {name: roll, symbol: CamPhi, field: gcu_main.abs_roll, axis: y, sign: 1}
+    - {name: pitch, symbol: CamThe, field: gcu_main.abs_pitch, axis: x, sign: -1}
+    - {name: yaw, symbol: CamPsi, field: gcu_main.abs_yaw, axis: z, sign: 1, offset: 90, wrap: 360}
+  formulas: ["AngleZ += 90;", "WARP(AngleZ, 360);", "CamPhi = +AngleY;", "CamThe = -AngleX;", "CamPsi = +AngleZ;"]
+  assumptions:
+    - "WARP is not defined by the document. It is read as reducing the angle into [0, 360), the range of the absolute yaw (GCU bytes 22-23, [0,36000))."
+    - "The X/Y/Z-axis absolute angles are not fields of any frame: a GCU sends the result (bytes 18-23) and the X/Y/Z angles relative to the carrier (bytes 12-17). The conversion takes angles at the frames' resolution, 0.01 deg, and no range is applied to its results (the document gives none)."
+    - "The Appendix 2 example cannot check the formulas: its absolute angles include the carrier's attitude, which a GCU packet does not carry."
 
 gps_time:
   doc: "Appendix 6: GPS time and UTC conversion without leap seconds. The generated routines validate their input (see E-GPS-TIME-ROUTINES)."
@@ -943,115 +986,126 @@ support:
     (T) models and 'O' on all the others. Ambiguous are non-circle glyphs ('g', 'S', 's', ':'), mixed
     tokens ('06'), and debris tokens that break the count ('|', ')', 'T', 'i', or an extra 'e'). Debris
     that is a label fragment or rule line is dropped. Table 2 was OCR'd from a rotated page: line k is
-    model k, read from Ranging (first glyph) up to Track (last glyph). Cells whose position depends on
-    how merged glyph runs are split are inferred.
+    model k, read from Ranging (first cell) up to Track (last cell), and its glyph runs are split under
+    one rule: 'l' is debris; a token of open glyphs ('O', '0') is rings, an 'O' with an adjacent '0'
+    ('O0', '0O') being one ring and every other open glyph a ring; a token of filled glyphs ('@€', '@6',
+    '&6', '@86', '€6') is one blob; a token mixing both ('06', '0@') is one ambiguous cell. This gives
+    17, 14, 17, 17, 17 and 17 cells for the 18 rows. A line with d cells too few lacks d rows, each lost
+    into a neighbouring token, so row r shows one of the cells r-d .. r; a cell is read only if all of
+    them have the same unambiguous class, and is inferred otherwise (spec/notes/appendix8-support-matrix.md).
   models: ["Z-6A", "Z-6C", "Z-8RB", "Z-8RC", "Z-9B_V3", "D-80AI", "D-90AI", "D-80Pro", "D-90Pro(TA)", "Z-1Pro", "Z-1Mini", "Z-2Mini", "D-125AI(T)", "D-90DE", "D-125AI(V)", "Z-9B_V4(T)", "Z-9B_V4(V)", "D-90Pro(VA)", "D-90Pro(T)", "D-90Pro(V)"]
   matrix:
     track:
       cells: "Y N Y N Y Y N N Y Y Y Y Y Y Y Y Y Y N N"
-      ocr: ["o", "O", "®", "O", "[", "[", "O", "", "o", "o", "o", "o", "®", "[", "[", "[", "[", "[", "O", "O"]
-      inferred:
-        "D-80Pro": "table 2: the line yields 17 glyphs, so in the front-anchored reading no glyph is left for Track; every 18-glyph parse ends with 'O' here, and no AI core"
+      ocr: ["o", "O", "®", "O", "[", "[", "O", "O", "o", "o", "o", "o", "®", "[", "[", "[", "[", "[", "O", "O"]
     osd_coordinate:
       cells: "N N N N N N N N Y Y Y Y Y N Y Y Y Y Y Y"
       ocr: ["O", "O", "O", "O", "O", "O", "O", "O", "o", "o", "o", "o", "[", "O", "[", "[", "o", "[", "[", "["]
     image_reverse:
       cells: "N N N N N N N N Y Y Y Y Y N Y Y Y Y Y Y"
-      ocr: ["0O", "O", "O", "O", "O", "O", "O", "O", "¢", "e", "e", "&", "e", "0", "e", "e", "e", "e", "o", "s"]
+      ocr: ["0O", "O", "O", "O", "O", "O", "O", "O", "¢/o", "e/o", "e/o", "&/o", "e", "0", "e", "e", "e", "e", "o", "s"]
       inferred:
         "D-90DE": "table 3: row label lost and 6 tokens 'e e 0 e e e' for 5 columns; taking the first 'e' as label debris puts '0' on D-90DE; if another 'e' is the extra one, '0' lands on D-125AI(V); D-90DE is the only N in the sibling rows OSD coord. and Time zone"
         "D-125AI(V)": "table 3: same 6-for-5 row; 'e' under the chosen alignment, '0' under the alternative; sibling rows OSD coord./Time zone are filled for D-125AI(V)"
         "D-90Pro(V)": "table 4: row 'T e o s' - 'T' taken as label debris; glyph 's' is ambiguous (not 'O'/'0'); OSD coord. and Time zone are filled for D-90Pro(V)"
     time_zone:
       cells: "N N N N N N N N Y Y Y Y Y N Y Y Y Y Y Y"
-      ocr: ["O", "O", "O", "O", "O", "O", "06", "O", "o", "o", "o", "o", "o", "O", "[", "o", "o", "o", "[", "o"]
+      ocr: ["O", "O", "O", "O", "O", "O", "06/O", "€6/O", "o/¢", "o/e", "o/e", "o/&", "o", "O", "[", "o", "o", "o", "[", "o"]
       inferred:
-        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); token is the mixed glyph '06' (or its '6' half); chose not supported because OSD coord. and Image reverse (added in the same revision) are clear 'O' in this column and D-80AI has N - doubtful, the glyph contains a filled-looking '6'"
-        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in the front-anchored 17-glyph reading but '6' (from '€6') if '€' counts as its own cell; OSD coord./Image reverse are 'O' here and D-80AI has N - doubtful"
+        "D-90AI": "table 2 line 1 (seed line 1696): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '06' or 'O' depending on which; N: 3 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N; the cell is the mixed token '06' in most placements; chose N as OSD coord. and Image reverse (added in the same revision) read N here - doubtful"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is '€6' or 'O' depending on which; N: 105 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N; chose N as OSD coord. and Image reverse (added in the same revision) read N here and D-80AI has N - doubtful"
     zoom_to:
       cells: "Y Y Y Y Y Y Y Y Y N N N Y Y Y Y Y Y Y Y"
-      ocr: ["g", "®", "®", "®", "e", "o", "6", "€6", "6", "O", "O", "O", "@", "S", "o", "o", "o", "e", ":", ":"]
+      ocr: ["g", "®", "®", "®", "e", "o", "6/06", "@/€6/O", "&6/o", "O/o", "O/o", "O/o", "@", "S", "o", "o", "o", "e", ":", ":"]
       inferred:
         "Z-6A": "glyph 'g' (preceded by a stray '|', 7 tokens for 6 columns) is not one of the circle glyphs; every open circle in the table is 'O'/'0', so a non-O blob is read as filled; also Z-6A has Focus (filled 'o')"
-        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '6' or '0'; the Appendix-2 example packet shows this D-90AI's camera 1 at 29.9x, i.e. a zoom camera"
+        "D-90AI": "table 2 line 1 (seed line 1696): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '6' or '06' depending on which; Y: 5 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y; the Appendix-2 example packet shows this D-90AI's camera 1 at 29.9x, i.e. a zoom camera"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is '@' or '€6' or 'O' depending on which; Y: 210 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
+        "Z-1Pro": "table 2 line 4 (seed line 1702): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or 'o' depending on which; N: 6 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Mini": "table 2 line 5 (seed line 1704): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or 'o' depending on which; N: 6 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-2Mini": "table 2 line 6 (seed line 1706): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or 'o' depending on which; N: 4 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
         "D-90DE": "table 3: glyph 'S' is not a circle glyph (ambiguous); not 'O'/'0', and D-90DE has Focus (filled '[')"
         "D-90Pro(T)": "table 4: row 'i e : :' - 'i' is label debris; glyph ':' is ambiguous; D-90Pro(T) has Focus and Digital zoom (filled)"
         "D-90Pro(V)": "table 4: same row; glyph ':' is ambiguous; D-90Pro(V) has Focus and Digital zoom (filled)"
     focus:
       cells: "Y Y Y Y Y Y Y Y Y N N Y Y Y Y Y Y Y Y Y"
-      ocr: ["o", "[", "[", "[", "o", "[", "6", "@", "&", "O", "O", "@€", "®", "[", "o", "[", "[", "®", "[", "["]
+      ocr: ["o", "[", "[", "[", "o", "[", "@6/6", "O/@/€6", "6/&6", "O", "O", "@€/O", "®", "[", "o", "[", "[", "®", "[", "["]
       inferred:
-        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@' in the front-anchored reading and 5 of 6 parses; D-80AI has Y"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O' or '@' or '€6' depending on which; Y: 140 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
+        "Z-2Mini": "table 2 line 6 (seed line 1706): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@€' or 'O' depending on which; Y: 4 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
     palette:
       cells: "N N N N Y N Y N Y N N N Y N Y Y Y Y Y Y"
-      ocr: ["O", "O", "O", "O", "L", "O", "@", "O", "6", "0O", "0O", "O", "[", "O", "[", "[", "[", "o", "[", "["]
+      ocr: ["O", "O", "O", "O", "L", "O", "@/@6", "0@/O/@/€6", "¢/6", "0O/O", "0O/O", "O/@€", "[", "O", "[", "[", "[", "o", "[", "["]
       inferred:
-        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in the front-anchored reading and 5 of 6 parses; D-80AI has no thermal camera either (palette N)"
-        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in 15 of 21 parses, '@' only if '@€' is split; note Pic-in-pic reads filled for this model, which suggests a second camera - doubtful"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is '0@' or 'O' or '@' or '€6' depending on which; N: 140 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N; D-80AI has no palette (table 1 'O')"
+        "Z-2Mini": "table 2 line 6 (seed line 1706): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or '@€' depending on which; N: 4 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N; doubtful, PiP is filled"
     night_vision:
       cells: "Y Y Y Y Y Y Y Y Y N N N Y Y Y Y Y Y Y Y"
-      ocr: ["o", "o", "[", "[", "[", "[", "@", "@", "¢", "0", "0", "O", "®", "o", "o", "[", "[", "®", "[", "["]
+      ocr: ["o", "o", "[", "[", "[", "[", "0/@", "0O/0@/O/@/€6", "6/¢", "0/0O", "0/0O", "0O/O", "®", "o", "o", "[", "[", "®", "[", "["]
       inferred:
-        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@' (filled) in 7 of 10 parses but '0' in the parse that treats both '@6' alike; chose filled because every other full-size pod in tables 1/3/4 has Night vision - doubtful"
-        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@' from token '0@' in the front-anchored 17-glyph reading (and in 4 of 6 18-glyph parses); D-80AI has Y"
+        "D-90AI": "table 2 line 1 (seed line 1696): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '0' or '@' depending on which; Y: 5 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is '0O' or '0@' or 'O' or '@' or '€6' depending on which; Y: 0 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y; kept Y because D-80AI (table 1) and every model outside the Z-1/Z-2 minis have night vision - doubtful, no such placement gives a filled glyph here"
     area_temp:
       cells: "N N N N N N N N Y N N N Y N N Y N N Y N"
-      ocr: ["O", "O", "O", "O", "O", "O", "0", "0", "6", "0", "0", "0", "o", "O", "O", "o", "O", "O", "o", "O"]
+      ocr: ["O", "O", "O", "O", "O", "O", "O0/0", "0/0O/0@/O/@", "6", "O0/0", "O0/0", "0O", "o", "O", "O", "o", "O", "O", "o", "O"]
       inferred:
-        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '0' in 9 of 10 parses; not a thermometry model (same example packet)"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is '0' or '0O' or '0@' or 'O' or '@' depending on which; N: 210 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
     temp_alert:
       cells: "N N N N N N N N Y N N N Y N N Y N N Y N"
-      ocr: ["O", "O", "O", "O", "O", "O", "O0", "O", "6", "O", "O", "0O", "o", "O", "O", "o", "O", "O", "o", "O"]
+      ocr: ["O", "O", "O", "O", "O", "O", "O/O0", "O0/0/0O/0@/O", "6", "O/O0", "O/O0", "O/0O", "o", "O", "O", "o", "O", "O", "o", "O"]
       inferred:
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in 69 of 70 parses; not a thermometry model"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in 69 of 70 parses; not a thermometry model"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O0' or '0' or '0O' or '0@' or 'O' depending on which; N: 210 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
     isotherm:
       cells: "N N N N N N N N Y N N N Y N N Y N N Y N"
-      ocr: ["O", "O", "O", "O", "O", "O", "O", "0", "6", "O", "O", "O", "o", "O", "O", "o", "O", "O", "o", "O"]
+      ocr: ["O", "O", "O", "O", "O", "O", "O", "O/O0/0/0O/0@", "6", "O", "O", "O", "o", "O", "O", "o", "O", "O", "o", "O"]
       inferred:
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in most parses; not a thermometry model"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in most parses; not a thermometry model"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O' or 'O0' or '0' or '0O' or '0@' depending on which; N: 210 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
     spot_temp:
       cells: "N N N N N N N N Y N N N Y N N Y N N Y N"
-      ocr: ["O", "O", "O", "O", "O", "O", "O", "0", "6", "O", "O", "O", "[", "O", "O", "o", "O", "O", "o", "O"]
+      ocr: ["O", "O", "O", "O", "O", "O", "@6/O", "O/O0/0/0O", "6", "@€/O", "@€/O", "@86/O", "[", "O", "O", "o", "O", "O", "o", "O"]
       inferred:
-        "D-90AI": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' if '@6' is one blob, '6' if split; D-90AI is not a thermometry model and the Appendix-2 example packet from a D-90AI reports thermal status 0x00 (thermometry unavailable)"
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' or '@€'; not a thermometry model and no palette"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' or '@€'; not a thermometry model and no palette"
-        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' in most parses, part of '@86' in others; not a thermometry model"
+        "D-90AI": "table 2 line 1 (seed line 1696): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@6' or 'O' depending on which; N: 8 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Pro": "table 2 line 4 (seed line 1702): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@€' or 'O' depending on which; N: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Mini": "table 2 line 5 (seed line 1704): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@€' or 'O' depending on which; N: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-2Mini": "table 2 line 6 (seed line 1706): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@86' or 'O' depending on which; N: 8 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
     osd:
       cells: "N N N N N Y Y N Y Y Y Y Y Y Y Y Y Y Y Y"
-      ocr: ["O", "O", "O", "O", "O", "[", "@6", "0", "6", "@€", "@€", "@86", "L", "[", "o", "o", "o", "L", "o", "o"]
+      ocr: ["O", "O", "O", "O", "O", "[", "@/@6", "@€/O/O0/0", "6", "O/@€", "O/@€", "@/@86", "L", "[", "o", "o", "o", "L", "o", "o"]
       inferred:
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@€' in 16 of 17 parses that keep thermometry open"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@€' in 16 of 17 parses that keep thermometry open"
-        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@86' in most parses, 'O' in a few"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is '@€' or 'O' or 'O0' or '0' depending on which; N: 209 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Pro": "table 2 line 4 (seed line 1702): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or '@€' depending on which; Y: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y; a public Z-1Mini SDK sends 'OSD off' (0x73) at start-up, which fits Y"
+        "Z-1Mini": "table 2 line 5 (seed line 1704): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or '@€' depending on which; Y: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y; a public Z-1Mini SDK sends 'OSD off' (0x73) at start-up, which fits Y"
     pip:
       cells: "N N N N Y Y Y N Y N N Y Y Y Y Y Y Y Y Y"
-      ocr: ["O", "O", "O", "O", "o", "o", "@", "O", "6", "O", "O", "@", "o", "[", "[", "[", "[", "[", "o", "o"]
+      ocr: ["O", "O", "O", "O", "o", "o", "O/@", "O/@€/O0", "6", "@€/O", "@€/O", "@", "o", "[", "[", "[", "[", "[", "o", "o"]
       inferred:
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' under the chosen split, '@€' under others; single-camera pod (no palette, no zoom)"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O' under the chosen split, '@€' under others; single-camera pod (no palette, no zoom)"
+        "D-90AI": "table 2 line 1 (seed line 1696): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or '@' depending on which; Y: 8 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O' or '@€' or 'O0' depending on which; N: 202 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Pro": "table 2 line 4 (seed line 1702): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@€' or 'O' depending on which; N: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Mini": "table 2 line 5 (seed line 1704): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '@€' or 'O' depending on which; N: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
     detection:
       cells: "N N N N N N N N Y Y Y Y Y N Y Y Y Y N N"
-      ocr: ["O", "O", "O", "O", "O", "O", "O", "O", "6", "@€", "@€", "@", "o", "O", "[", "o", "L", "o", "O", "O"]
+      ocr: ["O", "O", "O", "O", "O", "O", "O", "O/@€", "6", "O0/@€", "O0/@€", "O0/@", "o", "O", "[", "o", "L", "o", "O", "O"]
       inferred:
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@€' under the chosen split of 'OO0', 'O' under others; a public Z-1Mini SDK switches OSD (0x73) and target detection (0x75) off at start-up, which fits Y"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@€' under the chosen split of 'OO0', 'O' under others; a public Z-1Mini SDK switches OSD (0x73) and target detection (0x75) off at start-up, which fits Y"
-        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); '@' in 20 of 21 parses"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O' or '@€' depending on which; N: 184 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "Z-1Pro": "table 2 line 4 (seed line 1702): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O0' or '@€' depending on which; Y: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y; a public Z-1Mini SDK switches target detection (0x75) off at start-up, which fits Y"
+        "Z-1Mini": "table 2 line 5 (seed line 1704): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O0' or '@€' depending on which; Y: 10 of the 10 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y; a public Z-1Mini SDK switches target detection (0x75) off at start-up, which fits Y"
+        "Z-2Mini": "table 2 line 6 (seed line 1706): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O0' or '@' depending on which; Y: 8 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
     digital_zoom:
       cells: "N N N N N N N N Y N N N Y N Y Y Y Y Y Y"
-      ocr: ["O", "O", "O", "O", "O", "O", "O", "O", "6", "O0", "O0", "O0", "[", "O", "[", "[", "[", "o", "[", "["]
+      ocr: ["O", "O", "O", "O", "O", "O", "O", "O/@€", "O/6", "O/O0", "O/O0", "O/O0", "[", "O", "[", "[", "[", "o", "[", "["]
       inferred:
-        "D-80Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); the line has only 17 glyphs if '€' is a fragment of the neighbouring '@' (as elsewhere); 'O' under that reading, '€' only if '@€' is split into two cells; D-80AI has N"
-        "Z-1Pro": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O0' if the leading 'OO0' run is two rings (the 'O0'/'0O' = one ring convention seen in table 1 'mage 0O'), '@€' if it is one; chose the former"
-        "Z-1Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O0' if the leading 'OO0' run is two rings (the 'O0'/'0O' = one ring convention seen in table 1 'mage 0O'), '@€' if it is one; chose the former"
-        "Z-2Mini": "table 2 line split: this position moves with how the merged glyph runs of the line are split (18-glyph parses disagree here); 'O0' if the leading 'OO0' is two rings (same convention as Z-1Pro), '@' otherwise"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O' or '@€' depending on which; N: 150 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N"
+        "D-90Pro(TA)": "table 2 line 3 (seed line 1700): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is 'O' or '6' depending on which; Y: 15 of the 16 placements that keep each lacking row inside a run of same-class glyphs give Y; D-90Pro(VA/T/V) have Digital zoom filled in table 4"
         "D-90DE": "table 3: 6 tokens '[ ) O [ [ [' for 5 columns; dropping ')' as debris (or as the right half of the first '[') gives 'O' here; if ')' is D-90DE's cell the 'O' shifts to D-125AI(V); D-90DE lacks the other late-added features (OSD coord., Image reverse, Time zone, Detection)"
         "D-125AI(V)": "table 3: same 6-for-5 row; '[' under the chosen alignment, 'O' under the alternative; D-125AI(T) has Y and D-125AI(V) has focus/zoom"
     lighting:
       cells: "N N N N Y Y N Y N N N N N N N Y Y N N N"
-      ocr: ["O", "O", "O", "O", "[", "L", "O", "@€", "O", "O", "O", "O", "O", "O", "O", "[", "[", "O", "O", "O"]
+      ocr: ["O", "O", "O", "O", "[", "L", "®/O", "O/@€", "®/O", "O", "O", "O", "O", "O", "O", "[", "[", "O", "O", "O"]
+      inferred:
+        "D-90AI": "table 2 line 1 (seed line 1696): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '®' or 'O' depending on which; N: 8 of the 8 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give N; '®' only if Ranging is the lacking row"
+        "D-80Pro": "table 2 line 2 (seed line 1698): 14 cells under the reading rule for 18 rows, so the line lacks 4 rows and this cell is 'O' or '@€' depending on which; Y: 115 of the 210 placements that keep each lacking row inside a run of same-class glyphs and the thermometry rows open (not a (T) model) give Y"
+        "D-90Pro(TA)": "table 2 line 3 (seed line 1700): 17 cells under the reading rule for 18 rows, so the line lacks 1 row and this cell is '®' or 'O' depending on which; N: 15 of the 16 placements that keep each lacking row inside a run of same-class glyphs give N; D-90Pro(VA/T/V) read Lighting 'O O O' in table 4"
     ranging:
       cells: "N N Y Y Y N Y N Y N N N Y Y Y Y Y Y Y Y"
       ocr: ["O", "O", "[", "[", "[", "O", "®", "O", "®", "O", "O", "O", "[", "[", "o", "[", "[", "o", "o", "["]
@@ -1064,9 +1118,10 @@ errata:
     kind: semantic
     title: "Carrier velocity resolution: 0.1 m/s (table) or 0.01 m/s (Appendix 1)"
     readings:
-      - {source: "Main data frame from host, bytes 24-29", says: "S16, resolution 0.1 m/s (stated three times)"}
+      - {source: "Main data frame from host, bytes 24-29 (seed lines 273-276)", says: "S16, resolution 0.1 m/s, stated for each of the three axes"}
       - {source: "Appendix 1, bytes 24-29", says: "21.123 m/s -> 2112 (40 08), -21.123 m/s -> -2112 (C0 F7): resolution 0.01 m/s"}
-    evidence: "The Appendix 1 packet is CRC-valid, so the raw 2112 is certain; its caption's 21.123 m/s is not covered by the CRC. The accelerations in the same example use 0.01 (1.123 m/s^2 -> 112), which looks copied into the velocity rows. The table is explicit for all three axes, and an independent open-source driver of this protocol (ArduPilot's XFRobot backend) also sends decimetres per second."
+      - {source: "ArduPilot libraries/AP_Mount/AP_Mount_XFRobot.cpp (commit 00f02a67266abf4a5ac287a22ea9a98fdb38561f), outside the document", says: "sends velocity x 10 (decimetres per second) under the comment 'ToDo: check scale (cm/s or decimeter/s)'"}
+    evidence: "The Appendix 1 packet is CRC-valid, so the raw 2112 is certain; its caption's 21.123 m/s is not covered by the CRC. For 0.1 m/s: the table states it for all three axes. For 0.01 m/s: the example is the only worked case, and Appendix 1 truncates every value at a deliberate resolution (angles at 0.01 deg, accelerations 1.123 m/s^2 -> 112 at 0.01, relative height and altitude at 1 mm), so a 0.01 reading of the velocity rows is consistent with how the example was made; the caption may also have been copied from the acceleration rows. ArduPilot follows the table but its author marks the scale as unchecked, so it is no independent confirmation. No capture of a real pod settles it."
     resolution: "Raw values are unaffected. The engineering accessors use 0.1 m/s (the table). The Appendix 1 vector records the caption's claim as a doc_claim."
     affects: [host_main.carrier_vel_north, host_main.carrier_vel_east, host_main.carrier_vel_up]
   - id: E-CAMERA-ANGULAR-VELOCITY-RESOLUTION
@@ -1084,8 +1139,8 @@ errata:
     readings:
       - {source: "Packet structure", says: "This protocol uses little-endian byte order (except CRC): bytes 01 80 are 0x8001 = tracking success (B0) + reserved B15"}
       - {source: "Appendix 2, bytes 6-7", says: "01 80 = 0000 0001 1000 0000 = 'Ranging on. Range and target coordinate valid' (0x0180, B8 + B7)"}
-    evidence: "The packet is CRC-valid with bytes 01 80 at offsets 6-7. Every other multi-byte field of the same example decodes correctly little-endian (0C FE = -500, F4 01 = 500, 06 17 00 00 = 589.4 m)."
-    resolution: "Little-endian, as the document's general rule: the example decodes as 0x8001. The example's reading is recorded as a doc_claim; a pod that really sends 80 01 for ranging-on decodes as intended."
+    evidence: "The packet is CRC-valid with bytes 01 80 at offsets 6-7. For little-endian: the document's general rule, and every other multi-byte field of the same example decodes correctly little-endian (0C FE = -500, F4 01 = 500, 06 17 00 00 = 589.4 m). For the example's big-endian reading: the same packet's sub frame reports a ranging result, distance 589.4 m (positive, so not the '-1 m or 0 m' invalid value) and a target position (170.9175332 deg, 38.0300822 deg, 41.123 m), which is what 'ranging on, range and target coordinate valid' announces; under little-endian the same packet says ranging off and range invalid beside a valid range, reports tracking success in head-follow mode (byte 5 = 0x12) and sets reserved bit B15. The semantic evidence favours the example's reading; the byte-order rule favours little-endian. No capture of a real pod is in hand."
+    resolution: "Little-endian, as the document's general rule: the example decodes as 0x8001. The example's reading is recorded as a doc_claim; a pod that really sends 80 01 for ranging-on decodes as intended, and one that sends 01 80 for it would show up as tracking success + B15."
     affects: [gcu_main.pod_status]
   - id: E-OSD-PARAM-MEANING
     kind: semantic
@@ -1192,11 +1247,11 @@ errata:
     kind: semantic
     title: "Appendix 6 GPS-time routines: undefined and silently wrong cases"
     readings:
-      - {source: "Appendix 6 epoch2time", says: "returns 0 for a year outside 1970-2099 or a month outside 1-12 (indistinguishable from 1970-01-01 00:00:00); does not check day, hour, minute or second, so 2023-02-30 silently becomes 2023-03-02; floor() of an integer second"}
-      - {source: "Appendix 6 gpst2time", says: "int16_t week, uint32_t sec; 'if (sec < -1E9 || 1E9 < sec) sec = 0.0' (the first test can never be true for an unsigned value, an out-of-range second is silently replaced by 0); 86400*7*week is evaluated in int and overflows (undefined behaviour) for week > 3550; a negative week wraps the uint64_t result"}
-      - {source: "Appendix 6 time2gps", says: "t = time - gpst0 wraps for a time before the GPS epoch; *week = t / 604800 is silently truncated into int16_t; always returns 1"}
-    evidence: "Read off the C code as printed."
-    resolution: "Generated routines compute with exact integers and report invalid input instead: epoch2time accepts 1970 <= year <= 2099, month 1-12, day 1..days-in-month, hour 0-23, minute 0-59, second 0-59; gpst2time accepts 0 <= week <= 32767 and 0 <= sec <= 604799; time2gps accepts times from the GPS epoch up to the end of week 32767. Valid inputs give exactly the document's results."
+      - {source: "Appendix 6 epoch2time (seed lines 1528-1550)", says: "returns 0 for a year outside 1970-2099 or a month outside 1-12 (indistinguishable from 1970-01-01 00:00:00); does not check day, hour, minute or second, so 2023-02-30 silently becomes 2023-03-02; 'uint16_t days' is computed as ...+day-2, so day 0 of January 1970 gives -1, stored as days = 65535 (a time in 2149); floor() of an integer second"}
+      - {source: "Appendix 6 gpst2time (seed lines 1552-1563)", says: "int16_t week, uint32_t sec; 'if (sec < -1E9 || 1E9 < sec) sec = 0.0' (the first test can never be true for an unsigned value, a second above 1E9 is silently replaced by 0); in 't += 86400 * 7 * week + sec' the product is an int, which overflows (undefined behaviour) for week > 3550, and int + uint32_t is computed as a 32-bit unsigned value, so the sum wraps modulo 2^32 before it is added to the uint64_t t: a negative week adds about 2^32 seconds instead of going back, and week >= 7102 (week 7101 with sec >= 282496) wraps; sec is in seconds"}
+      - {source: "Appendix 6 time2gps (seed lines 1565-1576)", says: "t = time - gpst0 wraps for a time before the GPS epoch; *week = t / 604800 is silently truncated into int16_t; *msec = (t % 604800) * 1000 gives milliseconds, the unit of host bytes 51-54 (E-GNSS-TIME-UNIT), while gpst2time takes seconds, so the packet's value cannot be passed back to gpst2time unchanged; always returns 1"}
+    evidence: "Read off the C code as printed, with C's usual arithmetic conversions for a 32-bit int."
+    resolution: "Generated routines compute with exact integers and report invalid input instead: epoch2time accepts 1970 <= year <= 2099, month 1-12, day 1..days-in-month, hour 0-23, minute 0-59, second 0-59; gpst2time takes seconds of the week and accepts 0 <= week <= 32767 and 0 <= sec <= 604799; time2gps returns milliseconds of the week and accepts times from the GPS epoch up to the end of week 32767. Valid inputs give exactly the document's results."
     affects: [gps_time]
   - id: E-UDP-PORT-ROLES
     kind: document
@@ -1218,13 +1273,100 @@ errata:
     affects: [crc]
   - id: E-APPENDIX-NUMBERING
     kind: document
-    title: "Appendix numbers in the revision history do not match the document"
+    title: "Appendix numbers in the revision history and the frame tables do not match the document"
     readings:
       - {source: "Revision history V2.0.2", says: "appendix 2: carrier coordinate system; appendix 3: camera coordinate system; appendix 5: GPS time"}
-      - {source: "Document body (V2.0.6)", says: "Appendix 2: GCU example; 3: carrier coordinate system; 4: camera coordinate system and rotate order; 5: example packets; 6: GPS time; 7: pod codes; 8: supported commands. The host table still refers to 'Appendix 2' for the carrier coordinate system."}
-    evidence: "V2.0.5 inserted the GCU example as Appendix 2 and renumbered the rest."
-    resolution: "This spec cites the V2.0.6 numbering."
-    affects: []
+      - {source: "Document body (V2.0.6)", says: "Appendix 2: GCU example; 3: carrier coordinate system; 4: camera coordinate system and rotate order; 5: example packets; 6: GPS time; 7: pod codes; 8: supported commands."}
+      - {source: "Main data frame from host, bytes 12-17 (seed line 262)", says: "the carrier coordinate system 'as per Appendix 2' (Appendix 3 in V2.0.6)"}
+      - {source: "Main data frame from GCU, bytes 12-17 and 24-29 (seed lines 338-339 and 349-352)", says: "the camera coordinate system and rotate order 'as per Appendix 3' (Appendix 4 in V2.0.6; Appendix 3 is the carrier's)"}
+    evidence: "V2.0.5 inserted the GCU example as Appendix 2 and renumbered the rest; the frame tables kept the V2.0.2 numbers."
+    resolution: "This spec cites the V2.0.6 numbering: the carrier coordinate system is Appendix 3, the camera coordinate system and rotate order Appendix 4."
+    affects: [host_main.carrier_roll, gcu_main.rel_angle_x, gcu_main.ang_vel_x]
+  - id: E-GAZE-GUIDE-CONTROL-VALUES
+    kind: semantic
+    title: "Gaze 0x15 (geo-coordinates guide) lists no control values; the spec's are copied from 0x16"
+    readings:
+      - {source: "Command table, Gaze (geo-coordinates guide) 0x15 (seed lines 536-571)", says: "no 'Control values:' list; 'The pod constantly aims the target geo-coordinate point when the control values are 0 or invalid' and 'The pod will switch to Gaze (geo-target lock) if the control values are valid and not 0'"}
+      - {source: "Command table, Gaze (geo-target lock) 0x16 (seed lines 574-596)", says: "Control values: Roll - Invalid; Pitch - Desired angular velocity; Yaw - Desired angular velocity"}
+    evidence: "0x15 only says what 0 or invalid values do and that valid non-zero values switch the pod to 0x16, whose control values are angular velocities. What a non-zero roll value does under 0x15, or how pitch and yaw are scaled before the switch, is not written."
+    resolution: "The spec gives 0x15 the control-value meanings of 0x16 (roll invalid, pitch and yaw angular velocity), the mode the pod switches to when they are non-zero; this is an inference, not the document's text."
+    affects: [commands.gaze_guide]
+  - id: E-ROLL-CONTROL-MODES
+    kind: document
+    title: "Roll control 'only works in FPV mode and Euler angle control mode': FPV is the old name of 0x10"
+    readings:
+      - {source: "Main data frame from host, bytes 5-6 (seed lines 239-243)", says: "Roll control value, only works in FPV mode and Euler angle control mode and is invalid in other modes"}
+      - {source: "Command table (seed lines 493-498, 514-520, 670-684)", says: "angle control 0x10: roll = desired Euler angle; Euler angle control 0x14: roll = desired Euler angle; FPV 0x1C: the control values are desired relative angles (roll included)"}
+      - {source: "Revision history V2.0.5 2.1 and V2.0.6 1.1", says: "FPV (0x10) was renamed angle control 1 in V2.0.5 and angle control in V2.0.6; the new angle control 2 (0x1C) was renamed FPV in V2.0.6"}
+    evidence: "The host-table sentence dates from when 'FPV' named 0x10; since V2.0.6 'FPV' names 0x1C, which also uses roll. Read with today's names the sentence drops 0x10 (whose roll is a desired Euler angle in the command table) and means 0x1C only by accident."
+    resolution: "The command table decides per mode (control_values of each command): roll is used by angle control 0x10, Euler angle control 0x14 and FPV 0x1C, and invalid in the other modes. Codecs carry the raw value in every mode."
+    affects: [host_main.roll_control]
+  - id: E-ROLL-PITCH-RANGES
+    kind: document
+    title: "Roll and pitch ranges are swapped between the carrier and the camera tables"
+    readings:
+      - {source: "Main data frame from host, bytes 12-15 (seed lines 257-260)", says: "carrier roll S16 [-18000,18000), carrier pitch S16 [-9000,9000]"}
+      - {source: "Main data frame from GCU, bytes 18-21 (seed lines 343-344)", says: "camera roll S16 [-9000,9000], camera pitch S16 [-18000,18000)"}
+    evidence: "Both tables define Euler angles, of the carrier and of the camera, with the roll and pitch ranges exchanged. The carrier's is the usual Z-Y-X convention (pitch within +-90 deg); the camera's may follow from Appendix 4, which maps the camera's Y-axis angle to roll and its X-axis angle to pitch, or may be a transposition. No example exceeds +-90 deg on either axis."
+    resolution: "Each field keeps its own table's range. Frame ranges are documentation: decoders accept any value the type holds, strict encoding and range_violations() use the table's range."
+    affects: [host_main.carrier_roll, host_main.carrier_pitch, gcu_main.abs_roll, gcu_main.abs_pitch]
+  - id: E-NEUTRAL-ORTHOVIEW-ORDER
+    kind: wire
+    title: "Neutral and orthoview: the order cells are illegible; the orders come from the examples"
+    readings:
+      - {source: "Command table, Neutral (seed line 488)", says: "'Neutral s -': the order cell is not legible"}
+      - {source: "Command table, Orthoview (seed line 511)", says: "'Dtz illg': neither the name nor the order cell is legible"}
+      - {source: "Appendix 5, 'Neutral' and 'Orthoview (control values invalid)' (seed lines 1191-1196, 1260-1264)", says: "order 0x03 (CRC CD ?0, OCR 'CDT0') and order 0x13 (CRC DF 41)"}
+      - {source: "Pod operating mode (GCU byte 5, seed line 315)", says: "0x13 - Orthoview"}
+    evidence: "Both example packets are CRC-valid with these order bytes (the neutral CRC's low byte is OCR'd 'T0' and fixed by the CRC search). 0x13 is also the orthoview mode code, and every other mode command's order equals its mode code; 0x03 rests on the example alone, and fits between calibration 0x01 and the mode orders 0x10-0x1C."
+    resolution: "Neutral 0x03, orthoview 0x13 (the examples)."
+    affects: [commands.neutral, commands.orthoview]
+  - id: E-SUB-REQUEST-ZERO
+    kind: document
+    title: "Ten examples request sub frame 0x00, which the document does not define"
+    readings:
+      - {source: "Main data frame from host, byte 30 (seed line 279)", says: "request code of sub frame: the header of the requested sub data frame from the GCU; the only sub frame defined has header 0x01"}
+      - {source: "Sub data frame from GCU (seed line 460)", says: "Byte 37~68 are all 0x00 while an illegal sub frame header is requested"}
+      - {source: "Appendix 5", says: "byte 30 = 0x00 in ten CRC-valid examples: the three angle control examples, the two Euler angle control examples with control values, the three 'zoom to' examples with rates, 'OSD on' and 'OSD off'; every other example has 0x01"}
+    evidence: "The document defines no sub frame with header 0x00; under its rule 0x00 is an illegal header, which makes the GCU answer with bytes 37-68 all 0x00. The examples may mean 'no sub frame wanted' or may be inconsistently made."
+    resolution: "0x00 is the open enum value sub_request.none (no sub frame requested): codecs accept it, and the virtual GCU answers it with an all-zero sub frame, as for any illegal header."
+    affects: [host_main.sub_request]
+  - id: E-THERMOMETRY-EXAMPLE-SUBFRAME
+    kind: document
+    title: "Thermometry examples carry sub-frame header 0x01 with all-zero data"
+    readings:
+      - {source: "Sub data frame from host (seed line 308)", says: "Byte 37~68 are all 0x00 if there is no sub frame data"}
+      - {source: "Appendix 5, area temperature, temperature alert, isotherm and spot temperature on/off (seed lines 1403-1454)", says: "byte 37 = 0x01 and bytes 38-68 all 0x00 in all eight examples (CRC-valid); every other host example has byte 37 = 0x00"}
+    evidence: "A header 0x01 announces sub-frame data, but the data are all zero (carrier at 0 deg / 0 deg, 0 satellites, GPS week 0). Under the rule the eight packets should have byte 37 = 0x00."
+    resolution: "Codecs decode byte 37 as it comes: these packets decode as a present sub frame with header 0x01 and zero values, and re-encode unchanged. Nothing is rejected."
+    affects: [host_sub.header]
+  - id: E-AREA-TEMP-EXAMPLE-STATUS
+    kind: document
+    title: "Area-temperature examples set status B0 (carrier's INS valid) without INS data"
+    readings:
+      - {source: "Main data frame from host, byte 11 (seed lines 251-255)", says: "B0: 1 - carrier's INS valid; B2: control values valid"}
+      - {source: "Appendix 5, 'Area temperature measurement on/off' (seed lines 1403-1414)", says: "byte 11 = 0x01 in both examples (CRC-valid), with carrier attitude, velocity and position all 0; every other thermometry example has 0x00"}
+    evidence: "The two examples declare the INS valid while sending no INS data; the other six thermometry examples, made the same way, do not."
+    resolution: "Codecs keep the bit as sent; the vectors check the raw 0x01. A host should set B0 only with real INS data."
+    affects: [host_main.status]
+  - id: E-SPOT-TEMP-OFF-COORDINATES
+    kind: document
+    title: "The 'spot temperature measurement off' example keeps Y = 5000"
+    readings:
+      - {source: "Command table, spot temperature 0x33", says: "TT switches the measurement off (0x00) or on (0x01); X, Y give the measurement point"}
+      - {source: "Appendix 5 (seed lines 1443-1454)", says: "'on (X=4000, Y=5000)' carries 33 02 01 A0 0F 88 13; 'off' carries 33 02 00 00 00 88 13 (X = 0, Y = 5000), both CRC-valid"}
+    evidence: "The off example clears X but not Y; the document does not say what X and Y mean when TT = 0x00."
+    resolution: "The coordinates are kept as sent whatever TT is; codecs check their range [0, 10000] only."
+    affects: [commands.spot_temp]
+  - id: E-LIGHTING-OFF
+    kind: semantic
+    title: "'Lighting off' is intensity 0: only the example says so"
+    readings:
+      - {source: "Command table, Lighting 0x80 (seed lines 940-946)", says: "TT: U8, [0,255], lighting intensity; turning the light on turns night vision on, turning it off does not turn it off; no value is named 'off'"}
+      - {source: "Appendix 5, 'Lighting on (255)' and 'Lighting off' (seed lines 1501-1512)", says: "80 FF and 80 00, both CRC-valid"}
+    evidence: "The table gives only an intensity range; the example labels intensity 0 'off'."
+    resolution: "Intensity 0 switches the light off, 1-255 on at that intensity (the example)."
+    affects: [commands.lighting]
   - id: E-MODE-LIST-GAPS
     kind: document
     title: "Orders 0x15 and 0x1A have no operating mode of their own"

@@ -109,8 +109,7 @@ static int read_params(uint8_t order, const uint8_t *d, hw_params *q)
         q->gaze_guide.lon = s32(d);
         q->gaze_guide.lat = s32(d + 4);
         q->gaze_guide.alt = s32(d + 8);
-        return q->gaze_guide.lon >= -1800000000 && q->gaze_guide.lon <= 1800000000 && q->gaze_guide.lat >= -900000000
-                   && q->gaze_guide.lat <= 900000000 ? HW_OK : HW_BAD_PARAMS;
+        return HW_OK; /* the document states no lon/lat range */
     case 0x17:
         if (d[0] != 1) return HW_BAD_PARAMS;
         q->track.action = d[1];
@@ -321,10 +320,7 @@ static int write_params(uint8_t order, const hw_params *q, uint8_t *d)
     case 0x06: d[0] = q->osd_coordinate.coord; return q->osd_coordinate.coord <= 1 ? HW_OK : HW_INVALID;
     case 0x07: d[0] = q->image_reverse.reverse; return q->image_reverse.reverse <= 1 ? HW_OK : HW_INVALID;
     case 0x08: d[0] = (uint8_t)q->time_zone.zone; return HW_OK;
-    case 0x15:
-        if (q->gaze_guide.lon < -1800000000 || q->gaze_guide.lon > 1800000000 || q->gaze_guide.lat < -900000000
-            || q->gaze_guide.lat > 900000000)
-            return HW_INVALID;
+    case 0x15: /* the document states no lon/lat range */
         w32(d, (uint32_t)q->gaze_guide.lon);
         w32(d + 4, (uint32_t)q->gaze_guide.lat);
         w32(d + 8, (uint32_t)q->gaze_guide.alt);

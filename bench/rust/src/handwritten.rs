@@ -230,10 +230,7 @@ fn valid(c: &Command) -> bool {
         | Command::Osd { display: v }
         | Command::Detection { enable: v }
         | Command::DigitalZoom { enable: v } => v <= 1,
-        Command::GazeGuide { lon, lat, .. } => {
-            (-1_800_000_000..=1_800_000_000).contains(&lon)
-                && (-900_000_000..=900_000_000).contains(&lat)
-        }
+        // gaze_guide: the document states no lon/lat range
         Command::Track {
             action,
             x0,

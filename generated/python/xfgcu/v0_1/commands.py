@@ -1,6 +1,6 @@
 """Protocol V0.1 commands (host order byte 69 and parameters) and feedback (GCU order and execution state).
 
-Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 One dataclass per command holds its typed parameters; constant parameter
 bytes are written and checked by the codec and have no attribute. Parameter
@@ -146,6 +146,8 @@ class Neutral:
     switching mode. Orthoview: returns its yaw to neutral. No response in angle
     control, Euler angle control, gaze, track and FPV modes. The control values
     should be invalid while this command is in progress.
+
+    See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
     """
 
     ORDER: ClassVar[int] = 0x03
@@ -305,6 +307,8 @@ class Orthoview:
     control value is 0 or invalid after switching from head follow.
 
     Control values: roll invalid, pitch invalid, yaw angular velocity.
+
+    See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
     """
 
     ORDER: ClassVar[int] = 0x13
@@ -388,12 +392,14 @@ class GazeGuide:
     (geo-target lock). Needs valid carrier INS data.
 
     Control values: roll invalid, pitch angular velocity, yaw angular velocity.
+
+    See erratum E-GAZE-GUIDE-CONTROL-VALUES.
     """
 
     ORDER: ClassVar[int] = 0x15
     NAME: ClassVar[str] = "gaze_guide"
     PARAM_SIZE: ClassVar[int] = 12
-    FINGERPRINT: ClassVar[int] = 0xDA2484AA
+    FINGERPRINT: ClassVar[int] = 0x0609D876
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("lon", None),
@@ -402,9 +408,9 @@ class GazeGuide:
     )
     STRUCT: ClassVar[struct.Struct] = _GAZE_GUIDE_STRUCT
     lon: int
-    """s32, [-1800000000, 1800000000], resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)"""
+    """s32, resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)"""
     lat: int
-    """s32, [-900000000, 900000000], resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)"""
+    """s32, resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)"""
     alt: int
     """s32, resolution 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR)"""
 
@@ -415,9 +421,7 @@ class GazeGuide:
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
         _check.integer(err, "gaze_guide.lon", self.lon, -2147483648, 2147483647)
-        _check.ranges(err, "gaze_guide.lon", self.lon, ((-1800000000, 1800000000),))
         _check.integer(err, "gaze_guide.lat", self.lat, -2147483648, 2147483647)
-        _check.ranges(err, "gaze_guide.lat", self.lat, ((-900000000, 900000000),))
         _check.integer(err, "gaze_guide.alt", self.alt, -2147483648, 2147483647)
 
     def pack_params(self) -> bytes:
@@ -428,10 +432,8 @@ class GazeGuide:
         if (
             lon.__class__ is int
             and -2147483648 <= lon <= 2147483647
-            and (-1800000000 <= lon <= 1800000000)
             and lat.__class__ is int
             and -2147483648 <= lat <= 2147483647
-            and (-900000000 <= lat <= 900000000)
             and alt.__class__ is int
             and -2147483648 <= alt <= 2147483647
         ):
@@ -450,10 +452,6 @@ class GazeGuide:
         if size != 12:
             raise BadParams(f"gaze_guide: {size} parameter bytes, expected 12")
         (lon, lat, alt) = _GAZE_GUIDE_STRUCT.unpack_from(data, offset)
-        if not (-1800000000 <= lon <= 1800000000):
-            raise BadParams(f"gaze_guide.lon: {lon} is outside [-1800000000, 1800000000]")
-        if not (-900000000 <= lat <= 900000000):
-            raise BadParams(f"gaze_guide.lat: {lat} is outside [-900000000, 900000000]")
         return cls(lon, lat, alt)
 
 
@@ -959,7 +957,6 @@ class ZoomTo:
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
         _check.integer(err, "zoom_to.cameras", self.cameras, 0, 255)
-
         _check.integer(err, "zoom_to.zoom", self.zoom, -32768, 32767)
         _check.ranges(err, "zoom_to.zoom", self.zoom, ((-32768, -10), (1, 10000)))
 
@@ -1258,6 +1255,8 @@ class Lighting:
 
     Turning the light on turns night vision on too; turning it off does not turn
     night vision off.
+
+    See erratum E-LIGHTING-OFF.
     """
 
     ORDER: ClassVar[int] = 0x80
@@ -1268,7 +1267,7 @@ class Lighting:
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("intensity", None),)
     STRUCT: ClassVar[struct.Struct] = _LIGHTING_STRUCT
     intensity: int
-    """u8. TT: lighting intensity"""
+    """u8. TT: lighting intensity; 0 switches the light off (the example)"""
 
     @property
     def order(self) -> int:

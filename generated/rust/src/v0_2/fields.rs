@@ -1,7 +1,7 @@
 //! The reflection of this protocol version's frames and commands: [`crate::reflect::Fields`]
 //! for each frame, the named parameters of each order, and raw parameter values.
 //!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 use super::commands::*;
 #[allow(unused_imports)]
@@ -1187,7 +1187,7 @@ pub const fn params(order: Order) -> &'static [ParamInfo] {
                 min: -2_147_483_648,
                 max: 2_147_483_647,
                 members: &[],
-                ranges: &[(-1_800_000_000, 1_800_000_000)],
+                ranges: &[],
                 camera_mask: false,
                 scale: Some(1e-07),
                 unit: "deg",
@@ -1198,7 +1198,7 @@ pub const fn params(order: Order) -> &'static [ParamInfo] {
                 min: -2_147_483_648,
                 max: 2_147_483_647,
                 members: &[],
-                ranges: &[(-900_000_000, 900_000_000)],
+                ranges: &[],
                 camera_mask: false,
                 scale: Some(1e-07),
                 unit: "deg",
