@@ -12,6 +12,7 @@ V0.2; build older ones from their subpackage (xfgcu.v0_1.HostPacket).
 from __future__ import annotations
 
 from binascii import crc_hqx
+from collections.abc import Callable
 from types import ModuleType
 from typing import Any, TypeAlias
 
@@ -31,7 +32,7 @@ HostPackets = (
 
 
 _DECODE_BODY = {1: v0_1.packet.decode_body, 2: v0_2.packet.decode_body}
-_ENCODE = {1: v0_1.packet.encode, 2: v0_2.packet.encode}
+_ENCODE: dict[int, Callable[..., bytes]] = {1: v0_1.packet.encode, 2: v0_2.packet.encode}
 
 
 def decode(data: Buffer) -> Packet:
