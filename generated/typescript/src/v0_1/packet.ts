@@ -1,0 +1,197 @@
+// Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+/**
+ * Protocol V0.1 packets (document V2.0.2, version byte 1): encode and decode.
+ *
+ * Framing (header, length, CRC, version byte) is shared by every protocol version and lives
+ * in framing.ts. Every packet `decode` accepts, `encode` turns back into the same bytes.
+ *
+ * @module
+ */
+
+import { crc16 } from "../crc.js";
+import { BadHeader, InvalidValue, UnsupportedVersion } from "../errors.js";
+import { checkInteger } from "../fields.js";
+import { FRAME_SIZE, GCU_HEADER, HOST_HEADER, MIN_LENGTH, ORDER_OFFSET, PAYLOAD_OFFSET, SUB_OFFSET, VERSION_OFFSET, checkFrame, directionOf } from "../framing.js";
+import { checkCommand, checkFeedback, orderOf, paramsLength, readFeedback, readParams, writeParams, type Command, type Feedback } from "./commands.js";
+import {
+  checkHostMain,
+  checkHostSub,
+  checkGcuMain,
+  checkGcuSub,
+  hostMain,
+  gcuMain,
+  readHostMain,
+  readHostSub,
+  readGcuMain,
+  readGcuSub,
+  writeHostMain,
+  writeHostSub,
+  writeGcuMain,
+  writeGcuSub,
+  type GcuMain,
+  type GcuSub,
+  type HostMain,
+  type HostSub,
+} from "./frames.js";
+
+/** The protocol version byte of these packets (V0.1). */
+export const VERSION = 1;
+/** The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py). */
+export const FINGERPRINT = 0x157bbba0;
+
+/** A protocol V0.1 packet from the host computer to the GCU. */
+export interface HostPacket {
+  readonly direction: "host";
+  readonly version: typeof VERSION;
+  main: HostMain;
+  /** Null when bytes 37-68 are all zero (no sub-frame data). */
+  sub: HostSub | null;
+  command: Command;
+}
+
+/** A protocol V0.1 packet from the GCU to the host computer. */
+export interface GcuPacket {
+  readonly direction: "gcu";
+  readonly version: typeof VERSION;
+  main: GcuMain;
+  /** Null when bytes 37-68 are all zero (no or illegal sub frame requested). */
+  sub: GcuSub | null;
+  feedback: Feedback;
+}
+
+/** A protocol V0.1 packet of either direction. */
+export type Packet = HostPacket | GcuPacket;
+
+/** A host packet: every main field 0, no sub frame, the null command, then the fields of `init`. */
+export function hostPacket(init: Partial<Omit<HostPacket, "direction" | "version">> = {}): HostPacket {
+  return { direction: "host", version: VERSION, main: hostMain(), sub: null, command: { command: "null" }, ...init };
+}
+
+/** A GCU packet: every main field 0, no sub frame, the null order without state, then the fields of `init`. */
+export function gcuPacket(init: Partial<Omit<GcuPacket, "direction" | "version">> = {}): GcuPacket {
+  return { direction: "gcu", version: VERSION, main: gcuMain(), sub: null, feedback: { order: 0, state: null, raw: null }, ...init };
+}
+
+/** Options of {@link encode}. */
+export interface EncodeOptions {
+  /** Also enforce the ranges the document gives frame fields (pitch within [-9000, 9000], ...). */
+  readonly strict?: boolean;
+}
+
+/**
+ * The bytes of `packet`, CRC included; throws InvalidValue naming the first bad field.
+ *
+ * Every value must fit its field's type, and command parameters their documented ranges and
+ * enums. With `strict`, frame fields must also lie in the ranges the document gives them; by
+ * default those are not enforced, so that every packet `decode` accepts encodes back to the
+ * same bytes.
+ */
+export function encode(packet: Packet, options: EncodeOptions = {}): Uint8Array {
+  const strict = options.strict ?? false;
+  checkInteger(InvalidValue, "version", packet.version, 0, 255);
+  if ((packet.version as number) !== VERSION) {
+    throw new InvalidValue(`version: ${String(packet.version)}, but this is a protocol V0.1 (version ${String(VERSION)}) packet`);
+  }
+  let payload: number;
+  let order: number;
+  if (packet.direction === "host") {
+    checkHostMain(packet.main, strict);
+    if (packet.sub !== null) checkHostSub(packet.sub, strict);
+    checkCommand(packet.command);
+    payload = paramsLength(packet.command);
+    order = orderOf(packet.command);
+  } else if ((packet as { direction: unknown }).direction === "gcu") {
+    checkGcuMain(packet.main, strict);
+    if (packet.sub !== null) checkGcuSub(packet.sub, strict);
+    checkFeedback(packet.feedback);
+    payload = packet.feedback.raw?.length ?? (packet.feedback.state === null ? 0 : 1);
+    order = packet.feedback.order;
+  } else {
+    throw new InvalidValue(`direction: ${String((packet as { direction: unknown }).direction)} is not "host" or "gcu"`);
+  }
+  const length = MIN_LENGTH + payload;
+  const data = new Uint8Array(length);
+  const view = new DataView(data.buffer);
+  const header = packet.direction === "host" ? HOST_HEADER : GCU_HEADER;
+  data[0] = header[0];
+  data[1] = header[1];
+  view.setUint16(2, length, true);
+  data[VERSION_OFFSET] = packet.version;
+  data[ORDER_OFFSET] = order;
+  if (packet.direction === "host") {
+    writeHostMain(packet.main, view, data);
+    if (packet.sub !== null) writeHostSub(packet.sub, view, data);
+    writeParams(packet.command, view, data, PAYLOAD_OFFSET);
+  } else {
+    writeGcuMain(packet.main, view, data);
+    if (packet.sub !== null) writeGcuSub(packet.sub, view, data);
+    if (packet.feedback.raw !== null) {
+      data.set(packet.feedback.raw, PAYLOAD_OFFSET);
+    } else if (packet.feedback.state !== null) {
+      data[PAYLOAD_OFFSET] = packet.feedback.state;
+    }
+  }
+  view.setUint16(length - 2, crc16(data, 0, length - 2), false);
+  return data;
+}
+
+function hasSub(data: Uint8Array): boolean {
+  for (let i = SUB_OFFSET; i < SUB_OFFSET + FRAME_SIZE; i++) {
+    if (data[i] !== 0) return true;
+  }
+  return false;
+}
+
+/** Decodes a packet whose framing {@link checkFrame} accepted with this version byte. */
+export function decodeBody(data: Uint8Array): Packet {
+  const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
+  const order = data[ORDER_OFFSET];
+  const sub = hasSub(data);
+  if (directionOf(data) === "host") {
+    return {
+      direction: "host",
+      version: VERSION,
+      main: readHostMain(view, data),
+      sub: sub ? readHostSub(view, data) : null,
+      command: readParams(order, view, data, PAYLOAD_OFFSET, data.length - 2),
+    };
+  }
+  return {
+    direction: "gcu",
+    version: VERSION,
+    main: readGcuMain(view, data),
+    sub: sub ? readGcuSub(view, data) : null,
+    feedback: readFeedback(order, data, PAYLOAD_OFFSET, data.length - 2),
+  };
+}
+
+/** Decodes exactly one protocol V0.1 packet, of either direction. */
+export function decode(data: Uint8Array): Packet {
+  const version = checkFrame(data);
+  if (version !== VERSION) {
+    throw new UnsupportedVersion(`protocol version byte ${String(version)}, expected ${String(VERSION)}`);
+  }
+  return decodeBody(data);
+}
+
+function checkDirection(data: Uint8Array, expected: "host" | "gcu"): void {
+  const version = checkFrame(data);
+  if (version !== VERSION) {
+    throw new UnsupportedVersion(`protocol version byte ${String(version)}, expected ${String(VERSION)}`);
+  }
+  if (directionOf(data) !== expected) {
+    throw new BadHeader(expected === "host" ? "a GCU packet where a host packet was expected" : "a host packet where a GCU packet was expected");
+  }
+}
+
+/** Decodes one packet that must come from the host (BadHeader right after the framing checks otherwise). */
+export function decodeHost(data: Uint8Array): HostPacket {
+  checkDirection(data, "host");
+  return decodeBody(data) as HostPacket;
+}
+
+/** Decodes one packet that must come from the GCU (BadHeader right after the framing checks otherwise). */
+export function decodeGcu(data: Uint8Array): GcuPacket {
+  checkDirection(data, "gcu");
+  return decodeBody(data) as GcuPacket;
+}

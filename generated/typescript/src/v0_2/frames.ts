@@ -1,0 +1,1589 @@
+// Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+/**
+ * The four data frames of protocol V0.2: one interface each, whose properties hold
+ * the raw values under their spec names (the PACKET shape of conformance/README.md). Bitfields
+ * are objects of their bit fields, reserved bits included, so that nothing is lost.
+ *
+ * @module
+ */
+
+import { InvalidValue } from "../errors.js";
+import { checkBytes, checkInteger, checkRanges, type FieldInfo } from "../fields.js";
+
+/** The bits of host_main.status (11). */
+export interface HostMainStatus {
+  /** Bit 0. 0 - carrier's INS invalid; 1 - carrier's INS valid */
+  ins_valid: number;
+  /** Bit 1 (reserved). Reserved, 0 */
+  reserved_b1: number;
+  /** Bit 2. 0 - control values invalid; 1 - control values valid */
+  control_valid: number;
+  /** Bits 3-7 (reserved). Reserved, 0 */
+  reserved_b3_7: number;
+}
+
+/** The raw u8 of `bits`; each bit field must fit its width (InvalidValue otherwise). */
+export function packHostMainStatus(bits: HostMainStatus): number {
+  checkInteger(InvalidValue, "host_main.status.ins_valid", bits.ins_valid, 0, 1);
+  checkInteger(InvalidValue, "host_main.status.reserved_b1", bits.reserved_b1, 0, 1);
+  checkInteger(InvalidValue, "host_main.status.control_valid", bits.control_valid, 0, 1);
+  checkInteger(InvalidValue, "host_main.status.reserved_b3_7", bits.reserved_b3_7, 0, 31);
+  return (bits.ins_valid | (bits.reserved_b1 << 1) | (bits.control_valid << 2) | (bits.reserved_b3_7 << 3)) >>> 0;
+}
+
+/** The bit fields of a raw host_main.status. */
+export function unpackHostMainStatus(raw: number): HostMainStatus {
+  return {
+    ins_valid: raw & 0x01,
+    reserved_b1: (raw >>> 1) & 0x01,
+    control_valid: (raw >>> 2) & 0x01,
+    reserved_b3_7: (raw >>> 3) & 0x1F,
+  };
+}
+
+/** Main data frame from the host computer. Bytes 12-29 are very important: incorrect data cause errors in the pod's attitude calculation. (bytes 5-36) */
+export interface HostMain {
+  /** Bytes 5-6, s16. Roll control value; its meaning depends on the pod operating mode (see control_values and each control mode command). Works only in modes that use it. */
+  roll_control: number;
+  /** Bytes 7-8, s16. Pitch control value; meaning per operating mode. */
+  pitch_control: number;
+  /** Bytes 9-10, s16. Yaw control value; meaning per operating mode. */
+  yaw_control: number;
+  /** Byte 11, u8. Status */
+  status: HostMainStatus;
+  /** Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute roll angle of carrier, Euler angle, [-18000,18000). Carrier coordinate system per Appendix 3 (the document's Appendix 2 reference). */
+  carrier_roll: number;
+  /** Bytes 14-15, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute pitch angle of carrier, Euler angle, [-9000,9000]. */
+  carrier_pitch: number;
+  /** Bytes 16-17, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle of carrier, Euler angle, [0,36000). */
+  carrier_yaw: number;
+  /** Bytes 18-19, s16, resolution 0.01 m/s^2. Northward acceleration of carrier, northwards positive. The three accelerations are all 0 while the carrier flies straight at constant speed. */
+  carrier_accel_north: number;
+  /** Bytes 20-21, s16, resolution 0.01 m/s^2. Eastward acceleration of carrier, eastwards positive. */
+  carrier_accel_east: number;
+  /** Bytes 22-23, s16, resolution 0.01 m/s^2. Upward acceleration of carrier, upwards positive. */
+  carrier_accel_up: number;
+  /** Bytes 24-25, s16, resolution 0.1 m/s. Northward velocity of carrier, northwards positive. See erratum E-CARRIER-VELOCITY-RESOLUTION. */
+  carrier_vel_north: number;
+  /** Bytes 26-27, s16, resolution 0.1 m/s. Eastward velocity of carrier, eastwards positive. See erratum E-CARRIER-VELOCITY-RESOLUTION. */
+  carrier_vel_east: number;
+  /** Bytes 28-29, s16, resolution 0.1 m/s. Upward velocity of carrier, upwards positive. See erratum E-CARRIER-VELOCITY-RESOLUTION. */
+  carrier_vel_up: number;
+  /** Byte 30, u8, enum SubRequest. Request code of sub frame: the header of the requested sub data frame from the GCU. */
+  sub_request: number;
+  /** Bytes 31-36, bytes[6]. Reserved, 0x00 */
+  reserved_31_36: Uint8Array;
+}
+
+/** What the spec says about each field of HostMain, in wire order. */
+export const HOST_MAIN_FIELDS: readonly FieldInfo[] = [
+  {
+    name: "roll_control",
+    offset: 5,
+    type: "s16",
+    size: 2,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Roll control value; its meaning depends on the pod operating mode (see control_values and each control mode command). Works only in modes that use it.",
+  },
+  {
+    name: "pitch_control",
+    offset: 7,
+    type: "s16",
+    size: 2,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Pitch control value; meaning per operating mode.",
+  },
+  {
+    name: "yaw_control",
+    offset: 9,
+    type: "s16",
+    size: 2,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Yaw control value; meaning per operating mode.",
+  },
+  {
+    name: "status",
+    offset: 11,
+    type: "u8",
+    size: 1,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [
+      { name: "ins_valid", lsb: 0, width: 1, reserved: false, doc: "0 - carrier's INS invalid; 1 - carrier's INS valid" },
+      { name: "reserved_b1", lsb: 1, width: 1, reserved: true, doc: "Reserved, 0" },
+      { name: "control_valid", lsb: 2, width: 1, reserved: false, doc: "0 - control values invalid; 1 - control values valid" },
+      { name: "reserved_b3_7", lsb: 3, width: 5, reserved: true, doc: "Reserved, 0" },
+    ],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Status",
+  },
+  {
+    name: "carrier_roll",
+    offset: 12,
+    type: "s16",
+    size: 2,
+    scale: 0.01,
+    unit: "deg",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [[-18000, 17999]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Absolute roll angle of carrier, Euler angle, [-18000,18000). Carrier coordinate system per Appendix 3 (the document's Appendix 2 reference).",
+  },
+  {
+    name: "carrier_pitch",
+    offset: 14,
+    type: "s16",
+    size: 2,
+    scale: 0.01,
+    unit: "deg",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [[-9000, 9000]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Absolute pitch angle of carrier, Euler angle, [-9000,9000].",
+  },
+  {
+    name: "carrier_yaw",
+    offset: 16,
+    type: "u16",
+    size: 2,
+    scale: 0.01,
+    unit: "deg",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [[0, 35999]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Absolute yaw angle of carrier, Euler angle, [0,36000).",
+  },
+  {
+    name: "carrier_accel_north",
+    offset: 18,
+    type: "s16",
+    size: 2,
+    scale: 0.01,
+    unit: "m/s^2",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Northward acceleration of carrier, northwards positive. The three accelerations are all 0 while the carrier flies straight at constant speed.",
+  },
+  {
+    name: "carrier_accel_east",
+    offset: 20,
+    type: "s16",
+    size: 2,
+    scale: 0.01,
+    unit: "m/s^2",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Eastward acceleration of carrier, eastwards positive.",
+  },
+  {
+    name: "carrier_accel_up",
+    offset: 22,
+    type: "s16",
+    size: 2,
+    scale: 0.01,
+    unit: "m/s^2",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Upward acceleration of carrier, upwards positive.",
+  },
+  {
+    name: "carrier_vel_north",
+    offset: 24,
+    type: "s16",
+    size: 2,
+    scale: 0.1,
+    unit: "m/s",
+    decimals: 1,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Northward velocity of carrier, northwards positive.",
+  },
+  {
+    name: "carrier_vel_east",
+    offset: 26,
+    type: "s16",
+    size: 2,
+    scale: 0.1,
+    unit: "m/s",
+    decimals: 1,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Eastward velocity of carrier, eastwards positive.",
+  },
+  {
+    name: "carrier_vel_up",
+    offset: 28,
+    type: "s16",
+    size: 2,
+    scale: 0.1,
+    unit: "m/s",
+    decimals: 1,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Upward velocity of carrier, upwards positive.",
+  },
+  {
+    name: "sub_request",
+    offset: 30,
+    type: "u8",
+    size: 1,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: "sub_request",
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Request code of sub frame: the header of the requested sub data frame from the GCU.",
+  },
+  {
+    name: "reserved_31_36",
+    offset: 31,
+    type: "bytes",
+    size: 6,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: true,
+    constant: null,
+    cameraMask: false,
+    doc: "Reserved, 0x00",
+  },
+];
+
+/** A HostMain with every field 0 (or all-zero bytes), then the fields of `init`. */
+export function hostMain(init: Partial<HostMain> = {}): HostMain {
+  return {
+    roll_control: 0,
+    pitch_control: 0,
+    yaw_control: 0,
+    status: unpackHostMainStatus(0),
+    carrier_roll: 0,
+    carrier_pitch: 0,
+    carrier_yaw: 0,
+    carrier_accel_north: 0,
+    carrier_accel_east: 0,
+    carrier_accel_up: 0,
+    carrier_vel_north: 0,
+    carrier_vel_east: 0,
+    carrier_vel_up: 0,
+    sub_request: 0,
+    reserved_31_36: new Uint8Array(6),
+    ...init,
+  };
+}
+
+/** Reads the HostMain at bytes 5-36 of a packet of at least 37 bytes. */
+export function readHostMain(view: DataView, data: Uint8Array): HostMain {
+  return {
+    roll_control: view.getInt16(5, true),
+    pitch_control: view.getInt16(7, true),
+    yaw_control: view.getInt16(9, true),
+    status: unpackHostMainStatus(view.getUint8(11)),
+    carrier_roll: view.getInt16(12, true),
+    carrier_pitch: view.getInt16(14, true),
+    carrier_yaw: view.getUint16(16, true),
+    carrier_accel_north: view.getInt16(18, true),
+    carrier_accel_east: view.getInt16(20, true),
+    carrier_accel_up: view.getInt16(22, true),
+    carrier_vel_north: view.getInt16(24, true),
+    carrier_vel_east: view.getInt16(26, true),
+    carrier_vel_up: view.getInt16(28, true),
+    sub_request: view.getUint8(30),
+    reserved_31_36: data.slice(31, 37),
+  };
+}
+
+/**
+ * Checks every field of `frame`: its type must hold it (InvalidValue naming the field). With
+ * `strict`, fields must also lie in the ranges the document gives them.
+ */
+export function checkHostMain(frame: HostMain, strict = false): void {
+  checkInteger(InvalidValue, "host_main.roll_control", frame.roll_control, -32768, 32767);
+  checkInteger(InvalidValue, "host_main.pitch_control", frame.pitch_control, -32768, 32767);
+  checkInteger(InvalidValue, "host_main.yaw_control", frame.yaw_control, -32768, 32767);
+  packHostMainStatus(frame.status);
+  checkInteger(InvalidValue, "host_main.carrier_roll", frame.carrier_roll, -32768, 32767);
+  checkInteger(InvalidValue, "host_main.carrier_pitch", frame.carrier_pitch, -32768, 32767);
+  checkInteger(InvalidValue, "host_main.carrier_yaw", frame.carrier_yaw, 0, 65535);
+  checkInteger(InvalidValue, "host_main.carrier_accel_north", frame.carrier_accel_north, -32768, 32767);
+  checkInteger(InvalidValue, "host_main.carrier_accel_east", frame.carrier_accel_east, -32768, 32767);
+  checkInteger(InvalidValue, "host_main.carrier_accel_up", frame.carrier_accel_up, -32768, 32767);
+  checkInteger(InvalidValue, "host_main.carrier_vel_north", frame.carrier_vel_north, -32768, 32767);
+  checkInteger(InvalidValue, "host_main.carrier_vel_east", frame.carrier_vel_east, -32768, 32767);
+  checkInteger(InvalidValue, "host_main.carrier_vel_up", frame.carrier_vel_up, -32768, 32767);
+  checkInteger(InvalidValue, "host_main.sub_request", frame.sub_request, 0, 255);
+  checkBytes(InvalidValue, "host_main.reserved_31_36", frame.reserved_31_36, 6);
+  if (strict) {
+    checkRanges(InvalidValue, "host_main.carrier_roll (documented range)", frame.carrier_roll, [[-18000, 17999]]);
+    checkRanges(InvalidValue, "host_main.carrier_pitch (documented range)", frame.carrier_pitch, [[-9000, 9000]]);
+    checkRanges(InvalidValue, "host_main.carrier_yaw (documented range)", frame.carrier_yaw, [[0, 35999]]);
+  }
+}
+
+/** Writes a HostMain that {@link checkHostMain} accepted at bytes 5-36 of `data`. */
+export function writeHostMain(frame: HostMain, view: DataView, data: Uint8Array): void {
+  view.setInt16(5, frame.roll_control, true);
+  view.setInt16(7, frame.pitch_control, true);
+  view.setInt16(9, frame.yaw_control, true);
+  view.setUint8(11, packHostMainStatus(frame.status));
+  view.setInt16(12, frame.carrier_roll, true);
+  view.setInt16(14, frame.carrier_pitch, true);
+  view.setUint16(16, frame.carrier_yaw, true);
+  view.setInt16(18, frame.carrier_accel_north, true);
+  view.setInt16(20, frame.carrier_accel_east, true);
+  view.setInt16(22, frame.carrier_accel_up, true);
+  view.setInt16(24, frame.carrier_vel_north, true);
+  view.setInt16(26, frame.carrier_vel_east, true);
+  view.setInt16(28, frame.carrier_vel_up, true);
+  view.setUint8(30, frame.sub_request);
+  data.set(frame.reserved_31_36, 31);
+}
+
+/** Sub data frame from the host computer. Bytes 37-68 are all 0x00 if there is no sub-frame data. (bytes 37-68) */
+export interface HostSub {
+  /** Byte 37, u8. Sub-frame header, 0x01 */
+  header: number;
+  /** Bytes 38-41, s32, resolution 1e-07 deg, range [-1800000000, 1800000000]. Longitude of carrier. */
+  carrier_lon: number;
+  /** Bytes 42-45, s32, resolution 1e-07 deg, range [-900000000, 900000000]. Latitude of carrier. */
+  carrier_lat: number;
+  /** Bytes 46-49, s32, resolution 0.001 m. Altitude of carrier, resolution 1 mm. */
+  carrier_alt: number;
+  /** Byte 50, u8. Available satellites. */
+  satellites: number;
+  /** Bytes 51-54, u32, resolution 0.001 s, range [0, 604799999]. GNSS time of week in milliseconds (the table says 'GNSS microsecond'). See erratum E-GNSS-TIME-UNIT. */
+  gnss_time_ms: number;
+  /** Bytes 55-56, s16. GNSS week. */
+  gnss_week: number;
+  /** Bytes 57-60, s32, resolution 0.001 m. Relative height, resolution 1 mm. May be 0 if unneeded. */
+  relative_height: number;
+  /** Bytes 61-68, bytes[8]. Reserved, 0x00 */
+  reserved_61_68: Uint8Array;
+}
+
+/** What the spec says about each field of HostSub, in wire order. */
+export const HOST_SUB_FIELDS: readonly FieldInfo[] = [
+  {
+    name: "header",
+    offset: 37,
+    type: "u8",
+    size: 1,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Sub-frame header, 0x01",
+  },
+  {
+    name: "carrier_lon",
+    offset: 38,
+    type: "s32",
+    size: 4,
+    scale: 1e-07,
+    unit: "deg",
+    decimals: 7,
+    enum: null,
+    bits: [],
+    ranges: [[-1800000000, 1800000000]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Longitude of carrier.",
+  },
+  {
+    name: "carrier_lat",
+    offset: 42,
+    type: "s32",
+    size: 4,
+    scale: 1e-07,
+    unit: "deg",
+    decimals: 7,
+    enum: null,
+    bits: [],
+    ranges: [[-900000000, 900000000]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Latitude of carrier.",
+  },
+  {
+    name: "carrier_alt",
+    offset: 46,
+    type: "s32",
+    size: 4,
+    scale: 0.001,
+    unit: "m",
+    decimals: 3,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Altitude of carrier, resolution 1 mm.",
+  },
+  {
+    name: "satellites",
+    offset: 50,
+    type: "u8",
+    size: 1,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Available satellites.",
+  },
+  {
+    name: "gnss_time_ms",
+    offset: 51,
+    type: "u32",
+    size: 4,
+    scale: 0.001,
+    unit: "s",
+    decimals: 3,
+    enum: null,
+    bits: [],
+    ranges: [[0, 604799999]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "GNSS time of week in milliseconds (the table says 'GNSS microsecond').",
+  },
+  {
+    name: "gnss_week",
+    offset: 55,
+    type: "s16",
+    size: 2,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "GNSS week.",
+  },
+  {
+    name: "relative_height",
+    offset: 57,
+    type: "s32",
+    size: 4,
+    scale: 0.001,
+    unit: "m",
+    decimals: 3,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Relative height, resolution 1 mm. May be 0 if unneeded.",
+  },
+  {
+    name: "reserved_61_68",
+    offset: 61,
+    type: "bytes",
+    size: 8,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: true,
+    constant: null,
+    cameraMask: false,
+    doc: "Reserved, 0x00",
+  },
+];
+
+/** A HostSub with every field 0 (or all-zero bytes), then the fields of `init`. */
+export function hostSub(init: Partial<HostSub> = {}): HostSub {
+  return {
+    header: 0,
+    carrier_lon: 0,
+    carrier_lat: 0,
+    carrier_alt: 0,
+    satellites: 0,
+    gnss_time_ms: 0,
+    gnss_week: 0,
+    relative_height: 0,
+    reserved_61_68: new Uint8Array(8),
+    ...init,
+  };
+}
+
+/** Reads the HostSub at bytes 37-68 of a packet of at least 69 bytes. */
+export function readHostSub(view: DataView, data: Uint8Array): HostSub {
+  return {
+    header: view.getUint8(37),
+    carrier_lon: view.getInt32(38, true),
+    carrier_lat: view.getInt32(42, true),
+    carrier_alt: view.getInt32(46, true),
+    satellites: view.getUint8(50),
+    gnss_time_ms: view.getUint32(51, true),
+    gnss_week: view.getInt16(55, true),
+    relative_height: view.getInt32(57, true),
+    reserved_61_68: data.slice(61, 69),
+  };
+}
+
+/**
+ * Checks every field of `frame`: its type must hold it (InvalidValue naming the field). With
+ * `strict`, fields must also lie in the ranges the document gives them.
+ */
+export function checkHostSub(frame: HostSub, strict = false): void {
+  checkInteger(InvalidValue, "host_sub.header", frame.header, 0, 255);
+  checkInteger(InvalidValue, "host_sub.carrier_lon", frame.carrier_lon, -2147483648, 2147483647);
+  checkInteger(InvalidValue, "host_sub.carrier_lat", frame.carrier_lat, -2147483648, 2147483647);
+  checkInteger(InvalidValue, "host_sub.carrier_alt", frame.carrier_alt, -2147483648, 2147483647);
+  checkInteger(InvalidValue, "host_sub.satellites", frame.satellites, 0, 255);
+  checkInteger(InvalidValue, "host_sub.gnss_time_ms", frame.gnss_time_ms, 0, 4294967295);
+  checkInteger(InvalidValue, "host_sub.gnss_week", frame.gnss_week, -32768, 32767);
+  checkInteger(InvalidValue, "host_sub.relative_height", frame.relative_height, -2147483648, 2147483647);
+  checkBytes(InvalidValue, "host_sub.reserved_61_68", frame.reserved_61_68, 8);
+  if (strict) {
+    checkRanges(InvalidValue, "host_sub.carrier_lon (documented range)", frame.carrier_lon, [[-1800000000, 1800000000]]);
+    checkRanges(InvalidValue, "host_sub.carrier_lat (documented range)", frame.carrier_lat, [[-900000000, 900000000]]);
+    checkRanges(InvalidValue, "host_sub.gnss_time_ms (documented range)", frame.gnss_time_ms, [[0, 604799999]]);
+  }
+}
+
+/** Writes a HostSub that {@link checkHostSub} accepted at bytes 37-68 of `data`. */
+export function writeHostSub(frame: HostSub, view: DataView, data: Uint8Array): void {
+  view.setUint8(37, frame.header);
+  view.setInt32(38, frame.carrier_lon, true);
+  view.setInt32(42, frame.carrier_lat, true);
+  view.setInt32(46, frame.carrier_alt, true);
+  view.setUint8(50, frame.satellites);
+  view.setUint32(51, frame.gnss_time_ms, true);
+  view.setInt16(55, frame.gnss_week, true);
+  view.setInt32(57, frame.relative_height, true);
+  data.set(frame.reserved_61_68, 61);
+}
+
+/** The bits of gcu_main.pod_status (6-7). */
+export interface GcuMainPodStatus {
+  /** Bit 0. 0 - tracking fail; 1 - tracking success */
+  tracking_success: number;
+  /** Bits 1-6 (reserved). Reserved */
+  reserved_b1_6: number;
+  /** Bit 7. 0 - range and target coordinate invalid; 1 - valid */
+  range_valid: number;
+  /** Bit 8. 0 - ranging off; 1 - ranging on */
+  ranging_on: number;
+  /** Bit 9. 0 - night vision off; 1 - night vision on */
+  night_vision_on: number;
+  /** Bit 10. 0 - lighting off; 1 - lighting on */
+  lighting_on: number;
+  /** Bit 11 (reserved). Reserved (exposure mode before V0.1) */
+  reserved_b11: number;
+  /** Bit 12. 0 - downward power-on; 1 - upward power-on */
+  upward_power_on: number;
+  /** Bits 13-15 (reserved). Reserved */
+  reserved_b13_15: number;
+}
+
+/** The raw u16 of `bits`; each bit field must fit its width (InvalidValue otherwise). */
+export function packGcuMainPodStatus(bits: GcuMainPodStatus): number {
+  checkInteger(InvalidValue, "gcu_main.pod_status.tracking_success", bits.tracking_success, 0, 1);
+  checkInteger(InvalidValue, "gcu_main.pod_status.reserved_b1_6", bits.reserved_b1_6, 0, 63);
+  checkInteger(InvalidValue, "gcu_main.pod_status.range_valid", bits.range_valid, 0, 1);
+  checkInteger(InvalidValue, "gcu_main.pod_status.ranging_on", bits.ranging_on, 0, 1);
+  checkInteger(InvalidValue, "gcu_main.pod_status.night_vision_on", bits.night_vision_on, 0, 1);
+  checkInteger(InvalidValue, "gcu_main.pod_status.lighting_on", bits.lighting_on, 0, 1);
+  checkInteger(InvalidValue, "gcu_main.pod_status.reserved_b11", bits.reserved_b11, 0, 1);
+  checkInteger(InvalidValue, "gcu_main.pod_status.upward_power_on", bits.upward_power_on, 0, 1);
+  checkInteger(InvalidValue, "gcu_main.pod_status.reserved_b13_15", bits.reserved_b13_15, 0, 7);
+  return (bits.tracking_success | (bits.reserved_b1_6 << 1) | (bits.range_valid << 7) | (bits.ranging_on << 8) | (bits.night_vision_on << 9) | (bits.lighting_on << 10) | (bits.reserved_b11 << 11) | (bits.upward_power_on << 12) | (bits.reserved_b13_15 << 13)) >>> 0;
+}
+
+/** The bit fields of a raw gcu_main.pod_status. */
+export function unpackGcuMainPodStatus(raw: number): GcuMainPodStatus {
+  return {
+    tracking_success: raw & 0x01,
+    reserved_b1_6: (raw >>> 1) & 0x3F,
+    range_valid: (raw >>> 7) & 0x01,
+    ranging_on: (raw >>> 8) & 0x01,
+    night_vision_on: (raw >>> 9) & 0x01,
+    lighting_on: (raw >>> 10) & 0x01,
+    reserved_b11: (raw >>> 11) & 0x01,
+    upward_power_on: (raw >>> 12) & 0x01,
+    reserved_b13_15: (raw >>> 13) & 0x07,
+  };
+}
+
+/** Main data frame from the GCU. (bytes 5-36) */
+export interface GcuMain {
+  /** Byte 5, u8, enum PodMode. Pod operating mode. */
+  mode: number;
+  /** Bytes 6-7, u16. Pod status (named camera status before V2.0.5). See erratum E-POD-STATUS-BYTE-ORDER. */
+  pod_status: GcuMainPodStatus;
+  /** Bytes 8-9, s16, range [-1000, 1000]. Horizontal target-missing; origin at the screen centre, rightward positive. */
+  miss_horizontal: number;
+  /** Bytes 10-11, s16, range [-1000, 1000]. Vertical target-missing; origin at the screen centre, downward positive. */
+  miss_vertical: number;
+  /** Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. X-axis angle of the camera relative to the carrier, [-18000,18000). From the motor encoders, independent of the carrier's INS. Camera coordinate system and rotate order per Appendix 4. */
+  rel_angle_x: number;
+  /** Bytes 14-15, s16, resolution 0.01 deg, range [-18000, 17999]. Y-axis angle of the camera relative to the carrier. */
+  rel_angle_y: number;
+  /** Bytes 16-17, s16, resolution 0.01 deg, range [-18000, 17999]. Z-axis angle of the camera relative to the carrier. */
+  rel_angle_z: number;
+  /** Bytes 18-19, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute roll angle of camera; depends on the carrier's INS data. */
+  abs_roll: number;
+  /** Bytes 20-21, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute pitch angle of camera, [-18000,18000). */
+  abs_pitch: number;
+  /** Bytes 22-23, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle of camera, [0,36000). */
+  abs_yaw: number;
+  /** Bytes 24-25, s16, resolution 0.01 deg/s. X-axis absolute angular velocity of camera. See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION. */
+  ang_vel_x: number;
+  /** Bytes 26-27, s16, resolution 0.01 deg/s. Y-axis absolute angular velocity of camera. See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION. */
+  ang_vel_y: number;
+  /** Bytes 28-29, s16, resolution 0.01 deg/s. Z-axis absolute angular velocity of camera. See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION. */
+  ang_vel_z: number;
+  /** Bytes 30-36, bytes[7]. Reserved */
+  reserved_30_36: Uint8Array;
+}
+
+/** What the spec says about each field of GcuMain, in wire order. */
+export const GCU_MAIN_FIELDS: readonly FieldInfo[] = [
+  {
+    name: "mode",
+    offset: 5,
+    type: "u8",
+    size: 1,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: "pod_mode",
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Pod operating mode.",
+  },
+  {
+    name: "pod_status",
+    offset: 6,
+    type: "u16",
+    size: 2,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [
+      { name: "tracking_success", lsb: 0, width: 1, reserved: false, doc: "0 - tracking fail; 1 - tracking success" },
+      { name: "reserved_b1_6", lsb: 1, width: 6, reserved: true, doc: "Reserved" },
+      { name: "range_valid", lsb: 7, width: 1, reserved: false, doc: "0 - range and target coordinate invalid; 1 - valid" },
+      { name: "ranging_on", lsb: 8, width: 1, reserved: false, doc: "0 - ranging off; 1 - ranging on" },
+      { name: "night_vision_on", lsb: 9, width: 1, reserved: false, doc: "0 - night vision off; 1 - night vision on" },
+      { name: "lighting_on", lsb: 10, width: 1, reserved: false, doc: "0 - lighting off; 1 - lighting on" },
+      { name: "reserved_b11", lsb: 11, width: 1, reserved: true, doc: "Reserved (exposure mode before V0.1)" },
+      { name: "upward_power_on", lsb: 12, width: 1, reserved: false, doc: "0 - downward power-on; 1 - upward power-on" },
+      { name: "reserved_b13_15", lsb: 13, width: 3, reserved: true, doc: "Reserved" },
+    ],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Pod status (named camera status before V2.0.5).",
+  },
+  {
+    name: "miss_horizontal",
+    offset: 8,
+    type: "s16",
+    size: 2,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [[-1000, 1000]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Horizontal target-missing; origin at the screen centre, rightward positive.",
+  },
+  {
+    name: "miss_vertical",
+    offset: 10,
+    type: "s16",
+    size: 2,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [[-1000, 1000]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Vertical target-missing; origin at the screen centre, downward positive.",
+  },
+  {
+    name: "rel_angle_x",
+    offset: 12,
+    type: "s16",
+    size: 2,
+    scale: 0.01,
+    unit: "deg",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [[-18000, 17999]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "X-axis angle of the camera relative to the carrier, [-18000,18000). From the motor encoders, independent of the carrier's INS. Camera coordinate system and rotate order per Appendix 4.",
+  },
+  {
+    name: "rel_angle_y",
+    offset: 14,
+    type: "s16",
+    size: 2,
+    scale: 0.01,
+    unit: "deg",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [[-18000, 17999]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Y-axis angle of the camera relative to the carrier.",
+  },
+  {
+    name: "rel_angle_z",
+    offset: 16,
+    type: "s16",
+    size: 2,
+    scale: 0.01,
+    unit: "deg",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [[-18000, 17999]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Z-axis angle of the camera relative to the carrier.",
+  },
+  {
+    name: "abs_roll",
+    offset: 18,
+    type: "s16",
+    size: 2,
+    scale: 0.01,
+    unit: "deg",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [[-9000, 9000]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Absolute roll angle of camera; depends on the carrier's INS data.",
+  },
+  {
+    name: "abs_pitch",
+    offset: 20,
+    type: "s16",
+    size: 2,
+    scale: 0.01,
+    unit: "deg",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [[-18000, 17999]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Absolute pitch angle of camera, [-18000,18000).",
+  },
+  {
+    name: "abs_yaw",
+    offset: 22,
+    type: "u16",
+    size: 2,
+    scale: 0.01,
+    unit: "deg",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [[0, 35999]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Absolute yaw angle of camera, [0,36000).",
+  },
+  {
+    name: "ang_vel_x",
+    offset: 24,
+    type: "s16",
+    size: 2,
+    scale: 0.01,
+    unit: "deg/s",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "X-axis absolute angular velocity of camera.",
+  },
+  {
+    name: "ang_vel_y",
+    offset: 26,
+    type: "s16",
+    size: 2,
+    scale: 0.01,
+    unit: "deg/s",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Y-axis absolute angular velocity of camera.",
+  },
+  {
+    name: "ang_vel_z",
+    offset: 28,
+    type: "s16",
+    size: 2,
+    scale: 0.01,
+    unit: "deg/s",
+    decimals: 2,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Z-axis absolute angular velocity of camera.",
+  },
+  {
+    name: "reserved_30_36",
+    offset: 30,
+    type: "bytes",
+    size: 7,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: true,
+    constant: null,
+    cameraMask: false,
+    doc: "Reserved",
+  },
+];
+
+/** A GcuMain with every field 0 (or all-zero bytes), then the fields of `init`. */
+export function gcuMain(init: Partial<GcuMain> = {}): GcuMain {
+  return {
+    mode: 0,
+    pod_status: unpackGcuMainPodStatus(0),
+    miss_horizontal: 0,
+    miss_vertical: 0,
+    rel_angle_x: 0,
+    rel_angle_y: 0,
+    rel_angle_z: 0,
+    abs_roll: 0,
+    abs_pitch: 0,
+    abs_yaw: 0,
+    ang_vel_x: 0,
+    ang_vel_y: 0,
+    ang_vel_z: 0,
+    reserved_30_36: new Uint8Array(7),
+    ...init,
+  };
+}
+
+/** Reads the GcuMain at bytes 5-36 of a packet of at least 37 bytes. */
+export function readGcuMain(view: DataView, data: Uint8Array): GcuMain {
+  return {
+    mode: view.getUint8(5),
+    pod_status: unpackGcuMainPodStatus(view.getUint16(6, true)),
+    miss_horizontal: view.getInt16(8, true),
+    miss_vertical: view.getInt16(10, true),
+    rel_angle_x: view.getInt16(12, true),
+    rel_angle_y: view.getInt16(14, true),
+    rel_angle_z: view.getInt16(16, true),
+    abs_roll: view.getInt16(18, true),
+    abs_pitch: view.getInt16(20, true),
+    abs_yaw: view.getUint16(22, true),
+    ang_vel_x: view.getInt16(24, true),
+    ang_vel_y: view.getInt16(26, true),
+    ang_vel_z: view.getInt16(28, true),
+    reserved_30_36: data.slice(30, 37),
+  };
+}
+
+/**
+ * Checks every field of `frame`: its type must hold it (InvalidValue naming the field). With
+ * `strict`, fields must also lie in the ranges the document gives them.
+ */
+export function checkGcuMain(frame: GcuMain, strict = false): void {
+  checkInteger(InvalidValue, "gcu_main.mode", frame.mode, 0, 255);
+  packGcuMainPodStatus(frame.pod_status);
+  checkInteger(InvalidValue, "gcu_main.miss_horizontal", frame.miss_horizontal, -32768, 32767);
+  checkInteger(InvalidValue, "gcu_main.miss_vertical", frame.miss_vertical, -32768, 32767);
+  checkInteger(InvalidValue, "gcu_main.rel_angle_x", frame.rel_angle_x, -32768, 32767);
+  checkInteger(InvalidValue, "gcu_main.rel_angle_y", frame.rel_angle_y, -32768, 32767);
+  checkInteger(InvalidValue, "gcu_main.rel_angle_z", frame.rel_angle_z, -32768, 32767);
+  checkInteger(InvalidValue, "gcu_main.abs_roll", frame.abs_roll, -32768, 32767);
+  checkInteger(InvalidValue, "gcu_main.abs_pitch", frame.abs_pitch, -32768, 32767);
+  checkInteger(InvalidValue, "gcu_main.abs_yaw", frame.abs_yaw, 0, 65535);
+  checkInteger(InvalidValue, "gcu_main.ang_vel_x", frame.ang_vel_x, -32768, 32767);
+  checkInteger(InvalidValue, "gcu_main.ang_vel_y", frame.ang_vel_y, -32768, 32767);
+  checkInteger(InvalidValue, "gcu_main.ang_vel_z", frame.ang_vel_z, -32768, 32767);
+  checkBytes(InvalidValue, "gcu_main.reserved_30_36", frame.reserved_30_36, 7);
+  if (strict) {
+    checkRanges(InvalidValue, "gcu_main.miss_horizontal (documented range)", frame.miss_horizontal, [[-1000, 1000]]);
+    checkRanges(InvalidValue, "gcu_main.miss_vertical (documented range)", frame.miss_vertical, [[-1000, 1000]]);
+    checkRanges(InvalidValue, "gcu_main.rel_angle_x (documented range)", frame.rel_angle_x, [[-18000, 17999]]);
+    checkRanges(InvalidValue, "gcu_main.rel_angle_y (documented range)", frame.rel_angle_y, [[-18000, 17999]]);
+    checkRanges(InvalidValue, "gcu_main.rel_angle_z (documented range)", frame.rel_angle_z, [[-18000, 17999]]);
+    checkRanges(InvalidValue, "gcu_main.abs_roll (documented range)", frame.abs_roll, [[-9000, 9000]]);
+    checkRanges(InvalidValue, "gcu_main.abs_pitch (documented range)", frame.abs_pitch, [[-18000, 17999]]);
+    checkRanges(InvalidValue, "gcu_main.abs_yaw (documented range)", frame.abs_yaw, [[0, 35999]]);
+  }
+}
+
+/** Writes a GcuMain that {@link checkGcuMain} accepted at bytes 5-36 of `data`. */
+export function writeGcuMain(frame: GcuMain, view: DataView, data: Uint8Array): void {
+  view.setUint8(5, frame.mode);
+  view.setUint16(6, packGcuMainPodStatus(frame.pod_status), true);
+  view.setInt16(8, frame.miss_horizontal, true);
+  view.setInt16(10, frame.miss_vertical, true);
+  view.setInt16(12, frame.rel_angle_x, true);
+  view.setInt16(14, frame.rel_angle_y, true);
+  view.setInt16(16, frame.rel_angle_z, true);
+  view.setInt16(18, frame.abs_roll, true);
+  view.setInt16(20, frame.abs_pitch, true);
+  view.setUint16(22, frame.abs_yaw, true);
+  view.setInt16(24, frame.ang_vel_x, true);
+  view.setInt16(26, frame.ang_vel_y, true);
+  view.setInt16(28, frame.ang_vel_z, true);
+  data.set(frame.reserved_30_36, 30);
+}
+
+/** The bits of gcu_sub.error_code (41-42). */
+export interface GcuSubErrorCode {
+  /** Bits 0-6 (reserved). Reserved */
+  reserved_b0_6: number;
+  /** Bit 7. Pod hardware error */
+  pod_hw_error: number;
+  /** Bits 8-12 (reserved). Reserved */
+  reserved_b8_12: number;
+  /** Bit 13. MAVLink communication frequency anomaly */
+  mavlink_freq_anomaly: number;
+  /** Bit 14. GNSS unpositioned */
+  gnss_unpositioned: number;
+  /** Bit 15. GCU hardware error */
+  gcu_hw_error: number;
+}
+
+/** The raw u16 of `bits`; each bit field must fit its width (InvalidValue otherwise). */
+export function packGcuSubErrorCode(bits: GcuSubErrorCode): number {
+  checkInteger(InvalidValue, "gcu_sub.error_code.reserved_b0_6", bits.reserved_b0_6, 0, 127);
+  checkInteger(InvalidValue, "gcu_sub.error_code.pod_hw_error", bits.pod_hw_error, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.error_code.reserved_b8_12", bits.reserved_b8_12, 0, 31);
+  checkInteger(InvalidValue, "gcu_sub.error_code.mavlink_freq_anomaly", bits.mavlink_freq_anomaly, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.error_code.gnss_unpositioned", bits.gnss_unpositioned, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.error_code.gcu_hw_error", bits.gcu_hw_error, 0, 1);
+  return (bits.reserved_b0_6 | (bits.pod_hw_error << 7) | (bits.reserved_b8_12 << 8) | (bits.mavlink_freq_anomaly << 13) | (bits.gnss_unpositioned << 14) | (bits.gcu_hw_error << 15)) >>> 0;
+}
+
+/** The bit fields of a raw gcu_sub.error_code. */
+export function unpackGcuSubErrorCode(raw: number): GcuSubErrorCode {
+  return {
+    reserved_b0_6: raw & 0x7F,
+    pod_hw_error: (raw >>> 7) & 0x01,
+    reserved_b8_12: (raw >>> 8) & 0x1F,
+    mavlink_freq_anomaly: (raw >>> 13) & 0x01,
+    gnss_unpositioned: (raw >>> 14) & 0x01,
+    gcu_hw_error: (raw >>> 15) & 0x01,
+  };
+}
+
+/** The bits of gcu_sub.thermal_status (63). */
+export interface GcuSubThermalStatus {
+  /** Bit 0. Low temperature alert */
+  low_temp_alert: number;
+  /** Bit 1. High temperature alert */
+  high_temp_alert: number;
+  /** Bit 2 (reserved). Reserved */
+  reserved_b2: number;
+  /** Bit 3. 0 - spot temperature measurement off; 1 - on */
+  spot_temp_on: number;
+  /** Bit 4. 0 - isotherm off; 1 - on */
+  isotherm_on: number;
+  /** Bit 5. 0 - temperature alert off; 1 - on */
+  temp_alert_on: number;
+  /** Bit 6. 0 - area temperature measurement off; 1 - on */
+  area_temp_on: number;
+  /** Bit 7. 0 - temperature measurement unavailable; 1 - available */
+  temp_measure_available: number;
+}
+
+/** The raw u8 of `bits`; each bit field must fit its width (InvalidValue otherwise). */
+export function packGcuSubThermalStatus(bits: GcuSubThermalStatus): number {
+  checkInteger(InvalidValue, "gcu_sub.thermal_status.low_temp_alert", bits.low_temp_alert, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.thermal_status.high_temp_alert", bits.high_temp_alert, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.thermal_status.reserved_b2", bits.reserved_b2, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.thermal_status.spot_temp_on", bits.spot_temp_on, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.thermal_status.isotherm_on", bits.isotherm_on, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.thermal_status.temp_alert_on", bits.temp_alert_on, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.thermal_status.area_temp_on", bits.area_temp_on, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.thermal_status.temp_measure_available", bits.temp_measure_available, 0, 1);
+  return (bits.low_temp_alert | (bits.high_temp_alert << 1) | (bits.reserved_b2 << 2) | (bits.spot_temp_on << 3) | (bits.isotherm_on << 4) | (bits.temp_alert_on << 5) | (bits.area_temp_on << 6) | (bits.temp_measure_available << 7)) >>> 0;
+}
+
+/** The bit fields of a raw gcu_sub.thermal_status. */
+export function unpackGcuSubThermalStatus(raw: number): GcuSubThermalStatus {
+  return {
+    low_temp_alert: raw & 0x01,
+    high_temp_alert: (raw >>> 1) & 0x01,
+    reserved_b2: (raw >>> 2) & 0x01,
+    spot_temp_on: (raw >>> 3) & 0x01,
+    isotherm_on: (raw >>> 4) & 0x01,
+    temp_alert_on: (raw >>> 5) & 0x01,
+    area_temp_on: (raw >>> 6) & 0x01,
+    temp_measure_available: (raw >>> 7) & 0x01,
+  };
+}
+
+/** The bits of gcu_sub.camera_status (64-65). */
+export interface GcuSubCameraStatus {
+  /** Bits 0-2. Pic-in-pic mode (unsigned) */
+  pip_mode: number;
+  /** Bit 3 (reserved). Reserved */
+  reserved_b3: number;
+  /** Bit 4. 0 - not recording; 1 - recording */
+  recording: number;
+  /** Bits 5-10 (reserved). Reserved */
+  reserved_b5_10: number;
+  /** Bit 11. 0 - image auto reverse on; 1 - image auto reverse off (inverted, as the 0x07 parameter) */
+  image_reverse_off: number;
+  /** Bit 12. 0 - OSD displays the carrier's coordinate; 1 - the target's */
+  osd_target_coord: number;
+  /** Bit 13. 0 - OSD off; 1 - OSD on */
+  osd_on: number;
+  /** Bit 14. 0 - digital zoom off; 1 - on */
+  digital_zoom_on: number;
+  /** Bit 15. 0 - target detection off; 1 - on */
+  detection_on: number;
+}
+
+/** The raw u16 of `bits`; each bit field must fit its width (InvalidValue otherwise). */
+export function packGcuSubCameraStatus(bits: GcuSubCameraStatus): number {
+  checkInteger(InvalidValue, "gcu_sub.camera_status.pip_mode", bits.pip_mode, 0, 7);
+  checkInteger(InvalidValue, "gcu_sub.camera_status.reserved_b3", bits.reserved_b3, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.camera_status.recording", bits.recording, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.camera_status.reserved_b5_10", bits.reserved_b5_10, 0, 63);
+  checkInteger(InvalidValue, "gcu_sub.camera_status.image_reverse_off", bits.image_reverse_off, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.camera_status.osd_target_coord", bits.osd_target_coord, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.camera_status.osd_on", bits.osd_on, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.camera_status.digital_zoom_on", bits.digital_zoom_on, 0, 1);
+  checkInteger(InvalidValue, "gcu_sub.camera_status.detection_on", bits.detection_on, 0, 1);
+  return (bits.pip_mode | (bits.reserved_b3 << 3) | (bits.recording << 4) | (bits.reserved_b5_10 << 5) | (bits.image_reverse_off << 11) | (bits.osd_target_coord << 12) | (bits.osd_on << 13) | (bits.digital_zoom_on << 14) | (bits.detection_on << 15)) >>> 0;
+}
+
+/** The bit fields of a raw gcu_sub.camera_status. */
+export function unpackGcuSubCameraStatus(raw: number): GcuSubCameraStatus {
+  return {
+    pip_mode: raw & 0x07,
+    reserved_b3: (raw >>> 3) & 0x01,
+    recording: (raw >>> 4) & 0x01,
+    reserved_b5_10: (raw >>> 5) & 0x3F,
+    image_reverse_off: (raw >>> 11) & 0x01,
+    osd_target_coord: (raw >>> 12) & 0x01,
+    osd_on: (raw >>> 13) & 0x01,
+    digital_zoom_on: (raw >>> 14) & 0x01,
+    detection_on: (raw >>> 15) & 0x01,
+  };
+}
+
+/** Sub data frame from the GCU (header 0x01). Bytes 37-68 are all 0x00 when an illegal sub-frame header was requested. (bytes 37-68) */
+export interface GcuSub {
+  /** Byte 37, u8. Sub-frame header, 0x01 */
+  header: number;
+  /** Byte 38, u8, resolution 0.1. Hardware version (0x1F reads 3.1). See erratum E-VERSION-SCALE. */
+  hw_version: number;
+  /** Byte 39, u8, resolution 0.1. Firmware version (0x32 reads 5.0). See erratum E-VERSION-SCALE. */
+  fw_version: number;
+  /** Byte 40, u8, enum PodCode. Pod code, Appendix 7. */
+  pod_code: number;
+  /** Bytes 41-42, u16. Error code (since V2.0.5). */
+  error_code: GcuSubErrorCode;
+  /** Bytes 43-46, s32, resolution 0.1 m. Distance from target, from the range finder. -1 m or 0 m means an invalid measurement. See erratum E-DISTANCE-INVALID-VALUE. */
+  target_distance: number;
+  /** Bytes 47-50, s32, resolution 1e-07 deg, range [-1800000000, 1800000000]. Longitude of target; depends on the carrier's INS data. */
+  target_lon: number;
+  /** Bytes 51-54, s32, resolution 1e-07 deg, range [-900000000, 900000000]. Latitude of target; depends on the carrier's INS data. See erratum E-A2-LATITUDE-BYTES. */
+  target_lat: number;
+  /** Bytes 55-58, s32, resolution 0.001 m. Altitude of target, resolution 1 mm; depends on the carrier's INS data. */
+  target_alt: number;
+  /** Bytes 59-60, u16, resolution 0.1 x. Current zoom rate of camera 1 (the visible-light zoom camera by default). */
+  zoom_cam1: number;
+  /** Bytes 61-62, u16, resolution 0.1 x. Current zoom rate of camera 2 (the thermal camera by default). */
+  zoom_cam2: number;
+  /** Byte 63, u8. Thermal camera status (since V2.0.5). */
+  thermal_status: GcuSubThermalStatus;
+  /** Bytes 64-65, u16. Camera status (since V2.0.5). */
+  camera_status: GcuSubCameraStatus;
+  /** Byte 66, s8. Time zone, hours from UTC (since V2.0.5). */
+  time_zone: number;
+  /** Bytes 67-68, bytes[2]. Reserved */
+  reserved_67_68: Uint8Array;
+}
+
+/** What the spec says about each field of GcuSub, in wire order. */
+export const GCU_SUB_FIELDS: readonly FieldInfo[] = [
+  {
+    name: "header",
+    offset: 37,
+    type: "u8",
+    size: 1,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Sub-frame header, 0x01",
+  },
+  {
+    name: "hw_version",
+    offset: 38,
+    type: "u8",
+    size: 1,
+    scale: 0.1,
+    unit: "",
+    decimals: 1,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Hardware version (0x1F reads 3.1).",
+  },
+  {
+    name: "fw_version",
+    offset: 39,
+    type: "u8",
+    size: 1,
+    scale: 0.1,
+    unit: "",
+    decimals: 1,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Firmware version (0x32 reads 5.0).",
+  },
+  {
+    name: "pod_code",
+    offset: 40,
+    type: "u8",
+    size: 1,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: "pod_code",
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Pod code, Appendix 7.",
+  },
+  {
+    name: "error_code",
+    offset: 41,
+    type: "u16",
+    size: 2,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [
+      { name: "reserved_b0_6", lsb: 0, width: 7, reserved: true, doc: "Reserved" },
+      { name: "pod_hw_error", lsb: 7, width: 1, reserved: false, doc: "Pod hardware error" },
+      { name: "reserved_b8_12", lsb: 8, width: 5, reserved: true, doc: "Reserved" },
+      { name: "mavlink_freq_anomaly", lsb: 13, width: 1, reserved: false, doc: "MAVLink communication frequency anomaly" },
+      { name: "gnss_unpositioned", lsb: 14, width: 1, reserved: false, doc: "GNSS unpositioned" },
+      { name: "gcu_hw_error", lsb: 15, width: 1, reserved: false, doc: "GCU hardware error" },
+    ],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Error code (since V2.0.5).",
+  },
+  {
+    name: "target_distance",
+    offset: 43,
+    type: "s32",
+    size: 4,
+    scale: 0.1,
+    unit: "m",
+    decimals: 1,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Distance from target, from the range finder. -1 m or 0 m means an invalid measurement.",
+  },
+  {
+    name: "target_lon",
+    offset: 47,
+    type: "s32",
+    size: 4,
+    scale: 1e-07,
+    unit: "deg",
+    decimals: 7,
+    enum: null,
+    bits: [],
+    ranges: [[-1800000000, 1800000000]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Longitude of target; depends on the carrier's INS data.",
+  },
+  {
+    name: "target_lat",
+    offset: 51,
+    type: "s32",
+    size: 4,
+    scale: 1e-07,
+    unit: "deg",
+    decimals: 7,
+    enum: null,
+    bits: [],
+    ranges: [[-900000000, 900000000]],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Latitude of target; depends on the carrier's INS data.",
+  },
+  {
+    name: "target_alt",
+    offset: 55,
+    type: "s32",
+    size: 4,
+    scale: 0.001,
+    unit: "m",
+    decimals: 3,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Altitude of target, resolution 1 mm; depends on the carrier's INS data.",
+  },
+  {
+    name: "zoom_cam1",
+    offset: 59,
+    type: "u16",
+    size: 2,
+    scale: 0.1,
+    unit: "x",
+    decimals: 1,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Current zoom rate of camera 1 (the visible-light zoom camera by default).",
+  },
+  {
+    name: "zoom_cam2",
+    offset: 61,
+    type: "u16",
+    size: 2,
+    scale: 0.1,
+    unit: "x",
+    decimals: 1,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Current zoom rate of camera 2 (the thermal camera by default).",
+  },
+  {
+    name: "thermal_status",
+    offset: 63,
+    type: "u8",
+    size: 1,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [
+      { name: "low_temp_alert", lsb: 0, width: 1, reserved: false, doc: "Low temperature alert" },
+      { name: "high_temp_alert", lsb: 1, width: 1, reserved: false, doc: "High temperature alert" },
+      { name: "reserved_b2", lsb: 2, width: 1, reserved: true, doc: "Reserved" },
+      { name: "spot_temp_on", lsb: 3, width: 1, reserved: false, doc: "0 - spot temperature measurement off; 1 - on" },
+      { name: "isotherm_on", lsb: 4, width: 1, reserved: false, doc: "0 - isotherm off; 1 - on" },
+      { name: "temp_alert_on", lsb: 5, width: 1, reserved: false, doc: "0 - temperature alert off; 1 - on" },
+      { name: "area_temp_on", lsb: 6, width: 1, reserved: false, doc: "0 - area temperature measurement off; 1 - on" },
+      { name: "temp_measure_available", lsb: 7, width: 1, reserved: false, doc: "0 - temperature measurement unavailable; 1 - available" },
+    ],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Thermal camera status (since V2.0.5).",
+  },
+  {
+    name: "camera_status",
+    offset: 64,
+    type: "u16",
+    size: 2,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [
+      { name: "pip_mode", lsb: 0, width: 3, reserved: false, doc: "Pic-in-pic mode (unsigned)" },
+      { name: "reserved_b3", lsb: 3, width: 1, reserved: true, doc: "Reserved" },
+      { name: "recording", lsb: 4, width: 1, reserved: false, doc: "0 - not recording; 1 - recording" },
+      { name: "reserved_b5_10", lsb: 5, width: 6, reserved: true, doc: "Reserved" },
+      { name: "image_reverse_off", lsb: 11, width: 1, reserved: false, doc: "0 - image auto reverse on; 1 - image auto reverse off (inverted, as the 0x07 parameter)" },
+      { name: "osd_target_coord", lsb: 12, width: 1, reserved: false, doc: "0 - OSD displays the carrier's coordinate; 1 - the target's" },
+      { name: "osd_on", lsb: 13, width: 1, reserved: false, doc: "0 - OSD off; 1 - OSD on" },
+      { name: "digital_zoom_on", lsb: 14, width: 1, reserved: false, doc: "0 - digital zoom off; 1 - on" },
+      { name: "detection_on", lsb: 15, width: 1, reserved: false, doc: "0 - target detection off; 1 - on" },
+    ],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Camera status (since V2.0.5).",
+  },
+  {
+    name: "time_zone",
+    offset: 66,
+    type: "s8",
+    size: 1,
+    scale: null,
+    unit: "h",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: false,
+    constant: null,
+    cameraMask: false,
+    doc: "Time zone, hours from UTC (since V2.0.5).",
+  },
+  {
+    name: "reserved_67_68",
+    offset: 67,
+    type: "bytes",
+    size: 2,
+    scale: null,
+    unit: "",
+    decimals: 0,
+    enum: null,
+    bits: [],
+    ranges: [],
+    reserved: true,
+    constant: null,
+    cameraMask: false,
+    doc: "Reserved",
+  },
+];
+
+/** A GcuSub with every field 0 (or all-zero bytes), then the fields of `init`. */
+export function gcuSub(init: Partial<GcuSub> = {}): GcuSub {
+  return {
+    header: 0,
+    hw_version: 0,
+    fw_version: 0,
+    pod_code: 0,
+    error_code: unpackGcuSubErrorCode(0),
+    target_distance: 0,
+    target_lon: 0,
+    target_lat: 0,
+    target_alt: 0,
+    zoom_cam1: 0,
+    zoom_cam2: 0,
+    thermal_status: unpackGcuSubThermalStatus(0),
+    camera_status: unpackGcuSubCameraStatus(0),
+    time_zone: 0,
+    reserved_67_68: new Uint8Array(2),
+    ...init,
+  };
+}
+
+/** Reads the GcuSub at bytes 37-68 of a packet of at least 69 bytes. */
+export function readGcuSub(view: DataView, data: Uint8Array): GcuSub {
+  return {
+    header: view.getUint8(37),
+    hw_version: view.getUint8(38),
+    fw_version: view.getUint8(39),
+    pod_code: view.getUint8(40),
+    error_code: unpackGcuSubErrorCode(view.getUint16(41, true)),
+    target_distance: view.getInt32(43, true),
+    target_lon: view.getInt32(47, true),
+    target_lat: view.getInt32(51, true),
+    target_alt: view.getInt32(55, true),
+    zoom_cam1: view.getUint16(59, true),
+    zoom_cam2: view.getUint16(61, true),
+    thermal_status: unpackGcuSubThermalStatus(view.getUint8(63)),
+    camera_status: unpackGcuSubCameraStatus(view.getUint16(64, true)),
+    time_zone: view.getInt8(66),
+    reserved_67_68: data.slice(67, 69),
+  };
+}
+
+/**
+ * Checks every field of `frame`: its type must hold it (InvalidValue naming the field). With
+ * `strict`, fields must also lie in the ranges the document gives them.
+ */
+export function checkGcuSub(frame: GcuSub, strict = false): void {
+  checkInteger(InvalidValue, "gcu_sub.header", frame.header, 0, 255);
+  checkInteger(InvalidValue, "gcu_sub.hw_version", frame.hw_version, 0, 255);
+  checkInteger(InvalidValue, "gcu_sub.fw_version", frame.fw_version, 0, 255);
+  checkInteger(InvalidValue, "gcu_sub.pod_code", frame.pod_code, 0, 255);
+  packGcuSubErrorCode(frame.error_code);
+  checkInteger(InvalidValue, "gcu_sub.target_distance", frame.target_distance, -2147483648, 2147483647);
+  checkInteger(InvalidValue, "gcu_sub.target_lon", frame.target_lon, -2147483648, 2147483647);
+  checkInteger(InvalidValue, "gcu_sub.target_lat", frame.target_lat, -2147483648, 2147483647);
+  checkInteger(InvalidValue, "gcu_sub.target_alt", frame.target_alt, -2147483648, 2147483647);
+  checkInteger(InvalidValue, "gcu_sub.zoom_cam1", frame.zoom_cam1, 0, 65535);
+  checkInteger(InvalidValue, "gcu_sub.zoom_cam2", frame.zoom_cam2, 0, 65535);
+  packGcuSubThermalStatus(frame.thermal_status);
+  packGcuSubCameraStatus(frame.camera_status);
+  checkInteger(InvalidValue, "gcu_sub.time_zone", frame.time_zone, -128, 127);
+  checkBytes(InvalidValue, "gcu_sub.reserved_67_68", frame.reserved_67_68, 2);
+  if (strict) {
+    checkRanges(InvalidValue, "gcu_sub.target_lon (documented range)", frame.target_lon, [[-1800000000, 1800000000]]);
+    checkRanges(InvalidValue, "gcu_sub.target_lat (documented range)", frame.target_lat, [[-900000000, 900000000]]);
+  }
+}
+
+/** Writes a GcuSub that {@link checkGcuSub} accepted at bytes 37-68 of `data`. */
+export function writeGcuSub(frame: GcuSub, view: DataView, data: Uint8Array): void {
+  view.setUint8(37, frame.header);
+  view.setUint8(38, frame.hw_version);
+  view.setUint8(39, frame.fw_version);
+  view.setUint8(40, frame.pod_code);
+  view.setUint16(41, packGcuSubErrorCode(frame.error_code), true);
+  view.setInt32(43, frame.target_distance, true);
+  view.setInt32(47, frame.target_lon, true);
+  view.setInt32(51, frame.target_lat, true);
+  view.setInt32(55, frame.target_alt, true);
+  view.setUint16(59, frame.zoom_cam1, true);
+  view.setUint16(61, frame.zoom_cam2, true);
+  view.setUint8(63, packGcuSubThermalStatus(frame.thermal_status));
+  view.setUint16(64, packGcuSubCameraStatus(frame.camera_status), true);
+  view.setInt8(66, frame.time_zone);
+  data.set(frame.reserved_67_68, 67);
+}
