@@ -1,6 +1,6 @@
 """Protocol V0.2 packets (document V2.0.6): encode and decode.
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Framing (header, length, CRC, version byte) is shared by every protocol version
 and lives in xfgcu.framing. Every packet `decode` accepts, `encode` turns back
@@ -48,7 +48,7 @@ from .frames import (
 
 VERSION = 2
 """The protocol version byte of these packets (V0.2)."""
-FINGERPRINT = 0xA2C9799E
+FINGERPRINT = 0xE21B3FFD
 """The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py)."""
 _SUB = slice(37, 69)
 _NO_SUB = bytes(32)
