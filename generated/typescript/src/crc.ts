@@ -1,4 +1,4 @@
-// Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+// Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 /**
  * CRC-16/XMODEM: polynomial 0x1021, initial value 0x0000, MSB first, xor-out 0x0000; the CRC
  * follows the bytes it covers (bytes 0 .. S-3), big-endian.

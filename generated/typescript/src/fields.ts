@@ -1,4 +1,4 @@
-// Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+// Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 /**
  * What the spec says about each field: the tables the dictionary mapping, the inspector and
  * tools read, and the value checks shared by encoding and decoding.

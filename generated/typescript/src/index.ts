@@ -1,4 +1,4 @@
-// Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+// Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 /**
  * GCU Private Protocol codec: protocols V0.1, V0.2; newest document V2.0.6.
  *
@@ -123,6 +123,12 @@ export type {
   GcuSubThermalStatus,
   GcuSubCameraStatus,
 } from "./v0_2/index.js";
+/** The version of this package (0.3.0; semantic versioning). */
+export const PACKAGE_VERSION = "0.3.0";
+/** The newest document revision the package implements. */
+export const DOCUMENT_REVISION = "2.0.6";
+/** The newest protocol version the package implements. */
+export const PROTOCOL_VERSION = "0.2";
 export { decode, decodeGcu, decodeHost, encode, fromDict, toDict, type AnyGcuPacket, type AnyHostPacket, type AnyPacket } from "./codec.js";
 export { CRC16_CHECK, CRC16_INIT, CRC16_TABLE, crc16 } from "./crc.js";
 export type { FrameDict, GcuPacketDict, HostPacketDict, PacketDict } from "./dicts.js";

@@ -1,4 +1,4 @@
-// Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+// Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 /**
  * Protocol V0.1 packets as plain dictionaries (the conformance PACKET shape, JSON-ready).
  *

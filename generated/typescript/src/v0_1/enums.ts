@@ -1,4 +1,4 @@
-// Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+// Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 /**
  * Enumerations of the GCU Private Protocol, protocol V0.1.
  *

@@ -1,4 +1,4 @@
-// Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+// Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 /**
  * The four data frames of protocol V0.1: one interface each, whose properties hold
  * the raw values under their spec names (the PACKET shape of conformance/README.md). Bitfields

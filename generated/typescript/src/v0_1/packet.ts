@@ -1,4 +1,4 @@
-// Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+// Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 /**
  * Protocol V0.1 packets (document V2.0.2, version byte 1): encode and decode.
  *
@@ -37,7 +37,7 @@ import {
 /** The protocol version byte of these packets (V0.1). */
 export const VERSION = 1;
 /** The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py). */
-export const FINGERPRINT = 0x157bbba0;
+export const FINGERPRINT = 0xe2ea918f;
 
 /** A protocol V0.1 packet from the host computer to the GCU. */
 export interface HostPacket {

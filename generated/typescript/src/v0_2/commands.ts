@@ -1,4 +1,4 @@
-// Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+// Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 /**
  * Protocol V0.2 commands (host order byte 69 and parameters) and feedback (GCU
  * order and execution state).
@@ -211,21 +211,22 @@ export interface TimeZone {
 /**
  * Shutter (order 0x20). *
  * See erratum E-SHUTTER-RECORD-PARAM.
- *
- * Constant parameter byte: 0 = 0x01.
  */
 export interface Shutter {
   readonly command: "shutter";
+  /** u8, camera mask (bit n = camera n+1). KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM) */
+  cameras: number;
 }
 
 /**
- * Start/stop recording (order 0x21). Toggles recording. *
+ * Start/stop recording (order 0x21). Starts or stops recording (the document's title is 'Start/stop recording'; whether the
+ * pod toggles or reads the byte as start/stop is open, see E-SHUTTER-RECORD-PARAM). *
  * See erratum E-SHUTTER-RECORD-PARAM.
- *
- * Constant parameter byte: 0 = 0x01.
  */
 export interface Record {
   readonly command: "record";
+  /** u8, camera mask (bit n = camera n+1). KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM) */
+  cameras: number;
 }
 
 /**
@@ -976,10 +977,10 @@ export const COMMANDS: ReadonlyMap<number, CommandInfo> = new Map<number, Comman
       order: 0x20,
       title: "Shutter",
       paramSize: 1,
-      fingerprint: 0xf591406c,
+      fingerprint: 0xd5bb766a,
       params: [
         {
-          name: "",
+          name: "cameras",
           offset: 0,
           type: "u8",
           size: 1,
@@ -990,9 +991,9 @@ export const COMMANDS: ReadonlyMap<number, CommandInfo> = new Map<number, Comman
           bits: [],
           ranges: [],
           reserved: false,
-          constant: 1,
-          cameraMask: false,
-          doc: "",
+          constant: null,
+          cameraMask: true,
+          doc: "KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)",
         },
       ],
       states: new Map([[0x00, "success"]]),
@@ -1008,10 +1009,10 @@ export const COMMANDS: ReadonlyMap<number, CommandInfo> = new Map<number, Comman
       order: 0x21,
       title: "Start/stop recording",
       paramSize: 1,
-      fingerprint: 0x16897ffc,
+      fingerprint: 0xe4eb9319,
       params: [
         {
-          name: "",
+          name: "cameras",
           offset: 0,
           type: "u8",
           size: 1,
@@ -1022,15 +1023,15 @@ export const COMMANDS: ReadonlyMap<number, CommandInfo> = new Map<number, Comman
           bits: [],
           ranges: [],
           reserved: false,
-          constant: 1,
-          cameraMask: false,
-          doc: "",
+          constant: null,
+          cameraMask: true,
+          doc: "KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)",
         },
       ],
       states: new Map([[0x00, "success"]]),
       failedCameras: true,
       hasState: true,
-      doc: "Toggles recording.",
+      doc: "Starts or stops recording (the document's title is 'Start/stop recording'; whether the pod toggles or reads the byte as start/stop is open, see E-SHUTTER-RECORD-PARAM).",
     },
   ],
   [
@@ -1944,6 +1945,16 @@ export function checkTimeZone(command: TimeZone, err: ErrorClass): void {
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
+export function checkShutter(command: Shutter, err: ErrorClass): void {
+  checkInteger(err, "shutter.cameras", command.cameras, 0, 255);
+}
+
+/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
+export function checkRecord(command: Record, err: ErrorClass): void {
+  checkInteger(err, "record.cameras", command.cameras, 0, 255);
+}
+
+/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkZoomIn(command: ZoomIn, err: ErrorClass): void {
   checkInteger(err, "zoom_in.cameras", command.cameras, 0, 255);
 }
@@ -2077,6 +2088,12 @@ export function checkCommand(command: Command, err: ErrorClass = InvalidValue): 
     case "click_to_aim":
       checkClickToAim(command, err);
       return;
+    case "shutter":
+      checkShutter(command, err);
+      return;
+    case "record":
+      checkRecord(command, err);
+      return;
     case "zoom_in":
       checkZoomIn(command, err);
       return;
@@ -2175,10 +2192,10 @@ export function writeParams(command: Command, view: DataView, data: Uint8Array, 
       view.setUint16(at + 3, command.y, true);
       return;
     case "shutter":
-      view.setUint8(at, 0x01);
+      view.setUint8(at, command.cameras);
       return;
     case "record":
-      view.setUint8(at, 0x01);
+      view.setUint8(at, command.cameras);
       return;
     case "zoom_in":
       view.setUint8(at, command.cameras);
@@ -2413,19 +2430,21 @@ export function readParams(order: number, view: DataView, data: Uint8Array, star
       if (size !== 1) {
         throw badSize("shutter", size, 1);
       }
-      if (view.getUint8(start) !== 0x01) {
-        throw badConstant("shutter", 0, view.getUint8(start), 0x01);
-      }
-      return { command: "shutter" };
+      const command: Shutter = {
+        command: "shutter",
+        cameras: view.getUint8(start),
+      };
+      return command;
     }
     case 0x21: {
       if (size !== 1) {
         throw badSize("record", size, 1);
       }
-      if (view.getUint8(start) !== 0x01) {
-        throw badConstant("record", 0, view.getUint8(start), 0x01);
-      }
-      return { command: "record" };
+      const command: Record = {
+        command: "record",
+        cameras: view.getUint8(start),
+      };
+      return command;
     }
     case 0x22: {
       if (size !== 1) {

@@ -1,4 +1,4 @@
-// Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+// Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 /**
  * Protocol V0.2 packets (document V2.0.6, version byte 2): encode and decode.
  *
@@ -37,7 +37,7 @@ import {
 /** The protocol version byte of these packets (V0.2). */
 export const VERSION = 2;
 /** The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py). */
-export const FINGERPRINT = 0xa2c9799e;
+export const FINGERPRINT = 0xe21b3ffd;
 
 /** A protocol V0.2 packet from the host computer to the GCU. */
 export interface HostPacket {
