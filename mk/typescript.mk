@@ -10,7 +10,7 @@ TS_TOOLS := conformance/drivers/typescript
 TS_STAMP := $(TS_DIR)/node_modules/.xfgcu-tools
 TSC := $(TS_DIR)/node_modules/.bin/tsc
 ESLINT := $(TS_DIR)/node_modules/.bin/eslint
-TS_SOURCES := $(shell find generated/typescript $(TS_TOOLS) -type f -not -path '*/node_modules/*' 2>/dev/null)
+TS_SOURCES := $(shell find generated/typescript generated/web $(TS_TOOLS) -type f -not -path '*/node_modules/*' 2>/dev/null)
 
 DRIVERS += typescript-driver
 LANG_TESTS += typescript-test
@@ -45,7 +45,8 @@ typescript-test: typescript-lint typescript-unit typescript-pack
 typescript-lint: $(TS_DIR)/.built
 	$(TSC) --noEmit -p $(TS_DIR)/xfgcu
 	$(TSC) --noEmit -p $(TS_DIR)/driver
-	cd $(TS_DIR) && node_modules/.bin/eslint --max-warnings 0 xfgcu/src driver/driver.ts driver/test
+	rm -rf $(TS_DIR)/web && cp -r generated/web $(TS_DIR)/web
+	cd $(TS_DIR) && node_modules/.bin/eslint --max-warnings 0 xfgcu/src driver/driver.ts driver/test web
 
 typescript-unit: $(TS_DIR)/.built
 	node --test $(TS_DIR)/driver/dist/test/

@@ -14,3 +14,12 @@ if [ "$major" -lt 20 ]; then
   exit 1
 fi
 echo "node $(node --version), npm $(npm --version)"
+
+# The inspector page's browser tests (tests/test_typescript_inspector.py) drive Debian's
+# headless Chromium with playwright-core (pinned in the same lock file); Playwright never
+# downloads a browser here.
+if [ ! -x /usr/bin/chromium ]; then
+  apt-get update
+  DEBIAN_FRONTEND=noninteractive apt-get install -y chromium
+fi
+/usr/bin/chromium --version

@@ -13,5 +13,16 @@ export default tseslint.config(
       "@typescript-eslint/naming-convention": "off",
     },
   },
-  { ignores: ["**/dist/**", "**/*.js", "**/*.mjs"] },
+  // The inspector page's classic scripts (generated/web, copied to build/typescript/web).
+  { files: ["web/**/*.js"], ...tseslint.configs.disableTypeChecked },
+  {
+    files: ["web/**/*.js"],
+    languageOptions: {
+      sourceType: "script",
+      globals: { window: "readonly", document: "readonly", requestAnimationFrame: "readonly", Option: "readonly", File: "readonly" },
+    },
+    rules: { "no-unused-vars": ["error", { varsIgnorePattern: "^Inspector$" }], "@typescript-eslint/no-unused-vars": "off" },
+  },
+  { files: ["web/ui.js"], languageOptions: { globals: { Inspector: "readonly" } } },
+  { ignores: ["**/dist/**", "xfgcu/**/*.js", "driver/**/*.js", "**/*.mjs", "node_modules/**", "pack/**"] },
 );
