@@ -265,7 +265,7 @@ def("xfgcu.cmd.osd.display", ProtoField.uint8("xfgcu.cmd.osd.display", "Display"
 def("xfgcu.cmd.pip.mode", ProtoField.uint8("xfgcu.cmd.pip.mode", "Mode", base.DEC, nil, nil, "TT: desired pic-in-pic mode; 0x00 - next pic-in-pic option"))
 def("xfgcu.cmd.detection.enable", ProtoField.uint8("xfgcu.cmd.detection.enable", "Enable", base.HEX, VS.on_off, nil, ""))
 def("xfgcu.cmd.digital_zoom.enable", ProtoField.uint8("xfgcu.cmd.digital_zoom.enable", "Enable", base.HEX, VS.on_off, nil, ""))
-def("xfgcu.cmd.lighting.intensity", ProtoField.uint8("xfgcu.cmd.lighting.intensity", "Intensity", base.DEC, nil, nil, "TT: lighting intensity"))
+def("xfgcu.cmd.lighting.intensity", ProtoField.uint8("xfgcu.cmd.lighting.intensity", "Intensity", base.DEC, nil, nil, "TT: lighting intensity; 0 switches the light off (the example)"))
 def("xfgcu.cmd.ranging.mode", ProtoField.uint8("xfgcu.cmd.ranging.mode", "Mode", base.HEX, VS.ranging_mode, nil, ""))
 def("xfgcu.v1.gcu_main.mode", ProtoField.uint8("xfgcu.v1.gcu_main.mode", "Mode", base.HEX, VS.pod_mode_v1, nil, "Pod operating mode."))
 def("xfgcu.gcu_main.camera_status", ProtoField.uint16("xfgcu.gcu_main.camera_status", "Camera status", base.HEX, nil, nil, "Pod status (named camera status before V2.0.5)."))
@@ -448,8 +448,8 @@ LAYOUTS[2] = {
       control = { roll_control = "invalid", pitch_control = "angular_velocity", yaw_control = "angular_velocity" },
       states = { [0x00] = "success", [0x01] = "fail" },
       params = {
-        { pf = F["xfgcu.cmd.gaze_guide.lon"], name = "lon", off = 0, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg", ranges = { { -1800000000, 1800000000 } } },
-        { pf = F["xfgcu.cmd.gaze_guide.lat"], name = "lat", off = 4, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg", ranges = { { -900000000, 900000000 } } },
+        { pf = F["xfgcu.cmd.gaze_guide.lon"], name = "lon", off = 0, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg" },
+        { pf = F["xfgcu.cmd.gaze_guide.lat"], name = "lat", off = 4, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg" },
         { pf = F["xfgcu.cmd.gaze_guide.alt"], name = "alt", off = 8, size = 4, kind = "s32", div = 1000, fmt = "%.3f", unit = "m" },
       } },
     [0x16] = { name = "gaze_lock", title = "Gaze (geo-target lock)", size = 0, failed_cameras = false,
@@ -704,8 +704,8 @@ LAYOUTS[1] = {
       control = { roll_control = "invalid", pitch_control = "angular_velocity", yaw_control = "angular_velocity" },
       states = { [0x00] = "success", [0x01] = "fail" },
       params = {
-        { pf = F["xfgcu.cmd.gaze_guide.lon"], name = "lon", off = 0, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg", ranges = { { -1800000000, 1800000000 } } },
-        { pf = F["xfgcu.cmd.gaze_guide.lat"], name = "lat", off = 4, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg", ranges = { { -900000000, 900000000 } } },
+        { pf = F["xfgcu.cmd.gaze_guide.lon"], name = "lon", off = 0, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg" },
+        { pf = F["xfgcu.cmd.gaze_guide.lat"], name = "lat", off = 4, size = 4, kind = "s32", div = 10000000, fmt = "%.7f", unit = "deg" },
         { pf = F["xfgcu.cmd.gaze_guide.alt"], name = "alt", off = 8, size = 4, kind = "s32", div = 1000, fmt = "%.3f", unit = "m" },
       } },
     [0x16] = { name = "gaze_lock", title = "Gaze (geo-target lock)", size = 0, failed_cameras = false,
