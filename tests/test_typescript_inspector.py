@@ -11,6 +11,7 @@ import json
 import os
 import random
 import shutil
+import struct
 import subprocess
 import sys
 from pathlib import Path
@@ -23,7 +24,7 @@ from conformance.harness import ROOT, as_version, packets, seal
 sys.path.insert(0, str(ROOT / "generated" / "python"))
 sys.path.insert(0, str(ROOT / "tests"))
 import xfgcu  # noqa: E402
-from pcap_writer import Host, Pcap, udp  # noqa: E402
+from pcap_writer import Host, Pcap, TcpStream, udp  # noqa: E402
 
 CHROMIUM = os.environ.get("XFGCU_CHROMIUM", "/usr/bin/chromium")
 TOOLS = ROOT / "build" / "typescript" / "node_modules" / "playwright-core"
@@ -125,6 +126,19 @@ def test_inspector_pages_agree_with_python(tmp_path: Path) -> None:
         pcap.add(udp(host, 2338, gcu, 2337, g) if g[0] == 0xA8 else udp(gcu, 2337, host, 2338, g))
     pcap.write(tmp_path / "udp.pcap")
     jobs.append({"kind": "file", "via": "input", "name": "udp.pcap", "path": str(tmp_path / "udp.pcap"), "shot": str(SHOTS / "pcap.png")})
+    # A pcapng of one TCP connection: host packets split across segments one way, GCU packets the other.
+    tcp = Pcap()
+    conn = TcpStream(tcp, host, 40000, gcu, 2332)
+    conn.handshake()
+    ups, downs = b"".join(g for g in GOLDEN if g[0] == 0xA8), b"".join(g for g in GOLDEN if g[0] == 0x8A)
+    for at in range(0, max(len(ups), len(downs)), 100):
+        if ups[at : at + 100]:
+            conn.send("client", ups[at : at + 100])
+        if downs[at : at + 100]:
+            conn.send("server", downs[at : at + 100])
+    conn.close()
+    write_pcapng(tcp, tmp_path / "tcp.pcapng")
+    jobs.append({"kind": "file", "via": "input", "name": "tcp.pcapng", "path": str(tmp_path / "tcp.pcapng")})
     # The builder: every command of the newest version with in-range values, and one out of range.
     newest = max(xfgcu.BY_VERSION)
     builds: list[tuple[str, dict[str, int], bytes | None]] = []
@@ -162,12 +176,29 @@ def test_inspector_pages_agree_with_python(tmp_path: Path) -> None:
     # the pcap: one stream per datagram, every packet decoded as Python does
     pc = got["udp.pcap"]
     assert [r["fields"] for r in pc["rows"]] == [python_view(g)[1] for g in GOLDEN]
+    # the pcapng: two TCP flows, each one stream, as StreamParser reads each direction
+    tc = got["tcp.pcapng"]
+    for stream, flow in enumerate((ups, downs)):
+        shown = [r["fields"] for r in tc["rows"] if r["stream"] == stream and r["kind"] == "packet"]
+        assert shown == [python_view(g)[1] for g in GOLDEN if g[0] == flow[0]], stream
+    assert all(r["kind"] == "packet" for r in tc["rows"]), tc["rows"]
     for i, (_, _, expected) in enumerate(builds):
         ans = got[f"build{i}"]
         if expected is None:
             assert ans["out"] == "" and "zoom" in ans["error"]
         else:
             assert ans["out"] == expected.hex(), (builds[i], ans)
+
+
+def write_pcapng(pcap: Pcap, path: Path) -> None:
+    """`pcap`'s records as a pcapng file: a section header, one interface, enhanced packet blocks."""
+    out = bytearray(struct.pack("<IIIHHqI", 0x0A0D0D0A, 28, 0x1A2B3C4D, 1, 0, -1, 28))
+    out += struct.pack("<IIHHII", 1, 20, pcap.linktype, 0, 262144, 20)
+    for us, frame in pcap.records:
+        padded = frame + bytes(-len(frame) % 4)
+        size = 32 + len(padded)
+        out += struct.pack("<IIIIIII", 6, size, 0, us >> 32, us & 0xFFFFFFFF, len(frame), len(frame)) + padded + struct.pack("<I", size)
+    path.write_bytes(bytes(out))
 
 
 def _value_for(command: str, name: str) -> int:

@@ -72,7 +72,9 @@ export interface Calibration {
  * Neutral (order 0x03). Head lock and head follow: the pod returns its pitch and yaw to neutral without switching
  * mode. Orthoview: returns its yaw to neutral. No response in angle control, Euler angle
  * control, gaze, track and FPV modes. The control values should be invalid while this
- * command is in progress. */
+ * command is in progress. *
+ * See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
+ */
 export interface Neutral {
   readonly command: "neutral";
 }
@@ -97,7 +99,9 @@ export interface HeadFollow {
 
 /**
  * Orthoview (order 0x13). Pitch is held at -90 deg Euler angle. The yaw follows the carrier when its control value
- * is 0 or invalid after switching from head follow. */
+ * is 0 or invalid after switching from head follow. *
+ * See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
+ */
 export interface Orthoview {
   readonly command: "orthoview";
 }
@@ -111,12 +115,14 @@ export interface EulerControl {
 /**
  * Gaze (geo-coordinates guide) (order 0x15). The pod constantly aims at the given geo-coordinate point while the control values are 0
  * or invalid; when they are valid and not 0 it switches to gaze (geo-target lock). Needs
- * valid carrier INS data. */
+ * valid carrier INS data. *
+ * See erratum E-GAZE-GUIDE-CONTROL-VALUES.
+ */
 export interface GazeGuide {
   readonly command: "gaze_guide";
-  /** s32, [-1800000000, 1800000000], resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP) */
+  /** s32, resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP) */
   lon: number;
-  /** s32, [-900000000, 900000000], resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ) */
+  /** s32, resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ) */
   lat: number;
   /** s32, resolution 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR) */
   alt: number;
@@ -267,10 +273,12 @@ export interface Pip {
 
 /**
  * Lighting (order 0x80). Turning the light on turns night vision on too; turning it off does not turn night vision
- * off. */
+ * off. *
+ * See erratum E-LIGHTING-OFF.
+ */
 export interface Lighting {
   readonly command: "lighting";
-  /** u8. TT: lighting intensity */
+  /** u8. TT: lighting intensity; 0 switches the light off (the example) */
   intensity: number;
 }
 
@@ -473,7 +481,7 @@ export const COMMANDS: ReadonlyMap<number, CommandInfo> = new Map<number, Comman
       order: 0x15,
       title: "Gaze (geo-coordinates guide)",
       paramSize: 12,
-      fingerprint: 0xda2484aa,
+      fingerprint: 0x0609d876,
       params: [
         {
           name: "lon",
@@ -485,7 +493,7 @@ export const COMMANDS: ReadonlyMap<number, CommandInfo> = new Map<number, Comman
           decimals: 7,
           enum: null,
           bits: [],
-          ranges: [[-1800000000, 1800000000]],
+          ranges: [],
           reserved: false,
           constant: null,
           cameraMask: false,
@@ -501,7 +509,7 @@ export const COMMANDS: ReadonlyMap<number, CommandInfo> = new Map<number, Comman
           decimals: 7,
           enum: null,
           bits: [],
-          ranges: [[-900000000, 900000000]],
+          ranges: [],
           reserved: false,
           constant: null,
           cameraMask: false,
@@ -1144,7 +1152,7 @@ export const COMMANDS: ReadonlyMap<number, CommandInfo> = new Map<number, Comman
           reserved: false,
           constant: null,
           cameraMask: false,
-          doc: "TT: lighting intensity",
+          doc: "TT: lighting intensity; 0 switches the light off (the example)",
         },
       ],
       states: new Map([[0x00, "success"], [0x01, "fail"]]),
@@ -1224,9 +1232,7 @@ export function orderOf(command: Command): number {
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkGazeGuide(command: GazeGuide, err: ErrorClass): void {
   checkInteger(err, "gaze_guide.lon", command.lon, -2147483648, 2147483647);
-  checkRanges(err, "gaze_guide.lon", command.lon, [[-1800000000, 1800000000]]);
   checkInteger(err, "gaze_guide.lat", command.lat, -2147483648, 2147483647);
-  checkRanges(err, "gaze_guide.lat", command.lat, [[-900000000, 900000000]]);
   checkInteger(err, "gaze_guide.alt", command.alt, -2147483648, 2147483647);
 }
 
@@ -1534,7 +1540,6 @@ export function readParams(order: number, view: DataView, data: Uint8Array, star
         lat: view.getInt32(start + 4, true),
         alt: view.getInt32(start + 8, true),
       };
-      checkGazeGuide(command, BadParams);
       return command;
     }
     case 0x16: {

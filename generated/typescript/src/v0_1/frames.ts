@@ -43,7 +43,7 @@ export function unpackHostMainStatus(raw: number): HostMainStatus {
 
 /** Main data frame from the host computer. Bytes 12-29 are very important: incorrect data cause errors in the pod's attitude calculation. (bytes 5-36) */
 export interface HostMain {
-  /** Bytes 5-6, s16. Roll control value; its meaning depends on the pod operating mode (see control_values and each control mode command). Works only in modes that use it. */
+  /** Bytes 5-6, s16. Roll control value; its meaning depends on the pod operating mode (see control_values and each control mode command). Works only in modes that use it. See erratum E-ROLL-CONTROL-MODES. */
   roll_control: number;
   /** Bytes 7-8, s16. Pitch control value; meaning per operating mode. */
   pitch_control: number;
@@ -51,9 +51,9 @@ export interface HostMain {
   yaw_control: number;
   /** Byte 11, u8. Status */
   status: HostMainStatus;
-  /** Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute roll angle of carrier, Euler angle, [-18000,18000). Carrier coordinate system per Appendix 3 (the document's Appendix 2 reference). */
+  /** Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute roll angle of carrier, Euler angle, [-18000,18000). Carrier coordinate system per Appendix 3 (the document's Appendix 2 reference). See erratum E-ROLL-PITCH-RANGES. */
   carrier_roll: number;
-  /** Bytes 14-15, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute pitch angle of carrier, Euler angle, [-9000,9000]. */
+  /** Bytes 14-15, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute pitch angle of carrier, Euler angle, [-9000,9000]. See erratum E-ROLL-PITCH-RANGES. */
   carrier_pitch: number;
   /** Bytes 16-17, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle of carrier, Euler angle, [0,36000). */
   carrier_yaw: number;
@@ -69,7 +69,7 @@ export interface HostMain {
   carrier_vel_east: number;
   /** Bytes 28-29, s16, resolution 0.1 m/s. Upward velocity of carrier, upwards positive. See erratum E-CARRIER-VELOCITY-RESOLUTION. */
   carrier_vel_up: number;
-  /** Byte 30, u8, enum SubRequest. Request code of sub frame: the header of the requested sub data frame from the GCU. */
+  /** Byte 30, u8, enum SubRequest. Request code of sub frame: the header of the requested sub data frame from the GCU. See erratum E-SUB-REQUEST-ZERO. */
   sub_request: number;
   /** Bytes 31-36, bytes[6]. Reserved, 0x00 */
   reserved_31_36: Uint8Array;
@@ -715,9 +715,9 @@ export interface GcuMain {
   rel_angle_y: number;
   /** Bytes 16-17, s16, resolution 0.01 deg, range [-18000, 17999]. Z-axis angle of the camera relative to the carrier. */
   rel_angle_z: number;
-  /** Bytes 18-19, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute roll angle of camera; depends on the carrier's INS data. */
+  /** Bytes 18-19, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute roll angle of camera; depends on the carrier's INS data. See erratum E-ROLL-PITCH-RANGES. */
   abs_roll: number;
-  /** Bytes 20-21, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute pitch angle of camera, [-18000,18000). */
+  /** Bytes 20-21, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute pitch angle of camera, [-18000,18000). See erratum E-ROLL-PITCH-RANGES. */
   abs_pitch: number;
   /** Bytes 22-23, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle of camera, [0,36000). */
   abs_yaw: number;

@@ -37,7 +37,7 @@ import {
 /** The protocol version byte of these packets (V0.1). */
 export const VERSION = 1;
 /** The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py). */
-export const FINGERPRINT = 0xe2ea918f;
+export const FINGERPRINT = 0x59fe0ceb;
 
 /** A protocol V0.1 packet from the host computer to the GCU. */
 export interface HostPacket {

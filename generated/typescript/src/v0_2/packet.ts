@@ -37,7 +37,7 @@ import {
 /** The protocol version byte of these packets (V0.2). */
 export const VERSION = 2;
 /** The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py). */
-export const FINGERPRINT = 0xe21b3ffd;
+export const FINGERPRINT = 0xe8a50fe7;
 
 /** A protocol V0.2 packet from the host computer to the GCU. */
 export interface HostPacket {
