@@ -23,6 +23,8 @@ BENCHES = {
     # the same benchmark with fast-crc (slice-by-8 in the crate and the baselines), in 3 rounds (5 for the default build): make
     # bench must stay under 3 minutes from a fresh clone
     "rust-fast-crc": ["env", "XFGCU_BENCH_ROUNDS=3", "make", "--no-print-directory", "-s", "bench-rust", "RUST_BENCH_FEATURES=fast-crc"],
+    # the compiled package (build/typescript/xfgcu) against a hand-written DataView codec, under Node 20
+    "typescript": ["make", "--no-print-directory", "-s", "bench-typescript"],
 }
 
 

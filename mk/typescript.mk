@@ -59,3 +59,8 @@ typescript-pack: $(TS_DIR)/.built
 	  && npm install --silent --offline --no-audit --no-fund ../$$(cat ../name)
 	cp $(TS_TOOLS)/consumer.mjs $(TS_DIR)/pack/consumer/
 	cd $(TS_DIR)/pack/consumer && node consumer.mjs $$(cat ../name)
+
+## bench-typescript: xfgcu against the hand-written DataView codec of bench/typescript (make bench); the last stdout line is JSON
+.PHONY: bench-typescript
+bench-typescript: $(TS_DIR)/.built
+	node bench/typescript/bench.mjs

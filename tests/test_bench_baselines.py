@@ -95,3 +95,18 @@ def test_rust_baseline_accepts_exactly_what_the_crate_accepts(tmp_path: Path, fe
     done = subprocess.run([str(target / "release" / "xfgcu-bench"), "--mutants", str(path)], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-3000:]
     _check_counts(done.stdout, total)
+
+
+@pytest.mark.skipif(shutil.which("node") is None or shutil.which("npm") is None, reason="needs node and npm")
+def test_typescript_baseline_accepts_exactly_what_the_package_accepts(tmp_path: Path) -> None:
+    """bench/typescript/handwritten.mjs against the compiled package's v0_2.decode: same accept/reject, values, re-encode."""
+    path, total = _mutant_file(tmp_path)
+    subprocess.run(["make", "--no-print-directory", "-s", "typescript-driver"], cwd=ROOT, check=True, timeout=900)
+    done = subprocess.run(
+        ["node", str(ROOT / "bench" / "typescript" / "bench.mjs"), "--mutants", str(path)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert done.returncode == 0, done.stderr[-3000:]
+    _check_counts(done.stdout, total)
