@@ -237,6 +237,7 @@ function main() {
   const stream = { clean: streamMBps(clean, expected, 15), garbage50: streamMBps(garbage, expected, 15) };
   const blob = new Uint8Array(16384).map((_, i) => i & 0xff);
   const crc = compare({ ours: [(b) => xfgcu.crc16(b), [blob]], handwritten: [(b) => hw.crc16(b, b.length), [blob]] }, 21, 30);
+  if (keep === null) throw new Error("nothing was timed");
   const baseline = "DataView, object literals, bitfields as ints, same byte-table CRC (bench/typescript/handwritten.mjs)";
   const ratios = ["decode", "encode"].map((what) => ({
     name: `typescript-${what}/handwritten-dataview`,
