@@ -71,7 +71,7 @@ def test_every_generated_file_carries_the_spdx_identifier() -> None:
         if p.name not in NO_BANNER and f"SPDX-License-Identifier: {SPDX}" not in p.read_text(encoding="utf-8")
     ]
     assert not missing, missing
-    for name in ("python", "rust", "c", "docs", "schema", "sigrok", "wireshark"):
+    for name in ("python", "rust", "c", "docs", "schema", "sigrok", "wireshark", "typescript", "web"):
         assert f"SPDX-License-Identifier: {SPDX}" in str(language(name)["banner"]), name
 
 
