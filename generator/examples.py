@@ -2,6 +2,11 @@
 
 Only what a reader needs: caption, direction, order and hex of each
 CRC-verified vector. The codecs never see these.
+
+The order is the vector's `expect.order`, the value its bytes give (the
+conformance tests decode every vector and compare), so nothing here knows
+where a packet keeps its order byte: the templates read the bytes with the
+revision's packet layout (templates/docs/filters.py checks that the two agree).
 """
 
 from __future__ import annotations
@@ -33,8 +38,7 @@ def examples() -> tuple[Example, ...]:
     out = []
     for v in data["vectors"]:
         if v.get("hex"):
-            raw = bytes.fromhex(v["hex"])
-            out.append(Example(v["id"], v["source"], v["caption"], v["direction"], raw[69], v["hex"]))
+            out.append(Example(v["id"], v["source"], v["caption"], v["direction"], int(v["expect"]["order"]), v["hex"]))
     return tuple(out)
 
 

@@ -3,20 +3,25 @@
 They turn model values into Markdown: escaped table cells, byte spans, raw and
 engineering ranges, anchors, and the annotated breakdown of an example packet.
 Everything here is a pure function of the spec and the vectors, so the pages
-are deterministic.
+are deterministic. Every offset and size of a packet comes from the model
+(the revision's `packet` layout, its directions and frames, generator/model.py's
+integer types), never typed here.
 """
 
 from __future__ import annotations
 
 import re
-import struct
 from decimal import Decimal
 from pathlib import Path
 from typing import Any
 
+from generator.model import INT_TYPES
+
 ROOT = Path(__file__).resolve().parent.parent.parent
 
-_STRUCT = {"u8": "B", "s8": "b", "u16": "H", "s16": "h", "u32": "I", "s32": "i"}
+# The packet's length field: the whole packet length S, a u16 (spec/schema.json bounds
+# packet.max_length by 65535) at packet.length_offset.
+_LENGTH_TYPE = "u16"
 
 
 def md(text: Any) -> str:
@@ -137,7 +142,12 @@ def _value_text(p: Any, raw: int) -> str:
     return f"{raw} {p.unit}".rstrip()
 
 
-def decode_params(cmd: Any, payload: bytes) -> list[str]:
+def _integer(f: Any, chunk: bytes, spec: Any) -> int:
+    """The integer of field or parameter `f` in `chunk`, its bytes, in the spec's byte order."""
+    return int.from_bytes(chunk, spec.packet["byte_order"], signed=INT_TYPES[f.type][1])
+
+
+def decode_params(cmd: Any, payload: bytes, spec: Any) -> list[str]:
     """'name = value' for each parameter of `cmd` in `payload` (constants as 'constant 0xNN')."""
     out = []
     for p in cmd.params:
@@ -145,7 +155,7 @@ def decode_params(cmd: Any, payload: bytes) -> list[str]:
         if len(chunk) < p.size:
             out.append(f"{p.name or 'constant'}: missing")
             continue
-        raw = struct.unpack("<" + _STRUCT[p.type], chunk)[0]
+        raw = _integer(p, chunk, spec)
         if p.const is not None:
             out.append(f"constant 0x{raw:02X}")
         else:
@@ -163,17 +173,28 @@ def state_text(cmd: Any, state: int) -> str:
     return f"0x{state:02X} (undefined state)"
 
 
-def example_version(example: Any) -> int:
-    return bytes.fromhex(example.hex)[4]
+def example_version(example: Any, spec: Any) -> int:
+    """The protocol version byte of an example packet, where `spec`'s packet layout keeps it."""
+    version: int = bytes.fromhex(example.hex)[spec.packet["version_offset"]]
+    return version
+
+
+def _examples_of(examples: Any, cmd: Any) -> list[Any]:
+    return [e for d in ("host", "gcu") for e in examples[d].get(cmd.order, [])]
 
 
 def shown_examples(examples: Any, cmd: Any, spec: Any) -> list[Any]:
     """The document's examples of `cmd` (host first) that carry this revision's version byte."""
-    found = [e for d in ("host", "gcu") for e in examples[d].get(cmd.order, [])]
-    return [e for e in found if example_version(e) == spec.version]
+    return [e for e in _examples_of(examples, cmd) if example_version(e, spec) == spec.version]
 
 
-def _frame_values(frame: Any, data: bytes, control: dict[str, Any] | None = None) -> list[str]:
+def other_versions(examples: Any, cmd: Any, spec: Any) -> str:
+    """The protocol versions ('2', '1 and 2') of the document's examples of `cmd` that are not this revision's."""
+    found = sorted({example_version(e, spec) for e in _examples_of(examples, cmd)} - {spec.version})
+    return " and ".join(str(v) for v in found)
+
+
+def _frame_values(frame: Any, data: bytes, spec: Any, control: dict[str, Any] | None = None) -> list[str]:
     """'name = value' for every non-zero field of `frame` in `data` (the whole packet).
 
     `control`: field name -> control-value meaning (spec control_values entry) under the packet's command.
@@ -187,7 +208,7 @@ def _frame_values(frame: Any, data: bytes, control: dict[str, Any] | None = None
         if f.type == "bytes":
             out.append(f"{f.name} = {chunk.hex()}")
             continue
-        raw = struct.unpack("<" + _STRUCT[f.type], chunk)[0]
+        raw = _integer(f, chunk, spec)
         if f.bits:
             parts = [b.name if b.width == 1 else f"{b.name}={raw >> b.lsb & b.mask}" for b in f.bits if raw >> b.lsb & b.mask]
             out.append(f"{f.name} = 0x{raw:0{f.size * 2}X} ({', '.join(parts)})")
@@ -214,24 +235,29 @@ def example_block(example: Any, spec: Any) -> str:
     """The annotated byte breakdown of one example packet, for a ```text block."""
     data = bytes.fromhex(example.hex)
     d = spec.direction(example.direction)
-    order = data[spec.packet["order_offset"]]
-    po = spec.packet["payload_offset"]
-    payload = data[po:-2]
+    pk = spec.packet
+    lo, vo, oo, po = pk["length_offset"], pk["version_offset"], pk["order_offset"], pk["payload_offset"]
+    crc_size = pk["min_length"] - po  # the packet without parameters is its payload offset and the CRC
+    length = data[lo : lo + INT_TYPES[_LENGTH_TYPE][0]]
+    order = data[oo]
+    if order != example.order:
+        raise ValueError(f"vector {example.id}: byte {oo} is 0x{order:02X}, but the vector's order is 0x{example.order:02X}")
+    payload = data[po:-crc_size]
     cmd = next((c for c in spec.commands if c.order == order), None)
     rows: list[tuple[str, str, str]] = [
-        ("header", hexbytes(data[0:2]), f"{d.name} packet"),
-        ("length", hexbytes(data[2:4]), f"S = {len(data)} bytes"),
-        ("version", hexbytes(data[4:5]), f"protocol version {data[4]}"),
+        ("header", hexbytes(data[: len(d.header)]), f"{d.name} packet"),
+        ("length", hexbytes(length), f"S = {int.from_bytes(length, pk['byte_order'])} bytes"),
+        ("version", hexbytes(data[vo : vo + 1]), f"protocol version {data[vo]}"),
     ]
     for label, fr in (("main", d.main), ("sub", d.sub)):
         body = data[fr.offset : fr.offset + fr.size]
         if label == "sub" and not any(body):
-            rows.append(("sub", "00 x 32", f"bytes {span(fr.offset, fr.size)} all zero: no sub frame"))
+            rows.append(("sub", f"00 x {fr.size}", f"bytes {span(fr.offset, fr.size)} all zero: no sub frame"))
             continue
         control = {}
         if cmd is not None and label == "main" and d.name == "host":
             control = {f"{axis}_control": (kind, spec.control_values[kind]) for axis, kind in cmd.control.items()}
-        notes = _wrap_notes(_frame_values(fr, data, control)) or ["all zero"]
+        notes = _wrap_notes(_frame_values(fr, data, spec, control)) or ["all zero"]
         hexrows = [hexbytes(body[i : i + 16]) for i in range(0, len(body), 16)]
         rows.append((label, hexrows[0], f"bytes {span(fr.offset, fr.size)}, {fr.name}:"))
         for i in range(max(len(hexrows) - 1, len(notes))):
@@ -239,7 +265,7 @@ def example_block(example: Any, spec: Any) -> str:
     rows.append(("order", f"{order:02X}", f"0x{order:02X} {cmd.name if cmd else '(undefined)'}"))
     if d.name == "host":
         if payload:
-            notes = _wrap_notes(decode_params(cmd, payload) if cmd else ["undefined order"])
+            notes = _wrap_notes(decode_params(cmd, payload, spec) if cmd else ["undefined order"])
             rows.append(("params", hexbytes(payload), notes[0]))
             rows += [("", "", n) for n in notes[1:]]
         else:
@@ -248,7 +274,8 @@ def example_block(example: Any, spec: Any) -> str:
         rows.append(("state", hexbytes(payload), state_text(cmd, payload[0]) if cmd else "undefined order"))
     else:
         rows.append(("state", "-", "no execution state"))
-    rows.append(("crc", hexbytes(data[-2:]), f"CRC-16/XMODEM of bytes 0-{len(data) - 3}, high byte first"))
+    first = "high" if spec.crc.byte_order == "big" else "low"
+    rows.append(("crc", hexbytes(data[-crc_size:]), f"{spec.crc.name} of bytes 0-{len(data) - crc_size - 1}, {first} byte first"))
     width = max(len(r[1]) for r in rows)
     return "\n".join(f"{label:<8}{hx:<{width}}  {note}".rstrip() for label, hx, note in rows)
 
@@ -361,6 +388,7 @@ FILTERS = {
     "type_limits_text": type_limits_text,
     "example_block": example_block,
     "example_version": example_version,
+    "other_versions": other_versions,
     "shown_examples": shown_examples,
     "chunks": chunks,
     "previous": previous,

@@ -71,6 +71,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ._enum import CameraMask
+from ._fields import field_fits, per_unit
 from .facts import CONTROL_VALUES, PARAMS
 from .v0_2 import commands as c
 from .v0_2.commands import CONTROL as V02_CONTROL
@@ -104,7 +105,6 @@ MODE_OF = ENTERS_MODE
 """The operating mode each mode command leads to."""
 
 _FOLLOWING_YAW = (Order.HEAD_FOLLOW, Order.ORTHOVIEW)
-_TURN_DEG = 360.0
 _METRES_PER_DEG = 111_320.0  # the model's flat earth: one degree of latitude
 _HOLD_S = 0.5  # longest step: a host that goes quiet does not make the pod jump
 
@@ -127,59 +127,12 @@ def _clamp(value: float, lo: float, hi: float) -> float:
 # ---- frame fields: their resolution and documented range, from the generated FIELDS --------
 
 
-def _factor(scale: float) -> float:
-    """Raw values per unit: 100 for a resolution of 0.01, exact when the inverse is whole."""
-    inverse = 1 / scale
-    return float(round(inverse)) if math.isclose(inverse, round(inverse)) else inverse
-
-
 def to_units(raw: float, scale: float | None) -> float:
     """A raw value (frame field, command parameter or control value) in engineering units."""
-    return float(raw) if scale is None else raw / _factor(scale)
+    return float(raw) if scale is None else raw / per_unit(scale)
 
 
-@dataclass(frozen=True)
-class _Field:
-    """What keeping a value inside one frame field takes, from the field's FIELDS entry."""
-
-    factor: float
-    """Raw values per engineering unit (1 for an unscaled field)."""
-    spans: tuple[tuple[int, int], ...]
-    """The documented ranges (the type's limits where the document gives none)."""
-    turn: int | None
-    """The raw values of a full turn, for an angle whose range is the whole circle."""
-
-    @classmethod
-    def of(cls, scale: float | None, unit: str, spans: tuple[tuple[int, int], ...]) -> _Field:
-        factor = 1.0 if scale is None else _factor(scale)
-        turn = round(_TURN_DEG * factor) if unit == "deg" and len(spans) == 1 else None
-        if turn is not None and spans[0][1] - spans[0][0] + 1 < turn:
-            turn = None  # a half circle (pitch, latitude): clamped, not wrapped
-        return cls(factor, spans, turn)
-
-    def fit(self, raw: float) -> int:
-        if raw != raw:  # NaN
-            raw = 0.0
-        finite = -math.inf < raw < math.inf
-        if self.turn is not None and finite:
-            lo = self.spans[0][0]
-            return lo + (round(raw) - lo) % self.turn
-        value = round(raw) if finite else raw
-        best: int | None = None
-        for lo, hi in self.spans:
-            inside = lo if value < lo else hi if value > hi else int(value)
-            if best is None or abs(inside - value) < abs(best - value):
-                best = inside
-        assert best is not None
-        return best
-
-
-_FIELDS: dict[tuple[type, str], _Field] = {
-    (frame, name): _Field.of(scale, unit, spans)
-    for frame in (HostMain, HostSub, GcuMain, GcuSub)
-    for name, kind, _arg, scale, unit, spans in frame.FIELDS
-    if kind == "int"
-}
+_FIELDS = field_fits((HostMain, HostSub, GcuMain, GcuSub))
 
 
 def fit(frame: type, name: str, raw: float) -> int:

@@ -58,6 +58,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from ._fields import field_fits, per_unit
 from .codec import decode, encode
 from .errors import DecodeError, GcuError
 from .facts import CONTROL_VALUES, RATE_HZ_MIN
@@ -430,7 +431,7 @@ class Client:
         m.carrier_vel_east_mps = v_east
         m.carrier_vel_up_mps = v_up
         for name in _CARRIER:
-            _fit(m, name, wrap=name in _WRAPPED)
+            _fit(m, name, wrap=True)
         with self._lock:
             main = self._inputs.main
             for name in _CARRIER:
@@ -900,7 +901,6 @@ _CARRIER = (
     "carrier_vel_east",
     "carrier_vel_up",
 )
-_WRAPPED = ("carrier_roll", "carrier_yaw")  # angles whose range is a whole turn
 _GNSS = (
     "carrier_lat",
     "carrier_lon",
@@ -920,26 +920,22 @@ def _field(cls: Any, name: str) -> tuple[float | None, int, int]:
     raise KeyError(f"{cls.__name__} has no field {name!r}")
 
 
-def _per_unit(scale: float) -> float:
-    """Raw steps per unit: 1 / scale, an exact integer for a decimal resolution such as 0.01
-    (as the codec's unit setters multiply by)."""
-    per = 1 / scale
-    return float(round(per)) if abs(per - round(per)) < 1e-9 * per else per
-
-
 def _raw_per_unit(cls: Any, name: str) -> float:
     scale = _field(cls, name)[0]
     if scale is None:
         raise KeyError(f"{cls.__name__}.{name} has no scale")
-    return _per_unit(scale)
+    return per_unit(scale)
+
+
+_FITS = field_fits((HostMain, HostSub))
 
 
 def _fit(frame: Any, name: str, *, wrap: bool = False) -> None:
     """Bring a raw field into its documented range: around the circle (`wrap`, for an
-    angle whose range is one turn) or clamped."""
-    _, lo, hi = _field(type(frame), name)
+    angle whose range is one turn; xfgcu._fields, as the pod model does) or clamped."""
+    fits = _FITS[(type(frame), name)]
     raw = int(getattr(frame, name))
-    setattr(frame, name, lo + (raw - lo) % (hi - lo + 1) if wrap else max(lo, min(hi, raw)))
+    setattr(frame, name, fits.fit(raw) if wrap else fits.clamp(raw))
 
 
 def _control_values(kind: str, values: tuple[tuple[str, float], ...]) -> list[int]:
@@ -950,8 +946,8 @@ def _control_values(kind: str, values: tuple[tuple[str, float], ...]) -> list[in
     if span is None or scale is None:
         raise ValueError(f"{kind} control values have no range or resolution")
     lo, hi = span
-    per_unit = _per_unit(scale)
-    return [max(lo, min(hi, round(value * per_unit))) for _, value in values]
+    factor = per_unit(scale)
+    return [max(lo, min(hi, round(value * factor))) for _, value in values]
 
 
 def _check_finite(*values: tuple[str, float]) -> None:

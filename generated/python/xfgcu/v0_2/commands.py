@@ -5,6 +5,8 @@ Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generato
 One dataclass per command holds its typed parameters; constant parameter
 bytes are written and checked by the codec and have no attribute. Parameter
 values are checked on both encode (InvalidValue) and decode (BadParams).
+A parameter with a resolution also has a property named <param>_<unit> in
+engineering units (gaze_guide.lat_deg), which sets the raw value, rounded.
 An order the spec does not define is kept as UnknownCommand / Feedback.raw.
 """
 
@@ -441,6 +443,33 @@ class GazeGuide:
     @property
     def order(self) -> int:
         return self.ORDER
+
+    @property
+    def lon_deg(self) -> float:
+        """lon in deg (raw / 10000000)."""
+        return self.lon / 10000000
+
+    @lon_deg.setter
+    def lon_deg(self, value: float) -> None:
+        self.lon = round(value * 10000000)
+
+    @property
+    def lat_deg(self) -> float:
+        """lat in deg (raw / 10000000)."""
+        return self.lat / 10000000
+
+    @lat_deg.setter
+    def lat_deg(self, value: float) -> None:
+        self.lat = round(value * 10000000)
+
+    @property
+    def alt_m(self) -> float:
+        """alt in m (raw / 1000)."""
+        return self.alt / 1000
+
+    @alt_m.setter
+    def alt_m(self, value: float) -> None:
+        self.alt = round(value * 1000)
 
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
@@ -1499,6 +1528,24 @@ class TempAlert:
     def order(self) -> int:
         return self.ORDER
 
+    @property
+    def high_degc(self) -> float:
+        """high in degC (raw / 10)."""
+        return self.high / 10
+
+    @high_degc.setter
+    def high_degc(self, value: float) -> None:
+        self.high = round(value * 10)
+
+    @property
+    def low_degc(self) -> float:
+        """low in degC (raw / 10)."""
+        return self.low / 10
+
+    @low_degc.setter
+    def low_degc(self, value: float) -> None:
+        self.low = round(value * 10)
+
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
         _check.integer(err, "temp_alert.action", self.action, 0, 255)
@@ -1573,6 +1620,24 @@ class Isotherm:
     @property
     def order(self) -> int:
         return self.ORDER
+
+    @property
+    def high_degc(self) -> float:
+        """high in degC (raw / 10)."""
+        return self.high / 10
+
+    @high_degc.setter
+    def high_degc(self, value: float) -> None:
+        self.high = round(value * 10)
+
+    @property
+    def low_degc(self) -> float:
+        """low in degC (raw / 10)."""
+        return self.low / 10
+
+    @low_degc.setter
+    def low_degc(self, value: float) -> None:
+        self.low = round(value * 10)
 
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
