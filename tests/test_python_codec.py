@@ -15,15 +15,19 @@ import xfgcu
 from hypothesis import given
 from hypothesis import strategies as st
 from xfgcu import (
+    GazeGuide,
     GcuPacket,
     HostMain,
     HostMainStatus,
     HostPacket,
     HostSub,
     InvalidValue,
+    Isotherm,
+    IsothermMode,
     OnOff,
     PodCode,
     PodMode,
+    TempAlert,
     Track,
     TrackAction,
     ZoomTo,
@@ -77,6 +81,39 @@ def test_unit_setters_round_to_the_resolution() -> None:
     assert m.carrier_roll == -1132
     m.carrier_vel_up_mps = 2.26
     assert m.carrier_vel_up == 23
+
+
+def test_command_units_of_appendix_5() -> None:
+    """Parameter unit accessors, against the captions: "Temperature alert on (high alert
+    temperature 30.2 °C, low alert temperature 20.0 °C)", "Isotherm on (interval mode,
+    15.0 °C~25.2 °C)"; built from the captions' values, the packets are the document's bytes."""
+    for vector, cls, first, high, low in (
+        ("a5-temp-alert-on", TempAlert, OnOff.ON, 30.2, 20.0),
+        ("a5-isotherm-on", Isotherm, IsothermMode.INTERVAL, 25.2, 15.0),
+    ):
+        p = decode(VEC[vector])
+        assert isinstance(p, HostPacket) and isinstance(p.command, cls)
+        assert (p.command.high_degc, p.command.low_degc) == pytest.approx((high, low))
+        built = cls(first, 0, 0)
+        built.high_degc, built.low_degc = high, low
+        assert (built.high, built.low) == (p.command.high, p.command.low)
+        p.command = built
+        assert encode(p) == VEC[vector]
+
+
+def test_gaze_guide_units_take_the_sub_frame_s_resolution() -> None:
+    """gaze_guide's point has the resolution of the carrier's GNSS fix (1e-7 deg, 1 mm):
+    Appendix 1's longitude 170.9175332 deg and altitude 41.123 m give the same raw values."""
+    sub = decode(A1).sub
+    assert isinstance(sub, HostSub)
+    g = GazeGuide(0, 0, 0)
+    g.lon_deg, g.lat_deg, g.alt_m = sub.carrier_lon_deg, sub.carrier_lat_deg, sub.carrier_alt_m
+    assert (g.lon, g.lat, g.alt) == (sub.carrier_lon, sub.carrier_lat, sub.carrier_alt)
+    assert g.lon_deg == pytest.approx(170.9175332) and g.alt_m == pytest.approx(41.123)
+    g.lat_deg = -33.8688197  # rounded to the resolution, as the frames' setters do
+    assert g.lat == -338688197 and g.lat_deg == pytest.approx(-33.8688197)
+    g.lat_deg = 90.00000004
+    assert g.lat == 900000000
 
 
 def test_building_a_packet_from_typed_objects() -> None:

@@ -67,6 +67,15 @@ class FieldFit:
         return best
 
 
+def field_fit(frame: Any, name: str) -> FieldFit:
+    """The FieldFit of the integer field `name` of `frame` (a frame class), read from its
+    FIELDS table now; KeyError if it has no such field."""
+    for field_name, kind, _arg, scale, unit, spans in frame.FIELDS:
+        if field_name == name and kind == "int":
+            return FieldFit.of(scale, unit, spans)
+    raise KeyError(f"{frame.__name__} has no integer field {name!r}")
+
+
 def field_fits(frames: Iterable[Any]) -> dict[tuple[type, str], FieldFit]:
     """(frame class, field name) -> FieldFit of every integer field of `frames`."""
     return {

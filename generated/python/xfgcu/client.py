@@ -58,7 +58,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from ._fields import field_fits, per_unit
+from ._fields import field_fit, per_unit
 from .codec import decode, encode
 from .errors import DecodeError, GcuError
 from .facts import CONTROL_VALUES, RATE_HZ_MIN
@@ -927,13 +927,10 @@ def _raw_per_unit(cls: Any, name: str) -> float:
     return per_unit(scale)
 
 
-_FITS = field_fits((HostMain, HostSub))
-
-
 def _fit(frame: Any, name: str, *, wrap: bool = False) -> None:
     """Bring a raw field into its documented range: around the circle (`wrap`, for an
     angle whose range is one turn; xfgcu._fields, as the pod model does) or clamped."""
-    fits = _FITS[(type(frame), name)]
+    fits = field_fit(type(frame), name)  # read now: the codec's FIELDS are the authority
     raw = int(getattr(frame, name))
     setattr(frame, name, fits.fit(raw) if wrap else fits.clamp(raw))
 
