@@ -104,3 +104,4 @@ patch:
   - {op: set, at: errata/E-LIGHTING-OFF/unknown, value: "The 'Lighting off' example is in Appendix 5, renewed in V2.0.5; whether intensity 0 meant off in V2.0.2 is not documented."}
   - {op: set, at: errata/E-ROLL-CONTROL-MODES/unknown, value: "In V2.0.2 FPV is the name of 0x10 and there is no 0x1C, so the host table's sentence agrees with the command table here; the inconsistency is in the V2.0.6 wording."}
   - {op: set, at: errata/E-APPENDIX-NUMBERING/unknown, value: "In V2.0.2 the appendices were numbered as its history says (2: carrier, 3: camera coordinate system), so the frame tables' pointers were right then; the Appendix 4 cited here is V2.0.6's."}
+  - {op: set, at: errata/E-CAMERA-YAW-SIGNED/unknown, value: "The two pods that send a signed yaw answer with protocol version byte 2 (V0.2); what a V0.1 firmware sends in bytes 22-23 is not known. The table's U16 is kept."}

@@ -464,7 +464,8 @@ frames:
         range: [0, 35999]
         scale: 0.01
         unit: deg
-        doc: "Absolute yaw angle of camera, [0,36000)."
+        erratum: E-CAMERA-YAW-SIGNED
+        doc: "Absolute yaw angle of camera, [0,36000). Real pods send it signed (E-CAMERA-YAW-SIGNED)."
       - name: ang_vel_x
         offset: 24
         type: s16
@@ -1124,6 +1125,17 @@ errata:
     evidence: "The Appendix 1 packet is CRC-valid, so the raw 2112 is certain; its caption's 21.123 m/s is not covered by the CRC. For 0.1 m/s: the table states it for all three axes. For 0.01 m/s: the example is the only worked case, and Appendix 1 truncates every value at a deliberate resolution (angles at 0.01 deg, accelerations 1.123 m/s^2 -> 112 at 0.01, relative height and altitude at 1 mm), so a 0.01 reading of the velocity rows is consistent with how the example was made; the caption may also have been copied from the acceleration rows. ArduPilot follows the table but its author marks the scale as unchecked, so it is no independent confirmation. No capture of a real pod settles it."
     resolution: "Raw values are unaffected. The engineering accessors use 0.1 m/s (the table). The Appendix 1 vector records the caption's claim as a doc_claim."
     affects: [host_main.carrier_vel_north, host_main.carrier_vel_east, host_main.carrier_vel_up]
+  - id: E-CAMERA-YAW-SIGNED
+    kind: semantic
+    title: "Camera absolute yaw (GCU bytes 22-23): U16 [0, 36000) in the table, a signed value from real pods"
+    readings:
+      - {source: "Main data frame from GCU, bytes 22-23 (seed line 346)", says: "'Absolute yaw angle of camera U16. [0,36000)': unsigned, 0.01 deg (the resolution of the frame's angles), 0 to 359.99 deg"}
+      - {source: "Appendix 4 (seed lines 1156-1158) and Appendix 2 (seed line 1083)", says: "'AngleZ +=90; WARP (AngleZ , 360);' before CamPsi (bytes 22-23) is taken from AngleZ; the only example, 47 18, is 6215 = 62.15 deg, which is the same under both readings"}
+      - {source: "A real Z-1Pro, logged by crb12546/gogoguard_dog_end (z1pro_rear_limit_test/status.txt, commit b5b87fc15c67afcc0633c0a635afb90b36b222ca, line 4; vector gogoguard-z1pro-null-signed-yaw), outside the document", says: "a CRC-valid answer (version byte 2, pod code 49) with bytes 22-23 = 60 C9 = 51552 after an angle control to yaw 140 deg (relative Z angle 138.96 deg): 515.52 deg read as U16, -139.84 deg read as S16; the other five Z-1Pro vectors carry 4287-8335, inside [0, 36000)"}
+      - {source: "AbdullahRaoo/skyresq ros2_ws/src/drone_vision/docs/GIMBAL_PROTOCOL_NOTES.md (commit d9c11ab6914880a77cbc9a5180980072c81f681b), outside the document", says: "bench notes on a real Z-1 Mini: 'a -30 deg yaw came back as 0xF43C, which as uint16 = 62524 (out of the documented range)'; their parser reads bytes 18-23 as int16 since. 0xF43C read as S16 is -3012 = -30.12 deg (the notes write -3036); the packet itself is not published"}
+    evidence: "For U16 [0, 36000): the table states the type and the range, Appendix 4 wraps the yaw into 360 deg before it is sent (WARP is not defined, see attitude.assumptions), the carrier's yaw in the host frame has the same U16 [0, 36000) (seed lines 264-266), and the one example fits. For a signed value: two real pods of two models send values above 36000 that are angles of the expected size only when read as S16 (-139.84 and -30.12 deg; 515.52 and 625.24 deg as U16 are no yaw in [0, 360)); the frame's other angles (bytes 12-21) are S16. What is certain is that these pods' firmware does not keep the value in [0, 36000). Whether -139.84 deg is the camera's heading is not shown: GoGoGuard sends no carrier INS, and its log has no reference heading. The Z-1 Mini report is a note beside a commanded angle, not a logged packet. Both readings give the same bytes for 0 to 327.67 deg."
+    resolution: "The field stays U16 in the spec (a wire-type change would alter every released digest and the bytes do not depend on it): decoders accept every value 0-65535 and re-encode it unchanged, range_violations() names a value above 35999 and encode(strict=True) rejects it. The engineering accessors (abs_yaw_deg in Python and Rust; the C codec carries the raw value only) give raw * 0.01 of the unsigned value, 515.52 deg for 51552; no signed accessor is generated. A host that talks to these pods reads raw >= 32768 as raw - 65536 (S16) and may reduce the result into [0, 360): 51552 -> -139.84 deg -> 220.16 deg. Reducing 515.52 modulo 360 (155.52 deg) is not the pods' meaning. The virtual GCU sends the table's reading, [0, 36000)."
+    affects: [gcu_main.abs_yaw]
   - id: E-CAMERA-ANGULAR-VELOCITY-RESOLUTION
     kind: semantic
     title: "Camera angular velocity resolution: 0.01 deg/s (table) or 0.1 deg/s (Appendix 2)"
