@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import dataclasses
 import re
+from pathlib import Path
 
 import pytest
+import yaml
 from xfgcu import (
     COMMANDS,
     Calibration,
@@ -25,9 +27,14 @@ from xfgcu import (
     PodMode,
     SubRequest,
     ZoomTo,
+    decode_gcu,
+    decode_host,
 )
 from xfgcu.pod import CONTROL, EULER, INVALID, MODE_OF, RELATIVE, VELOCITY, Pod, Profile, Session
 from xfgcu.v0_2.frames import HostMainStatus
+from xfgcu.v0_2.support import supports
+
+PEERS = Path(__file__).resolve().parents[1] / "conformance" / "vectors" / "peers.yaml"
 
 STEP = 0.02
 
@@ -200,7 +207,8 @@ def test_a_quiet_host_does_not_make_the_pod_jump() -> None:
 def test_models_follow_the_support_matrix() -> None:
     assert Profile.for_model(PodCode.D_90PRO_T).thermometry and Profile.for_model(PodCode.D_90PRO_T).thermal
     assert not Profile.for_model(PodCode.D_90PRO_V).thermometry
-    assert Profile.for_model(PodCode.Z_1PRO).zoom_max == 1.0
+    assert Profile.for_model(PodCode.Z_1MINI).zoom_max == 1.0
+    assert Profile.for_model(PodCode.Z_1PRO).zoom_max == 30.0  # zoom to: Y on a real pod's answer
     assert Profile.for_model(PodCode.D_90AI).cameras == 0x03
 
 
@@ -233,3 +241,31 @@ def test_gnss_values_outside_their_ranges() -> None:
     pod.take_inputs(HostMain(status=HostMainStatus(ins_valid=True)), sub)
     assert pod.gnss is not None and (pod.gnss.lat, pod.gnss.lon) == (90.0, -170.0)
     assert pod.adjusted == {"host_sub.carrier_lat": 1, "host_sub.carrier_lon": 1}
+
+
+@pytest.mark.parametrize(
+    ("host_id", "pod_id"),
+    [
+        ("gogoguard-zoom-to-1x", "gogoguard-z1pro-zoom-to-success"),
+        ("gogoguard-focus", "gogoguard-z1pro-focus-fail"),
+    ],
+)
+def test_the_modelled_z1pro_answers_as_the_real_one(host_id: str, pod_id: str) -> None:
+    """A real Z-1Pro (GoGoGuard's logs) answered zoom to with success and focus with fail.
+
+    Appendix 8's zoom-to cell for the Z-1Pro is inferred; the spec takes Y on this answer
+    (spec/notes/appendix8-support-matrix.md, section 3a), and focus is read N. The virtual
+    Z-1Pro must give the real pod's execution state to the peer's own packet.
+    """
+    vectors = {v["id"]: v for v in yaml.safe_load(PEERS.read_text(encoding="utf-8"))["vectors"]}
+    sent = decode_host(bytes.fromhex(vectors[host_id]["hex"]))
+    real = decode_gcu(bytes.fromhex(vectors[pod_id]["hex"]))
+    assert real.sub is not None and real.sub.pod_code == PodCode.Z_1PRO
+    assert real.feedback.order == sent.command.order
+    pod = Pod(PodCode.Z_1PRO)
+    session = Session()
+    pod.handle(decode_host(bytes.fromhex(vectors["gogoguard-probe"]["hex"])), 0.0, session)
+    answer = pod.handle(sent, 0.02, session)
+    assert answer.feedback.order == real.feedback.order
+    assert answer.feedback.state == real.feedback.state
+    assert supports(PodCode.Z_1PRO, sent.command.order) == (real.feedback.state == 0)
