@@ -12,6 +12,7 @@ from xfgcu import (
     COMMANDS,
     Calibration,
     EulerControl,
+    GazeGuide,
     Fpv,
     GcuPacket,
     HeadFollow,
@@ -29,6 +30,8 @@ from xfgcu import (
     ZoomTo,
     decode_gcu,
     decode_host,
+    encode,
+    facts,
 )
 from xfgcu.pod import CONTROL, EULER, INVALID, MODE_OF, RELATIVE, VELOCITY, Pod, Profile, Session
 from xfgcu.v0_2.frames import HostMainStatus
@@ -269,3 +272,21 @@ def test_the_modelled_z1pro_answers_as_the_real_one(host_id: str, pod_id: str) -
     assert answer.feedback.order == real.feedback.order
     assert answer.feedback.state == real.feedback.state
     assert supports(PodCode.Z_1PRO, sent.command.order) == (real.feedback.state == 0)
+
+
+def test_facts_name_what_the_codecs_accept_and_the_sub_frame_header() -> None:
+    """facts.PARAMS: `accepted` is what the codec takes, `unstated` the spec's range the document lacks."""
+    lon = facts.PARAMS[("gaze_guide", "lon")]
+    assert lon.accepted == ((-(2**31), 2**31 - 1),) and lon.type == "s32"
+    assert lon.unstated == ((-1800000000, 1800000000),) and "seed line" in lon.unstated_source
+    zoom = facts.PARAMS[("zoom_to", "zoom")]
+    assert zoom.accepted == ((-32768, -10), (1, 10000)) and zoom.unstated == ()
+    host = Host(Pod(PodCode.D_90AI))
+    off = facts.SUB_FRAME_OFFSET
+    far = host.packet(GazeGuide(lon=lon.accepted[0][1], lat=0, alt=0))  # outside +-180 deg: decodes
+    assert decode_host(encode(far)).command == far.command
+    with pytest.raises(ValueError, match="zoom_to.zoom"):
+        encode(host.packet(ZoomTo(cameras=1, zoom=zoom.accepted[1][1] + 1)))
+    answer = encode(host.send(Null()))
+    assert answer[off] == facts.SUB_FRAME_HEADER
+    assert encode(host.packet(Null()))[off] == 0x00  # a host packet with no sub frame

@@ -1,4 +1,4 @@
-"""The spec's numbers that the hand-written runtime uses: ports, baud rates, rates, scales.
+"""The spec's numbers that the hand-written runtime uses: ports, baud rates, rates, the sub-frame header, scales and ranges.
 
 Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
@@ -10,6 +10,8 @@ broadcast address by default.
 """
 
 from __future__ import annotations
+
+from typing import NamedTuple
 
 UDP_GCU_PORT = 2337
 """The GCU's own UDP port: it listens on it and sends from it (spec transport.udp.source_port)."""
@@ -40,56 +42,372 @@ CONTROL_VALUES: dict[str, tuple[tuple[int, int] | None, float | None, str]] = {
 }
 """The spec's `control_values`: how host bytes 5-10 read under each meaning."""
 
-# (command, parameter) -> (documented raw ranges, resolution or None, unit)
-PARAMS: dict[tuple[str, str], tuple[tuple[tuple[int, int], ...], float | None, str]] = {
-    ("gaze_guide", "lon"): (((-2147483648, 2147483647),), 1e-07, "deg"),
-    ("gaze_guide", "lat"): (((-2147483648, 2147483647),), 1e-07, "deg"),
-    ("gaze_guide", "alt"): (((-2147483648, 2147483647),), 0.001, "m"),
-    ("track", "action"): (((0, 255),), None, ""),
-    ("track", "x0"): (((0, 10000),), None, ""),
-    ("track", "y0"): (((0, 10000),), None, ""),
-    ("track", "x1"): (((0, 10000),), None, ""),
-    ("track", "y1"): (((0, 10000),), None, ""),
-    ("click_to_aim", "x"): (((0, 10000),), None, ""),
-    ("click_to_aim", "y"): (((0, 10000),), None, ""),
-    ("osd_coordinate", "coord"): (((0, 255),), None, ""),
-    ("image_reverse", "reverse"): (((0, 255),), None, ""),
-    ("time_zone", "zone"): (((-128, 127),), None, "h"),
-    ("shutter", "cameras"): (((0, 255),), None, ""),
-    ("record", "cameras"): (((0, 255),), None, ""),
-    ("zoom_in", "cameras"): (((0, 255),), None, ""),
-    ("zoom_out", "cameras"): (((0, 255),), None, ""),
-    ("zoom_stop", "cameras"): (((0, 255),), None, ""),
-    ("zoom_to", "cameras"): (((0, 255),), None, ""),
-    ("zoom_to", "zoom"): (
-        (
+SUB_FRAME_OFFSET = 37
+"""Offset of the sub-frame header byte in host and GCU packets (packet.sub_frame.header_offset)."""
+SUB_FRAME_HEADER = 0x01
+"""The sub-frame header byte the document defines (packet.sub_frame.header). Host byte 30 requests
+it; bytes 37-68 are all 0x00 when there is no sub frame."""
+
+
+class Param(NamedTuple):
+    """What the spec says of one named command parameter's raw value."""
+
+    accepted: tuple[tuple[int, int], ...]
+    """The raw ranges every codec accepts and encodes: the document's range where it states
+    one, the limits of the parameter's type otherwise."""
+    scale: float | None
+    """Engineering value = raw * scale, in `unit` (None: the raw value is the value)."""
+    unit: str
+    """The unit of raw * scale ("" when none)."""
+    type: str
+    """The wire type (u8 s8 u16 s16 u32 s32); `accepted` is its limits where the document gives no range."""
+    unstated: tuple[tuple[int, int], ...]
+    """The spec's range where the document states none (e.g. a longitude's +-180 deg), with its
+    provenance in `unstated_source`: documentation, never enforced. Empty otherwise."""
+    unstated_source: str
+
+
+# (command, parameter) -> Param
+PARAMS: dict[tuple[str, str], Param] = {
+    ("gaze_guide", "lon"): Param(
+        accepted=((-2147483648, 2147483647),),
+        scale=1e-07,
+        unit="deg",
+        type="s32",
+        unstated=((-1800000000, 1800000000),),
+        unstated_source="the document gives only 'S32. Revolution 1e-7deg' (seed line 557); the range of a longitude in degrees",
+    ),
+    ("gaze_guide", "lat"): Param(
+        accepted=((-2147483648, 2147483647),),
+        scale=1e-07,
+        unit="deg",
+        type="s32",
+        unstated=((-900000000, 900000000),),
+        unstated_source="the document gives only 'S32. Revolution 1e-7deg' (seed line 560); the range of a latitude in degrees",
+    ),
+    ("gaze_guide", "alt"): Param(
+        accepted=((-2147483648, 2147483647),),
+        scale=0.001,
+        unit="m",
+        type="s32",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("track", "action"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("track", "x0"): Param(
+        accepted=((0, 10000),),
+        scale=None,
+        unit="",
+        type="u16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("track", "y0"): Param(
+        accepted=((0, 10000),),
+        scale=None,
+        unit="",
+        type="u16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("track", "x1"): Param(
+        accepted=((0, 10000),),
+        scale=None,
+        unit="",
+        type="u16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("track", "y1"): Param(
+        accepted=((0, 10000),),
+        scale=None,
+        unit="",
+        type="u16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("click_to_aim", "x"): Param(
+        accepted=((0, 10000),),
+        scale=None,
+        unit="",
+        type="u16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("click_to_aim", "y"): Param(
+        accepted=((0, 10000),),
+        scale=None,
+        unit="",
+        type="u16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("osd_coordinate", "coord"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("image_reverse", "reverse"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("time_zone", "zone"): Param(
+        accepted=((-128, 127),),
+        scale=None,
+        unit="h",
+        type="s8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("shutter", "cameras"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("record", "cameras"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("zoom_in", "cameras"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("zoom_out", "cameras"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("zoom_stop", "cameras"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("zoom_to", "cameras"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("zoom_to", "zoom"): Param(
+        accepted=(
             (-32768, -10),
             (1, 10000),
         ),
-        None,
-        "",
+        scale=None,
+        unit="",
+        type="s16",
+        unstated=(),
+        unstated_source="",
     ),
-    ("palette", "palette"): (((0, 10),), None, ""),
-    ("night_vision", "mode"): (((0, 255),), None, ""),
-    ("area_temp", "action"): (((0, 255),), None, ""),
-    ("area_temp", "x0"): (((0, 10000),), None, ""),
-    ("area_temp", "y0"): (((0, 10000),), None, ""),
-    ("area_temp", "x1"): (((0, 10000),), None, ""),
-    ("area_temp", "y1"): (((0, 10000),), None, ""),
-    ("temp_alert", "action"): (((0, 255),), None, ""),
-    ("temp_alert", "high"): (((-32768, 32767),), 0.1, "degC"),
-    ("temp_alert", "low"): (((-32768, 32767),), 0.1, "degC"),
-    ("isotherm", "mode"): (((0, 255),), None, ""),
-    ("isotherm", "high"): (((-32768, 32767),), 0.1, "degC"),
-    ("isotherm", "low"): (((-32768, 32767),), 0.1, "degC"),
-    ("spot_temp", "action"): (((0, 255),), None, ""),
-    ("spot_temp", "x"): (((0, 10000),), None, ""),
-    ("spot_temp", "y"): (((0, 10000),), None, ""),
-    ("osd", "display"): (((0, 255),), None, ""),
-    ("pip", "mode"): (((0, 4),), None, ""),
-    ("detection", "enable"): (((0, 255),), None, ""),
-    ("digital_zoom", "enable"): (((0, 255),), None, ""),
-    ("lighting", "intensity"): (((0, 255),), None, ""),
-    ("ranging", "mode"): (((0, 255),), None, ""),
+    ("palette", "palette"): Param(
+        accepted=((0, 10),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("night_vision", "mode"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("area_temp", "action"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("area_temp", "x0"): Param(
+        accepted=((0, 10000),),
+        scale=None,
+        unit="",
+        type="u16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("area_temp", "y0"): Param(
+        accepted=((0, 10000),),
+        scale=None,
+        unit="",
+        type="u16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("area_temp", "x1"): Param(
+        accepted=((0, 10000),),
+        scale=None,
+        unit="",
+        type="u16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("area_temp", "y1"): Param(
+        accepted=((0, 10000),),
+        scale=None,
+        unit="",
+        type="u16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("temp_alert", "action"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("temp_alert", "high"): Param(
+        accepted=((-32768, 32767),),
+        scale=0.1,
+        unit="degC",
+        type="s16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("temp_alert", "low"): Param(
+        accepted=((-32768, 32767),),
+        scale=0.1,
+        unit="degC",
+        type="s16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("isotherm", "mode"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("isotherm", "high"): Param(
+        accepted=((-32768, 32767),),
+        scale=0.1,
+        unit="degC",
+        type="s16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("isotherm", "low"): Param(
+        accepted=((-32768, 32767),),
+        scale=0.1,
+        unit="degC",
+        type="s16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("spot_temp", "action"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("spot_temp", "x"): Param(
+        accepted=((0, 10000),),
+        scale=None,
+        unit="",
+        type="u16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("spot_temp", "y"): Param(
+        accepted=((0, 10000),),
+        scale=None,
+        unit="",
+        type="u16",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("osd", "display"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("pip", "mode"): Param(
+        accepted=((0, 4),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("detection", "enable"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("digital_zoom", "enable"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("lighting", "intensity"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
+    ("ranging", "mode"): Param(
+        accepted=((0, 255),),
+        scale=None,
+        unit="",
+        type="u8",
+        unstated=(),
+        unstated_source="",
+    ),
 }
-"""The range, resolution and unit of every named command parameter of protocol V0.2."""
+"""Every named command parameter of protocol V0.2: what the codecs accept, resolution, unit, and
+the spec's range where the document states none."""
