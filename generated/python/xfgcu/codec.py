@@ -12,6 +12,7 @@ V0.2; build older ones from their subpackage (xfgcu.v0_1.HostPacket).
 from __future__ import annotations
 
 from binascii import crc_hqx
+from collections.abc import Callable
 from types import ModuleType
 from typing import Any, TypeAlias
 
@@ -31,6 +32,7 @@ HostPackets = (
 
 
 _DECODE_BODY = {1: v0_1.packet.decode_body, 2: v0_2.packet.decode_body}
+_ENCODE: dict[int, Callable[..., bytes]] = {1: v0_1.packet.encode, 2: v0_2.packet.encode}
 
 
 def decode(data: Buffer) -> Packet:
@@ -77,7 +79,12 @@ def _module(version: object) -> ModuleType:
 
 def encode(packet: Packet, *, strict: bool = False) -> bytes:
     """The bytes of `packet`, in the layout of its version; raises InvalidValue naming the first bad field."""
-    data: bytes = _module(getattr(packet, "version", None)).packet.encode(packet, strict=strict)
+    version = getattr(packet, "version", None)
+    # the common case, an int version byte, without the call to _module (which names a bad one)
+    encode_as = _ENCODE.get(version) if version.__class__ is int else None
+    if encode_as is None:
+        encode_as = _module(version).packet.encode
+    data: bytes = encode_as(packet, strict=strict)
     return data
 
 
