@@ -465,7 +465,7 @@ frames:
         scale: 0.01
         unit: deg
         erratum: E-CAMERA-YAW-SIGNED
-        doc: "Absolute yaw angle of camera, [0,36000). Real pods send it signed (E-CAMERA-YAW-SIGNED)."
+        doc: "Absolute yaw angle of camera, [0,36000). Two real pods have sent it signed."
       - name: ang_vel_x
         offset: 24
         type: s16

@@ -182,7 +182,7 @@ def("xfgcu.gcu_main.rel_angle_y", ProtoField.int16("xfgcu.gcu_main.rel_angle_y",
 def("xfgcu.gcu_main.rel_angle_z", ProtoField.int16("xfgcu.gcu_main.rel_angle_z", "Relative angle Z", base.DEC, nil, nil, "Z-axis angle of the camera relative to the carrier."))
 def("xfgcu.gcu_main.abs_roll", ProtoField.int16("xfgcu.gcu_main.abs_roll", "Absolute roll", base.DEC, nil, nil, "Absolute roll angle of camera; depends on the carrier's INS data."))
 def("xfgcu.gcu_main.abs_pitch", ProtoField.int16("xfgcu.gcu_main.abs_pitch", "Absolute pitch", base.DEC, nil, nil, "Absolute pitch angle of camera, [-18000,18000)."))
-def("xfgcu.gcu_main.abs_yaw", ProtoField.uint16("xfgcu.gcu_main.abs_yaw", "Absolute yaw", base.DEC, nil, nil, "Absolute yaw angle of camera, [0,36000). Real pods send it signed (E-CAMERA-YAW-SIGNED)."))
+def("xfgcu.gcu_main.abs_yaw", ProtoField.uint16("xfgcu.gcu_main.abs_yaw", "Absolute yaw", base.DEC, nil, nil, "Absolute yaw angle of camera, [0,36000). Two real pods have sent it signed."))
 def("xfgcu.gcu_main.ang_vel_x", ProtoField.int16("xfgcu.gcu_main.ang_vel_x", "Angular velocity X", base.DEC, nil, nil, "X-axis absolute angular velocity of camera."))
 def("xfgcu.gcu_main.ang_vel_y", ProtoField.int16("xfgcu.gcu_main.ang_vel_y", "Angular velocity Y", base.DEC, nil, nil, "Y-axis absolute angular velocity of camera."))
 def("xfgcu.gcu_main.ang_vel_z", ProtoField.int16("xfgcu.gcu_main.ang_vel_z", "Angular velocity Z", base.DEC, nil, nil, "Z-axis absolute angular velocity of camera."))

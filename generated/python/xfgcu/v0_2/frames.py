@@ -729,8 +729,8 @@ class GcuMain:
     angle of camera, [-18000,18000). See erratum E-ROLL-PITCH-RANGES."""
     abs_yaw: int = 0
     """Bytes 22-23, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle
-    of camera, [0,36000). Real pods send it signed (E-CAMERA-YAW-SIGNED). See
-    erratum E-CAMERA-YAW-SIGNED."""
+    of camera, [0,36000). Two real pods have sent it signed. See erratum
+    E-CAMERA-YAW-SIGNED."""
     ang_vel_x: int = 0
     """Bytes 24-25, s16, resolution 0.01 deg/s. X-axis absolute angular velocity of
     camera. See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION."""

@@ -749,7 +749,7 @@ pub struct GcuMain {
     /// angle of camera, \[-18000,18000). See erratum E-ROLL-PITCH-RANGES.
     pub abs_pitch: i16,
     /// Bytes 22-23, u16, resolution 0.01 deg, range \[0, 35999\]. Absolute yaw angle of
-    /// camera, \[0,36000). Real pods send it signed (E-CAMERA-YAW-SIGNED). See erratum
+    /// camera, \[0,36000). Two real pods have sent it signed. See erratum
     /// E-CAMERA-YAW-SIGNED.
     pub abs_yaw: u16,
     /// Bytes 24-25, s16, resolution 0.01 deg/s. X-axis absolute angular velocity of
