@@ -244,8 +244,9 @@ def test_unsupported_commands_get_the_fail_state(make_sim: SimFactory, connect: 
     result = d90ai.send(Track(TrackAction.START, 100, 100, 105, 105))  # no AI core
     assert (result.state, result.state_name) == (0x01, "fail")
     assert d90ai.wait_state().mode != PodMode.TRACK
-    z1pro = connect("udp", make_sim(PodCode.Z_1PRO))
-    result = z1pro.send(ZoomTo(cameras=0x03, zoom=5000))  # failed-camera-mask command: the cameras' mask
+    # Z-1Mini: zoom to is not supported (Appendix 8; the Z-1Pro's cell is Y on a real pod's answer)
+    z1mini = connect("udp", make_sim(PodCode.Z_1MINI))
+    result = z1mini.send(ZoomTo(cameras=0x03, zoom=5000))  # failed-camera-mask command: the cameras' mask
     assert (result.state, result.state_name, result.failed_cameras) == (0x03, "failed_cameras", 0x03)
 
 
