@@ -719,7 +719,7 @@ export interface GcuMain {
   abs_roll: number;
   /** Bytes 20-21, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute pitch angle of camera, [-18000,18000). See erratum E-ROLL-PITCH-RANGES. */
   abs_pitch: number;
-  /** Bytes 22-23, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle of camera, [0,36000). */
+  /** Bytes 22-23, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle of camera, [0,36000). Two real pods have sent it signed. See erratum E-CAMERA-YAW-SIGNED. */
   abs_yaw: number;
   /** Bytes 24-25, s16, resolution 0.01 deg/s. X-axis absolute angular velocity of camera. See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION. */
   ang_vel_x: number;
@@ -901,7 +901,7 @@ export const GCU_MAIN_FIELDS: readonly FieldInfo[] = [
     reserved: false,
     constant: null,
     cameraMask: false,
-    doc: "Absolute yaw angle of camera, [0,36000).",
+    doc: "Absolute yaw angle of camera, [0,36000). Two real pods have sent it signed.",
   },
   {
     name: "ang_vel_x",
