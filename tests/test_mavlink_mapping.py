@@ -313,6 +313,6 @@ def test_unsupported_wherever_the_support_matrix_says_the_model_cannot() -> None
             assert outcome.result == "MAV_RESULT_UNSUPPORTED", (name, command)
             assert name in outcome.why
             cases += 1
-    assert cases > 10  # the matrix has gaps for several of these orders (Z-1Pro cannot zoom, D-90AI cannot track, ...)
+    assert cases >= 10  # the matrix has gaps for several of these orders (D-90AI cannot track, ...): 10 since Z-1Pro zooms to a rate
     results = {result for _when, result, _p in mapping.ACKS if result.startswith("MAV_RESULT_")}
     assert all(hasattr(mav, r) for r in results)
