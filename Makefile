@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: generate test check gate diff lint spec-check pytest package bench fuzz clean
+.PHONY: generate test check gate diff lint spec-check pytest package bench bench-generate fuzz clean
 
 # Each language beyond Python adds its build, lint and test steps in mk/<lang>.mk:
 # it appends its driver build targets to DRIVERS (built before the conformance
@@ -57,7 +57,9 @@ gate: $(STAMP)
 	$(PY) -m generator gate --base $(BASE)
 
 ## check: the compatibility gate, then regenerate and fail if generated/ differs from what is committed
-check: gate generate
+# --no-cache: the drift check regenerates from scratch, trusting no cache of generator/cache.py.
+check: gate
+	$(PY) -m generator generate --no-cache
 	@if [ -n "$$(git status --porcelain --untracked-files=all -- generated)" ]; then \
 		echo "generated/ is out of date with the spec or templates:"; \
 		git status --porcelain --untracked-files=all -- generated; \
@@ -69,6 +71,10 @@ check: gate generate
 ## bench: every language's benchmark against its baselines; writes bench/results.json
 bench: $(STAMP) $(DRIVERS)
 	$(PY) bench/run.py
+
+## bench-generate: only the `make generate` timings of `make bench` (bench/generate_bench.py), into bench/results.json
+bench-generate: $(STAMP)
+	$(PY) bench/run.py generate
 
 ## fuzz: run every fuzz target for FUZZ_SECONDS each (seed corpus from the conformance vectors)
 FUZZ_SECONDS ?= 120

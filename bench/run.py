@@ -10,7 +10,6 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -21,30 +20,36 @@ BENCHES = {
     # the same benchmark with the fast-crc feature, in 3 rounds (5 for the default build): make
     # bench must stay under 3 minutes from a fresh clone
     "rust-fast-crc": ["env", "XFGCU_BENCH_ROUNDS=3", "make", "--no-print-directory", "-s", "bench-rust", "RUST_BENCH_FEATURES=fast-crc"],
+    # `make generate`: cold, a spec changed, nothing changed (bench/generate_bench.py)
+    "generate": [sys.executable, str(ROOT / "bench" / "generate_bench.py")],
 }
 
 
 def main() -> int:
+    only = sys.argv[1:]  # `bench/run.py generate`: just those benchmarks (results.json keeps the others' last figures)
     results: dict[str, list[dict[str, object]] | dict[str, object]] = {"ratios": [], "absolute": {}}
     ratios = results["ratios"]
     absolute = results["absolute"]
     assert isinstance(ratios, list) and isinstance(absolute, dict)
+    results_file = ROOT / "bench" / "results.json"
+    if only and results_file.exists():
+        results = json.loads(results_file.read_text(encoding="utf-8"))
+        ratios = results["ratios"]
+        absolute = results["absolute"]
+        assert isinstance(ratios, list) and isinstance(absolute, dict)
     for lang, argv in BENCHES.items():
+        if only and lang not in only:
+            continue
         done = subprocess.run(argv, cwd=ROOT, capture_output=True, text=True)
         if done.returncode != 0:
             print(f"{lang} benchmark failed:\n{done.stderr}", file=sys.stderr)
             return 1
         part = json.loads(done.stdout.strip().splitlines()[-1])
-        ratios += part["ratios"]
+        names = {r["name"] for r in part["ratios"]}
+        ratios[:] = [r for r in ratios if r["name"] not in names] + part["ratios"]
         absolute.update(part["absolute"])
-    start = time.perf_counter()
-    subprocess.run(
-        [sys.executable, "-m", "generator", "generate", "--out", str(ROOT / "build" / "bench-generate")],
-        cwd=ROOT,
-        check=True,
-        capture_output=True,
-    )
-    absolute["make-generate-seconds"] = time.perf_counter() - start
+        if "generate" in part:
+            results["generate"] = part["generate"]
     (ROOT / "bench" / "results.json").write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
     print(f"{'comparison':40} {'ours ns':>10} {'baseline ns':>12} {'speedup':>8}  baseline")
     for r in ratios:

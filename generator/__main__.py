@@ -7,15 +7,19 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from . import compat, release
-from .loader import SpecErrors, load_spec
-from .model import Spec
-from .render import ROOT, TEMPLATES, render
-from .yamlsrc import SpecError
+from . import cache
+from .cache import ROOT
+
+# The loader (jsonschema), the renderer (Jinja) and the rest are imported where they are
+# used: `generate` with nothing to do finishes before it needs them.
+if TYPE_CHECKING:
+    from . import compat
+    from .model import Spec
 
 # Every templates/<lang>/ folder with a language.yaml is a target language.
-LANGUAGES = tuple(sorted(p.parent.name for p in TEMPLATES.glob("*/language.yaml")))
+LANGUAGES = tuple(sorted(p.parent.name for p in (ROOT / "templates").glob("*/language.yaml")))
 
 
 def spec_files() -> list[Path]:
@@ -44,6 +48,9 @@ def gate(base: str) -> int:
     spec/released.yaml is the authority. The comparison with `base` (git) explains
     what changed when a digest does not match.
     """
+    from . import compat, release
+    from .yamlsrc import SpecError
+
     try:
         released = release.read(LOCK, display="spec/released.yaml")
     except SpecError as exc:
@@ -78,6 +85,10 @@ def gate(base: str) -> int:
 
 def _changes_since(base: str, name: str, spec: Spec) -> list[compat.Change]:
     """The non-documentation changes to spec/`name` since git revision `base` ([] without one)."""
+    from . import compat
+    from .loader import SpecErrors, load_spec
+    from .yamlsrc import SpecError
+
     if subprocess.run(["git", "rev-parse", "--verify", "--quiet", f"{base}^{{commit}}"], cwd=ROOT, capture_output=True).returncode:
         return []
     with tempfile.TemporaryDirectory() as tmp:
@@ -99,6 +110,8 @@ def _changes_since(base: str, name: str, spec: Spec) -> list[compat.Change]:
 
 def record_release(files: list[Path]) -> int:
     """Record (or re-record) the release digest of each file in spec/released.yaml."""
+    from . import compat, release
+
     released = release.read(LOCK, display="spec/released.yaml")
     for f in files:
         path = revision_file(str(f))
@@ -115,11 +128,44 @@ def record_release(files: list[Path]) -> int:
 
 
 def load_or_exit(path: Path) -> Spec:
+    """Load a spec file, naming it relative to the repository in errors (raises SpecErrors, SpecError)."""
+    from .loader import load_spec
+
     try:
         rel = path.resolve().relative_to(ROOT)
         return load_spec(path, display_name=str(rel))
     except ValueError:
         return load_spec(path)
+
+
+def generate(out: Path, langs: tuple[str, ...], use_cache: bool = True) -> int:
+    """Render every language of `langs` from the newest spec into `out`; with nothing changed, do nothing."""
+    store = cache.Cache() if use_cache else None
+    digest = ""
+    if store is not None:
+        digest = store.inputs_digest(out, langs)
+        if store.up_to_date(out, langs, digest):
+            print(f"{_shown(out)}: up to date (no input changed since the last run; --no-cache regenerates)")
+            return 0
+        store.forget(out, langs)
+    from .render import render
+
+    files = spec_files()
+    if not files:
+        print("no spec/gcu-v*.yaml found", file=sys.stderr)
+        return 1
+    revisions = load_revisions()
+    spec = revisions[-1]
+    for lang in langs:
+        for path in render(spec, lang, out, revisions, store, cache.DIR / "jinja" if use_cache else None):
+            print(f"{'wrote' if path.exists() else 'removed'} {_shown(path)}")
+    if store is not None:
+        store.record(out, langs, digest, cache.formatter_tools(langs))
+    return 0
+
+
+def _shown(path: Path) -> Path:
+    return path.relative_to(ROOT) if path.is_relative_to(ROOT) else path
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -128,6 +174,7 @@ def main(argv: list[str] | None = None) -> int:
     gen = sub.add_parser("generate", help="regenerate generated/ from the newest spec")
     gen.add_argument("--out", type=Path, default=ROOT / "generated")
     gen.add_argument("--lang", action="append", choices=LANGUAGES)
+    gen.add_argument("--no-cache", action="store_true", help="regenerate everything from scratch (what `make check` does)")
     chk = sub.add_parser("check", help="load and check spec files; report file:line: message")
     chk.add_argument("files", nargs="+", type=Path)
     dif = sub.add_parser("diff", help="changelog between two revisions (e.g. 2.0.5 2.0.6, or spec paths)")
@@ -141,6 +188,10 @@ def main(argv: list[str] | None = None) -> int:
     fp.add_argument("revision", nargs="?")
     args = parser.parse_args(argv)
     try:
+        if args.cmd == "generate":
+            return generate(args.out, tuple(args.lang or LANGUAGES), use_cache=not args.no_cache)
+        from . import compat
+
         if args.cmd == "diff":
             print(compat.changelog(load_or_exit(revision_file(args.old)), load_or_exit(revision_file(args.new))), end="")
             return 0
@@ -159,24 +210,19 @@ def main(argv: list[str] | None = None) -> int:
                 load_or_exit(f)
             print(f"{len(args.files)} spec file(s) OK")
             return 0
-        files = spec_files()
-        if not files:
-            print("no spec/gcu-v*.yaml found", file=sys.stderr)
+        raise AssertionError(args.cmd)
+    except Exception as exc:
+        from .loader import SpecErrors
+        from .yamlsrc import SpecError
+
+        if isinstance(exc, SpecErrors):
+            for e in exc.errors:
+                print(e, file=sys.stderr)
             return 1
-        revisions = load_revisions()
-        spec = revisions[-1]
-        for lang in args.lang or LANGUAGES:
-            for path in render(spec, lang, args.out, revisions):
-                shown = path.relative_to(args.out.parent) if path.is_relative_to(args.out.parent) else path
-                print(f"{'wrote' if path.exists() else 'removed'} {shown}")
-        return 0
-    except SpecErrors as exc:
-        for e in exc.errors:
-            print(e, file=sys.stderr)
-        return 1
-    except SpecError as exc:
-        print(exc, file=sys.stderr)
-        return 1
+        if isinstance(exc, SpecError):
+            print(exc, file=sys.stderr)
+            return 1
+        raise
 
 
 if __name__ == "__main__":

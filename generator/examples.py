@@ -29,7 +29,7 @@ class Example:
 def examples() -> tuple[Example, ...]:
     if not VECTORS.exists():
         return ()
-    data = yaml.safe_load(VECTORS.read_text(encoding="utf-8"))
+    data = yaml.load(VECTORS.read_text(encoding="utf-8"), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     out = []
     for v in data["vectors"]:
         if v.get("hex"):

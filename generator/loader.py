@@ -65,9 +65,19 @@ def _unknown_notes(data: dict[str, Any]) -> tuple[tuple[str, str], ...]:
     return tuple(out)
 
 
+_validators: dict[str, jsonschema.Draft202012Validator] = {}  # schema text -> its validator, made once per process
+
+
+def _validator() -> jsonschema.Draft202012Validator:
+    text = SCHEMA_FILE.read_text(encoding="utf-8")
+    if text not in _validators:
+        _validators.clear()
+        _validators[text] = jsonschema.Draft202012Validator(json.loads(text))
+    return _validators[text]
+
+
 def _schema_errors(src: Located) -> list[SpecError]:
-    schema = json.loads(SCHEMA_FILE.read_text(encoding="utf-8"))
-    validator = jsonschema.Draft202012Validator(schema)
+    validator = _validator()
     found = []
     for err in validator.iter_errors(src.data):
         path = tuple(err.absolute_path)

@@ -8,23 +8,30 @@ and plain files (copied). Output paths mirror the template
 paths, with `{package}` replaced by the language's package name.
 Files are written only when their content changes; files the generator no
 longer produces are removed, so generated/<lang>/ is exactly the output.
+
+Compiled templates are kept in Jinja's bytecode cache (build/cache/generate/jinja),
+and with a `cache.Cache` formatted files are kept too, so that only what renders
+differently goes through the formatters; the formatters run side by side.
 """
 
 from __future__ import annotations
 
 import fnmatch
+import hashlib
 import importlib.util
 import keyword
+import os
 import re
-import shutil
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
 import jinja2
 import yaml
 
+from . import cache as c
 from . import compat, examples
 from . import model as m
 
@@ -44,7 +51,8 @@ class Language:
     def __init__(self, name: str) -> None:
         self.name = name
         self.dir = TEMPLATES / name
-        self.data: dict[str, Any] = yaml.safe_load((self.dir / "language.yaml").read_text(encoding="utf-8"))
+        text = (self.dir / "language.yaml").read_text(encoding="utf-8")
+        self.data: dict[str, Any] = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
         self.reserved = set(self.data.get("reserved", []))
         if name == "python":
             self.reserved |= set(keyword.kwlist) | set(keyword.softkwlist)
@@ -79,16 +87,26 @@ def scale_expr(scale: float) -> tuple[str, str]:
     return "*", repr(scale)
 
 
-def environment(lang: Language) -> jinja2.Environment:
+def environment(lang: Language, compiled: Path | None = None) -> jinja2.Environment:
+    """The language's Jinja environment; with `compiled`, its templates' bytecode is kept under that folder."""
     delims = lang.data.get("delimiters", {})
+    options: dict[str, Any] = dict(keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True, autoescape=False, **delims)
+    bytecode_cache = None
+    if compiled is not None:
+        # Jinja keys its bytecode on the template's name and source only; the options that change
+        # the compiled code (delimiters, whitespace control) and the versions key the folder.
+        key = repr((jinja2.__version__, sys.version, sorted(options.items())))
+        folder = compiled / f"{lang.name}-{hashlib.sha256(key.encode()).hexdigest()[:16]}"
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            bytecode_cache = jinja2.FileSystemBytecodeCache(str(folder))
+        except OSError:
+            pass  # a read-only tree: compile every time
     env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(lang.dir)),
         undefined=jinja2.StrictUndefined,
-        keep_trailing_newline=True,
-        trim_blocks=True,
-        lstrip_blocks=True,
-        autoescape=False,
-        **delims,
+        bytecode_cache=bytecode_cache,
+        **options,
     )
     env.filters.update(
         camel=camel,
@@ -138,7 +156,14 @@ def _wrap(text: str, width: int = 88, indent: str = "") -> str:
     return ("\n" + indent).join(lines)
 
 
-def render(spec: m.Spec, lang_name: str, out_root: Path, revisions: tuple[m.Spec, ...] = ()) -> list[Path]:
+def render(
+    spec: m.Spec,
+    lang_name: str,
+    out_root: Path,
+    revisions: tuple[m.Spec, ...] = (),
+    cache: c.Cache | None = None,
+    compiled: Path | None = c.DIR / "jinja",
+) -> list[Path]:
     """Render `lang_name` for `spec` into out_root/<lang>; return the files written or removed.
 
     `revisions` are all the spec revisions, oldest first (default: just `spec`). A template whose
@@ -147,9 +172,12 @@ def render(spec: m.Spec, lang_name: str, out_root: Path, revisions: tuple[m.Spec
     `protocol_name(spec)` (v0_2). Templates also see `protocols`, those revisions by version.
     Templates also see `revisions`, `examples` (the document's example packets by direction and
     order) and `changelog(old, new)` (a list of compat.Change).
+
+    With `cache`, formatted files are taken from it when their unformatted text is unchanged.
+    `compiled` is the folder of the compiled templates (None: compile them every time).
     """
     lang = Language(lang_name)
-    env = environment(lang)
+    env = environment(lang, compiled)
     revisions = revisions or (spec,)
     newest_per_version = {r.version: r for r in revisions}  # revisions are oldest first
     protocols = tuple(newest_per_version[v] for v in sorted(newest_per_version))
@@ -162,9 +190,10 @@ def render(spec: m.Spec, lang_name: str, out_root: Path, revisions: tuple[m.Spec
     out_dir = out_root / lang_name
     package = lang.data.get("package", "")
     produced: dict[Path, str] = {}
+    rendered: list[Path] = []
     for src in sorted(p for p in lang.dir.rglob("*") if p.is_file()):
         rel = src.relative_to(lang.dir)
-        if str(rel) in ("language.yaml", "filters.py") or rel.suffix == ".jinja" or _is_cache(rel):
+        if str(rel) in ("language.yaml", "filters.py") or rel.suffix == ".jinja" or c.is_cache(rel):
             continue  # language data, filters and macro libraries (*.jinja) are not outputs
         per = revisions if "{revision}" in str(rel) else protocols if "{protocol}" in str(rel) else (spec,)
         for rev in per:
@@ -174,9 +203,11 @@ def render(spec: m.Spec, lang_name: str, out_root: Path, revisions: tuple[m.Spec
                 doc, proto = rev.meta["document_version"], rev.meta["protocol_version_name"]
                 banner = lang.data["banner"].format(spec=rev.file, document=doc, protocol=proto)
                 text = env.get_template(rel.as_posix()).render(spec=rev, banner=banner, package=package)
-                produced[target.with_suffix("")] = _format(lang, target.with_suffix(""), text)
+                produced[target.with_suffix("")] = text
+                rendered.append(target.with_suffix(""))
             else:
                 produced[target] = src.read_text(encoding="utf-8")
+    produced.update(_format_all(lang, {path: produced[path] for path in rendered}, cache))
     changed = []
     for path, text in produced.items():
         if not path.exists() or path.read_text(encoding="utf-8") != text:
@@ -185,7 +216,7 @@ def render(spec: m.Spec, lang_name: str, out_root: Path, revisions: tuple[m.Spec
             changed.append(path)
     if out_dir.exists():
         for path in sorted(out_dir.rglob("*"), reverse=True):
-            if path.is_file() and path not in produced and not _is_cache(path):
+            if path.is_file() and path not in produced and not c.is_cache(path):
                 path.unlink()
                 changed.append(path)
             elif path.is_dir() and not any(path.iterdir()):
@@ -193,21 +224,54 @@ def render(spec: m.Spec, lang_name: str, out_root: Path, revisions: tuple[m.Spec
     return changed
 
 
-def _format(lang: Language, path: Path, text: str) -> str:
-    """Pass a generated file through the language's formatters for its file type, if any."""
+def _formatters(lang: Language, path: Path) -> list[list[str]]:
+    """The formatter command lines for a generated file, in order ({path} filled in)."""
+    out = []
     for pattern, commands in lang.data.get("formatter", {}).items():
         if fnmatch.fnmatch(path.name, pattern):
-            for argv in commands:
-                cmd = [a.format(path=path.name) for a in argv]
-                exe = shutil.which(cmd[0], path=str(Path(sys.executable).parent)) or shutil.which(cmd[0])
-                if exe is None:
-                    raise RuntimeError(f"formatter {cmd[0]!r} not found; run `make generate` (it installs the tools)")
-                done = subprocess.run([exe, *cmd[1:]], input=text, capture_output=True, text=True, check=False, cwd=ROOT)
-                if done.returncode != 0:
-                    raise RuntimeError(f"{cmd[0]} failed on {path.name}:\n{done.stderr}")
-                text = done.stdout
+            out += [[a.format(path=path.name) for a in argv] for argv in commands]
+    return out
+
+
+def _format_all(lang: Language, texts: dict[Path, str], cache: c.Cache | None) -> dict[Path, str]:
+    """Pass each generated file through its formatters; with `cache`, only those it has not seen."""
+    done: dict[Path, str] = {}
+    todo: dict[Path, tuple[list[list[str]], str | None]] = {}
+    for path, text in texts.items():
+        argvs = _formatters(lang, path)
+        if not argvs:
+            done[path] = text
+            continue
+        key = None
+        if cache is not None:
+            versions = cache.tool_versions(c.find_tool(a[0]) or f"missing:{a[0]}" for a in argvs)
+            key = cache.format_key(lang.name, argvs, list(versions.values()), path.name, text)
+            hit = cache.formatted(lang.name, key)
+            if hit is not None:
+                done[path] = hit
+                continue
+        todo[path] = (argvs, key)
+    if todo:
+        with ThreadPoolExecutor(max_workers=max(2, os.cpu_count() or 1)) as pool:
+            futures = {path: pool.submit(_format, path, argvs, texts[path]) for path, (argvs, _) in todo.items()}
+            for path, future in futures.items():
+                done[path] = future.result()
+                key = todo[path][1]
+                if cache is not None and key is not None:
+                    cache.store_formatted(lang.name, key, done[path])
+    if cache is not None:
+        cache.prune_formatted(lang.name)
+    return {path: done[path] for path in texts}
+
+
+def _format(path: Path, argvs: list[list[str]], text: str) -> str:
+    """Pass a generated file through formatter command lines (stdin -> stdout), in order."""
+    for cmd in argvs:
+        exe = c.find_tool(cmd[0])
+        if exe is None:
+            raise RuntimeError(f"formatter {cmd[0]!r} not found; run `make generate` (it installs the tools)")
+        done = subprocess.run([exe, *cmd[1:]], input=text, capture_output=True, text=True, check=False, cwd=ROOT)
+        if done.returncode != 0:
+            raise RuntimeError(f"{cmd[0]} failed on {path.name}:\n{done.stderr}")
+        text = done.stdout
     return text
-
-
-def _is_cache(path: Path) -> bool:
-    return any(part in {"__pycache__", ".mypy_cache", ".ruff_cache", ".pytest_cache"} or part.endswith(".egg-info") for part in path.parts)

@@ -6,6 +6,12 @@ Python values, and remembers for every mapping key and list item the file
 and line it came from, so that schema and semantic errors can be reported as
 `file:line: message`. Origins follow the containers themselves (not their
 paths), so they survive the edits a revision overlay makes (see overlay.py).
+
+The node tree is composed by libyaml (PyYAML's C parser, about 8x faster than
+the pure-Python one) when PyYAML was built with it; its nodes carry the same
+line marks. The tree of a file is composed once per process (keyed on the
+file's text: overlays load their base again) and never modified; every load
+builds fresh values from it.
 """
 
 from __future__ import annotations
@@ -76,17 +82,31 @@ def load(path: str | Path, display_name: str | None = None) -> Located:
         raise SpecError(file, 1, f"cannot read: {exc.strerror}") from None
     except UnicodeDecodeError as exc:
         raise SpecError(file, 1, f"not UTF-8: {exc.reason}") from None
-    try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line = mark.line + 1 if mark is not None else 1
-        raise SpecError(file, line, f"YAML syntax: {exc.problem or exc.context}") from None
+    node = _compose(file, text)
     if node is None:
         raise SpecError(file, 1, "empty file")
     origins: dict[int, dict[Any, Origin]] = {}
     data = _build(file, node, origins)
     return Located(file, data, (file, node.start_mark.line + 1), origins)
+
+
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_composed: dict[str, yaml.Node | None] = {}  # text -> node tree (never modified)
+
+
+def _compose(file: str, text: str) -> yaml.Node | None:
+    if text in _composed:
+        return _composed[text]
+    try:
+        node = yaml.compose(text, Loader=_LOADER)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line = mark.line + 1 if mark is not None else 1
+        raise SpecError(file, line, f"YAML syntax: {exc.problem or exc.context}") from None
+    if len(_composed) >= 16:
+        _composed.clear()  # bounded: a long-lived process (the tests) loads many edited copies
+    _composed[text] = node
+    return node
 
 
 _scalar_loader = yaml.SafeLoader("")
