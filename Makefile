@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: generate test check gate diff lint spec-check pytest package bench bench-generate fuzz clean
+.PHONY: setup generate test test-steps check gate diff lint spec-check pytest package bench bench-run bench-generate fuzz fuzz-run clean
 
 # Each language beyond Python adds its build, lint and test steps in mk/<lang>.mk:
 # it appends its driver build targets to DRIVERS (built before the conformance
@@ -20,12 +20,22 @@ $(STAMP): requirements.txt
 	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.txt
 	touch $(STAMP)
 
+## setup: find the toolchains the build and tests need, and install what is missing (.ci/setup)
+# Quiet and a few milliseconds once everything is there (a stamp in build/). `make test`,
+# `make bench` and `make fuzz` run it first, before any build step, then their steps
+# (recursively, so that `make -j` cannot start a build before it).
+setup:
+	@.ci/setup
+
 ## generate: regenerate generated/ from the newest spec (sets up .venv first)
 generate: $(STAMP)
 	$(PY) -m generator generate
 
 ## test: everything: spec check, lint, type checks, generator and conformance tests
-test: $(STAMP) spec-check lint package $(LANG_TESTS) pytest
+test: setup
+	@$(MAKE) --no-print-directory test-steps
+
+test-steps: $(STAMP) spec-check lint package $(LANG_TESTS) pytest
 
 spec-check: $(STAMP)
 	$(PY) -m generator check spec/gcu-v*.yaml
@@ -69,7 +79,10 @@ check: gate
 	@echo "generated/ matches the spec and templates"
 
 ## bench: every language's benchmark against its baselines; writes bench/results.json
-bench: $(STAMP) $(DRIVERS)
+bench: setup
+	@$(MAKE) --no-print-directory bench-run
+
+bench-run: $(STAMP) $(DRIVERS)
 	$(PY) bench/run.py
 
 ## bench-generate: only the `make generate` timings of `make bench` (bench/generate_bench.py), into bench/results.json
@@ -78,7 +91,10 @@ bench-generate: $(STAMP)
 
 ## fuzz: run every fuzz target for FUZZ_SECONDS each (seed corpus from the conformance vectors)
 FUZZ_SECONDS ?= 120
-fuzz: $(FUZZERS)
+fuzz: setup
+	@$(MAKE) --no-print-directory fuzz-run
+
+fuzz-run: $(FUZZERS)
 
 build/fuzz/corpus-seed: $(STAMP) conformance/vectors/packets.yaml fuzz/seed_corpus.py
 	rm -rf $@ && $(PY) fuzz/seed_corpus.py $@

@@ -1,17 +1,8 @@
 #!/usr/bin/env bash
-# CI: sigrok-cli for tests/test_sigrok.py (runs the generated protocol decoder over a UART capture).
-# Idempotent: does nothing when sigrok-cli is already installed.
+# sigrok-cli for tests/test_sigrok.py (runs the generated protocol decoder over a UART capture).
+# Idempotent; run by .ci/setup (make setup), or alone (as root, or with a sudo that asks no password).
 set -euo pipefail
-
-if command -v sigrok-cli >/dev/null 2>&1; then
-  echo "sigrok-cli already installed: $(sigrok-cli --version | head -n 1)"
-  exit 0
-fi
-
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then
-  SUDO="sudo"
-fi
-$SUDO env DEBIAN_FRONTEND=noninteractive apt-get update
-$SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends sigrok-cli
-sigrok-cli --version | head -n 1
+source "$(dirname "$0")/lib.bash"
+need_apt sigrok-cli sigrok-cli "tests/test_sigrok.py runs the generated protocol decoder over UART captures"
+show_version sigrok-cli --version
+setup_main "$@"
