@@ -8,11 +8,18 @@ STAMP := $(VENV)/.installed
 
 # Each language beyond Python adds its build, lint and test steps in mk/<lang>.mk:
 # it appends its driver build targets to DRIVERS (built before the conformance
-# suite runs) and its own test targets to LANG_TESTS.
+# suite runs), any other program the Python tests run to PYTEST_NEEDS, and its own
+# test targets to LANG_TESTS.
 DRIVERS :=
+PYTEST_NEEDS :=
 LANG_TESTS :=
 FUZZERS := fuzz-python
 -include mk/*.mk
+
+# Python writes its compiled modules (__pycache__, ignored by git) even where the environment
+# says not to (PYTHONDONTWRITEBYTECODE): without them every test process and every run of the
+# generator compiles the generator, the codec and the tests again (3 s of CPU per pytest process).
+export PYTHONDONTWRITEBYTECODE :=
 
 # The tools' virtual environment, rebuilt when requirements.txt changes.
 $(STAMP): requirements.txt
@@ -32,10 +39,28 @@ generate: $(STAMP)
 	$(PY) -m generator generate
 
 ## test: everything: spec check, lint, type checks, generator and conformance tests
-test: setup
-	@$(MAKE) --no-print-directory test-steps
+# The longest chain is the drivers, then pytest (its tests in PYTEST_WORKERS processes,
+# pytest-xdist; 1: in its own process). So make test builds the drivers first, then runs
+# pytest (its output in build/pytest.log, shown when it ends) beside every other step, those
+# side by side too (TEST_JOBS at a time, each step's output kept in one piece). Both halves
+# run to the end; make test fails if either failed.
+NPROC := $(shell nproc 2>/dev/null || echo 2)
+TEST_JOBS ?= $(NPROC)
+PYTEST_WORKERS ?= $(NPROC)
 
-test-steps: $(STAMP) spec-check lint package $(LANG_TESTS) pytest
+test: setup
+	@$(MAKE) --no-print-directory -j$(TEST_JOBS) $(STAMP) $(DRIVERS) $(PYTEST_NEEDS)
+	@mkdir -p build; \
+	$(PYTEST) > build/pytest.log 2>&1 & pytest=$$!; \
+	$(MAKE) --no-print-directory -j$(TEST_JOBS) --output-sync=target test-steps; steps=$$?; \
+	wait $$pytest; tests=$$?; \
+	cat build/pytest.log; \
+	[ $$steps -eq 0 ] || echo "make test: a step failed (see above)"; \
+	[ $$tests -eq 0 ] || echo "make test: pytest failed (see above, or build/pytest.log)"; \
+	[ $$steps -eq 0 ] && [ $$tests -eq 0 ]
+
+# Every step of make test but pytest.
+test-steps: $(STAMP) spec-check lint package $(LANG_TESTS)
 
 spec-check: $(STAMP)
 	$(PY) -m generator check spec/gcu-v*.yaml
@@ -49,12 +74,14 @@ lint: $(STAMP)
 
 # The generated package must build and install as users will install it.
 package: $(STAMP)
-	rm -rf build/pkg build/src && mkdir -p build/pkg && cp -r generated/python build/src
+	rm -rf build/pkg build/src && mkdir -p build/pkg
+	$(PY) -c "import shutil; shutil.copytree('generated/python', 'build/src', ignore=shutil.ignore_patterns('__pycache__'))"
 	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation --target build/pkg ./build/src
 	cd build/pkg && ../../$(PY) -c "import xfgcu, pathlib; assert (pathlib.Path(xfgcu.__file__).parent / 'py.typed').exists(); print('package ok:', xfgcu.__file__)"
 
-pytest: $(STAMP) $(DRIVERS)
-	$(PY) -m pytest -q
+PYTEST = $(PY) -m pytest -q $(if $(filter-out 0 1,$(PYTEST_WORKERS)),-n $(PYTEST_WORKERS) --dist worksteal)
+pytest: $(STAMP) $(DRIVERS) $(PYTEST_NEEDS)
+	$(PYTEST)
 
 ## diff: changelog between two revisions, e.g. `make diff FROM=2.0.5 TO=2.0.6`
 diff: $(STAMP)

@@ -30,21 +30,31 @@ C_OBJECTS := $(foreach cc,gcc clang arm,$(C_OUT)/$(cc)/gcu.o $(C_OUT)/$(cc)/gcu_
 C_NEWEST_OBJECTS := $(foreach cc,gcc clang arm,$(C_OUT)/$(cc)-newest/gcu.o $(C_OUT)/$(cc)-newest/gcu_reflect.o)
 
 DRIVERS += c-driver
+PYTEST_NEEDS += $(C_OUT)/stream_tool
 LANG_TESTS += c-test
 
 .PHONY: c-driver c-test c-size
 
 c-driver: $(C_OUT)/conformance-driver
 
-$(C_OUT)/conformance-driver: $(C_CODEC) $(wildcard $(C_DRIVER_DIR)/*.c $(C_DRIVER_DIR)/*.h)
+# The codec compiled once per compiler and flags, and linked into every program below that
+# uses those flags (gcu.c under the sanitizers takes a few seconds: once, not once per program).
+C_SAN_OBJECTS := $(C_OUT)/san/gcu.o $(C_OUT)/san/gcu_reflect.o
+C_CLANG_OBJECTS := $(C_OUT)/clang/gcu.o $(C_OUT)/clang/gcu_reflect.o
+
+$(C_OUT)/san/%.o: $(GCU_DIR)/%.c $(C_CODEC)
 	@test -n "$(GCU_SRCS)" || { echo "generated/c/gcu.mk is missing: run .venv/bin/python -m generator generate --lang c"; exit 1; }
 	@mkdir -p $(@D)
-	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $(GCU_SRCS) $(GCU_REFLECT_SRCS) $(wildcard $(C_DRIVER_DIR)/*.c)
+	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -c $< -o $@
+
+$(C_OUT)/conformance-driver: $(C_SAN_OBJECTS) $(wildcard $(C_DRIVER_DIR)/*.c $(C_DRIVER_DIR)/*.h)
+	@mkdir -p $(@D)
+	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $(C_SAN_OBJECTS) $(wildcard $(C_DRIVER_DIR)/*.c)
 
 # The driver once more with clang, for its warnings (the suite runs the gcc-sanitized one).
-$(C_OUT)/conformance-driver-clang: $(C_CODEC) $(wildcard $(C_DRIVER_DIR)/*.c $(C_DRIVER_DIR)/*.h)
+$(C_OUT)/conformance-driver-clang: $(C_CLANG_OBJECTS) $(wildcard $(C_DRIVER_DIR)/*.c $(C_DRIVER_DIR)/*.h)
 	@mkdir -p $(@D)
-	$(C_CLANG) $(C_WARN) -O2 $(GCU_CFLAGS) -o $@ $(GCU_SRCS) $(GCU_REFLECT_SRCS) $(wildcard $(C_DRIVER_DIR)/*.c)
+	$(C_CLANG) $(C_WARN) -O2 $(GCU_CFLAGS) -o $@ $(C_CLANG_OBJECTS) $(wildcard $(C_DRIVER_DIR)/*.c)
 
 $(C_OUT)/gcc/%.o: $(GCU_DIR)/%.c $(C_CODEC)
 	@mkdir -p $(@D)
@@ -75,22 +85,23 @@ $(C_OUT)/test_codec_newest: $(C_TESTS)/test_codec.c $(C_CODEC)
 	@mkdir -p $(@D)
 	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) $(GCU_NEWEST_ONLY) -o $@ $< $(GCU_SRCS)
 
-$(C_OUT)/test_codec: $(C_TESTS)/test_codec.c $(C_CODEC)
+$(C_OUT)/test_codec: $(C_TESTS)/test_codec.c $(C_OUT)/san/gcu.o
 	@mkdir -p $(@D)
-	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(GCU_SRCS)
+	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(C_OUT)/san/gcu.o
 
-$(C_OUT)/test_codec_clang: $(C_TESTS)/test_codec.c $(C_CODEC)
+$(C_OUT)/test_codec_clang: $(C_TESTS)/test_codec.c $(C_OUT)/clang/gcu.o
 	@mkdir -p $(@D)
-	$(C_CLANG) $(C_WARN) -O2 $(GCU_CFLAGS) -o $@ $< $(GCU_SRCS)
+	$(C_CLANG) $(C_WARN) -O2 $(GCU_CFLAGS) -o $@ $< $(C_OUT)/clang/gcu.o
 
-# The stream parser with all its counters, for tests/c/test_c_stream_matches_python.py.
-$(C_OUT)/stream_tool: $(C_TESTS)/stream_tool.c $(C_CODEC)
+# The stream parser with all its counters, for tests/c/test_c_stream_matches_python.py
+# (built before pytest: PYTEST_NEEDS).
+$(C_OUT)/stream_tool: $(C_TESTS)/stream_tool.c $(C_OUT)/san/gcu.o
 	@mkdir -p $(@D)
-	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(GCU_SRCS)
+	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(C_OUT)/san/gcu.o
 
-$(C_OUT)/example: $(C_TESTS)/example.c $(C_CODEC)
+$(C_OUT)/example: $(C_TESTS)/example.c $(C_OUT)/san/gcu.o
 	@mkdir -p $(@D)
-	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(GCU_SRCS)
+	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(C_OUT)/san/gcu.o
 
 # The golden packets, one hex line each, for test_codec.
 $(C_OUT)/golden.hex: conformance/vectors/packets.yaml
@@ -106,7 +117,7 @@ c-test: $(C_OBJECTS) $(C_NEWEST_OBJECTS) $(C_OUT)/test_codec $(C_OUT)/test_codec
 	$(C_OUT)/conformance-driver < $(C_TESTS)/driver_smoke.jsonl > $(C_OUT)/driver_smoke.out
 	@test "$$(wc -l < $(C_OUT)/driver_smoke.out)" -eq "$$(grep -c '[^ ]' $(C_TESTS)/driver_smoke.jsonl)" || { echo "driver: one answer per request expected"; exit 1; }
 	$(C_CMAKE) -S $(C_TESTS)/cmake -B $(C_OUT)/cmake -DGCU_DIR=$(abspath $(GCU_DIR)) -DCMAKE_BUILD_TYPE=Release > $(C_OUT)/cmake.log
-	$(C_CMAKE) --build $(C_OUT)/cmake >> $(C_OUT)/cmake.log
+	MAKEFLAGS= $(C_CMAKE) --build $(C_OUT)/cmake >> $(C_OUT)/cmake.log
 	$(C_OUT)/cmake/example | diff -u $(C_TESTS)/example.expected -
 	@$(MAKE) --no-print-directory c-size
 

@@ -1,7 +1,9 @@
 # Rust: the generated no_std crate (generated/rust) and its conformance driver
 # (conformance/drivers/rust). Every build output goes to build/rust/.
 RUST_TARGET_DIR := $(CURDIR)/build/rust
-RUST_CARGO := CARGO_TARGET_DIR=$(RUST_TARGET_DIR) cargo
+# Not incremental: make test builds each profile of the crate once from scratch, or not at all
+# when nothing changed; incremental compilation cost 30% more CPU on those builds.
+RUST_CARGO := CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=$(RUST_TARGET_DIR) cargo
 RUST_CRATE := --manifest-path generated/rust/Cargo.toml
 RUST_DRIVER := --manifest-path conformance/drivers/rust/Cargo.toml
 RUST_EMBEDDED := thumbv7em-none-eabihf
@@ -31,9 +33,11 @@ rust-clippy:
 	$(RUST_CARGO) clippy --locked $(RUST_CRATE) --all-targets --all-features -- -D warnings
 	$(RUST_CARGO) clippy $(RUST_DRIVER) --all-targets -- -D warnings
 
+# The doctests (106, each its own program) are linked without debug info: 20% less CPU.
+RUST_DOCTEST_FLAGS := RUSTDOCFLAGS="-C strip=debuginfo"
 rust-unit:
-	$(RUST_CARGO) test --locked $(RUST_CRATE)
-	$(RUST_CARGO) test --locked $(RUST_CRATE) --all-features
+	$(RUST_DOCTEST_FLAGS) $(RUST_CARGO) test --locked $(RUST_CRATE)
+	$(RUST_DOCTEST_FLAGS) $(RUST_CARGO) test --locked $(RUST_CRATE) --all-features
 
 rust-doc:
 	RUSTDOCFLAGS="-D warnings" $(RUST_CARGO) doc --locked --no-deps --all-features $(RUST_CRATE)
