@@ -10,6 +10,8 @@
 #                                    on PATH (for the stamp of .ci/setup)
 #   need_cmd COMMAND HOWTO WHY       a command no script installs (cargo, rustup): HOWTO is the
 #                                    shell command that installs it
+#   need_manual NAME CHECK HOWTO WHY something no script installs, found by the shell command
+#                                    CHECK (run only once every need_cmd command is there)
 #   show_version COMMAND...          printed after an install, to show what is there
 #   before_apt() { ...; }            (optional) run before apt-get, with the sudo prefix as arguments
 #
@@ -22,6 +24,7 @@
 _apt_pkgs=() _apt_cmds=() _apt_why=()
 _user_names=() _user_checks=() _user_installs=() _user_why=() _user_cmds=()
 _cmd_names=() _cmd_howto=() _cmd_why=()
+_manual_names=() _manual_checks=() _manual_howto=() _manual_why=()
 _versions=()
 
 need_apt() { _apt_pkgs+=("$1"); _apt_cmds+=("$2"); _apt_why+=("$3"); }
@@ -30,6 +33,7 @@ need_user() {
   [ -z "${5:-}" ] || _user_cmds+=("$5")
 }
 need_cmd() { _cmd_names+=("$1"); _cmd_howto+=("$2"); _cmd_why+=("$3"); }
+need_manual() { _manual_names+=("$1"); _manual_checks+=("$2"); _manual_howto+=("$3"); _manual_why+=("$4"); }
 show_version() { _versions+=("$*"); }
 
 # The apt packages that are missing, one a line: not installed according to dpkg (on Debian),
@@ -55,6 +59,14 @@ _cmds_ok() {
   for c in "${_cmd_names[@]}"; do command -v "$c" >/dev/null 2>&1 || return 1; done
 }
 
+_missing_manual() {
+  local i
+  _cmds_ok || return 0
+  for i in "${!_manual_names[@]}"; do
+    bash -c "${_manual_checks[$i]}" >/dev/null 2>&1 || echo "$i"
+  done
+}
+
 _missing_user() {
   local i
   _cmds_ok || return 0  # without cargo and rustup the checks cannot run; need_cmd reports them
@@ -67,6 +79,9 @@ _report() {
   local i
   for i in "${!_cmd_names[@]}"; do
     command -v "${_cmd_names[$i]}" >/dev/null 2>&1 || printf 'manual\t%s\t%s\t%s\n' "${_cmd_names[$i]}" "${_cmd_howto[$i]}" "${_cmd_why[$i]}"
+  done
+  for i in $(_missing_manual); do
+    printf 'manual\t%s\t%s\t%s\n' "${_manual_names[$i]}" "${_manual_howto[$i]}" "${_manual_why[$i]}"
   done
   for i in $(_missing_apt); do
     printf 'apt\t%s\t%s\t%s\n' "${_apt_pkgs[$i]}" "${_apt_pkgs[$i]}" "${_apt_why[$i]}"
@@ -83,6 +98,10 @@ _install() {
       echo "$0: ${_cmd_names[$i]} is missing (${_cmd_why[$i]}); install it with: ${_cmd_howto[$i]}" >&2
       return 1
     fi
+  done
+  for i in $(_missing_manual); do
+    echo "$0: ${_manual_names[$i]} is missing (${_manual_why[$i]}); install it with: ${_manual_howto[$i]}" >&2
+    return 1
   done
   for i in $(_missing_apt); do missing+=("${_apt_pkgs[$i]}"); done
   if [ "${#missing[@]}" -gt 0 ]; then

@@ -1,6 +1,6 @@
 """The XF GCU Private Protocol decoder, stacked on sigrok's UART decoder.
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Each UART direction (RX and TX) is scanned for packets as xfgcu.StreamParser
 does: a header pair, a length in [72, 257], then the CRC over the whole
@@ -435,13 +435,13 @@ COMMANDS: dict[int, dict[int, Command]] = {
         0x20: (
             "shutter",
             1,
-            (("byte70", 0, 1, "<B", None, 1),),
+            (("cameras", 0, 1, "<B", None, None),),
             {0: "success"},
         ),
         0x21: (
             "record",
             1,
-            (("byte70", 0, 1, "<B", None, 1),),
+            (("cameras", 0, 1, "<B", None, None),),
             {0: "success"},
         ),
         0x22: (
@@ -635,13 +635,13 @@ COMMANDS: dict[int, dict[int, Command]] = {
         0x20: (
             "shutter",
             1,
-            (("byte70", 0, 1, "<B", None, 1),),
+            (("cameras", 0, 1, "<B", None, None),),
             {0: "success"},
         ),
         0x21: (
             "record",
             1,
-            (("byte70", 0, 1, "<B", None, 1),),
+            (("cameras", 0, 1, "<B", None, None),),
             {0: "success"},
         ),
         0x22: (
@@ -807,7 +807,7 @@ class Decoder(srd.Decoder):
     name = "XF GCU"
     longname = "XF GCU Private Protocol"
     desc = "Camera gimbal pod commands and telemetry (XF GCU Private Protocol)."
-    license = "unknown"
+    license = "MIT OR Apache-2.0"  # SPDX; libsigrokdecode shows it as given
     inputs = ["uart"]
     outputs = ["xfgcu"]
     tags = ["Embedded/industrial"]

@@ -1,6 +1,6 @@
 """Protocol V0.1 commands (host order byte 69 and parameters) and feedback (GCU order and execution state).
 
-Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 One dataclass per command holds its typed parameters; constant parameter
 bytes are written and checked by the codec and have no attribute. Parameter
@@ -146,6 +146,8 @@ class Neutral:
     switching mode. Orthoview: returns its yaw to neutral. No response in angle
     control, Euler angle control, gaze, track and FPV modes. The control values
     should be invalid while this command is in progress.
+
+    See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
     """
 
     ORDER: ClassVar[int] = 0x03
@@ -305,6 +307,8 @@ class Orthoview:
     control value is 0 or invalid after switching from head follow.
 
     Control values: roll invalid, pitch invalid, yaw angular velocity.
+
+    See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
     """
 
     ORDER: ClassVar[int] = 0x13
@@ -388,12 +392,14 @@ class GazeGuide:
     (geo-target lock). Needs valid carrier INS data.
 
     Control values: roll invalid, pitch angular velocity, yaw angular velocity.
+
+    See erratum E-GAZE-GUIDE-CONTROL-VALUES.
     """
 
     ORDER: ClassVar[int] = 0x15
     NAME: ClassVar[str] = "gaze_guide"
     PARAM_SIZE: ClassVar[int] = 12
-    FINGERPRINT: ClassVar[int] = 0xDA2484AA
+    FINGERPRINT: ClassVar[int] = 0x0609D876
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("lon", None),
@@ -402,9 +408,9 @@ class GazeGuide:
     )
     STRUCT: ClassVar[struct.Struct] = _GAZE_GUIDE_STRUCT
     lon: int
-    """s32, [-1800000000, 1800000000], resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)"""
+    """s32, resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)"""
     lat: int
-    """s32, [-900000000, 900000000], resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)"""
+    """s32, resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)"""
     alt: int
     """s32, resolution 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR)"""
 
@@ -415,12 +421,23 @@ class GazeGuide:
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
         _check.integer(err, "gaze_guide.lon", self.lon, -2147483648, 2147483647)
-        _check.ranges(err, "gaze_guide.lon", self.lon, ((-1800000000, 1800000000),))
         _check.integer(err, "gaze_guide.lat", self.lat, -2147483648, 2147483647)
-        _check.ranges(err, "gaze_guide.lat", self.lat, ((-900000000, 900000000),))
         _check.integer(err, "gaze_guide.alt", self.alt, -2147483648, 2147483647)
 
     def pack_params(self) -> bytes:
+        lon = self.lon
+        lat = self.lat
+        alt = self.alt
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            lon.__class__ is int
+            and -2147483648 <= lon <= 2147483647
+            and lat.__class__ is int
+            and -2147483648 <= lat <= 2147483647
+            and alt.__class__ is int
+            and -2147483648 <= alt <= 2147483647
+        ):
+            return _GAZE_GUIDE_STRUCT.pack(lon, lat, alt)
         self.validate()
         return self.STRUCT.pack(self.lon, self.lat, self.alt)
 
@@ -435,10 +452,6 @@ class GazeGuide:
         if size != 12:
             raise BadParams(f"gaze_guide: {size} parameter bytes, expected 12")
         (lon, lat, alt) = _GAZE_GUIDE_STRUCT.unpack_from(data, offset)
-        if not (-1800000000 <= lon <= 1800000000):
-            raise BadParams(f"gaze_guide.lon: {lon} is outside [-1800000000, 1800000000]")
-        if not (-900000000 <= lat <= 900000000):
-            raise BadParams(f"gaze_guide.lat: {lat} is outside [-900000000, 900000000]")
         return cls(lon, lat, alt)
 
 
@@ -539,6 +552,29 @@ class Track:
         _check.ranges(err, "track.y1", self.y1, ((0, 10000),))
 
     def pack_params(self) -> bytes:
+        action = self.action
+        x0 = self.x0
+        y0 = self.y0
+        x1 = self.x1
+        y1 = self.y1
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            (action.__class__ is int or action.__class__ is TrackAction)
+            and action in _VALUES_TRACK_ACTION
+            and x0.__class__ is int
+            and 0 <= x0 <= 65535
+            and (0 <= x0 <= 10000)
+            and y0.__class__ is int
+            and 0 <= y0 <= 65535
+            and (0 <= y0 <= 10000)
+            and x1.__class__ is int
+            and 0 <= x1 <= 65535
+            and (0 <= x1 <= 10000)
+            and y1.__class__ is int
+            and 0 <= y1 <= 65535
+            and (0 <= y1 <= 10000)
+        ):
+            return _TRACK_STRUCT.pack(0x01, action, x0, y0, x1, y1)
         self.validate()
         return self.STRUCT.pack(0x01, self.action, self.x0, self.y0, self.x1, self.y1)
 
@@ -606,6 +642,18 @@ class ClickToAim:
         _check.ranges(err, "click_to_aim.y", self.y, ((0, 10000),))
 
     def pack_params(self) -> bytes:
+        x = self.x
+        y = self.y
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            x.__class__ is int
+            and 0 <= x <= 65535
+            and (0 <= x <= 10000)
+            and y.__class__ is int
+            and 0 <= y <= 65535
+            and (0 <= y <= 10000)
+        ):
+            return _CLICK_TO_AIM_STRUCT.pack(0x01, x, y)
         self.validate()
         return self.STRUCT.pack(0x01, self.x, self.y)
 
@@ -642,10 +690,12 @@ class Shutter:
     ORDER: ClassVar[int] = 0x20
     NAME: ClassVar[str] = "shutter"
     PARAM_SIZE: ClassVar[int] = 1
-    FINGERPRINT: ClassVar[int] = 0xF591406C
+    FINGERPRINT: ClassVar[int] = 0xD5BB766A
     # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
     STRUCT: ClassVar[struct.Struct] = _SHUTTER_STRUCT
+    cameras: int
+    """u8, camera mask (bit n = camera n+1). KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)"""
 
     @property
     def order(self) -> int:
@@ -653,11 +703,15 @@ class Shutter:
 
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
-        return
+        _check.integer(err, "shutter.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _SHUTTER_STRUCT.pack(cameras)
         self.validate()
-        return self.STRUCT.pack(0x01)
+        return self.STRUCT.pack(self.cameras)
 
     @classmethod
     def unpack_params(cls, payload: Buffer) -> Shutter:
@@ -669,10 +723,8 @@ class Shutter:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"shutter: {size} parameter bytes, expected 1")
-        (byte0,) = _SHUTTER_STRUCT.unpack_from(data, offset)
-        if byte0 != 0x01:
-            raise BadParams(f"shutter: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
-        return _SHUTTER  # no parameters to keep: one shared instance
+        (cameras,) = _SHUTTER_STRUCT.unpack_from(data, offset)
+        return cls(cameras)
 
 
 _RECORD_STRUCT = struct.Struct("<B")
@@ -682,7 +734,9 @@ _RECORD_STRUCT = struct.Struct("<B")
 class Record:
     """Start/stop recording (order 0x21).
 
-    Toggles recording.
+    Starts or stops recording (the document's title is 'Start/stop recording';
+    whether the pod toggles or reads the byte as start/stop is open, see
+    E-SHUTTER-RECORD-PARAM).
 
     See erratum E-SHUTTER-RECORD-PARAM.
     """
@@ -690,10 +744,12 @@ class Record:
     ORDER: ClassVar[int] = 0x21
     NAME: ClassVar[str] = "record"
     PARAM_SIZE: ClassVar[int] = 1
-    FINGERPRINT: ClassVar[int] = 0x16897FFC
+    FINGERPRINT: ClassVar[int] = 0xE4EB9319
     # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
     STRUCT: ClassVar[struct.Struct] = _RECORD_STRUCT
+    cameras: int
+    """u8, camera mask (bit n = camera n+1). KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)"""
 
     @property
     def order(self) -> int:
@@ -701,11 +757,15 @@ class Record:
 
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
-        return
+        _check.integer(err, "record.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _RECORD_STRUCT.pack(cameras)
         self.validate()
-        return self.STRUCT.pack(0x01)
+        return self.STRUCT.pack(self.cameras)
 
     @classmethod
     def unpack_params(cls, payload: Buffer) -> Record:
@@ -717,10 +777,8 @@ class Record:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"record: {size} parameter bytes, expected 1")
-        (byte0,) = _RECORD_STRUCT.unpack_from(data, offset)
-        if byte0 != 0x01:
-            raise BadParams(f"record: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
-        return _RECORD  # no parameters to keep: one shared instance
+        (cameras,) = _RECORD_STRUCT.unpack_from(data, offset)
+        return cls(cameras)
 
 
 _ZOOM_IN_STRUCT = struct.Struct("<B")
@@ -749,6 +807,10 @@ class ZoomIn:
         _check.integer(err, "zoom_in.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _ZOOM_IN_STRUCT.pack(cameras)
         self.validate()
         return self.STRUCT.pack(self.cameras)
 
@@ -792,6 +854,10 @@ class ZoomOut:
         _check.integer(err, "zoom_out.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _ZOOM_OUT_STRUCT.pack(cameras)
         self.validate()
         return self.STRUCT.pack(self.cameras)
 
@@ -835,6 +901,10 @@ class ZoomStop:
         _check.integer(err, "zoom_stop.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _ZOOM_STOP_STRUCT.pack(cameras)
         self.validate()
         return self.STRUCT.pack(self.cameras)
 
@@ -887,11 +957,21 @@ class ZoomTo:
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
         _check.integer(err, "zoom_to.cameras", self.cameras, 0, 255)
-
         _check.integer(err, "zoom_to.zoom", self.zoom, -32768, 32767)
         _check.ranges(err, "zoom_to.zoom", self.zoom, ((-32768, -10), (1, 10000)))
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        zoom = self.zoom
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            cameras.__class__ is int
+            and 0 <= cameras <= 255
+            and zoom.__class__ is int
+            and -32768 <= zoom <= 32767
+            and (-32768 <= zoom <= -10 or 1 <= zoom <= 10000)
+        ):
+            return _ZOOM_TO_STRUCT.pack(cameras, zoom)
         self.validate()
         return self.STRUCT.pack(self.cameras, self.zoom)
 
@@ -984,6 +1064,10 @@ class Palette:
         _check.ranges(err, "palette.palette", self.palette, ((0, 100),))
 
     def pack_params(self) -> bytes:
+        palette = self.palette
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if palette.__class__ is int and 0 <= palette <= 255 and (0 <= palette <= 100):
+            return _PALETTE_STRUCT.pack(0x02, palette)
         self.validate()
         return self.STRUCT.pack(0x02, self.palette)
 
@@ -1032,6 +1116,12 @@ class NightVision:
         _check.member(err, "night_vision.mode", self.mode, _VALUES_NIGHT_VISION_MODE)
 
     def pack_params(self) -> bytes:
+        mode = self.mode
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            mode.__class__ is int or mode.__class__ is NightVisionMode
+        ) and mode in _VALUES_NIGHT_VISION_MODE:
+            return _NIGHT_VISION_STRUCT.pack(0x01, mode)
         self.validate()
         return self.STRUCT.pack(0x01, self.mode)
 
@@ -1083,6 +1173,10 @@ class Osd:
         _check.member(err, "osd.display", self.display, _VALUES_ON_OFF)
 
     def pack_params(self) -> bytes:
+        display = self.display
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (display.__class__ is int or display.__class__ is OnOff) and display in _VALUES_ON_OFF:
+            return _OSD_STRUCT.pack(display)
         self.validate()
         return self.STRUCT.pack(self.display)
 
@@ -1129,6 +1223,10 @@ class Pip:
         _check.ranges(err, "pip.mode", self.mode, ((0, 0),))
 
     def pack_params(self) -> bytes:
+        mode = self.mode
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if mode.__class__ is int and 0 <= mode <= 255 and (0 <= mode <= 0):
+            return _PIP_STRUCT.pack(mode)
         self.validate()
         return self.STRUCT.pack(self.mode)
 
@@ -1157,6 +1255,8 @@ class Lighting:
 
     Turning the light on turns night vision on too; turning it off does not turn
     night vision off.
+
+    See erratum E-LIGHTING-OFF.
     """
 
     ORDER: ClassVar[int] = 0x80
@@ -1167,7 +1267,7 @@ class Lighting:
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("intensity", None),)
     STRUCT: ClassVar[struct.Struct] = _LIGHTING_STRUCT
     intensity: int
-    """u8. TT: lighting intensity"""
+    """u8. TT: lighting intensity; 0 switches the light off (the example)"""
 
     @property
     def order(self) -> int:
@@ -1178,6 +1278,10 @@ class Lighting:
         _check.integer(err, "lighting.intensity", self.intensity, 0, 255)
 
     def pack_params(self) -> bytes:
+        intensity = self.intensity
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if intensity.__class__ is int and 0 <= intensity <= 255:
+            return _LIGHTING_STRUCT.pack(intensity)
         self.validate()
         return self.STRUCT.pack(self.intensity)
 
@@ -1222,6 +1326,12 @@ class Ranging:
         _check.member(err, "ranging.mode", self.mode, _VALUES_RANGING_MODE)
 
     def pack_params(self) -> bytes:
+        mode = self.mode
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            mode.__class__ is int or mode.__class__ is RangingMode
+        ) and mode in _VALUES_RANGING_MODE:
+            return _RANGING_STRUCT.pack(mode)
         self.validate()
         return self.STRUCT.pack(self.mode)
 
@@ -1357,8 +1467,6 @@ _HEAD_FOLLOW = HeadFollow()
 _ORTHOVIEW = Orthoview()
 _EULER_CONTROL = EulerControl()
 _GAZE_LOCK = GazeLock()
-_SHUTTER = Shutter()
-_RECORD = Record()
 _FOCUS = Focus()
 
 # order -> (named states, any non-zero state is a failed-camera mask, an execution state may be present)
@@ -1467,6 +1575,14 @@ class Feedback:
             _check.integer(err, "state", self.state, 0, 255)
 
     def payload(self) -> bytes:
+        state, order = self.state, self.order
+        if self.raw is None and order.__class__ is int:  # the common case without a call
+            known = STATES.get(order)
+            if known is not None:
+                if state is None:
+                    return b""
+                if known[2] and state.__class__ is int and 0 <= state <= 255:
+                    return bytes((state,))
         self.validate()
         if self.raw is not None:
             return bytes(self.raw)

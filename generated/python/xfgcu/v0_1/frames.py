@@ -1,6 +1,6 @@
 """The four 32-byte frames of protocol V0.1: main and sub, from the host and from the GCU.
 
-Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Fields hold the raw integers of the wire; properties named <field>_<unit>
 give engineering units (and set the raw value, rounded). Bitfields are
@@ -143,7 +143,7 @@ class HostMain:
     roll_control: int = 0
     """Bytes 5-6, s16. Roll control value; its meaning depends on the pod operating
     mode (see control_values and each control mode command). Works only in modes
-    that use it."""
+    that use it. See erratum E-ROLL-CONTROL-MODES."""
     pitch_control: int = 0
     """Bytes 7-8, s16. Pitch control value; meaning per operating mode."""
     yaw_control: int = 0
@@ -153,10 +153,12 @@ class HostMain:
     carrier_roll: int = 0
     """Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute roll
     angle of carrier, Euler angle, [-18000,18000). Carrier coordinate system per
-    Appendix 3 (the document's Appendix 2 reference)."""
+    Appendix 3 (the document's Appendix 2 reference). See erratum
+    E-ROLL-PITCH-RANGES."""
     carrier_pitch: int = 0
     """Bytes 14-15, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute pitch
-    angle of carrier, Euler angle, [-9000,9000]."""
+    angle of carrier, Euler angle, [-9000,9000]. See erratum
+    E-ROLL-PITCH-RANGES."""
     carrier_yaw: int = 0
     """Bytes 16-17, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle
     of carrier, Euler angle, [0,36000)."""
@@ -181,7 +183,7 @@ class HostMain:
     positive. See erratum E-CARRIER-VELOCITY-RESOLUTION."""
     sub_request: SubRequest = SubRequest.NONE
     """Byte 30, u8. Request code of sub frame: the header of the requested sub data
-    frame from the GCU."""
+    frame from the GCU. See erratum E-SUB-REQUEST-ZERO."""
     reserved_31_36: bytes = bytes(6)
     """Bytes 31-36, bytes[6]. Reserved, 0x00"""
 
@@ -217,7 +219,9 @@ class HostMain:
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
-        _check.raw_bytes(InvalidValue, "host_main.reserved_31_36", self.reserved_31_36, 6)
+        value = self.reserved_31_36
+        if value.__class__ is not bytes or len(value) != 6:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "host_main.reserved_31_36", value, 6)
         try:
             self.STRUCT.pack_into(
                 buf,
@@ -422,7 +426,9 @@ class HostSub:
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
-        _check.raw_bytes(InvalidValue, "host_sub.reserved_61_68", self.reserved_61_68, 8)
+        value = self.reserved_61_68
+        if value.__class__ is not bytes or len(value) != 8:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "host_sub.reserved_61_68", value, 8)
         try:
             self.STRUCT.pack_into(
                 buf,
@@ -717,13 +723,15 @@ class GcuMain:
     of the camera relative to the carrier."""
     abs_roll: int = 0
     """Bytes 18-19, s16, resolution 0.01 deg, range [-9000, 9000]. Absolute roll
-    angle of camera; depends on the carrier's INS data."""
+    angle of camera; depends on the carrier's INS data. See erratum
+    E-ROLL-PITCH-RANGES."""
     abs_pitch: int = 0
     """Bytes 20-21, s16, resolution 0.01 deg, range [-18000, 17999]. Absolute pitch
-    angle of camera, [-18000,18000)."""
+    angle of camera, [-18000,18000). See erratum E-ROLL-PITCH-RANGES."""
     abs_yaw: int = 0
     """Bytes 22-23, u16, resolution 0.01 deg, range [0, 35999]. Absolute yaw angle
-    of camera, [0,36000)."""
+    of camera, [0,36000). Two real pods have sent it signed. See erratum
+    E-CAMERA-YAW-SIGNED."""
     ang_vel_x: int = 0
     """Bytes 24-25, s16, resolution 0.01 deg/s. X-axis absolute angular velocity of
     camera. See erratum E-CAMERA-ANGULAR-VELOCITY-RESOLUTION."""
@@ -767,7 +775,9 @@ class GcuMain:
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
-        _check.raw_bytes(InvalidValue, "gcu_main.reserved_30_36", self.reserved_30_36, 7)
+        value = self.reserved_30_36
+        if value.__class__ is not bytes or len(value) != 7:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "gcu_main.reserved_30_36", value, 7)
         try:
             self.STRUCT.pack_into(
                 buf,
@@ -979,8 +989,12 @@ class GcuSub:
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
-        _check.raw_bytes(InvalidValue, "gcu_sub.reserved_41_42", self.reserved_41_42, 2)
-        _check.raw_bytes(InvalidValue, "gcu_sub.reserved_63_68", self.reserved_63_68, 6)
+        value = self.reserved_41_42
+        if value.__class__ is not bytes or len(value) != 2:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "gcu_sub.reserved_41_42", value, 2)
+        value = self.reserved_63_68
+        if value.__class__ is not bytes or len(value) != 6:  # the common case without a call
+            _check.raw_bytes(InvalidValue, "gcu_sub.reserved_63_68", value, 6)
         try:
             self.STRUCT.pack_into(
                 buf,

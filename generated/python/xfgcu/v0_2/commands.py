@@ -1,6 +1,6 @@
 """Protocol V0.2 commands (host order byte 69 and parameters) and feedback (GCU order and execution state).
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 One dataclass per command holds its typed parameters; constant parameter
 bytes are written and checked by the codec and have no attribute. Parameter
@@ -170,6 +170,8 @@ class Neutral:
     switching mode. Orthoview: returns its yaw to neutral. No response in angle
     control, Euler angle control, gaze, track and FPV modes. The control values
     should be invalid while this command is in progress.
+
+    See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
     """
 
     ORDER: ClassVar[int] = 0x03
@@ -329,6 +331,8 @@ class Orthoview:
     control value is 0 or invalid after switching from head follow.
 
     Control values: roll invalid, pitch invalid, yaw angular velocity.
+
+    See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
     """
 
     ORDER: ClassVar[int] = 0x13
@@ -412,12 +416,14 @@ class GazeGuide:
     (geo-target lock). Needs valid carrier INS data.
 
     Control values: roll invalid, pitch angular velocity, yaw angular velocity.
+
+    See erratum E-GAZE-GUIDE-CONTROL-VALUES.
     """
 
     ORDER: ClassVar[int] = 0x15
     NAME: ClassVar[str] = "gaze_guide"
     PARAM_SIZE: ClassVar[int] = 12
-    FINGERPRINT: ClassVar[int] = 0xDA2484AA
+    FINGERPRINT: ClassVar[int] = 0x0609D876
     # (name, enum class or None) of each named parameter, in wire order
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (
         ("lon", None),
@@ -426,9 +432,9 @@ class GazeGuide:
     )
     STRUCT: ClassVar[struct.Struct] = _GAZE_GUIDE_STRUCT
     lon: int
-    """s32, [-1800000000, 1800000000], resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)"""
+    """s32, resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)"""
     lat: int
-    """s32, [-900000000, 900000000], resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)"""
+    """s32, resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)"""
     alt: int
     """s32, resolution 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR)"""
 
@@ -439,12 +445,23 @@ class GazeGuide:
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
         _check.integer(err, "gaze_guide.lon", self.lon, -2147483648, 2147483647)
-        _check.ranges(err, "gaze_guide.lon", self.lon, ((-1800000000, 1800000000),))
         _check.integer(err, "gaze_guide.lat", self.lat, -2147483648, 2147483647)
-        _check.ranges(err, "gaze_guide.lat", self.lat, ((-900000000, 900000000),))
         _check.integer(err, "gaze_guide.alt", self.alt, -2147483648, 2147483647)
 
     def pack_params(self) -> bytes:
+        lon = self.lon
+        lat = self.lat
+        alt = self.alt
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            lon.__class__ is int
+            and -2147483648 <= lon <= 2147483647
+            and lat.__class__ is int
+            and -2147483648 <= lat <= 2147483647
+            and alt.__class__ is int
+            and -2147483648 <= alt <= 2147483647
+        ):
+            return _GAZE_GUIDE_STRUCT.pack(lon, lat, alt)
         self.validate()
         return self.STRUCT.pack(self.lon, self.lat, self.alt)
 
@@ -459,10 +476,6 @@ class GazeGuide:
         if size != 12:
             raise BadParams(f"gaze_guide: {size} parameter bytes, expected 12")
         (lon, lat, alt) = _GAZE_GUIDE_STRUCT.unpack_from(data, offset)
-        if not (-1800000000 <= lon <= 1800000000):
-            raise BadParams(f"gaze_guide.lon: {lon} is outside [-1800000000, 1800000000]")
-        if not (-900000000 <= lat <= 900000000):
-            raise BadParams(f"gaze_guide.lat: {lat} is outside [-900000000, 900000000]")
         return cls(lon, lat, alt)
 
 
@@ -563,6 +576,29 @@ class Track:
         _check.ranges(err, "track.y1", self.y1, ((0, 10000),))
 
     def pack_params(self) -> bytes:
+        action = self.action
+        x0 = self.x0
+        y0 = self.y0
+        x1 = self.x1
+        y1 = self.y1
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            (action.__class__ is int or action.__class__ is TrackAction)
+            and action in _VALUES_TRACK_ACTION
+            and x0.__class__ is int
+            and 0 <= x0 <= 65535
+            and (0 <= x0 <= 10000)
+            and y0.__class__ is int
+            and 0 <= y0 <= 65535
+            and (0 <= y0 <= 10000)
+            and x1.__class__ is int
+            and 0 <= x1 <= 65535
+            and (0 <= x1 <= 10000)
+            and y1.__class__ is int
+            and 0 <= y1 <= 65535
+            and (0 <= y1 <= 10000)
+        ):
+            return _TRACK_STRUCT.pack(0x01, action, x0, y0, x1, y1)
         self.validate()
         return self.STRUCT.pack(0x01, self.action, self.x0, self.y0, self.x1, self.y1)
 
@@ -630,6 +666,18 @@ class ClickToAim:
         _check.ranges(err, "click_to_aim.y", self.y, ((0, 10000),))
 
     def pack_params(self) -> bytes:
+        x = self.x
+        y = self.y
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            x.__class__ is int
+            and 0 <= x <= 65535
+            and (0 <= x <= 10000)
+            and y.__class__ is int
+            and 0 <= y <= 65535
+            and (0 <= y <= 10000)
+        ):
+            return _CLICK_TO_AIM_STRUCT.pack(0x01, x, y)
         self.validate()
         return self.STRUCT.pack(0x01, self.x, self.y)
 
@@ -721,6 +769,12 @@ class OsdCoordinate:
         _check.member(err, "osd_coordinate.coord", self.coord, _VALUES_OSD_COORD_SOURCE)
 
     def pack_params(self) -> bytes:
+        coord = self.coord
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            coord.__class__ is int or coord.__class__ is OsdCoordSource
+        ) and coord in _VALUES_OSD_COORD_SOURCE:
+            return _OSD_COORDINATE_STRUCT.pack(coord)
         self.validate()
         return self.STRUCT.pack(self.coord)
 
@@ -769,6 +823,12 @@ class ImageReverse:
         _check.member(err, "image_reverse.reverse", self.reverse, _VALUES_IMAGE_REVERSE_MODE)
 
     def pack_params(self) -> bytes:
+        reverse = self.reverse
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            reverse.__class__ is int or reverse.__class__ is ImageReverseMode
+        ) and reverse in _VALUES_IMAGE_REVERSE_MODE:
+            return _IMAGE_REVERSE_STRUCT.pack(reverse)
         self.validate()
         return self.STRUCT.pack(self.reverse)
 
@@ -814,6 +874,10 @@ class TimeZone:
         _check.integer(err, "time_zone.zone", self.zone, -128, 127)
 
     def pack_params(self) -> bytes:
+        zone = self.zone
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if zone.__class__ is int and -128 <= zone <= 127:
+            return _TIME_ZONE_STRUCT.pack(zone)
         self.validate()
         return self.STRUCT.pack(self.zone)
 
@@ -844,10 +908,12 @@ class Shutter:
     ORDER: ClassVar[int] = 0x20
     NAME: ClassVar[str] = "shutter"
     PARAM_SIZE: ClassVar[int] = 1
-    FINGERPRINT: ClassVar[int] = 0xF591406C
+    FINGERPRINT: ClassVar[int] = 0xD5BB766A
     # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
     STRUCT: ClassVar[struct.Struct] = _SHUTTER_STRUCT
+    cameras: int
+    """u8, camera mask (bit n = camera n+1). KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)"""
 
     @property
     def order(self) -> int:
@@ -855,11 +921,15 @@ class Shutter:
 
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
-        return
+        _check.integer(err, "shutter.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _SHUTTER_STRUCT.pack(cameras)
         self.validate()
-        return self.STRUCT.pack(0x01)
+        return self.STRUCT.pack(self.cameras)
 
     @classmethod
     def unpack_params(cls, payload: Buffer) -> Shutter:
@@ -871,10 +941,8 @@ class Shutter:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"shutter: {size} parameter bytes, expected 1")
-        (byte0,) = _SHUTTER_STRUCT.unpack_from(data, offset)
-        if byte0 != 0x01:
-            raise BadParams(f"shutter: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
-        return _SHUTTER  # no parameters to keep: one shared instance
+        (cameras,) = _SHUTTER_STRUCT.unpack_from(data, offset)
+        return cls(cameras)
 
 
 _RECORD_STRUCT = struct.Struct("<B")
@@ -884,7 +952,9 @@ _RECORD_STRUCT = struct.Struct("<B")
 class Record:
     """Start/stop recording (order 0x21).
 
-    Toggles recording.
+    Starts or stops recording (the document's title is 'Start/stop recording';
+    whether the pod toggles or reads the byte as start/stop is open, see
+    E-SHUTTER-RECORD-PARAM).
 
     See erratum E-SHUTTER-RECORD-PARAM.
     """
@@ -892,10 +962,12 @@ class Record:
     ORDER: ClassVar[int] = 0x21
     NAME: ClassVar[str] = "record"
     PARAM_SIZE: ClassVar[int] = 1
-    FINGERPRINT: ClassVar[int] = 0x16897FFC
+    FINGERPRINT: ClassVar[int] = 0xE4EB9319
     # (name, enum class or None) of each named parameter, in wire order
-    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = ()
+    PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("cameras", None),)
     STRUCT: ClassVar[struct.Struct] = _RECORD_STRUCT
+    cameras: int
+    """u8, camera mask (bit n = camera n+1). KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)"""
 
     @property
     def order(self) -> int:
@@ -903,11 +975,15 @@ class Record:
 
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
-        return
+        _check.integer(err, "record.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _RECORD_STRUCT.pack(cameras)
         self.validate()
-        return self.STRUCT.pack(0x01)
+        return self.STRUCT.pack(self.cameras)
 
     @classmethod
     def unpack_params(cls, payload: Buffer) -> Record:
@@ -919,10 +995,8 @@ class Record:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"record: {size} parameter bytes, expected 1")
-        (byte0,) = _RECORD_STRUCT.unpack_from(data, offset)
-        if byte0 != 0x01:
-            raise BadParams(f"record: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
-        return _RECORD  # no parameters to keep: one shared instance
+        (cameras,) = _RECORD_STRUCT.unpack_from(data, offset)
+        return cls(cameras)
 
 
 _ZOOM_IN_STRUCT = struct.Struct("<B")
@@ -951,6 +1025,10 @@ class ZoomIn:
         _check.integer(err, "zoom_in.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _ZOOM_IN_STRUCT.pack(cameras)
         self.validate()
         return self.STRUCT.pack(self.cameras)
 
@@ -994,6 +1072,10 @@ class ZoomOut:
         _check.integer(err, "zoom_out.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _ZOOM_OUT_STRUCT.pack(cameras)
         self.validate()
         return self.STRUCT.pack(self.cameras)
 
@@ -1037,6 +1119,10 @@ class ZoomStop:
         _check.integer(err, "zoom_stop.cameras", self.cameras, 0, 255)
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if cameras.__class__ is int and 0 <= cameras <= 255:
+            return _ZOOM_STOP_STRUCT.pack(cameras)
         self.validate()
         return self.STRUCT.pack(self.cameras)
 
@@ -1089,11 +1175,21 @@ class ZoomTo:
     def validate(self, err: type[GcuError] = InvalidValue) -> None:
         """Raise `err` naming the first parameter that is out of range."""
         _check.integer(err, "zoom_to.cameras", self.cameras, 0, 255)
-
         _check.integer(err, "zoom_to.zoom", self.zoom, -32768, 32767)
         _check.ranges(err, "zoom_to.zoom", self.zoom, ((-32768, -10), (1, 10000)))
 
     def pack_params(self) -> bytes:
+        cameras = self.cameras
+        zoom = self.zoom
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            cameras.__class__ is int
+            and 0 <= cameras <= 255
+            and zoom.__class__ is int
+            and -32768 <= zoom <= 32767
+            and (-32768 <= zoom <= -10 or 1 <= zoom <= 10000)
+        ):
+            return _ZOOM_TO_STRUCT.pack(cameras, zoom)
         self.validate()
         return self.STRUCT.pack(self.cameras, self.zoom)
 
@@ -1186,6 +1282,10 @@ class Palette:
         _check.ranges(err, "palette.palette", self.palette, ((0, 10),))
 
     def pack_params(self) -> bytes:
+        palette = self.palette
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if palette.__class__ is int and 0 <= palette <= 255 and (0 <= palette <= 10):
+            return _PALETTE_STRUCT.pack(0x02, palette)
         self.validate()
         return self.STRUCT.pack(0x02, self.palette)
 
@@ -1234,6 +1334,12 @@ class NightVision:
         _check.member(err, "night_vision.mode", self.mode, _VALUES_NIGHT_VISION_MODE)
 
     def pack_params(self) -> bytes:
+        mode = self.mode
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            mode.__class__ is int or mode.__class__ is NightVisionMode
+        ) and mode in _VALUES_NIGHT_VISION_MODE:
+            return _NIGHT_VISION_STRUCT.pack(0x01, mode)
         self.validate()
         return self.STRUCT.pack(0x01, self.mode)
 
@@ -1309,6 +1415,29 @@ class AreaTemp:
         _check.ranges(err, "area_temp.y1", self.y1, ((0, 10000),))
 
     def pack_params(self) -> bytes:
+        action = self.action
+        x0 = self.x0
+        y0 = self.y0
+        x1 = self.x1
+        y1 = self.y1
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            (action.__class__ is int or action.__class__ is OnOff)
+            and action in _VALUES_ON_OFF
+            and x0.__class__ is int
+            and 0 <= x0 <= 65535
+            and (0 <= x0 <= 10000)
+            and y0.__class__ is int
+            and 0 <= y0 <= 65535
+            and (0 <= y0 <= 10000)
+            and x1.__class__ is int
+            and 0 <= x1 <= 65535
+            and (0 <= x1 <= 10000)
+            and y1.__class__ is int
+            and 0 <= y1 <= 65535
+            and (0 <= y1 <= 10000)
+        ):
+            return _AREA_TEMP_STRUCT.pack(0x02, action, x0, y0, x1, y1)
         self.validate()
         return self.STRUCT.pack(0x02, self.action, self.x0, self.y0, self.x1, self.y1)
 
@@ -1376,10 +1505,22 @@ class TempAlert:
         _check.member(err, "temp_alert.action", self.action, _VALUES_ON_OFF)
 
         _check.integer(err, "temp_alert.high", self.high, -32768, 32767)
-
         _check.integer(err, "temp_alert.low", self.low, -32768, 32767)
 
     def pack_params(self) -> bytes:
+        action = self.action
+        high = self.high
+        low = self.low
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            (action.__class__ is int or action.__class__ is OnOff)
+            and action in _VALUES_ON_OFF
+            and high.__class__ is int
+            and -32768 <= high <= 32767
+            and low.__class__ is int
+            and -32768 <= low <= 32767
+        ):
+            return _TEMP_ALERT_STRUCT.pack(0x02, action, high, low)
         self.validate()
         return self.STRUCT.pack(0x02, self.action, self.high, self.low)
 
@@ -1439,10 +1580,22 @@ class Isotherm:
         _check.member(err, "isotherm.mode", self.mode, _VALUES_ISOTHERM_MODE)
 
         _check.integer(err, "isotherm.high", self.high, -32768, 32767)
-
         _check.integer(err, "isotherm.low", self.low, -32768, 32767)
 
     def pack_params(self) -> bytes:
+        mode = self.mode
+        high = self.high
+        low = self.low
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            (mode.__class__ is int or mode.__class__ is IsothermMode)
+            and mode in _VALUES_ISOTHERM_MODE
+            and high.__class__ is int
+            and -32768 <= high <= 32767
+            and low.__class__ is int
+            and -32768 <= low <= 32767
+        ):
+            return _ISOTHERM_STRUCT.pack(0x02, mode, high, low)
         self.validate()
         return self.STRUCT.pack(0x02, self.mode, self.high, self.low)
 
@@ -1469,7 +1622,10 @@ _SPOT_TEMP_STRUCT = struct.Struct("<BBHH")
 
 @dataclass(slots=True)
 class SpotTemp:
-    """Spot temperature measurement (order 0x33)."""
+    """Spot temperature measurement (order 0x33).
+
+    See erratum E-SPOT-TEMP-OFF-COORDINATES.
+    """
 
     ORDER: ClassVar[int] = 0x33
     NAME: ClassVar[str] = "spot_temp"
@@ -1504,6 +1660,21 @@ class SpotTemp:
         _check.ranges(err, "spot_temp.y", self.y, ((0, 10000),))
 
     def pack_params(self) -> bytes:
+        action = self.action
+        x = self.x
+        y = self.y
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            (action.__class__ is int or action.__class__ is OnOff)
+            and action in _VALUES_ON_OFF
+            and x.__class__ is int
+            and 0 <= x <= 65535
+            and (0 <= x <= 10000)
+            and y.__class__ is int
+            and 0 <= y <= 65535
+            and (0 <= y <= 10000)
+        ):
+            return _SPOT_TEMP_STRUCT.pack(0x02, action, x, y)
         self.validate()
         return self.STRUCT.pack(0x02, self.action, self.x, self.y)
 
@@ -1559,6 +1730,10 @@ class Osd:
         _check.member(err, "osd.display", self.display, _VALUES_ON_OFF)
 
     def pack_params(self) -> bytes:
+        display = self.display
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (display.__class__ is int or display.__class__ is OnOff) and display in _VALUES_ON_OFF:
+            return _OSD_STRUCT.pack(display)
         self.validate()
         return self.STRUCT.pack(self.display)
 
@@ -1605,6 +1780,10 @@ class Pip:
         _check.ranges(err, "pip.mode", self.mode, ((0, 4),))
 
     def pack_params(self) -> bytes:
+        mode = self.mode
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if mode.__class__ is int and 0 <= mode <= 255 and (0 <= mode <= 4):
+            return _PIP_STRUCT.pack(mode)
         self.validate()
         return self.STRUCT.pack(self.mode)
 
@@ -1651,6 +1830,10 @@ class Detection:
         _check.member(err, "detection.enable", self.enable, _VALUES_ON_OFF)
 
     def pack_params(self) -> bytes:
+        enable = self.enable
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (enable.__class__ is int or enable.__class__ is OnOff) and enable in _VALUES_ON_OFF:
+            return _DETECTION_STRUCT.pack(enable)
         self.validate()
         return self.STRUCT.pack(self.enable)
 
@@ -1697,6 +1880,10 @@ class DigitalZoom:
         _check.member(err, "digital_zoom.enable", self.enable, _VALUES_ON_OFF)
 
     def pack_params(self) -> bytes:
+        enable = self.enable
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (enable.__class__ is int or enable.__class__ is OnOff) and enable in _VALUES_ON_OFF:
+            return _DIGITAL_ZOOM_STRUCT.pack(enable)
         self.validate()
         return self.STRUCT.pack(self.enable)
 
@@ -1725,6 +1912,8 @@ class Lighting:
 
     Turning the light on turns night vision on too; turning it off does not turn
     night vision off.
+
+    See erratum E-LIGHTING-OFF.
     """
 
     ORDER: ClassVar[int] = 0x80
@@ -1735,7 +1924,7 @@ class Lighting:
     PARAMS: ClassVar[tuple[tuple[str, type[OpenEnum] | None], ...]] = (("intensity", None),)
     STRUCT: ClassVar[struct.Struct] = _LIGHTING_STRUCT
     intensity: int
-    """u8. TT: lighting intensity"""
+    """u8. TT: lighting intensity; 0 switches the light off (the example)"""
 
     @property
     def order(self) -> int:
@@ -1746,6 +1935,10 @@ class Lighting:
         _check.integer(err, "lighting.intensity", self.intensity, 0, 255)
 
     def pack_params(self) -> bytes:
+        intensity = self.intensity
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if intensity.__class__ is int and 0 <= intensity <= 255:
+            return _LIGHTING_STRUCT.pack(intensity)
         self.validate()
         return self.STRUCT.pack(self.intensity)
 
@@ -1790,6 +1983,12 @@ class Ranging:
         _check.member(err, "ranging.mode", self.mode, _VALUES_RANGING_MODE)
 
     def pack_params(self) -> bytes:
+        mode = self.mode
+        # the common case, plain ints (or members) in range, without a call; validate() names a bad one
+        if (
+            mode.__class__ is int or mode.__class__ is RangingMode
+        ) and mode in _VALUES_RANGING_MODE:
+            return _RANGING_STRUCT.pack(mode)
         self.validate()
         return self.STRUCT.pack(self.mode)
 
@@ -1956,8 +2155,6 @@ _ORTHOVIEW = Orthoview()
 _EULER_CONTROL = EulerControl()
 _GAZE_LOCK = GazeLock()
 _FPV = Fpv()
-_SHUTTER = Shutter()
-_RECORD = Record()
 _FOCUS = Focus()
 
 # order -> (named states, any non-zero state is a failed-camera mask, an execution state may be present)
@@ -2078,6 +2275,14 @@ class Feedback:
             _check.integer(err, "state", self.state, 0, 255)
 
     def payload(self) -> bytes:
+        state, order = self.state, self.order
+        if self.raw is None and order.__class__ is int:  # the common case without a call
+            known = STATES.get(order)
+            if known is not None:
+                if state is None:
+                    return b""
+                if known[2] and state.__class__ is int and 0 <= state <= 255:
+                    return bytes((state,))
         self.validate()
         if self.raw is not None:
             return bytes(self.raw)

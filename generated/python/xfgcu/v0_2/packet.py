@@ -1,6 +1,6 @@
 """Protocol V0.2 packets (document V2.0.6): encode and decode.
 
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit.
+Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Framing (header, length, CRC, version byte) is shared by every protocol version
 and lives in xfgcu.framing. Every packet `decode` accepts, `encode` turns back
@@ -9,11 +9,12 @@ into the same bytes.
 
 from __future__ import annotations
 
+from binascii import crc_hqx
 from dataclasses import dataclass, field
 from typing import ClassVar, TypeAlias
 
 from .. import _check
-from ..crc import crc16
+from ..crc import INIT
 from ..errors import BadHeader, InvalidValue, UnsupportedVersion
 from ..framing import (
     GCU_HEADER,
@@ -48,7 +49,7 @@ from .frames import (
 
 VERSION = 2
 """The protocol version byte of these packets (V0.2)."""
-FINGERPRINT = 0xA2C9799E
+FINGERPRINT = 0xE8A50FE7
 """The wire fingerprint of this revision: a hash over every name, type, offset and size (see generator/compat.py)."""
 _SUB = slice(37, 69)
 _NO_SUB = bytes(32)
@@ -106,8 +107,9 @@ def encode(packet: Packet, *, strict: bool = False) -> bytes:
         raise InvalidValue(
             f"expected a protocol V0.2 HostPacket or GcuPacket, got {type(packet).__module__}.{type(packet).__name__}"
         )
-    _check.integer(InvalidValue, "version", packet.version, 0, 255)
-    if packet.version != VERSION:
+    version = packet.version
+    if version.__class__ is not int or version != VERSION:  # the common case without a call
+        _check.integer(InvalidValue, "version", version, 0, 255)
         raise InvalidValue(
             f"version: {packet.version}, but this is a protocol V0.2 (version {VERSION}) packet"
         )
@@ -127,7 +129,7 @@ def encode(packet: Packet, *, strict: bool = False) -> bytes:
         packet.sub.pack_into(buf)
     buf[ORDER_OFFSET] = order
     buf[PAYLOAD_OFFSET : PAYLOAD_OFFSET + len(payload)] = payload
-    crc = crc16(memoryview(buf)[: length - 2])
+    crc = crc_hqx(memoryview(buf)[: length - 2], INIT)
     buf[length - 2] = crc >> 8
     buf[length - 1] = crc & 0xFF
     return bytes(buf)

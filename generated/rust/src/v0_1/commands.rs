@@ -1,7 +1,7 @@
 //! Commands (host order byte 69 and parameters) and feedback (GCU order and
 //! execution state).
 //!
-//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit.
+//! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 //!
 //! Each command with named parameters has a struct; constant parameter bytes are written
 //! and checked by the codec and have no field. Parameter values are checked on both encode
@@ -213,12 +213,12 @@ impl Order {
             Self::HeadFollow => 0x497CCA24,
             Self::Orthoview => 0x627CE0CE,
             Self::EulerControl => 0xCA9FA60C,
-            Self::GazeGuide => 0xDA2484AA,
+            Self::GazeGuide => 0x0609D876,
             Self::GazeLock => 0x09F617E4,
             Self::Track => 0xE533B78C,
             Self::ClickToAim => 0x7A0A3E2C,
-            Self::Shutter => 0xF591406C,
-            Self::Record => 0x16897FFC,
+            Self::Shutter => 0xD5BB766A,
+            Self::Record => 0xE4EB9319,
             Self::ZoomIn => 0xA3E4A43F,
             Self::ZoomOut => 0x62E6AEFF,
             Self::ZoomStop => 0xF16002E6,
@@ -581,14 +581,14 @@ fn bad_size(field: &'static str, len: usize, expected: usize) -> Error {
 /// or invalid; when they are valid and not 0 it switches to gaze (geo-target lock). Needs
 /// valid carrier INS data.
 ///
+/// See erratum E-GAZE-GUIDE-CONTROL-VALUES.
+///
 /// Parameter bytes: 12.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct GazeGuide {
-    /// s32, resolution 1e-07 deg, range \[-1800000000, 1800000000\]. Longitude of the
-    /// point of interest (PP PP PP PP)
+    /// s32, resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)
     pub lon: i32,
-    /// s32, resolution 1e-07 deg, range \[-900000000, 900000000\]. Latitude of the
-    /// point of interest (QQ QQ QQ QQ)
+    /// s32, resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)
     pub lat: i32,
     /// s32, resolution 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR)
     pub alt: i32,
@@ -600,19 +600,7 @@ impl GazeGuide {
 
     /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
     /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !matches!(self.lon, -1_800_000_000..=1_800_000_000) {
-            return Err(wrap(Invalid::out_of_range(
-                "gaze_guide.lon",
-                i64::from(self.lon),
-            )));
-        }
-        if !matches!(self.lat, -900_000_000..=900_000_000) {
-            return Err(wrap(Invalid::out_of_range(
-                "gaze_guide.lat",
-                i64::from(self.lat),
-            )));
-        }
+    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
         Ok(())
     }
 
@@ -855,6 +843,93 @@ impl ClickToAim {
 impl From<ClickToAim> for Command {
     fn from(params: ClickToAim) -> Self {
         Self::ClickToAim(params)
+    }
+}
+
+/// Shutter (order 0x20): the parameters.
+///
+/// See erratum E-SHUTTER-RECORD-PARAM.
+///
+/// Parameter bytes: 1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct Shutter {
+    /// u8, camera mask. KK: cameras to operate (the cell is illegible, see
+    /// E-SHUTTER-RECORD-PARAM)
+    pub cameras: CameraMask,
+}
+
+impl Shutter {
+    /// The order of this command.
+    pub const ORDER: Order = Order::Shutter;
+
+    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
+    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
+    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
+        Ok(())
+    }
+
+    fn write(&self, out: &mut [u8]) {
+        put(out, 0, &self.cameras.0.to_le_bytes());
+    }
+
+    #[inline]
+    fn read(p: &[u8]) -> Result<Self, Error> {
+        let value = Self {
+            cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
+        };
+        value.check(Error::BadParams)?;
+        Ok(value)
+    }
+}
+
+impl From<Shutter> for Command {
+    fn from(params: Shutter) -> Self {
+        Self::Shutter(params)
+    }
+}
+
+/// Start/stop recording (order 0x21): the parameters.
+///
+/// Starts or stops recording (the document's title is 'Start/stop recording'; whether the
+/// pod toggles or reads the byte as start/stop is open, see E-SHUTTER-RECORD-PARAM).
+///
+/// See erratum E-SHUTTER-RECORD-PARAM.
+///
+/// Parameter bytes: 1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct Record {
+    /// u8, camera mask. KK: cameras to operate (the cell is illegible, see
+    /// E-SHUTTER-RECORD-PARAM)
+    pub cameras: CameraMask,
+}
+
+impl Record {
+    /// The order of this command.
+    pub const ORDER: Order = Order::Record;
+
+    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
+    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
+    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
+        Ok(())
+    }
+
+    fn write(&self, out: &mut [u8]) {
+        put(out, 0, &self.cameras.0.to_le_bytes());
+    }
+
+    #[inline]
+    fn read(p: &[u8]) -> Result<Self, Error> {
+        let value = Self {
+            cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
+        };
+        value.check(Error::BadParams)?;
+        Ok(value)
+    }
+}
+
+impl From<Record> for Command {
+    fn from(params: Record) -> Self {
+        Self::Record(params)
     }
 }
 
@@ -1242,10 +1317,12 @@ impl From<Pip> for Command {
 /// Turning the light on turns night vision on too; turning it off does not turn night
 /// vision off.
 ///
+/// See erratum E-LIGHTING-OFF.
+///
 /// Parameter bytes: 1.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct Lighting {
-    /// u8. TT: lighting intensity
+    /// u8. TT: lighting intensity; 0 switches the light off (the example)
     pub intensity: u8,
 }
 
@@ -1361,10 +1438,10 @@ pub enum Command {
     Track(Track),
     /// Click to aim (order 0x1A).
     ClickToAim(ClickToAim),
-    /// Shutter (order 0x20): no named parameters (constant byte only).
-    Shutter,
-    /// Start/stop recording (order 0x21): no named parameters (constant byte only).
-    Record,
+    /// Shutter (order 0x20).
+    Shutter(Shutter),
+    /// Start/stop recording (order 0x21).
+    Record(Record),
     /// Zoom in continuously (order 0x22).
     ZoomIn(ZoomIn),
     /// Zoom out continuously (order 0x23).
@@ -1412,8 +1489,8 @@ impl Command {
             Self::GazeLock => 0x16,
             Self::Track(_) => 0x17,
             Self::ClickToAim(_) => 0x1A,
-            Self::Shutter => 0x20,
-            Self::Record => 0x21,
+            Self::Shutter(_) => 0x20,
+            Self::Record(_) => 0x21,
             Self::ZoomIn(_) => 0x22,
             Self::ZoomOut(_) => 0x23,
             Self::ZoomStop(_) => 0x24,
@@ -1449,6 +1526,8 @@ impl Command {
             Self::GazeGuide(p) => p.check(Error::InvalidValue),
             Self::Track(p) => p.check(Error::InvalidValue),
             Self::ClickToAim(p) => p.check(Error::InvalidValue),
+            Self::Shutter(p) => p.check(Error::InvalidValue),
+            Self::Record(p) => p.check(Error::InvalidValue),
             Self::ZoomIn(p) => p.check(Error::InvalidValue),
             Self::ZoomOut(p) => p.check(Error::InvalidValue),
             Self::ZoomStop(p) => p.check(Error::InvalidValue),
@@ -1486,8 +1565,8 @@ impl Command {
             Self::GazeLock => 0,
             Self::Track(_) => 10,
             Self::ClickToAim(_) => 5,
-            Self::Shutter => 1,
-            Self::Record => 1,
+            Self::Shutter(_) => 1,
+            Self::Record(_) => 1,
             Self::ZoomIn(_) => 1,
             Self::ZoomOut(_) => 1,
             Self::ZoomStop(_) => 1,
@@ -1511,12 +1590,8 @@ impl Command {
             Self::GazeGuide(p) => p.write(out),
             Self::Track(p) => p.write(out),
             Self::ClickToAim(p) => p.write(out),
-            Self::Shutter => {
-                put(out, 0, &0x01u8.to_le_bytes());
-            }
-            Self::Record => {
-                put(out, 0, &0x01u8.to_le_bytes());
-            }
+            Self::Shutter(p) => p.write(out),
+            Self::Record(p) => p.write(out),
             Self::ZoomIn(p) => p.write(out),
             Self::ZoomOut(p) => p.write(out),
             Self::ZoomStop(p) => p.write(out),
@@ -1617,31 +1692,13 @@ impl Command {
                 if p.len() != 1 {
                     return Err(bad_size("shutter", p.len(), 1));
                 }
-                let raw = u8::from_le_bytes(take(p, 0));
-                if raw != 0x01 {
-                    return Err(Error::BadParams(Invalid {
-                        field: "shutter[0]",
-                        value: i64::from(raw),
-                        reason: Reason::WrongConstant(0x01),
-                    }));
-                }
-
-                Self::Shutter
+                Self::Shutter(Shutter::read(p)?)
             }
             0x21 => {
                 if p.len() != 1 {
                     return Err(bad_size("record", p.len(), 1));
                 }
-                let raw = u8::from_le_bytes(take(p, 0));
-                if raw != 0x01 {
-                    return Err(Error::BadParams(Invalid {
-                        field: "record[0]",
-                        value: i64::from(raw),
-                        reason: Reason::WrongConstant(0x01),
-                    }));
-                }
-
-                Self::Record
+                Self::Record(Record::read(p)?)
             }
             0x22 => {
                 if p.len() != 1 {
