@@ -20,7 +20,11 @@ rust-driver:
 	$(RUST_CARGO) build --release $(RUST_DRIVER)
 
 ## rust-test: fmt, clippy, unit tests and doctests, docs, and the bare-metal build of the crate
-rust-test: rust-fmt rust-clippy rust-unit rust-doc rust-embedded rust-package
+# One step at a time, even under make -j: they share one target directory (build/rust), and
+# cargo's lock does not stop one command from replacing an rlib that another one's doctests
+# are linking against (seen with make test -j2: 4 doctests failed, the rlib gone).
+rust-test:
+	@$(MAKE) --no-print-directory -j1 rust-fmt rust-clippy rust-unit rust-doc rust-embedded rust-package
 
 rust-fmt:
 	cargo fmt --check $(RUST_CRATE)
