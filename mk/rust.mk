@@ -1,7 +1,9 @@
 # Rust: the generated no_std crate (generated/rust) and its conformance driver
 # (conformance/drivers/rust). Every build output goes to build/rust/.
 RUST_TARGET_DIR := $(CURDIR)/build/rust
-RUST_CARGO := CARGO_TARGET_DIR=$(RUST_TARGET_DIR) cargo
+# Not incremental: make test builds each profile of the crate once from scratch, or not at all
+# when nothing changed; incremental compilation cost 30% more CPU on those builds.
+RUST_CARGO := CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=$(RUST_TARGET_DIR) cargo
 RUST_CRATE := --manifest-path generated/rust/Cargo.toml
 RUST_DRIVER := --manifest-path conformance/drivers/rust/Cargo.toml
 RUST_EMBEDDED := thumbv7em-none-eabihf
@@ -18,7 +20,11 @@ rust-driver:
 	$(RUST_CARGO) build --release $(RUST_DRIVER)
 
 ## rust-test: fmt, clippy, unit tests and doctests, docs, and the bare-metal build of the crate
-rust-test: rust-fmt rust-clippy rust-unit rust-doc rust-embedded rust-package
+# One step at a time, even under make -j: they share one target directory (build/rust), and
+# cargo's lock does not stop one command from replacing an rlib that another one's doctests
+# are linking against (seen with make test -j2: 4 doctests failed, the rlib gone).
+rust-test:
+	@$(MAKE) --no-print-directory -j1 rust-fmt rust-clippy rust-unit rust-doc rust-embedded rust-package
 
 rust-fmt:
 	cargo fmt --check $(RUST_CRATE)
@@ -31,9 +37,11 @@ rust-clippy:
 	$(RUST_CARGO) clippy --locked $(RUST_CRATE) --all-targets --all-features -- -D warnings
 	$(RUST_CARGO) clippy $(RUST_DRIVER) --all-targets -- -D warnings
 
+# The doctests (106, each its own program) are linked without debug info: 20% less CPU.
+RUST_DOCTEST_FLAGS := RUSTDOCFLAGS="-C strip=debuginfo"
 rust-unit:
-	$(RUST_CARGO) test --locked $(RUST_CRATE)
-	$(RUST_CARGO) test --locked $(RUST_CRATE) --all-features
+	$(RUST_DOCTEST_FLAGS) $(RUST_CARGO) test --locked $(RUST_CRATE)
+	$(RUST_DOCTEST_FLAGS) $(RUST_CARGO) test --locked $(RUST_CRATE) --all-features
 	$(RUST_CARGO) run --locked --quiet $(RUST_CRATE) --example readme # the README's example, default features
 
 # The crate as crates.io would take it (packaged, then built from the package).
