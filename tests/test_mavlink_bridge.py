@@ -21,9 +21,6 @@ from collections.abc import Iterator
 from typing import Any
 
 import pytest
-
-pytest.importorskip("pymavlink")
-
 from mavlink_peers import ROOT, Rig, mav, wait_until  # noqa: E402
 from xfgcu import HostPacket, PodCode, PodMode, decode  # noqa: E402
 from xfgcu_mavlink.attitude import euler_to_quaternion, quaternion_to_euler, wrap180  # noqa: E402

@@ -5,9 +5,6 @@ from __future__ import annotations
 import math
 
 import pytest
-
-pytest.importorskip("pymavlink")
-
 from mavlink_peers import mav  # noqa: E402
 from xfgcu_mavlink.attitude import euler_to_quaternion  # noqa: E402
 from xfgcu_mavlink.carrier import CarrierTracker  # noqa: E402

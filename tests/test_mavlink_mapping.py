@@ -77,7 +77,6 @@ def test_every_route_has_a_unique_key_and_known_orders() -> None:
 
 # ---- MAVLink -> GCU, end to end -----------------------------------------------------------
 
-pytest.importorskip("pymavlink")
 from mavlink_peers import Rig, mav, wait_until  # noqa: E402
 from xfgcu_mavlink.attitude import euler_to_quaternion  # noqa: E402
 

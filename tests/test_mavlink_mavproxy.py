@@ -18,9 +18,6 @@ import threading
 from pathlib import Path
 
 import pytest
-
-pytest.importorskip("pymavlink")
-
 from mavlink_peers import Rig, wait_until  # noqa: E402
 
 

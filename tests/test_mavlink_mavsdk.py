@@ -16,10 +16,6 @@ from collections.abc import AsyncIterator, Callable
 from typing import Any, TypeVar
 
 import pytest
-
-pytest.importorskip("pymavlink")
-mavsdk_asyncio = pytest.importorskip("mavsdk.asyncio")
-
 from mavlink_peers import Rig, wait_until  # noqa: E402
 from mavsdk.asyncio.plugins.camera import CameraAsync  # noqa: E402
 from mavsdk.asyncio.plugins.gimbal import ControlMode, GimbalAsync, GimbalMode, SendMode  # noqa: E402
