@@ -104,3 +104,12 @@ def subset_mismatches(expected: Any, actual: Any, path: str = "") -> list[str]:
                 out.extend(subset_mismatches(value, actual[key], f"{path}.{key}"))
         return out
     return [] if expected == actual else [f"{path}: expected {expected!r}, got {actual!r}"]
+
+
+def decode_mismatches(vec: dict[str, Any], answer: dict[str, Any]) -> list[str]:
+    """What a driver's decode `answer` gets wrong against a vector's `direction` and `expect`."""
+    if not answer["ok"]:
+        return [f"{vec['id']}: {answer['error']}: {answer['message']}"]
+    packet = answer["packet"]
+    out = [f"{vec['id']}: direction {packet['direction']}"] if packet["direction"] != vec["direction"] else []
+    return out + [f"{vec['id']}: {m}" for m in subset_mismatches(vec["expect"], packet)]

@@ -16,7 +16,7 @@ from typing import Any
 
 import pytest
 
-from conformance.harness import VECTORS, Driver, subset_mismatches, vectors
+from conformance.harness import VECTORS, Driver, decode_mismatches, subset_mismatches, vectors
 
 PEERS = vectors("peers")
 VECS: list[dict[str, Any]] = list(PEERS["vectors"])
@@ -75,20 +75,14 @@ def test_peer_bytes_check_themselves(vec: dict[str, Any]) -> None:
 
 def test_peer_packets_decode_as_the_peers_mean_them(driver: Driver) -> None:
     answers = driver.ask([{"op": "decode", "data": v["hex"]} for v in VECS])
-    failures = []
+    failures: list[str] = []
     for vec, ans in zip(VECS, answers, strict=True):
         if "error" in vec:
             if ans["ok"] or ans["error"] != vec["error"]["kind"]:
                 got = ans["error"] if not ans["ok"] else f"ok ({ans['packet'].get('command')})"
                 failures.append(f"{vec['id']}: expected {vec['error']['kind']}, got {got}")
             continue
-        if not ans["ok"]:
-            failures.append(f"{vec['id']}: {ans['error']}: {ans['message']}")
-            continue
-        pkt = ans["packet"]
-        if pkt["direction"] != vec["direction"]:
-            failures.append(f"{vec['id']}: direction {pkt['direction']}")
-        failures += [f"{vec['id']}: {m}" for m in subset_mismatches(vec["expect"], pkt)]
+        failures += decode_mismatches(vec, ans)
     assert not failures, "\n".join(failures)
 
 

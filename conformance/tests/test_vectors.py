@@ -7,7 +7,7 @@ from typing import Any
 
 import pytest
 
-from conformance.harness import Driver, packets, subset_mismatches, vectors
+from conformance.harness import Driver, decode_mismatches, packets, vectors
 
 PACKETS = packets()
 IDS = [v["id"] for v in PACKETS]
@@ -33,15 +33,9 @@ def test_vector_bytes_check_themselves(vec: dict[str, Any]) -> None:
 
 def test_golden_packets_decode_to_the_documented_values(driver: Driver) -> None:
     answers = driver.ask([{"op": "decode", "data": v["hex"]} for v in PACKETS])
-    failures = []
+    failures: list[str] = []
     for vec, ans in zip(PACKETS, answers, strict=True):
-        if not ans["ok"]:
-            failures.append(f"{vec['id']}: {ans['error']}: {ans['message']}")
-            continue
-        pkt = ans["packet"]
-        if pkt["direction"] != vec["direction"]:
-            failures.append(f"{vec['id']}: direction {pkt['direction']}")
-        failures += [f"{vec['id']}: {m}" for m in subset_mismatches(vec["expect"], pkt)]
+        failures += decode_mismatches(vec, ans)
     assert not failures, "\n".join(failures)
 
 
