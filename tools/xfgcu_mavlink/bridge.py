@@ -20,6 +20,7 @@ import json
 import math
 import os
 import queue
+import select
 import struct
 import sys
 import threading
@@ -216,11 +217,32 @@ class MavLink:
                 conn.close()
 
     def recv(self, timeout: float) -> Any:
+        """One message, or None after about `timeout` seconds.
+
+        pymavlink's reconnect (TCP) is not thread-safe: a read that sees EOF and a write that sees a
+        reset, in two threads, would each open a new connection and the second would close the first.
+        So every call into the connection, reads included, holds the one lock; only the wait for data
+        happens outside it.
+        """
         conn = self.conn
         if conn is None:
             time.sleep(timeout)
             return None
-        return conn.recv_match(blocking=True, timeout=timeout)
+        with self._lock:
+            msg = conn.recv_match(blocking=False)
+        if msg is not None:
+            return msg
+        port = getattr(conn, "port", None)
+        try:
+            fd = port.fileno() if port is not None and hasattr(port, "fileno") else conn.fd
+            if fd is None or fd < 0:
+                time.sleep(timeout)
+            else:
+                select.select([fd], [], [], timeout)
+        except (OSError, ValueError):  # closed under us by a reconnect: the next read says what happened
+            time.sleep(min(timeout, 0.05))
+        with self._lock:
+            return conn.recv_match(blocking=False)
 
     def write(self, data: bytes) -> None:
         conn = self.conn
