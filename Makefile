@@ -66,8 +66,8 @@ spec-check: $(STAMP)
 	$(PY) -m generator check spec/gcu-v*.yaml
 
 lint: $(STAMP)
-	$(PY) -m ruff check --no-cache generator conformance tests bench fuzz tools generated/python generated/sigrok templates/*/filters.py
-	$(PY) -m ruff format --no-cache --check generator conformance tests bench fuzz tools generated/python generated/sigrok templates/*/filters.py
+	$(PY) -m ruff check --no-cache generator conformance tests bench fuzz tools runtime generated/python generated/sigrok templates/*/filters.py
+	$(PY) -m ruff format --no-cache --check generator conformance tests bench fuzz tools runtime generated/python generated/sigrok templates/*/filters.py
 	$(PY) -m mypy --strict generator generated/python/xfgcu conformance/drivers/python conformance/harness.py conformance/tools tools/xfgcu_mavlink
 	MYPYPATH=tests/stubs $(PY) -m mypy --strict generated/sigrok/xfgcu
 	@for f in templates/*/filters.py; do $(PY) -m mypy --strict --no-error-summary $$f || exit 1; done

@@ -37,7 +37,7 @@ DIR = ROOT / "build" / "cache" / "generate"
 # filters), the specs with their schema, the example packets of the conformance vectors
 # (generator/examples.py), the pinned tool versions and the formatters' settings
 # (pyproject.toml: ruff runs in the repository, see FORMATTER_CONFIGS).
-INPUTS = ("generator", "templates", "spec", "conformance/vectors", "requirements.txt", "pyproject.toml")
+INPUTS = ("generator", "templates", "runtime", "spec", "conformance/vectors", "requirements.txt", "pyproject.toml")
 # The files a formatter reads its settings from: in the folder it runs in (the repository)
 # or any folder above it, or the user's configuration folder.
 FORMATTER_CONFIGS = ("pyproject.toml", "ruff.toml", ".ruff.toml", "rustfmt.toml", ".rustfmt.toml")

@@ -3,9 +3,12 @@
 Each templates/<lang>/ folder holds `language.yaml` (naming rules, reserved
 words, type maps, Jinja delimiters: the language as data), optionally
 `filters.py` (a FILTERS dict of Jinja filters for that language), Jinja templates
-(`*.j2`, rendered), macro libraries (`*.jinja`, imported by templates)
-and plain files (copied). Output paths mirror the template
-paths, with `{package}` replaced by the language's package name.
+(`*.j2`, rendered) and macro libraries (`*.jinja`, imported by templates); nothing else.
+Hand-written support code (the runtime: code that does not depend on the spec) lives in
+runtime/<lang>/, is linted and tested as the plain code it is, and is copied into the output
+with a line that names its source (`copied_banner` in language.yaml, per file pattern; files
+that take no comment, such as JSON or a licence text, are copied as they are). Output paths
+mirror the template and runtime paths, with `{package}` replaced by the language's package name.
 Files are written only when their content changes; files the generator no
 longer produces are removed, so generated/<lang>/ is exactly the output.
 
@@ -37,6 +40,7 @@ from . import model as m
 
 ROOT = Path(__file__).resolve().parent.parent
 TEMPLATES = ROOT / "templates"
+RUNTIME = ROOT / "runtime"
 
 
 def camel(name: str) -> str:
@@ -206,7 +210,17 @@ def render(
                 produced[target.with_suffix("")] = text
                 rendered.append(target.with_suffix(""))
             else:
-                produced[target] = src.read_text(encoding="utf-8")
+                raise RuntimeError(
+                    f"{_shown(src)}: a plain file among the templates; hand-written code lives in "
+                    f"runtime/{lang_name}/ (copied with a banner), templates hold only *.j2 and *.jinja"
+                )
+    runtime_dir = RUNTIME / lang_name
+    for src in sorted(p for p in runtime_dir.rglob("*") if p.is_file() and not c.is_cache(p.relative_to(runtime_dir))):
+        rel = src.relative_to(runtime_dir)
+        target = out_dir / str(rel).replace("{package}", package)
+        if target in produced:
+            raise RuntimeError(f"{_shown(src)}: also rendered from a template ({target.relative_to(out_root)})")
+        produced[target] = copied(lang, src)
     produced.update(_format_all(lang, {path: produced[path] for path in rendered}, cache))
     changed = []
     for path, text in produced.items():
@@ -222,6 +236,25 @@ def render(
             elif path.is_dir() and not any(path.iterdir()):
                 path.rmdir()
     return changed
+
+
+def _shown(path: Path) -> str:
+    """A path as errors show it: relative to the repository where it is inside it."""
+    return path.relative_to(ROOT).as_posix() if path.is_relative_to(ROOT) else str(path)
+
+
+def copied(lang: Language, src: Path) -> str:
+    """A runtime file as it goes into the output: its text, after a line that names its source."""
+    text = src.read_text(encoding="utf-8")
+    source = _shown(src)
+    for pattern, banner in lang.data.get("copied_banner", {}).items():
+        if fnmatch.fnmatch(src.name, pattern):
+            line = str(banner).format(source=source)
+            if text.startswith("#!"):  # a script's first line stays first
+                first, _, rest = text.partition("\n")
+                return f"{first}\n{line}\n{rest}"
+            return f"{line}\n{text}"
+    return text
 
 
 def _formatters(lang: Language, path: Path) -> list[list[str]]:

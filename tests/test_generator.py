@@ -5,6 +5,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+import pytest
+
 from generator.__main__ import load_revisions
 from generator.render import ROOT, render
 
@@ -47,7 +49,24 @@ def test_no_timestamps_and_a_banner_naming_the_spec(tmp_path: Path) -> None:
     render(SPEC, "python", tmp_path, REVISIONS)
     for name, text in tree(tmp_path).items():
         assert not re.search(r"20\d\d-\d\d-\d\d[ T]\d\d:\d\d", text), name
-        copied = (ROOT / "templates" / name).exists()  # a plain file copied from templates/: hand-written, no banner
-        if (name.endswith(".py") or name.endswith(".toml")) and not copied:
+        copied = (ROOT / "runtime" / name).exists()  # hand-written runtime: a banner that names its source
+        if copied and name.endswith(".py"):
+            assert text.splitlines()[0] == f"# Copied from runtime/{name} by generator/ (make generate). Edit that file, not this copy.", name
+            assert text.split("\n", 1)[1] == (ROOT / "runtime" / name).read_text(encoding="utf-8"), name
+        elif name.endswith(".py") or name.endswith(".toml"):
             expected = "spec/gcu-v2.0.2.yaml" if "/v0_1/" in name else "spec/gcu-v2.0.6.yaml"
             assert f"Generated from {expected}" in text, name
+
+
+def test_a_plain_file_among_the_templates_is_refused(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Templates hold only *.j2 and *.jinja: hand-written code belongs in runtime/<lang>/."""
+    import shutil
+
+    from generator import render as r
+
+    templates = tmp_path / "templates"
+    shutil.copytree(ROOT / "templates" / "sigrok", templates / "sigrok")
+    (templates / "sigrok" / "helper.py").write_text("X = 1\n")
+    monkeypatch.setattr(r, "TEMPLATES", templates)
+    with pytest.raises(RuntimeError, match=r"helper.py: a plain file among the templates; hand-written code lives in runtime/sigrok/"):
+        render(SPEC, "sigrok", tmp_path / "out", REVISIONS, compiled=None)

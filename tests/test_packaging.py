@@ -50,11 +50,9 @@ def test_licence_texts_at_the_root() -> None:
 
 
 def copied(path: Path) -> bool:
-    """A file copied as it is from templates/ (hand-written code, not rendered from a .j2 template)."""
+    """A file copied from runtime/ (hand-written code, not rendered from a .j2 template)."""
     lang, *rest = path.relative_to(GENERATED).parts
-    return (ROOT / "templates" / lang / Path(*rest).as_posix().replace("xfgcu/", "{package}/", 1)).exists() or (
-        ROOT / "templates" / lang / Path(*rest)
-    ).exists()
+    return (ROOT / "runtime" / lang / Path(*rest)).exists()
 
 
 def test_every_generated_file_carries_the_spdx_identifier() -> None:

@@ -1,3 +1,4 @@
+// Copied from runtime/web/ui.js by generator/ (make generate). Edit that file, not this copy.
 // The packet inspector's page logic: input, the packet list (virtual: only the visible rows
 // exist, so a 10 MB capture stays responsive), the field tree and the hex view with two-way
 // highlighting, and the packet builder. The decoding is inspector.js's. SPDX-License-Identifier: MIT OR Apache-2.0

@@ -35,3 +35,6 @@ formatter:
   "*.py":
     - [ruff, check, --quiet, --select, I, --fix-only, --exit-zero, --stdin-filename, "{path}", "-"]
     - [ruff, format, --quiet, --line-length, "100", --stdin-filename, "{path}", "-"]
+# Runtime files (runtime/python/) are copied into the package after this line, by file pattern.
+copied_banner:
+  "*.py": "# Copied from {source} by generator/ (make generate). Edit that file, not this copy."

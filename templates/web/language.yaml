@@ -5,3 +5,7 @@ delimiters: {}
 reserved: []
 types: {}
 unit_suffix: {"": value}
+# Runtime files (runtime/web/) are copied into the page after this line, by file pattern.
+copied_banner:
+  "*.js": "// Copied from {source} by generator/ (make generate). Edit that file, not this copy."
+  "*.css": "/* Copied from {source} by generator/ (make generate). Edit that file, not this copy. */"

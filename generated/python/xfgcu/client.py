@@ -1,7 +1,8 @@
+# Copied from runtime/python/xfgcu/client.py by generator/ (make generate). Edit that file, not this copy.
 # SPDX-License-Identifier: MIT OR Apache-2.0
 """A host client for a GCU (a real pod or `python -m xfgcu.sim`): the send loop and state.
 
-Hand-written runtime (templates/python/xfgcu/client.py, copied into the package as is);
+Hand-written runtime (runtime/python/xfgcu/client.py, copied into the package with a banner);
 every byte on the wire goes through the generated codec.
 
     from xfgcu import HeadLock, ZoomTo

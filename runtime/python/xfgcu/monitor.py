@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT OR Apache-2.0
 """`python -m xfgcu monitor`: the live state of a GCU, updating in place.
 
-Hand-written runtime (templates/python/xfgcu/monitor.py, copied into the package as is),
+Hand-written runtime (runtime/python/xfgcu/monitor.py, copied into the package with a banner),
 on the generated codec and xfgcu.client. The monitor is a
 host: it sends null commands at the chosen rate with the control values invalid and
 the carrier's INS marked invalid, requests sub frame 0x01, and shows every answer.

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT OR Apache-2.0
 """The virtual GCU: `python -m xfgcu.sim` serves a modelled pod over UDP, TCP and a pty.
 
-Hand-written runtime (templates/python/xfgcu/sim.py, copied into the package as is); every
+Hand-written runtime (runtime/python/xfgcu/sim.py, copied into the package with a banner); every
 packet it reads or writes goes through the generated codec, and every port is the spec's
 (`xfgcu.facts`).
 

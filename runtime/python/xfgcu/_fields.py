@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT OR Apache-2.0
 """Keeping a value inside a frame field: its resolution, its documented range, its circle.
 
-Hand-written runtime (templates/python/xfgcu/_fields.py, copied into the package as is),
+Hand-written runtime (runtime/python/xfgcu/_fields.py, copied into the package with a banner),
 shared by the client (`client`) and the pod model (`pod`), so that both wrap an angle
 and clamp a value the same way. Every number comes from a frame class's generated
 FIELDS table (resolution, unit, documented ranges); nothing of the spec is typed here.

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT OR Apache-2.0
 """The modelled pod behind the virtual GCU (`python -m xfgcu.sim`).
 
-Hand-written runtime (templates/python/xfgcu/pod.py, copied into the package as is).
+Hand-written runtime (runtime/python/xfgcu/pod.py, copied into the package with a banner).
 Every byte it reads or writes goes through the generated codec:
 it takes decoded HostPackets and returns GcuPackets for `encode`.
 

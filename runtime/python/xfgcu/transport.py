@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT OR Apache-2.0
 """Host-side links to a GCU: UDP, TCP client and serial (pyserial).
 
-Hand-written runtime (templates/python/xfgcu/transport.py, copied into the package as is),
+Hand-written runtime (runtime/python/xfgcu/transport.py, copied into the package with a banner),
 for the generated codec. A link moves bytes only; framing is
 xfgcu.StreamParser's job. The ports are the spec's (xfgcu.facts, erratum
 E-UDP-PORT-ROLES): the GCU listens for UDP on UDP_GCU_PORT and sends from it to
