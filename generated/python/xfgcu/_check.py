@@ -1,6 +1,6 @@
+# Copied from runtime/python/xfgcu/_check.py by generator/ (make generate). Edit that file, not this copy.
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """Value checks shared by encoding and decoding.
-
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Each check takes the exception class to raise, so that the same rule rejects a
 value with InvalidValue when encoding and with BadParams when decoding: what

@@ -1,6 +1,6 @@
-"""Typed errors of the GCU Private Protocol codec.
-
-Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
+# Copied from runtime/python/xfgcu/errors.py by generator/ (make generate). Edit that file, not this copy.
+# SPDX-License-Identifier: MIT OR Apache-2.0
+"""Typed errors of the xfgcu codec.
 
 Every error has a `kind`, the same word the conformance driver reports in every
 language: decoding raises a DecodeError, encoding an EncodeError.

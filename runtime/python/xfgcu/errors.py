@@ -1,6 +1,5 @@
-"""Typed errors of the {{ spec.meta.title }} codec.
-
-{{ banner }}
+# SPDX-License-Identifier: MIT OR Apache-2.0
+"""Typed errors of the xfgcu codec.
 
 Every error has a `kind`, the same word the conformance driver reports in every
 language: decoding raises a DecodeError, encoding an EncodeError.

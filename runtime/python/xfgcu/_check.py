@@ -1,6 +1,5 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """Value checks shared by encoding and decoding.
-
-{{ banner }}
 
 Each check takes the exception class to raise, so that the same rule rejects a
 value with InvalidValue when encoding and with BadParams when decoding: what
@@ -30,7 +29,9 @@ def bit(err: type[GcuError], name: str, value: object, mask: int) -> int:
     return integer(err, name, value, 0, mask)
 
 
-def ranges(err: type[GcuError], name: str, value: int, allowed: tuple[tuple[int, int], ...]) -> None:
+def ranges(
+    err: type[GcuError], name: str, value: int, allowed: tuple[tuple[int, int], ...]
+) -> None:
     for lo, hi in allowed:
         if lo <= value <= hi:
             return
