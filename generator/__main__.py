@@ -27,8 +27,19 @@ def spec_files() -> list[Path]:
 
 
 def load_revisions() -> tuple[Spec, ...]:
-    """Every spec revision, oldest first."""
-    return tuple(load_or_exit(f) for f in spec_files())
+    """Every spec revision, oldest first, checked to share the framing (loader.load_revisions)."""
+    from .loader import load_revisions as load_all
+
+    files = spec_files()
+    return load_all(files, [_display_name(f) for f in files])
+
+
+def _display_name(path: Path) -> str | None:
+    """A spec file's name in errors: relative to the repository where it is inside it."""
+    try:
+        return str(path.resolve().relative_to(ROOT))
+    except ValueError:
+        return None
 
 
 def revision_file(name: str) -> Path:
@@ -131,11 +142,7 @@ def load_or_exit(path: Path) -> Spec:
     """Load a spec file, naming it relative to the repository in errors (raises SpecErrors, SpecError)."""
     from .loader import load_spec
 
-    try:
-        rel = path.resolve().relative_to(ROOT)
-        return load_spec(path, display_name=str(rel))
-    except ValueError:
-        return load_spec(path)
+    return load_spec(path, display_name=_display_name(path))
 
 
 def generate(out: Path, langs: tuple[str, ...], use_cache: bool = True) -> int:

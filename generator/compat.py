@@ -35,15 +35,19 @@ class Change:
 
 
 # ---- wire fingerprints ------------------------------------------------------
+# Hashes over the model's layouts (generator/model.py FieldLayout: a field without its
+# documentation, the rule of same_layout). Each hash takes a fixed part of the layout, written
+# as below: the text of these strings decides every fingerprint and the digests recorded in
+# spec/released.yaml, so it does not change.
 
 
-def _field_wire(f: m.Field, validity: bool = False) -> str:
+def _field_wire(f: m.FieldLayout, validity: bool = False) -> str:
     """Name, place, type and size; for parameters also what a decoder accepts (ranges, enum values)."""
-    bits = ",".join(f"{b.name}:{b.lsb}:{b.width}" for b in f.bits)
+    bits = ",".join(f"{name}:{lsb}:{width}" for name, lsb, width, _ in f.bits)
     const = "" if f.const is None else f"={f.const}"
     accepts = ""
     if validity:
-        accepts = _ranges(f.ranges) + ("{" + ",".join(str(v.value) for v in f.enum.values) + "}" if f.enum else "")
+        accepts = _ranges(f.ranges) + ("{" + ",".join(str(value) for value, _ in f.enum.values) + "}" if f.enum else "")
     return f"{f.name}@{f.offset}:{f.type}:{f.size}{const}[{bits}]{accepts}"
 
 
@@ -53,18 +57,18 @@ def _digest(text: str) -> int:
 
 def command_fingerprint(c: m.Command) -> int:
     """32 bits over the command's name, order and parameter layout and validity (cf. MAVLink CRC_EXTRA)."""
-    return _digest(f"{c.name}#{c.order}(" + ";".join(_field_wire(p, validity=True) for p in c.params) + ")")
+    return _digest(f"{c.name}#{c.order}(" + ";".join(_field_wire(p, validity=True) for p in c.params_layout) + ")")
 
 
 def frame_fingerprint(fr: m.Frame) -> int:
-    return _digest(f"{fr.name}@{fr.offset}+{fr.size}{{" + ";".join(_field_wire(f) for f in fr.fields) + "}")
+    return _digest(f"{fr.name}@{fr.offset}+{fr.size}{{" + ";".join(_field_wire(f.layout) for f in fr.fields) + "}")
 
 
 def _framing_parts(spec: m.Spec) -> list[str]:
     """The version byte, CRC, headers and length bounds, as the digests below take them."""
     parts = [f"v{spec.version}", f"crc{spec.crc.poly}:{spec.crc.init}:{spec.crc.xor_out}:{spec.crc.byte_order}"]
     parts += [f"{d.name}:{d.header[0]:02x}{d.header[1]:02x}" for d in spec.directions]
-    parts += [f"len{spec.packet['min_length']}..{spec.packet['max_length']}"]
+    parts += [f"len{spec.packet.min_length}..{spec.packet.max_length}"]
     return parts
 
 
@@ -83,17 +87,18 @@ def release_digest(spec: m.Spec) -> int:
     caught however many commits ago it was made (the git comparison only sees HEAD~1).
     """
 
-    def field(f: m.Field) -> str:
-        bits = ",".join(f"{b.name}:{b.lsb}:{b.width}:{int(b.reserved)}" for b in f.bits)
+    def field(f: m.FieldLayout) -> str:
+        bits = ",".join(f"{name}:{lsb}:{width}:{int(reserved)}" for name, lsb, width, reserved in f.bits)
         enum = f.enum.name if f.enum else ""
         return f"{f.name}@{f.offset}:{f.type}:{f.size}={f.const}{_ranges(f.ranges)}*{f.scale}{f.unit}<{enum}>[{bits}]"
 
     parts = _framing_parts(spec)
-    parts += [f"{fr.name}{{" + ";".join(field(f) for f in fr.fields) + "}" for fr in spec.frames]
-    parts += [f"enum {e.name}{{" + ",".join(f"{v.value}={v.name}" for v in e.values) + "}" for e in spec.enums]
+    parts += [f"{fr.name}{{" + ";".join(field(f.layout) for f in fr.fields) + "}" for fr in spec.frames]
+    parts += [f"enum {e.name}{{" + ",".join(f"{value}={name}" for value, name in e.layout.values) + "}" for e in spec.enums]
     for c in spec.commands_by_order:
-        states = ",".join(f"{s.value}={s.name}" for s in c.states)
-        parts.append(f"{c.name}#{c.order}(" + ";".join(field(p) for p in c.params) + f")[{states}]{int(c.failed_cameras)}")
+        states, failed_cameras = c.states_layout
+        listed = ",".join(f"{value}={name}" for value, name in states)
+        parts.append(f"{c.name}#{c.order}(" + ";".join(field(p) for p in c.params_layout) + f")[{listed}]{int(failed_cameras)}")
     return _digest("|".join(parts))
 
 
@@ -115,9 +120,12 @@ def diff(old: m.Spec, new: m.Spec) -> list[Change]:
         new.crc.byte_order,
     ):
         out.append(Change(BREAKING, "crc", f"{old.crc.name} -> {new.crc.name}"))
-    for key in ("min_length", "max_length"):
-        if old.packet[key] != new.packet[key]:
-            out.append(Change(BREAKING, f"packet.{key}", f"{old.packet[key]} -> {new.packet[key]}"))
+    for key, was, now in (
+        ("min_length", old.packet.min_length, new.packet.min_length),
+        ("max_length", old.packet.max_length, new.packet.max_length),
+    ):
+        if was != now:
+            out.append(Change(BREAKING, f"packet.{key}", f"{was} -> {now}"))
     new_frames = {f.name: f for f in new.frames}
     for fr in old.frames:
         if fr.name in new_frames:
@@ -136,7 +144,7 @@ def diff(old: m.Spec, new: m.Spec) -> list[Change]:
     for e in old.errata:
         if e.id not in {x.id for x in new.errata}:
             out.append(Change(DOCS, f"errata.{e.id}", "erratum removed"))
-    if old.meta.get("history") != new.meta.get("history"):
+    if old.meta.history != new.meta.history:
         out.append(Change(DOCS, "meta.history", "revision history changed"))
     return out
 
@@ -164,7 +172,7 @@ def _diff_fields(where: str, old: Iterable[m.Field], new: Iterable[m.Field], fra
             )
             if same_place is not None and frame:
                 matched.add(same_place.name)
-                kind = COMPATIBLE if _layout(f) == _layout(same_place) else BREAKING
+                kind = COMPATIBLE if f.layout.wire == same_place.layout.wire else BREAKING
                 out.append(Change(kind, f"{where}.{f.name}", f"renamed {same_place.name}"))
                 out += _diff_field(f"{where}.{same_place.name}", f, same_place, frame)
             elif frame and f.reserved:
@@ -182,10 +190,6 @@ def _diff_fields(where: str, old: Iterable[m.Field], new: Iterable[m.Field], fra
                 Change(kind, f"{where}.{g.name}", f"added ({g.type} at byte {g.offset}){' in reserved bytes' if reserved_before else ''}")
             )
     return out
-
-
-def _layout(f: m.Field) -> tuple[int, str, int, int | None]:
-    return (f.offset, f.type, f.size, f.const)
 
 
 def _diff_field(where: str, f: m.Field, g: m.Field, frame: bool) -> list[Change]:
@@ -316,8 +320,8 @@ def _diff_support(old: m.Spec, new: m.Spec) -> list[Change]:
 def changelog(old: m.Spec, new: m.Spec) -> str:
     changes = diff(old, new)
     lines = [
-        f"Changes from document V{old.meta['document_version']} (protocol {old.meta['protocol_version_name']}) "
-        f"to V{new.meta['document_version']} (protocol {new.meta['protocol_version_name']})",
+        f"Changes from document V{old.meta.document_version} (protocol {old.meta.protocol_version_name}) "
+        f"to V{new.meta.document_version} (protocol {new.meta.protocol_version_name})",
         f"fingerprint {spec_fingerprint(old):08x} -> {spec_fingerprint(new):08x}",
     ]
     for kind in KINDS:

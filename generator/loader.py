@@ -7,7 +7,7 @@ The result is the typed model of generator/model.py.
 from __future__ import annotations
 
 import json
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -29,11 +29,77 @@ class SpecErrors(Exception):
 
 
 def load_spec(path: str | Path, display_name: str | None = None) -> m.Spec:
-    src = load_merged(Path(path), display_name)
+    return _load(Path(path), display_name)[1]
+
+
+def load_revisions(paths: Sequence[str | Path], display_names: Sequence[str | None] | None = None) -> tuple[m.Spec, ...]:
+    """Load the revisions of a spec set, oldest first, and check that they share the framing.
+
+    Every revision has the framing of the newest (FRAMING: header bytes, the offsets of the
+    length, version, order and payload, the length bounds, the sub-frame header and the CRC),
+    because a stream parser finds a packet before it reads its version byte; an older revision
+    that differs is reported at its own file and line.
+    """
+    names = list(display_names) if display_names is not None else [None] * len(paths)
+    loaded = [_load(Path(p), n) for p, n in zip(paths, names, strict=True)]
+    errors = _framing_across(loaded)
+    if errors:
+        raise SpecErrors(errors)
+    return tuple(spec for _, spec in loaded)
+
+
+def _load(path: Path, display_name: str | None) -> tuple[Located, m.Spec]:
+    src = load_merged(path, display_name)
     schema_errors = _schema_errors(src)
     if schema_errors:
         raise SpecErrors(schema_errors)
-    return _Builder(src).build()
+    return src, _Builder(src).build()
+
+
+# What every revision of a spec set shares with the newest: (place in the spec, its value in the model).
+_PACKET_KEYS = ("byte_order", "length_offset", "version_offset", "order_offset", "payload_offset", "min_length", "max_length")
+_CRC_KEYS = ("poly", "init", "reflect_in", "reflect_out", "xor_out", "byte_order", "covers")
+
+
+def _framing(spec: m.Spec) -> list[tuple[Path_, object]]:
+    pk, crc = spec.packet, spec.crc
+    out: list[tuple[Path_, object]] = [(("packet", k), getattr(pk, k)) for k in _PACKET_KEYS]
+    out += [
+        (("packet", "sub_frame", "header_offset"), pk.sub_frame.header_offset),
+        (("packet", "sub_frame", "header"), pk.sub_frame.header),
+    ]
+    for d in spec.directions:
+        out += [(("packet", "directions", d.name, "header"), list(d.header)), (("packet", "directions", d.name, "payload"), d.payload)]
+    out += [(("crc", k), getattr(crc, k)) for k in _CRC_KEYS]
+    return out
+
+
+def _framing_across(loaded: Sequence[tuple[Located, m.Spec]]) -> list[SpecError]:
+    if not loaded:
+        return []
+    newest_src, newest = loaded[-1]
+    reference = dict(_framing(newest))
+    errors = []
+    for src, spec in loaded[:-1]:
+        for path, value in _framing(spec):
+            if path in reference and value != reference[path]:
+                where = ".".join(str(p) for p in path)
+                errors.append(
+                    src.error(
+                        path,
+                        f"{where} is {_shown(value)}, {newest_src.file} (the newest revision) has {_shown(reference[path])}:"
+                        " every revision shares the framing (a stream parser finds a packet before it reads its version)",
+                    )
+                )
+    return errors
+
+
+def _shown(value: object) -> str:
+    if isinstance(value, list):
+        return "[" + ", ".join(f"0x{v:02X}" for v in value) + "]"
+    if isinstance(value, int) and not isinstance(value, bool):
+        return str(value)
+    return repr(value)
 
 
 # The CRC coverage every generated codec implements: the packet's bytes before the CRC field.
@@ -95,6 +161,62 @@ def _schema_errors(src: Located) -> list[SpecError]:
     return found
 
 
+# ---- the plain sections, as the model's types (the schema has checked their shape) ----------
+
+
+def _meta(d: dict[str, Any]) -> m.Meta:
+    history = tuple(m.HistoryEntry(h["document_version"], h["protocol_version_name"], h["summary"], h.get("date")) for h in d["history"])
+    unknowns = tuple(m.Unknown(u["about"], u["why"]) for u in d["unknowns"]) if "unknowns" in d else None
+    return m.Meta(
+        title=d["title"],
+        vendor=d["vendor"],
+        document_version=d["document_version"],
+        document_date=d["document_date"],
+        protocol_version=d["protocol_version"],
+        protocol_version_name=d["protocol_version_name"],
+        source=d["source"],
+        history=history,
+        unknowns=unknowns,
+    )
+
+
+def _packet(d: dict[str, Any]) -> m.Packet:
+    sf = d["sub_frame"]
+    return m.Packet(
+        byte_order=d["byte_order"],
+        length_offset=d["length_offset"],
+        version_offset=d["version_offset"],
+        order_offset=d["order_offset"],
+        payload_offset=d["payload_offset"],
+        min_length=d["min_length"],
+        max_length=d["max_length"],
+        sub_frame=m.SubFrame(sf["header_offset"], sf["header"], sf["absent"]),
+    )
+
+
+def _transport(d: dict[str, Any]) -> m.Transport:
+    r, u, udp, tcp = d["rate_hz"], d["uart"], d["udp"], d["tcp"]
+    return m.Transport(
+        mode=d["mode"],
+        doc=d["doc"],
+        repeat_rule=d["repeat_rule"],
+        rate_hz=m.RateHz(r["min"], r["max"], r.get("doc", "")),
+        uart=m.Uart(u["level"], u["data_bits"], u["stop_bits"], u["parity"], u["duplex"], tuple(u["baud_rates"]), u.get("doc", "")),
+        udp=m.Udp(udp["source_port"], udp["destination_port"], udp["destination"]),
+        tcp=m.Tcp(tcp["role"], tcp["port"], tcp.get("doc", "")),
+    )
+
+
+def _control_value(d: dict[str, Any]) -> m.ControlValue:
+    r = d.get("range")
+    return m.ControlValue(d["doc"], None if r is None else (r[0], r[1]), d.get("scale"), d.get("unit", ""))
+
+
+def _gps_time(d: dict[str, Any]) -> m.GpsTime:
+    y, mo, day, h, mi, sec = d["gps_epoch"]
+    return m.GpsTime(d["doc"], (y, mo, day, h, mi, sec), d["min_year"], d["max_year"], d["max_week"], d["seconds_per_week"])
+
+
 class _Builder:
     def __init__(self, src: Located) -> None:
         self.src = src
@@ -127,17 +249,19 @@ class _Builder:
             raise SpecErrors(self.errors)
         return m.Spec(
             file=self.src.file,
-            meta=d["meta"],
+            meta=_meta(d["meta"]),
             crc=crc,
-            packet=d["packet"],
+            packet=_packet(d["packet"]),
             directions=directions,
-            transport=d["transport"],
-            camera_mask=d["camera_mask"],
-            control_values=d["control_values"],
+            transport=_transport(d["transport"]),
+            camera_mask=m.CameraMask(
+                d["camera_mask"]["doc"], tuple(m.Camera(c["bit"], c["name"], c.get("doc", "")) for c in d["camera_mask"]["cameras"])
+            ),
+            control_values={k: _control_value(v) for k, v in d["control_values"].items()},
             enums=tuple(enums.values()),
             frames=frames,
             commands=commands,
-            gps_time=d["gps_time"],
+            gps_time=_gps_time(d["gps_time"]),
             support=support,
             errata=errata,
             unknowns=_unknown_notes(d),
@@ -388,7 +512,7 @@ class _Builder:
         for dname, dd in pk["directions"].items():
             path: Path_ = ("packet", "directions", dname)
             chosen = {}
-            for role, offset in (("main", 5), ("sub", pk["sub_frame"]["header_offset"])):
+            for role, offset in (("main", pk["version_offset"] + 1), ("sub", pk["sub_frame"]["header_offset"])):
                 fr = frames.get(dd[role])
                 if fr is None:
                     self.fail(path + (role,), f"direction {dname}: unknown frame {dd[role]!r}")
@@ -474,7 +598,43 @@ class _Builder:
             owner.setdefault(name, str(path[0]))
 
     def packet(self, commands: Iterable[m.Command]) -> None:
+        """The framing invariants every codec relies on: the parts of a packet follow each other without gap or overlap.
+
+        header (2 bytes) | length S (u16) | version (1) | main frame | sub frame (header byte first) | order (1) |
+        payload | CRC (2 bytes, the last), and the payload's length fits one byte.
+        """
         pk = self.d["packet"]
+        header_size = 2  # spec/schema.json: a direction's header is two bytes
+        if pk["length_offset"] != header_size:
+            self.fail(
+                ("packet", "length_offset"),
+                f"length_offset is {pk['length_offset']}: the length (u16) follows the {header_size} header bytes, at {header_size}",
+            )
+        elif pk["version_offset"] != pk["length_offset"] + 2:
+            self.fail(
+                ("packet", "version_offset"),
+                f"version_offset is {pk['version_offset']}: the version byte follows the length, at {pk['length_offset'] + 2}",
+            )
+        main_size = next((self.d["frames"][d["main"]]["size"] for d in pk["directions"].values() if d["main"] in self.d["frames"]), 32)
+        if pk["sub_frame"]["header_offset"] != pk["version_offset"] + 1 + main_size:
+            self.fail(
+                ("packet", "sub_frame", "header_offset"),
+                f"sub_frame.header_offset is {pk['sub_frame']['header_offset']}: the sub frame follows the main frame"
+                f" (bytes {pk['version_offset'] + 1}-{pk['version_offset'] + main_size}), at {pk['version_offset'] + 1 + main_size}",
+            )
+        if pk["sub_frame"]["header"] == 0:
+            self.fail(("packet", "sub_frame", "header"), "sub_frame.header is 0x00: an all-zero sub frame means that there is none")
+        if pk["max_length"] - pk["min_length"] > 255:
+            self.fail(
+                ("packet", "max_length"),
+                f"max_length {pk['max_length']} allows {pk['max_length'] - pk['min_length']} payload bytes;"
+                " the codecs keep the payload length in one byte (at most 255)",
+            )
+        if self.d["crc"]["byte_order"] != "big":
+            self.fail(
+                ("crc", "byte_order"),
+                f"crc.byte_order is {self.d['crc']['byte_order']}: the generated codecs send the CRC high byte first (big)",
+            )
         if pk["min_length"] != pk["payload_offset"] + 2:
             self.fail(("packet", "min_length"), f"min_length must be payload_offset + 2 CRC bytes = {pk['payload_offset'] + 2}")
         if pk["order_offset"] != pk["sub_frame"]["header_offset"] + 32 or pk["payload_offset"] != pk["order_offset"] + 1:

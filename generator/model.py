@@ -6,9 +6,10 @@ Nothing here knows about YAML (see loader.py) or about any target language
 
 from __future__ import annotations
 
+import calendar
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from decimal import Decimal
-from typing import Any
 
 INT_TYPES: dict[str, tuple[int, bool]] = {
     # name: (size in bytes, signed)
@@ -25,6 +26,30 @@ def type_limits(type_name: str) -> tuple[int, int]:
     size, signed = INT_TYPES[type_name]
     bits = size * 8
     return (-(1 << (bits - 1)), (1 << (bits - 1)) - 1) if signed else (0, (1 << bits) - 1)
+
+
+# The struct format character of each integer type (little-endian packing is the caller's "<");
+# a bytes field of size n is "{n}s".
+STRUCT_FORMATS: dict[str, str] = {"u8": "B", "s8": "b", "u16": "H", "s16": "h", "u32": "I", "s32": "i"}
+
+
+def storage_type(width: int) -> str:
+    """The smallest unsigned integer type that holds `width` bits (a bitfield member's value)."""
+    for name in ("u8", "u16", "u32"):
+        if width <= INT_TYPES[name][0] * 8:
+            return name
+    raise ValueError(f"no integer type holds {width} bits")
+
+
+def span(offset: int, size: int) -> str:
+    """Byte offsets as the document numbers them: '12', or '12-13' for two bytes."""
+    return str(offset) if size == 1 else f"{offset}-{offset + size - 1}"
+
+
+def epoch_seconds(date: Sequence[int]) -> int:
+    """Seconds since 1970 of [Y, M, D, h, m, s] (UTC, no leap seconds)."""
+    y, mo, d, h, mi, s = (int(v) for v in date)
+    return calendar.timegm((y, mo, d, h, mi, s, 0, 0, 0))
 
 
 def scale_decimals(scale: float | None) -> int:
@@ -54,6 +79,23 @@ class Enum:
     def by_value(self, value: int) -> EnumValue | None:
         return next((v for v in self.values if v.value == value), None)
 
+    @property
+    def layout(self) -> EnumLayout:
+        """The enum without its documentation: name, type, and each value with its name."""
+        return EnumLayout(self.name, self.type, tuple((v.value, v.name) for v in self.values))
+
+    @property
+    def accepted(self) -> tuple[str, tuple[int, ...]]:
+        """What a check of this enum accepts: its type and its values (names aside)."""
+        return (self.type, tuple(sorted(v.value for v in self.values)))
+
+
+@dataclass(frozen=True)
+class EnumLayout:
+    name: str
+    type: str
+    values: tuple[tuple[int, str], ...]  # (value, name), in spec order
+
 
 @dataclass(frozen=True)
 class Bit:
@@ -66,6 +108,15 @@ class Bit:
     @property
     def mask(self) -> int:
         return (1 << self.width) - 1
+
+    @property
+    def storage_type(self) -> str:
+        """The smallest unsigned type that holds the member's value (u8, u16 or u32)."""
+        return storage_type(self.width)
+
+    @property
+    def layout(self) -> tuple[str, int, int, bool]:
+        return (self.name, self.lsb, self.width, self.reserved)
 
 
 @dataclass(frozen=True)
@@ -111,11 +162,80 @@ class Field:
         return (0, 255) if self.is_bytes else type_limits(self.type)
 
     @property
+    def min(self) -> int:
+        """The smallest value of the integer type (0 for a bytes field)."""
+        return self.limits[0]
+
+    @property
+    def max(self) -> int:
+        """The largest value of the integer type (255, per byte, for a bytes field)."""
+        return self.limits[1]
+
+    @property
+    def span(self) -> str:
+        """The field's bytes as the document numbers them: '12' or '12-13'."""
+        return span(self.offset, self.size)
+
+    @property
+    def struct_format(self) -> str:
+        """Its Python struct format character: 'h' for s16, '6s' for a 6-byte run."""
+        return f"{self.size}s" if self.is_bytes else STRUCT_FORMATS[self.type]
+
+    @property
     def checked_ranges(self) -> tuple[tuple[int, int], ...]:
         """The ranges to enforce; empty when the type's own limits suffice."""
         if len(self.ranges) == 1 and self.ranges[0] == self.limits:
             return ()
         return self.ranges
+
+    @property
+    def bits_layout(self) -> tuple[str, tuple[tuple[str, int, int, bool], ...]]:
+        """A bitfield's type without the field: its integer type and its bits (name, lsb, width, reserved)."""
+        return (self.type, tuple(b.layout for b in self.bits))
+
+    @property
+    def layout(self) -> FieldLayout:
+        """The field without its documentation (see FieldLayout)."""
+        return FieldLayout(
+            name=self.name,
+            offset=self.offset,
+            type=self.type,
+            size=self.size,
+            const=self.const,
+            ranges=self.ranges,
+            scale=self.scale,
+            unit=self.unit,
+            enum=self.enum.layout if self.enum else None,
+            bits=tuple(b.layout for b in self.bits),
+            reserved=self.reserved,
+            camera_mask=self.camera_mask,
+        )
+
+
+@dataclass(frozen=True)
+class FieldLayout:
+    """A field or parameter without its documentation: everything a codec, a decoder's checks,
+    a typed API or a dissector depends on. Two fields are the same layout (same_layout) when
+    these are equal; the wire fingerprints and the release digest are hashes over it (compat.py).
+    """
+
+    name: str
+    offset: int
+    type: str
+    size: int
+    const: int | None
+    ranges: tuple[tuple[int, int], ...]
+    scale: float | None
+    unit: str
+    enum: EnumLayout | None
+    bits: tuple[tuple[str, int, int, bool], ...]  # (name, lsb, width, reserved)
+    reserved: bool
+    camera_mask: bool
+
+    @property
+    def wire(self) -> tuple[int, str, int, int | None]:
+        """Only what decides the bytes: offset, type, size and a constant value."""
+        return (self.offset, self.type, self.size, self.const)
 
 
 @dataclass(frozen=True)
@@ -127,6 +247,11 @@ class Frame:
     size: int
     fields: tuple[Field, ...]
     doc: str = ""
+
+    @property
+    def layout(self) -> tuple[str, str, int, int, tuple[FieldLayout, ...]]:
+        """The frame without its documentation: direction, role, place and its fields' layouts (its name aside)."""
+        return (self.direction, self.role, self.offset, self.size, tuple(f.layout for f in self.fields))
 
 
 @dataclass(frozen=True)
@@ -161,6 +286,16 @@ class Command:
     @property
     def has_state(self) -> bool:
         return bool(self.states) or self.failed_cameras
+
+    @property
+    def params_layout(self) -> tuple[FieldLayout, ...]:
+        """The parameters without their documentation (the command's name and order aside)."""
+        return tuple(p.layout for p in self.params)
+
+    @property
+    def states_layout(self) -> tuple[tuple[tuple[int, str], ...], bool]:
+        """The execution states (value, name) and whether a failed-camera mask is one."""
+        return (tuple((s.value, s.name) for s in self.states), self.failed_cameras)
 
 
 @dataclass(frozen=True)
@@ -268,20 +403,171 @@ class Attitude:
     unknown: str = ""
 
 
+# ---- the spec's plain sections (meta, packet, transport, camera mask, control values, GPS time) ----
+
+
+@dataclass(frozen=True)
+class HistoryEntry:
+    """One row of the document's revision history."""
+
+    document_version: str
+    protocol_version_name: str
+    summary: str
+    date: str | None = None
+
+
+@dataclass(frozen=True)
+class Unknown:
+    """What a reconstructed revision could not place at all (meta.unknowns)."""
+
+    about: str
+    why: str
+
+
+@dataclass(frozen=True)
+class Meta:
+    title: str
+    vendor: str
+    document_version: str
+    document_date: str
+    protocol_version: int
+    protocol_version_name: str
+    source: str
+    history: tuple[HistoryEntry, ...]
+    unknowns: tuple[Unknown, ...] | None = None  # only in a reconstructed revision
+
+
+@dataclass(frozen=True)
+class SubFrame:
+    header_offset: int
+    header: int
+    absent: str
+
+
+@dataclass(frozen=True)
+class Packet:
+    """The framing: where the length, version, order and payload are, and the length bounds.
+
+    The spec's packet.directions are Spec.directions (with their frames). The loader checks
+    that these offsets tile the packet (header, length, version, main frame, sub frame, order,
+    payload, CRC) and that every revision of a spec set shares them (loader.load_revisions).
+    """
+
+    byte_order: str
+    length_offset: int
+    version_offset: int
+    order_offset: int
+    payload_offset: int
+    min_length: int
+    max_length: int
+    sub_frame: SubFrame
+
+    @property
+    def crc_size(self) -> int:
+        """The CRC's bytes at the end of every packet (a packet without payload is payload_offset + CRC)."""
+        return self.min_length - self.payload_offset
+
+    @property
+    def max_payload(self) -> int:
+        """The most parameter or execution-state bytes a packet may carry."""
+        return self.max_length - self.min_length
+
+
+@dataclass(frozen=True)
+class RateHz:
+    min: float
+    max: float
+    doc: str = ""
+
+
+@dataclass(frozen=True)
+class Uart:
+    level: str
+    data_bits: int
+    stop_bits: int
+    parity: str
+    duplex: str
+    baud_rates: tuple[int, ...]
+    doc: str = ""
+
+
+@dataclass(frozen=True)
+class Udp:
+    source_port: int
+    destination_port: int
+    destination: str
+
+
+@dataclass(frozen=True)
+class Tcp:
+    role: str
+    port: int
+    doc: str = ""
+
+
+@dataclass(frozen=True)
+class Transport:
+    mode: str
+    doc: str
+    repeat_rule: str
+    rate_hz: RateHz
+    uart: Uart
+    udp: Udp
+    tcp: Tcp
+
+
+@dataclass(frozen=True)
+class Camera:
+    bit: int
+    name: str
+    doc: str = ""
+
+
+@dataclass(frozen=True)
+class CameraMask:
+    doc: str
+    cameras: tuple[Camera, ...]
+
+
+@dataclass(frozen=True)
+class ControlValue:
+    """How a host control value (bytes 5-10) reads under one meaning; `invalid` has no range or scale."""
+
+    doc: str
+    range: tuple[int, int] | None = None
+    scale: float | None = None
+    unit: str = ""
+
+
+@dataclass(frozen=True)
+class GpsTime:
+    doc: str
+    gps_epoch: tuple[int, int, int, int, int, int]  # [Y, M, D, h, m, s]
+    min_year: int
+    max_year: int
+    max_week: int
+    seconds_per_week: int
+
+    @property
+    def epoch_seconds(self) -> int:
+        """The GPS epoch in seconds since 1970."""
+        return epoch_seconds(self.gps_epoch)
+
+
 @dataclass(frozen=True)
 class Spec:
     file: str  # path of the spec file, relative to the repository root
-    meta: dict[str, Any]
+    meta: Meta
     crc: Crc
-    packet: dict[str, Any]
+    packet: Packet
     directions: tuple[Direction, ...]
-    transport: dict[str, Any]
-    camera_mask: dict[str, Any]
-    control_values: dict[str, Any]
+    transport: Transport
+    camera_mask: CameraMask
+    control_values: dict[str, ControlValue]  # meaning (angular_velocity, ..., invalid) -> how it reads
     enums: tuple[Enum, ...]
     frames: tuple[Frame, ...]
     commands: tuple[Command, ...]
-    gps_time: dict[str, Any]
+    gps_time: GpsTime
     support: Support
     errata: tuple[Erratum, ...]
     # the per-item `unknown` notes of a reconstructed revision: (dotted place, note)
@@ -290,7 +576,7 @@ class Spec:
 
     @property
     def version(self) -> int:
-        return int(self.meta["protocol_version"])
+        return self.meta.protocol_version
 
     @property
     def max_param_size(self) -> int:
@@ -320,3 +606,53 @@ class Spec:
     @property
     def commands_by_order(self) -> tuple[Command, ...]:
         return tuple(sorted(self.commands, key=lambda c: c.order))
+
+    # ---- the same layout in another revision (see same_layout) ----------------------------------
+    def frame_like(self, fr: Frame) -> Frame | None:
+        """This revision's frame with the layout of `fr` (of another revision), or None."""
+        return next((n for n in self.frames if same_layout(n, fr)), None)
+
+    def command_like(self, c: Command) -> Command | None:
+        """This revision's command whose parameters have the layout of those of `c`, or None.
+
+        A command with the same order comes first, then one with the same name, then any
+        (the typed parameter struct is what is shared). None for a command without parameters.
+        """
+        if not c.params:
+            return None
+        found = [n for n in self.commands_by_order if same_layout(n, c)]
+        found.sort(key=lambda n: (n.order != c.order, n.name != c.name))
+        return found[0] if found else None
+
+    def bitfield_like(self, f: Field) -> tuple[Frame, Field] | None:
+        """(frame, field) of this revision's bitfield with the bits of `f`, one at the same offset first, or None."""
+        found = [(fr, g) for fr in self.frames for g in fr.fields if g.bits and g.bits_layout == f.bits_layout]
+        found.sort(key=lambda pair: pair[1].offset != f.offset)
+        return found[0] if found else None
+
+    def enum_accepting(self, e: Enum) -> Enum | None:
+        """This revision's command enum that accepts the same values as `e` (its check can be shared), or None."""
+        return next((n for n in self.command_enums if n.accepted == e.accepted), None)
+
+
+def same_layout(a: Field | Frame | Command, b: Field | Frame | Command) -> bool:
+    """True when two fields, frames or commands (usually of two revisions) are the same layout.
+
+    The one rule for every target and for compat.py: equal when everything but the documentation
+    is equal (Field.layout: name, place, type, constant, ranges, scale and unit, enum values with
+    their names, bits). A frame's name is not compared, a command's parameters are (not its name,
+    order or execution states).
+    """
+    if isinstance(a, Field) and isinstance(b, Field):
+        return a.layout == b.layout
+    if isinstance(a, Frame) and isinstance(b, Frame):
+        return a.layout == b.layout
+    if isinstance(a, Command) and isinstance(b, Command):
+        return a.params_layout == b.params_layout
+    return False
+
+
+def protocols(revisions: Iterable[Spec]) -> tuple[Spec, ...]:
+    """The newest revision of each protocol version, oldest version first (`revisions` oldest first)."""
+    newest = {r.version: r for r in revisions}
+    return tuple(newest[v] for v in sorted(newest))

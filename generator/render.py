@@ -75,7 +75,7 @@ class Language:
 
 def protocol_name(spec: m.Spec) -> str:
     """An identifier for the protocol version of `spec`: V0.2 -> v0_2."""
-    return str(spec.meta["protocol_version_name"]).lower().replace(".", "_")
+    return spec.meta.protocol_version_name.lower().replace(".", "_")
 
 
 def hex_literal(value: int, width: int = 2) -> str:
@@ -118,7 +118,7 @@ def environment(lang: Language, compiled: Path | None = None) -> jinja2.Environm
         ident=lang.ident,
         hex=hex_literal,
         hint=lambda f: lang.type_of(f, "hint"),
-        fmt=lambda f: lang.type_of(f, "struct"),
+        fmt=lambda f: f.struct_format,
         suffix=lang.unit_suffix,
         scale_expr=scale_expr,
         decimals=m.scale_decimals,
@@ -183,8 +183,7 @@ def render(
     lang = Language(lang_name)
     env = environment(lang, compiled)
     revisions = revisions or (spec,)
-    newest_per_version = {r.version: r for r in revisions}  # revisions are oldest first
-    protocols = tuple(newest_per_version[v] for v in sorted(newest_per_version))
+    protocols = m.protocols(revisions)
     env.globals.update(
         revisions=revisions,
         protocols=protocols,
@@ -201,10 +200,10 @@ def render(
             continue  # language data, filters and macro libraries (*.jinja) are not outputs
         per = revisions if "{revision}" in str(rel) else protocols if "{protocol}" in str(rel) else (spec,)
         for rev in per:
-            name = str(rel).replace("{package}", package).replace("{revision}", rev.meta["document_version"])
+            name = str(rel).replace("{package}", package).replace("{revision}", rev.meta.document_version)
             target = out_dir / name.replace("{protocol}", protocol_name(rev))
             if src.suffix == ".j2":
-                doc, proto = rev.meta["document_version"], rev.meta["protocol_version_name"]
+                doc, proto = rev.meta.document_version, rev.meta.protocol_version_name
                 banner = lang.data["banner"].format(spec=rev.file, document=doc, protocol=proto)
                 text = env.get_template(rel.as_posix()).render(spec=rev, banner=banner, package=package)
                 produced[target.with_suffix("")] = text

@@ -22,13 +22,13 @@ from generator.render import ROOT, render
 
 DOCS = ROOT / "generated" / "docs"
 REVISIONS = load_revisions()
-IDS = [r.meta["document_version"] for r in REVISIONS]
+IDS = [r.meta.document_version for r in REVISIONS]
 VECTOR_HEX = {v["hex"]: v for v in packets()}
 HEX_RUN = re.compile(r"\b[0-9a-f]{144,}\b")
 
 
 def page(spec: Spec) -> str:
-    return (DOCS / f"gcu-v{spec.meta['document_version']}.md").read_text(encoding="utf-8")
+    return (DOCS / f"gcu-v{spec.meta.document_version}.md").read_text(encoding="utf-8")
 
 
 def plain(text: str) -> str:
@@ -53,7 +53,7 @@ def cells(row: str) -> list[str]:
 def test_a_page_for_every_revision_and_an_index() -> None:
     index = (DOCS / "index.md").read_text(encoding="utf-8")
     for spec in REVISIONS:
-        doc = spec.meta["document_version"]
+        doc = spec.meta.document_version
         assert (DOCS / f"gcu-v{doc}.md").is_file(), doc
         assert f"(gcu-v{doc}.md)" in index, f"the index does not link V{doc}"
     assert sorted(p.name for p in DOCS.iterdir()) == sorted(["index.md", *(f"gcu-v{d}.md" for d in IDS)])
@@ -97,7 +97,7 @@ def test_every_name_of_the_revision_is_on_its_page(spec: Spec) -> None:
         missing += [f"{er.id} evidence"] if " ".join(er.evidence.split()) not in words else []
         missing += [f"{er.id} resolution"] if " ".join(er.resolution.split()) not in words else []
     missing += [f"control value {k}" for k in spec.control_values if f"`{k}`" not in section(text, "control-values")]
-    assert not missing, f"V{spec.meta['document_version']} lacks: {missing}"
+    assert not missing, f"V{spec.meta.document_version} lacks: {missing}"
 
 
 @pytest.mark.parametrize("spec", REVISIONS, ids=IDS)
@@ -182,10 +182,10 @@ def test_changelog_and_unknowns(spec: Spec) -> None:
             assert f"### {kind} ({sum(c.kind == kind for c in diff)})" in changes
         for c in diff:
             assert f"- `{c.where}`:" in changes, str(c)
-    unknowns = spec.meta.get("unknowns", [])
+    unknowns = spec.meta.unknowns or ()
     if unknowns:
         words = plain(section(text, "unknowns"))
         for u in unknowns:
-            assert " ".join(u["about"].split()) in words and " ".join(u["why"].split()) in words, u["about"]
+            assert " ".join(u.about.split()) in words and " ".join(u.why.split()) in words, u.about
     else:
         assert 'id="unknowns"' not in text

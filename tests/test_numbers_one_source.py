@@ -215,7 +215,7 @@ EXAMPLES = {d: by_order(d) for d in ("host", "gcu")}
 
 
 def moved(**offsets: int) -> Any:
-    return dataclasses.replace(SPEC, packet={**SPEC.packet, **offsets})
+    return dataclasses.replace(SPEC, packet=dataclasses.replace(SPEC.packet, **offsets))
 
 
 def test_the_docs_read_the_version_byte_where_the_layout_keeps_it() -> None:

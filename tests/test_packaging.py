@@ -77,10 +77,10 @@ def test_versions_have_one_source_each() -> None:
     python, rust, c = (str(language(n)["version"]) for n in ("python", "rust", "c"))
     for version in (python, rust, c):
         assert SEMVER.fullmatch(version), version
-        assert version != NEWEST.meta["document_version"], "the package version is not the document revision"
+        assert version != NEWEST.meta.document_version, "the package version is not the document revision"
     assert xfgcu.__version__ == python
-    assert xfgcu.DOCUMENT_REVISION == NEWEST.meta["document_version"] == "2.0.6"
-    assert xfgcu.PROTOCOL_VERSION == "0.2" and NEWEST.meta["protocol_version_name"] == "V0.2"
+    assert xfgcu.DOCUMENT_REVISION == NEWEST.meta.document_version == "2.0.6"
+    assert xfgcu.PROTOCOL_VERSION == "0.2" and NEWEST.meta.protocol_version_name == "V0.2"
     assert {"DOCUMENT_REVISION", "PROTOCOL_VERSION"} <= set(xfgcu.__all__)
     lib = (GENERATED / "rust" / "src" / "lib.rs").read_text(encoding="utf-8")
     assert 'pub const DOCUMENT_REVISION: &str = "2.0.6";' in lib and 'pub const PROTOCOL_VERSION: &str = "0.2";' in lib

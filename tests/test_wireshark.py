@@ -40,9 +40,9 @@ VECTORS = packets()
 HOST = Host("02:00:00:00:00:0a", "192.168.144.10")
 GCU = Host("02:00:00:00:00:6c", "192.168.144.108")
 # E-UDP-PORT-ROLES: the document's UDP settings are the GCU's own (it uses 2337 and sends to 2338).
-UDP_GCU_PORT = NEWEST[2].transport["udp"]["source_port"]
-UDP_HOST_PORT = NEWEST[2].transport["udp"]["destination_port"]
-TCP_PORT = NEWEST[2].transport["tcp"]["port"]
+UDP_GCU_PORT = NEWEST[2].transport.udp.source_port
+UDP_HOST_PORT = NEWEST[2].transport.udp.destination_port
+TCP_PORT = NEWEST[2].transport.tcp.port
 
 # Experts that no valid packet may carry.
 FAULTS = ("xfgcu.crc.bad", "xfgcu.params.bad", "xfgcu.length.bad", "xfgcu.truncated", "xfgcu.version.unsupported", "xfgcu.garbage.found")

@@ -6,19 +6,15 @@ warning-free under -Wconversion -Wtype-limits, validity expressions and comments
 
 from __future__ import annotations
 
-import calendar
 from pathlib import Path
 from typing import Any
 
 import yaml
 
+from generator import model as m
+
 _LANG = yaml.safe_load((Path(__file__).resolve().parent / "language.yaml").read_text(encoding="utf-8"))
 _TYPES: dict[str, dict[str, Any]] = _LANG["types"]
-_LIMITS = {
-    name: ((-(1 << (t["bits"] - 1)), (1 << (t["bits"] - 1)) - 1) if t["signed"] else (0, (1 << t["bits"]) - 1))
-    for name, t in _TYPES.items()
-    if name != "bytes"
-}
 
 
 def ctype(f: Any) -> str:
@@ -28,7 +24,7 @@ def ctype(f: Any) -> str:
 
 def bit_type(b: Any) -> str:
     """The spec type of a bitfield member: the smallest unsigned type that holds its width."""
-    return "u8" if b.width <= 8 else "u16" if b.width <= 16 else "u32"
+    return str(b.storage_type)
 
 
 def bit_ctype(b: Any) -> str:
@@ -66,7 +62,7 @@ def valid_expr(p: Any, expr: str, newest: Any = None, prefix: str = "") -> str:
     if p.enum is not None:
         twin = twin_enum(p.enum, newest) if newest is not None and prefix else None
         return f"is_{twin.name}({expr})" if twin is not None else f"is_{prefix}{p.enum.name}({expr})"
-    lo_lim, hi_lim = _LIMITS[p.type]
+    lo_lim, hi_lim = m.type_limits(p.type)
     alternatives = []
     for lo, hi in p.checked_ranges:
         parts = []
@@ -102,7 +98,7 @@ def cstr(text: Any) -> str:
 
 def epoch_seconds(ep: Any) -> int:
     """Seconds since 1970 of [Y, M, D, h, m, s] (no leap seconds)."""
-    return calendar.timegm(tuple(int(v) for v in ep) + (0, 0, 0))
+    return m.epoch_seconds(ep)
 
 
 def require(ok: Any, message: str) -> str:
@@ -130,52 +126,29 @@ def bitset_bytes(flags: Any) -> list[str]:
 
 # ---- Sharing between protocol versions ----------------------------------------------
 # An older protocol version's frame, bitfield, parameter struct or enum check that is the
-# same as one of the newest version (same names, C types, offsets, bits, ranges) is not
-# generated again: its type is a typedef of the newest one's and its code is the newest
-# one's code. Only what the C code and the reflection tables depend on is compared.
+# same as one of the newest version is not generated again: its type is a typedef of the
+# newest one's and its code is the newest one's code. "The same" is the model's rule
+# (generator/model.py same_layout, Spec.frame_like and the rest), shared with every target.
 
 
-def _bits_sig(f: Any) -> Any:
-    return (f.type, tuple((b.name, b.lsb, b.width, b.reserved) for b in f.bits))
+def twin_frame(fr: m.Frame, newest: m.Spec) -> m.Frame | None:
+    """The frame of the newest spec with the layout of `fr`, or None."""
+    return newest.frame_like(fr)
 
 
-def _frame_sig(fr: Any) -> Any:
-    fields = tuple((f.name, f.offset, f.type, f.size, f.enum is not None, _bits_sig(f) if f.bits else None) for f in fr.fields)
-    return (fr.direction, fr.role, fr.offset, fr.size, fields)
-
-
-def _enum_sig(e: Any) -> Any:
-    return (e.type, tuple(sorted(v.value for v in e.values)))
-
-
-def _params_sig(c: Any) -> Any:
-    return tuple((p.name, p.offset, p.type, p.size, p.const, p.checked_ranges, _enum_sig(p.enum) if p.enum else None) for p in c.params)
-
-
-def twin_frame(fr: Any, newest: Any) -> Any:
-    """The frame of the newest spec that `fr` is the same as, or None."""
-    return next((n for n in newest.frames if _frame_sig(n) == _frame_sig(fr)), None)
-
-
-def twin_bits(f: Any, newest: Any) -> Any:
+def twin_bits(f: m.Field, newest: m.Spec) -> tuple[m.Frame, m.Field] | None:
     """(frame, field) of a bitfield of the newest spec with the same bits as field `f` (one at the same offset first), or None."""
-    found = [(fr, g) for fr in newest.frames for g in fr.fields if g.bits and _bits_sig(g) == _bits_sig(f)]
-    found.sort(key=lambda pair: pair[1].offset != f.offset)
-    return found[0] if found else None
+    return newest.bitfield_like(f)
 
 
-def twin_command(c: Any, newest: Any) -> Any:
-    """The command of the newest spec whose parameters are the same as those of `c` (the same order first, else any), or None."""
-    if not c.params:
-        return None
-    found = [n for n in newest.commands_by_order if _params_sig(n) == _params_sig(c)]
-    found.sort(key=lambda n: (n.order != c.order, n.name != c.name))
-    return found[0] if found else None
+def twin_command(c: m.Command, newest: m.Spec) -> m.Command | None:
+    """The command of the newest spec whose parameters have the layout of those of `c` (the same order first, else any), or None."""
+    return newest.command_like(c)
 
 
-def twin_enum(e: Any, newest: Any) -> Any:
-    """The command enum of the newest spec with the same values as `e`, or None."""
-    return next((n for n in newest.command_enums if _enum_sig(n) == _enum_sig(e)), None)
+def twin_enum(e: m.Enum, newest: m.Spec) -> m.Enum | None:
+    """The command enum of the newest spec that accepts the same values as `e`, or None."""
+    return newest.enum_accepting(e)
 
 
 def same_states(a: Any, newest: Any) -> bool:

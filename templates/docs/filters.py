@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from generator.model import INT_TYPES
+from generator.model import span as _span
 
 ROOT = Path(__file__).resolve().parent.parent.parent
 
@@ -43,8 +44,8 @@ def anchor(name: str) -> str:
 
 
 def span(offset: int, size: int) -> str:
-    """Byte offsets as the document numbers them: '12' or '12-13'."""
-    return str(offset) if size == 1 else f"{offset}-{offset + size - 1}"
+    """Byte offsets as the document numbers them: '12' or '12-13' (generator/model.py span)."""
+    return _span(offset, size)
 
 
 def type_name(f: Any) -> str:
@@ -144,7 +145,7 @@ def _value_text(p: Any, raw: int) -> str:
 
 def _integer(f: Any, chunk: bytes, spec: Any) -> int:
     """The integer of field or parameter `f` in `chunk`, its bytes, in the spec's byte order."""
-    return int.from_bytes(chunk, spec.packet["byte_order"], signed=INT_TYPES[f.type][1])
+    return int.from_bytes(chunk, spec.packet.byte_order, signed=INT_TYPES[f.type][1])
 
 
 def decode_params(cmd: Any, payload: bytes, spec: Any) -> list[str]:
@@ -175,7 +176,7 @@ def state_text(cmd: Any, state: int) -> str:
 
 def example_version(example: Any, spec: Any) -> int:
     """The protocol version byte of an example packet, where `spec`'s packet layout keeps it."""
-    version: int = bytes.fromhex(example.hex)[spec.packet["version_offset"]]
+    version: int = bytes.fromhex(example.hex)[spec.packet.version_offset]
     return version
 
 
@@ -214,7 +215,7 @@ def _frame_values(frame: Any, data: bytes, spec: Any, control: dict[str, Any] | 
             out.append(f"{f.name} = 0x{raw:0{f.size * 2}X} ({', '.join(parts)})")
         elif f.name in control:
             kind, cv = control[f.name]
-            scaled = f" = {eng(raw, cv['scale'])} {cv.get('unit', '')}".rstrip() if "scale" in cv else " (ignored)"
+            scaled = f" = {eng(raw, cv.scale)} {cv.unit}".rstrip() if cv.scale is not None else " (ignored)"
             out.append(f"{f.name} = {raw}{scaled} ({kind})")
         else:
             out.append(f"{f.name} = {_value_text(f, raw)}")
@@ -236,8 +237,8 @@ def example_block(example: Any, spec: Any) -> str:
     data = bytes.fromhex(example.hex)
     d = spec.direction(example.direction)
     pk = spec.packet
-    lo, vo, oo, po = pk["length_offset"], pk["version_offset"], pk["order_offset"], pk["payload_offset"]
-    crc_size = pk["min_length"] - po  # the packet without parameters is its payload offset and the CRC
+    lo, vo, oo, po = pk.length_offset, pk.version_offset, pk.order_offset, pk.payload_offset
+    crc_size = pk.crc_size
     length = data[lo : lo + INT_TYPES[_LENGTH_TYPE][0]]
     order = data[oo]
     if order != example.order:
@@ -246,7 +247,7 @@ def example_block(example: Any, spec: Any) -> str:
     cmd = next((c for c in spec.commands if c.order == order), None)
     rows: list[tuple[str, str, str]] = [
         ("header", hexbytes(data[: len(d.header)]), f"{d.name} packet"),
-        ("length", hexbytes(length), f"S = {int.from_bytes(length, pk['byte_order'])} bytes"),
+        ("length", hexbytes(length), f"S = {int.from_bytes(length, pk.byte_order)} bytes"),
         ("version", hexbytes(data[vo : vo + 1]), f"protocol version {data[vo]}"),
     ]
     for label, fr in (("main", d.main), ("sub", d.sub)):
@@ -286,8 +287,8 @@ def chunks(text: str, n: int) -> list[str]:
 
 def previous(spec: Any, revisions: Any) -> Any:
     """The revision before `spec` (oldest first), or None."""
-    docs = [r.meta["document_version"] for r in revisions]
-    i = docs.index(spec.meta["document_version"])
+    docs = [r.meta.document_version for r in revisions]
+    i = docs.index(spec.meta.document_version)
     return revisions[i - 1] if i > 0 else None
 
 

@@ -9,15 +9,16 @@ version: "0.3.0"
 delimiters: {}
 # Words the generated code must not use as identifiers, besides Python's keywords.
 reserved: [bytes, int, str, type, object, format, id, len, max, min, range, hex]
-# Spec types -> struct format characters and type hints.
+# Spec types -> type hints (the struct format of a field, the `fmt` filter, is
+# generator/model.py's Field.struct_format).
 types:
-  u8: {struct: B, hint: int}
-  s8: {struct: b, hint: int}
-  u16: {struct: H, hint: int}
-  s16: {struct: h, hint: int}
-  u32: {struct: I, hint: int}
-  s32: {struct: i, hint: int}
-  bytes: {struct: "{size}s", hint: bytes}
+  u8: {hint: int}
+  s8: {hint: int}
+  u16: {hint: int}
+  s16: {hint: int}
+  u32: {hint: int}
+  s32: {hint: int}
+  bytes: {hint: bytes}
 # Engineering-unit accessors are named <field>_<suffix>.
 unit_suffix:
   "": value

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-import calendar
 import json
 from pathlib import Path
 from typing import Any
 
 import yaml
+
+from generator import model as m
 
 _LANG = yaml.safe_load((Path(__file__).parent / "language.yaml").read_text(encoding="utf-8"))
 _TYPES: dict[str, dict[str, str]] = _LANG["types"]
@@ -27,7 +28,7 @@ def rs_float(f: Any) -> str:
 
 def bits_type(width: int) -> str:
     """The smallest unsigned Rust type that holds a bitfield member of `width` bits."""
-    return "bool" if width == 1 else "u8" if width <= 8 else "u16" if width <= 16 else "u32"
+    return "bool" if width == 1 else rs_type(m.storage_type(width))
 
 
 def lit(value: int) -> str:
@@ -72,7 +73,7 @@ def shifted(mask: int, lsb: int) -> int:
 
 def epoch_seconds(ep: list[int]) -> int:
     """Seconds since 1970 of [Y, M, D, h, m, s] (the spec's GPS epoch), computed here once."""
-    return calendar.timegm((*ep, 0, 0, 0))
+    return m.epoch_seconds(ep)
 
 
 def float_lit(value: float) -> str:
@@ -85,7 +86,7 @@ def unit_example(f: Any) -> dict[str, str]:
     """A raw value of the field's type and its exact engineering value, for a doctest."""
     from decimal import Decimal
 
-    size = {"u8": 1, "s8": 1, "u16": 2, "s16": 2, "u32": 4, "s32": 4}[f.type]
+    size = m.INT_TYPES[f.type][0]
     raw = {1: 123, 2: 1234, 4: 123456789}[size]
     value = Decimal(raw) * Decimal(repr(f.scale))
     text = format(value.normalize(), "f")

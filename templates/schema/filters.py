@@ -67,7 +67,7 @@ def _orders(spec: Any, direction: Any) -> list[Schema]:
         alt["not"] = {"required": ["raw"]}
         out.append(alt)
     payload = _payload_key(direction)
-    longest = spec.packet["max_length"] - spec.packet["min_length"]
+    longest = spec.packet.max_payload
     out.append(
         {
             "properties": {
@@ -110,7 +110,7 @@ def packet_schema(spec: Any, banner: str) -> Schema:
     return {
         "$schema": "https://json-schema.org/draft/2020-12/schema",
         "$comment": banner,
-        "title": f"PACKET of protocol {spec.meta['protocol_version_name']} (document V{spec.meta['document_version']})",
+        "title": f"PACKET of protocol {spec.meta.protocol_version_name} (document V{spec.meta.document_version})",
         "description": "A decoded packet as to_dict gives it and from_dict takes it, the same in every language (conformance/README.md).",
         "oneOf": alternatives,
         "$defs": defs,

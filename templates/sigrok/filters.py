@@ -8,6 +8,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from generator import model as m
+
 
 def pylit(value: Any) -> str:
     """A Python literal for a str, int, float or None."""
@@ -18,35 +20,27 @@ def pylit(value: Any) -> str:
 class FrameTables:
     """The distinct field tables of the frames of every protocol version, each written once.
 
-    A frame whose fields are the same in several versions (the host frames of V0.1 and
-    V0.2) shares one table; its enum is named, and looked up in the packet's own version.
+    A frame with the same layout in several versions (generator/model.py same_layout: the host
+    frames of V0.1 and V0.2) shares one table; its enum is named, and looked up in the packet's
+    own version.
     """
 
-    tables: list[tuple[str, Any]] = field(default_factory=list)  # (constant, a frame with that table)
+    tables: list[tuple[str, m.Frame]] = field(default_factory=list)  # (constant, a frame with that table)
     by_frame: dict[tuple[int, str], str] = field(default_factory=dict)  # (version, frame name) -> constant
 
     def const(self, version: int, frame: str) -> str:
         return self.by_frame[(version, frame)]
 
 
-def _table_key(fr: Any) -> Any:
-    def row(f: Any) -> Any:
-        bits = tuple((b.name, b.lsb, b.width) for b in f.bits)
-        return (f.name, f.offset, f.size, f.type, f.scale, f.unit, f.enum.name if f.enum else None, bits)
-
-    fields = tuple(row(f) for f in fr.fields)
-    return (fr.role, fr.offset, fr.size, fields)
-
-
 def frame_tables(protocols: Any) -> FrameTables:
-    variants: dict[str, dict[Any, list[tuple[Any, Any]]]] = {}  # frame name -> table -> (spec, frame)
+    variants: dict[str, dict[Any, list[tuple[m.Spec, m.Frame]]]] = {}  # frame name -> layout -> (spec, frame)
     for p in protocols:
         for fr in p.frames:
-            variants.setdefault(fr.name, {}).setdefault(_table_key(fr), []).append((p, fr))
+            variants.setdefault(fr.name, {}).setdefault(fr.layout, []).append((p, fr))
     out = FrameTables()
     for name, tables in variants.items():
         for users in tables.values():
-            versions = (str(p.meta["protocol_version_name"]).replace(".", "_") for p, _ in users)  # V0_1
+            versions = (p.meta.protocol_version_name.replace(".", "_") for p, _ in users)  # V0_1
             const = name.upper() + ("" if len(tables) == 1 else "_" + "_".join(versions))
             out.tables.append((const, users[-1][1]))
             out.by_frame.update({(p.version, name): const for p, _ in users})

@@ -27,8 +27,8 @@ def _field(f: Any) -> dict[str, Any]:
 def _protocol(spec: Any) -> dict[str, Any]:
     return {
         "version": spec.version,
-        "name": spec.meta["protocol_version_name"],
-        "document": spec.meta["document_version"],
+        "name": spec.meta.protocol_version_name,
+        "document": spec.meta.document_version,
         "frames": {
             fr.name: {"offset": fr.offset, "size": fr.size, "doc": fr.doc, "fields": [_field(f) for f in fr.fields]} for fr in spec.frames
         },
@@ -54,7 +54,9 @@ def inspector_model(protocols: Any, spec: Any) -> str:
     """Everything the page needs, as one JSON object (sorted keys: deterministic)."""
     pk = spec.packet
     model = {
-        "packet": {k: pk[k] for k in ("length_offset", "version_offset", "order_offset", "payload_offset", "min_length", "max_length")},
+        "packet": {
+            k: getattr(pk, k) for k in ("length_offset", "version_offset", "order_offset", "payload_offset", "min_length", "max_length")
+        },
         "crc": {"poly": spec.crc.poly, "init": spec.crc.init, "name": spec.crc.name},
         "protocols": [_protocol(p) for p in protocols],
     }

@@ -230,7 +230,7 @@ def _build(revisions: tuple[Any, ...]) -> Dissector:
             states = [(s.value, s.name) for s in c.states]
             commands.append(CommandLayout(c.order, c.name, c.title, c.param_size, params, states, c.failed_cameras, control))
         meta = spec.meta
-        d.layouts.append(Layout(version, meta["protocol_version_name"], meta["document_version"], spec.file, frames, commands))
+        d.layouts.append(Layout(version, meta.protocol_version_name, meta.document_version, spec.file, frames, commands))
     return d
 
 
@@ -295,18 +295,18 @@ def control_kinds(spec: Any) -> list[str]:
     out = []
     for name, cv in spec.control_values.items():
         parts = []
-        sc = _scale(cv.get("scale"))
+        sc = _scale(cv.scale)
         if "div" in sc:
             parts.append(f"div = {sc['div']}")
         if "mul" in sc:
             parts.append(f"mul = {sc['mul']}")
         if sc:
             parts.append(f"fmt = {lua_str(sc['fmt'])}")
-        if cv.get("unit"):
-            parts.append(f"unit = {lua_str(cv['unit'])}")
-        if "range" in cv:
-            parts.append(f"ranges = {{ {{ {cv['range'][0]}, {cv['range'][1]} }} }}")
-        parts.append(f"doc = {lua_str(cv.get('doc', ''))}")
+        if cv.unit:
+            parts.append(f"unit = {lua_str(cv.unit)}")
+        if cv.range is not None:
+            parts.append(f"ranges = {{ {{ {cv.range[0]}, {cv.range[1]} }} }}")
+        parts.append(f"doc = {lua_str(cv.doc)}")
         out.append(f"{name} = {{ {', '.join(parts)} }}")
     return out
 
