@@ -1,0 +1,117 @@
+"""The typed model: the spec's plain sections as types, and the one rule of "the same layout".
+
+The layout rule (generator/model.py same_layout) is what C's shared V0.1 types, sigrok's shared
+frame tables, the wire fingerprints and the release digest all rest on; these tests pin what it
+compares and what it leaves out.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import pytest
+
+from generator import compat
+from generator import model as m
+from generator.loader import load_revisions, load_spec
+from generator.render import Language, _language_filters
+
+ROOT = Path(__file__).resolve().parent.parent
+REVISIONS = load_revisions([ROOT / "spec" / f"gcu-v{v}.yaml" for v in ("2.0.2", "2.0.5", "2.0.6")])
+V01, NEWEST = m.protocols(REVISIONS)
+
+
+def frame(spec: m.Spec, name: str) -> m.Frame:
+    return next(fr for fr in spec.frames if fr.name == name)
+
+
+def field(fr: m.Frame, name: str) -> m.Field:
+    return next(f for f in fr.fields if f.name == name)
+
+
+def test_the_plain_sections_are_typed() -> None:
+    spec = NEWEST
+    assert isinstance(spec.meta, m.Meta) and spec.meta.unknowns is None
+    assert V01.meta.unknowns and all(isinstance(u, m.Unknown) and u.about and u.why for u in V01.meta.unknowns)
+    assert isinstance(spec.packet, m.Packet) and isinstance(spec.packet.sub_frame, m.SubFrame)
+    assert spec.packet.crc_size == 2  # the document: CRC in the last two bytes, S-2 and S-1
+    assert isinstance(spec.transport.udp, m.Udp) and isinstance(spec.transport.uart.baud_rates, tuple)
+    assert [c.bit for c in spec.camera_mask.cameras] == list(range(8))
+    assert spec.control_values["invalid"] == m.ControlValue(spec.control_values["invalid"].doc)  # no range, scale or unit
+    assert spec.control_values["euler_angle"].range == (-18000, 18000)
+    # frozen: a template or filter cannot change the model it renders
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        spec.packet.min_length = 0  # type: ignore[misc]
+
+
+def test_the_gps_epoch_in_unix_seconds() -> None:
+    # 1980-01-06 00:00:00 UTC is 315964800 s after 1970-01-01 (the GPS epoch, as every GNSS library has it)
+    assert NEWEST.gps_time.epoch_seconds == 315_964_800 == m.epoch_seconds((1980, 1, 6, 0, 0, 0))
+
+
+def test_field_limits_span_and_struct_format() -> None:
+    main = frame(NEWEST, "host_main")
+    roll = field(main, "roll_control")
+    assert (roll.type, roll.min, roll.max, roll.span, roll.struct_format) == ("s16", -32768, 32767, "5-6", "h")
+    one = next(f for f in main.fields if f.size == 1 and not f.is_bytes)
+    assert one.span == str(one.offset) and one.struct_format in ("B", "b")
+    run = next(f for fr in NEWEST.frames for f in fr.fields if f.is_bytes)
+    assert (run.min, run.max, run.struct_format) == (0, 255, f"{run.size}s")
+    assert [m.storage_type(w) for w in (1, 8, 9, 16, 17, 32)] == ["u8", "u8", "u16", "u16", "u32", "u32"]
+    assert {t: m.type_limits(t) for t in ("u8", "s8", "u32")} == {"u8": (0, 255), "s8": (-128, 127), "u32": (0, 4294967295)}
+
+
+def test_the_same_layout_in_two_protocol_versions() -> None:
+    # what the document's history says: the host frames did not change from V0.1 to V0.2, the GCU frames did
+    assert [fr.name for fr in V01.frames if NEWEST.frame_like(fr)] == ["host_main", "host_sub"]
+    assert NEWEST.frame_like(frame(V01, "gcu_main")) is None
+    # V0.1's camera_status has the bits of V0.2's pod_status (renamed in V2.0.5): one bitfield type
+    like = NEWEST.bitfield_like(field(frame(V01, "gcu_main"), "camera_status"))
+    assert like is not None and (like[0].name, like[1].name) == ("gcu_main", "pod_status")
+    zoom = NEWEST.command_like(V01.command("zoom_to"))
+    assert zoom is not None and zoom.name == "zoom_to"
+    assert NEWEST.command_like(V01.command("null")) is None  # no parameters: nothing to share
+
+
+def test_documentation_is_not_layout_but_everything_else_is() -> None:
+    f = field(frame(NEWEST, "host_main"), "roll_control")
+    assert m.same_layout(f, dataclasses.replace(f, doc="another description", erratum="E-X", range_source="a guess"))
+    for change in ({"scale": 0.1}, {"unit": "rad"}, {"ranges": ((0, 1),)}, {"name": "roll"}, {"offset": 7}, {"camera_mask": True}):
+        assert not m.same_layout(f, dataclasses.replace(f, **change)), change  # type: ignore[arg-type]
+    fr = frame(NEWEST, "host_main")
+    renamed = dataclasses.replace(fr, name="other", doc="")
+    assert m.same_layout(fr, renamed)  # a frame's name and description are not its layout
+    moved = dataclasses.replace(fr, fields=(dataclasses.replace(fr.fields[0], scale=0.5), *fr.fields[1:]))
+    assert not m.same_layout(fr, moved)
+    enum_field = next(p for c in NEWEST.commands for p in c.params if p.enum)
+    assert enum_field.enum is not None
+    other_names = dataclasses.replace(
+        enum_field.enum, values=tuple(dataclasses.replace(v, name=v.name + "_x") for v in enum_field.enum.values)
+    )
+    assert not m.same_layout(enum_field, dataclasses.replace(enum_field, enum=other_names))
+    assert other_names.accepted == enum_field.enum.accepted  # but a check of it accepts the same values
+
+
+def test_the_targets_and_compat_use_the_rule() -> None:
+    c = _language_filters(Language("c"))
+    for fr in V01.frames:
+        assert c["twin_frame"](fr, NEWEST) is NEWEST.frame_like(fr)
+    for cmd in V01.commands:
+        assert c["twin_command"](cmd, NEWEST) is NEWEST.command_like(cmd)
+    tables = _language_filters(Language("sigrok"))["frame_tables"](m.protocols(REVISIONS))
+    assert tables.const(1, "host_main") == tables.const(2, "host_main") == "HOST_MAIN"
+    assert tables.const(1, "gcu_main") != tables.const(2, "gcu_main")
+    # a fingerprint is a hash of the layout: a documentation edit keeps it, a layout edit does not
+    track = NEWEST.command("track")
+    docs_only = dataclasses.replace(track, doc="x", params=tuple(dataclasses.replace(p, doc="y") for p in track.params))
+    assert compat.command_fingerprint(docs_only) == compat.command_fingerprint(track)
+    i = track.params.index(track.named_params[0])
+    narrower = dataclasses.replace(track.params[i], ranges=((1, 2),))
+    assert narrower.ranges != track.params[i].ranges
+    other = dataclasses.replace(track, params=(*track.params[:i], narrower, *track.params[i + 1 :]))
+    assert compat.command_fingerprint(other) != compat.command_fingerprint(track)
+
+
+def test_a_spec_loaded_alone_equals_the_one_of_the_set() -> None:
+    assert load_spec(ROOT / "spec" / "gcu-v2.0.6.yaml").meta == NEWEST.meta
