@@ -177,6 +177,17 @@ class Field:
         return span(self.offset, self.size)
 
     @property
+    def caption(self) -> str:
+        """The head of the one-line description the targets write for a frame field:
+        'Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 18000]' (the doc follows it)."""
+        text = f"Byte{'s' if self.size > 1 else ''} {self.span}, {self.type}" + (f"[{self.size}]" if self.is_bytes else "")
+        if self.scale:
+            text += f", resolution {self.scale}" + (f" {self.unit}" if self.unit else "")
+        if self.checked_ranges and not self.is_bytes:
+            text += ", range " + " or ".join(str([lo, hi]) for lo, hi in self.checked_ranges)
+        return text
+
+    @property
     def struct_format(self) -> str:
         """Its Python struct format character: 'h' for s16, '6s' for a 6-byte run."""
         return f"{self.size}s" if self.is_bytes else STRUCT_FORMATS[self.type]

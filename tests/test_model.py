@@ -115,3 +115,18 @@ def test_the_targets_and_compat_use_the_rule() -> None:
 
 def test_a_spec_loaded_alone_equals_the_one_of_the_set() -> None:
     assert load_spec(ROOT / "spec" / "gcu-v2.0.6.yaml").meta == NEWEST.meta
+
+
+def test_the_field_caption_is_what_the_python_and_typescript_codecs_write() -> None:
+    """Field.caption is the head of the field descriptions of the targets (their macros write it
+    today; this pins that the model's text is theirs, so that they can print it instead)."""
+    for p in m.protocols(REVISIONS):
+        name = p.meta.protocol_version_name.lower().replace(".", "_")
+        python = " ".join((ROOT / "generated" / "python" / "xfgcu" / name / "frames.py").read_text(encoding="utf-8").split())
+        typescript = " ".join((ROOT / "generated" / "typescript" / "src" / name / "frames.ts").read_text(encoding="utf-8").split())
+        for fr in p.frames:
+            for f in fr.fields:
+                assert f'"""{f.caption}. ' in python, (name, fr.name, f.name, f.caption)
+                assert f"/** {f.caption}" in typescript, (name, fr.name, f.name, f.caption)
+    lat = field(frame(NEWEST, "host_sub"), "carrier_lat")
+    assert lat.caption == "Bytes 42-45, s32, resolution 1e-07 deg, range [-900000000, 900000000]"
