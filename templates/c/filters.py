@@ -102,7 +102,12 @@ def epoch_seconds(ep: Any) -> int:
 
 
 def require(ok: Any, message: str) -> str:
-    """Stop rendering when the spec leaves what the C templates assume."""
+    """Stop rendering when the spec leaves what the C templates assume.
+
+    The framing invariants every target relies on are checked by the loader, with file:line
+    (generator/loader.py: the parts of a packet in their places, one framing for every revision);
+    a `require` that repeats one is a guard, the others state what only the C code assumes.
+    """
     if not ok:
         raise ValueError(f"templates/c: {message}")
     return ""
