@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: setup generate test test-steps check gate diff lint spec-check pytest package bench bench-run bench-generate fuzz fuzz-run clean
+.PHONY: setup generate test test-steps check gate diff lint spec-check pytest package bench bench-run bench-generate fuzz fuzz-run clean snapshots
 
 # Each language beyond Python adds its build, lint and test steps in mk/<lang>.mk:
 # it appends its driver build targets to DRIVERS (built before the conformance
@@ -82,6 +82,12 @@ package: $(STAMP)
 PYTEST = $(PY) -m pytest -q $(if $(filter-out 0 1,$(PYTEST_WORKERS)),-n $(PYTEST_WORKERS) --dist worksteal)
 pytest: $(STAMP) $(DRIVERS) $(PYTEST_NEEDS)
 	$(PYTEST)
+
+## snapshots: rewrite tests/snapshots/ from the fixture specs (tests/fixtures/specs/) after an intended template change
+# Then review `git diff tests/snapshots` and commit it with the change; tests/test_generator_snapshots.py
+# compares the renderings with these files byte for byte.
+snapshots: $(STAMP)
+	UPDATE_SNAPSHOTS=1 $(PY) -m pytest -q tests/test_generator_snapshots.py -k "renders_as_its_snapshot or every_snapshot_folder"
 
 ## diff: changelog between two revisions, e.g. `make diff FROM=2.0.5 TO=2.0.6`
 diff: $(STAMP)

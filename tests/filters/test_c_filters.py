@@ -1,0 +1,126 @@
+"""templates/c/filters.py: C spellings of model values (literals, checks, comments, strings) and version sharing."""
+
+from __future__ import annotations
+
+import calendar
+from pathlib import Path
+
+import pytest
+
+from generator import model as m
+from generator.__main__ import load_or_exit
+from generator.render import Language, environment
+
+ROOT = Path(__file__).resolve().parent.parent.parent
+F = environment(Language("c"), None).filters
+FIXTURES = ROOT / "tests" / "fixtures" / "specs"
+
+
+def param(type_: str, ranges: tuple[tuple[int, int], ...] = (), enum: m.Enum | None = None) -> m.Field:
+    size = m.INT_TYPES[type_][0]
+    return m.Field("p", 0, type_, size, ranges=ranges or (m.type_limits(type_),), enum=enum)
+
+
+def test_cint_is_hex_when_non_negative_and_decimal_when_negative() -> None:
+    assert [F["cint"](v) for v in (0, 0x1C, 0x1234, -1, -32768)] == ["0x00", "0x1C", "0x1234", "-1", "-32768"]
+
+
+def test_literals_carry_the_suffix_of_their_type() -> None:
+    assert F["clit"](5000, "s16") == "5000"
+    assert F["clit"](604799999, "u32").endswith("u")
+    assert F["hex_mask"](0x80, "u8") == "0x80u"
+    assert F["hex_mask"](0x80, "u16") == "0x0080u"
+    assert F["hex_mask"](1, "u32") == "0x00000001u"
+
+
+def test_valid_expr_leaves_out_bounds_the_type_holds_anyway() -> None:
+    valid = F["valid_expr"]
+    assert valid(param("u8"), "x") == ""  # every value: no always-true comparison (-Wtype-limits)
+    assert valid(param("u8", ((0, 100),)), "x") == "x <= 100"
+    assert valid(param("s16", ((-1000, 1000),)), "v") == "v >= -1000 && v <= 1000"
+    # zoom_to's ZZ: two intervals, the first starting at the type's minimum
+    two = valid(param("s16", ((-32768, -10), (1, 10000))), "z")
+    assert two == "(z <= -10) || (z >= 1 && z <= 10000)"
+    assert valid(param("s16", ((-32768, 32767),)), "z") == ""
+
+
+def test_valid_expr_checks_an_enum_by_its_function() -> None:
+    spec = load_or_exit(FIXTURES / "minimal.yaml")
+    step = spec.command("zoom_to").params[1]
+    assert F["valid_expr"](step, "p->step") == "is_zoom_step(p->step)"
+    # an older version's parameter with the newest one's enum values uses the newest check
+    assert F["valid_expr"](step, "p->step", spec, "v0_1_") == "is_zoom_step(p->step)"
+    other = m.Enum("zoom_step", "u8", (m.EnumValue("fine", 0),))
+    assert F["valid_expr"](param("u8", enum=other), "s", spec, "v0_1_") == "is_v0_1_zoom_step(s)"
+
+
+def test_comment_cannot_close_or_open_a_comment() -> None:
+    assert F["comment"]("a */ b /* c") == "a * / b / * c"
+    assert "*/" not in F["comment"]("**/**/")
+
+
+def test_cstr_escapes_quotes_backslashes_and_non_ascii() -> None:
+    assert F["cstr"]('say "hi"') == r'"say \"hi\""'
+    assert F["cstr"]("a\\b") == r'"a\\b"'
+    assert F["cstr"]("25 °C") == r'"25 \302\260C"'  # UTF-8 bytes as octal escapes
+    assert F["cstr"]("tab\there") == r'"tab\011here"'
+
+
+def test_epoch_seconds_of_the_gps_epoch() -> None:
+    # 1980-01-06 00:00:00 UTC is 315964800 s after 1970-01-01 (the GPS epoch, as every GPS library has it)
+    assert F["epoch_seconds"]([1980, 1, 6, 0, 0, 0]) == 315964800
+    assert F["epoch_seconds"]([1970, 1, 1, 0, 0, 0]) == 0
+    assert F["epoch_seconds"]([2024, 2, 29, 23, 59, 59]) == calendar.timegm((2024, 2, 29, 23, 59, 59))
+
+
+def test_require_stops_rendering_with_the_message() -> None:
+    assert F["require"](True, "never shown") == ""
+    with pytest.raises(ValueError, match="templates/c: the CRC must be big-endian"):
+        F["require"](False, "the CRC must be big-endian")
+
+
+def test_bitset_bytes_are_little_endian_and_never_empty() -> None:
+    assert F["bitset_bytes"]([]) == ["0x00"]
+    assert F["bitset_bytes"]([True, False, True]) == ["0x05"]
+    assert F["bitset_bytes"]([False] * 8 + [True]) == ["0x00", "0x01"]
+    assert F["bitset_bytes"]([True] * 16) == ["0xFF", "0xFF"]
+
+
+def test_bit_types_are_the_smallest_that_hold_the_width() -> None:
+    bits = [m.Bit("b", 0, w, False) for w in (1, 8, 9, 16, 17)]
+    assert [F["bit_type"](b) for b in bits] == ["u8", "u8", "u16", "u16", "u32"]
+    assert [F["bit_needs_check"](b) for b in bits] == [True, False, True, False, True]
+    assert F["bit_ctype"](bits[2]) == "uint16_t"
+
+
+def test_crc_slices_extend_the_byte_table_by_zero_bytes() -> None:
+    spec = load_or_exit(FIXTURES / "crc-profibus.yaml")
+    table = spec.crc.table
+    slices = F["crc_slices"](table, 8)
+    assert len(slices) == 8 and slices[0] == table
+
+    def crc_plain(data: bytes) -> int:  # bit by bit from a zero register, poly 0x1DCF
+        reg = 0
+        for byte in data:
+            reg ^= byte << 8
+            for _ in range(8):
+                reg = ((reg << 1) ^ 0x1DCF) & 0xFFFF if reg & 0x8000 else (reg << 1) & 0xFFFF
+        return reg
+
+    for k in (0, 1, 7):
+        for i in (0x01, 0x80, 0xFF):
+            assert slices[k][i] == crc_plain(bytes([i]) + bytes(k)), (k, i)
+
+
+def test_twins_of_the_two_versions_fixture() -> None:
+    older = load_or_exit(FIXTURES / "older-version.yaml")
+    newer = load_or_exit(FIXTURES / "minimal.yaml")
+    frames = {fr.name: fr for fr in older.frames}
+    assert F["twin_frame"](frames["host_main"], newer).name == "host_main"
+    assert F["twin_frame"](frames["gcu_main"], newer).name == "gcu_main"  # the enum's values are not part of the layout
+    assert F["twin_frame"](frames["gcu_sub"], newer) is None  # V0.1 has an s32 where V0.2 has reserved bytes
+    assert F["twin_command"](older.command("zoom_to"), newer).name == "zoom_to"
+    assert F["twin_command"](older.command("null"), newer) is None  # no parameters: nothing to share
+    assert F["same_states"](older, newer) and F["same_models"](older, newer)
+    assert F["wire_types"](older) == ["bytes", "s16", "s32", "u16", "u8"]
+    assert F["wire_types"](newer) == ["bytes", "s16", "u16", "u8"]
