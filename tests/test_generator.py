@@ -51,7 +51,9 @@ def test_no_timestamps_and_a_banner_naming_the_spec(tmp_path: Path) -> None:
         assert not re.search(r"20\d\d-\d\d-\d\d[ T]\d\d:\d\d", text), name
         copied = (ROOT / "runtime" / name).exists()  # hand-written runtime: a banner that names its source
         if copied and name.endswith(".py"):
-            assert text.splitlines()[0] == f"# Copied from runtime/{name} by generator/ (make generate). Edit that file, not this copy.", name
+            assert text.splitlines()[0] == f"# Copied from runtime/{name} by generator/ (make generate). Edit that file, not this copy.", (
+                name
+            )
             assert text.split("\n", 1)[1] == (ROOT / "runtime" / name).read_text(encoding="utf-8"), name
         elif name.endswith(".py") or name.endswith(".toml"):
             expected = "spec/gcu-v2.0.2.yaml" if "/v0_1/" in name else "spec/gcu-v2.0.6.yaml"
