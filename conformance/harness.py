@@ -84,10 +84,20 @@ def seal(body: bytes | bytearray) -> bytes:
     return bytes(body) + binascii.crc_hqx(bytes(body), 0).to_bytes(2, "big")
 
 
+@cache
+def version_offset() -> int:
+    """Where the version byte sits, from the newest spec's packet layout (the model)."""
+    from generator.__main__ import spec_files
+    from generator.loader import load_spec
+
+    offset: int = load_spec(spec_files()[-1]).packet["version_offset"]
+    return offset
+
+
 def as_version(packet: bytes | bytearray, version: int) -> bytes:
     """`packet` with version byte `version` and its CRC made right again."""
     body = bytearray(packet[:-2])
-    body[4] = version
+    body[version_offset()] = version
     return seal(body)
 
 

@@ -14,7 +14,7 @@ import sys
 import threading
 from typing import Any
 
-from xfgcu.client import Client
+from xfgcu.client import DEFAULT_RATE_HZ, Client
 from xfgcu.sim import parse_model
 from xfgcu.transport import DEFAULT_BAUDRATE, TCP_GCU_PORT, UDP_GCU_PORT
 
@@ -49,9 +49,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--camera-compid", type=int, default=100, help="camera component id (default 100, MAV_COMP_ID_CAMERA)")
     ap.add_argument("--no-manager", action="store_true", help="gimbal device only (the autopilot is the gimbal manager: PX4 MNT_MODE_IN=4)")
     ap.add_argument("--model", help="pod model until the GCU reports it (D-90AI, or a pod code)")
-    ap.add_argument("--cameras", type=lambda s: int(s, 0), default=0x01, help="camera mask of zoom, shutter and record (default 0x01)")
+    cameras = Config.cameras
+    ap.add_argument(
+        "--cameras", type=lambda s: int(s, 0), default=cameras, help=f"camera mask of zoom, shutter and record (default 0x{cameras:02X})"
+    )
     ap.add_argument("--zoom-max", type=float, help="camera 1's largest zoom rate, for CAMERA_SETTINGS.zoomLevel")
-    ap.add_argument("--rate", type=float, default=30.0, help="GCU packets per second (default 30)")
+    ap.add_argument("--rate", type=float, default=DEFAULT_RATE_HZ, help=f"GCU packets per second (default {DEFAULT_RATE_HZ:g})")
     ap.add_argument("--attitude-hz", type=float, default=20.0, help="GIMBAL_DEVICE_ATTITUDE_STATUS rate (default 20)")
     ap.add_argument("--timeout", type=float, default=1.0, help="seconds to wait for the GCU's execution state (default 1)")
     ap.add_argument(

@@ -32,11 +32,13 @@ from types import ModuleType
 from typing import Any, TextIO
 
 from xfgcu import (
+    AngleControl,
     CameraMask,
     Command,
     EulerControl,
     Focus,
     GazeGuide,
+    GcuMain,
     HeadFollow,
     HeadLock,
     Neutral,
@@ -53,8 +55,6 @@ from xfgcu import (
     supports,
 )
 from xfgcu.client import Client, CommandTimeout, GcuState
-from xfgcu.v0_2.commands import AngleControl
-from xfgcu.v0_2.frames import GcuMain
 
 from . import mapping
 from .attitude import camera_rates_to_frd, euler_to_quaternion, quaternion_is_valid, quaternion_to_euler, wrap180

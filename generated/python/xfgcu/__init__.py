@@ -36,6 +36,8 @@ from .gpstime import epoch2time, gpst2time, time2gps
 from .stream import StreamParser
 from .v0_2.commands import (
     COMMANDS,
+    CONTROL,
+    ENTERS_MODE,
     STATES,
     AngleControl,
     AreaTemp,
@@ -121,6 +123,7 @@ __all__ = [
     "BadLength",
     "BadParams",
     "COMMANDS",
+    "CONTROL",
     "Calibration",
     "CameraMask",
     "ClickToAim",
@@ -129,6 +132,7 @@ __all__ = [
     "DecodeError",
     "Detection",
     "DigitalZoom",
+    "ENTERS_MODE",
     "EncodeError",
     "EulerControl",
     "FINGERPRINT",

@@ -59,12 +59,31 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from . import (
+    STATES,
+    Command,
+    DecodeError,
+    Feedback,
+    GcuError,
+    GcuMain,
+    GcuPacket,
+    GcuSub,
+    HostMain,
+    HostMainStatus,
+    HostPacket,
+    HostSub,
+    Null,
+    Order,
+    PodMode,
+    StreamParser,
+    SubRequest,
+    decode,
+    encode,
+    gpst2time,
+    time2gps,
+)
 from ._fields import field_fit, per_unit
-from .codec import decode, encode
-from .errors import DecodeError, GcuError
-from .facts import CONTROL_VALUES, RATE_HZ_MIN
-from .gpstime import gpst2time, time2gps
-from .stream import StreamParser
+from .facts import CONTROL_VALUES, RATE_HZ_MIN, SUB_FRAME_HEADER
 from .transport import (
     DEFAULT_BAUDRATE,
     TCP_GCU_PORT,
@@ -77,10 +96,6 @@ from .transport import (
     TcpLink,
     UdpLink,
 )
-from .v0_2.commands import STATES, Command, Feedback, Null, Order
-from .v0_2.enums import PodMode, SubRequest
-from .v0_2.frames import GcuMain, GcuSub, HostMain, HostMainStatus, HostSub
-from .v0_2.packet import GcuPacket, HostPacket
 
 DEFAULT_RATE_HZ = float(RATE_HZ_MIN)
 """The document's lowest recommended rate of host packets."""
@@ -464,10 +479,8 @@ class Client:
             ("gps_time_s", t),
         )
         week, _ = time2gps(int(t))
-        # the one sub frame header, which is also the GCU sub frame's request code
-        sub = HostSub(
-            header=int(SubRequest.SUB_FRAME_1), satellites=int(satellites), gnss_week=week
-        )
+        # the document's one sub frame header (also the GCU sub frame's request code)
+        sub = HostSub(header=SUB_FRAME_HEADER, satellites=int(satellites), gnss_week=week)
         sub.carrier_lat_deg = lat_deg
         sub.carrier_lon_deg = lon_deg
         sub.carrier_alt_m = alt_m

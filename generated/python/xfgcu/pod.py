@@ -71,37 +71,79 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from ._enum import CameraMask
-from ._fields import field_fits, per_unit
-from .facts import CONTROL_VALUES, PARAMS
-from .v0_2 import commands as c
-from .v0_2.commands import CONTROL as V02_CONTROL
-from .v0_2.commands import ENTERS_MODE, STATES, Command, Feedback, Order
-from .v0_2.enums import (
+from . import (
+    CONTROL,
+    ENTERS_MODE,
+    STATES,
+    AngleControl,
+    AreaTemp,
+    Calibration,
+    CameraMask,
+    ClickToAim,
+    Command,
+    Detection,
+    DigitalZoom,
+    EulerControl,
+    Feedback,
+    Focus,
+    Fpv,
+    GazeGuide,
+    GazeLock,
+    GcuMain,
+    GcuPacket,
+    GcuSub,
+    HeadFollow,
+    HeadLock,
+    HostMain,
+    HostPacket,
+    HostSub,
+    ImageReverse,
     ImageReverseMode,
+    Isotherm,
     IsothermMode,
+    Lighting,
+    Neutral,
+    NightVision,
     NightVisionMode,
+    Null,
     OnOff,
+    Order,
+    Orthoview,
+    Osd,
+    OsdCoordinate,
     OsdCoordSource,
+    Palette,
+    Pip,
     PodCode,
     PodMode,
+    Ranging,
     RangingMode,
+    Record,
+    Shutter,
+    SpotTemp,
     SubRequest,
+    TempAlert,
+    TimeZone,
+    Track,
     TrackAction,
+    UnknownCommand,
+    ZoomIn,
+    ZoomOut,
+    ZoomStop,
+    ZoomTo,
     model_name,
+    supports,
 )
-from .v0_2.frames import GcuMain, GcuSub, HostMain, HostSub
-from .v0_2.packet import GcuPacket, HostPacket
-from .v0_2.support import supports
+from ._fields import field_fits, per_unit
+from .facts import CONTROL_VALUES, PARAMS, SUB_FRAME_HEADER
 
 VELOCITY = "angular_velocity"
 EULER = "euler_angle"
 RELATIVE = "relative_angle"
 INVALID = "invalid"
 
-# The spec's `control` table and `enters_mode`, as the generator emits them.
-CONTROL = V02_CONTROL
-"""(roll, pitch, yaw) meaning of the control values in the mode each order enters."""
+# The spec's `control` table and `enters_mode`, as the generator emits them: CONTROL (imported
+# above) gives the (roll, pitch, yaw) meaning of the control values in the mode each order enters.
 MODE_OF = ENTERS_MODE
 """The operating mode each mode command leads to."""
 
@@ -437,9 +479,9 @@ class Pod:
 
     def execute(self, command: Command, now: float) -> Feedback:
         """Execute one command now, regardless of the execute-once rule."""
-        if isinstance(command, c.UnknownCommand):
+        if isinstance(command, UnknownCommand):
             return Feedback(command.order, None, b"")
-        if isinstance(command, c.Null):
+        if isinstance(command, Null):
             return Feedback(Order.NULL)
         supported = supports(self.code, command.order)
         state = self._run(command, now) if supported else fail_state(command)
@@ -638,12 +680,12 @@ class Pod:
         ok = 0
         fail = fail_state(cmd)
         match cmd:
-            case c.Calibration():
+            case Calibration():
                 if self.calibrating_until is None:
                     self.calibrating_until = now + self.profile.calibration_s
                     self.calibrations += 1
                 return self._calibration_state()
-            case c.Neutral():
+            case Neutral():
                 if self.control_order in (Order.HEAD_LOCK, Order.HEAD_FOLLOW):
                     self.neutral = (self.pitch, self.yaw)
                 elif self.control_order == Order.ORTHOVIEW:
@@ -653,7 +695,7 @@ class Pod:
                 for axis in self.neutral:
                     axis.target(False, 0.0, 0.0)
                 return ok
-            case c.GazeGuide(lon=lon, lat=lat, alt=alt):
+            case GazeGuide(lon=lon, lat=lat, alt=alt):
                 if not self._needs_ins():
                     return fail
                 self._enter(Order.GAZE_GUIDE)
@@ -661,12 +703,12 @@ class Pod:
                 lon_deg = wrap180(param_units("gaze_guide", "lon", lon))
                 self.gaze_point = (lat_deg, lon_deg, param_units("gaze_guide", "alt", alt))
                 return ok
-            case c.GazeLock():
+            case GazeLock():
                 if not self._needs_ins():
                     return fail
                 self._enter(Order.GAZE_LOCK)
                 return ok
-            case c.Track(action=track_action, x0=x0, y0=y0, x1=x1, y1=y1):
+            case Track(action=track_action, x0=x0, y0=y0, x1=x1, y1=y1):
                 if track_action == TrackAction.EXIT:
                     if self.tracking:
                         mode, order = self.before_track
@@ -682,65 +724,65 @@ class Pod:
                 self.track_target = ((yaw + right) % 360.0, pitch - down)
                 self.miss = self._miss()
                 return ok
-            case c.ClickToAim(x=x, y=y):
+            case ClickToAim(x=x, y=y):
                 right, down = self.screen_offset(x, y)
                 _, pitch, yaw = self.absolute()
                 self._enter(Order.CLICK_TO_AIM)
                 self.yaw.target(True, yaw + right, self.carrier[2])
                 self.pitch.target(True, pitch - down, self.carrier[1])
                 return ok
-            case c.AngleControl() | c.HeadLock() | c.HeadFollow() | c.Orthoview():
+            case AngleControl() | HeadLock() | HeadFollow() | Orthoview():
                 self._enter(cmd.order)
                 return ok
-            case c.EulerControl():
+            case EulerControl():
                 self._enter(cmd.order)
                 return ok
-            case c.Fpv():
+            case Fpv():
                 self._enter(Order.FPV)
                 return ok
-            case c.OsdCoordinate(coord=coord):
+            case OsdCoordinate(coord=coord):
                 self.osd_target = coord == OsdCoordSource.TARGET
                 return ok
-            case c.ImageReverse(reverse=reverse):
+            case ImageReverse(reverse=reverse):
                 self.image_reverse_off = reverse == ImageReverseMode.AUTO_OFF
                 return ok
-            case c.TimeZone(zone=zone):
+            case TimeZone(zone=zone):
                 self.time_zone = zone
                 return ok
-            case c.Shutter():
+            case Shutter():
                 self.photos += 1
                 return ok
-            case c.Record():
+            case Record():
                 self.recording = not self.recording
                 return ok
-            case c.ZoomIn(cameras=mask) | c.ZoomOut(cameras=mask) | c.ZoomStop(cameras=mask):
+            case ZoomIn(cameras=mask) | ZoomOut(cameras=mask) | ZoomStop(cameras=mask):
                 direction = {Order.ZOOM_IN: 1, Order.ZOOM_OUT: -1}.get(cmd.order, 0)
                 for zoom in self._zooms(mask):
                     zoom.direction = direction
                     zoom.target = zoom.x
                 return mask & ~self.profile.cameras
-            case c.ZoomTo(cameras=mask, zoom=zz):
+            case ZoomTo(cameras=mask, zoom=zz):
                 for zoom in self._zooms(mask):
                     zoom.zoom_to(zz)
                 return mask & ~self.profile.cameras
-            case c.Focus():
+            case Focus():
                 self.focus_count += 1
                 return ok
-            case c.Palette(palette=palette):
+            case Palette(palette=palette):
                 if not self.profile.thermal:
                     return fail
                 self.palette = palette if palette else self.palette % 10 + 1
                 return ok
-            case c.NightVision(mode=night_vision):
+            case NightVision(mode=night_vision):
                 self.night_vision = night_vision
                 return ok
-            case c.AreaTemp(action=action, x0=x0, y0=y0, x1=x1, y1=y1):
+            case AreaTemp(action=action, x0=x0, y0=y0, x1=x1, y1=y1):
                 if not self.profile.thermometry:
                     return fail
                 self.area_temp = action == OnOff.ON
                 self.area = (x0, y0, x1, y1)
                 return ok
-            case c.TempAlert(action=action, high=high, low=low):
+            case TempAlert(action=action, high=high, low=low):
                 if not self.profile.thermometry:
                     return fail
                 self.temp_alert = action == OnOff.ON
@@ -749,7 +791,7 @@ class Pod:
                     param_units("temp_alert", "low", low),
                 )
                 return ok
-            case c.Isotherm(mode=isotherm, high=high, low=low):
+            case Isotherm(mode=isotherm, high=high, low=low):
                 if not self.profile.thermometry:
                     return fail
                 self.isotherm = isotherm == IsothermMode.INTERVAL
@@ -758,30 +800,30 @@ class Pod:
                     param_units("isotherm", "low", low),
                 )
                 return ok
-            case c.SpotTemp(action=action, x=x, y=y):
+            case SpotTemp(action=action, x=x, y=y):
                 if not self.profile.thermometry:
                     return fail
                 self.spot_temp = action == OnOff.ON
                 self.spot = (x, y)
                 return ok
-            case c.Osd(display=display):
+            case Osd(display=display):
                 self.osd_on = display == OnOff.ON
                 return ok
-            case c.Pip(mode=pip):
+            case Pip(mode=pip):
                 self.pip_mode = pip if pip else self.pip_mode % 4 + 1
                 return ok
-            case c.Detection(enable=enable):
+            case Detection(enable=enable):
                 self.detection = enable == OnOff.ON
                 return ok
-            case c.DigitalZoom(enable=enable):
+            case DigitalZoom(enable=enable):
                 self.digital_zoom = enable == OnOff.ON
                 return ok
-            case c.Lighting(intensity=intensity):
+            case Lighting(intensity=intensity):
                 self.lighting = intensity
                 if intensity:  # turning the light on turns night vision on too
                     self.night_vision = NightVisionMode.ON
                 return ok
-            case c.Ranging(mode=ranging):
+            case Ranging(mode=ranging):
                 self.ranging = ranging == RangingMode.ON
                 return ok
         return fail
@@ -820,7 +862,7 @@ class Pod:
 
     def sub_frame(self) -> GcuSub:
         p = self.profile
-        sub = GcuSub(header=0x01, hw_version=p.hw_version, fw_version=p.fw_version)
+        sub = GcuSub(header=SUB_FRAME_HEADER, hw_version=p.hw_version, fw_version=p.fw_version)
         sub.pod_code = PodCode(self.code)
         sats = self.gnss.satellites if self.gnss is not None else 0
         sub.error_code = sub.error_code.replace(gnss_unpositioned=sats < 4)

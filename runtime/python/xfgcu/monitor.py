@@ -24,6 +24,7 @@ import time
 from collections.abc import Callable
 from typing import TextIO
 
+from . import model_name
 from .client import Client, GcuState, GcuTimeout
 from .facts import RATE_HZ_MIN
 from .transport import (
@@ -40,7 +41,6 @@ from .transport import (
     resolve,
     split_address,
 )
-from .v0_2.enums import model_name
 
 _CLEAR_BELOW = "\x1b[J"
 

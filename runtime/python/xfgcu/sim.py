@@ -66,14 +66,20 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
-from .codec import BY_VERSION, decode, encode
-from .errors import DecodeError
+from . import (
+    BY_VERSION,
+    MODEL_NAMES,
+    Command,
+    DecodeError,
+    Feedback,
+    HostPacket,
+    PodCode,
+    StreamParser,
+    decode,
+    encode,
+)
 from .facts import TCP_GCU_PORT, UDP_GCU_PORT, UDP_HOST_PORT
 from .pod import Pod, Profile, Session
-from .stream import StreamParser
-from .v0_2 import HostPacket
-from .v0_2.commands import Command, Feedback
-from .v0_2.enums import MODEL_NAMES, PodCode
 
 T = TypeVar("T")
 _STREAM_IDLE_S = 0.1  # a partial packet this old on a stream link is given up (bus idle)
