@@ -1,12 +1,15 @@
 """Every number of the spec has one source: hand-written code follows a spec with other numbers.
 
 A fixture spec (spec/gcu-v2.0.6.yaml with other ports, baud rates, control-value and field
-resolutions) is rendered into a temporary directory. The client and the virtual GCU of that
-package run against each other over loopback TCP in a subprocess, and what they put on the
-wire and report must be the fixture's numbers. The same probe run on the committed package
-gives the document's numbers, so each value the probe looks at differs between the two: a
-number typed into client.py, pod.py, sim.py or transport.py fails one of these checks.
-The docs filters read the packet layout from the model; that is checked with moved offsets.
+resolutions, the recommended rate, the zoom ratio and screen spans, the target-missing range)
+is rendered into a temporary directory. The client and the virtual GCU of that package run
+against each other over loopback TCP in a subprocess, and what they put on the wire and report
+must be the fixture's numbers; the monitor's and the MAVLink bridge's (tools/) defaults and
+spans are read in the same subprocess. The same probe run on the committed package gives the
+document's numbers, so each value the probe looks at differs between the two: a number typed
+into client.py, pod.py, sim.py, transport.py, monitor.py or the bridge fails one of these checks.
+The docs filters and the conformance harness's as_version read the packet layout from the
+model; that is checked with moved offsets.
 """
 
 from __future__ import annotations
@@ -20,15 +23,17 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from xfgcu import decode
 
+from conformance import harness
 from generator.examples import by_order
 from generator.loader import load_spec
 from generator.render import ROOT, Language, _language_filters, render
 
 SPEC_TEXT = (ROOT / "spec" / "gcu-v2.0.6.yaml").read_text(encoding="utf-8")
 
-# (what the document says, what the fixture says instead)
-EDITS = [
+# (what the document says, what the fixture says instead[, how many times the text occurs])
+EDITS: list[tuple[str, str] | tuple[str, str, int]] = [
     ("    source_port: 2337\n    destination_port: 2338\n", "    source_port: 47337\n    destination_port: 47338\n"),
     ("  tcp:\n    role: server\n    port: 2332\n", "  tcp:\n    role: server\n    port: 47332\n"),
     ("    baud_rates: [115200, 250000, 500000, 1000000]\n", "    baud_rates: [57600, 115200, 250000, 500000, 1000000]\n"),
@@ -44,6 +49,25 @@ EDITS = [
     (  # the gaze point's latitude in 1e-6 deg (the document: 1e-7 deg)
         "{name: lat, type: s32, range: [-900000000, 900000000], scale: 1.0e-7,",
         "{name: lat, type: s32, range: [-90000000, 90000000], scale: 1.0e-6,",
+    ),
+    ("  rate_hz: {min: 30, max: 50,", "  rate_hz: {min: 40, max: 50,"),  # the lowest recommended rate
+    (  # zoom to: a positive ZZ is a fraction of [1, 1000] (the document: [1, 10000])
+        "{name: zoom, type: s16, range: [[-32768, -10], [1, 10000]],",
+        "{name: zoom, type: s16, range: [[-32768, -10], [1, 1000]],",
+    ),
+    (  # camera 1's zoom in 0.01x, so a negative ZZ is too (the document: 0.1x)
+        "      - name: zoom_cam1\n        offset: 59\n        type: u16\n        scale: 0.1\n",
+        "      - name: zoom_cam1\n        offset: 59\n        type: u16\n        scale: 0.01\n",
+    ),
+    ("range: [0, 10000]", "range: [0, 4000]", 12),
+    (  # the sub-frame header, and so the code that requests it (the document: 0x01)
+        "  sub_frame:\n    header_offset: 37\n    header: 0x01\n",
+        "  sub_frame:\n    header_offset: 37\n    header: 0x02\n",
+    ),
+    ("{name: sub_frame_1, value: 0x01,", "{name: sub_frame_1, value: 0x02,"),  # screen coordinates (track, click to aim, area temperature)
+    (  # the target-missing at the screen's edge
+        '        range: [-1000, 1000]\n        doc: "Horizontal target-missing',
+        '        range: [-500, 500]\n        doc: "Horizontal target-missing',
     ),
 ]
 
@@ -67,6 +91,25 @@ DOCUMENT = {
     "gaze_lat_raw": 123456780,  # 12.345678 deg in 1e-7 deg
     "gaze_lat_deg": 12.345678,
     "pod_gaze_lat_deg": 1.2345678,  # raw 12345678 read as 1e-7 deg
+    "client_rate_hz": 30.0,
+    "monitor_rate_hz": 30.0,
+    "monitor_udp_port": 2337,
+    "monitor_local_port": 2338,
+    "monitor_tcp_port": 2332,
+    "monitor_baudrate": 115200,
+    "bridge_rate_hz": 30.0,
+    "bridge_udp_port": 2337,
+    "bridge_tcp_port": 2332,
+    "bridge_screen_span": 10000,
+    "bridge_zoom_ratio_span": 10000,
+    "bridge_gaze_lat_resolution": 1e-7,
+    "pod_zoom_ratio": 0.05,  # ZZ 500 of [1, 10000]: 5 % of the zoom range
+    "pod_zoom_rate_x": 3.0,  # ZZ -30 in 0.1x
+    "pod_screen_span": 10000,
+    "pod_miss_full": 1000,
+    "client_sub_request": 1,
+    "client_sub_header": 1,
+    "pod_sub_header": 1,
 }
 FIXTURE = {
     "client_udp_port": 47337,
@@ -87,19 +130,40 @@ FIXTURE = {
     "gaze_lat_raw": 12345678,  # 12.345678 deg in 1e-6 deg
     "gaze_lat_deg": 12.345678,
     "pod_gaze_lat_deg": 12.345678,  # raw 12345678 read as 1e-6 deg
+    "client_rate_hz": 40.0,
+    "monitor_rate_hz": 40.0,
+    "monitor_udp_port": 47337,
+    "monitor_local_port": 47338,
+    "monitor_tcp_port": 47332,
+    "monitor_baudrate": 57600,
+    "bridge_rate_hz": 40.0,
+    "bridge_udp_port": 47337,
+    "bridge_tcp_port": 47332,
+    "bridge_screen_span": 4000,
+    "bridge_zoom_ratio_span": 1000,
+    "bridge_gaze_lat_resolution": 1e-6,
+    "pod_zoom_ratio": 0.5,  # ZZ 500 of [1, 1000]
+    "pod_zoom_rate_x": 1.0,  # ZZ -30 in 0.01x is 0.3x, below the camera's 1x
+    "pod_screen_span": 4000,
+    "pod_miss_full": 500,
+    "client_sub_request": 2,
+    "client_sub_header": 2,
+    "pod_sub_header": 2,
 }
 
 # Runs in a subprocess with the package under test first on sys.path; prints one JSON object.
 PROBE = r"""
-import inspect, json, sys, threading
+import argparse, inspect, json, sys, threading
 
 import xfgcu
-from xfgcu import EulerControl, GazeGuide, HeadFollow, HeadLock, PodCode, decode
+from xfgcu import EulerControl, GazeGuide, HeadFollow, HeadLock, PodCode, ZoomTo, decode, monitor, pod
 from xfgcu.client import Client
 from xfgcu.sim import Simulator, build_parser
 from xfgcu.transport import TcpLink
+from xfgcu_mavlink import __main__ as bridge_main, mapping
 
 assert xfgcu.__file__.startswith(sys.argv[1]), xfgcu.__file__
+assert mapping.PARAMS is xfgcu.facts.PARAMS  # the bridge reads this package's facts
 out = {}
 sig = inspect.signature
 out["client_udp_port"] = sig(Client.udp).parameters["port"].default
@@ -112,6 +176,28 @@ out["sim_udp_host_port"] = sig(Simulator).parameters["udp_host_port"].default
 out["sim_tcp_port"] = sig(Simulator).parameters["tcp_port"].default
 args = build_parser().parse_args([])
 out["cli_udp_port"], out["cli_tcp_port"] = args.udp_port, args.tcp_port
+out["client_rate_hz"] = sig(Client).parameters["rate_hz"].default
+
+# the monitor's defaults: its rate and the links its arguments name
+ap = argparse.ArgumentParser()
+monitor.add_arguments(ap)
+args = ap.parse_args(["--udp", "127.0.0.1"])
+out["monitor_rate_hz"] = args.rate
+udp = monitor.make_link(args)
+out["monitor_udp_port"], out["monitor_local_port"] = udp.address[1], udp.local[1]
+out["monitor_tcp_port"] = monitor.make_link(ap.parse_args(["--tcp", "127.0.0.1"])).address[1]
+out["monitor_baudrate"] = ap.parse_args(["--serial", "/dev/null"]).baud
+
+# the MAVLink bridge: its defaults and the spans and resolutions it converts with
+args = bridge_main.build_parser().parse_args(["--gcu", "tcp:127.0.0.1", "--mavlink", "udpin:127.0.0.1:0"])
+out["bridge_rate_hz"] = args.rate
+out["bridge_udp_port"] = bridge_main.gcu_client("udp:127.0.0.1").link.address[1]
+out["bridge_tcp_port"] = bridge_main.gcu_client("tcp:127.0.0.1").link.address[1]
+out["bridge_screen_span"], out["bridge_zoom_ratio_span"] = mapping.SCREEN_SPAN, mapping.ZOOM_RATIO_SPAN
+out["bridge_gaze_lat_resolution"] = mapping.GAZE_RESOLUTION["lat"]
+
+# the pod model's screen and target-missing spans (no scene here to aim at)
+out["pod_screen_span"], out["pod_miss_full"] = pod._SCREEN, pod._MISS_FULL
 
 sent = []
 lock = threading.Lock()
@@ -161,16 +247,28 @@ with Simulator(PodCode.D_90AI, udp_port=None, tcp_port=0).start() as sim:
         out["gaze_lat_raw"], out["gaze_lat_deg"] = g.lat, round(g.lat_deg, 9)
         g.lat = 12345678
         client.set_gnss(lat_deg=1.0, lon_deg=2.0, alt_m=100.0)  # the pod aims from the carrier's fix
-        client.wait_state(10.0)
+        for _ in range(5):  # a host packet sent after set_gnss carries the sub frame
+            state = client.wait_state(10.0)
+            host = last()
+            if host.sub is not None:
+                break
+        out["client_sub_request"], out["client_sub_header"] = host.main.sub_request, host.sub.header
+        out["pod_sub_header"] = state.packet.sub.header
         result = client.send(g)
         assert result.ok, result
         out["pod_gaze_lat_deg"] = round(sim.pod.gaze_point[0], 9)
+        # zoom to: a positive ZZ as a fraction of the zoom range, a negative one as a rate
+        zoom = sim.pod.zoom[0]
+        assert client.send(ZoomTo(cameras=1, zoom=500)).ok
+        out["pod_zoom_ratio"] = round(zoom.target / zoom.max_x, 6)
+        assert client.send(ZoomTo(cameras=1, zoom=-30)).ok
+        out["pod_zoom_rate_x"] = round(zoom.target, 6)
 print(json.dumps(out))
 """
 
 
 def probe(package: Path) -> dict[str, Any]:
-    env = {**os.environ, "PYTHONPATH": str(package)}
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join((str(package), str(ROOT / "tools")))}
     done = subprocess.run(
         [sys.executable, "-c", PROBE, str(package)], capture_output=True, text=True, timeout=120, env=env, cwd=package, check=False
     )
@@ -182,8 +280,8 @@ def probe(package: Path) -> dict[str, Any]:
 @pytest.fixture(scope="module")
 def fixture_package(tmp_path_factory: pytest.TempPathFactory) -> Path:
     text = SPEC_TEXT
-    for old, new in EDITS:
-        assert text.count(old) == 1, old
+    for old, new, *count in EDITS:
+        assert text.count(old) == (count[0] if count else 1), old
         text = text.replace(old, new)
     root = tmp_path_factory.mktemp("fixture")
     path = root / "gcu-v2.0.6.yaml"
@@ -232,3 +330,14 @@ def test_the_docs_read_the_order_byte_where_the_layout_keeps_it() -> None:
     assert f"0x{order:02X} zoom_to" in FILTERS["example_block"](example, SPEC)
     with pytest.raises(ValueError, match=f"vector {example.id}: byte 68 is 0x00, but the vector's order is"):
         FILTERS["example_block"](example, moved(order_offset=68))
+
+
+# ---- the conformance harness writes the version byte where the layout keeps it ----------------
+
+
+def test_as_version_writes_the_version_byte_where_the_model_keeps_it(monkeypatch: pytest.MonkeyPatch) -> None:
+    packet = bytes.fromhex(harness.packets()[0]["hex"])
+    assert decode(harness.as_version(packet, 1)).version == 1  # the codec finds it there
+    monkeypatch.setattr(harness, "version_offset", lambda: 3)  # a layout with the version at byte 3
+    moved = harness.as_version(packet, 9)
+    assert (moved[3], moved[4]) == (9, packet[4])

@@ -35,7 +35,7 @@ def gcu_client(spec: str, **kw: Any) -> Client:
     raise argparse.ArgumentTypeError(f"--gcu {spec!r}: expected tcp:HOST[:PORT], udp:HOST[:PORT] or serial:DEVICE[:BAUD]")
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="python -m xfgcu_mavlink", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--gcu", required=True, help="the GCU: tcp:HOST[:PORT], udp:HOST[:PORT] or serial:DEVICE[:BAUD]")
     ap.add_argument(
@@ -66,7 +66,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--ins-timeout", type=float, default=0.5, help="INS invalid after this long without ATTITUDE (default 0.5 s)")
     ap.add_argument("--status", type=float, default=1.0, help="status line every this many seconds (0: none)")
     ap.add_argument("--json", action="store_true", help="JSON log lines (events and status) instead of the status line")
-    args = ap.parse_args(argv)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
     config = Config(
         sysid=args.sysid,
         gimbal_compid=args.gimbal_compid,
