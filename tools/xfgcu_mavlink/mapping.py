@@ -104,7 +104,7 @@ def routes_of_order(order: int) -> tuple[Route, ...]:
 
 # Screen coordinates of the track command span [0, SCREEN_SPAN]; zoom to ZZ > 0 is a ratio
 # of the zoom range in [1, ZOOM_RATIO_SPAN]; the gaze command's resolutions. All from the
-# spec, through the generated xfgcu.facts (the command classes have no unit properties).
+# spec, through the generated xfgcu.facts.
 SCREEN_SPAN = PARAMS[("track", "x0")][0][0][1]
 ZOOM_RATIO_SPAN = max(hi for _lo, hi in PARAMS[("zoom_to", "zoom")][0])
 GAZE_RESOLUTION: dict[str, float] = {}
