@@ -279,7 +279,7 @@ def test_the_fixtures_reach_their_branches() -> None:
         name: [{f.type for fr in s.frames for f in fr.fields} | {p.type for c in s.commands for p in c.params} for s in revs]
         for name, revs in specs.items()
     }
-    assert not any({"s32", "u32"} & t for t in types["minimal"]), "minimal has no 32-bit field"
+    assert not any({"s32", "u32"} & t for t in types["minimal"]), "minimal must keep no 32-bit field"
     older, newer = specs["two-versions"]
     assert (older.version, newer.version) == (1, 2)
     assert "s32" in types["two-versions"][0] and not {"s32", "u32"} & types["two-versions"][1]
