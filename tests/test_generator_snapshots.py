@@ -456,6 +456,33 @@ def test_the_inspector_page_of_a_fixture_computes_its_crc(name: str, rendered_ro
     assert done.stdout.strip() == f"{BY_NAME[name].crc.check:04x}"
 
 
+# The real spec's CRC (CRC-16/XMODEM, binascii.crc_hqx, poly 0x1021) typed into a template: in the
+# crc-profibus fixture's output each mention is a CRC the spec does not have.
+XMODEM_MARKS = ("xmodem", "crc_hqx", "0x1021")
+CRC_TYPED = {
+    "docs": "templates/docs/gcu-v{revision}.md.j2 writes '[CRC-16/XMODEM](#crc)' into the packet table whatever the spec's CRC",
+    "sigrok": "templates/sigrok/{package}/pd.py.j2 checks packets with binascii.crc_hqx(data, 0), CRC-16/XMODEM, whatever the spec's"
+    " CRC: the decoder rejects every packet of another CRC",
+}
+
+
+@pytest.mark.parametrize(
+    "lang",
+    [pytest.param(lang, marks=[pytest.mark.xfail(strict=True, reason=CRC_TYPED[lang])] if lang in CRC_TYPED else []) for lang in LANGUAGES],
+)
+def test_no_template_types_the_real_spec_s_crc(lang: str, rendered_root: Path) -> None:
+    out = rendered("crc-profibus", rendered_root) / lang
+    skip = copied_paths(lang)
+    found = []
+    for path in sorted(p for p in out.rglob("*") if p.is_file()):
+        rel = path.relative_to(out).as_posix()
+        if rel in skip:
+            continue
+        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            found += [f"{lang}/{rel}:{n}: {mark}" for mark in XMODEM_MARKS if mark in line.lower()]
+    assert not found, "\n".join(found[:10])
+
+
 # ---- specs the loader accepts and a template cannot render --------------------------------------
 # Each is minimal.yaml with a few edits (an overlay written at test time). The loader and the
 # schema accept every one; the language named renders none of them today. Each test is a strict
