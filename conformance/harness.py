@@ -90,7 +90,7 @@ def version_offset() -> int:
     from generator.__main__ import spec_files
     from generator.loader import load_spec
 
-    offset: int = load_spec(spec_files()[-1]).packet["version_offset"]
+    offset: int = load_spec(spec_files()[-1]).packet.version_offset
     return offset
 
 

@@ -41,14 +41,15 @@ class Change:
 # spec/released.yaml, so it does not change.
 
 
-def _field_wire(f: m.FieldLayout, validity: bool = False) -> str:
+def _field_wire(f: m.FieldLayout, accepts: m.Accepts | None = None) -> str:
     """Name, place, type and size; for parameters also what a decoder accepts (ranges, enum values)."""
     bits = ",".join(f"{name}:{lsb}:{width}" for name, lsb, width, _ in f.bits)
     const = "" if f.const is None else f"={f.const}"
-    accepts = ""
-    if validity:
-        accepts = _ranges(f.ranges) + ("{" + ",".join(str(value) for value, _ in f.enum.values) + "}" if f.enum else "")
-    return f"{f.name}@{f.offset}:{f.type}:{f.size}{const}[{bits}]{accepts}"
+    valid = ""
+    if accepts is not None:
+        values = accepts.enum_values
+        valid = _ranges(accepts.ranges) + ("{" + ",".join(str(v) for v in values) + "}" if values is not None else "")
+    return f"{f.name}@{f.offset}:{f.type}:{f.size}{const}[{bits}]{valid}"
 
 
 def _digest(text: str) -> int:
@@ -57,7 +58,7 @@ def _digest(text: str) -> int:
 
 def command_fingerprint(c: m.Command) -> int:
     """32 bits over the command's name, order and parameter layout and validity (cf. MAVLink CRC_EXTRA)."""
-    return _digest(f"{c.name}#{c.order}(" + ";".join(_field_wire(p, validity=True) for p in c.params_layout) + ")")
+    return _digest(f"{c.name}#{c.order}(" + ";".join(_field_wire(p, accepts) for p, accepts in c.params_layout) + ")")
 
 
 def frame_fingerprint(fr: m.Frame) -> int:
@@ -87,18 +88,19 @@ def release_digest(spec: m.Spec) -> int:
     caught however many commits ago it was made (the git comparison only sees HEAD~1).
     """
 
-    def field(f: m.FieldLayout) -> str:
+    def field(f: m.FieldLayout, accepts: m.Accepts) -> str:
         bits = ",".join(f"{name}:{lsb}:{width}:{int(reserved)}" for name, lsb, width, reserved in f.bits)
-        enum = f.enum.name if f.enum else ""
-        return f"{f.name}@{f.offset}:{f.type}:{f.size}={f.const}{_ranges(f.ranges)}*{f.scale}{f.unit}<{enum}>[{bits}]"
+        return f"{f.name}@{f.offset}:{f.type}:{f.size}={f.const}{_ranges(accepts.ranges)}*{f.scale}{f.unit}<{f.enum or ''}>[{bits}]"
 
     parts = _framing_parts(spec)
-    parts += [f"{fr.name}{{" + ";".join(field(f.layout) for f in fr.fields) + "}" for fr in spec.frames]
+    parts += [f"{fr.name}{{" + ";".join(field(f.layout, f.accepts) for f in fr.fields) + "}" for fr in spec.frames]
     parts += [f"enum {e.name}{{" + ",".join(f"{value}={name}" for value, name in e.layout.values) + "}" for e in spec.enums]
     for c in spec.commands_by_order:
         states, failed_cameras = c.states_layout
         listed = ",".join(f"{value}={name}" for value, name in states)
-        parts.append(f"{c.name}#{c.order}(" + ";".join(field(p) for p in c.params_layout) + f")[{listed}]{int(failed_cameras)}")
+        parts.append(
+            f"{c.name}#{c.order}(" + ";".join(field(p, accepts) for p, accepts in c.params_layout) + f")[{listed}]{int(failed_cameras)}"
+        )
     return _digest("|".join(parts))
 
 

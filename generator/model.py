@@ -206,28 +206,34 @@ class Field:
 
     @property
     def layout(self) -> FieldLayout:
-        """The field without its documentation (see FieldLayout)."""
+        """The field without its documentation and its validity (see FieldLayout)."""
         return FieldLayout(
             name=self.name,
             offset=self.offset,
             type=self.type,
             size=self.size,
             const=self.const,
-            ranges=self.ranges,
             scale=self.scale,
             unit=self.unit,
-            enum=self.enum.layout if self.enum else None,
+            enum=self.enum.name if self.enum else None,
             bits=tuple(b.layout for b in self.bits),
             reserved=self.reserved,
             camera_mask=self.camera_mask,
         )
 
+    @property
+    def accepts(self) -> Accepts:
+        """What a decoder accepts in the field besides what its type holds (see Accepts)."""
+        return Accepts(self.ranges, tuple(v.value for v in self.enum.values) if self.enum else None)
+
 
 @dataclass(frozen=True)
 class FieldLayout:
-    """A field or parameter without its documentation: everything a codec, a decoder's checks,
-    a typed API or a dissector depends on. Two fields are the same layout (same_layout) when
-    these are equal; the wire fingerprints and the release digest are hashes over it (compat.py).
+    """A field or parameter without its documentation: its bytes, its name and what its value
+    means (type, scale and unit, the enum it names, its bits). Two frames are the same layout
+    (same_layout) when their fields' are equal; two commands when their parameters' layouts and
+    what they accept are. The wire fingerprints and the release digest are hashes over these
+    (compat.py).
     """
 
     name: str
@@ -235,10 +241,9 @@ class FieldLayout:
     type: str
     size: int
     const: int | None
-    ranges: tuple[tuple[int, int], ...]
     scale: float | None
     unit: str
-    enum: EnumLayout | None
+    enum: str | None  # the enum's name: its values are the enum's own (Enum.layout)
     bits: tuple[tuple[str, int, int, bool], ...]  # (name, lsb, width, reserved)
     reserved: bool
     camera_mask: bool
@@ -247,6 +252,20 @@ class FieldLayout:
     def wire(self) -> tuple[int, str, int, int | None]:
         """Only what decides the bytes: offset, type, size and a constant value."""
         return (self.offset, self.type, self.size, self.const)
+
+
+@dataclass(frozen=True)
+class Accepts:
+    """The values a field's or parameter's ranges and enum admit.
+
+    Decoders enforce them on command parameters only; a frame field's ranges and enum values are
+    documentation and strict encoding (a decoder keeps any value its type holds), so they are not
+    part of a frame's layout, and an older frame that names an enum with other values is the same
+    frame (the enum itself differs).
+    """
+
+    ranges: tuple[tuple[int, int], ...]
+    enum_values: tuple[int, ...] | None  # in spec order
 
 
 @dataclass(frozen=True)
@@ -299,9 +318,9 @@ class Command:
         return bool(self.states) or self.failed_cameras
 
     @property
-    def params_layout(self) -> tuple[FieldLayout, ...]:
-        """The parameters without their documentation (the command's name and order aside)."""
-        return tuple(p.layout for p in self.params)
+    def params_layout(self) -> tuple[tuple[FieldLayout, Accepts], ...]:
+        """The parameters without their documentation, with what decode accepts in each (the command's name and order aside)."""
+        return tuple((p.layout, p.accepts) for p in self.params)
 
     @property
     def states_layout(self) -> tuple[tuple[tuple[int, str], ...], bool]:
@@ -650,9 +669,9 @@ def same_layout(a: Field | Frame | Command, b: Field | Frame | Command) -> bool:
     """True when two fields, frames or commands (usually of two revisions) are the same layout.
 
     The one rule for every target and for compat.py: equal when everything but the documentation
-    is equal (Field.layout: name, place, type, constant, ranges, scale and unit, enum values with
-    their names, bits). A frame's name is not compared, a command's parameters are (not its name,
-    order or execution states).
+    is equal (Field.layout: name, place, type, constant, scale and unit, the enum's name, bits).
+    A frame's name is not compared. A command's parameters are, with what decode accepts in each
+    (Field.accepts: ranges, enum values); not its name, order or execution states.
     """
     if isinstance(a, Field) and isinstance(b, Field):
         return a.layout == b.layout

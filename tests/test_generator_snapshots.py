@@ -505,11 +505,6 @@ UNRENDERABLE = {
         ["{op: remove, at: enums/pod_code/values/z_7}"],
         "templates/rust/src/{protocol}/enums.rs.j2 takes spec.enum('pod_code').values[6] for a doctest: fewer than seven pod codes fail",
     ),
-    "no-transport-docs": (
-        "docs",
-        ["{op: remove, at: transport/rate_hz/doc}", "{op: remove, at: transport/uart/doc}", "{op: remove, at: transport/tcp/doc}"],
-        "templates/docs/gcu-v{revision}.md.j2 reads transport.rate_hz.doc, uart.doc and tcp.doc, which spec/schema.json leaves optional",
-    ),
 }
 
 
@@ -523,7 +518,7 @@ def _variant(name: str, tmp_path: Path) -> Path:
 @pytest.mark.parametrize("name", sorted(UNRENDERABLE))
 def test_the_loader_accepts_the_variant(name: str, tmp_path: Path) -> None:
     spec = load_or_exit(_variant(name, tmp_path))
-    assert spec.meta["document_version"] == "9.0.1"
+    assert spec.meta.document_version == "9.0.1"
 
 
 @pytest.mark.parametrize(

@@ -8,6 +8,7 @@ compares and what it leaves out.
 from __future__ import annotations
 
 import dataclasses
+import json
 from pathlib import Path
 
 import pytest
@@ -15,7 +16,7 @@ import pytest
 from generator import compat
 from generator import model as m
 from generator.loader import load_revisions, load_spec
-from generator.render import Language, _language_filters
+from generator.render import Language, _language_filters, render
 
 ROOT = Path(__file__).resolve().parent.parent
 REVISIONS = load_revisions([ROOT / "spec" / f"gcu-v{v}.yaml" for v in ("2.0.2", "2.0.5", "2.0.6")])
@@ -77,20 +78,36 @@ def test_the_same_layout_in_two_protocol_versions() -> None:
 def test_documentation_is_not_layout_but_everything_else_is() -> None:
     f = field(frame(NEWEST, "host_main"), "roll_control")
     assert m.same_layout(f, dataclasses.replace(f, doc="another description", erratum="E-X", range_source="a guess"))
-    for change in ({"scale": 0.1}, {"unit": "rad"}, {"ranges": ((0, 1),)}, {"name": "roll"}, {"offset": 7}, {"camera_mask": True}):
+    for change in ({"scale": 0.1}, {"unit": "rad"}, {"name": "roll"}, {"offset": 7}, {"camera_mask": True}):
         assert not m.same_layout(f, dataclasses.replace(f, **change)), change  # type: ignore[arg-type]
     fr = frame(NEWEST, "host_main")
     renamed = dataclasses.replace(fr, name="other", doc="")
     assert m.same_layout(fr, renamed)  # a frame's name and description are not its layout
-    moved = dataclasses.replace(fr, fields=(dataclasses.replace(fr.fields[0], scale=0.5), *fr.fields[1:]))
-    assert not m.same_layout(fr, moved)
-    enum_field = next(p for c in NEWEST.commands for p in c.params if p.enum)
-    assert enum_field.enum is not None
-    other_names = dataclasses.replace(
-        enum_field.enum, values=tuple(dataclasses.replace(v, name=v.name + "_x") for v in enum_field.enum.values)
+    rescaled = dataclasses.replace(fr, fields=(dataclasses.replace(fr.fields[0], scale=0.5), *fr.fields[1:]))
+    assert not m.same_layout(fr, rescaled)
+
+
+def test_what_decode_accepts_is_a_command_s_layout_not_a_frame_s() -> None:
+    """Decoders enforce parameter ranges and enum values; a frame field's are documentation."""
+    fr = frame(NEWEST, "host_main")
+    narrowed = dataclasses.replace(fr, fields=(dataclasses.replace(fr.fields[0], ranges=((0, 1),)), *fr.fields[1:]))
+    assert m.same_layout(fr, narrowed)
+    cmd = next(c for c in NEWEST.commands_by_order if any(p.enum for p in c.params) and any(p.checked_ranges for p in c.params))
+    i = next(i for i, p in enumerate(cmd.params) if p.checked_ranges)
+    p = cmd.params[i]
+    narrower = dataclasses.replace(cmd, params=(*cmd.params[:i], dataclasses.replace(p, ranges=((p.min, p.min),)), *cmd.params[i + 1 :]))
+    assert not m.same_layout(cmd, narrower)
+    j = next(j for j, q in enumerate(cmd.params) if q.enum)
+    q = cmd.params[j]
+    assert q.enum is not None
+    fewer = dataclasses.replace(q.enum, values=q.enum.values[:-1])
+    assert not m.same_layout(
+        cmd, dataclasses.replace(cmd, params=(*cmd.params[:j], dataclasses.replace(q, enum=fewer), *cmd.params[j + 1 :]))
     )
-    assert not m.same_layout(enum_field, dataclasses.replace(enum_field, enum=other_names))
-    assert other_names.accepted == enum_field.enum.accepted  # but a check of it accepts the same values
+    # the names of an enum's values are the enum's layout; the field only names the enum
+    renamed = dataclasses.replace(q.enum, values=tuple(dataclasses.replace(v, name=v.name + "_x") for v in q.enum.values))
+    assert m.same_layout(q, dataclasses.replace(q, enum=renamed)) and renamed.layout != q.enum.layout
+    assert renamed.accepted == q.enum.accepted  # a check of either accepts the same values
 
 
 def test_the_targets_and_compat_use_the_rule() -> None:
@@ -130,3 +147,17 @@ def test_the_field_caption_is_what_the_python_and_typescript_codecs_write() -> N
                 assert f"/** {f.caption}" in typescript, (name, fr.name, f.name, f.caption)
     lat = field(frame(NEWEST, "host_sub"), "carrier_lat")
     assert lat.caption == "Bytes 42-45, s32, resolution 1e-07 deg, range [-900000000, 900000000]"
+
+
+def test_an_optional_doc_the_spec_leaves_out_is_empty(tmp_path: Path) -> None:
+    """spec/schema.json leaves transport.rate_hz.doc, uart.doc and tcp.doc optional: the model gives ""
+    and the reference page renders (before the typed model, a template read a missing key and failed)."""
+    minimal = ROOT / "tests" / "fixtures" / "specs" / "minimal.yaml"
+    edits = ("transport/rate_hz/doc", "transport/uart/doc", "transport/tcp/doc")
+    path = tmp_path / "no-transport-docs.yaml"
+    path.write_text(f"extends: {json.dumps(str(minimal))}\npatch:\n" + "".join(f"  - {{op: remove, at: {e}}}\n" for e in edits))
+    spec = load_spec(path)
+    assert (spec.transport.rate_hz.doc, spec.transport.uart.doc, spec.transport.tcp.doc) == ("", "", "")
+    render(spec, "docs", tmp_path / "out", (spec,), None, None)
+    page = (tmp_path / "out" / "docs" / f"gcu-v{spec.meta.document_version}.md").read_text(encoding="utf-8")
+    assert f"port {spec.transport.tcp.port}" in page or str(spec.transport.tcp.port) in page
