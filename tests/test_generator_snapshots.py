@@ -459,11 +459,7 @@ def test_the_inspector_page_of_a_fixture_computes_its_crc(name: str, rendered_ro
 # The real spec's CRC (CRC-16/XMODEM, binascii.crc_hqx, poly 0x1021) typed into a template: in the
 # crc-profibus fixture's output each mention is a CRC the spec does not have.
 XMODEM_MARKS = ("xmodem", "crc_hqx", "0x1021")
-CRC_TYPED = {
-    "docs": "templates/docs/gcu-v{revision}.md.j2 writes '[CRC-16/XMODEM](#crc)' into the packet table whatever the spec's CRC",
-    "sigrok": "templates/sigrok/{package}/pd.py.j2 checks packets with binascii.crc_hqx(data, 0), CRC-16/XMODEM, whatever the spec's"
-    " CRC: the decoder rejects every packet of another CRC",
-}
+CRC_TYPED: dict[str, str] = {}  # lang -> the defect, while a template still types the real spec's CRC
 
 
 @pytest.mark.parametrize(
@@ -485,10 +481,11 @@ def test_no_template_types_the_real_spec_s_crc(lang: str, rendered_root: Path) -
 
 # ---- specs the loader accepts and a template cannot render --------------------------------------
 # Each is minimal.yaml with a few edits (an overlay written at test time). The loader and the
-# schema accept every one; the language named renders none of them today. Each test is a strict
-# xfail that names the defect: when a template is fixed, the test passes, and its mark must go.
+# schema accept every one; the language named must render it. Where a template still cannot, the
+# test is a strict xfail that names the defect: when the template is fixed, the test passes, and
+# the reason must become None.
 
-UNRENDERABLE = {
+UNRENDERABLE: dict[str, tuple[str, list[str], str | None]] = {
     "no-command-enum": (
         "python",
         ["{op: remove, at: commands/zoom_to/params/step}", "{op: remove, at: enums/zoom_step}"],
@@ -508,7 +505,7 @@ UNRENDERABLE = {
     "no-transport-docs": (
         "docs",
         ["{op: remove, at: transport/rate_hz/doc}", "{op: remove, at: transport/uart/doc}", "{op: remove, at: transport/tcp/doc}"],
-        "templates/docs/gcu-v{revision}.md.j2 reads transport.rate_hz.doc, uart.doc and tcp.doc, which spec/schema.json leaves optional",
+        None,  # fixed: the reference page leaves out the notes the spec does not have
     ),
 }
 
@@ -527,7 +524,11 @@ def test_the_loader_accepts_the_variant(name: str, tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize(
-    "name", [pytest.param(n, marks=pytest.mark.xfail(strict=True, reason=UNRENDERABLE[n][2]), id=n) for n in sorted(UNRENDERABLE)]
+    "name",
+    [
+        pytest.param(n, marks=[pytest.mark.xfail(strict=True, reason=reason)] if (reason := UNRENDERABLE[n][2]) else [], id=n)
+        for n in sorted(UNRENDERABLE)
+    ],
 )
 def test_a_spec_the_loader_accepts_renders(name: str, tmp_path: Path) -> None:
     spec = load_or_exit(_variant(name, tmp_path))

@@ -29,6 +29,13 @@ HEADERS = {
     0x8A: (0x5E, "gcu", "execution_state"),
 }
 ARROW = {"host": "host -> GCU", "gcu": "GCU -> host"}
+
+
+def crc16(data: bytes) -> int:
+    """CRC-16/XMODEM of `data` (binascii.crc_hqx computes it)."""
+    return crc_hqx(data, 0)
+
+
 VERSION_NAMES = {1: "V0.1", 2: "V0.2"}
 
 Byte = tuple[int, int, int]  # a byte the UART decoder gave: (value, first sample, last sample)
@@ -878,15 +885,15 @@ class Decoder(srd.Decoder):
             if len(buf) < length:
                 return
             data = bytes(b for b, _, _ in buf[:length])
-            if crc_hqx(data, 0) != 0:  # the CRC over the bytes and their CRC field is 0
+            if crc16(data) != 0:  # the CRC over the bytes and their CRC field is 0
                 self.flush_skipped(rxtx)
-                want = crc_hqx(data[:-2], 0)
+                want = crc16(data[:-2])
                 self.put_span(
                     buf,
                     length - 2,
                     length - 1,
                     Ann.ERROR,
-                    [f"bad CRC 0x{data[-2]:02X}{data[-1]:02X}: the bytes give 0x{want:04X}", "bad CRC"],
+                    [f"bad CRC 0x{data[-2] << 8 | data[-1]:04X}: the bytes give 0x{want:04X}", "bad CRC"],
                 )
                 self.skip(rxtx)
                 continue
