@@ -150,8 +150,8 @@ def test_the_field_caption_is_what_the_python_and_typescript_codecs_write() -> N
 
 
 def test_an_optional_doc_the_spec_leaves_out_is_empty(tmp_path: Path) -> None:
-    """spec/schema.json leaves transport.rate_hz.doc, uart.doc and tcp.doc optional: the model gives ""
-    and the reference page renders (before the typed model, a template read a missing key and failed)."""
+    """spec/schema.json leaves transport.rate_hz.doc, uart.doc and tcp.doc optional: the model gives "",
+    and the reference page renders."""
     minimal = ROOT / "tests" / "fixtures" / "specs" / "minimal.yaml"
     edits = ("transport/rate_hz/doc", "transport/uart/doc", "transport/tcp/doc")
     path = tmp_path / "no-transport-docs.yaml"
