@@ -25,9 +25,16 @@ C_ARM_SIZE ?= arm-none-eabi-size
 C_ARM_FLAGS := -mcpu=cortex-m4 -mthumb -Os
 C_CMAKE ?= cmake
 C_CODEC := $(GCU_SRCS) $(GCU_HDRS) $(GCU_REFLECT_SRCS) $(GCU_REFLECT_HDRS)
-C_OBJECTS := $(foreach cc,gcc clang arm,$(C_OUT)/$(cc)/gcu.o $(C_OUT)/$(cc)/gcu_reflect.o)
+# The codec's translation units: gcu.c (generated) and the runtime copied beside it (gcu_stream.c ...).
+C_UNITS := $(notdir $(basename $(GCU_SRCS)))
+C_OBJECTS := $(foreach cc,gcc clang arm,$(foreach u,$(C_UNITS) gcu_reflect,$(C_OUT)/$(cc)/$(u).o))
 # The codec once more built with only the newest protocol version (GCU_NEWEST_ONLY: -DGCU_NO_V0_1 ...).
-C_NEWEST_OBJECTS := $(foreach cc,gcc clang arm,$(C_OUT)/$(cc)-newest/gcu.o $(C_OUT)/$(cc)-newest/gcu_reflect.o)
+C_NEWEST_OBJECTS := $(foreach cc,gcc clang arm,$(foreach u,$(C_UNITS) gcu_reflect,$(C_OUT)/$(cc)-newest/$(u).o))
+# The hand-written runtime (runtime/c/) compiled where it lives, against the generated gcu.h, by
+# every compiler: its own lint, apart from the copies in generated/c.
+C_RUNTIME_DIR := runtime/c
+C_RUNTIME_SRCS := $(wildcard $(C_RUNTIME_DIR)/*.c)
+C_RUNTIME_OBJECTS := $(foreach cc,gcc clang arm,$(patsubst $(C_RUNTIME_DIR)/%.c,$(C_OUT)/runtime-$(cc)/%.o,$(C_RUNTIME_SRCS)))
 
 DRIVERS += c-driver
 PYTEST_NEEDS += $(C_OUT)/stream_tool
@@ -39,8 +46,10 @@ c-driver: $(C_OUT)/conformance-driver
 
 # The codec compiled once per compiler and flags, and linked into every program below that
 # uses those flags (gcu.c under the sanitizers takes a few seconds: once, not once per program).
-C_SAN_OBJECTS := $(C_OUT)/san/gcu.o $(C_OUT)/san/gcu_reflect.o
-C_CLANG_OBJECTS := $(C_OUT)/clang/gcu.o $(C_OUT)/clang/gcu_reflect.o
+C_SAN_CODEC := $(foreach u,$(C_UNITS),$(C_OUT)/san/$(u).o)
+C_SAN_OBJECTS := $(C_SAN_CODEC) $(C_OUT)/san/gcu_reflect.o
+C_CLANG_CODEC := $(foreach u,$(C_UNITS),$(C_OUT)/clang/$(u).o)
+C_CLANG_OBJECTS := $(C_CLANG_CODEC) $(C_OUT)/clang/gcu_reflect.o
 
 $(C_OUT)/san/%.o: $(GCU_DIR)/%.c $(C_CODEC)
 	@test -n "$(GCU_SRCS)" || { echo "generated/c/gcu.mk is missing: run .venv/bin/python -m generator generate --lang c"; exit 1; }
@@ -81,35 +90,47 @@ $(C_OUT)/arm-newest/%.o: $(GCU_DIR)/%.c $(C_CODEC) mk/c.mk
 	@mkdir -p $(@D)
 	$(C_ARM_CC) $(C_WARN) $(C_ARM_FLAGS) $(GCU_NEWEST_ONLY) -fcallgraph-info=su -c $< -o $@
 
+$(C_OUT)/runtime-gcc/%.o: $(C_RUNTIME_DIR)/%.c $(wildcard $(C_RUNTIME_DIR)/*.h) $(GCU_HDRS)
+	@mkdir -p $(@D)
+	$(C_GCC) $(C_WARN) -O2 $(GCU_CFLAGS) -c $< -o $@
+
+$(C_OUT)/runtime-clang/%.o: $(C_RUNTIME_DIR)/%.c $(wildcard $(C_RUNTIME_DIR)/*.h) $(GCU_HDRS)
+	@mkdir -p $(@D)
+	$(C_CLANG) $(C_WARN) -O2 $(GCU_CFLAGS) -c $< -o $@
+
+$(C_OUT)/runtime-arm/%.o: $(C_RUNTIME_DIR)/%.c $(wildcard $(C_RUNTIME_DIR)/*.h) $(GCU_HDRS) mk/c.mk
+	@mkdir -p $(@D)
+	$(C_ARM_CC) $(C_WARN) $(C_ARM_FLAGS) $(GCU_CFLAGS) -c $< -o $@
+
 $(C_OUT)/test_codec_newest: $(C_TESTS)/test_codec.c $(C_CODEC)
 	@mkdir -p $(@D)
 	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) $(GCU_NEWEST_ONLY) -o $@ $< $(GCU_SRCS)
 
-$(C_OUT)/test_codec: $(C_TESTS)/test_codec.c $(C_OUT)/san/gcu.o
+$(C_OUT)/test_codec: $(C_TESTS)/test_codec.c $(C_SAN_CODEC)
 	@mkdir -p $(@D)
-	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(C_OUT)/san/gcu.o
+	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(C_SAN_CODEC)
 
-$(C_OUT)/test_codec_clang: $(C_TESTS)/test_codec.c $(C_OUT)/clang/gcu.o
+$(C_OUT)/test_codec_clang: $(C_TESTS)/test_codec.c $(C_CLANG_CODEC)
 	@mkdir -p $(@D)
-	$(C_CLANG) $(C_WARN) -O2 $(GCU_CFLAGS) -o $@ $< $(C_OUT)/clang/gcu.o
+	$(C_CLANG) $(C_WARN) -O2 $(GCU_CFLAGS) -o $@ $< $(C_CLANG_CODEC)
 
 # The stream parser with all its counters, for tests/c/test_c_stream_matches_python.py
 # (built before pytest: PYTEST_NEEDS).
-$(C_OUT)/stream_tool: $(C_TESTS)/stream_tool.c $(C_OUT)/san/gcu.o
+$(C_OUT)/stream_tool: $(C_TESTS)/stream_tool.c $(C_SAN_CODEC)
 	@mkdir -p $(@D)
-	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(C_OUT)/san/gcu.o
+	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(C_SAN_CODEC)
 
-$(C_OUT)/example: $(C_TESTS)/example.c $(C_OUT)/san/gcu.o
+$(C_OUT)/example: $(C_TESTS)/example.c $(C_SAN_CODEC)
 	@mkdir -p $(@D)
-	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(C_OUT)/san/gcu.o
+	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(C_SAN_CODEC)
 
 # The golden packets, one hex line each, for test_codec.
 $(C_OUT)/golden.hex: conformance/vectors/packets.yaml
 	@mkdir -p $(@D)
 	@sed -n 's/^ *hex: *"\([0-9a-fA-F]*\)".*/\1/p' $< > $@
 
-c-test: $(C_OBJECTS) $(C_NEWEST_OBJECTS) $(C_OUT)/test_codec $(C_OUT)/test_codec_clang $(C_OUT)/test_codec_newest $(C_OUT)/stream_tool $(C_OUT)/example $(C_OUT)/golden.hex $(C_OUT)/conformance-driver $(C_OUT)/conformance-driver-clang
-	@test "$(GCU_SRCS)" = "generated/c/gcu.c" || { echo "gcu.mk: GCU_SRCS is '$(GCU_SRCS)'"; exit 1; }
+c-test: $(C_OBJECTS) $(C_NEWEST_OBJECTS) $(C_RUNTIME_OBJECTS) $(C_OUT)/test_codec $(C_OUT)/test_codec_clang $(C_OUT)/test_codec_newest $(C_OUT)/stream_tool $(C_OUT)/example $(C_OUT)/golden.hex $(C_OUT)/conformance-driver $(C_OUT)/conformance-driver-clang
+	@test "$(GCU_SRCS)" = "generated/c/gcu.c $(patsubst $(C_RUNTIME_DIR)/%,generated/c/%,$(sort $(C_RUNTIME_SRCS)))" || { echo "gcu.mk: GCU_SRCS is '$(GCU_SRCS)'"; exit 1; }
 	$(C_OUT)/test_codec $(C_OUT)/golden.hex
 	$(C_OUT)/test_codec_clang $(C_OUT)/golden.hex
 	$(C_OUT)/test_codec_newest $(C_OUT)/golden.hex
@@ -129,15 +150,17 @@ c-test: $(C_OBJECTS) $(C_NEWEST_OBJECTS) $(C_OUT)/test_codec $(C_OUT)/test_codec
 # every public function on the Cortex-M4, from GCC's call graph: no recursion, no dynamic
 # frame, no indirect call, and at most C_STACK_LIMIT bytes.
 C_STACK_LIMIT ?= 256
-c-size: $(C_OUT)/arm/gcu.o $(C_OUT)/arm/gcu_reflect.o $(C_OUT)/arm-newest/gcu.o
-	@for o in $(C_OUT)/arm/gcu.o $(C_OUT)/arm-newest/gcu.o; do \
+C_ARM_CODEC := $(foreach u,$(C_UNITS),$(C_OUT)/arm/$(u).o)
+C_ARM_NEWEST_CODEC := $(foreach u,$(C_UNITS),$(C_OUT)/arm-newest/$(u).o)
+c-size: $(C_ARM_CODEC) $(C_OUT)/arm/gcu_reflect.o $(C_ARM_NEWEST_CODEC)
+	@for o in $(C_ARM_CODEC) $(C_ARM_NEWEST_CODEC); do \
 		$(C_ARM_SIZE) -A $$o | awk -v o=$$o '$$1 ~ /^\.(data|bss)/ && $$2 > 0 { print o " has writable data: " $$0; bad = 1 } END { exit bad }' || exit 1; \
 	done
-	@$(C_ARM_SIZE) $(C_OUT)/arm/gcu.o $(C_OUT)/arm/gcu_reflect.o $(C_OUT)/arm-newest/gcu.o
-	@$(C_ARM_SIZE) -A $(C_OUT)/arm/gcu.o | awk '$$1 == ".text" { t = $$2 } $$1 ~ /^\.rodata/ { r += $$2 } END { printf "C codec for Cortex-M4 (-Os): .text %d bytes, .rodata %d bytes (tables and names), no .data/.bss\n", t, r }'
-	@$(C_ARM_SIZE) -A $(C_OUT)/arm-newest/gcu.o | awk '$$1 == ".text" { t = $$2 } $$1 ~ /^\.rodata/ { r += $$2 } END { printf "  newest protocol only ($(GCU_NEWEST_ONLY)): .text %d bytes, .rodata %d bytes\n", t, r }'
+	@$(C_ARM_SIZE) $(C_ARM_CODEC) $(C_OUT)/arm/gcu_reflect.o $(C_ARM_NEWEST_CODEC)
+	@$(C_ARM_SIZE) -A $(C_ARM_CODEC) | awk '$$1 == ".text" { t += $$2 } $$1 ~ /^\.rodata/ { r += $$2 } END { printf "C codec for Cortex-M4 (-Os): .text %d bytes, .rodata %d bytes (tables and names), no .data/.bss\n", t, r }'
+	@$(C_ARM_SIZE) -A $(C_ARM_NEWEST_CODEC) | awk '$$1 == ".text" { t += $$2 } $$1 ~ /^\.rodata/ { r += $$2 } END { printf "  newest protocol only ($(GCU_NEWEST_ONLY)): .text %d bytes, .rodata %d bytes\n", t, r }'
 	@echo "C codec for Cortex-M4 (-Os): worst-case stack of the public functions (limit $(C_STACK_LIMIT) bytes)"
-	@$(PYTHON) tests/c/stack_usage.py $(C_STACK_LIMIT) $(C_OUT)/arm/gcu.ci $(C_OUT)/arm/gcu_reflect.ci
+	@$(PYTHON) tests/c/stack_usage.py $(C_STACK_LIMIT) $(C_ARM_CODEC:.o=.ci) $(C_OUT)/arm/gcu_reflect.ci
 
 # ---- Fuzzing (`make fuzz-c`, also run by `make fuzz`) ----------------------------------------
 # libFuzzer targets in fuzz/c/, built with clang under AddressSanitizer and

@@ -26,7 +26,11 @@ rust-driver:
 rust-test:
 	@$(MAKE) --no-print-directory -j1 rust-fmt rust-clippy rust-unit rust-doc rust-embedded rust-package
 
+# The hand-written runtime (runtime/rust/, copied into the crate) is formatted where it lives too;
+# through stdin, since its modules name files that only the generated crate has.
+RUST_RUNTIME := $(sort $(shell find runtime/rust -name '*.rs'))
 rust-fmt:
+	@for f in $(RUST_RUNTIME); do rustfmt --edition 2021 --emit stdout < $$f | diff -u $$f - || { echo "rustfmt: $$f is not formatted"; exit 1; }; done
 	cargo fmt --check $(RUST_CRATE)
 	cargo fmt --check $(RUST_DRIVER)
 	cargo fmt --check --manifest-path bench/rust/Cargo.toml

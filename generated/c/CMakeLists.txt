@@ -12,7 +12,7 @@ cmake_minimum_required(VERSION 3.13)
 # SPDX-License-Identifier: MIT OR Apache-2.0
 project(gcu VERSION 0.3.0 DESCRIPTION "XF GCU Private Protocol codec (protocols V0.1, V0.2, document V2.0.6)" LANGUAGES C)
 
-add_library(gcu STATIC gcu.c gcu.h)
+add_library(gcu STATIC gcu.c gcu_status.c gcu_stream.c gcu_time.c gcu.h gcu_internal.h)
 add_library(gcu::gcu ALIAS gcu)
 target_include_directories(gcu PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 set_target_properties(gcu PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF PUBLIC_HEADER gcu.h)

@@ -7,10 +7,13 @@ warning-free under -Wconversion -Wtype-limits, validity expressions and comments
 from __future__ import annotations
 
 import calendar
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import yaml
+
+from generator.render import protocol_name
 
 _LANG = yaml.safe_load((Path(__file__).resolve().parent / "language.yaml").read_text(encoding="utf-8"))
 _TYPES: dict[str, dict[str, Any]] = _LANG["types"]
@@ -112,12 +115,6 @@ def require(ok: Any, message: str) -> str:
     return ""
 
 
-def wire_types(spec: Any) -> list[str]:
-    """The wire types the frames and parameters use (the helpers gcu.c needs)."""
-    used = {f.type for fr in spec.frames for f in fr.fields} | {p.type for c in spec.commands for p in c.params}
-    return sorted(used)
-
-
 def bitset_bytes(flags: Any) -> list[str]:
     """Flags as little-endian bytes of a bitset (flag i is bit i % 8 of byte i // 8)."""
     flags = list(flags)
@@ -204,7 +201,33 @@ def crc_slices(table: Any, count: int) -> list[tuple[int, ...]]:
     return tables
 
 
+@dataclass(frozen=True)
+class Names:
+    """How the C codec spells one protocol version's names: computed here, printed by the templates.
+
+    The newest version has the plain names (gcu_encode_host, GCU_VERSION); an older one has its
+    protocol name in them (gcu_v0_1_encode_host, GCU_V0_1_VERSION) and is left out with its guard.
+    """
+
+    newest: bool
+    prefix: str  # after gcu_ in functions and types: "" or "v0_1_"
+    macro: str  # after GCU_ in macros: "" or "V0_1_"
+    table: str  # after the names of gcu.c's static tables (COMMANDS, STATES, SUPPORT): "" or "_V0_1"
+    guard: str  # the macro that leaves the version out: "" (the newest is always built) or "GCU_NO_V0_1"
+    version: str  # the macro of its version byte: "GCU_VERSION" or "GCU_V0_1_VERSION"
+    title: str  # "V0.2"
+
+
+def names(p: Any, newest: Any) -> Names:
+    """The C names of protocol version `p`, `newest` being the newest spec."""
+    if p.version == newest.version:
+        return Names(True, "", "", "", "", "GCU_VERSION", str(p.meta["protocol_version_name"]))
+    tag = protocol_name(p)
+    return Names(False, f"{tag}_", f"{tag.upper()}_", f"_{tag.upper()}", f"GCU_NO_{tag.upper()}", f"GCU_{tag.upper()}_VERSION", str(p.meta["protocol_version_name"]))
+
+
 FILTERS = {
+    "names": names,
     "crc_slices": crc_slices,
     "twin_frame": twin_frame,
     "twin_bits": twin_bits,
@@ -224,6 +247,5 @@ FILTERS = {
     "cstr": cstr,
     "epoch_seconds": epoch_seconds,
     "require": require,
-    "wire_types": wire_types,
     "bitset_bytes": bitset_bytes,
 }

@@ -58,3 +58,8 @@ unit_suffix:
   degC: degC
   h: h
 # No formatter: the templates are written as the code should read.
+# Runtime files (runtime/c/: the stream parser, GPS time, status strings and the internal header)
+# are copied next to the generated sources after this line, by file pattern.
+copied_banner:
+  "*.c": "/* Copied from {source} by generator/ (make generate). Edit that file, not this copy. */"
+  "*.h": "/* Copied from {source} by generator/ (make generate). Edit that file, not this copy. */"

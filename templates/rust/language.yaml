@@ -45,3 +45,6 @@ unit_suffix:
 formatter:
   "*.rs":
     - [rustfmt, --edition, "2021", --emit, stdout]
+# Runtime files (runtime/rust/) are copied into the crate after this line, by file pattern.
+copied_banner:
+  "*.rs": "// Copied from {source} by generator/ (make generate). Edit that file, not this copy."

@@ -1,8 +1,10 @@
+// Copied from runtime/rust/src/error.rs by generator/ (make generate). Edit that file, not this copy.
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Typed errors: one variant per error kind of the conformance contract.
-//!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 use core::fmt;
+
+use crate::framing::{MAX_LENGTH, MIN_LENGTH};
 
 /// Why a value was rejected: the detail of [`Error::BadParams`] and [`Error::InvalidValue`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -52,7 +54,7 @@ impl Invalid {
 /// Every error of this crate. [`Error::kind`] gives the same word in every language.
 ///
 /// Decoding checks, in this order: the header bytes present ([`Error::BadHeader`]), at least 4
-/// bytes ([`Error::Truncated`]), 72 <= S <= 257 ([`Error::BadLength`]),
+/// bytes ([`Error::Truncated`]), [`MIN_LENGTH`] <= S <= [`MAX_LENGTH`] ([`Error::BadLength`]),
 /// at least S bytes ([`Error::Truncated`]), exactly S bytes ([`Error::BadLength`]), the CRC
 /// ([`Error::BadCrc`]), the version ([`Error::UnsupportedVersion`]), then the parameters or
 /// execution state of the order ([`Error::BadParams`]).
@@ -73,7 +75,7 @@ pub enum Error {
         /// Bytes needed.
         needed: usize,
     },
-    /// The length field is outside [72, 257], or fewer than the bytes given.
+    /// The length field is outside [[`MIN_LENGTH`], [`MAX_LENGTH`]], or fewer than the bytes given.
     BadLength {
         /// The length field S.
         length: usize,
@@ -165,7 +167,7 @@ impl fmt::Display for Error {
             Self::Truncated { len, needed } => write!(f, "{len} bytes: the packet needs {needed}"),
             Self::BadLength { length, len } => write!(
                 f,
-                "length field {length} with {len} bytes given (the length must be in [72, 257])"
+                "length field {length} with {len} bytes given (the length must be in [{MIN_LENGTH}, {MAX_LENGTH}])"
             ),
             Self::BadCrc { sent, computed } => write!(
                 f,

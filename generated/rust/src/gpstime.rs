@@ -1,6 +1,6 @@
+// Copied from runtime/rust/src/gpstime.rs by generator/ (make generate). Edit that file, not this copy.
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! GPS time and UTC conversion without leap seconds (the document's Appendix 6).
-//!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 //!
 //! The document's C routines return 0 or wrap around on bad input; these compute with
 //! checked integer arithmetic and return [`Error::InvalidValue`] instead (erratum
@@ -9,19 +9,13 @@
 
 use crate::error::{Error, Invalid};
 
-/// The first year [`epoch2time`] accepts.
-pub const MIN_YEAR: i64 = 1970;
-/// The last year [`epoch2time`] accepts.
-pub const MAX_YEAR: i64 = 2099;
-/// The last GPS week [`gpst2time`] and [`time2gps`] accept.
-pub const MAX_WEEK: i64 = 32767;
-/// Seconds in a GPS week.
-pub const SECONDS_PER_WEEK: i64 = 604_800;
-/// The GPS epoch 1980-1-6-0-0-0 in seconds since 1970.
-pub const GPS_EPOCH: i64 = 315_964_800;
-const LAST_SECOND: i64 = 604799;
+mod limits;
+
 #[cfg(test)]
-const GPS_EPOCH_DATE: [i64; 6] = [1980, 1, 6, 0, 0, 0];
+use limits::GPS_EPOCH_DATE;
+pub use limits::{GPS_EPOCH, MAX_WEEK, MAX_YEAR, MIN_YEAR, SECONDS_PER_WEEK};
+
+const LAST_SECOND: i64 = SECONDS_PER_WEEK - 1;
 
 /// The 1-based day of the year of each month's first day, in a non-leap year.
 const DAY_OF_YEAR: [i64; 12] = [1, 32, 60, 91, 121, 152, 182, 213, 244, 274, 305, 335];
@@ -59,7 +53,7 @@ fn check(field: &'static str, value: i64, lo: i64, hi: i64) -> Result<i64, Error
 
 /// Seconds since 1970 of `[year, month, day, hour, minute, second]`.
 ///
-/// Accepts 1970 <= year <= 2099, month 1-12, day 1..days-in-month, hour 0-23, minute 0-59 and
+/// Accepts [`MIN_YEAR`] <= year <= [`MAX_YEAR`], month 1-12, day 1..days-in-month, hour 0-23, minute 0-59 and
 /// second 0-59; anything else is [`Error::InvalidValue`].
 ///
 /// ```

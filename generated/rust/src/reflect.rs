@@ -1,8 +1,8 @@
+// Copied from runtime/rust/src/reflect.rs by generator/ (make generate). Edit that file, not this copy.
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Dependency-free reflection: every frame field and command parameter by its spec name,
 //! with get and set by index, so that generic code (a JSON mapping, a logger, a display)
 //! needs no code per field.
-//!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 //!
 //! ```
 //! use xfgcu::reflect::{Fields, Value};
@@ -16,6 +16,10 @@
 //! ```
 
 use crate::error::Error;
+
+mod limits;
+
+pub use limits::MAX_PARAMS;
 
 /// How a field is held.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -150,9 +154,6 @@ impl ParamInfo {
         !self.members.is_empty()
     }
 }
-
-/// The most named parameters of any command of any protocol version.
-pub const MAX_PARAMS: usize = 5;
 
 /// The raw values of a command's named parameters, in wire order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

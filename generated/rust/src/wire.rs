@@ -1,6 +1,6 @@
+// Copied from runtime/rust/src/wire.rs by generator/ (make generate). Edit that file, not this copy.
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Panic-free byte access and rounding, shared by every module.
-//!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 use crate::error::{Error, Invalid};
 

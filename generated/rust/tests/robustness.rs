@@ -1,6 +1,6 @@
+// Copied from runtime/rust/tests/robustness.rs by generator/ (make generate). Edit that file, not this copy.
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Decoding never panics, and whatever it accepts re-encodes to the same bytes.
-//!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 use xfgcu::{crc16, decode_any, StreamParser, MAX_LENGTH, MIN_LENGTH};
 

@@ -1,8 +1,9 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Typed errors: one variant per error kind of the conformance contract.
-//!
-//! << banner >>
 
 use core::fmt;
+
+use crate::framing::{MAX_LENGTH, MIN_LENGTH};
 
 /// Why a value was rejected: the detail of [`Error::BadParams`] and [`Error::InvalidValue`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -41,14 +42,18 @@ pub struct Invalid {
 impl Invalid {
     /// A value outside its range.
     pub const fn out_of_range(field: &'static str, value: i64) -> Self {
-        Self { field, value, reason: Reason::OutOfRange }
+        Self {
+            field,
+            value,
+            reason: Reason::OutOfRange,
+        }
     }
 }
 
 /// Every error of this crate. [`Error::kind`] gives the same word in every language.
 ///
 /// Decoding checks, in this order: the header bytes present ([`Error::BadHeader`]), at least 4
-/// bytes ([`Error::Truncated`]), << spec.packet.min_length >> <= S <= << spec.packet.max_length >> ([`Error::BadLength`]),
+/// bytes ([`Error::Truncated`]), [`MIN_LENGTH`] <= S <= [`MAX_LENGTH`] ([`Error::BadLength`]),
 /// at least S bytes ([`Error::Truncated`]), exactly S bytes ([`Error::BadLength`]), the CRC
 /// ([`Error::BadCrc`]), the version ([`Error::UnsupportedVersion`]), then the parameters or
 /// execution state of the order ([`Error::BadParams`]).
@@ -69,7 +74,7 @@ pub enum Error {
         /// Bytes needed.
         needed: usize,
     },
-    /// The length field is outside [<< spec.packet.min_length >>, << spec.packet.max_length >>], or fewer than the bytes given.
+    /// The length field is outside [[`MIN_LENGTH`], [`MAX_LENGTH`]], or fewer than the bytes given.
     BadLength {
         /// The length field S.
         length: usize,
@@ -137,7 +142,9 @@ impl fmt::Display for Reason {
             Self::WrongConstant(c) => write!(f, "is not the constant 0x{c:02X}"),
             Self::WrongSize(n) => write!(f, "bytes given, expected {n}"),
             Self::TooLong(n) => write!(f, "bytes given, at most {n}"),
-            Self::DefinedOrder => f.write_str("is a defined order: use its Command / Feedback variant"),
+            Self::DefinedOrder => {
+                f.write_str("is a defined order: use its Command / Feedback variant")
+            }
             Self::NoExecutionState => f.write_str("has no execution state"),
             Self::UnsupportedVersion => f.write_str("is not a version this codec writes"),
         }
@@ -153,14 +160,26 @@ impl fmt::Display for Invalid {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::BadHeader { offset, byte } => write!(f, "byte {offset} is 0x{byte:02X}: not a packet header"),
+            Self::BadHeader { offset, byte } => {
+                write!(f, "byte {offset} is 0x{byte:02X}: not a packet header")
+            }
             Self::Truncated { len, needed } => write!(f, "{len} bytes: the packet needs {needed}"),
-            Self::BadLength { length, len } => write!(f, "length field {length} with {len} bytes given (the length must be in [<< spec.packet.min_length >>, << spec.packet.max_length >>])"),
-            Self::BadCrc { sent, computed } => write!(f, "CRC is 0x{sent:04X}, the packet's bytes give 0x{computed:04X}"),
-            Self::UnsupportedVersion { version } => write!(f, "protocol version byte 0x{version:02X} is not supported"),
+            Self::BadLength { length, len } => write!(
+                f,
+                "length field {length} with {len} bytes given (the length must be in [{MIN_LENGTH}, {MAX_LENGTH}])"
+            ),
+            Self::BadCrc { sent, computed } => write!(
+                f,
+                "CRC is 0x{sent:04X}, the packet's bytes give 0x{computed:04X}"
+            ),
+            Self::UnsupportedVersion { version } => {
+                write!(f, "protocol version byte 0x{version:02X} is not supported")
+            }
             Self::BadParams(why) => write!(f, "bad parameters: {why}"),
             Self::InvalidValue(why) => write!(f, "invalid value: {why}"),
-            Self::BufferTooSmall { needed, len } => write!(f, "the packet needs {needed} bytes, the buffer has {len}"),
+            Self::BufferTooSmall { needed, len } => {
+                write!(f, "the packet needs {needed} bytes, the buffer has {len}")
+            }
         }
     }
 }

@@ -1,6 +1,5 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Panic-free byte access and rounding, shared by every module.
-//!
-//! << banner >>
 
 use crate::error::{Error, Invalid};
 

@@ -1,7 +1,5 @@
-<% set g = spec.gps_time %>
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! GPS time and UTC conversion without leap seconds (the document's Appendix 6).
-//!
-//! << banner >>
 //!
 //! The document's C routines return 0 or wrap around on bad input; these compute with
 //! checked integer arithmetic and return [`Error::InvalidValue`] instead (erratum
@@ -10,19 +8,13 @@
 
 use crate::error::{Error, Invalid};
 
-/// The first year [`epoch2time`] accepts.
-pub const MIN_YEAR: i64 = << g.min_year >>;
-/// The last year [`epoch2time`] accepts.
-pub const MAX_YEAR: i64 = << g.max_year >>;
-/// The last GPS week [`gpst2time`] and [`time2gps`] accept.
-pub const MAX_WEEK: i64 = << g.max_week >>;
-/// Seconds in a GPS week.
-pub const SECONDS_PER_WEEK: i64 = << g.seconds_per_week | dec >>;
-/// The GPS epoch << g.gps_epoch | join('-') >> in seconds since 1970.
-pub const GPS_EPOCH: i64 = << g.gps_epoch | epoch_seconds | dec >>;
-const LAST_SECOND: i64 = << g.seconds_per_week - 1 >>;
+mod limits;
+
 #[cfg(test)]
-const GPS_EPOCH_DATE: [i64; 6] = [<< g.gps_epoch | join(', ') >>];
+use limits::GPS_EPOCH_DATE;
+pub use limits::{GPS_EPOCH, MAX_WEEK, MAX_YEAR, MIN_YEAR, SECONDS_PER_WEEK};
+
+const LAST_SECOND: i64 = SECONDS_PER_WEEK - 1;
 
 /// The 1-based day of the year of each month's first day, in a non-leap year.
 const DAY_OF_YEAR: [i64; 12] = [1, 32, 60, 91, 121, 152, 182, 213, 244, 274, 305, 335];
@@ -60,7 +52,7 @@ fn check(field: &'static str, value: i64, lo: i64, hi: i64) -> Result<i64, Error
 
 /// Seconds since 1970 of `[year, month, day, hour, minute, second]`.
 ///
-/// Accepts << g.min_year >> <= year <= << g.max_year >>, month 1-12, day 1..days-in-month, hour 0-23, minute 0-59 and
+/// Accepts [`MIN_YEAR`] <= year <= [`MAX_YEAR`], month 1-12, day 1..days-in-month, hour 0-23, minute 0-59 and
 /// second 0-59; anything else is [`Error::InvalidValue`].
 ///
 /// ```
@@ -73,24 +65,49 @@ pub fn epoch2time(ep: [i64; 6]) -> Result<i64, Error> {
     check("epoch2time.year", year, MIN_YEAR, MAX_YEAR)?;
     check("epoch2time.month", mon, 1, 12)?;
     let index = usize::try_from(mon.saturating_sub(1)).map_err(|_| bad("epoch2time.month", mon))?;
-    let month_days = MONTH_DAYS.get(index).copied().ok_or_else(|| bad("epoch2time.month", mon))?;
-    let last = if mon == 2 && is_leap(year) { 29 } else { month_days };
+    let month_days = MONTH_DAYS
+        .get(index)
+        .copied()
+        .ok_or_else(|| bad("epoch2time.month", mon))?;
+    let last = if mon == 2 && is_leap(year) {
+        29
+    } else {
+        month_days
+    };
     check("epoch2time.day", day, 1, last)?;
     check("epoch2time.hour", hour, 0, 23)?;
     check("epoch2time.minute", minute, 0, 59)?;
     check("epoch2time.second", sec, 0, 59)?;
-    let first = DAY_OF_YEAR.get(index).copied().ok_or_else(|| bad("epoch2time.month", mon))?;
-    ok(seconds(year, mon, day, first, hour, minute, sec), "epoch2time")
+    let first = DAY_OF_YEAR
+        .get(index)
+        .copied()
+        .ok_or_else(|| bad("epoch2time.month", mon))?;
+    ok(
+        seconds(year, mon, day, first, hour, minute, sec),
+        "epoch2time",
+    )
 }
 
 /// The arithmetic of [`epoch2time`] on range-checked values: it cannot overflow, and is checked anyway.
-fn seconds(year: i64, mon: i64, day: i64, first: i64, hour: i64, minute: i64, sec: i64) -> Option<i64> {
+fn seconds(
+    year: i64,
+    mon: i64,
+    day: i64,
+    first: i64,
+    hour: i64,
+    minute: i64,
+    sec: i64,
+) -> Option<i64> {
     // The leap days since 1970 before this year (Gregorian rule); every operand is positive.
-    let leap_days = year.checked_sub(1969)?.checked_div(4)?
+    let leap_days = year
+        .checked_sub(1969)?
+        .checked_div(4)?
         .checked_sub(year.checked_sub(1901)?.checked_div(100)?)?
         .checked_add(year.checked_sub(1601)?.checked_div(400)?)?;
     let after_leap_day = i64::from(mon >= 3 && is_leap(year));
-    let days = year.checked_sub(1970)?.checked_mul(365)?
+    let days = year
+        .checked_sub(1970)?
+        .checked_mul(365)?
         .checked_add(leap_days)?
         .checked_add(first)?
         .checked_add(day)?
@@ -112,7 +129,13 @@ fn seconds(year: i64, mon: i64, day: i64, first: i64, hour: i64, minute: i64, se
 pub fn gpst2time(week: i64, sec: i64) -> Result<i64, Error> {
     check("gpst2time.week", week, 0, MAX_WEEK)?;
     check("gpst2time.sec", sec, 0, LAST_SECOND)?;
-    ok(SECONDS_PER_WEEK.checked_mul(week).and_then(|s| s.checked_add(GPS_EPOCH)).and_then(|s| s.checked_add(sec)), "gpst2time")
+    ok(
+        SECONDS_PER_WEEK
+            .checked_mul(week)
+            .and_then(|s| s.checked_add(GPS_EPOCH))
+            .and_then(|s| s.checked_add(sec)),
+        "gpst2time",
+    )
 }
 
 /// The GPS week and millisecond of week of `time` (seconds since 1970), from the GPS epoch
@@ -124,7 +147,9 @@ pub fn gpst2time(week: i64, sec: i64) -> Result<i64, Error> {
 /// assert!(xfgcu::time2gps(0).is_err());
 /// ```
 pub fn time2gps(time: i64) -> Result<GpsTime, Error> {
-    let t = time.checked_sub(GPS_EPOCH).ok_or_else(|| bad("time2gps.time", time))?;
+    let t = time
+        .checked_sub(GPS_EPOCH)
+        .ok_or_else(|| bad("time2gps.time", time))?;
     if t < 0 {
         return Err(bad("time2gps.time", time));
     }
@@ -135,7 +160,8 @@ pub fn time2gps(time: i64) -> Result<GpsTime, Error> {
     }
     Ok(GpsTime {
         week: u16::try_from(week).map_err(|_| bad("time2gps.time", time))?,
-        msec: u32::try_from(ok(rest.checked_mul(1000), "time2gps")?).map_err(|_| bad("time2gps.time", time))?,
+        msec: u32::try_from(ok(rest.checked_mul(1000), "time2gps")?)
+            .map_err(|_| bad("time2gps.time", time))?,
     })
 }
 
@@ -155,7 +181,10 @@ mod tests {
         assert!(epoch2time([i64::MAX; 6]).is_err());
         assert!(gpst2time(i64::MAX, 0).is_err());
         let last = gpst2time(MAX_WEEK, LAST_SECOND).unwrap();
-        assert_eq!(time2gps(last).map(|g| g.week), Ok(u16::try_from(MAX_WEEK).unwrap()));
+        assert_eq!(
+            time2gps(last).map(|g| g.week),
+            Ok(u16::try_from(MAX_WEEK).unwrap())
+        );
         assert!(time2gps(last + 1).is_err());
     }
 }

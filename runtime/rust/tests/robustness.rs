@@ -1,6 +1,5 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Decoding never panics, and whatever it accepts re-encodes to the same bytes.
-//!
-//! << banner >>
 
 use xfgcu::{crc16, decode_any, StreamParser, MAX_LENGTH, MIN_LENGTH};
 
@@ -27,7 +26,11 @@ impl Rng {
 fn candidate(rng: &mut Rng) -> Vec<u8> {
     let len = MIN_LENGTH + rng.below(16);
     let mut data: Vec<u8> = (0..len).map(|_| rng.byte()).collect();
-    data[..2].copy_from_slice(if rng.below(2) == 0 { &[0xA8, 0xE5] } else { &[0x8A, 0x5E] });
+    data[..2].copy_from_slice(if rng.below(2) == 0 {
+        &[0xA8, 0xE5]
+    } else {
+        &[0x8A, 0x5E]
+    });
     data[2..4].copy_from_slice(&(len as u16).to_le_bytes());
     data[4] = xfgcu::VERSIONS[rng.below(xfgcu::VERSIONS.len())];
     if rng.below(2) == 0 {

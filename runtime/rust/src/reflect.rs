@@ -1,9 +1,7 @@
-<% import 'macros.jinja' as mc %>
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Dependency-free reflection: every frame field and command parameter by its spec name,
 //! with get and set by index, so that generic code (a JSON mapping, a logger, a display)
 //! needs no code per field.
-//!
-//! << banner >>
 //!
 //! ```
 //! use xfgcu::reflect::{Fields, Value};
@@ -17,6 +15,10 @@
 //! ```
 
 use crate::error::Error;
+
+mod limits;
+
+pub use limits::MAX_PARAMS;
 
 /// How a field is held.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -152,11 +154,6 @@ impl ParamInfo {
     }
 }
 
-<% set ns = namespace(most=0) %>
-<% for p in protocols %><% for c in p.commands %><% if c.named_params | length > ns.most %><% set ns.most = c.named_params | length %><% endif %><% endfor %><% endfor %>
-/// The most named parameters of any command of any protocol version.
-pub const MAX_PARAMS: usize = << ns.most >>;
-
 /// The raw values of a command's named parameters, in wire order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct ParamValues {
@@ -209,4 +206,3 @@ impl<T: Fields> DynFields for T {
         self.set(index, value)
     }
 }
-

@@ -1,0 +1,224 @@
+/* Copied from runtime/c/gcu_internal.h by generator/ (make generate). Edit that file, not this copy. */
+/* SPDX-License-Identifier: MIT OR Apache-2.0 */
+/*
+ * Internal to the C codec: what its files share. gcu.c (generated from the spec) and
+ * the hand-written gcu_stream.c, gcu_time.c and gcu_status.c include it; applications
+ * include gcu.h only, and nothing here is part of the API.
+ *
+ * Values cross the wire only through the helpers below (little-endian, sign by
+ * arithmetic rather than by conversion), so the code has no implementation-defined
+ * behaviour, no type punning and no alignment assumptions. Every helper is static
+ * inline: each file compiles the ones it uses, and no symbol leaves the codec.
+ */
+#ifndef GCU_INTERNAL_H
+#define GCU_INTERNAL_H
+
+#include "gcu.h"
+
+#include <string.h>
+
+/* ---- Wire helpers ------------------------------------------------------- */
+
+static inline uint16_t get_u16(const uint8_t *p)
+{
+    return (uint16_t)((unsigned)p[0] | ((unsigned)p[1] << 8));
+}
+
+static inline void put_u16(uint8_t *p, uint16_t v)
+{
+    p[0] = (uint8_t)(v & 0xFFu);
+    p[1] = (uint8_t)(v >> 8);
+}
+
+static inline uint32_t get_u32(const uint8_t *p)
+{
+    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
+}
+
+static inline void put_u32(uint8_t *p, uint32_t v)
+{
+    p[0] = (uint8_t)(v & 0xFFu);
+    p[1] = (uint8_t)((v >> 8) & 0xFFu);
+    p[2] = (uint8_t)((v >> 16) & 0xFFu);
+    p[3] = (uint8_t)(v >> 24);
+}
+
+static inline int8_t s8_of(uint8_t u)
+{
+    return (int8_t)(u < 0x80u ? (int)u : (int)u - 0x100);
+}
+
+static inline int16_t s16_of(uint16_t u)
+{
+    return (int16_t)(u < 0x8000u ? (int32_t)u : (int32_t)u - (int32_t)0x10000L);
+}
+
+static inline int32_t s32_of(uint32_t u)
+{
+    return u < 0x80000000u ? (int32_t)u : -(int32_t)(0xFFFFFFFFu - u) - 1;
+}
+
+static inline bool any_nonzero(const uint8_t *p, size_t n)
+{
+    unsigned acc = 0; /* no early exit, so that compilers vectorise the loop */
+    size_t i;
+    for (i = 0; i < n; i++) {
+        acc |= p[i];
+    }
+    return acc != 0u;
+}
+
+/* ---- Command tables ----------------------------------------------------- */
+
+/* gcu.c holds one command_row per order of each protocol version (sorted by order)
+ * and one state_row per named execution state. */
+#define HAS_STATE 0x01u      /* the GCU may answer with one execution state byte */
+#define FAILED_CAMERAS 0x02u /* any non-zero state not named is a failed-camera mask */
+
+typedef struct {
+    uint8_t order;
+    uint8_t param_size;
+    uint8_t flags;
+    const char *name;
+} command_row;
+
+typedef struct {
+    uint8_t order;
+    uint8_t value;
+    const char *name;
+} state_row;
+
+/* The row of `order` in rows[0..count-1] (sorted by order), or NULL. */
+static inline const command_row *find_row(const command_row *rows, size_t count, uint8_t order)
+{
+    size_t lo = 0, hi = count;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2u;
+        if (rows[mid].order < order) {
+            lo = mid + 1u;
+        } else {
+            hi = mid;
+        }
+    }
+    return lo < count && rows[lo].order == order ? &rows[lo] : NULL;
+}
+
+static inline const state_row *find_state_row(const state_row *rows, size_t count, uint8_t order, uint8_t state)
+{
+    size_t i;
+    for (i = 0; i < count; i++) {
+        if (rows[i].order == order && rows[i].value == state) {
+            return &rows[i];
+        }
+    }
+    return NULL;
+}
+
+static inline const char *state_name_of(const command_row *row, const state_row *named)
+{
+    if (row == NULL) {
+        return NULL;
+    }
+    if (named != NULL) {
+        return named->name;
+    }
+    return (row->flags & FAILED_CAMERAS) != 0u ? "failed_cameras" : NULL;
+}
+
+static inline uint8_t failed_cameras_of(const command_row *row, const state_row *named, uint8_t state)
+{
+    if (row == NULL || (row->flags & FAILED_CAMERAS) == 0u || named != NULL) {
+        return 0u;
+    }
+    return state;
+}
+
+/* The parameter byte count of an undefined order's raw payload, or GCU_ERR_INVALID_VALUE. */
+static inline int raw_size(const gcu_raw_payload *raw)
+{
+    return raw->len > GCU_MAX_PAYLOAD ? GCU_ERR_INVALID_VALUE : (int)raw->len;
+}
+
+/* The execution state byte count of a feedback of an order with `row`, or GCU_ERR_INVALID_VALUE. */
+static inline int feedback_size(const command_row *row, const gcu_feedback *fb)
+{
+    if (row == NULL) {
+        if (fb->has_state || fb->raw.len > GCU_MAX_PAYLOAD) {
+            return GCU_ERR_INVALID_VALUE;
+        }
+        return (int)fb->raw.len;
+    }
+    if (fb->raw.len != 0u) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    if (!fb->has_state) {
+        return 0;
+    }
+    return (row->flags & HAS_STATE) != 0u ? 1 : GCU_ERR_INVALID_VALUE;
+}
+
+static inline void encode_feedback(const gcu_feedback *fb, uint8_t *d)
+{
+    if (fb->has_state) {
+        d[0] = fb->state;
+    } else {
+        memcpy(d, fb->raw.data, fb->raw.len);
+    }
+}
+
+static inline int decode_feedback(const command_row *row, uint8_t order, const uint8_t *d, size_t n, gcu_feedback *fb)
+{
+    fb->order = order;
+    fb->has_state = false;
+    fb->state = 0;
+    fb->raw.len = 0;
+    if (row == NULL) {
+        memcpy(fb->raw.data, d, n);
+        fb->raw.len = (uint8_t)n;
+        return GCU_OK;
+    }
+    if (n == 0u) {
+        return GCU_OK;
+    }
+    if (n != 1u || (row->flags & HAS_STATE) == 0u) {
+        return GCU_ERR_BAD_PARAMS;
+    }
+    fb->has_state = true;
+    fb->state = d[0];
+    return GCU_OK;
+}
+
+/* Header, length, version, order and CRC around a packet whose frames and payload are written. */
+static inline void finish(uint8_t *buf, uint8_t header0, uint8_t header1, size_t length, uint8_t version, uint8_t order)
+{
+    uint16_t crc;
+    buf[0] = header0;
+    buf[1] = header1;
+    put_u16(buf + GCU_LENGTH_OFFSET, (uint16_t)length);
+    buf[GCU_VERSION_OFFSET] = version;
+    buf[GCU_ORDER_OFFSET] = order;
+    crc = gcu_crc16(buf, length - 2u);
+    buf[length - 2u] = (uint8_t)(crc >> 8);
+    buf[length - 1u] = (uint8_t)(crc & 0xFFu);
+}
+
+/* Appendix 8 style support tables: is `pod_code` one of the model columns set in row_bits? */
+static inline bool supported_in(const uint8_t *models, size_t nmodels, const uint8_t *row_bits, uint8_t pod_code)
+{
+    size_t col;
+    for (col = 0; col < nmodels; col++) {
+        if (models[col] == pod_code) {
+            return (((unsigned)row_bits[col / 8u] >> (col % 8u)) & 1u) != 0u;
+        }
+    }
+    return false;
+}
+
+/* ---- Defined in gcu.c, used by the stream parser (gcu_stream.c) ---------- */
+
+/* The longest packet (header to CRC) that protocol `version` allows for `order`
+ * from the host or from the GCU; GCU_MAX_LENGTH for a version or an order it
+ * does not define (and for the versions left out with GCU_NO_*). */
+size_t gcu_internal_longest_packet(uint8_t version, bool host, uint8_t order);
+
+#endif /* GCU_INTERNAL_H */
