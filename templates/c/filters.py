@@ -222,8 +222,9 @@ def names(p: Any, newest: Any) -> Names:
     """The C names of protocol version `p`, `newest` being the newest spec."""
     if p.version == newest.version:
         return Names(True, "", "", "", "", "GCU_VERSION", str(p.meta["protocol_version_name"]))
-    tag = protocol_name(p)
-    return Names(False, f"{tag}_", f"{tag.upper()}_", f"_{tag.upper()}", f"GCU_NO_{tag.upper()}", f"GCU_{tag.upper()}_VERSION", str(p.meta["protocol_version_name"]))
+    tag, title = protocol_name(p), str(p.meta["protocol_version_name"])
+    big = tag.upper()
+    return Names(False, f"{tag}_", f"{big}_", f"_{big}", f"GCU_NO_{big}", f"GCU_{big}_VERSION", title)
 
 
 FILTERS = {
