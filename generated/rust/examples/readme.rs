@@ -1,4 +1,5 @@
-// Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
+// Copied from runtime/rust/examples/readme.rs by generator/ (make generate). Edit that file, not this copy.
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //
 // The Rust example of the project's README, as it is shown there (tests/test_packaging.py
 // checks that the two are the same). `make test` runs it with the default features.
