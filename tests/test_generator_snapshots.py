@@ -95,10 +95,6 @@ FIXTURES = (
             "docs": ("index.md", "gcu-v9.0.0.md"),
             "sigrok": ("xfgcu/pd.py",),
         },
-        defects={
-            "c": "templates/c/gcu.c.j2 guards get_u32/put_u32 with guard_open('u32') when no version has a u32 field"
-            " and only an older one has an s32 field: it writes an empty `#if` (the guard should be the s32 one)",
-        },
     ),
     Fixture(
         "crc-profibus",
@@ -426,7 +422,7 @@ def test_the_c_codec_of_a_fixture_compiles_and_encodes(name: str, rendered_root:
     builds = [()] + ([("-DGCU_NO_V0_1",)] if len(fixture.specs) > 1 else [])
     for extra in builds:
         exe = tmp_path / ("check" + "".join(extra))
-        sources = [str(c / "gcu.c"), str(c / "gcu_reflect.c"), str(tmp_path / "check.c")]
+        sources = [*(str(s) for s in sorted(c.glob("*.c"))), str(tmp_path / "check.c")]  # gcu.c, the runtime, gcu_reflect.c
         cc = subprocess.run(
             ["gcc", *C_FLAGS, *extra, "-I", str(c), *sources, "-o", str(exe)], capture_output=True, text=True, timeout=120, check=False
         )
