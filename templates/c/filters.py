@@ -17,6 +17,7 @@ from generator.render import protocol_name
 
 _LANG = yaml.safe_load((Path(__file__).resolve().parent / "language.yaml").read_text(encoding="utf-8"))
 _TYPES: dict[str, dict[str, Any]] = _LANG["types"]
+_RESERVED = set(_LANG["reserved"])
 _LIMITS = {
     name: ((-(1 << (t["bits"] - 1)), (1 << (t["bits"] - 1)) - 1) if t["signed"] else (0, (1 << t["bits"]) - 1))
     for name, t in _TYPES.items()
@@ -85,6 +86,23 @@ def valid_expr(p: Any, expr: str, newest: Any = None, prefix: str = "") -> str:
     return " || ".join(f"({a})" for a in alternatives)
 
 
+def checked_bits(f: Any) -> list[Any]:
+    """The members of bitfield `f` that pack_<frame>_<field>() checks (bit_needs_check)."""
+    return [b for b in f.bits if bit_needs_check(b)]
+
+
+def param_checks(c: Any, newest: Any, prefix: str = "") -> list[str]:
+    """What valid_<prefix><command>() joins with &&: valid_expr of each named parameter of `c` that
+    not every value passes (as p->name; an alternative of ranges in parentheses)."""
+    out = []
+    for q in c.named_params:
+        name = q.name + "_" if q.name in _RESERVED else q.name  # the ident filter of generator/render.py
+        e = valid_expr(q, f"p->{name}", newest, prefix)
+        if e:
+            out.append(f"({e})" if "||" in e else e)
+    return out
+
+
 def comment(text: Any) -> str:
     """Text that is safe inside a /* */ comment."""
     return str(text).replace("*/", "* /").replace("/*", "/ *")
@@ -113,6 +131,12 @@ def require(ok: Any, message: str) -> str:
     if not ok:
         raise ValueError(f"templates/c: {message}")
     return ""
+
+
+def wire_types(spec: Any) -> list[str]:
+    """The wire types the frames and parameters use."""
+    used = {f.type for fr in spec.frames for f in fr.fields} | {p.type for c in spec.commands for p in c.params}
+    return sorted(used)
 
 
 def bitset_bytes(flags: Any) -> list[str]:
@@ -244,9 +268,12 @@ FILTERS = {
     "hex_mask": hex_mask,
     "cint": cint,
     "valid_expr": valid_expr,
+    "param_checks": param_checks,
+    "checked_bits": checked_bits,
     "comment": comment,
     "cstr": cstr,
     "epoch_seconds": epoch_seconds,
     "require": require,
+    "wire_types": wire_types,
     "bitset_bytes": bitset_bytes,
 }

@@ -124,3 +124,36 @@ def test_twins_of_the_two_versions_fixture() -> None:
     assert F["same_states"](older, newer) and F["same_models"](older, newer)
     assert F["wire_types"](older) == ["bytes", "s16", "s32", "u16", "u8"]
     assert F["wire_types"](newer) == ["bytes", "s16", "u16", "u8"]
+
+
+def test_names_are_plain_for_the_newest_version_and_tagged_for_an_older_one() -> None:
+    older = load_or_exit(FIXTURES / "older-version.yaml")
+    newer = load_or_exit(FIXTURES / "minimal.yaml")
+    new, old = F["names"](newer, newer), F["names"](older, newer)
+    assert (new.newest, new.prefix, new.macro, new.table, new.guard, new.version) == (True, "", "", "", "", "GCU_VERSION")
+    tag = F["protocol_name"](older)
+    assert tag != F["protocol_name"](newer)
+    assert (old.newest, old.prefix, old.macro, old.table) == (False, f"{tag}_", f"{tag.upper()}_", f"_{tag.upper()}")
+    assert (old.guard, old.version, old.title) == (
+        f"GCU_NO_{tag.upper()}",
+        f"GCU_{tag.upper()}_VERSION",
+        older.meta["protocol_version_name"],
+    )
+
+
+def test_param_checks_are_the_valid_exprs_of_the_named_parameters() -> None:
+    spec = load_or_exit(FIXTURES / "minimal.yaml")
+    for c in spec.commands:
+        expected = [F["valid_expr"](q, f"p->{F['ident'](q.name)}", spec) for q in c.named_params]
+        expected = [f"({e})" if "||" in e else e for e in expected if e]
+        assert F["param_checks"](c, spec) == expected, c.name
+    assert any(F["param_checks"](c, spec) for c in spec.commands)
+
+
+def test_checked_bits_are_the_members_wider_in_storage_than_on_the_wire() -> None:
+    spec = load_or_exit(ROOT / "spec" / "gcu-v2.0.6.yaml")
+    fields = [f for fr in spec.frames for f in fr.fields if f.is_bitfield]
+    checked = [b for f in fields for b in F["checked_bits"](f)]
+    assert checked and all(b.width not in (8, 16, 32) for b in checked)
+    for f in fields:
+        assert [b for b in f.bits if b not in F["checked_bits"](f)] == [b for b in f.bits if b.width in (8, 16, 32)]
