@@ -2,8 +2,8 @@
 /* SPDX-License-Identifier: MIT OR Apache-2.0 */
 /*
  * Internal to the C codec: what its files share. gcu.c (generated from the spec) and
- * the hand-written gcu_stream.c, gcu_time.c and gcu_status.c include it; applications
- * include gcu.h only, and nothing here is part of the API.
+ * the hand-written stream parser gcu_stream.c include it (gcu_time.c and gcu_status.c
+ * need only gcu.h); applications include gcu.h only, and nothing here is part of the API.
  *
  * Values cross the wire only through the helpers below (little-endian, sign by
  * arithmetic rather than by conversion), so the code has no implementation-defined
