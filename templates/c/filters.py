@@ -6,15 +6,18 @@ warning-free under -Wconversion -Wtype-limits, validity expressions and comments
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from generator import model as m
+from generator.render import protocol_name
 
 _LANG = yaml.safe_load((Path(__file__).resolve().parent / "language.yaml").read_text(encoding="utf-8"))
 _TYPES: dict[str, dict[str, Any]] = _LANG["types"]
+_RESERVED = set(_LANG["reserved"])
 
 
 def ctype(f: Any) -> str:
@@ -78,6 +81,23 @@ def valid_expr(p: Any, expr: str, newest: Any = None, prefix: str = "") -> str:
     return " || ".join(f"({a})" for a in alternatives)
 
 
+def checked_bits(f: Any) -> list[Any]:
+    """The members of bitfield `f` that pack_<frame>_<field>() checks (bit_needs_check)."""
+    return [b for b in f.bits if bit_needs_check(b)]
+
+
+def param_checks(c: Any, newest: Any, prefix: str = "") -> list[str]:
+    """What valid_<prefix><command>() joins with &&: valid_expr of each named parameter of `c` that
+    not every value passes (as p->name; an alternative of ranges in parentheses)."""
+    out = []
+    for q in c.named_params:
+        name = q.name + "_" if q.name in _RESERVED else q.name  # the ident filter of generator/render.py
+        e = valid_expr(q, f"p->{name}", newest, prefix)
+        if e:
+            out.append(f"({e})" if "||" in e else e)
+    return out
+
+
 def comment(text: Any) -> str:
     """Text that is safe inside a /* */ comment."""
     return str(text).replace("*/", "* /").replace("/*", "/ *")
@@ -114,7 +134,7 @@ def require(ok: Any, message: str) -> str:
 
 
 def wire_types(spec: Any) -> list[str]:
-    """The wire types the frames and parameters use (the helpers gcu.c needs)."""
+    """The wire types the frames and parameters use."""
     used = {f.type for fr in spec.frames for f in fr.fields} | {p.type for c in spec.commands for p in c.params}
     return sorted(used)
 
@@ -182,7 +202,34 @@ def crc_slices(table: Any, count: int) -> list[tuple[int, ...]]:
     return tables
 
 
+@dataclass(frozen=True)
+class Names:
+    """How the C codec spells one protocol version's names: computed here, printed by the templates.
+
+    The newest version has the plain names (gcu_encode_host, GCU_VERSION); an older one has its
+    protocol name in them (gcu_v0_1_encode_host, GCU_V0_1_VERSION) and is left out with its guard.
+    """
+
+    newest: bool
+    prefix: str  # after gcu_ in functions and types: "" or "v0_1_"
+    macro: str  # after GCU_ in macros: "" or "V0_1_"
+    table: str  # after the names of gcu.c's static tables (COMMANDS, STATES, SUPPORT): "" or "_V0_1"
+    guard: str  # the macro that leaves the version out: "" (the newest is always built) or "GCU_NO_V0_1"
+    version: str  # the macro of its version byte: "GCU_VERSION" or "GCU_V0_1_VERSION"
+    title: str  # "V0.2"
+
+
+def names(p: Any, newest: Any) -> Names:
+    """The C names of protocol version `p`, `newest` being the newest spec."""
+    if p.version == newest.version:
+        return Names(True, "", "", "", "", "GCU_VERSION", str(p.meta.protocol_version_name))
+    tag, title = protocol_name(p), str(p.meta.protocol_version_name)
+    big = tag.upper()
+    return Names(False, f"{tag}_", f"{big}_", f"_{big}", f"GCU_NO_{big}", f"GCU_{big}_VERSION", title)
+
+
 FILTERS = {
+    "names": names,
     "crc_slices": crc_slices,
     "twin_frame": twin_frame,
     "twin_bits": twin_bits,
@@ -198,6 +245,8 @@ FILTERS = {
     "hex_mask": hex_mask,
     "cint": cint,
     "valid_expr": valid_expr,
+    "param_checks": param_checks,
+    "checked_bits": checked_bits,
     "comment": comment,
     "cstr": cstr,
     "epoch_seconds": epoch_seconds,

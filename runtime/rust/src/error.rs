@@ -1,8 +1,9 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Typed errors: one variant per error kind of the conformance contract.
-//!
-//! Generated from tests/fixtures/specs/minimal.yaml (document V9.0.1, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 use core::fmt;
+
+use crate::framing::{MAX_LENGTH, MIN_LENGTH};
 
 /// Why a value was rejected: the detail of [`Error::BadParams`] and [`Error::InvalidValue`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -52,7 +53,7 @@ impl Invalid {
 /// Every error of this crate. [`Error::kind`] gives the same word in every language.
 ///
 /// Decoding checks, in this order: the header bytes present ([`Error::BadHeader`]), at least 4
-/// bytes ([`Error::Truncated`]), 72 <= S <= 257 ([`Error::BadLength`]),
+/// bytes ([`Error::Truncated`]), [`MIN_LENGTH`] <= S <= [`MAX_LENGTH`] ([`Error::BadLength`]),
 /// at least S bytes ([`Error::Truncated`]), exactly S bytes ([`Error::BadLength`]), the CRC
 /// ([`Error::BadCrc`]), the version ([`Error::UnsupportedVersion`]), then the parameters or
 /// execution state of the order ([`Error::BadParams`]).
@@ -73,7 +74,7 @@ pub enum Error {
         /// Bytes needed.
         needed: usize,
     },
-    /// The length field is outside [72, 257], or fewer than the bytes given.
+    /// The length field is outside [[`MIN_LENGTH`], [`MAX_LENGTH`]], or fewer than the bytes given.
     BadLength {
         /// The length field S.
         length: usize,
@@ -165,7 +166,7 @@ impl fmt::Display for Error {
             Self::Truncated { len, needed } => write!(f, "{len} bytes: the packet needs {needed}"),
             Self::BadLength { length, len } => write!(
                 f,
-                "length field {length} with {len} bytes given (the length must be in [72, 257])"
+                "length field {length} with {len} bytes given (the length must be in [{MIN_LENGTH}, {MAX_LENGTH}])"
             ),
             Self::BadCrc { sent, computed } => write!(
                 f,

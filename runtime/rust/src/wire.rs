@@ -1,6 +1,5 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! Panic-free byte access and rounding, shared by every module.
-//!
-//! Generated from tests/fixtures/specs/minimal.yaml (document V9.0.1, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 use crate::error::{Error, Invalid};
 
