@@ -9,6 +9,7 @@ into the same bytes.
 
 from __future__ import annotations
 
+import struct
 from binascii import crc_hqx
 from dataclasses import dataclass, field
 from typing import ClassVar, TypeAlias
@@ -25,7 +26,7 @@ from ..framing import (
     Buffer,
     check_frame,
 )
-from .commands import Command, Feedback, Null, UnknownCommand, _decoder_of
+from .commands import Command, Feedback, Null, UnknownCommand, _decoder_of, _order_of
 from .frames import (
     _HOST_MAIN_STATUS_VALUES,
     _POD_CODE,
@@ -38,6 +39,8 @@ from .frames import (
     HostSub,
     _int_new,
     _new,
+    _pack_gcu_main,
+    _pack_host_main,
     _unpack_gcu_main,
     _unpack_gcu_sub,
     _unpack_host_main,
@@ -94,8 +97,11 @@ def encode(packet: Packet, *, strict: bool = False) -> bytes:
     """
     if isinstance(packet, HostPacket):
         header = HOST_HEADER
-        payload = packet.command.pack_params()
-        order = packet.command.order
+        command = packet.command
+        payload = command.pack_params()
+        order = _order_of(command.__class__)
+        if order is None:  # UnknownCommand, or a class of the caller's
+            order = command.order
     elif isinstance(packet, GcuPacket):
         header = GCU_HEADER
         payload = packet.feedback.payload()
@@ -121,7 +127,64 @@ def encode(packet: Packet, *, strict: bool = False) -> bytes:
     buf[2] = length & 0xFF
     buf[3] = length >> 8
     buf[4] = packet.version
-    packet.main.pack_into(buf)
+    main = packet.main
+    if (
+        main.__class__ is HostMain
+        and main.reserved_31_36.__class__ is bytes
+        and len(main.reserved_31_36) == 6
+    ):
+        try:  # main.pack_into, inlined: the common case without a call
+            _pack_host_main(
+                buf,
+                5,
+                main.roll_control,
+                main.pitch_control,
+                main.yaw_control,
+                main.status,
+                main.carrier_roll,
+                main.carrier_pitch,
+                main.carrier_yaw,
+                main.carrier_accel_north,
+                main.carrier_accel_east,
+                main.carrier_accel_up,
+                main.carrier_vel_north,
+                main.carrier_vel_east,
+                main.carrier_vel_up,
+                main.sub_request,
+                main.reserved_31_36,
+            )
+        except (struct.error, TypeError, OverflowError):
+            main.pack_into(buf)  # names the bad field
+            raise
+    elif (
+        main.__class__ is GcuMain
+        and main.reserved_30_36.__class__ is bytes
+        and len(main.reserved_30_36) == 7
+    ):
+        try:  # main.pack_into, inlined: the common case without a call
+            _pack_gcu_main(
+                buf,
+                5,
+                main.mode,
+                main.camera_status,
+                main.miss_horizontal,
+                main.miss_vertical,
+                main.rel_angle_x,
+                main.rel_angle_y,
+                main.rel_angle_z,
+                main.abs_roll,
+                main.abs_pitch,
+                main.abs_yaw,
+                main.ang_vel_x,
+                main.ang_vel_y,
+                main.ang_vel_z,
+                main.reserved_30_36,
+            )
+        except (struct.error, TypeError, OverflowError):
+            main.pack_into(buf)  # names the bad field
+            raise
+    else:
+        main.pack_into(buf)
     if packet.sub is not None:
         packet.sub.pack_into(buf)
     buf[ORDER_OFFSET] = order

@@ -2295,6 +2295,9 @@ _UNPACK: dict[int, Callable[[Buffer, int, int], Command]] = {
     order: cls._unpack_at for order, cls in COMMANDS.items()
 }
 _decoder_of = _UNPACK.get  # bound once, for packet.py: see frames.py on why
+# class -> its order byte, for encode: a lookup instead of the `order` property
+_ORDER_OF: dict[type, int] = {cls: order for order, cls in COMMANDS.items()}
+_order_of = _ORDER_OF.get
 
 
 def command_from_params(order: int, payload: Buffer) -> Command:

@@ -34,9 +34,13 @@ _GCU_SUB = struct.Struct("<BBBBHiiiiHHBHb2s")
 # Bound once. CPython compiles `name.method(...)` on a name another module imports as an
 # attribute load, which makes a bound method on every call; packet.py imports these instead.
 _unpack_host_main = _HOST_MAIN.unpack_from
+_pack_host_main = _HOST_MAIN.pack_into
 _unpack_host_sub = _HOST_SUB.unpack_from
+_pack_host_sub = _HOST_SUB.pack_into
 _unpack_gcu_main = _GCU_MAIN.unpack_from
+_pack_gcu_main = _GCU_MAIN.pack_into
 _unpack_gcu_sub = _GCU_SUB.unpack_from
+_pack_gcu_sub = _GCU_SUB.pack_into
 
 
 class HostMainStatus(int):
