@@ -752,7 +752,7 @@ class Shutter:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"shutter: {size} parameter bytes, expected 1")
-        (cameras,) = _SHUTTER_STRUCT.unpack_from(data, offset)
+        cameras = data[offset]  # one unsigned byte: no struct call
         return cls(cameras)
 
 
@@ -806,7 +806,7 @@ class Record:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"record: {size} parameter bytes, expected 1")
-        (cameras,) = _RECORD_STRUCT.unpack_from(data, offset)
+        cameras = data[offset]  # one unsigned byte: no struct call
         return cls(cameras)
 
 
@@ -853,7 +853,7 @@ class ZoomIn:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"zoom_in: {size} parameter bytes, expected 1")
-        (cameras,) = _ZOOM_IN_STRUCT.unpack_from(data, offset)
+        cameras = data[offset]  # one unsigned byte: no struct call
         return cls(cameras)
 
 
@@ -900,7 +900,7 @@ class ZoomOut:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"zoom_out: {size} parameter bytes, expected 1")
-        (cameras,) = _ZOOM_OUT_STRUCT.unpack_from(data, offset)
+        cameras = data[offset]  # one unsigned byte: no struct call
         return cls(cameras)
 
 
@@ -947,7 +947,7 @@ class ZoomStop:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"zoom_stop: {size} parameter bytes, expected 1")
-        (cameras,) = _ZOOM_STOP_STRUCT.unpack_from(data, offset)
+        cameras = data[offset]  # one unsigned byte: no struct call
         return cls(cameras)
 
 
@@ -1057,7 +1057,7 @@ class Focus:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"focus: {size} parameter bytes, expected 1")
-        (byte0,) = _FOCUS_STRUCT.unpack_from(data, offset)
+        byte0 = data[offset]  # one unsigned byte: no struct call
         if byte0 != 0x01:
             raise BadParams(f"focus: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         return _FOCUS  # no parameters to keep: one shared instance
@@ -1219,7 +1219,7 @@ class Osd:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"osd: {size} parameter bytes, expected 1")
-        (display,) = _OSD_STRUCT.unpack_from(data, offset)
+        display = data[offset]  # one unsigned byte: no struct call
         if display not in _VALUES_ON_OFF:
             raise BadParams(f"osd.display: 0x{display:02X} is not one of 0x00, 0x01")
         return cls(_ON_OFF[display])
@@ -1269,7 +1269,7 @@ class Pip:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"pip: {size} parameter bytes, expected 1")
-        (mode,) = _PIP_STRUCT.unpack_from(data, offset)
+        mode = data[offset]  # one unsigned byte: no struct call
         if not (0 <= mode <= 0):
             raise BadParams(f"pip.mode: {mode} is outside [0, 0]")
         return cls(mode)
@@ -1324,7 +1324,7 @@ class Lighting:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"lighting: {size} parameter bytes, expected 1")
-        (intensity,) = _LIGHTING_STRUCT.unpack_from(data, offset)
+        intensity = data[offset]  # one unsigned byte: no struct call
         return cls(intensity)
 
 
@@ -1374,7 +1374,7 @@ class Ranging:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"ranging: {size} parameter bytes, expected 1")
-        (mode,) = _RANGING_STRUCT.unpack_from(data, offset)
+        mode = data[offset]  # one unsigned byte: no struct call
         if mode not in _VALUES_RANGING_MODE:
             raise BadParams(f"ranging.mode: 0x{mode:02X} is not one of 0x00, 0x02")
         return cls(_RANGING_MODE[mode])

@@ -817,7 +817,7 @@ class OsdCoordinate:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"osd_coordinate: {size} parameter bytes, expected 1")
-        (coord,) = _OSD_COORDINATE_STRUCT.unpack_from(data, offset)
+        coord = data[offset]  # one unsigned byte: no struct call
         if coord not in _VALUES_OSD_COORD_SOURCE:
             raise BadParams(f"osd_coordinate.coord: 0x{coord:02X} is not one of 0x00, 0x01")
         return cls(_OSD_COORD_SOURCE[coord])
@@ -871,7 +871,7 @@ class ImageReverse:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"image_reverse: {size} parameter bytes, expected 1")
-        (reverse,) = _IMAGE_REVERSE_STRUCT.unpack_from(data, offset)
+        reverse = data[offset]  # one unsigned byte: no struct call
         if reverse not in _VALUES_IMAGE_REVERSE_MODE:
             raise BadParams(f"image_reverse.reverse: 0x{reverse:02X} is not one of 0x00, 0x01")
         return cls(_IMAGE_REVERSE_MODE[reverse])
@@ -970,7 +970,7 @@ class Shutter:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"shutter: {size} parameter bytes, expected 1")
-        (cameras,) = _SHUTTER_STRUCT.unpack_from(data, offset)
+        cameras = data[offset]  # one unsigned byte: no struct call
         return cls(cameras)
 
 
@@ -1024,7 +1024,7 @@ class Record:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"record: {size} parameter bytes, expected 1")
-        (cameras,) = _RECORD_STRUCT.unpack_from(data, offset)
+        cameras = data[offset]  # one unsigned byte: no struct call
         return cls(cameras)
 
 
@@ -1071,7 +1071,7 @@ class ZoomIn:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"zoom_in: {size} parameter bytes, expected 1")
-        (cameras,) = _ZOOM_IN_STRUCT.unpack_from(data, offset)
+        cameras = data[offset]  # one unsigned byte: no struct call
         return cls(cameras)
 
 
@@ -1118,7 +1118,7 @@ class ZoomOut:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"zoom_out: {size} parameter bytes, expected 1")
-        (cameras,) = _ZOOM_OUT_STRUCT.unpack_from(data, offset)
+        cameras = data[offset]  # one unsigned byte: no struct call
         return cls(cameras)
 
 
@@ -1165,7 +1165,7 @@ class ZoomStop:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"zoom_stop: {size} parameter bytes, expected 1")
-        (cameras,) = _ZOOM_STOP_STRUCT.unpack_from(data, offset)
+        cameras = data[offset]  # one unsigned byte: no struct call
         return cls(cameras)
 
 
@@ -1275,7 +1275,7 @@ class Focus:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"focus: {size} parameter bytes, expected 1")
-        (byte0,) = _FOCUS_STRUCT.unpack_from(data, offset)
+        byte0 = data[offset]  # one unsigned byte: no struct call
         if byte0 != 0x01:
             raise BadParams(f"focus: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         return _FOCUS  # no parameters to keep: one shared instance
@@ -1812,7 +1812,7 @@ class Osd:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"osd: {size} parameter bytes, expected 1")
-        (display,) = _OSD_STRUCT.unpack_from(data, offset)
+        display = data[offset]  # one unsigned byte: no struct call
         if display not in _VALUES_ON_OFF:
             raise BadParams(f"osd.display: 0x{display:02X} is not one of 0x00, 0x01")
         return cls(_ON_OFF[display])
@@ -1862,7 +1862,7 @@ class Pip:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"pip: {size} parameter bytes, expected 1")
-        (mode,) = _PIP_STRUCT.unpack_from(data, offset)
+        mode = data[offset]  # one unsigned byte: no struct call
         if not (0 <= mode <= 4):
             raise BadParams(f"pip.mode: {mode} is outside [0, 4]")
         return cls(mode)
@@ -1912,7 +1912,7 @@ class Detection:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"detection: {size} parameter bytes, expected 1")
-        (enable,) = _DETECTION_STRUCT.unpack_from(data, offset)
+        enable = data[offset]  # one unsigned byte: no struct call
         if enable not in _VALUES_ON_OFF:
             raise BadParams(f"detection.enable: 0x{enable:02X} is not one of 0x00, 0x01")
         return cls(_ON_OFF[enable])
@@ -1962,7 +1962,7 @@ class DigitalZoom:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"digital_zoom: {size} parameter bytes, expected 1")
-        (enable,) = _DIGITAL_ZOOM_STRUCT.unpack_from(data, offset)
+        enable = data[offset]  # one unsigned byte: no struct call
         if enable not in _VALUES_ON_OFF:
             raise BadParams(f"digital_zoom.enable: 0x{enable:02X} is not one of 0x00, 0x01")
         return cls(_ON_OFF[enable])
@@ -2017,7 +2017,7 @@ class Lighting:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"lighting: {size} parameter bytes, expected 1")
-        (intensity,) = _LIGHTING_STRUCT.unpack_from(data, offset)
+        intensity = data[offset]  # one unsigned byte: no struct call
         return cls(intensity)
 
 
@@ -2067,7 +2067,7 @@ class Ranging:
         """unpack_params of data[offset : offset + size], which the caller guarantees exist."""
         if size != 1:
             raise BadParams(f"ranging: {size} parameter bytes, expected 1")
-        (mode,) = _RANGING_STRUCT.unpack_from(data, offset)
+        mode = data[offset]  # one unsigned byte: no struct call
         if mode not in _VALUES_RANGING_MODE:
             raise BadParams(f"ranging.mode: 0x{mode:02X} is not one of 0x00, 0x02")
         return cls(_RANGING_MODE[mode])
