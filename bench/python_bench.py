@@ -85,7 +85,7 @@ def compare(pairs: dict[str, tuple[Callable[[Any], Any], list[Any]]], repeats: i
 
 
 def instructions_per_decode(name: str, hex_file: Path) -> float | None:
-    """Instructions per golden-packet decode under callgrind: stable where times are not.
+    """Instructions per golden-packet decode (or encode, for a name ending in -encode) under callgrind: stable where times are not.
 
     Two runs of bench/python_icount.py, of 10 and 60 rounds over the golden packets;
     their difference leaves out the interpreter's start-up and imports (whose count
@@ -198,9 +198,10 @@ def main() -> int:
         hex_file = Path(tmp) / "golden.hex"
         hex_file.write_text("".join(data.hex() + "\n" for data in GOLDEN), encoding="utf-8")
         for name in ("ours", "handwritten"):
-            count = instructions_per_decode(name, hex_file)
-            if count is not None:
-                absolute[f"python-decode-instructions-{name}"] = count
+            for what in ("decode", "encode"):
+                count = instructions_per_decode(name if what == "decode" else f"{name}-encode", hex_file)
+                if count is not None:
+                    absolute[f"python-{what}-instructions-{name}"] = count
     print(json.dumps({"ratios": ratios, "absolute": absolute}))
     return 0
 

@@ -1,6 +1,8 @@
-"""The child that bench/python_bench.py runs under callgrind: ROUNDS decodes of every packet.
+"""The child that bench/python_bench.py runs under callgrind: ROUNDS decodes (or encodes) of every packet.
 
-    python bench/python_icount.py ours|handwritten ROUNDS HEX_FILE
+    python bench/python_icount.py ours|handwritten|ours-encode|handwritten-encode ROUNDS HEX_FILE
+
+The -encode names encode the packets, decoded once before the rounds, back to bytes.
 
 HEX_FILE holds the golden packets, one in hex per line. The child imports only
 xfgcu and the hand-written baseline (no YAML, no construct), so that its
@@ -11,6 +13,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
+from typing import Any
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "generated" / "python"))
@@ -22,11 +25,17 @@ import xfgcu  # noqa: E402
 
 def main() -> int:
     name, rounds, hex_file = sys.argv[1], int(sys.argv[2]), Path(sys.argv[3])
-    decode = {"ours": xfgcu.decode, "handwritten": python_handwritten.handwritten_decode}[name]
-    packets = [bytes.fromhex(line) for line in hex_file.read_text(encoding="utf-8").split()]
+    decoders = {"ours": xfgcu.decode, "handwritten": python_handwritten.handwritten_decode}
+    encoders = {"ours": xfgcu.encode, "handwritten": python_handwritten.handwritten_encode}
+    who, _, what = name.partition("-")
+    packets: list[Any] = [bytes.fromhex(line) for line in hex_file.read_text(encoding="utf-8").split()]
+    run = decoders[who]
+    if what == "encode":
+        packets = [run(data) for data in packets]
+        run = encoders[who]
     for _ in range(rounds):
-        for data in packets:
-            decode(data)
+        for item in packets:
+            run(item)
     return 0
 
 
