@@ -33,3 +33,6 @@ unit_suffix:
   x: x
   degC: degc
   h: h
+# Runtime files (runtime/typescript/) are copied into the package after this line, by file pattern.
+copied_banner:
+  "*.ts": "// Copied from {source} by generator/ (make generate). Edit that file, not this copy."

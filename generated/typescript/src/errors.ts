@@ -1,4 +1,5 @@
-// Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
+// Copied from runtime/typescript/src/errors.ts by generator/ (make generate). Edit that file, not this copy.
+// SPDX-License-Identifier: MIT OR Apache-2.0
 /**
  * Typed errors of the GCU Private Protocol codec.
  *

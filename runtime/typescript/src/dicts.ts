@@ -1,4 +1,4 @@
-// {{ banner }}
+// SPDX-License-Identifier: MIT OR Apache-2.0
 /**
  * The PACKET shape of conformance/README.md, shared by every protocol version: plain JSON
  * objects, and the checks that turn one back into a packet in the order every language uses.

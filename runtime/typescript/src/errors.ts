@@ -1,6 +1,6 @@
-// {{ banner }}
+// SPDX-License-Identifier: MIT OR Apache-2.0
 /**
- * Typed errors of the {{ spec.meta.title }} codec.
+ * Typed errors of the GCU Private Protocol codec.
  *
  * Every error has a `kind`, the same word the conformance driver reports in every language:
  * decoding throws a {@link DecodeError}, encoding an {@link EncodeError}. Decode errors are
