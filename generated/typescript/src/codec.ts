@@ -11,11 +11,13 @@
  */
 
 import type { PacketDict } from "./dicts.js";
-import { BadHeader, InvalidValue, MissingField } from "./errors.js";
+import { BadHeader, InvalidValue, MissingField, UnsupportedVersion } from "./errors.js";
 import { show } from "./fields.js";
 import { checkFrame, directionOf } from "./framing.js";
 import * as v0_1 from "./v0_1/index.js";
+import { decodeBody as decodeV01 } from "./v0_1/packet.js";
 import * as v0_2 from "./v0_2/index.js";
+import { decodeBody as decodeV02 } from "./v0_2/packet.js";
 
 /** A packet of any protocol version; `version` tells which. */
 export type AnyPacket = v0_1.Packet | v0_2.Packet;
@@ -34,10 +36,21 @@ const BY_VERSION: ReadonlyMap<number, Layout> = new Map<number, Layout>([
   [v0_2.VERSION, v0_2],
 ]);
 
+/** The packet of the version byte `version` that {@link checkFrame} accepted. */
+function decodeBody(version: number, data: Uint8Array): AnyPacket {
+  switch (version) {
+    case 1:
+      return decodeV01(data);
+    case 2:
+      return decodeV02(data);
+    default:
+      throw new UnsupportedVersion(`protocol version byte ${String(version)} is not supported`); // checkFrame rejected it already
+  }
+}
+
 /** Decodes exactly one packet, of either direction and any implemented version. */
 export function decode(data: Uint8Array): AnyPacket {
-  const version = checkFrame(data);
-  return (BY_VERSION.get(version) as Layout).decodeBody(data);
+  return decodeBody(checkFrame(data), data);
 }
 
 /** Decodes one packet that must come from the host (BadHeader right after the framing checks otherwise). */
@@ -46,7 +59,7 @@ export function decodeHost(data: Uint8Array): AnyHostPacket {
   if (directionOf(data) !== "host") {
     throw new BadHeader("a GCU packet where a host packet was expected");
   }
-  return (BY_VERSION.get(version) as Layout).decodeBody(data) as AnyHostPacket;
+  return decodeBody(version, data) as AnyHostPacket;
 }
 
 /** Decodes one packet that must come from the GCU (BadHeader right after the framing checks otherwise). */
@@ -55,11 +68,11 @@ export function decodeGcu(data: Uint8Array): AnyGcuPacket {
   if (directionOf(data) !== "gcu") {
     throw new BadHeader("a host packet where a GCU packet was expected");
   }
-  return (BY_VERSION.get(version) as Layout).decodeBody(data) as AnyGcuPacket;
+  return decodeBody(version, data) as AnyGcuPacket;
 }
 
 /** The bytes of `packet`, in the layout of its version; throws InvalidValue naming the first bad field. */
-export function encode(packet: AnyPacket, options: v0_2.EncodeOptions = {}): Uint8Array {
+export function encode(packet: AnyPacket, options?: v0_2.EncodeOptions): Uint8Array {
   switch (packet.version) {
     case v0_1.VERSION:
       return v0_1.encode(packet, options);

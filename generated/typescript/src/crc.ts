@@ -11,8 +11,8 @@ export const CRC16_INIT = 0x0000;
 /** The CRC of the ASCII string "123456789" (the standard check value). */
 export const CRC16_CHECK = 0x31C3;
 
-/** The 256-entry byte table, derived from the polynomial. */
-export const CRC16_TABLE: Uint16Array = Uint16Array.of(
+// A module-local binding: V8 reads it faster in the loop than an exported one (a module cell).
+const TABLE = Uint16Array.of(
   0x0000, 0x1021, 0x2042, 0x3063, 0x4084, 0x50A5, 0x60C6, 0x70E7,
   0x8108, 0x9129, 0xA14A, 0xB16B, 0xC18C, 0xD1AD, 0xE1CE, 0xF1EF,
   0x1231, 0x0210, 0x3273, 0x2252, 0x52B5, 0x4294, 0x72F7, 0x62D6,
@@ -46,12 +46,14 @@ export const CRC16_TABLE: Uint16Array = Uint16Array.of(
   0xEF1F, 0xFF3E, 0xCF5D, 0xDF7C, 0xAF9B, 0xBFBA, 0x8FD9, 0x9FF8,
   0x6E17, 0x7E36, 0x4E55, 0x5E74, 0x2E93, 0x3EB2, 0x0ED1, 0x1EF0,
 );
+/** The 256-entry byte table, derived from the polynomial. */
+export const CRC16_TABLE: Uint16Array = TABLE;
 
 /** The CRC of `data[start .. end)` (the whole of `data` by default). */
 export function crc16(data: Uint8Array, start = 0, end = data.length): number {
   let crc = CRC16_INIT;
   for (let i = start; i < end; i++) {
-    crc = ((crc << 8) & 0xffff) ^ CRC16_TABLE[((crc >>> 8) ^ data[i]) & 0xff];
+    crc = ((crc << 8) & 0xffff) ^ TABLE[((crc >>> 8) ^ data[i]) & 0xff];
   }
   return crc ^ 0x0000;
 }

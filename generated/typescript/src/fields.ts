@@ -6,7 +6,7 @@
  * @module
  */
 
-import type { ErrorClass } from "./errors.js";
+import type { ErrorClass, GcuError } from "./errors.js";
 
 /** The integer types of the wire. */
 export type IntType = "u8" | "s8" | "u16" | "s16" | "u32" | "s32";
@@ -68,13 +68,21 @@ export function fromUnits(info: FieldInfo, value: number): number {
 
 /** `value` as an integer in [lo, hi], or `err` naming `name`. */
 export function checkInteger(err: ErrorClass, name: string, value: unknown, lo: number, hi: number): number {
-  if (typeof value !== "number" || !Number.isInteger(value)) {
-    throw new err(`${name}: expected an integer, got ${describe(value)}`);
-  }
-  if (value < lo || value > hi) {
-    throw new err(`${name}: ${String(value)} is outside [${String(lo)}, ${String(hi)}]`);
+  if (typeof value !== "number" || !Number.isInteger(value) || value < lo || value > hi) {
+    throw badInteger(err, name, value, lo, hi);
   }
   return value;
+}
+
+/**
+ * The error {@link checkInteger} throws for a `value` that is not an integer in [lo, hi]. The
+ * codec tests a value inline (one mask or shift) and builds the error only when it fails.
+ */
+export function badInteger(err: ErrorClass, name: string, value: unknown, lo: number, hi: number): GcuError {
+  if (typeof value !== "number" || !Number.isInteger(value)) {
+    return new err(`${name}: expected an integer, got ${describe(value)}`);
+  }
+  return new err(`${name}: ${String(value)} is outside [${String(lo)}, ${String(hi)}]`);
 }
 
 /** Throw `err` unless `value` lies in one of `ranges`. */
@@ -84,16 +92,26 @@ export function checkRanges(err: ErrorClass, name: string, value: number, ranges
       return;
     }
   }
+  throw outOfRanges(err, name, value, ranges);
+}
+
+/** The error {@link checkRanges} throws for a `value` outside every one of `ranges`. */
+export function outOfRanges(err: ErrorClass, name: string, value: number, ranges: readonly (readonly [number, number])[]): GcuError {
   const spans = ranges.map(([lo, hi]) => `[${String(lo)}, ${String(hi)}]`).join(" or ");
-  throw new err(`${name}: ${String(value)} is outside ${spans}`);
+  return new err(`${name}: ${String(value)} is outside ${spans}`);
 }
 
 /** Throw `err` unless `value` is one of `allowed`. */
 export function checkMember(err: ErrorClass, name: string, value: number, allowed: ReadonlySet<number>): void {
   if (!allowed.has(value)) {
-    const names = [...allowed].sort((a, b) => a - b).map(hexByte).join(", ");
-    throw new err(`${name}: ${hexByte(value)} is not one of ${names}`);
+    throw notMember(err, name, value, allowed);
   }
+}
+
+/** The error {@link checkMember} throws for a `value` that is not one of `allowed`. */
+export function notMember(err: ErrorClass, name: string, value: number, allowed: ReadonlySet<number>): GcuError {
+  const names = [...allowed].sort((a, b) => a - b).map(hexByte).join(", ");
+  return new err(`${name}: ${hexByte(value)} is not one of ${names}`);
 }
 
 /** Throw `err` unless `value` is a Uint8Array of `size` bytes (at most `size` bytes when `exact` is false). */

@@ -61,16 +61,19 @@ export function lengthField(data: Uint8Array): number {
  */
 export function checkFrame(data: Uint8Array): number {
   const n = data.length;
-  if (n >= 1 && secondHeaderByte(data[0]) < 0) {
-    throw new BadHeader(`byte 0 is ${hexByte(data[0])}: not a packet header (${hexByte(HOST_HEADER[0])} or ${hexByte(GCU_HEADER[0])})`);
-  }
-  if (n >= 2 && data[1] !== secondHeaderByte(data[0])) {
-    throw new BadHeader(`bytes 0-1 are ${hexByte(data[0])} ${hexByte(data[1])}: not a packet header`);
+  if (n >= 1) {
+    const second = secondHeaderByte(data[0]);
+    if (second < 0) {
+      throw new BadHeader(`byte 0 is ${hexByte(data[0])}: not a packet header (${hexByte(HOST_HEADER[0])} or ${hexByte(GCU_HEADER[0])})`);
+    }
+    if (n >= 2 && data[1] !== second) {
+      throw new BadHeader(`bytes 0-1 are ${hexByte(data[0])} ${hexByte(data[1])}: not a packet header`);
+    }
   }
   if (n < 4) {
     throw new Truncated(`${String(n)} bytes: the header and length need 4`);
   }
-  const length = lengthField(data);
+  const length = data[LENGTH_OFFSET] | (data[LENGTH_OFFSET + 1] << 8);
   if (length < MIN_LENGTH || length > MAX_LENGTH) {
     throw new BadLength(`length field ${String(length)} is outside [${String(MIN_LENGTH)}, ${String(MAX_LENGTH)}]`);
   }

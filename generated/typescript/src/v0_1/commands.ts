@@ -13,7 +13,7 @@
  */
 
 import { BadParams, InvalidValue, type ErrorClass } from "../errors.js";
-import { checkBytes, checkInteger, checkMember, checkRanges, hexByte, type FieldInfo } from "../fields.js";
+import { badInteger, checkBytes, checkInteger, hexByte, notMember, outOfRanges, type FieldInfo } from "../fields.js";
 import { NightVisionMode, OnOff, RangingMode, TrackAction } from "./enums.js";
 
 /** The most bytes a packet carries after its order byte (bytes 70..S-3). */
@@ -1231,98 +1231,98 @@ export function orderOf(command: Command): number {
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkGazeGuide(command: GazeGuide, err: ErrorClass): void {
-  checkInteger(err, "gaze_guide.lon", command.lon, -2147483648, 2147483647);
-  checkInteger(err, "gaze_guide.lat", command.lat, -2147483648, 2147483647);
-  checkInteger(err, "gaze_guide.alt", command.alt, -2147483648, 2147483647);
+  if ((command.lon | 0) !== command.lon) throw badInteger(err, "gaze_guide.lon", command.lon, -2147483648, 2147483647);
+  if ((command.lat | 0) !== command.lat) throw badInteger(err, "gaze_guide.lat", command.lat, -2147483648, 2147483647);
+  if ((command.alt | 0) !== command.alt) throw badInteger(err, "gaze_guide.alt", command.alt, -2147483648, 2147483647);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkTrack(command: Track, err: ErrorClass): void {
-  checkInteger(err, "track.action", command.action, 0, 255);
-  checkMember(err, "track.action", command.action, VALUES_TRACK_ACTION);
-  checkInteger(err, "track.x0", command.x0, 0, 65535);
-  checkRanges(err, "track.x0", command.x0, [[0, 10000]]);
-  checkInteger(err, "track.y0", command.y0, 0, 65535);
-  checkRanges(err, "track.y0", command.y0, [[0, 10000]]);
-  checkInteger(err, "track.x1", command.x1, 0, 65535);
-  checkRanges(err, "track.x1", command.x1, [[0, 10000]]);
-  checkInteger(err, "track.y1", command.y1, 0, 65535);
-  checkRanges(err, "track.y1", command.y1, [[0, 10000]]);
+  if ((command.action & 0xff) !== command.action) throw badInteger(err, "track.action", command.action, 0, 255);
+  if (!VALUES_TRACK_ACTION.has(command.action)) throw notMember(err, "track.action", command.action, VALUES_TRACK_ACTION);
+  if ((command.x0 & 0xffff) !== command.x0) throw badInteger(err, "track.x0", command.x0, 0, 65535);
+  if (!(command.x0 >= 0 && command.x0 <= 10000)) throw outOfRanges(err, "track.x0", command.x0, [[0, 10000]]);
+  if ((command.y0 & 0xffff) !== command.y0) throw badInteger(err, "track.y0", command.y0, 0, 65535);
+  if (!(command.y0 >= 0 && command.y0 <= 10000)) throw outOfRanges(err, "track.y0", command.y0, [[0, 10000]]);
+  if ((command.x1 & 0xffff) !== command.x1) throw badInteger(err, "track.x1", command.x1, 0, 65535);
+  if (!(command.x1 >= 0 && command.x1 <= 10000)) throw outOfRanges(err, "track.x1", command.x1, [[0, 10000]]);
+  if ((command.y1 & 0xffff) !== command.y1) throw badInteger(err, "track.y1", command.y1, 0, 65535);
+  if (!(command.y1 >= 0 && command.y1 <= 10000)) throw outOfRanges(err, "track.y1", command.y1, [[0, 10000]]);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkClickToAim(command: ClickToAim, err: ErrorClass): void {
-  checkInteger(err, "click_to_aim.x", command.x, 0, 65535);
-  checkRanges(err, "click_to_aim.x", command.x, [[0, 10000]]);
-  checkInteger(err, "click_to_aim.y", command.y, 0, 65535);
-  checkRanges(err, "click_to_aim.y", command.y, [[0, 10000]]);
+  if ((command.x & 0xffff) !== command.x) throw badInteger(err, "click_to_aim.x", command.x, 0, 65535);
+  if (!(command.x >= 0 && command.x <= 10000)) throw outOfRanges(err, "click_to_aim.x", command.x, [[0, 10000]]);
+  if ((command.y & 0xffff) !== command.y) throw badInteger(err, "click_to_aim.y", command.y, 0, 65535);
+  if (!(command.y >= 0 && command.y <= 10000)) throw outOfRanges(err, "click_to_aim.y", command.y, [[0, 10000]]);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkShutter(command: Shutter, err: ErrorClass): void {
-  checkInteger(err, "shutter.cameras", command.cameras, 0, 255);
+  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "shutter.cameras", command.cameras, 0, 255);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkRecord(command: Record, err: ErrorClass): void {
-  checkInteger(err, "record.cameras", command.cameras, 0, 255);
+  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "record.cameras", command.cameras, 0, 255);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkZoomIn(command: ZoomIn, err: ErrorClass): void {
-  checkInteger(err, "zoom_in.cameras", command.cameras, 0, 255);
+  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "zoom_in.cameras", command.cameras, 0, 255);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkZoomOut(command: ZoomOut, err: ErrorClass): void {
-  checkInteger(err, "zoom_out.cameras", command.cameras, 0, 255);
+  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "zoom_out.cameras", command.cameras, 0, 255);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkZoomStop(command: ZoomStop, err: ErrorClass): void {
-  checkInteger(err, "zoom_stop.cameras", command.cameras, 0, 255);
+  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "zoom_stop.cameras", command.cameras, 0, 255);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkZoomTo(command: ZoomTo, err: ErrorClass): void {
-  checkInteger(err, "zoom_to.cameras", command.cameras, 0, 255);
-  checkInteger(err, "zoom_to.zoom", command.zoom, -32768, 32767);
-  checkRanges(err, "zoom_to.zoom", command.zoom, [[-32768, -10], [1, 10000]]);
+  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "zoom_to.cameras", command.cameras, 0, 255);
+  if ((command.zoom << 16) >> 16 !== command.zoom) throw badInteger(err, "zoom_to.zoom", command.zoom, -32768, 32767);
+  if (!((command.zoom >= -32768 && command.zoom <= -10) || (command.zoom >= 1 && command.zoom <= 10000))) throw outOfRanges(err, "zoom_to.zoom", command.zoom, [[-32768, -10], [1, 10000]]);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkPalette(command: Palette, err: ErrorClass): void {
-  checkInteger(err, "palette.palette", command.palette, 0, 255);
-  checkRanges(err, "palette.palette", command.palette, [[0, 100]]);
+  if ((command.palette & 0xff) !== command.palette) throw badInteger(err, "palette.palette", command.palette, 0, 255);
+  if (!(command.palette >= 0 && command.palette <= 100)) throw outOfRanges(err, "palette.palette", command.palette, [[0, 100]]);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkNightVision(command: NightVision, err: ErrorClass): void {
-  checkInteger(err, "night_vision.mode", command.mode, 0, 255);
-  checkMember(err, "night_vision.mode", command.mode, VALUES_NIGHT_VISION_MODE);
+  if ((command.mode & 0xff) !== command.mode) throw badInteger(err, "night_vision.mode", command.mode, 0, 255);
+  if (!VALUES_NIGHT_VISION_MODE.has(command.mode)) throw notMember(err, "night_vision.mode", command.mode, VALUES_NIGHT_VISION_MODE);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkOsd(command: Osd, err: ErrorClass): void {
-  checkInteger(err, "osd.display", command.display, 0, 255);
-  checkMember(err, "osd.display", command.display, VALUES_ON_OFF);
+  if ((command.display & 0xff) !== command.display) throw badInteger(err, "osd.display", command.display, 0, 255);
+  if (!VALUES_ON_OFF.has(command.display)) throw notMember(err, "osd.display", command.display, VALUES_ON_OFF);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkPip(command: Pip, err: ErrorClass): void {
-  checkInteger(err, "pip.mode", command.mode, 0, 255);
-  checkRanges(err, "pip.mode", command.mode, [[0, 0]]);
+  if ((command.mode & 0xff) !== command.mode) throw badInteger(err, "pip.mode", command.mode, 0, 255);
+  if (!(command.mode >= 0 && command.mode <= 0)) throw outOfRanges(err, "pip.mode", command.mode, [[0, 0]]);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkLighting(command: Lighting, err: ErrorClass): void {
-  checkInteger(err, "lighting.intensity", command.intensity, 0, 255);
+  if ((command.intensity & 0xff) !== command.intensity) throw badInteger(err, "lighting.intensity", command.intensity, 0, 255);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkRanging(command: Ranging, err: ErrorClass): void {
-  checkInteger(err, "ranging.mode", command.mode, 0, 255);
-  checkMember(err, "ranging.mode", command.mode, VALUES_RANGING_MODE);
+  if ((command.mode & 0xff) !== command.mode) throw badInteger(err, "ranging.mode", command.mode, 0, 255);
+  if (!VALUES_RANGING_MODE.has(command.mode)) throw notMember(err, "ranging.mode", command.mode, VALUES_RANGING_MODE);
 }
 
 /**
@@ -1396,74 +1396,103 @@ export function paramsLength(command: Command): number {
   return command.command === null ? command.payload.length : (COMMANDS.get(ORDER_OF[command.command])?.paramSize ?? 0);
 }
 
-/** Writes the parameter bytes of a checked `command` at `at` (constant bytes included). */
-export function writeParams(command: Command, view: DataView, data: Uint8Array, at: number): void {
+/**
+ * Checks `command` as {@link checkCommand} does (InvalidValue naming the first bad parameter)
+ * and writes its parameter bytes at `at`, constant bytes included; returns how many.
+ */
+export function writeParams(command: Command, view: DataView, data: Uint8Array, at: number): number {
   switch (command.command) {
+    case "null":
+    case "calibration":
+    case "neutral":
+    case "fpv":
+    case "head_lock":
+    case "head_follow":
+    case "orthoview":
+    case "euler_control":
+    case "gaze_lock":
+      return 0;
     case "gaze_guide":
+      checkGazeGuide(command, InvalidValue);
       view.setInt32(at, command.lon, true);
       view.setInt32(at + 4, command.lat, true);
       view.setInt32(at + 8, command.alt, true);
-      return;
+      return 12;
     case "track":
+      checkTrack(command, InvalidValue);
       view.setUint8(at, 0x01);
       view.setUint8(at + 1, command.action);
       view.setUint16(at + 2, command.x0, true);
       view.setUint16(at + 4, command.y0, true);
       view.setUint16(at + 6, command.x1, true);
       view.setUint16(at + 8, command.y1, true);
-      return;
+      return 10;
     case "click_to_aim":
+      checkClickToAim(command, InvalidValue);
       view.setUint8(at, 0x01);
       view.setUint16(at + 1, command.x, true);
       view.setUint16(at + 3, command.y, true);
-      return;
+      return 5;
     case "shutter":
+      checkShutter(command, InvalidValue);
       view.setUint8(at, command.cameras);
-      return;
+      return 1;
     case "record":
+      checkRecord(command, InvalidValue);
       view.setUint8(at, command.cameras);
-      return;
+      return 1;
     case "zoom_in":
+      checkZoomIn(command, InvalidValue);
       view.setUint8(at, command.cameras);
-      return;
+      return 1;
     case "zoom_out":
+      checkZoomOut(command, InvalidValue);
       view.setUint8(at, command.cameras);
-      return;
+      return 1;
     case "zoom_stop":
+      checkZoomStop(command, InvalidValue);
       view.setUint8(at, command.cameras);
-      return;
+      return 1;
     case "zoom_to":
+      checkZoomTo(command, InvalidValue);
       view.setUint8(at, command.cameras);
       view.setInt16(at + 1, command.zoom, true);
-      return;
+      return 3;
     case "focus":
       view.setUint8(at, 0x01);
-      return;
+      return 1;
     case "palette":
+      checkPalette(command, InvalidValue);
       view.setUint8(at, 0x02);
       view.setUint8(at + 1, command.palette);
-      return;
+      return 2;
     case "night_vision":
+      checkNightVision(command, InvalidValue);
       view.setUint8(at, 0x01);
       view.setUint8(at + 1, command.mode);
-      return;
+      return 2;
     case "osd":
+      checkOsd(command, InvalidValue);
       view.setUint8(at, command.display);
-      return;
+      return 1;
     case "pip":
+      checkPip(command, InvalidValue);
       view.setUint8(at, command.mode);
-      return;
+      return 1;
     case "lighting":
+      checkLighting(command, InvalidValue);
       view.setUint8(at, command.intensity);
-      return;
+      return 1;
     case "ranging":
+      checkRanging(command, InvalidValue);
       view.setUint8(at, command.mode);
-      return;
+      return 1;
     case null:
+      checkCommand(command);
       data.set(command.payload, at);
-      return;
+      return command.payload.length;
     default:
-      return;
+      return 0;
   }
 }
 

@@ -11,13 +11,9 @@
 import { crc16 } from "../crc.js";
 import { BadHeader, InvalidValue, UnsupportedVersion } from "../errors.js";
 import { checkInteger } from "../fields.js";
-import { FRAME_SIZE, GCU_HEADER, HOST_HEADER, MIN_LENGTH, ORDER_OFFSET, PAYLOAD_OFFSET, SUB_OFFSET, VERSION_OFFSET, checkFrame, directionOf } from "../framing.js";
-import { checkCommand, checkFeedback, orderOf, paramsLength, readFeedback, readParams, writeParams, type Command, type Feedback } from "./commands.js";
+import { FRAME_SIZE, GCU_HEADER, HOST_HEADER, LENGTH_OFFSET, MAX_LENGTH, MIN_LENGTH, ORDER_OFFSET, PAYLOAD_OFFSET, SUB_OFFSET, VERSION_OFFSET, checkFrame, directionOf } from "../framing.js";
+import { checkFeedback, orderOf, readFeedback, readParams, writeParams, type Command, type Feedback } from "./commands.js";
 import {
-  checkHostMain,
-  checkHostSub,
-  checkGcuMain,
-  checkGcuSub,
   hostMain,
   gcuMain,
   readHostMain,
@@ -78,6 +74,10 @@ export interface EncodeOptions {
   readonly strict?: boolean;
 }
 
+/** Where {@link encode} builds a packet: one of the longest, reused (encode returns a copy). */
+const SCRATCH = new Uint8Array(MAX_LENGTH);
+const SCRATCH_VIEW = new DataView(SCRATCH.buffer);
+
 /**
  * The bytes of `packet`, CRC included; throws InvalidValue naming the first bad field.
  *
@@ -86,67 +86,73 @@ export interface EncodeOptions {
  * default those are not enforced, so that every packet `decode` accepts encodes back to the
  * same bytes.
  */
-export function encode(packet: Packet, options: EncodeOptions = {}): Uint8Array {
-  const strict = options.strict ?? false;
-  checkInteger(InvalidValue, "version", packet.version, 0, 255);
+export function encode(packet: Packet, options?: EncodeOptions): Uint8Array {
+  const strict = options?.strict === true;
   if ((packet.version as number) !== VERSION) {
+    checkInteger(InvalidValue, "version", packet.version, 0, 255);
     throw new InvalidValue(`version: ${String(packet.version)}, but this is a protocol V0.1 (version ${String(VERSION)}) packet`);
   }
+  // Each field is checked as it is written, in wire order, into SCRATCH; the packet is a copy
+  // of its first `length` bytes. Bytes the packet does not set (the sub frame when there is
+  // none) are zeroed first.
+  const data = SCRATCH;
+  const view = SCRATCH_VIEW;
   let payload: number;
   let order: number;
   if (packet.direction === "host") {
-    checkHostMain(packet.main, strict);
-    if (packet.sub !== null) checkHostSub(packet.sub, strict);
-    checkCommand(packet.command);
-    payload = paramsLength(packet.command);
+    writeHostMain(packet.main, view, data, strict);
+    if (packet.sub !== null) writeHostSub(packet.sub, view, data, strict);
+    else data.fill(0, SUB_OFFSET, SUB_OFFSET + FRAME_SIZE);
+    payload = writeParams(packet.command, view, data, PAYLOAD_OFFSET);
     order = orderOf(packet.command);
+    data[0] = HOST_HEADER[0];
+    data[1] = HOST_HEADER[1];
   } else if ((packet as { direction: unknown }).direction === "gcu") {
-    checkGcuMain(packet.main, strict);
-    if (packet.sub !== null) checkGcuSub(packet.sub, strict);
-    checkFeedback(packet.feedback);
-    payload = packet.feedback.raw?.length ?? (packet.feedback.state === null ? 0 : 1);
-    order = packet.feedback.order;
+    writeGcuMain(packet.main, view, data, strict);
+    if (packet.sub !== null) writeGcuSub(packet.sub, view, data, strict);
+    else data.fill(0, SUB_OFFSET, SUB_OFFSET + FRAME_SIZE);
+    const feedback = packet.feedback;
+    checkFeedback(feedback);
+    if (feedback.raw !== null) {
+      data.set(feedback.raw, PAYLOAD_OFFSET);
+      payload = feedback.raw.length;
+    } else if (feedback.state !== null) {
+      data[PAYLOAD_OFFSET] = feedback.state;
+      payload = 1;
+    } else {
+      payload = 0;
+    }
+    order = feedback.order;
+    data[0] = GCU_HEADER[0];
+    data[1] = GCU_HEADER[1];
   } else {
     throw new InvalidValue(`direction: ${String((packet as { direction: unknown }).direction)} is not "host" or "gcu"`);
   }
   const length = MIN_LENGTH + payload;
-  const data = new Uint8Array(length);
-  const view = new DataView(data.buffer);
-  const header = packet.direction === "host" ? HOST_HEADER : GCU_HEADER;
-  data[0] = header[0];
-  data[1] = header[1];
-  view.setUint16(2, length, true);
-  data[VERSION_OFFSET] = packet.version;
+  view.setUint16(LENGTH_OFFSET, length, true);
+  data[VERSION_OFFSET] = VERSION;
   data[ORDER_OFFSET] = order;
-  if (packet.direction === "host") {
-    writeHostMain(packet.main, view, data);
-    if (packet.sub !== null) writeHostSub(packet.sub, view, data);
-    writeParams(packet.command, view, data, PAYLOAD_OFFSET);
-  } else {
-    writeGcuMain(packet.main, view, data);
-    if (packet.sub !== null) writeGcuSub(packet.sub, view, data);
-    if (packet.feedback.raw !== null) {
-      data.set(packet.feedback.raw, PAYLOAD_OFFSET);
-    } else if (packet.feedback.state !== null) {
-      data[PAYLOAD_OFFSET] = packet.feedback.state;
-    }
-  }
   view.setUint16(length - 2, crc16(data, 0, length - 2), false);
-  return data;
+  return data.slice(0, length);
 }
 
-function hasSub(data: Uint8Array): boolean {
-  for (let i = SUB_OFFSET; i < SUB_OFFSET + FRAME_SIZE; i++) {
-    if (data[i] !== 0) return true;
-  }
-  return false;
+/** True unless bytes 37-68 (the sub frame) are all zero. */
+function hasSub(view: DataView): boolean {
+  return (view.getUint32(37) |
+    view.getUint32(41) |
+    view.getUint32(45) |
+    view.getUint32(49) |
+    view.getUint32(53) |
+    view.getUint32(57) |
+    view.getUint32(61) |
+    view.getUint32(65)) !== 0;
 }
 
 /** Decodes a packet whose framing {@link checkFrame} accepted with this version byte. */
 export function decodeBody(data: Uint8Array): Packet {
   const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
   const order = data[ORDER_OFFSET];
-  const sub = hasSub(data);
+  const sub = hasSub(view);
   if (directionOf(data) === "host") {
     return {
       direction: "host",

@@ -13,7 +13,7 @@
  */
 
 import { BadParams, InvalidValue, type ErrorClass } from "../errors.js";
-import { checkBytes, checkInteger, checkMember, checkRanges, hexByte, type FieldInfo } from "../fields.js";
+import { badInteger, checkBytes, checkInteger, hexByte, notMember, outOfRanges, type FieldInfo } from "../fields.js";
 import { ImageReverseMode, IsothermMode, NightVisionMode, OnOff, OsdCoordSource, RangingMode, TrackAction } from "./enums.js";
 
 /** The most bytes a packet carries after its order byte (bytes 70..S-3). */
@@ -1908,167 +1908,167 @@ export function orderOf(command: Command): number {
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkGazeGuide(command: GazeGuide, err: ErrorClass): void {
-  checkInteger(err, "gaze_guide.lon", command.lon, -2147483648, 2147483647);
-  checkInteger(err, "gaze_guide.lat", command.lat, -2147483648, 2147483647);
-  checkInteger(err, "gaze_guide.alt", command.alt, -2147483648, 2147483647);
+  if ((command.lon | 0) !== command.lon) throw badInteger(err, "gaze_guide.lon", command.lon, -2147483648, 2147483647);
+  if ((command.lat | 0) !== command.lat) throw badInteger(err, "gaze_guide.lat", command.lat, -2147483648, 2147483647);
+  if ((command.alt | 0) !== command.alt) throw badInteger(err, "gaze_guide.alt", command.alt, -2147483648, 2147483647);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkTrack(command: Track, err: ErrorClass): void {
-  checkInteger(err, "track.action", command.action, 0, 255);
-  checkMember(err, "track.action", command.action, VALUES_TRACK_ACTION);
-  checkInteger(err, "track.x0", command.x0, 0, 65535);
-  checkRanges(err, "track.x0", command.x0, [[0, 10000]]);
-  checkInteger(err, "track.y0", command.y0, 0, 65535);
-  checkRanges(err, "track.y0", command.y0, [[0, 10000]]);
-  checkInteger(err, "track.x1", command.x1, 0, 65535);
-  checkRanges(err, "track.x1", command.x1, [[0, 10000]]);
-  checkInteger(err, "track.y1", command.y1, 0, 65535);
-  checkRanges(err, "track.y1", command.y1, [[0, 10000]]);
+  if ((command.action & 0xff) !== command.action) throw badInteger(err, "track.action", command.action, 0, 255);
+  if (!VALUES_TRACK_ACTION.has(command.action)) throw notMember(err, "track.action", command.action, VALUES_TRACK_ACTION);
+  if ((command.x0 & 0xffff) !== command.x0) throw badInteger(err, "track.x0", command.x0, 0, 65535);
+  if (!(command.x0 >= 0 && command.x0 <= 10000)) throw outOfRanges(err, "track.x0", command.x0, [[0, 10000]]);
+  if ((command.y0 & 0xffff) !== command.y0) throw badInteger(err, "track.y0", command.y0, 0, 65535);
+  if (!(command.y0 >= 0 && command.y0 <= 10000)) throw outOfRanges(err, "track.y0", command.y0, [[0, 10000]]);
+  if ((command.x1 & 0xffff) !== command.x1) throw badInteger(err, "track.x1", command.x1, 0, 65535);
+  if (!(command.x1 >= 0 && command.x1 <= 10000)) throw outOfRanges(err, "track.x1", command.x1, [[0, 10000]]);
+  if ((command.y1 & 0xffff) !== command.y1) throw badInteger(err, "track.y1", command.y1, 0, 65535);
+  if (!(command.y1 >= 0 && command.y1 <= 10000)) throw outOfRanges(err, "track.y1", command.y1, [[0, 10000]]);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkClickToAim(command: ClickToAim, err: ErrorClass): void {
-  checkInteger(err, "click_to_aim.x", command.x, 0, 65535);
-  checkRanges(err, "click_to_aim.x", command.x, [[0, 10000]]);
-  checkInteger(err, "click_to_aim.y", command.y, 0, 65535);
-  checkRanges(err, "click_to_aim.y", command.y, [[0, 10000]]);
+  if ((command.x & 0xffff) !== command.x) throw badInteger(err, "click_to_aim.x", command.x, 0, 65535);
+  if (!(command.x >= 0 && command.x <= 10000)) throw outOfRanges(err, "click_to_aim.x", command.x, [[0, 10000]]);
+  if ((command.y & 0xffff) !== command.y) throw badInteger(err, "click_to_aim.y", command.y, 0, 65535);
+  if (!(command.y >= 0 && command.y <= 10000)) throw outOfRanges(err, "click_to_aim.y", command.y, [[0, 10000]]);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkOsdCoordinate(command: OsdCoordinate, err: ErrorClass): void {
-  checkInteger(err, "osd_coordinate.coord", command.coord, 0, 255);
-  checkMember(err, "osd_coordinate.coord", command.coord, VALUES_OSD_COORD_SOURCE);
+  if ((command.coord & 0xff) !== command.coord) throw badInteger(err, "osd_coordinate.coord", command.coord, 0, 255);
+  if (!VALUES_OSD_COORD_SOURCE.has(command.coord)) throw notMember(err, "osd_coordinate.coord", command.coord, VALUES_OSD_COORD_SOURCE);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkImageReverse(command: ImageReverse, err: ErrorClass): void {
-  checkInteger(err, "image_reverse.reverse", command.reverse, 0, 255);
-  checkMember(err, "image_reverse.reverse", command.reverse, VALUES_IMAGE_REVERSE_MODE);
+  if ((command.reverse & 0xff) !== command.reverse) throw badInteger(err, "image_reverse.reverse", command.reverse, 0, 255);
+  if (!VALUES_IMAGE_REVERSE_MODE.has(command.reverse)) throw notMember(err, "image_reverse.reverse", command.reverse, VALUES_IMAGE_REVERSE_MODE);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkTimeZone(command: TimeZone, err: ErrorClass): void {
-  checkInteger(err, "time_zone.zone", command.zone, -128, 127);
+  if ((command.zone << 24) >> 24 !== command.zone) throw badInteger(err, "time_zone.zone", command.zone, -128, 127);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkShutter(command: Shutter, err: ErrorClass): void {
-  checkInteger(err, "shutter.cameras", command.cameras, 0, 255);
+  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "shutter.cameras", command.cameras, 0, 255);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkRecord(command: Record, err: ErrorClass): void {
-  checkInteger(err, "record.cameras", command.cameras, 0, 255);
+  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "record.cameras", command.cameras, 0, 255);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkZoomIn(command: ZoomIn, err: ErrorClass): void {
-  checkInteger(err, "zoom_in.cameras", command.cameras, 0, 255);
+  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "zoom_in.cameras", command.cameras, 0, 255);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkZoomOut(command: ZoomOut, err: ErrorClass): void {
-  checkInteger(err, "zoom_out.cameras", command.cameras, 0, 255);
+  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "zoom_out.cameras", command.cameras, 0, 255);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkZoomStop(command: ZoomStop, err: ErrorClass): void {
-  checkInteger(err, "zoom_stop.cameras", command.cameras, 0, 255);
+  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "zoom_stop.cameras", command.cameras, 0, 255);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkZoomTo(command: ZoomTo, err: ErrorClass): void {
-  checkInteger(err, "zoom_to.cameras", command.cameras, 0, 255);
-  checkInteger(err, "zoom_to.zoom", command.zoom, -32768, 32767);
-  checkRanges(err, "zoom_to.zoom", command.zoom, [[-32768, -10], [1, 10000]]);
+  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "zoom_to.cameras", command.cameras, 0, 255);
+  if ((command.zoom << 16) >> 16 !== command.zoom) throw badInteger(err, "zoom_to.zoom", command.zoom, -32768, 32767);
+  if (!((command.zoom >= -32768 && command.zoom <= -10) || (command.zoom >= 1 && command.zoom <= 10000))) throw outOfRanges(err, "zoom_to.zoom", command.zoom, [[-32768, -10], [1, 10000]]);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkPalette(command: Palette, err: ErrorClass): void {
-  checkInteger(err, "palette.palette", command.palette, 0, 255);
-  checkRanges(err, "palette.palette", command.palette, [[0, 10]]);
+  if ((command.palette & 0xff) !== command.palette) throw badInteger(err, "palette.palette", command.palette, 0, 255);
+  if (!(command.palette >= 0 && command.palette <= 10)) throw outOfRanges(err, "palette.palette", command.palette, [[0, 10]]);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkNightVision(command: NightVision, err: ErrorClass): void {
-  checkInteger(err, "night_vision.mode", command.mode, 0, 255);
-  checkMember(err, "night_vision.mode", command.mode, VALUES_NIGHT_VISION_MODE);
+  if ((command.mode & 0xff) !== command.mode) throw badInteger(err, "night_vision.mode", command.mode, 0, 255);
+  if (!VALUES_NIGHT_VISION_MODE.has(command.mode)) throw notMember(err, "night_vision.mode", command.mode, VALUES_NIGHT_VISION_MODE);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkAreaTemp(command: AreaTemp, err: ErrorClass): void {
-  checkInteger(err, "area_temp.action", command.action, 0, 255);
-  checkMember(err, "area_temp.action", command.action, VALUES_ON_OFF);
-  checkInteger(err, "area_temp.x0", command.x0, 0, 65535);
-  checkRanges(err, "area_temp.x0", command.x0, [[0, 10000]]);
-  checkInteger(err, "area_temp.y0", command.y0, 0, 65535);
-  checkRanges(err, "area_temp.y0", command.y0, [[0, 10000]]);
-  checkInteger(err, "area_temp.x1", command.x1, 0, 65535);
-  checkRanges(err, "area_temp.x1", command.x1, [[0, 10000]]);
-  checkInteger(err, "area_temp.y1", command.y1, 0, 65535);
-  checkRanges(err, "area_temp.y1", command.y1, [[0, 10000]]);
+  if ((command.action & 0xff) !== command.action) throw badInteger(err, "area_temp.action", command.action, 0, 255);
+  if (!VALUES_ON_OFF.has(command.action)) throw notMember(err, "area_temp.action", command.action, VALUES_ON_OFF);
+  if ((command.x0 & 0xffff) !== command.x0) throw badInteger(err, "area_temp.x0", command.x0, 0, 65535);
+  if (!(command.x0 >= 0 && command.x0 <= 10000)) throw outOfRanges(err, "area_temp.x0", command.x0, [[0, 10000]]);
+  if ((command.y0 & 0xffff) !== command.y0) throw badInteger(err, "area_temp.y0", command.y0, 0, 65535);
+  if (!(command.y0 >= 0 && command.y0 <= 10000)) throw outOfRanges(err, "area_temp.y0", command.y0, [[0, 10000]]);
+  if ((command.x1 & 0xffff) !== command.x1) throw badInteger(err, "area_temp.x1", command.x1, 0, 65535);
+  if (!(command.x1 >= 0 && command.x1 <= 10000)) throw outOfRanges(err, "area_temp.x1", command.x1, [[0, 10000]]);
+  if ((command.y1 & 0xffff) !== command.y1) throw badInteger(err, "area_temp.y1", command.y1, 0, 65535);
+  if (!(command.y1 >= 0 && command.y1 <= 10000)) throw outOfRanges(err, "area_temp.y1", command.y1, [[0, 10000]]);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkTempAlert(command: TempAlert, err: ErrorClass): void {
-  checkInteger(err, "temp_alert.action", command.action, 0, 255);
-  checkMember(err, "temp_alert.action", command.action, VALUES_ON_OFF);
-  checkInteger(err, "temp_alert.high", command.high, -32768, 32767);
-  checkInteger(err, "temp_alert.low", command.low, -32768, 32767);
+  if ((command.action & 0xff) !== command.action) throw badInteger(err, "temp_alert.action", command.action, 0, 255);
+  if (!VALUES_ON_OFF.has(command.action)) throw notMember(err, "temp_alert.action", command.action, VALUES_ON_OFF);
+  if ((command.high << 16) >> 16 !== command.high) throw badInteger(err, "temp_alert.high", command.high, -32768, 32767);
+  if ((command.low << 16) >> 16 !== command.low) throw badInteger(err, "temp_alert.low", command.low, -32768, 32767);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkIsotherm(command: Isotherm, err: ErrorClass): void {
-  checkInteger(err, "isotherm.mode", command.mode, 0, 255);
-  checkMember(err, "isotherm.mode", command.mode, VALUES_ISOTHERM_MODE);
-  checkInteger(err, "isotherm.high", command.high, -32768, 32767);
-  checkInteger(err, "isotherm.low", command.low, -32768, 32767);
+  if ((command.mode & 0xff) !== command.mode) throw badInteger(err, "isotherm.mode", command.mode, 0, 255);
+  if (!VALUES_ISOTHERM_MODE.has(command.mode)) throw notMember(err, "isotherm.mode", command.mode, VALUES_ISOTHERM_MODE);
+  if ((command.high << 16) >> 16 !== command.high) throw badInteger(err, "isotherm.high", command.high, -32768, 32767);
+  if ((command.low << 16) >> 16 !== command.low) throw badInteger(err, "isotherm.low", command.low, -32768, 32767);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkSpotTemp(command: SpotTemp, err: ErrorClass): void {
-  checkInteger(err, "spot_temp.action", command.action, 0, 255);
-  checkMember(err, "spot_temp.action", command.action, VALUES_ON_OFF);
-  checkInteger(err, "spot_temp.x", command.x, 0, 65535);
-  checkRanges(err, "spot_temp.x", command.x, [[0, 10000]]);
-  checkInteger(err, "spot_temp.y", command.y, 0, 65535);
-  checkRanges(err, "spot_temp.y", command.y, [[0, 10000]]);
+  if ((command.action & 0xff) !== command.action) throw badInteger(err, "spot_temp.action", command.action, 0, 255);
+  if (!VALUES_ON_OFF.has(command.action)) throw notMember(err, "spot_temp.action", command.action, VALUES_ON_OFF);
+  if ((command.x & 0xffff) !== command.x) throw badInteger(err, "spot_temp.x", command.x, 0, 65535);
+  if (!(command.x >= 0 && command.x <= 10000)) throw outOfRanges(err, "spot_temp.x", command.x, [[0, 10000]]);
+  if ((command.y & 0xffff) !== command.y) throw badInteger(err, "spot_temp.y", command.y, 0, 65535);
+  if (!(command.y >= 0 && command.y <= 10000)) throw outOfRanges(err, "spot_temp.y", command.y, [[0, 10000]]);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkOsd(command: Osd, err: ErrorClass): void {
-  checkInteger(err, "osd.display", command.display, 0, 255);
-  checkMember(err, "osd.display", command.display, VALUES_ON_OFF);
+  if ((command.display & 0xff) !== command.display) throw badInteger(err, "osd.display", command.display, 0, 255);
+  if (!VALUES_ON_OFF.has(command.display)) throw notMember(err, "osd.display", command.display, VALUES_ON_OFF);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkPip(command: Pip, err: ErrorClass): void {
-  checkInteger(err, "pip.mode", command.mode, 0, 255);
-  checkRanges(err, "pip.mode", command.mode, [[0, 4]]);
+  if ((command.mode & 0xff) !== command.mode) throw badInteger(err, "pip.mode", command.mode, 0, 255);
+  if (!(command.mode >= 0 && command.mode <= 4)) throw outOfRanges(err, "pip.mode", command.mode, [[0, 4]]);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkDetection(command: Detection, err: ErrorClass): void {
-  checkInteger(err, "detection.enable", command.enable, 0, 255);
-  checkMember(err, "detection.enable", command.enable, VALUES_ON_OFF);
+  if ((command.enable & 0xff) !== command.enable) throw badInteger(err, "detection.enable", command.enable, 0, 255);
+  if (!VALUES_ON_OFF.has(command.enable)) throw notMember(err, "detection.enable", command.enable, VALUES_ON_OFF);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkDigitalZoom(command: DigitalZoom, err: ErrorClass): void {
-  checkInteger(err, "digital_zoom.enable", command.enable, 0, 255);
-  checkMember(err, "digital_zoom.enable", command.enable, VALUES_ON_OFF);
+  if ((command.enable & 0xff) !== command.enable) throw badInteger(err, "digital_zoom.enable", command.enable, 0, 255);
+  if (!VALUES_ON_OFF.has(command.enable)) throw notMember(err, "digital_zoom.enable", command.enable, VALUES_ON_OFF);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkLighting(command: Lighting, err: ErrorClass): void {
-  checkInteger(err, "lighting.intensity", command.intensity, 0, 255);
+  if ((command.intensity & 0xff) !== command.intensity) throw badInteger(err, "lighting.intensity", command.intensity, 0, 255);
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkRanging(command: Ranging, err: ErrorClass): void {
-  checkInteger(err, "ranging.mode", command.mode, 0, 255);
-  checkMember(err, "ranging.mode", command.mode, VALUES_RANGING_MODE);
+  if ((command.mode & 0xff) !== command.mode) throw badInteger(err, "ranging.mode", command.mode, 0, 255);
+  if (!VALUES_RANGING_MODE.has(command.mode)) throw notMember(err, "ranging.mode", command.mode, VALUES_RANGING_MODE);
 }
 
 /**
@@ -2169,115 +2169,154 @@ export function paramsLength(command: Command): number {
   return command.command === null ? command.payload.length : (COMMANDS.get(ORDER_OF[command.command])?.paramSize ?? 0);
 }
 
-/** Writes the parameter bytes of a checked `command` at `at` (constant bytes included). */
-export function writeParams(command: Command, view: DataView, data: Uint8Array, at: number): void {
+/**
+ * Checks `command` as {@link checkCommand} does (InvalidValue naming the first bad parameter)
+ * and writes its parameter bytes at `at`, constant bytes included; returns how many.
+ */
+export function writeParams(command: Command, view: DataView, data: Uint8Array, at: number): number {
   switch (command.command) {
+    case "null":
+    case "calibration":
+    case "neutral":
+    case "angle_control":
+    case "head_lock":
+    case "head_follow":
+    case "orthoview":
+    case "euler_control":
+    case "gaze_lock":
+    case "fpv":
+      return 0;
     case "osd_coordinate":
+      checkOsdCoordinate(command, InvalidValue);
       view.setUint8(at, command.coord);
-      return;
+      return 1;
     case "image_reverse":
+      checkImageReverse(command, InvalidValue);
       view.setUint8(at, command.reverse);
-      return;
+      return 1;
     case "time_zone":
+      checkTimeZone(command, InvalidValue);
       view.setInt8(at, command.zone);
-      return;
+      return 1;
     case "gaze_guide":
+      checkGazeGuide(command, InvalidValue);
       view.setInt32(at, command.lon, true);
       view.setInt32(at + 4, command.lat, true);
       view.setInt32(at + 8, command.alt, true);
-      return;
+      return 12;
     case "track":
+      checkTrack(command, InvalidValue);
       view.setUint8(at, 0x01);
       view.setUint8(at + 1, command.action);
       view.setUint16(at + 2, command.x0, true);
       view.setUint16(at + 4, command.y0, true);
       view.setUint16(at + 6, command.x1, true);
       view.setUint16(at + 8, command.y1, true);
-      return;
+      return 10;
     case "click_to_aim":
+      checkClickToAim(command, InvalidValue);
       view.setUint8(at, 0x01);
       view.setUint16(at + 1, command.x, true);
       view.setUint16(at + 3, command.y, true);
-      return;
+      return 5;
     case "shutter":
+      checkShutter(command, InvalidValue);
       view.setUint8(at, command.cameras);
-      return;
+      return 1;
     case "record":
+      checkRecord(command, InvalidValue);
       view.setUint8(at, command.cameras);
-      return;
+      return 1;
     case "zoom_in":
+      checkZoomIn(command, InvalidValue);
       view.setUint8(at, command.cameras);
-      return;
+      return 1;
     case "zoom_out":
+      checkZoomOut(command, InvalidValue);
       view.setUint8(at, command.cameras);
-      return;
+      return 1;
     case "zoom_stop":
+      checkZoomStop(command, InvalidValue);
       view.setUint8(at, command.cameras);
-      return;
+      return 1;
     case "zoom_to":
+      checkZoomTo(command, InvalidValue);
       view.setUint8(at, command.cameras);
       view.setInt16(at + 1, command.zoom, true);
-      return;
+      return 3;
     case "focus":
       view.setUint8(at, 0x01);
-      return;
+      return 1;
     case "palette":
+      checkPalette(command, InvalidValue);
       view.setUint8(at, 0x02);
       view.setUint8(at + 1, command.palette);
-      return;
+      return 2;
     case "night_vision":
+      checkNightVision(command, InvalidValue);
       view.setUint8(at, 0x01);
       view.setUint8(at + 1, command.mode);
-      return;
+      return 2;
     case "area_temp":
+      checkAreaTemp(command, InvalidValue);
       view.setUint8(at, 0x02);
       view.setUint8(at + 1, command.action);
       view.setUint16(at + 2, command.x0, true);
       view.setUint16(at + 4, command.y0, true);
       view.setUint16(at + 6, command.x1, true);
       view.setUint16(at + 8, command.y1, true);
-      return;
+      return 10;
     case "temp_alert":
+      checkTempAlert(command, InvalidValue);
       view.setUint8(at, 0x02);
       view.setUint8(at + 1, command.action);
       view.setInt16(at + 2, command.high, true);
       view.setInt16(at + 4, command.low, true);
-      return;
+      return 6;
     case "isotherm":
+      checkIsotherm(command, InvalidValue);
       view.setUint8(at, 0x02);
       view.setUint8(at + 1, command.mode);
       view.setInt16(at + 2, command.high, true);
       view.setInt16(at + 4, command.low, true);
-      return;
+      return 6;
     case "spot_temp":
+      checkSpotTemp(command, InvalidValue);
       view.setUint8(at, 0x02);
       view.setUint8(at + 1, command.action);
       view.setUint16(at + 2, command.x, true);
       view.setUint16(at + 4, command.y, true);
-      return;
+      return 6;
     case "osd":
+      checkOsd(command, InvalidValue);
       view.setUint8(at, command.display);
-      return;
+      return 1;
     case "pip":
+      checkPip(command, InvalidValue);
       view.setUint8(at, command.mode);
-      return;
+      return 1;
     case "detection":
+      checkDetection(command, InvalidValue);
       view.setUint8(at, command.enable);
-      return;
+      return 1;
     case "digital_zoom":
+      checkDigitalZoom(command, InvalidValue);
       view.setUint8(at, command.enable);
-      return;
+      return 1;
     case "lighting":
+      checkLighting(command, InvalidValue);
       view.setUint8(at, command.intensity);
-      return;
+      return 1;
     case "ranging":
+      checkRanging(command, InvalidValue);
       view.setUint8(at, command.mode);
-      return;
+      return 1;
     case null:
+      checkCommand(command);
       data.set(command.payload, at);
-      return;
+      return command.payload.length;
     default:
-      return;
+      return 0;
   }
 }
 

@@ -8,7 +8,7 @@
  */
 
 import { InvalidValue } from "../errors.js";
-import { checkBytes, checkInteger, checkRanges, type FieldInfo } from "../fields.js";
+import { badInteger, checkBytes, outOfRanges, type FieldInfo } from "../fields.js";
 
 /** The bits of host_main.status (11). */
 export interface HostMainStatus {
@@ -24,10 +24,10 @@ export interface HostMainStatus {
 
 /** The raw u8 of `bits`; each bit field must fit its width (InvalidValue otherwise). */
 export function packHostMainStatus(bits: HostMainStatus): number {
-  checkInteger(InvalidValue, "host_main.status.ins_valid", bits.ins_valid, 0, 1);
-  checkInteger(InvalidValue, "host_main.status.reserved_b1", bits.reserved_b1, 0, 1);
-  checkInteger(InvalidValue, "host_main.status.control_valid", bits.control_valid, 0, 1);
-  checkInteger(InvalidValue, "host_main.status.reserved_b3_7", bits.reserved_b3_7, 0, 31);
+  if ((bits.ins_valid & 0x1) !== bits.ins_valid) throw badInteger(InvalidValue, "host_main.status.ins_valid", bits.ins_valid, 0, 1);
+  if ((bits.reserved_b1 & 0x1) !== bits.reserved_b1) throw badInteger(InvalidValue, "host_main.status.reserved_b1", bits.reserved_b1, 0, 1);
+  if ((bits.control_valid & 0x1) !== bits.control_valid) throw badInteger(InvalidValue, "host_main.status.control_valid", bits.control_valid, 0, 1);
+  if ((bits.reserved_b3_7 & 0x1f) !== bits.reserved_b3_7) throw badInteger(InvalidValue, "host_main.status.reserved_b3_7", bits.reserved_b3_7, 0, 31);
   return (bits.ins_valid | (bits.reserved_b1 << 1) | (bits.control_valid << 2) | (bits.reserved_b3_7 << 3)) >>> 0;
 }
 
@@ -372,45 +372,81 @@ export function readHostMain(view: DataView, data: Uint8Array): HostMain {
  * `strict`, fields must also lie in the ranges the document gives them.
  */
 export function checkHostMain(frame: HostMain, strict = false): void {
-  checkInteger(InvalidValue, "host_main.roll_control", frame.roll_control, -32768, 32767);
-  checkInteger(InvalidValue, "host_main.pitch_control", frame.pitch_control, -32768, 32767);
-  checkInteger(InvalidValue, "host_main.yaw_control", frame.yaw_control, -32768, 32767);
+  if ((frame.roll_control << 16) >> 16 !== frame.roll_control) throw badInteger(InvalidValue, "host_main.roll_control", frame.roll_control, -32768, 32767);
+  if ((frame.pitch_control << 16) >> 16 !== frame.pitch_control) throw badInteger(InvalidValue, "host_main.pitch_control", frame.pitch_control, -32768, 32767);
+  if ((frame.yaw_control << 16) >> 16 !== frame.yaw_control) throw badInteger(InvalidValue, "host_main.yaw_control", frame.yaw_control, -32768, 32767);
   packHostMainStatus(frame.status);
-  checkInteger(InvalidValue, "host_main.carrier_roll", frame.carrier_roll, -32768, 32767);
-  checkInteger(InvalidValue, "host_main.carrier_pitch", frame.carrier_pitch, -32768, 32767);
-  checkInteger(InvalidValue, "host_main.carrier_yaw", frame.carrier_yaw, 0, 65535);
-  checkInteger(InvalidValue, "host_main.carrier_accel_north", frame.carrier_accel_north, -32768, 32767);
-  checkInteger(InvalidValue, "host_main.carrier_accel_east", frame.carrier_accel_east, -32768, 32767);
-  checkInteger(InvalidValue, "host_main.carrier_accel_up", frame.carrier_accel_up, -32768, 32767);
-  checkInteger(InvalidValue, "host_main.carrier_vel_north", frame.carrier_vel_north, -32768, 32767);
-  checkInteger(InvalidValue, "host_main.carrier_vel_east", frame.carrier_vel_east, -32768, 32767);
-  checkInteger(InvalidValue, "host_main.carrier_vel_up", frame.carrier_vel_up, -32768, 32767);
-  checkInteger(InvalidValue, "host_main.sub_request", frame.sub_request, 0, 255);
+  if ((frame.carrier_roll << 16) >> 16 !== frame.carrier_roll) throw badInteger(InvalidValue, "host_main.carrier_roll", frame.carrier_roll, -32768, 32767);
+  if ((frame.carrier_pitch << 16) >> 16 !== frame.carrier_pitch) throw badInteger(InvalidValue, "host_main.carrier_pitch", frame.carrier_pitch, -32768, 32767);
+  if ((frame.carrier_yaw & 0xffff) !== frame.carrier_yaw) throw badInteger(InvalidValue, "host_main.carrier_yaw", frame.carrier_yaw, 0, 65535);
+  if ((frame.carrier_accel_north << 16) >> 16 !== frame.carrier_accel_north) throw badInteger(InvalidValue, "host_main.carrier_accel_north", frame.carrier_accel_north, -32768, 32767);
+  if ((frame.carrier_accel_east << 16) >> 16 !== frame.carrier_accel_east) throw badInteger(InvalidValue, "host_main.carrier_accel_east", frame.carrier_accel_east, -32768, 32767);
+  if ((frame.carrier_accel_up << 16) >> 16 !== frame.carrier_accel_up) throw badInteger(InvalidValue, "host_main.carrier_accel_up", frame.carrier_accel_up, -32768, 32767);
+  if ((frame.carrier_vel_north << 16) >> 16 !== frame.carrier_vel_north) throw badInteger(InvalidValue, "host_main.carrier_vel_north", frame.carrier_vel_north, -32768, 32767);
+  if ((frame.carrier_vel_east << 16) >> 16 !== frame.carrier_vel_east) throw badInteger(InvalidValue, "host_main.carrier_vel_east", frame.carrier_vel_east, -32768, 32767);
+  if ((frame.carrier_vel_up << 16) >> 16 !== frame.carrier_vel_up) throw badInteger(InvalidValue, "host_main.carrier_vel_up", frame.carrier_vel_up, -32768, 32767);
+  if ((frame.sub_request & 0xff) !== frame.sub_request) throw badInteger(InvalidValue, "host_main.sub_request", frame.sub_request, 0, 255);
   checkBytes(InvalidValue, "host_main.reserved_31_36", frame.reserved_31_36, 6);
   if (strict) {
-    checkRanges(InvalidValue, "host_main.carrier_roll (documented range)", frame.carrier_roll, [[-18000, 17999]]);
-    checkRanges(InvalidValue, "host_main.carrier_pitch (documented range)", frame.carrier_pitch, [[-9000, 9000]]);
-    checkRanges(InvalidValue, "host_main.carrier_yaw (documented range)", frame.carrier_yaw, [[0, 35999]]);
+    if (!(frame.carrier_roll >= -18000 && frame.carrier_roll <= 17999)) {
+      throw outOfRanges(InvalidValue, "host_main.carrier_roll (documented range)", frame.carrier_roll, [[-18000, 17999]]);
+    }
+    if (!(frame.carrier_pitch >= -9000 && frame.carrier_pitch <= 9000)) {
+      throw outOfRanges(InvalidValue, "host_main.carrier_pitch (documented range)", frame.carrier_pitch, [[-9000, 9000]]);
+    }
+    if (!(frame.carrier_yaw >= 0 && frame.carrier_yaw <= 35999)) {
+      throw outOfRanges(InvalidValue, "host_main.carrier_yaw (documented range)", frame.carrier_yaw, [[0, 35999]]);
+    }
   }
+
 }
 
-/** Writes a HostMain that {@link checkHostMain} accepted at bytes 5-36 of `data`. */
-export function writeHostMain(frame: HostMain, view: DataView, data: Uint8Array): void {
+/**
+ * Writes `frame` at bytes 5-36 of `data` (`view` over the same bytes), checking each
+ * field as {@link checkHostMain} does, in the same order, as it goes: the encoder checks and
+ * writes in one pass.
+ */
+export function writeHostMain(frame: HostMain, view: DataView, data: Uint8Array, strict = false): void {
+  if ((frame.roll_control << 16) >> 16 !== frame.roll_control) throw badInteger(InvalidValue, "host_main.roll_control", frame.roll_control, -32768, 32767);
   view.setInt16(5, frame.roll_control, true);
+  if ((frame.pitch_control << 16) >> 16 !== frame.pitch_control) throw badInteger(InvalidValue, "host_main.pitch_control", frame.pitch_control, -32768, 32767);
   view.setInt16(7, frame.pitch_control, true);
+  if ((frame.yaw_control << 16) >> 16 !== frame.yaw_control) throw badInteger(InvalidValue, "host_main.yaw_control", frame.yaw_control, -32768, 32767);
   view.setInt16(9, frame.yaw_control, true);
   view.setUint8(11, packHostMainStatus(frame.status));
+  if ((frame.carrier_roll << 16) >> 16 !== frame.carrier_roll) throw badInteger(InvalidValue, "host_main.carrier_roll", frame.carrier_roll, -32768, 32767);
   view.setInt16(12, frame.carrier_roll, true);
+  if ((frame.carrier_pitch << 16) >> 16 !== frame.carrier_pitch) throw badInteger(InvalidValue, "host_main.carrier_pitch", frame.carrier_pitch, -32768, 32767);
   view.setInt16(14, frame.carrier_pitch, true);
+  if ((frame.carrier_yaw & 0xffff) !== frame.carrier_yaw) throw badInteger(InvalidValue, "host_main.carrier_yaw", frame.carrier_yaw, 0, 65535);
   view.setUint16(16, frame.carrier_yaw, true);
+  if ((frame.carrier_accel_north << 16) >> 16 !== frame.carrier_accel_north) throw badInteger(InvalidValue, "host_main.carrier_accel_north", frame.carrier_accel_north, -32768, 32767);
   view.setInt16(18, frame.carrier_accel_north, true);
+  if ((frame.carrier_accel_east << 16) >> 16 !== frame.carrier_accel_east) throw badInteger(InvalidValue, "host_main.carrier_accel_east", frame.carrier_accel_east, -32768, 32767);
   view.setInt16(20, frame.carrier_accel_east, true);
+  if ((frame.carrier_accel_up << 16) >> 16 !== frame.carrier_accel_up) throw badInteger(InvalidValue, "host_main.carrier_accel_up", frame.carrier_accel_up, -32768, 32767);
   view.setInt16(22, frame.carrier_accel_up, true);
+  if ((frame.carrier_vel_north << 16) >> 16 !== frame.carrier_vel_north) throw badInteger(InvalidValue, "host_main.carrier_vel_north", frame.carrier_vel_north, -32768, 32767);
   view.setInt16(24, frame.carrier_vel_north, true);
+  if ((frame.carrier_vel_east << 16) >> 16 !== frame.carrier_vel_east) throw badInteger(InvalidValue, "host_main.carrier_vel_east", frame.carrier_vel_east, -32768, 32767);
   view.setInt16(26, frame.carrier_vel_east, true);
+  if ((frame.carrier_vel_up << 16) >> 16 !== frame.carrier_vel_up) throw badInteger(InvalidValue, "host_main.carrier_vel_up", frame.carrier_vel_up, -32768, 32767);
   view.setInt16(28, frame.carrier_vel_up, true);
+  if ((frame.sub_request & 0xff) !== frame.sub_request) throw badInteger(InvalidValue, "host_main.sub_request", frame.sub_request, 0, 255);
   view.setUint8(30, frame.sub_request);
-  data.set(frame.reserved_31_36, 31);
+  data.set(checkBytes(InvalidValue, "host_main.reserved_31_36", frame.reserved_31_36, 6), 31);
+  if (strict) {
+    if (!(frame.carrier_roll >= -18000 && frame.carrier_roll <= 17999)) {
+      throw outOfRanges(InvalidValue, "host_main.carrier_roll (documented range)", frame.carrier_roll, [[-18000, 17999]]);
+    }
+    if (!(frame.carrier_pitch >= -9000 && frame.carrier_pitch <= 9000)) {
+      throw outOfRanges(InvalidValue, "host_main.carrier_pitch (documented range)", frame.carrier_pitch, [[-9000, 9000]]);
+    }
+    if (!(frame.carrier_yaw >= 0 && frame.carrier_yaw <= 35999)) {
+      throw outOfRanges(InvalidValue, "host_main.carrier_yaw (documented range)", frame.carrier_yaw, [[0, 35999]]);
+    }
+  }
+
 }
 
 /** Sub data frame from the host computer. Bytes 37-68 are all 0x00 if there is no sub-frame data. (bytes 37-68) */
@@ -619,33 +655,64 @@ export function readHostSub(view: DataView, data: Uint8Array): HostSub {
  * `strict`, fields must also lie in the ranges the document gives them.
  */
 export function checkHostSub(frame: HostSub, strict = false): void {
-  checkInteger(InvalidValue, "host_sub.header", frame.header, 0, 255);
-  checkInteger(InvalidValue, "host_sub.carrier_lon", frame.carrier_lon, -2147483648, 2147483647);
-  checkInteger(InvalidValue, "host_sub.carrier_lat", frame.carrier_lat, -2147483648, 2147483647);
-  checkInteger(InvalidValue, "host_sub.carrier_alt", frame.carrier_alt, -2147483648, 2147483647);
-  checkInteger(InvalidValue, "host_sub.satellites", frame.satellites, 0, 255);
-  checkInteger(InvalidValue, "host_sub.gnss_time_ms", frame.gnss_time_ms, 0, 4294967295);
-  checkInteger(InvalidValue, "host_sub.gnss_week", frame.gnss_week, -32768, 32767);
-  checkInteger(InvalidValue, "host_sub.relative_height", frame.relative_height, -2147483648, 2147483647);
+  if ((frame.header & 0xff) !== frame.header) throw badInteger(InvalidValue, "host_sub.header", frame.header, 0, 255);
+  if ((frame.carrier_lon | 0) !== frame.carrier_lon) throw badInteger(InvalidValue, "host_sub.carrier_lon", frame.carrier_lon, -2147483648, 2147483647);
+  if ((frame.carrier_lat | 0) !== frame.carrier_lat) throw badInteger(InvalidValue, "host_sub.carrier_lat", frame.carrier_lat, -2147483648, 2147483647);
+  if ((frame.carrier_alt | 0) !== frame.carrier_alt) throw badInteger(InvalidValue, "host_sub.carrier_alt", frame.carrier_alt, -2147483648, 2147483647);
+  if ((frame.satellites & 0xff) !== frame.satellites) throw badInteger(InvalidValue, "host_sub.satellites", frame.satellites, 0, 255);
+  if (frame.gnss_time_ms >>> 0 !== frame.gnss_time_ms) throw badInteger(InvalidValue, "host_sub.gnss_time_ms", frame.gnss_time_ms, 0, 4294967295);
+  if ((frame.gnss_week << 16) >> 16 !== frame.gnss_week) throw badInteger(InvalidValue, "host_sub.gnss_week", frame.gnss_week, -32768, 32767);
+  if ((frame.relative_height | 0) !== frame.relative_height) throw badInteger(InvalidValue, "host_sub.relative_height", frame.relative_height, -2147483648, 2147483647);
   checkBytes(InvalidValue, "host_sub.reserved_61_68", frame.reserved_61_68, 8);
   if (strict) {
-    checkRanges(InvalidValue, "host_sub.carrier_lon (documented range)", frame.carrier_lon, [[-1800000000, 1800000000]]);
-    checkRanges(InvalidValue, "host_sub.carrier_lat (documented range)", frame.carrier_lat, [[-900000000, 900000000]]);
-    checkRanges(InvalidValue, "host_sub.gnss_time_ms (documented range)", frame.gnss_time_ms, [[0, 604799999]]);
+    if (!(frame.carrier_lon >= -1800000000 && frame.carrier_lon <= 1800000000)) {
+      throw outOfRanges(InvalidValue, "host_sub.carrier_lon (documented range)", frame.carrier_lon, [[-1800000000, 1800000000]]);
+    }
+    if (!(frame.carrier_lat >= -900000000 && frame.carrier_lat <= 900000000)) {
+      throw outOfRanges(InvalidValue, "host_sub.carrier_lat (documented range)", frame.carrier_lat, [[-900000000, 900000000]]);
+    }
+    if (!(frame.gnss_time_ms >= 0 && frame.gnss_time_ms <= 604799999)) {
+      throw outOfRanges(InvalidValue, "host_sub.gnss_time_ms (documented range)", frame.gnss_time_ms, [[0, 604799999]]);
+    }
   }
+
 }
 
-/** Writes a HostSub that {@link checkHostSub} accepted at bytes 37-68 of `data`. */
-export function writeHostSub(frame: HostSub, view: DataView, data: Uint8Array): void {
+/**
+ * Writes `frame` at bytes 37-68 of `data` (`view` over the same bytes), checking each
+ * field as {@link checkHostSub} does, in the same order, as it goes: the encoder checks and
+ * writes in one pass.
+ */
+export function writeHostSub(frame: HostSub, view: DataView, data: Uint8Array, strict = false): void {
+  if ((frame.header & 0xff) !== frame.header) throw badInteger(InvalidValue, "host_sub.header", frame.header, 0, 255);
   view.setUint8(37, frame.header);
+  if ((frame.carrier_lon | 0) !== frame.carrier_lon) throw badInteger(InvalidValue, "host_sub.carrier_lon", frame.carrier_lon, -2147483648, 2147483647);
   view.setInt32(38, frame.carrier_lon, true);
+  if ((frame.carrier_lat | 0) !== frame.carrier_lat) throw badInteger(InvalidValue, "host_sub.carrier_lat", frame.carrier_lat, -2147483648, 2147483647);
   view.setInt32(42, frame.carrier_lat, true);
+  if ((frame.carrier_alt | 0) !== frame.carrier_alt) throw badInteger(InvalidValue, "host_sub.carrier_alt", frame.carrier_alt, -2147483648, 2147483647);
   view.setInt32(46, frame.carrier_alt, true);
+  if ((frame.satellites & 0xff) !== frame.satellites) throw badInteger(InvalidValue, "host_sub.satellites", frame.satellites, 0, 255);
   view.setUint8(50, frame.satellites);
+  if (frame.gnss_time_ms >>> 0 !== frame.gnss_time_ms) throw badInteger(InvalidValue, "host_sub.gnss_time_ms", frame.gnss_time_ms, 0, 4294967295);
   view.setUint32(51, frame.gnss_time_ms, true);
+  if ((frame.gnss_week << 16) >> 16 !== frame.gnss_week) throw badInteger(InvalidValue, "host_sub.gnss_week", frame.gnss_week, -32768, 32767);
   view.setInt16(55, frame.gnss_week, true);
+  if ((frame.relative_height | 0) !== frame.relative_height) throw badInteger(InvalidValue, "host_sub.relative_height", frame.relative_height, -2147483648, 2147483647);
   view.setInt32(57, frame.relative_height, true);
-  data.set(frame.reserved_61_68, 61);
+  data.set(checkBytes(InvalidValue, "host_sub.reserved_61_68", frame.reserved_61_68, 8), 61);
+  if (strict) {
+    if (!(frame.carrier_lon >= -1800000000 && frame.carrier_lon <= 1800000000)) {
+      throw outOfRanges(InvalidValue, "host_sub.carrier_lon (documented range)", frame.carrier_lon, [[-1800000000, 1800000000]]);
+    }
+    if (!(frame.carrier_lat >= -900000000 && frame.carrier_lat <= 900000000)) {
+      throw outOfRanges(InvalidValue, "host_sub.carrier_lat (documented range)", frame.carrier_lat, [[-900000000, 900000000]]);
+    }
+    if (!(frame.gnss_time_ms >= 0 && frame.gnss_time_ms <= 604799999)) {
+      throw outOfRanges(InvalidValue, "host_sub.gnss_time_ms (documented range)", frame.gnss_time_ms, [[0, 604799999]]);
+    }
+  }
+
 }
 
 /** The bits of gcu_main.pod_status (6-7). */
@@ -672,15 +739,15 @@ export interface GcuMainPodStatus {
 
 /** The raw u16 of `bits`; each bit field must fit its width (InvalidValue otherwise). */
 export function packGcuMainPodStatus(bits: GcuMainPodStatus): number {
-  checkInteger(InvalidValue, "gcu_main.pod_status.tracking_success", bits.tracking_success, 0, 1);
-  checkInteger(InvalidValue, "gcu_main.pod_status.reserved_b1_6", bits.reserved_b1_6, 0, 63);
-  checkInteger(InvalidValue, "gcu_main.pod_status.range_valid", bits.range_valid, 0, 1);
-  checkInteger(InvalidValue, "gcu_main.pod_status.ranging_on", bits.ranging_on, 0, 1);
-  checkInteger(InvalidValue, "gcu_main.pod_status.night_vision_on", bits.night_vision_on, 0, 1);
-  checkInteger(InvalidValue, "gcu_main.pod_status.lighting_on", bits.lighting_on, 0, 1);
-  checkInteger(InvalidValue, "gcu_main.pod_status.reserved_b11", bits.reserved_b11, 0, 1);
-  checkInteger(InvalidValue, "gcu_main.pod_status.upward_power_on", bits.upward_power_on, 0, 1);
-  checkInteger(InvalidValue, "gcu_main.pod_status.reserved_b13_15", bits.reserved_b13_15, 0, 7);
+  if ((bits.tracking_success & 0x1) !== bits.tracking_success) throw badInteger(InvalidValue, "gcu_main.pod_status.tracking_success", bits.tracking_success, 0, 1);
+  if ((bits.reserved_b1_6 & 0x3f) !== bits.reserved_b1_6) throw badInteger(InvalidValue, "gcu_main.pod_status.reserved_b1_6", bits.reserved_b1_6, 0, 63);
+  if ((bits.range_valid & 0x1) !== bits.range_valid) throw badInteger(InvalidValue, "gcu_main.pod_status.range_valid", bits.range_valid, 0, 1);
+  if ((bits.ranging_on & 0x1) !== bits.ranging_on) throw badInteger(InvalidValue, "gcu_main.pod_status.ranging_on", bits.ranging_on, 0, 1);
+  if ((bits.night_vision_on & 0x1) !== bits.night_vision_on) throw badInteger(InvalidValue, "gcu_main.pod_status.night_vision_on", bits.night_vision_on, 0, 1);
+  if ((bits.lighting_on & 0x1) !== bits.lighting_on) throw badInteger(InvalidValue, "gcu_main.pod_status.lighting_on", bits.lighting_on, 0, 1);
+  if ((bits.reserved_b11 & 0x1) !== bits.reserved_b11) throw badInteger(InvalidValue, "gcu_main.pod_status.reserved_b11", bits.reserved_b11, 0, 1);
+  if ((bits.upward_power_on & 0x1) !== bits.upward_power_on) throw badInteger(InvalidValue, "gcu_main.pod_status.upward_power_on", bits.upward_power_on, 0, 1);
+  if ((bits.reserved_b13_15 & 0x7) !== bits.reserved_b13_15) throw badInteger(InvalidValue, "gcu_main.pod_status.reserved_b13_15", bits.reserved_b13_15, 0, 7);
   return (bits.tracking_success | (bits.reserved_b1_6 << 1) | (bits.range_valid << 7) | (bits.ranging_on << 8) | (bits.night_vision_on << 9) | (bits.lighting_on << 10) | (bits.reserved_b11 << 11) | (bits.upward_power_on << 12) | (bits.reserved_b13_15 << 13)) >>> 0;
 }
 
@@ -1015,48 +1082,108 @@ export function readGcuMain(view: DataView, data: Uint8Array): GcuMain {
  * `strict`, fields must also lie in the ranges the document gives them.
  */
 export function checkGcuMain(frame: GcuMain, strict = false): void {
-  checkInteger(InvalidValue, "gcu_main.mode", frame.mode, 0, 255);
+  if ((frame.mode & 0xff) !== frame.mode) throw badInteger(InvalidValue, "gcu_main.mode", frame.mode, 0, 255);
   packGcuMainPodStatus(frame.pod_status);
-  checkInteger(InvalidValue, "gcu_main.miss_horizontal", frame.miss_horizontal, -32768, 32767);
-  checkInteger(InvalidValue, "gcu_main.miss_vertical", frame.miss_vertical, -32768, 32767);
-  checkInteger(InvalidValue, "gcu_main.rel_angle_x", frame.rel_angle_x, -32768, 32767);
-  checkInteger(InvalidValue, "gcu_main.rel_angle_y", frame.rel_angle_y, -32768, 32767);
-  checkInteger(InvalidValue, "gcu_main.rel_angle_z", frame.rel_angle_z, -32768, 32767);
-  checkInteger(InvalidValue, "gcu_main.abs_roll", frame.abs_roll, -32768, 32767);
-  checkInteger(InvalidValue, "gcu_main.abs_pitch", frame.abs_pitch, -32768, 32767);
-  checkInteger(InvalidValue, "gcu_main.abs_yaw", frame.abs_yaw, 0, 65535);
-  checkInteger(InvalidValue, "gcu_main.ang_vel_x", frame.ang_vel_x, -32768, 32767);
-  checkInteger(InvalidValue, "gcu_main.ang_vel_y", frame.ang_vel_y, -32768, 32767);
-  checkInteger(InvalidValue, "gcu_main.ang_vel_z", frame.ang_vel_z, -32768, 32767);
+  if ((frame.miss_horizontal << 16) >> 16 !== frame.miss_horizontal) throw badInteger(InvalidValue, "gcu_main.miss_horizontal", frame.miss_horizontal, -32768, 32767);
+  if ((frame.miss_vertical << 16) >> 16 !== frame.miss_vertical) throw badInteger(InvalidValue, "gcu_main.miss_vertical", frame.miss_vertical, -32768, 32767);
+  if ((frame.rel_angle_x << 16) >> 16 !== frame.rel_angle_x) throw badInteger(InvalidValue, "gcu_main.rel_angle_x", frame.rel_angle_x, -32768, 32767);
+  if ((frame.rel_angle_y << 16) >> 16 !== frame.rel_angle_y) throw badInteger(InvalidValue, "gcu_main.rel_angle_y", frame.rel_angle_y, -32768, 32767);
+  if ((frame.rel_angle_z << 16) >> 16 !== frame.rel_angle_z) throw badInteger(InvalidValue, "gcu_main.rel_angle_z", frame.rel_angle_z, -32768, 32767);
+  if ((frame.abs_roll << 16) >> 16 !== frame.abs_roll) throw badInteger(InvalidValue, "gcu_main.abs_roll", frame.abs_roll, -32768, 32767);
+  if ((frame.abs_pitch << 16) >> 16 !== frame.abs_pitch) throw badInteger(InvalidValue, "gcu_main.abs_pitch", frame.abs_pitch, -32768, 32767);
+  if ((frame.abs_yaw & 0xffff) !== frame.abs_yaw) throw badInteger(InvalidValue, "gcu_main.abs_yaw", frame.abs_yaw, 0, 65535);
+  if ((frame.ang_vel_x << 16) >> 16 !== frame.ang_vel_x) throw badInteger(InvalidValue, "gcu_main.ang_vel_x", frame.ang_vel_x, -32768, 32767);
+  if ((frame.ang_vel_y << 16) >> 16 !== frame.ang_vel_y) throw badInteger(InvalidValue, "gcu_main.ang_vel_y", frame.ang_vel_y, -32768, 32767);
+  if ((frame.ang_vel_z << 16) >> 16 !== frame.ang_vel_z) throw badInteger(InvalidValue, "gcu_main.ang_vel_z", frame.ang_vel_z, -32768, 32767);
   checkBytes(InvalidValue, "gcu_main.reserved_30_36", frame.reserved_30_36, 7);
   if (strict) {
-    checkRanges(InvalidValue, "gcu_main.miss_horizontal (documented range)", frame.miss_horizontal, [[-1000, 1000]]);
-    checkRanges(InvalidValue, "gcu_main.miss_vertical (documented range)", frame.miss_vertical, [[-1000, 1000]]);
-    checkRanges(InvalidValue, "gcu_main.rel_angle_x (documented range)", frame.rel_angle_x, [[-18000, 17999]]);
-    checkRanges(InvalidValue, "gcu_main.rel_angle_y (documented range)", frame.rel_angle_y, [[-18000, 17999]]);
-    checkRanges(InvalidValue, "gcu_main.rel_angle_z (documented range)", frame.rel_angle_z, [[-18000, 17999]]);
-    checkRanges(InvalidValue, "gcu_main.abs_roll (documented range)", frame.abs_roll, [[-9000, 9000]]);
-    checkRanges(InvalidValue, "gcu_main.abs_pitch (documented range)", frame.abs_pitch, [[-18000, 17999]]);
-    checkRanges(InvalidValue, "gcu_main.abs_yaw (documented range)", frame.abs_yaw, [[0, 35999]]);
+    if (!(frame.miss_horizontal >= -1000 && frame.miss_horizontal <= 1000)) {
+      throw outOfRanges(InvalidValue, "gcu_main.miss_horizontal (documented range)", frame.miss_horizontal, [[-1000, 1000]]);
+    }
+    if (!(frame.miss_vertical >= -1000 && frame.miss_vertical <= 1000)) {
+      throw outOfRanges(InvalidValue, "gcu_main.miss_vertical (documented range)", frame.miss_vertical, [[-1000, 1000]]);
+    }
+    if (!(frame.rel_angle_x >= -18000 && frame.rel_angle_x <= 17999)) {
+      throw outOfRanges(InvalidValue, "gcu_main.rel_angle_x (documented range)", frame.rel_angle_x, [[-18000, 17999]]);
+    }
+    if (!(frame.rel_angle_y >= -18000 && frame.rel_angle_y <= 17999)) {
+      throw outOfRanges(InvalidValue, "gcu_main.rel_angle_y (documented range)", frame.rel_angle_y, [[-18000, 17999]]);
+    }
+    if (!(frame.rel_angle_z >= -18000 && frame.rel_angle_z <= 17999)) {
+      throw outOfRanges(InvalidValue, "gcu_main.rel_angle_z (documented range)", frame.rel_angle_z, [[-18000, 17999]]);
+    }
+    if (!(frame.abs_roll >= -9000 && frame.abs_roll <= 9000)) {
+      throw outOfRanges(InvalidValue, "gcu_main.abs_roll (documented range)", frame.abs_roll, [[-9000, 9000]]);
+    }
+    if (!(frame.abs_pitch >= -18000 && frame.abs_pitch <= 17999)) {
+      throw outOfRanges(InvalidValue, "gcu_main.abs_pitch (documented range)", frame.abs_pitch, [[-18000, 17999]]);
+    }
+    if (!(frame.abs_yaw >= 0 && frame.abs_yaw <= 35999)) {
+      throw outOfRanges(InvalidValue, "gcu_main.abs_yaw (documented range)", frame.abs_yaw, [[0, 35999]]);
+    }
   }
+
 }
 
-/** Writes a GcuMain that {@link checkGcuMain} accepted at bytes 5-36 of `data`. */
-export function writeGcuMain(frame: GcuMain, view: DataView, data: Uint8Array): void {
+/**
+ * Writes `frame` at bytes 5-36 of `data` (`view` over the same bytes), checking each
+ * field as {@link checkGcuMain} does, in the same order, as it goes: the encoder checks and
+ * writes in one pass.
+ */
+export function writeGcuMain(frame: GcuMain, view: DataView, data: Uint8Array, strict = false): void {
+  if ((frame.mode & 0xff) !== frame.mode) throw badInteger(InvalidValue, "gcu_main.mode", frame.mode, 0, 255);
   view.setUint8(5, frame.mode);
   view.setUint16(6, packGcuMainPodStatus(frame.pod_status), true);
+  if ((frame.miss_horizontal << 16) >> 16 !== frame.miss_horizontal) throw badInteger(InvalidValue, "gcu_main.miss_horizontal", frame.miss_horizontal, -32768, 32767);
   view.setInt16(8, frame.miss_horizontal, true);
+  if ((frame.miss_vertical << 16) >> 16 !== frame.miss_vertical) throw badInteger(InvalidValue, "gcu_main.miss_vertical", frame.miss_vertical, -32768, 32767);
   view.setInt16(10, frame.miss_vertical, true);
+  if ((frame.rel_angle_x << 16) >> 16 !== frame.rel_angle_x) throw badInteger(InvalidValue, "gcu_main.rel_angle_x", frame.rel_angle_x, -32768, 32767);
   view.setInt16(12, frame.rel_angle_x, true);
+  if ((frame.rel_angle_y << 16) >> 16 !== frame.rel_angle_y) throw badInteger(InvalidValue, "gcu_main.rel_angle_y", frame.rel_angle_y, -32768, 32767);
   view.setInt16(14, frame.rel_angle_y, true);
+  if ((frame.rel_angle_z << 16) >> 16 !== frame.rel_angle_z) throw badInteger(InvalidValue, "gcu_main.rel_angle_z", frame.rel_angle_z, -32768, 32767);
   view.setInt16(16, frame.rel_angle_z, true);
+  if ((frame.abs_roll << 16) >> 16 !== frame.abs_roll) throw badInteger(InvalidValue, "gcu_main.abs_roll", frame.abs_roll, -32768, 32767);
   view.setInt16(18, frame.abs_roll, true);
+  if ((frame.abs_pitch << 16) >> 16 !== frame.abs_pitch) throw badInteger(InvalidValue, "gcu_main.abs_pitch", frame.abs_pitch, -32768, 32767);
   view.setInt16(20, frame.abs_pitch, true);
+  if ((frame.abs_yaw & 0xffff) !== frame.abs_yaw) throw badInteger(InvalidValue, "gcu_main.abs_yaw", frame.abs_yaw, 0, 65535);
   view.setUint16(22, frame.abs_yaw, true);
+  if ((frame.ang_vel_x << 16) >> 16 !== frame.ang_vel_x) throw badInteger(InvalidValue, "gcu_main.ang_vel_x", frame.ang_vel_x, -32768, 32767);
   view.setInt16(24, frame.ang_vel_x, true);
+  if ((frame.ang_vel_y << 16) >> 16 !== frame.ang_vel_y) throw badInteger(InvalidValue, "gcu_main.ang_vel_y", frame.ang_vel_y, -32768, 32767);
   view.setInt16(26, frame.ang_vel_y, true);
+  if ((frame.ang_vel_z << 16) >> 16 !== frame.ang_vel_z) throw badInteger(InvalidValue, "gcu_main.ang_vel_z", frame.ang_vel_z, -32768, 32767);
   view.setInt16(28, frame.ang_vel_z, true);
-  data.set(frame.reserved_30_36, 30);
+  data.set(checkBytes(InvalidValue, "gcu_main.reserved_30_36", frame.reserved_30_36, 7), 30);
+  if (strict) {
+    if (!(frame.miss_horizontal >= -1000 && frame.miss_horizontal <= 1000)) {
+      throw outOfRanges(InvalidValue, "gcu_main.miss_horizontal (documented range)", frame.miss_horizontal, [[-1000, 1000]]);
+    }
+    if (!(frame.miss_vertical >= -1000 && frame.miss_vertical <= 1000)) {
+      throw outOfRanges(InvalidValue, "gcu_main.miss_vertical (documented range)", frame.miss_vertical, [[-1000, 1000]]);
+    }
+    if (!(frame.rel_angle_x >= -18000 && frame.rel_angle_x <= 17999)) {
+      throw outOfRanges(InvalidValue, "gcu_main.rel_angle_x (documented range)", frame.rel_angle_x, [[-18000, 17999]]);
+    }
+    if (!(frame.rel_angle_y >= -18000 && frame.rel_angle_y <= 17999)) {
+      throw outOfRanges(InvalidValue, "gcu_main.rel_angle_y (documented range)", frame.rel_angle_y, [[-18000, 17999]]);
+    }
+    if (!(frame.rel_angle_z >= -18000 && frame.rel_angle_z <= 17999)) {
+      throw outOfRanges(InvalidValue, "gcu_main.rel_angle_z (documented range)", frame.rel_angle_z, [[-18000, 17999]]);
+    }
+    if (!(frame.abs_roll >= -9000 && frame.abs_roll <= 9000)) {
+      throw outOfRanges(InvalidValue, "gcu_main.abs_roll (documented range)", frame.abs_roll, [[-9000, 9000]]);
+    }
+    if (!(frame.abs_pitch >= -18000 && frame.abs_pitch <= 17999)) {
+      throw outOfRanges(InvalidValue, "gcu_main.abs_pitch (documented range)", frame.abs_pitch, [[-18000, 17999]]);
+    }
+    if (!(frame.abs_yaw >= 0 && frame.abs_yaw <= 35999)) {
+      throw outOfRanges(InvalidValue, "gcu_main.abs_yaw (documented range)", frame.abs_yaw, [[0, 35999]]);
+    }
+  }
+
 }
 
 /** The bits of gcu_sub.error_code (41-42). */
@@ -1077,12 +1204,12 @@ export interface GcuSubErrorCode {
 
 /** The raw u16 of `bits`; each bit field must fit its width (InvalidValue otherwise). */
 export function packGcuSubErrorCode(bits: GcuSubErrorCode): number {
-  checkInteger(InvalidValue, "gcu_sub.error_code.reserved_b0_6", bits.reserved_b0_6, 0, 127);
-  checkInteger(InvalidValue, "gcu_sub.error_code.pod_hw_error", bits.pod_hw_error, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.error_code.reserved_b8_12", bits.reserved_b8_12, 0, 31);
-  checkInteger(InvalidValue, "gcu_sub.error_code.mavlink_freq_anomaly", bits.mavlink_freq_anomaly, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.error_code.gnss_unpositioned", bits.gnss_unpositioned, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.error_code.gcu_hw_error", bits.gcu_hw_error, 0, 1);
+  if ((bits.reserved_b0_6 & 0x7f) !== bits.reserved_b0_6) throw badInteger(InvalidValue, "gcu_sub.error_code.reserved_b0_6", bits.reserved_b0_6, 0, 127);
+  if ((bits.pod_hw_error & 0x1) !== bits.pod_hw_error) throw badInteger(InvalidValue, "gcu_sub.error_code.pod_hw_error", bits.pod_hw_error, 0, 1);
+  if ((bits.reserved_b8_12 & 0x1f) !== bits.reserved_b8_12) throw badInteger(InvalidValue, "gcu_sub.error_code.reserved_b8_12", bits.reserved_b8_12, 0, 31);
+  if ((bits.mavlink_freq_anomaly & 0x1) !== bits.mavlink_freq_anomaly) throw badInteger(InvalidValue, "gcu_sub.error_code.mavlink_freq_anomaly", bits.mavlink_freq_anomaly, 0, 1);
+  if ((bits.gnss_unpositioned & 0x1) !== bits.gnss_unpositioned) throw badInteger(InvalidValue, "gcu_sub.error_code.gnss_unpositioned", bits.gnss_unpositioned, 0, 1);
+  if ((bits.gcu_hw_error & 0x1) !== bits.gcu_hw_error) throw badInteger(InvalidValue, "gcu_sub.error_code.gcu_hw_error", bits.gcu_hw_error, 0, 1);
   return (bits.reserved_b0_6 | (bits.pod_hw_error << 7) | (bits.reserved_b8_12 << 8) | (bits.mavlink_freq_anomaly << 13) | (bits.gnss_unpositioned << 14) | (bits.gcu_hw_error << 15)) >>> 0;
 }
 
@@ -1120,14 +1247,14 @@ export interface GcuSubThermalStatus {
 
 /** The raw u8 of `bits`; each bit field must fit its width (InvalidValue otherwise). */
 export function packGcuSubThermalStatus(bits: GcuSubThermalStatus): number {
-  checkInteger(InvalidValue, "gcu_sub.thermal_status.low_temp_alert", bits.low_temp_alert, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.thermal_status.high_temp_alert", bits.high_temp_alert, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.thermal_status.reserved_b2", bits.reserved_b2, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.thermal_status.spot_temp_on", bits.spot_temp_on, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.thermal_status.isotherm_on", bits.isotherm_on, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.thermal_status.temp_alert_on", bits.temp_alert_on, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.thermal_status.area_temp_on", bits.area_temp_on, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.thermal_status.temp_measure_available", bits.temp_measure_available, 0, 1);
+  if ((bits.low_temp_alert & 0x1) !== bits.low_temp_alert) throw badInteger(InvalidValue, "gcu_sub.thermal_status.low_temp_alert", bits.low_temp_alert, 0, 1);
+  if ((bits.high_temp_alert & 0x1) !== bits.high_temp_alert) throw badInteger(InvalidValue, "gcu_sub.thermal_status.high_temp_alert", bits.high_temp_alert, 0, 1);
+  if ((bits.reserved_b2 & 0x1) !== bits.reserved_b2) throw badInteger(InvalidValue, "gcu_sub.thermal_status.reserved_b2", bits.reserved_b2, 0, 1);
+  if ((bits.spot_temp_on & 0x1) !== bits.spot_temp_on) throw badInteger(InvalidValue, "gcu_sub.thermal_status.spot_temp_on", bits.spot_temp_on, 0, 1);
+  if ((bits.isotherm_on & 0x1) !== bits.isotherm_on) throw badInteger(InvalidValue, "gcu_sub.thermal_status.isotherm_on", bits.isotherm_on, 0, 1);
+  if ((bits.temp_alert_on & 0x1) !== bits.temp_alert_on) throw badInteger(InvalidValue, "gcu_sub.thermal_status.temp_alert_on", bits.temp_alert_on, 0, 1);
+  if ((bits.area_temp_on & 0x1) !== bits.area_temp_on) throw badInteger(InvalidValue, "gcu_sub.thermal_status.area_temp_on", bits.area_temp_on, 0, 1);
+  if ((bits.temp_measure_available & 0x1) !== bits.temp_measure_available) throw badInteger(InvalidValue, "gcu_sub.thermal_status.temp_measure_available", bits.temp_measure_available, 0, 1);
   return (bits.low_temp_alert | (bits.high_temp_alert << 1) | (bits.reserved_b2 << 2) | (bits.spot_temp_on << 3) | (bits.isotherm_on << 4) | (bits.temp_alert_on << 5) | (bits.area_temp_on << 6) | (bits.temp_measure_available << 7)) >>> 0;
 }
 
@@ -1169,15 +1296,15 @@ export interface GcuSubCameraStatus {
 
 /** The raw u16 of `bits`; each bit field must fit its width (InvalidValue otherwise). */
 export function packGcuSubCameraStatus(bits: GcuSubCameraStatus): number {
-  checkInteger(InvalidValue, "gcu_sub.camera_status.pip_mode", bits.pip_mode, 0, 7);
-  checkInteger(InvalidValue, "gcu_sub.camera_status.reserved_b3", bits.reserved_b3, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.camera_status.recording", bits.recording, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.camera_status.reserved_b5_10", bits.reserved_b5_10, 0, 63);
-  checkInteger(InvalidValue, "gcu_sub.camera_status.image_reverse_off", bits.image_reverse_off, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.camera_status.osd_target_coord", bits.osd_target_coord, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.camera_status.osd_on", bits.osd_on, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.camera_status.digital_zoom_on", bits.digital_zoom_on, 0, 1);
-  checkInteger(InvalidValue, "gcu_sub.camera_status.detection_on", bits.detection_on, 0, 1);
+  if ((bits.pip_mode & 0x7) !== bits.pip_mode) throw badInteger(InvalidValue, "gcu_sub.camera_status.pip_mode", bits.pip_mode, 0, 7);
+  if ((bits.reserved_b3 & 0x1) !== bits.reserved_b3) throw badInteger(InvalidValue, "gcu_sub.camera_status.reserved_b3", bits.reserved_b3, 0, 1);
+  if ((bits.recording & 0x1) !== bits.recording) throw badInteger(InvalidValue, "gcu_sub.camera_status.recording", bits.recording, 0, 1);
+  if ((bits.reserved_b5_10 & 0x3f) !== bits.reserved_b5_10) throw badInteger(InvalidValue, "gcu_sub.camera_status.reserved_b5_10", bits.reserved_b5_10, 0, 63);
+  if ((bits.image_reverse_off & 0x1) !== bits.image_reverse_off) throw badInteger(InvalidValue, "gcu_sub.camera_status.image_reverse_off", bits.image_reverse_off, 0, 1);
+  if ((bits.osd_target_coord & 0x1) !== bits.osd_target_coord) throw badInteger(InvalidValue, "gcu_sub.camera_status.osd_target_coord", bits.osd_target_coord, 0, 1);
+  if ((bits.osd_on & 0x1) !== bits.osd_on) throw badInteger(InvalidValue, "gcu_sub.camera_status.osd_on", bits.osd_on, 0, 1);
+  if ((bits.digital_zoom_on & 0x1) !== bits.digital_zoom_on) throw badInteger(InvalidValue, "gcu_sub.camera_status.digital_zoom_on", bits.digital_zoom_on, 0, 1);
+  if ((bits.detection_on & 0x1) !== bits.detection_on) throw badInteger(InvalidValue, "gcu_sub.camera_status.detection_on", bits.detection_on, 0, 1);
   return (bits.pip_mode | (bits.reserved_b3 << 3) | (bits.recording << 4) | (bits.reserved_b5_10 << 5) | (bits.image_reverse_off << 11) | (bits.osd_target_coord << 12) | (bits.osd_on << 13) | (bits.digital_zoom_on << 14) | (bits.detection_on << 15)) >>> 0;
 }
 
@@ -1548,42 +1675,71 @@ export function readGcuSub(view: DataView, data: Uint8Array): GcuSub {
  * `strict`, fields must also lie in the ranges the document gives them.
  */
 export function checkGcuSub(frame: GcuSub, strict = false): void {
-  checkInteger(InvalidValue, "gcu_sub.header", frame.header, 0, 255);
-  checkInteger(InvalidValue, "gcu_sub.hw_version", frame.hw_version, 0, 255);
-  checkInteger(InvalidValue, "gcu_sub.fw_version", frame.fw_version, 0, 255);
-  checkInteger(InvalidValue, "gcu_sub.pod_code", frame.pod_code, 0, 255);
+  if ((frame.header & 0xff) !== frame.header) throw badInteger(InvalidValue, "gcu_sub.header", frame.header, 0, 255);
+  if ((frame.hw_version & 0xff) !== frame.hw_version) throw badInteger(InvalidValue, "gcu_sub.hw_version", frame.hw_version, 0, 255);
+  if ((frame.fw_version & 0xff) !== frame.fw_version) throw badInteger(InvalidValue, "gcu_sub.fw_version", frame.fw_version, 0, 255);
+  if ((frame.pod_code & 0xff) !== frame.pod_code) throw badInteger(InvalidValue, "gcu_sub.pod_code", frame.pod_code, 0, 255);
   packGcuSubErrorCode(frame.error_code);
-  checkInteger(InvalidValue, "gcu_sub.target_distance", frame.target_distance, -2147483648, 2147483647);
-  checkInteger(InvalidValue, "gcu_sub.target_lon", frame.target_lon, -2147483648, 2147483647);
-  checkInteger(InvalidValue, "gcu_sub.target_lat", frame.target_lat, -2147483648, 2147483647);
-  checkInteger(InvalidValue, "gcu_sub.target_alt", frame.target_alt, -2147483648, 2147483647);
-  checkInteger(InvalidValue, "gcu_sub.zoom_cam1", frame.zoom_cam1, 0, 65535);
-  checkInteger(InvalidValue, "gcu_sub.zoom_cam2", frame.zoom_cam2, 0, 65535);
+  if ((frame.target_distance | 0) !== frame.target_distance) throw badInteger(InvalidValue, "gcu_sub.target_distance", frame.target_distance, -2147483648, 2147483647);
+  if ((frame.target_lon | 0) !== frame.target_lon) throw badInteger(InvalidValue, "gcu_sub.target_lon", frame.target_lon, -2147483648, 2147483647);
+  if ((frame.target_lat | 0) !== frame.target_lat) throw badInteger(InvalidValue, "gcu_sub.target_lat", frame.target_lat, -2147483648, 2147483647);
+  if ((frame.target_alt | 0) !== frame.target_alt) throw badInteger(InvalidValue, "gcu_sub.target_alt", frame.target_alt, -2147483648, 2147483647);
+  if ((frame.zoom_cam1 & 0xffff) !== frame.zoom_cam1) throw badInteger(InvalidValue, "gcu_sub.zoom_cam1", frame.zoom_cam1, 0, 65535);
+  if ((frame.zoom_cam2 & 0xffff) !== frame.zoom_cam2) throw badInteger(InvalidValue, "gcu_sub.zoom_cam2", frame.zoom_cam2, 0, 65535);
   packGcuSubThermalStatus(frame.thermal_status);
   packGcuSubCameraStatus(frame.camera_status);
-  checkInteger(InvalidValue, "gcu_sub.time_zone", frame.time_zone, -128, 127);
+  if ((frame.time_zone << 24) >> 24 !== frame.time_zone) throw badInteger(InvalidValue, "gcu_sub.time_zone", frame.time_zone, -128, 127);
   checkBytes(InvalidValue, "gcu_sub.reserved_67_68", frame.reserved_67_68, 2);
   if (strict) {
-    checkRanges(InvalidValue, "gcu_sub.target_lon (documented range)", frame.target_lon, [[-1800000000, 1800000000]]);
-    checkRanges(InvalidValue, "gcu_sub.target_lat (documented range)", frame.target_lat, [[-900000000, 900000000]]);
+    if (!(frame.target_lon >= -1800000000 && frame.target_lon <= 1800000000)) {
+      throw outOfRanges(InvalidValue, "gcu_sub.target_lon (documented range)", frame.target_lon, [[-1800000000, 1800000000]]);
+    }
+    if (!(frame.target_lat >= -900000000 && frame.target_lat <= 900000000)) {
+      throw outOfRanges(InvalidValue, "gcu_sub.target_lat (documented range)", frame.target_lat, [[-900000000, 900000000]]);
+    }
   }
+
 }
 
-/** Writes a GcuSub that {@link checkGcuSub} accepted at bytes 37-68 of `data`. */
-export function writeGcuSub(frame: GcuSub, view: DataView, data: Uint8Array): void {
+/**
+ * Writes `frame` at bytes 37-68 of `data` (`view` over the same bytes), checking each
+ * field as {@link checkGcuSub} does, in the same order, as it goes: the encoder checks and
+ * writes in one pass.
+ */
+export function writeGcuSub(frame: GcuSub, view: DataView, data: Uint8Array, strict = false): void {
+  if ((frame.header & 0xff) !== frame.header) throw badInteger(InvalidValue, "gcu_sub.header", frame.header, 0, 255);
   view.setUint8(37, frame.header);
+  if ((frame.hw_version & 0xff) !== frame.hw_version) throw badInteger(InvalidValue, "gcu_sub.hw_version", frame.hw_version, 0, 255);
   view.setUint8(38, frame.hw_version);
+  if ((frame.fw_version & 0xff) !== frame.fw_version) throw badInteger(InvalidValue, "gcu_sub.fw_version", frame.fw_version, 0, 255);
   view.setUint8(39, frame.fw_version);
+  if ((frame.pod_code & 0xff) !== frame.pod_code) throw badInteger(InvalidValue, "gcu_sub.pod_code", frame.pod_code, 0, 255);
   view.setUint8(40, frame.pod_code);
   view.setUint16(41, packGcuSubErrorCode(frame.error_code), true);
+  if ((frame.target_distance | 0) !== frame.target_distance) throw badInteger(InvalidValue, "gcu_sub.target_distance", frame.target_distance, -2147483648, 2147483647);
   view.setInt32(43, frame.target_distance, true);
+  if ((frame.target_lon | 0) !== frame.target_lon) throw badInteger(InvalidValue, "gcu_sub.target_lon", frame.target_lon, -2147483648, 2147483647);
   view.setInt32(47, frame.target_lon, true);
+  if ((frame.target_lat | 0) !== frame.target_lat) throw badInteger(InvalidValue, "gcu_sub.target_lat", frame.target_lat, -2147483648, 2147483647);
   view.setInt32(51, frame.target_lat, true);
+  if ((frame.target_alt | 0) !== frame.target_alt) throw badInteger(InvalidValue, "gcu_sub.target_alt", frame.target_alt, -2147483648, 2147483647);
   view.setInt32(55, frame.target_alt, true);
+  if ((frame.zoom_cam1 & 0xffff) !== frame.zoom_cam1) throw badInteger(InvalidValue, "gcu_sub.zoom_cam1", frame.zoom_cam1, 0, 65535);
   view.setUint16(59, frame.zoom_cam1, true);
+  if ((frame.zoom_cam2 & 0xffff) !== frame.zoom_cam2) throw badInteger(InvalidValue, "gcu_sub.zoom_cam2", frame.zoom_cam2, 0, 65535);
   view.setUint16(61, frame.zoom_cam2, true);
   view.setUint8(63, packGcuSubThermalStatus(frame.thermal_status));
   view.setUint16(64, packGcuSubCameraStatus(frame.camera_status), true);
+  if ((frame.time_zone << 24) >> 24 !== frame.time_zone) throw badInteger(InvalidValue, "gcu_sub.time_zone", frame.time_zone, -128, 127);
   view.setInt8(66, frame.time_zone);
-  data.set(frame.reserved_67_68, 67);
+  data.set(checkBytes(InvalidValue, "gcu_sub.reserved_67_68", frame.reserved_67_68, 2), 67);
+  if (strict) {
+    if (!(frame.target_lon >= -1800000000 && frame.target_lon <= 1800000000)) {
+      throw outOfRanges(InvalidValue, "gcu_sub.target_lon (documented range)", frame.target_lon, [[-1800000000, 1800000000]]);
+    }
+    if (!(frame.target_lat >= -900000000 && frame.target_lat <= 900000000)) {
+      throw outOfRanges(InvalidValue, "gcu_sub.target_lat (documented range)", frame.target_lat, [[-900000000, 900000000]]);
+    }
+  }
+
 }
