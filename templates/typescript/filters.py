@@ -57,4 +57,12 @@ def lower_camel(name: str) -> str:
     return parts[0] + "".join(p[:1].upper() + p[1:] for p in parts[1:]) if parts else name
 
 
-FILTERS = {"ts_str": ts_str, "tsdoc": tsdoc, "ts_num": ts_num, "ts_ranges": ts_ranges, "lower_camel": lower_camel, "ts_misfit": ts_misfit, "ts_in": ts_in}
+FILTERS = {
+    "ts_str": ts_str,
+    "tsdoc": tsdoc,
+    "ts_num": ts_num,
+    "ts_ranges": ts_ranges,
+    "lower_camel": lower_camel,
+    "ts_misfit": ts_misfit,
+    "ts_in": ts_in,
+}
