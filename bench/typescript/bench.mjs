@@ -16,8 +16,10 @@
  *    shuffled order in every repeat, after a warm-up that lets V8 optimise both; the median of
  *    the repeats is kept. The StreamParser over the golden packets x20 fed in 4096-byte chunks,
  *    clean and with as many random bytes as the packet has in front of each packet (no header
- *    byte 0xA8 / 0x8A in them: about 50% garbage, as in bench/python_bench.py), MB/s of input;
- *    crc16 over 16 KiB, MB/s.
+ *    byte 0xA8 / 0x8A in them: about 50% garbage, as in bench/python_bench.py), MB/s of input,
+ *    against the hand-written indexOf scanner of handwritten.mjs (which first must cut the same
+ *    packets and count the same, fed in chunks of 1, 7, 4096 bytes and whole); crc16 over 16
+ *    KiB, MB/s.
  * 3. The JSON line goes to stdout, a table to stderr.
  */
 
@@ -192,19 +194,46 @@ function concat(parts) {
   return out;
 }
 
-/** MB/s of the StreamParser over `data` fed in 4096-byte chunks (median of `runs` runs). */
-function streamMBps(data, expected, runs) {
+const COUNTERS = ["packets", "skippedBytes", "garbageRuns", "crcErrors", "badLengths", "incomplete"];
+
+/** The packets and counters of a parser fed `data` in chunks of `size` bytes, then finished. */
+function scanAll(parser, data, size) {
+  const frames = [];
+  for (let i = 0; i < data.length; i += size) frames.push(...parser.feed(data.subarray(i, i + size)));
+  frames.push(...parser.finish());
+  return { frames, counters: COUNTERS.map((k) => parser[k]) };
+}
+
+/** The baseline scanner must cut the same packets and count the same as the StreamParser. */
+function verifyStream(streams) {
+  for (const data of streams) {
+    for (const size of [1, 7, 4096, data.length]) {
+      const ours = scanAll(new xfgcu.StreamParser(), data, size);
+      const base = scanAll(new hw.StreamScanner(), data, size);
+      const same = ours.frames.length === base.frames.length && ours.frames.every((f, i) => equalBytes(f, base.frames[i]));
+      if (!same || ours.counters.join() !== base.counters.join()) {
+        throw new Error(`stream baseline differs (chunks of ${size}): ${ours.counters.join()} vs ${base.counters.join()}`);
+      }
+    }
+  }
+}
+
+/** Ns per run of each parser over `data` fed in 4096-byte chunks, interleaved (median of `runs`). */
+function streamNs(parsers, data, expected, runs) {
   const chunks = [];
   for (let i = 0; i < data.length; i += 4096) chunks.push(data.subarray(i, i + 4096));
-  const times = [];
+  const names = Object.keys(parsers);
+  const times = Object.fromEntries(names.map((k) => [k, []]));
   for (let r = 0; r < runs; r++) {
-    const parser = new xfgcu.StreamParser();
-    const start = hrtime.bigint();
-    for (const chunk of chunks) keep = parser.feed(chunk);
-    times.push(Number(hrtime.bigint() - start));
-    if (parser.packets !== expected) throw new Error(`the stream parser found ${parser.packets} packets of ${expected}`);
+    for (const name of r % 2 ? names : [...names].reverse()) {
+      const parser = parsers[name]();
+      const start = hrtime.bigint();
+      for (const chunk of chunks) keep = parser.feed(chunk);
+      times[name].push(Number(hrtime.bigint() - start));
+      if (parser.packets !== expected) throw new Error(`${name} found ${parser.packets} packets of ${expected}`);
+    }
   }
-  return (data.length / median(times)) * 1e3;
+  return Object.fromEntries(names.map((k) => [k, median(times[k])]));
 }
 
 function main() {
@@ -233,8 +262,11 @@ function main() {
   }
   const garbage = concat(noisy);
   const expected = packets.length * repeat;
-  streamMBps(garbage, expected, 3); // warm-up
-  const stream = { clean: streamMBps(clean, expected, 15), garbage50: streamMBps(garbage, expected, 15) };
+  verifyStream([clean, garbage]);
+  const parsers = { ours: () => new xfgcu.StreamParser(), handwritten: () => new hw.StreamScanner() };
+  streamNs(parsers, garbage, expected, 3); // warm-up
+  const ns = { clean: streamNs(parsers, clean, expected, 21), garbage50: streamNs(parsers, garbage, expected, 21) };
+  const mbps = (data, t) => (data.length / t) * 1e3;
   const blob = new Uint8Array(16384).map((_, i) => i & 0xff);
   const crc = compare({ ours: [(b) => xfgcu.crc16(b), [blob]], handwritten: [(b) => hw.crc16(b, b.length), [blob]] }, 21, 30);
   if (keep === null) throw new Error("nothing was timed");
@@ -246,9 +278,21 @@ function main() {
     baseline_ns: t[`handwritten-${what}`],
     speedup: t[`handwritten-${what}`] / t[`ours-${what}`],
   }));
+  const scanner = "indexOf header search, same checks and counters, held tail joined to the next chunk (bench/typescript/handwritten.mjs StreamScanner)";
+  for (const what of ["clean", "garbage50"]) {
+    ratios.push({
+      name: `typescript-stream-${what}/handwritten-scanner`,
+      ours_ns: ns[what].ours,
+      baseline: scanner,
+      baseline_ns: ns[what].handwritten,
+      speedup: ns[what].handwritten / ns[what].ours,
+    });
+  }
   const absolute = {
-    "typescript-stream-clean-MBps": stream.clean,
-    "typescript-stream-garbage50-MBps": stream.garbage50,
+    "typescript-stream-clean-MBps": mbps(clean, ns.clean.ours),
+    "typescript-stream-garbage50-MBps": mbps(garbage, ns.garbage50.ours),
+    "typescript-stream-clean-handwritten-MBps": mbps(clean, ns.clean.handwritten),
+    "typescript-stream-garbage50-handwritten-MBps": mbps(garbage, ns.garbage50.handwritten),
     "typescript-crc-MBps": (blob.length / crc.ours) * 1e3,
     "typescript-crc-handwritten-MBps": (blob.length / crc.handwritten) * 1e3,
   };

@@ -27,6 +27,13 @@ for (let i = 0; i < 256; i++) {
   TABLE[i] = c;
 }
 
+/** CRC-16/XMODEM of data[start .. end). */
+function crcRange(data, start, end) {
+  let crc = 0;
+  for (let i = start; i < end; i++) crc = ((crc << 8) & 0xffff) ^ TABLE[((crc >>> 8) ^ data[i]) & 0xff];
+  return crc;
+}
+
 /** CRC-16/XMODEM of data[0 .. end), the same loop as xfgcu's crc16. */
 export function crc16(data, end) {
   let crc = 0;
@@ -455,4 +462,125 @@ export function encode(p) {
   data[n - 2] = crc >>> 8;
   data[n - 1] = crc & 0xff;
   return data;
+}
+
+// The longest packet of each order (V0.2; host orders, then GCU orders at 256 + order): an
+// undefined order may carry up to 257 bytes; a GCU packet has one execution state byte at most,
+// none for the null order (as decode reads them).
+const LIMIT = new Uint16Array(512).fill(257);
+for (let o = 0; o < 256; o++) {
+  if (SIZE[o] >= 0) {
+    LIMIT[o] = 72 + SIZE[o];
+    LIMIT[256 + o] = o === 0 ? 72 : 73;
+  }
+}
+
+/**
+ * The stream baseline: what a performance-minded engineer writes by hand to cut packets out of
+ * a byte stream with the checks of xfgcu's StreamParser: a header pair (0xA8 0xE5 or 0x8A 0x5E),
+ * found with indexOf; a length in [72, 257] and within the order's limit; the CRC. A rejected
+ * candidate drops one byte and the scan goes on from the next. The same counters. The held
+ * tail (a candidate cut off by the end of a chunk) is joined to the next chunk.
+ */
+export class StreamScanner {
+  packets = 0;
+  skippedBytes = 0;
+  garbageRuns = 0;
+  crcErrors = 0;
+  badLengths = 0;
+  incomplete = 0;
+  held = new Uint8Array(0);
+  inGarbage = false;
+
+  skip(n) {
+    this.skippedBytes += n;
+    if (!this.inGarbage) {
+      this.garbageRuns += 1;
+      this.inGarbage = true;
+    }
+  }
+
+  feed(chunk) {
+    let data = chunk;
+    if (this.held.length > 0) {
+      data = new Uint8Array(this.held.length + chunk.length);
+      data.set(this.held);
+      data.set(chunk, this.held.length);
+    }
+    const out = [];
+    const stop = this.scan(data, 0, out);
+    this.held = data.slice(stop);
+    return out;
+  }
+
+  finish() {
+    const out = [];
+    const data = this.held;
+    let pos = 0;
+    for (;;) {
+      pos = this.scan(data, pos, out);
+      if (pos === data.length) break;
+      this.incomplete += 1;
+      this.skip(1);
+      pos += 1;
+    }
+    this.held = new Uint8Array(0);
+    return out;
+  }
+
+  /** Cuts the packets out of data[pos ..]; returns where the bytes still waiting for more begin. */
+  scan(data, pos, out) {
+    const end = data.length;
+    let host = -2; // the next 0xA8 at or after pos (-1: none), -2: not looked for yet
+    let gcu = -2;
+    while (pos < end) {
+      if (host !== -1 && host < pos) host = data.indexOf(0xa8, pos);
+      if (gcu !== -1 && gcu < pos) gcu = data.indexOf(0x8a, pos);
+      const start = host === -1 ? gcu : gcu === -1 ? host : Math.min(host, gcu);
+      if (start === -1) {
+        this.skip(end - pos);
+        return end;
+      }
+      if (start > pos) {
+        this.skip(start - pos);
+        pos = start;
+      }
+      if (pos + 1 === end) return pos; // a first header byte at the end: wait for the second
+      const isHost = data[pos] === 0xa8;
+      if (data[pos + 1] !== (isHost ? 0xe5 : 0x5e)) {
+        this.skip(1);
+        pos += 1;
+        continue;
+      }
+      if (end - pos < 4) return pos;
+      const length = data[pos + 2] | (data[pos + 3] << 8);
+      if (length < 72 || length > 257) {
+        this.badLengths += 1;
+        this.skip(1);
+        pos += 1;
+        continue;
+      }
+      if (end - pos < 70) return pos;
+      const limit = data[pos + 4] === 2 ? LIMIT[(isHost ? 0 : 256) + data[pos + 69]] : 257;
+      if (length > limit) {
+        this.badLengths += 1;
+        this.skip(1);
+        pos += 1;
+        continue;
+      }
+      if (end - pos < length) return pos;
+      const crcAt = pos + length - 2;
+      if (crcRange(data, pos, crcAt) !== ((data[crcAt] << 8) | data[crcAt + 1])) {
+        this.crcErrors += 1;
+        this.skip(1);
+        pos += 1;
+        continue;
+      }
+      out.push(data.slice(pos, pos + length));
+      pos += length;
+      this.inGarbage = false;
+      this.packets += 1;
+    }
+    return pos;
+  }
 }

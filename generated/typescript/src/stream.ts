@@ -17,28 +17,37 @@
  */
 
 import { crc16 } from "./crc.js";
-import { GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH, ORDER_OFFSET, VERSION_OFFSET, lengthField } from "./framing.js";
+import { MAX_LENGTH } from "./framing.js";
 
 /**
- * The longest packet the spec allows for each defined order, by version byte and direction.
- * Orders a version does not define may carry up to MAX_LENGTH bytes.
+ * The longest packet the spec allows for each defined order, by version byte: a table of 512
+ * entries, host orders first, then GCU orders. Orders a version does not define may carry up
+ * to MAX_LENGTH bytes, as may every order of a version this package does not implement.
  */
-const LIMITS: ReadonlyMap<number, { readonly host: ReadonlyMap<number, number>; readonly gcu: ReadonlyMap<number, number> }> = new Map([
+const LIMITS: readonly (Uint16Array | undefined)[] = limitTables([
   [
     1,
-    {
-      host: new Map([[0x00, 72], [0x01, 72], [0x03, 72], [0x10, 72], [0x11, 72], [0x12, 72], [0x13, 72], [0x14, 72], [0x15, 84], [0x16, 72], [0x17, 82], [0x1A, 77], [0x20, 73], [0x21, 73], [0x22, 73], [0x23, 73], [0x24, 73], [0x25, 75], [0x26, 73], [0x2A, 74], [0x2B, 74], [0x73, 73], [0x74, 73], [0x80, 73], [0x81, 73]]),
-      gcu: new Map([[0x00, 72], [0x01, 73], [0x03, 73], [0x10, 73], [0x11, 73], [0x12, 73], [0x13, 73], [0x14, 73], [0x15, 73], [0x16, 73], [0x17, 73], [0x1A, 73], [0x20, 73], [0x21, 73], [0x22, 73], [0x23, 73], [0x24, 73], [0x25, 73], [0x26, 73], [0x2A, 73], [0x2B, 73], [0x73, 73], [0x74, 73], [0x80, 73], [0x81, 73]]),
-    },
+    [[0x00, 72], [0x01, 72], [0x03, 72], [0x10, 72], [0x11, 72], [0x12, 72], [0x13, 72], [0x14, 72], [0x15, 84], [0x16, 72], [0x17, 82], [0x1A, 77], [0x20, 73], [0x21, 73], [0x22, 73], [0x23, 73], [0x24, 73], [0x25, 75], [0x26, 73], [0x2A, 74], [0x2B, 74], [0x73, 73], [0x74, 73], [0x80, 73], [0x81, 73]],
+    [[0x00, 72], [0x01, 73], [0x03, 73], [0x10, 73], [0x11, 73], [0x12, 73], [0x13, 73], [0x14, 73], [0x15, 73], [0x16, 73], [0x17, 73], [0x1A, 73], [0x20, 73], [0x21, 73], [0x22, 73], [0x23, 73], [0x24, 73], [0x25, 73], [0x26, 73], [0x2A, 73], [0x2B, 73], [0x73, 73], [0x74, 73], [0x80, 73], [0x81, 73]],
   ],
   [
     2,
-    {
-      host: new Map([[0x00, 72], [0x01, 72], [0x03, 72], [0x06, 73], [0x07, 73], [0x08, 73], [0x10, 72], [0x11, 72], [0x12, 72], [0x13, 72], [0x14, 72], [0x15, 84], [0x16, 72], [0x17, 82], [0x1A, 77], [0x1C, 72], [0x20, 73], [0x21, 73], [0x22, 73], [0x23, 73], [0x24, 73], [0x25, 75], [0x26, 73], [0x2A, 74], [0x2B, 74], [0x30, 82], [0x31, 78], [0x32, 78], [0x33, 78], [0x73, 73], [0x74, 73], [0x75, 73], [0x76, 73], [0x80, 73], [0x81, 73]]),
-      gcu: new Map([[0x00, 72], [0x01, 73], [0x03, 73], [0x06, 73], [0x07, 73], [0x08, 73], [0x10, 73], [0x11, 73], [0x12, 73], [0x13, 73], [0x14, 73], [0x15, 73], [0x16, 73], [0x17, 73], [0x1A, 73], [0x1C, 73], [0x20, 73], [0x21, 73], [0x22, 73], [0x23, 73], [0x24, 73], [0x25, 73], [0x26, 73], [0x2A, 73], [0x2B, 73], [0x30, 73], [0x31, 73], [0x32, 73], [0x33, 73], [0x73, 73], [0x74, 73], [0x75, 73], [0x76, 73], [0x80, 73], [0x81, 73]]),
-    },
+    [[0x00, 72], [0x01, 72], [0x03, 72], [0x06, 73], [0x07, 73], [0x08, 73], [0x10, 72], [0x11, 72], [0x12, 72], [0x13, 72], [0x14, 72], [0x15, 84], [0x16, 72], [0x17, 82], [0x1A, 77], [0x1C, 72], [0x20, 73], [0x21, 73], [0x22, 73], [0x23, 73], [0x24, 73], [0x25, 75], [0x26, 73], [0x2A, 74], [0x2B, 74], [0x30, 82], [0x31, 78], [0x32, 78], [0x33, 78], [0x73, 73], [0x74, 73], [0x75, 73], [0x76, 73], [0x80, 73], [0x81, 73]],
+    [[0x00, 72], [0x01, 73], [0x03, 73], [0x06, 73], [0x07, 73], [0x08, 73], [0x10, 73], [0x11, 73], [0x12, 73], [0x13, 73], [0x14, 73], [0x15, 73], [0x16, 73], [0x17, 73], [0x1A, 73], [0x1C, 73], [0x20, 73], [0x21, 73], [0x22, 73], [0x23, 73], [0x24, 73], [0x25, 73], [0x26, 73], [0x2A, 73], [0x2B, 73], [0x30, 73], [0x31, 73], [0x32, 73], [0x33, 73], [0x73, 73], [0x74, 73], [0x75, 73], [0x76, 73], [0x80, 73], [0x81, 73]],
   ],
 ]);
+
+function limitTables(versions: readonly (readonly [number, readonly (readonly [number, number])[], readonly (readonly [number, number])[]])[]): (Uint16Array | undefined)[] {
+  const out: (Uint16Array | undefined)[] = new Array<Uint16Array | undefined>(256).fill(undefined);
+  for (const [version, host, gcu] of versions) {
+    const table = new Uint16Array(512).fill(MAX_LENGTH);
+    for (const [order, limit] of host) table[order] = limit;
+    for (const [order, limit] of gcu) table[256 + order] = limit;
+    out[version] = table;
+  }
+  return out;
+}
+
 
 /**
  * Incremental framing with one-byte resynchronisation.
@@ -47,6 +56,11 @@ const LIMITS: ReadonlyMap<number, { readonly host: ReadonlyMap<number, number>; 
  * `garbageRuns` (maximal runs of dropped bytes: a run of garbage counts once, however long),
  * and the rejected candidates: `crcErrors`, `badLengths`, and `incomplete` (cut off by
  * `finish()`).
+ *
+ * The parser scans each chunk where it lies and copies each packet once, into the packet it
+ * returns; it holds back only the bytes of a candidate that the chunk cuts off. The hot loop
+ * has the spec's offsets and header bytes as literals (an imported constant is a module cell,
+ * read and checked on every use).
  */
 export class StreamParser {
   packets = 0;
@@ -55,7 +69,7 @@ export class StreamParser {
   crcErrors = 0;
   badLengths = 0;
   incomplete = 0;
-  readonly #buf = new Uint8Array(MAX_LENGTH);
+  readonly #held = new Uint8Array(MAX_LENGTH);
   #len = 0;
   #inGarbage = false;
 
@@ -68,13 +82,25 @@ export class StreamParser {
   feed(data: Uint8Array): Uint8Array[] {
     const out: Uint8Array[] = [];
     let pos = 0;
-    while (pos < data.length) {
-      // Never hold more than one maximum-size packet: take what fits, parse, repeat.
-      const take = Math.min(MAX_LENGTH - this.#len, data.length - pos);
-      this.#buf.set(data.subarray(pos, pos + take), this.#len);
-      this.#len += take;
+    // First the held bytes, topped up from `data` until the next candidate starts in `data`.
+    while (this.#len > 0 && pos < data.length) {
+      const held = this.#len;
+      const take = Math.min(MAX_LENGTH - held, data.length - pos);
+      this.#held.set(data.subarray(pos, pos + take), held);
+      const stop = this.#scan(this.#held, 0, held + take, out);
+      if (stop >= held) {
+        pos += stop - held; // the rest is scanned in place
+        this.#len = 0;
+        break;
+      }
+      this.#held.copyWithin(0, stop, held + take);
+      this.#len = held + take - stop;
       pos += take;
-      this.#parse(out);
+    }
+    if (this.#len === 0 && pos < data.length) {
+      const stop = this.#scan(data, pos, data.length, out);
+      this.#held.set(data.subarray(stop), 0);
+      this.#len = data.length - stop;
     }
     return out;
   }
@@ -82,19 +108,22 @@ export class StreamParser {
   /** End of data or bus idle: rejects the incomplete candidate and parses what is held behind it. */
   finish(): Uint8Array[] {
     const out: Uint8Array[] = [];
+    const end = this.#len;
+    let start = 0;
     for (;;) {
-      this.#parse(out);
-      if (this.#len === 0) {
+      start = this.#scan(this.#held, start, end, out);
+      if (start === end) {
+        this.#len = 0;
         return out;
       }
       this.incomplete += 1;
-      this.#drop(1);
+      this.#skip(1);
+      start += 1;
     }
   }
 
-  #drop(n: number): void {
-    this.#buf.copyWithin(0, n, this.#len);
-    this.#len -= n;
+  /** Counts `n` dropped bytes. */
+  #skip(n: number): void {
     this.skippedBytes += n;
     if (!this.#inGarbage) {
       this.garbageRuns += 1;
@@ -102,60 +131,66 @@ export class StreamParser {
     }
   }
 
-  #parse(out: Uint8Array[]): void {
-    const buf = this.#buf;
-    while (this.#len > 0) {
-      const start = this.#findHeader();
-      if (start > 0) {
-        this.#drop(start);
+  /**
+   * Takes the packets out of `buf[pos .. end)` and returns where the bytes that may still start
+   * one begin: buf[returned .. end) is a candidate waiting for more bytes (shorter than a packet).
+   */
+  #scan(buf: Uint8Array, pos: number, end: number, out: Uint8Array[]): number {
+    while (pos < end) {
+      const start = findHeader(buf, pos, end);
+      if (start > pos) {
+        this.#skip(start - pos);
+        pos = start;
         continue;
       }
-      if (this.#len < 4) {
-        return; // a lone first header byte, or no length field yet: wait for more
+      const n = end - pos;
+      if (n < 4) {
+        return pos; // a lone first header byte, or no length field yet: wait for more
       }
-      const length = lengthField(buf);
-      if (length < MIN_LENGTH || length > MAX_LENGTH) {
+      const length = buf[pos + 2] | (buf[pos + 3] << 8);
+      if (length < 72 || length > 257) {
         this.badLengths += 1;
-        this.#drop(1);
+        this.#skip(1);
+        pos += 1;
         continue;
       }
-      if (this.#len <= ORDER_OFFSET) {
-        return;
+      if (n <= 69) {
+        return pos;
       }
-      const limits = LIMITS.get(buf[VERSION_OFFSET]);
-      const limit = (buf[0] === HOST_HEADER[0] ? limits?.host : limits?.gcu)?.get(buf[ORDER_OFFSET]) ?? MAX_LENGTH;
+      const limit = LIMITS[buf[pos + 4]]?.[(buf[pos] === 0xA8 ? 0 : 256) + buf[pos + 69]] ?? 257;
       if (length > limit) {
         this.badLengths += 1;
-        this.#drop(1);
+        this.#skip(1);
+        pos += 1;
         continue;
       }
-      if (this.#len < length) {
-        return;
+      if (n < length) {
+        return pos;
       }
-      if (crc16(buf, 0, length - 2) !== ((buf[length - 2] << 8) | buf[length - 1])) {
+      const crcAt = pos + length - 2;
+      if (crc16(buf, pos, crcAt) !== ((buf[crcAt] << 8) | buf[crcAt + 1])) {
         this.crcErrors += 1;
-        this.#drop(1);
+        this.#skip(1);
+        pos += 1;
         continue;
       }
-      out.push(buf.slice(0, length));
-      buf.copyWithin(0, length, this.#len);
-      this.#len -= length;
+      out.push(buf.slice(pos, pos + length));
+      pos += length;
       this.#inGarbage = false;
       this.packets += 1;
     }
+    return pos;
   }
+}
 
-  /** The offset of the first possible packet start: a header pair, or a first header byte at the end. */
-  #findHeader(): number {
-    const buf = this.#buf;
-    const n = this.#len;
-    for (let i = 0; i + 1 < n; i++) {
-      const b = buf[i];
-      if ((b === HOST_HEADER[0] && buf[i + 1] === HOST_HEADER[1]) || (b === GCU_HEADER[0] && buf[i + 1] === GCU_HEADER[1])) {
-        return i;
-      }
+/** The offset of the first possible packet start in buf[pos .. end): a header pair, or a first header byte at the end. */
+function findHeader(buf: Uint8Array, pos: number, end: number): number {
+  for (let i = pos; i + 1 < end; i++) {
+    const b = buf[i];
+    if ((b === 0xA8 && buf[i + 1] === 0xE5) || (b === 0x8A && buf[i + 1] === 0x5E)) {
+      return i;
     }
-    const last = buf[n - 1];
-    return last === HOST_HEADER[0] || last === GCU_HEADER[0] ? n - 1 : n;
   }
+  const last = buf[end - 1];
+  return last === 0xA8 || last === 0x8A ? end - 1 : end;
 }

@@ -162,6 +162,55 @@ await test("StreamParser finds packets in garbage, in any chunking, with its cou
   }
 });
 
+await test("StreamParser: every counter is the same in every chunking (false headers, bad lengths and CRCs, a long false header)", () => {
+  let x = 12345;
+  const next = (): number => {
+    x ^= x << 13;
+    x >>>= 0;
+    x ^= x >>> 17;
+    x ^= x << 5;
+    x >>>= 0;
+    return x & 0xff;
+  };
+  const parts: number[] = [];
+  for (let i = 0; i < 60; i++) {
+    const good = i % 2 === 0 ? HOST_A1 : GCU_A2;
+    switch (i % 5) {
+      case 0: // a header with an impossible length
+        parts.push(0xa8, 0xe5, 0x10, 0x00);
+        break;
+      case 1: // a packet with a bad CRC
+        parts.push(...good.subarray(0, good.length - 1), good[good.length - 1] ^ 1);
+        break;
+      case 2: // a false header claiming 257 bytes, cut short by the next packet
+        parts.push(0x8a, 0x5e, 0x01, 0x01, 0x02);
+        break;
+      default:
+        for (let k = next() % 40; k > 0; k--) parts.push(next());
+    }
+    parts.push(...good);
+  }
+  parts.push(0xa8, 0xe5, 0x48); // an incomplete candidate at the end
+  const stream = Uint8Array.from(parts);
+  const run = (chunk: number): string => {
+    const parser = new StreamParser();
+    const frames: Uint8Array[] = [];
+    for (let i = 0; i < stream.length; i += chunk) {
+      frames.push(...parser.feed(stream.subarray(i, i + chunk)));
+      assert.ok(parser.pending <= 257);
+    }
+    frames.push(...parser.finish());
+    const counters = [parser.packets, parser.skippedBytes, parser.garbageRuns, parser.crcErrors, parser.badLengths, parser.incomplete, parser.pending];
+    return JSON.stringify([frames.map(toHex), counters]);
+  };
+  const whole = run(stream.length);
+  const [frames, counters] = JSON.parse(whole) as [string[], number[]];
+  assert.ok(frames.length >= 60 && counters[3] >= 12 && counters[4] >= 12 && counters[5] >= 1, whole.slice(-80));
+  for (const chunk of [1, 2, 3, 5, 64, 257, 4096]) {
+    assert.equal(run(chunk), whole, `chunk ${String(chunk)}`);
+  }
+});
+
 await test("GPS time, support matrix", () => {
   assert.equal(epoch2time([1980, 1, 6, 0, 0, 0]), 315964800);
   assert.equal(gpst2time(0, 0), 315964800);
