@@ -60,9 +60,12 @@ export function lengthField(data: Uint8Array): number {
  * (UnsupportedVersion).
  */
 export function checkFrame(data: Uint8Array): number {
+  // The offsets and header bytes are literals here: an exported constant is a module cell,
+  // read and checked on every use, and this runs once for every packet decoded.
   const n = data.length;
   if (n >= 1) {
-    const second = secondHeaderByte(data[0]);
+    const first = data[0];
+    const second = first === 0xA8 ? 0xE5 : first === 0x8A ? 0x5E : -1;
     if (second < 0) {
       throw new BadHeader(`byte 0 is ${hexByte(data[0])}: not a packet header (${hexByte(HOST_HEADER[0])} or ${hexByte(GCU_HEADER[0])})`);
     }
@@ -73,8 +76,8 @@ export function checkFrame(data: Uint8Array): number {
   if (n < 4) {
     throw new Truncated(`${String(n)} bytes: the header and length need 4`);
   }
-  const length = data[LENGTH_OFFSET] | (data[LENGTH_OFFSET + 1] << 8);
-  if (length < MIN_LENGTH || length > MAX_LENGTH) {
+  const length = data[2] | (data[3] << 8);
+  if (length < 72 || length > 257) {
     throw new BadLength(`length field ${String(length)} is outside [${String(MIN_LENGTH)}, ${String(MAX_LENGTH)}]`);
   }
   if (n < length) {
@@ -88,8 +91,8 @@ export function checkFrame(data: Uint8Array): number {
   if (crc !== got) {
     throw new BadCrc(`CRC is 0x${got.toString(16).toUpperCase().padStart(4, "0")}, the packet's bytes give 0x${crc.toString(16).toUpperCase().padStart(4, "0")}`);
   }
-  const version = data[VERSION_OFFSET];
-  if (!VERSIONS.includes(version)) {
+  const version = data[4];
+  if (version !== 1 && version !== 2) {
     throw new UnsupportedVersion(`protocol version byte ${hexByte(version)} is not supported (${VERSIONS.join(", ")})`);
   }
   return version;

@@ -151,15 +151,15 @@ function hasSub(view: DataView): boolean {
 /** Decodes a packet whose framing {@link checkFrame} accepted with this version byte. */
 export function decodeBody(data: Uint8Array): Packet {
   const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
-  const order = data[ORDER_OFFSET];
+  const order = data[69];
   const sub = hasSub(view);
-  if (directionOf(data) === "host") {
+  if (data[0] === 0xA8) {
     return {
       direction: "host",
       version: VERSION,
       main: readHostMain(view, data),
       sub: sub ? readHostSub(view, data) : null,
-      command: readParams(order, view, data, PAYLOAD_OFFSET, data.length - 2),
+      command: readParams(order, view, data, 70, data.length - 2),
     };
   }
   return {
@@ -167,7 +167,7 @@ export function decodeBody(data: Uint8Array): Packet {
     version: VERSION,
     main: readGcuMain(view, data),
     sub: sub ? readGcuSub(view, data) : null,
-    feedback: readFeedback(order, data, PAYLOAD_OFFSET, data.length - 2),
+    feedback: readFeedback(order, data, 70, data.length - 2),
   };
 }
 
