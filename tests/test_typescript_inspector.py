@@ -139,6 +139,21 @@ def test_inspector_pages_agree_with_python(tmp_path: Path) -> None:
     conn.close()
     write_pcapng(tcp, tmp_path / "tcp.pcapng")
     jobs.append({"kind": "file", "via": "input", "name": "tcp.pcapng", "path": str(tmp_path / "tcp.pcapng")})
+    # TCP reassembly: a packet split across two segments that arrive out of order, its first
+    # half retransmitted after both, then a whole packet: the page must order the segments by
+    # their sequence numbers (in capture order the bytes are the second half, then the first).
+    reorder = Pcap()
+    conn = TcpStream(reorder, host, 40001, gcu, 2332)
+    conn.handshake()
+    split, whole = [g for g in GOLDEN if g[0] == 0xA8][:2]
+    first_half = conn.send("client", split[:30]) - 1
+    conn.send("client", split[30:])
+    conn.send("client", whole)
+    recs = reorder.records
+    recs[first_half], recs[first_half + 1] = recs[first_half + 1], recs[first_half]
+    recs.append(recs[first_half + 1])
+    reorder.write(tmp_path / "tcp-reorder.pcap")
+    jobs.append({"kind": "file", "via": "input", "name": "tcp-reorder.pcap", "path": str(tmp_path / "tcp-reorder.pcap")})
     # The builder: every command of the newest version with in-range values, and one out of range.
     newest = max(xfgcu.BY_VERSION)
     builds: list[tuple[str, dict[str, int], bytes | None]] = []
@@ -182,6 +197,9 @@ def test_inspector_pages_agree_with_python(tmp_path: Path) -> None:
         shown = [r["fields"] for r in tc["rows"] if r["stream"] == stream and r["kind"] == "packet"]
         assert shown == [python_view(g)[1] for g in GOLDEN if g[0] == flow[0]], stream
     assert all(r["kind"] == "packet" for r in tc["rows"]), tc["rows"]
+    ro = got["tcp-reorder.pcap"]
+    assert [r["kind"] for r in ro["rows"]] == ["packet", "packet"], ro["rows"]
+    assert [r["fields"] for r in ro["rows"]] == [python_view(split)[1], python_view(whole)[1]]
     for i, (_, _, expected) in enumerate(builds):
         ans = got[f"build{i}"]
         if expected is None:

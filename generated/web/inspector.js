@@ -296,13 +296,13 @@ const Inspector = (() => {
       return [{ name: "raw bytes", data: buf, datagrams: false }];
     }
     const flows = new Map();
-    const add = (name, data, datagram) => {
+    const add = (name, data, datagram, seq = null, syn = false) => {
       if (datagram) {
         flows.set(`${name} #${flows.size}`, { name, data, datagrams: true });
         return;
       }
       const flow = flows.get(name) ?? { name, parts: [], datagrams: false };
-      flow.parts.push(data);
+      flow.parts.push({ data, seq, syn });
       flows.set(name, flow);
     };
     for (const p of packets) {
@@ -313,9 +313,36 @@ const Inspector = (() => {
       }
       if (!ip) continue;
       const t = transport(ip[0], ip[1]);
-      if (t) add(t.name, t.payload, t.udp);
+      if (t) add(t.name, t.payload, t.udp, t.seq, t.syn);
     }
-    return [...flows.values()].map((f) => (f.parts ? { name: f.name, data: concat(f.parts), datagrams: false } : f));
+    return [...flows.values()].map((f) => {
+      if (!f.parts) return f;
+      const tcp = f.parts[0].seq !== null;
+      return { name: f.name, data: tcp ? reassemble(f.parts) : concat(f.parts.map((s) => s.data)), datagrams: false };
+    });
+  }
+  /**
+   * The bytes of one direction of a TCP connection, in sequence order: segments sorted by their
+   * sequence number (relative to the SYN's, or to the lowest seen, modulo 2^32), retransmitted
+   * bytes taken once. Bytes the capture lacks are left out; the stream parser then sees the
+   * discontinuity as it would see a line fault (a candidate that fails its CRC, stray bytes).
+   */
+  function reassemble(segments) {
+    const syn = segments.find((s) => s.syn);
+    let base = syn ? (syn.seq + 1) >>> 0 : segments[0].seq;
+    if (!syn) for (const s of segments) if (((s.seq - base) | 0) < 0) base = s.seq;
+    const parts = segments
+      .filter((s) => s.data.length > 0)
+      .map((s, i) => ({ at: ((s.syn ? s.seq + 1 : s.seq) - base) | 0, data: s.data, i }))
+      .sort((a, b) => a.at - b.at || a.i - b.i);
+    const out = [];
+    let end = 0;
+    for (const { at, data } of parts) {
+      if (at + data.length <= end) continue; // retransmitted: every byte taken already
+      out.push(at >= end ? data : data.subarray(end - at));
+      end = at + data.length;
+    }
+    return concat(out);
   }
   function ether(d) {
     if (d.length < 14) return null;
@@ -344,7 +371,8 @@ const Inspector = (() => {
     if (proto === 17 && seg.length >= 8) return { udp: true, name: `UDP ${src}:${(seg[0] << 8) | seg[1]} > ${dst}:${(seg[2] << 8) | seg[3]}`, payload: seg.subarray(8) };
     if (proto === 6 && seg.length >= 20) {
       const off = (seg[12] >> 4) * 4;
-      return { udp: false, name: `TCP ${src}:${(seg[0] << 8) | seg[1]} > ${dst}:${(seg[2] << 8) | seg[3]}`, payload: seg.subarray(off) };
+      const seq = ((seg[4] << 24) | (seg[5] << 16) | (seg[6] << 8) | seg[7]) >>> 0;
+      return { udp: false, name: `TCP ${src}:${(seg[0] << 8) | seg[1]} > ${dst}:${(seg[2] << 8) | seg[3]}`, payload: seg.subarray(off), seq, syn: (seg[13] & 0x02) !== 0 };
     }
     return null;
   }
@@ -397,5 +425,5 @@ const Inspector = (() => {
     return data;
   }
 
-  return { SPEC, BY_VERSION, decode, scan, streamsOf, parseHex, build, toHex, crc16, LIMITS };
+  return { SPEC, BY_VERSION, decode, scan, streamsOf, reassemble, parseHex, build, toHex, crc16, LIMITS };
 })();
