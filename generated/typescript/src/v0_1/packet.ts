@@ -136,16 +136,18 @@ export function encode(packet: Packet, options?: EncodeOptions): Uint8Array {
   return data.slice(0, length);
 }
 
-/** True unless bytes 37-68 (the sub frame) are all zero. */
+/** True unless bytes 37-68 (the sub frame) are all zero: read as 32-bit words. */
 function hasSub(view: DataView): boolean {
-  return (view.getUint32(37) |
+  return (
+    view.getUint32(37) |
     view.getUint32(41) |
     view.getUint32(45) |
     view.getUint32(49) |
     view.getUint32(53) |
     view.getUint32(57) |
     view.getUint32(61) |
-    view.getUint32(65)) !== 0;
+    view.getUint32(65)
+  ) !== 0;
 }
 
 /** Decodes a packet whose framing {@link checkFrame} accepted with this version byte. */
