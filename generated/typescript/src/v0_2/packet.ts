@@ -87,14 +87,14 @@ const SCRATCH_VIEW = new DataView(SCRATCH.buffer);
  * same bytes.
  */
 export function encode(packet: Packet, options?: EncodeOptions): Uint8Array {
-  const strict = options?.strict === true;
+  const strict = options?.strict ?? false;
   if ((packet.version as number) !== VERSION) {
     checkInteger(InvalidValue, "version", packet.version, 0, 255);
     throw new InvalidValue(`version: ${String(packet.version)}, but this is a protocol V0.2 (version ${String(VERSION)}) packet`);
   }
   // Each field is checked as it is written, in wire order, into SCRATCH; the packet is a copy
-  // of its first `length` bytes. Bytes the packet does not set (the sub frame when there is
-  // none) are zeroed first.
+  // of its first `length` bytes. The sub frame's bytes are zeroed when there is none; every
+  // other byte of the packet is written (the templates check that fields cover every byte).
   const data = SCRATCH;
   const view = SCRATCH_VIEW;
   let payload: number;
