@@ -496,7 +496,7 @@ UNRENDERABLE: dict[str, tuple[str, list[str], str | None]] = {
     "six-pod-codes": (
         "rust",
         ["{op: remove, at: enums/pod_code/values/z_7}"],
-        "templates/rust/src/{protocol}/enums.rs.j2 takes spec.enum('pod_code').values[6] for a doctest: fewer than seven pod codes fail",
+        None,  # fixed: the doctest takes the last pod code when there are fewer than seven
     ),
     "no-transport-docs": (
         "docs",
