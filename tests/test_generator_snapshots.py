@@ -108,10 +108,6 @@ FIXTURES = (
             "wireshark": ("gcu.lua",),
             "docs": ("gcu-v9.0.1.md",),
         },
-        defects={
-            "web": "templates/web/filters.py gives the inspector the CRC's poly and init but not its xor_out,"
-            " so the inspector's crc16 is wrong for a CRC with an xor-out",
-        },
     ),
 )
 BY_NAME = {f.name: f for f in FIXTURES}

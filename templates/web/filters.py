@@ -57,7 +57,7 @@ def inspector_model(protocols: Any, spec: Any) -> str:
         "packet": {
             k: getattr(pk, k) for k in ("length_offset", "version_offset", "order_offset", "payload_offset", "min_length", "max_length")
         },
-        "crc": {"poly": spec.crc.poly, "init": spec.crc.init, "name": spec.crc.name},
+        "crc": {"poly": spec.crc.poly, "init": spec.crc.init, "xor_out": spec.crc.xor_out, "name": spec.crc.name},
         "protocols": [_protocol(p) for p in protocols],
     }
     return json.dumps(model, sort_keys=True, separators=(",", ":"), ensure_ascii=True).replace("</", "<\\/")
