@@ -110,6 +110,18 @@ impl StreamParser {
     /// Adds bytes; calls `on_packet` with each complete packet they finish, in order.
     pub fn feed(&mut self, mut data: &[u8], mut on_packet: impl FnMut(&[u8])) {
         while !data.is_empty() {
+            if self.len == 0 {
+                // Nothing held: scan the caller's bytes where they are and keep only the
+                // undecided candidate at their end (always shorter than MAX_LENGTH).
+                let used = self.scan(data, &mut on_packet);
+                let rest = data.get(used..).unwrap_or(&[]);
+                if let Some(dst) = self.buf.get_mut(..rest.len()) {
+                    dst.copy_from_slice(rest);
+                    self.len = rest.len();
+                    return;
+                }
+                data = rest; // cannot happen; the buffered steps below take it
+            }
             // Never hold more than one maximum-size packet: take what fits, parse, repeat.
             let room = MAX_LENGTH.saturating_sub(self.len);
             if room == 0 {
@@ -143,14 +155,15 @@ impl StreamParser {
         }
     }
 
-    fn held(&self) -> &[u8] {
-        self.buf.get(..self.len).unwrap_or(&[])
-    }
-
     fn drop_front(&mut self, n: usize) {
         let n = n.min(self.len);
         self.buf.copy_within(n..self.len, 0);
         self.len = self.len.saturating_sub(n);
+        self.skip(n);
+    }
+
+    /// Counts `n` dropped bytes.
+    fn skip(&mut self, n: usize) {
         self.skipped_bytes = self.skipped_bytes.saturating_add(n);
         if !self.in_garbage {
             self.garbage_runs = self.garbage_runs.saturating_add(1);
@@ -158,54 +171,67 @@ impl StreamParser {
         }
     }
 
-    fn take_packet(&mut self, length: usize, on_packet: &mut impl FnMut(&[u8])) {
-        on_packet(self.buf.get(..length).unwrap_or(&[]));
-        let length = length.min(self.len);
-        self.buf.copy_within(length..self.len, 0);
-        self.len = self.len.saturating_sub(length);
-        self.in_garbage = false;
-        self.packets = self.packets.saturating_add(1);
+    /// Parses the held bytes and keeps what is left undecided.
+    fn parse(&mut self, on_packet: &mut impl FnMut(&[u8])) {
+        // A copy (`scan` counts while it reads); only when a candidate spans two `feed` calls.
+        let held = self.buf;
+        let used = self
+            .scan(held.get(..self.len).unwrap_or(&[]), on_packet)
+            .min(self.len);
+        self.buf.copy_within(used..self.len, 0);
+        self.len = self.len.saturating_sub(used);
     }
 
-    fn parse(&mut self, on_packet: &mut impl FnMut(&[u8])) {
-        while self.len > 0 {
-            let start = find_header(self.held());
+    /// Decides what it can from the front of `buf`: drops (and counts) garbage and rejected
+    /// candidates, passes each packet to `on_packet`; returns how many bytes it decided. The
+    /// rest is the start of a candidate that needs more bytes.
+    fn scan(&mut self, buf: &[u8], on_packet: &mut impl FnMut(&[u8])) -> usize {
+        let mut at = 0;
+        while let Some(rest) = buf.get(at..).filter(|rest| !rest.is_empty()) {
+            let start = find_header(rest);
             if start > 0 {
-                self.drop_front(start);
+                self.skip(start);
+                at = at.saturating_add(start);
                 continue;
             }
-            let buf = self.held();
-            if buf.len() < 4 {
-                return; // a header pair (or a lone first byte at the end): wait for the length
+            if rest.len() < 4 {
+                break; // a header pair (or a lone first byte at the end): wait for the length
             }
-            let length = usize::from(u16::from_le_bytes(take(buf, 2)));
+            let length = usize::from(u16::from_le_bytes(take(rest, 2)));
             if !(MIN_LENGTH..=MAX_LENGTH).contains(&length) {
                 self.bad_lengths = self.bad_lengths.saturating_add(1);
-                self.drop_front(1);
+                self.skip(1);
+                at = at.saturating_add(1);
                 continue;
             }
-            if buf.len() <= ORDER_AT {
-                return;
+            if rest.len() <= ORDER_AT {
+                break;
             }
-            let from_gcu = byte(buf, 0) == GCU_HEADER[0];
-            let limit = limit(byte(buf, 4), byte(buf, ORDER_AT), from_gcu);
+            let from_gcu = byte(rest, 0) == GCU_HEADER[0];
+            let limit = limit(byte(rest, 4), byte(rest, ORDER_AT), from_gcu);
             if length > limit {
                 self.bad_lengths = self.bad_lengths.saturating_add(1);
-                self.drop_front(1);
+                self.skip(1);
+                at = at.saturating_add(1);
                 continue;
             }
-            if buf.len() < length {
-                return;
+            if rest.len() < length {
+                break;
             }
             let crc_at = length.saturating_sub(2);
-            let sent = u16::from_be_bytes(take(buf, crc_at));
-            if crc16(buf.get(..crc_at).unwrap_or(&[])) != sent {
+            let sent = u16::from_be_bytes(take(rest, crc_at));
+            if crc16(rest.get(..crc_at).unwrap_or(&[])) != sent {
                 self.crc_errors = self.crc_errors.saturating_add(1);
-                self.drop_front(1);
+                self.skip(1);
+                at = at.saturating_add(1);
                 continue;
             }
-            self.take_packet(length, on_packet);
+            on_packet(rest.get(..length).unwrap_or(&[]));
+            self.in_garbage = false;
+            self.packets = self.packets.saturating_add(1);
+            at = at.saturating_add(length);
         }
+        at
     }
 }
 
@@ -222,14 +248,28 @@ fn limit(version: u8, order: u8, from_gcu: bool) -> usize {
 /// The offset of the first possible packet start: a header pair, or a first header byte at
 /// the very end; `buf.len()` when there is none.
 fn find_header(buf: &[u8]) -> usize {
-    let pair = buf
-        .windows(2)
-        .position(|w| w == HOST_HEADER || w == GCU_HEADER);
-    match pair {
-        Some(i) => i,
-        None => match buf.last() {
-            Some(&b) if b == HOST_HEADER[0] || b == GCU_HEADER[0] => buf.len().saturating_sub(1),
-            _ => buf.len(),
-        },
+    let mut from = 0;
+    while let Some(i) = find_first_byte(buf.get(from..).unwrap_or(&[])) {
+        let i = i.saturating_add(from);
+        match (byte(buf, i), buf.get(i.saturating_add(1))) {
+            (_, None) => return i,
+            (b, Some(&next)) if [b, next] == HOST_HEADER || [b, next] == GCU_HEADER => return i,
+            _ => from = i.saturating_add(1),
+        }
     }
+    buf.len()
+}
+
+/// The offset of the first byte of `buf` that can start a header (of either direction).
+/// Sixteen bytes are tested at a time without an early exit, which compiles to vector
+/// compares; the block with a hit is then searched byte by byte.
+fn find_first_byte(buf: &[u8]) -> Option<usize> {
+    let is_first = |b: u8| (b == HOST_HEADER[0]) | (b == GCU_HEADER[0]);
+    let clean = buf
+        .chunks_exact(16)
+        .take_while(|block| !block.iter().fold(false, |hit, &b| hit | is_first(b)))
+        .count();
+    let from = clean.saturating_mul(16);
+    let i = buf.get(from..)?.iter().position(|&b| is_first(b))?;
+    Some(i.saturating_add(from))
 }

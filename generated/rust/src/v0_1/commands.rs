@@ -611,7 +611,7 @@ impl GazeGuide {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 12]) -> Result<Self, Error> {
         let value = Self {
             lon: i32::from_le_bytes(take(p, 0)),
             lat: i32::from_le_bytes(take(p, 4)),
@@ -750,7 +750,7 @@ impl Track {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 10]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x01 {
             return Err(Error::BadParams(Invalid {
@@ -821,7 +821,7 @@ impl ClickToAim {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 5]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x01 {
             return Err(Error::BadParams(Invalid {
@@ -873,7 +873,7 @@ impl Shutter {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -918,7 +918,7 @@ impl Record {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -957,7 +957,7 @@ impl ZoomIn {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -996,7 +996,7 @@ impl ZoomOut {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -1035,7 +1035,7 @@ impl ZoomStop {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -1089,7 +1089,7 @@ impl ZoomTo {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 3]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
             zoom: i16::from_le_bytes(take(p, 1)),
@@ -1138,7 +1138,7 @@ impl Palette {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 2]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
             return Err(Error::BadParams(Invalid {
@@ -1194,7 +1194,7 @@ impl NightVision {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 2]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x01 {
             return Err(Error::BadParams(Invalid {
@@ -1251,7 +1251,7 @@ impl Osd {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             display: OnOff::from_raw(u8::from_le_bytes(take(p, 0))),
         };
@@ -1297,7 +1297,7 @@ impl Pip {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             mode: u8::from_le_bytes(take(p, 0)),
         };
@@ -1341,7 +1341,7 @@ impl Lighting {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             intensity: u8::from_le_bytes(take(p, 0)),
         };
@@ -1387,7 +1387,7 @@ impl Ranging {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             mode: RangingMode::from_raw(u8::from_le_bytes(take(p, 0))),
         };
@@ -1665,9 +1665,10 @@ impl Command {
                 Self::EulerControl
             }
             0x15 => {
-                if p.len() != 12 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 12]>::try_from(p) else {
                     return Err(bad_size("gaze_guide", p.len(), 12));
-                }
+                };
                 Self::GazeGuide(GazeGuide::read(p)?)
             }
             0x16 => {
@@ -1677,57 +1678,66 @@ impl Command {
                 Self::GazeLock
             }
             0x17 => {
-                if p.len() != 10 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 10]>::try_from(p) else {
                     return Err(bad_size("track", p.len(), 10));
-                }
+                };
                 Self::Track(Track::read(p)?)
             }
             0x1A => {
-                if p.len() != 5 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 5]>::try_from(p) else {
                     return Err(bad_size("click_to_aim", p.len(), 5));
-                }
+                };
                 Self::ClickToAim(ClickToAim::read(p)?)
             }
             0x20 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("shutter", p.len(), 1));
-                }
+                };
                 Self::Shutter(Shutter::read(p)?)
             }
             0x21 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("record", p.len(), 1));
-                }
+                };
                 Self::Record(Record::read(p)?)
             }
             0x22 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("zoom_in", p.len(), 1));
-                }
+                };
                 Self::ZoomIn(ZoomIn::read(p)?)
             }
             0x23 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("zoom_out", p.len(), 1));
-                }
+                };
                 Self::ZoomOut(ZoomOut::read(p)?)
             }
             0x24 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("zoom_stop", p.len(), 1));
-                }
+                };
                 Self::ZoomStop(ZoomStop::read(p)?)
             }
             0x25 => {
-                if p.len() != 3 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 3]>::try_from(p) else {
                     return Err(bad_size("zoom_to", p.len(), 3));
-                }
+                };
                 Self::ZoomTo(ZoomTo::read(p)?)
             }
             0x26 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("focus", p.len(), 1));
-                }
+                };
                 let raw = u8::from_le_bytes(take(p, 0));
                 if raw != 0x01 {
                     return Err(Error::BadParams(Invalid {
@@ -1740,39 +1750,45 @@ impl Command {
                 Self::Focus
             }
             0x2A => {
-                if p.len() != 2 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 2]>::try_from(p) else {
                     return Err(bad_size("palette", p.len(), 2));
-                }
+                };
                 Self::Palette(Palette::read(p)?)
             }
             0x2B => {
-                if p.len() != 2 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 2]>::try_from(p) else {
                     return Err(bad_size("night_vision", p.len(), 2));
-                }
+                };
                 Self::NightVision(NightVision::read(p)?)
             }
             0x73 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("osd", p.len(), 1));
-                }
+                };
                 Self::Osd(Osd::read(p)?)
             }
             0x74 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("pip", p.len(), 1));
-                }
+                };
                 Self::Pip(Pip::read(p)?)
             }
             0x80 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("lighting", p.len(), 1));
-                }
+                };
                 Self::Lighting(Lighting::read(p)?)
             }
             0x81 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("ranging", p.len(), 1));
-                }
+                };
                 Self::Ranging(Ranging::read(p)?)
             }
             _ => {

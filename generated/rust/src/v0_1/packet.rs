@@ -145,10 +145,14 @@ impl HostPacket {
         let length = check_room(out, self.version, self.command.params_len())?;
         let out = out.get_mut(..length).unwrap_or(&mut []);
         put(out, 0, &HOST_HEADER);
-        put(out, MAIN_AT, &self.main.to_bytes());
-        match &self.sub {
-            Some(sub) => put(out, SUB_AT, &sub.to_bytes()),
-            None => put(out, SUB_AT, &[0; FRAME]),
+        if let Some(b) = frame_mut(out, MAIN_AT) {
+            self.main.write_into(b);
+        }
+        if let Some(b) = frame_mut(out, SUB_AT) {
+            match &self.sub {
+                Some(sub) => sub.write_into(b),
+                None => b.fill(0),
+            }
         }
         put(out, ORDER_AT, &[self.command.order()]);
         self.command
@@ -164,16 +168,26 @@ impl GcuPacket {
         let length = check_room(out, self.version, self.feedback.payload_len())?;
         let out = out.get_mut(..length).unwrap_or(&mut []);
         put(out, 0, &GCU_HEADER);
-        put(out, MAIN_AT, &self.main.to_bytes());
-        match &self.sub {
-            Some(sub) => put(out, SUB_AT, &sub.to_bytes()),
-            None => put(out, SUB_AT, &[0; FRAME]),
+        if let Some(b) = frame_mut(out, MAIN_AT) {
+            self.main.write_into(b);
+        }
+        if let Some(b) = frame_mut(out, SUB_AT) {
+            match &self.sub {
+                Some(sub) => sub.write_into(b),
+                None => b.fill(0),
+            }
         }
         put(out, ORDER_AT, &[self.feedback.order()]);
         self.feedback
             .write_payload(out.get_mut(PAYLOAD_AT..).unwrap_or(&mut []));
         Ok(seal(out, self.version))
     }
+}
+
+/// The frame of `out` at `at`, to be written in place (`None` past the end: callers check lengths first).
+fn frame_mut(out: &mut [u8], at: usize) -> Option<&mut [u8; FRAME]> {
+    out.get_mut(at..at.saturating_add(FRAME))
+        .and_then(|s| s.try_into().ok())
 }
 
 /// The length of a packet with `payload` bytes after its order byte, once `version` is this
@@ -255,19 +269,28 @@ pub(crate) fn decode_body(data: &[u8], direction: Direction) -> Result<Packet, E
     let payload = data
         .get(PAYLOAD_AT..data.len().saturating_sub(2))
         .unwrap_or(&[]);
+    // The command first (the only step that can fail), then the frames straight into the
+    // packet: read after the command's match, they are not kept in registers and spilled
+    // across it.
     Ok(match direction {
-        Direction::Host => Packet::Host(HostPacket {
-            version,
-            main: HostMain::from_bytes(main),
-            sub: has_sub.then(|| HostSub::from_bytes(sub)),
-            command: Command::read_params(order, payload)?,
-        }),
-        Direction::Gcu => Packet::Gcu(GcuPacket {
-            version,
-            main: GcuMain::from_bytes(main),
-            sub: has_sub.then(|| GcuSub::from_bytes(sub)),
-            feedback: Feedback::read_payload(order, payload)?,
-        }),
+        Direction::Host => {
+            let command = Command::read_params(order, payload)?;
+            Packet::Host(HostPacket {
+                version,
+                main: HostMain::from_bytes(main),
+                sub: has_sub.then(|| HostSub::from_bytes(sub)),
+                command,
+            })
+        }
+        Direction::Gcu => {
+            let feedback = Feedback::read_payload(order, payload)?;
+            Packet::Gcu(GcuPacket {
+                version,
+                main: GcuMain::from_bytes(main),
+                sub: has_sub.then(|| GcuSub::from_bytes(sub)),
+                feedback,
+            })
+        }
     })
 }
 

@@ -751,7 +751,7 @@ impl GazeGuide {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 12]) -> Result<Self, Error> {
         let value = Self {
             lon: i32::from_le_bytes(take(p, 0)),
             lat: i32::from_le_bytes(take(p, 4)),
@@ -890,7 +890,7 @@ impl Track {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 10]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x01 {
             return Err(Error::BadParams(Invalid {
@@ -961,7 +961,7 @@ impl ClickToAim {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 5]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x01 {
             return Err(Error::BadParams(Invalid {
@@ -1017,7 +1017,7 @@ impl OsdCoordinate {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             coord: OsdCoordSource::from_raw(u8::from_le_bytes(take(p, 0))),
         };
@@ -1063,7 +1063,7 @@ impl ImageReverse {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             reverse: ImageReverseMode::from_raw(u8::from_le_bytes(take(p, 0))),
         };
@@ -1102,7 +1102,7 @@ impl TimeZone {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             zone: i8::from_le_bytes(take(p, 0)),
         };
@@ -1144,7 +1144,7 @@ impl Shutter {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -1189,7 +1189,7 @@ impl Record {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -1228,7 +1228,7 @@ impl ZoomIn {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -1267,7 +1267,7 @@ impl ZoomOut {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -1306,7 +1306,7 @@ impl ZoomStop {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -1360,7 +1360,7 @@ impl ZoomTo {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 3]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
             zoom: i16::from_le_bytes(take(p, 1)),
@@ -1409,7 +1409,7 @@ impl Palette {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 2]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
             return Err(Error::BadParams(Invalid {
@@ -1465,7 +1465,7 @@ impl NightVision {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 2]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x01 {
             return Err(Error::BadParams(Invalid {
@@ -1560,7 +1560,7 @@ impl AreaTemp {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 10]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
             return Err(Error::BadParams(Invalid {
@@ -1628,7 +1628,7 @@ impl TempAlert {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 6]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
             return Err(Error::BadParams(Invalid {
@@ -1736,7 +1736,7 @@ impl Isotherm {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 6]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
             return Err(Error::BadParams(Invalid {
@@ -1856,7 +1856,7 @@ impl SpotTemp {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 6]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
             return Err(Error::BadParams(Invalid {
@@ -1915,7 +1915,7 @@ impl Osd {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             display: OnOff::from_raw(u8::from_le_bytes(take(p, 0))),
         };
@@ -1960,7 +1960,7 @@ impl Pip {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             mode: u8::from_le_bytes(take(p, 0)),
         };
@@ -2006,7 +2006,7 @@ impl Detection {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             enable: OnOff::from_raw(u8::from_le_bytes(take(p, 0))),
         };
@@ -2052,7 +2052,7 @@ impl DigitalZoom {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             enable: OnOff::from_raw(u8::from_le_bytes(take(p, 0))),
         };
@@ -2096,7 +2096,7 @@ impl Lighting {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             intensity: u8::from_le_bytes(take(p, 0)),
         };
@@ -2142,7 +2142,7 @@ impl Ranging {
     }
 
     #[inline]
-    fn read(p: &[u8]) -> Result<Self, Error> {
+    fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             mode: RangingMode::from_raw(u8::from_le_bytes(take(p, 0))),
         };
@@ -2448,21 +2448,24 @@ impl Command {
                 Self::Neutral
             }
             0x06 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("osd_coordinate", p.len(), 1));
-                }
+                };
                 Self::OsdCoordinate(OsdCoordinate::read(p)?)
             }
             0x07 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("image_reverse", p.len(), 1));
-                }
+                };
                 Self::ImageReverse(ImageReverse::read(p)?)
             }
             0x08 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("time_zone", p.len(), 1));
-                }
+                };
                 Self::TimeZone(TimeZone::read(p)?)
             }
             0x10 => {
@@ -2496,9 +2499,10 @@ impl Command {
                 Self::EulerControl
             }
             0x15 => {
-                if p.len() != 12 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 12]>::try_from(p) else {
                     return Err(bad_size("gaze_guide", p.len(), 12));
-                }
+                };
                 Self::GazeGuide(GazeGuide::read(p)?)
             }
             0x16 => {
@@ -2508,15 +2512,17 @@ impl Command {
                 Self::GazeLock
             }
             0x17 => {
-                if p.len() != 10 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 10]>::try_from(p) else {
                     return Err(bad_size("track", p.len(), 10));
-                }
+                };
                 Self::Track(Track::read(p)?)
             }
             0x1A => {
-                if p.len() != 5 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 5]>::try_from(p) else {
                     return Err(bad_size("click_to_aim", p.len(), 5));
-                }
+                };
                 Self::ClickToAim(ClickToAim::read(p)?)
             }
             0x1C => {
@@ -2526,45 +2532,52 @@ impl Command {
                 Self::Fpv
             }
             0x20 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("shutter", p.len(), 1));
-                }
+                };
                 Self::Shutter(Shutter::read(p)?)
             }
             0x21 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("record", p.len(), 1));
-                }
+                };
                 Self::Record(Record::read(p)?)
             }
             0x22 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("zoom_in", p.len(), 1));
-                }
+                };
                 Self::ZoomIn(ZoomIn::read(p)?)
             }
             0x23 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("zoom_out", p.len(), 1));
-                }
+                };
                 Self::ZoomOut(ZoomOut::read(p)?)
             }
             0x24 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("zoom_stop", p.len(), 1));
-                }
+                };
                 Self::ZoomStop(ZoomStop::read(p)?)
             }
             0x25 => {
-                if p.len() != 3 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 3]>::try_from(p) else {
                     return Err(bad_size("zoom_to", p.len(), 3));
-                }
+                };
                 Self::ZoomTo(ZoomTo::read(p)?)
             }
             0x26 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("focus", p.len(), 1));
-                }
+                };
                 let raw = u8::from_le_bytes(take(p, 0));
                 if raw != 0x01 {
                     return Err(Error::BadParams(Invalid {
@@ -2577,75 +2590,87 @@ impl Command {
                 Self::Focus
             }
             0x2A => {
-                if p.len() != 2 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 2]>::try_from(p) else {
                     return Err(bad_size("palette", p.len(), 2));
-                }
+                };
                 Self::Palette(Palette::read(p)?)
             }
             0x2B => {
-                if p.len() != 2 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 2]>::try_from(p) else {
                     return Err(bad_size("night_vision", p.len(), 2));
-                }
+                };
                 Self::NightVision(NightVision::read(p)?)
             }
             0x30 => {
-                if p.len() != 10 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 10]>::try_from(p) else {
                     return Err(bad_size("area_temp", p.len(), 10));
-                }
+                };
                 Self::AreaTemp(AreaTemp::read(p)?)
             }
             0x31 => {
-                if p.len() != 6 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 6]>::try_from(p) else {
                     return Err(bad_size("temp_alert", p.len(), 6));
-                }
+                };
                 Self::TempAlert(TempAlert::read(p)?)
             }
             0x32 => {
-                if p.len() != 6 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 6]>::try_from(p) else {
                     return Err(bad_size("isotherm", p.len(), 6));
-                }
+                };
                 Self::Isotherm(Isotherm::read(p)?)
             }
             0x33 => {
-                if p.len() != 6 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 6]>::try_from(p) else {
                     return Err(bad_size("spot_temp", p.len(), 6));
-                }
+                };
                 Self::SpotTemp(SpotTemp::read(p)?)
             }
             0x73 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("osd", p.len(), 1));
-                }
+                };
                 Self::Osd(Osd::read(p)?)
             }
             0x74 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("pip", p.len(), 1));
-                }
+                };
                 Self::Pip(Pip::read(p)?)
             }
             0x75 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("detection", p.len(), 1));
-                }
+                };
                 Self::Detection(Detection::read(p)?)
             }
             0x76 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("digital_zoom", p.len(), 1));
-                }
+                };
                 Self::DigitalZoom(DigitalZoom::read(p)?)
             }
             0x80 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("lighting", p.len(), 1));
-                }
+                };
                 Self::Lighting(Lighting::read(p)?)
             }
             0x81 => {
-                if p.len() != 1 {
+                // One length check; the reads after it are at constant offsets of an array.
+                let Ok(p) = <&[u8; 1]>::try_from(p) else {
                     return Err(bad_size("ranging", p.len(), 1));
-                }
+                };
                 Self::Ranging(Ranging::read(p)?)
             }
             _ => {

@@ -174,22 +174,27 @@ impl HostMain {
     /// The frame's 32 bytes.
     pub fn to_bytes(&self) -> [u8; 32] {
         let mut b = [0u8; 32];
-        put(&mut b, 0, &self.roll_control.to_le_bytes());
-        put(&mut b, 2, &self.pitch_control.to_le_bytes());
-        put(&mut b, 4, &self.yaw_control.to_le_bytes());
-        put(&mut b, 6, &self.status.0.to_le_bytes());
-        put(&mut b, 7, &self.carrier_roll.to_le_bytes());
-        put(&mut b, 9, &self.carrier_pitch.to_le_bytes());
-        put(&mut b, 11, &self.carrier_yaw.to_le_bytes());
-        put(&mut b, 13, &self.carrier_accel_north.to_le_bytes());
-        put(&mut b, 15, &self.carrier_accel_east.to_le_bytes());
-        put(&mut b, 17, &self.carrier_accel_up.to_le_bytes());
-        put(&mut b, 19, &self.carrier_vel_north.to_le_bytes());
-        put(&mut b, 21, &self.carrier_vel_east.to_le_bytes());
-        put(&mut b, 23, &self.carrier_vel_up.to_le_bytes());
-        put(&mut b, 25, &self.sub_request.raw().to_le_bytes());
-        put(&mut b, 26, &self.reserved_31_36);
+        self.write_into(&mut b);
         b
+    }
+
+    /// Writes the frame's 32 bytes into `b` (every byte: the fields cover the frame).
+    pub(crate) fn write_into(&self, b: &mut [u8; 32]) {
+        put(b, 0, &self.roll_control.to_le_bytes());
+        put(b, 2, &self.pitch_control.to_le_bytes());
+        put(b, 4, &self.yaw_control.to_le_bytes());
+        put(b, 6, &self.status.0.to_le_bytes());
+        put(b, 7, &self.carrier_roll.to_le_bytes());
+        put(b, 9, &self.carrier_pitch.to_le_bytes());
+        put(b, 11, &self.carrier_yaw.to_le_bytes());
+        put(b, 13, &self.carrier_accel_north.to_le_bytes());
+        put(b, 15, &self.carrier_accel_east.to_le_bytes());
+        put(b, 17, &self.carrier_accel_up.to_le_bytes());
+        put(b, 19, &self.carrier_vel_north.to_le_bytes());
+        put(b, 21, &self.carrier_vel_east.to_le_bytes());
+        put(b, 23, &self.carrier_vel_up.to_le_bytes());
+        put(b, 25, &self.sub_request.raw().to_le_bytes());
+        put(b, 26, &self.reserved_31_36);
     }
 
     /// `carrier_roll` in deg (raw / 100).
@@ -437,16 +442,21 @@ impl HostSub {
     /// The frame's 32 bytes.
     pub fn to_bytes(&self) -> [u8; 32] {
         let mut b = [0u8; 32];
-        put(&mut b, 0, &self.header.to_le_bytes());
-        put(&mut b, 1, &self.carrier_lon.to_le_bytes());
-        put(&mut b, 5, &self.carrier_lat.to_le_bytes());
-        put(&mut b, 9, &self.carrier_alt.to_le_bytes());
-        put(&mut b, 13, &self.satellites.to_le_bytes());
-        put(&mut b, 14, &self.gnss_time_ms.to_le_bytes());
-        put(&mut b, 18, &self.gnss_week.to_le_bytes());
-        put(&mut b, 20, &self.relative_height.to_le_bytes());
-        put(&mut b, 24, &self.reserved_61_68);
+        self.write_into(&mut b);
         b
+    }
+
+    /// Writes the frame's 32 bytes into `b` (every byte: the fields cover the frame).
+    pub(crate) fn write_into(&self, b: &mut [u8; 32]) {
+        put(b, 0, &self.header.to_le_bytes());
+        put(b, 1, &self.carrier_lon.to_le_bytes());
+        put(b, 5, &self.carrier_lat.to_le_bytes());
+        put(b, 9, &self.carrier_alt.to_le_bytes());
+        put(b, 13, &self.satellites.to_le_bytes());
+        put(b, 14, &self.gnss_time_ms.to_le_bytes());
+        put(b, 18, &self.gnss_week.to_le_bytes());
+        put(b, 20, &self.relative_height.to_le_bytes());
+        put(b, 24, &self.reserved_61_68);
     }
 
     /// `carrier_lon` in deg (raw / 10000000).
@@ -794,21 +804,26 @@ impl GcuMain {
     /// The frame's 32 bytes.
     pub fn to_bytes(&self) -> [u8; 32] {
         let mut b = [0u8; 32];
-        put(&mut b, 0, &self.mode.raw().to_le_bytes());
-        put(&mut b, 1, &self.pod_status.0.to_le_bytes());
-        put(&mut b, 3, &self.miss_horizontal.to_le_bytes());
-        put(&mut b, 5, &self.miss_vertical.to_le_bytes());
-        put(&mut b, 7, &self.rel_angle_x.to_le_bytes());
-        put(&mut b, 9, &self.rel_angle_y.to_le_bytes());
-        put(&mut b, 11, &self.rel_angle_z.to_le_bytes());
-        put(&mut b, 13, &self.abs_roll.to_le_bytes());
-        put(&mut b, 15, &self.abs_pitch.to_le_bytes());
-        put(&mut b, 17, &self.abs_yaw.to_le_bytes());
-        put(&mut b, 19, &self.ang_vel_x.to_le_bytes());
-        put(&mut b, 21, &self.ang_vel_y.to_le_bytes());
-        put(&mut b, 23, &self.ang_vel_z.to_le_bytes());
-        put(&mut b, 25, &self.reserved_30_36);
+        self.write_into(&mut b);
         b
+    }
+
+    /// Writes the frame's 32 bytes into `b` (every byte: the fields cover the frame).
+    pub(crate) fn write_into(&self, b: &mut [u8; 32]) {
+        put(b, 0, &self.mode.raw().to_le_bytes());
+        put(b, 1, &self.pod_status.0.to_le_bytes());
+        put(b, 3, &self.miss_horizontal.to_le_bytes());
+        put(b, 5, &self.miss_vertical.to_le_bytes());
+        put(b, 7, &self.rel_angle_x.to_le_bytes());
+        put(b, 9, &self.rel_angle_y.to_le_bytes());
+        put(b, 11, &self.rel_angle_z.to_le_bytes());
+        put(b, 13, &self.abs_roll.to_le_bytes());
+        put(b, 15, &self.abs_pitch.to_le_bytes());
+        put(b, 17, &self.abs_yaw.to_le_bytes());
+        put(b, 19, &self.ang_vel_x.to_le_bytes());
+        put(b, 21, &self.ang_vel_y.to_le_bytes());
+        put(b, 23, &self.ang_vel_z.to_le_bytes());
+        put(b, 25, &self.reserved_30_36);
     }
 
     /// `rel_angle_x` in deg (raw / 100).
@@ -1483,22 +1498,27 @@ impl GcuSub {
     /// The frame's 32 bytes.
     pub fn to_bytes(&self) -> [u8; 32] {
         let mut b = [0u8; 32];
-        put(&mut b, 0, &self.header.to_le_bytes());
-        put(&mut b, 1, &self.hw_version.to_le_bytes());
-        put(&mut b, 2, &self.fw_version.to_le_bytes());
-        put(&mut b, 3, &self.pod_code.raw().to_le_bytes());
-        put(&mut b, 4, &self.error_code.0.to_le_bytes());
-        put(&mut b, 6, &self.target_distance.to_le_bytes());
-        put(&mut b, 10, &self.target_lon.to_le_bytes());
-        put(&mut b, 14, &self.target_lat.to_le_bytes());
-        put(&mut b, 18, &self.target_alt.to_le_bytes());
-        put(&mut b, 22, &self.zoom_cam1.to_le_bytes());
-        put(&mut b, 24, &self.zoom_cam2.to_le_bytes());
-        put(&mut b, 26, &self.thermal_status.0.to_le_bytes());
-        put(&mut b, 27, &self.camera_status.0.to_le_bytes());
-        put(&mut b, 29, &self.time_zone.to_le_bytes());
-        put(&mut b, 30, &self.reserved_67_68);
+        self.write_into(&mut b);
         b
+    }
+
+    /// Writes the frame's 32 bytes into `b` (every byte: the fields cover the frame).
+    pub(crate) fn write_into(&self, b: &mut [u8; 32]) {
+        put(b, 0, &self.header.to_le_bytes());
+        put(b, 1, &self.hw_version.to_le_bytes());
+        put(b, 2, &self.fw_version.to_le_bytes());
+        put(b, 3, &self.pod_code.raw().to_le_bytes());
+        put(b, 4, &self.error_code.0.to_le_bytes());
+        put(b, 6, &self.target_distance.to_le_bytes());
+        put(b, 10, &self.target_lon.to_le_bytes());
+        put(b, 14, &self.target_lat.to_le_bytes());
+        put(b, 18, &self.target_alt.to_le_bytes());
+        put(b, 22, &self.zoom_cam1.to_le_bytes());
+        put(b, 24, &self.zoom_cam2.to_le_bytes());
+        put(b, 26, &self.thermal_status.0.to_le_bytes());
+        put(b, 27, &self.camera_status.0.to_le_bytes());
+        put(b, 29, &self.time_zone.to_le_bytes());
+        put(b, 30, &self.reserved_67_68);
     }
 
     /// `hw_version` in units (raw / 10).
