@@ -10,7 +10,7 @@ with payloads of every length, every version byte, the whole support matrix and
 GPS-time edge values, and the stream op with chunk lists of every shape. Protocol
 V0.1 packets (version byte 1) are decoded, mutated and re-encoded like V0.2 ones.
 
-Run directly (`python tests/c/test_c_driver_matches_python.py`) it prints the numbers.
+Run directly (`PYTHONPATH=. python tests/c/test_c_driver_matches_python.py`) it prints the numbers.
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ import copy
 import json
 import random
 import subprocess
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 import pytest
@@ -53,6 +54,13 @@ def with_payload(packet: bytes, order: int, payload: bytes) -> bytes:
 def run(lang: str, lines: list[str]) -> list[dict[str, Any]]:
     done = subprocess.run([str(DRIVER), lang], input="".join(line + "\n" for line in lines), capture_output=True, text=True, check=True)
     return [json.loads(line) for line in done.stdout.splitlines()]
+
+
+def run_both(lines: list[str]) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
+    """The C and the Python driver's answers to `lines`, both drivers running at the same time."""
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        c, py = pool.submit(run, "c", lines), pool.submit(run, "python", lines)
+        return c.result(), py.result()
 
 
 def decode_requests(rng: random.Random) -> list[dict[str, Any]]:
@@ -340,12 +348,12 @@ def strip(answer: dict[str, Any]) -> dict[str, Any]:
 
 def compare() -> tuple[int, list[str]]:
     lines, _ = requests()
-    c, py = run("c", lines), run("python", lines)
+    c, py = run_both(lines)
     assert len(c) == len(py), (len(c), len(py))
     # answers line up with requests, blank lines aside (neither driver answers those); then re-encode what decoded
-    enc = encode_requests(py)
-    c += run("c", enc)
-    py += run("python", enc)
+    c_enc, py_enc = run_both(encode_requests(py))
+    c += c_enc
+    py += py_enc
     diffs = [f"{i}: c={strip(x)} python={strip(y)}" for i, (x, y) in enumerate(zip(c, py, strict=True)) if strip(x) != strip(y)]
     return len(py), diffs
 
