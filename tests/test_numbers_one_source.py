@@ -232,7 +232,13 @@ with Simulator(PodCode.D_90AI, udp_port=None, tcp_port=0).start() as sim:
         client.release_control()
         client.send(HeadLock())
         client.set_rates(yaw_dps=150.0)
-        client.wait_state(10.0)
+        with lock:
+            n = len(sent)
+        for _ in range(20):  # one packet may be in the making as the rates change: read one built after
+            client.wait_state(10.0)
+            with lock:
+                if len(sent) >= n + 2:
+                    break
         out["rate_yaw_raw"] = last().main.yaw_control
         # and so does the pod, given a raw value beyond it (3000, which the s16 field holds)
         client.set_control(yaw=3000)
