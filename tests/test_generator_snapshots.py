@@ -108,10 +108,6 @@ FIXTURES = (
             "wireshark": ("gcu.lua",),
             "docs": ("gcu-v9.0.1.md",),
         },
-        defects={
-            "web": "templates/web/filters.py gives the inspector the CRC's poly and init but not its xor_out,"
-            " so the inspector's crc16 is wrong for a CRC with an xor-out",
-        },
     ),
 )
 BY_NAME = {f.name: f for f in FIXTURES}
@@ -496,7 +492,7 @@ UNRENDERABLE: dict[str, tuple[str, list[str], str | None]] = {
     "six-pod-codes": (
         "rust",
         ["{op: remove, at: enums/pod_code/values/z_7}"],
-        "templates/rust/src/{protocol}/enums.rs.j2 takes spec.enum('pod_code').values[6] for a doctest: fewer than seven pod codes fail",
+        None,  # fixed: the doctest takes the last pod code when there are fewer than seven
     ),
     "no-transport-docs": (
         "docs",

@@ -1,6 +1,5 @@
-"""Typed errors of the Fixture minimal codec.
-
-Generated from tests/fixtures/specs/minimal.yaml (document V9.0.1, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
+# SPDX-License-Identifier: MIT OR Apache-2.0
+"""Typed errors of the xfgcu codec.
 
 Every error has a `kind`, the same word the conformance driver reports in every
 language: decoding raises a DecodeError, encoding an EncodeError.

@@ -1,6 +1,5 @@
+# SPDX-License-Identifier: MIT OR Apache-2.0
 """Value checks shared by encoding and decoding.
-
-Generated from tests/fixtures/specs/minimal.yaml (document V9.0.1, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 Each check takes the exception class to raise, so that the same rule rejects a
 value with InvalidValue when encoding and with BadParams when decoding: what
