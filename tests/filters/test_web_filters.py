@@ -27,9 +27,6 @@ def test_the_model_is_json_that_cannot_close_a_script_tag() -> None:
     assert zoom["params"][2]["ranges"] == [[-32768, -10], [1, 10000]]
 
 
-@pytest.mark.xfail(
-    strict=True, reason="inspector_model gives the page the CRC's poly and init but not xor_out (see tests/test_generator_snapshots.py)"
-)
 def test_the_model_carries_everything_the_crc_needs() -> None:
     spec = load_or_exit(FIXTURES / "crc-profibus.yaml")
     crc = json.loads(F["inspector_model"]((spec,), spec))["crc"]
