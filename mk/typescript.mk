@@ -39,14 +39,18 @@ $(TS_DIR)/.built: $(TS_STAMP) $(TS_SOURCES)
 ## typescript-driver: compile the package and the TypeScript conformance driver (conformance/driver typescript)
 typescript-driver: $(TS_DIR)/.built
 
-## typescript-test: tsc --noEmit (strict), eslint, node --test, and npm pack installed into a fresh project
+## typescript-test: tsc (strict, in the build), eslint, node --test, and npm pack installed into a fresh project
 typescript-test: typescript-lint typescript-unit typescript-pack
 
-typescript-lint: $(TS_DIR)/.built
-	$(TSC) --noEmit -p $(TS_DIR)/xfgcu
-	$(TSC) --noEmit -p $(TS_DIR)/driver
+# The strict type check is the build's: $(TS_DIR)/.built runs tsc -p on the package and on the
+# driver with their strict tsconfig, and tsc exits non-zero on any type error. ESLint runs again
+# only when what it reads changed (the sources, the page, its configuration and the pinned tools).
+typescript-lint: $(TS_DIR)/.linted
+
+$(TS_DIR)/.linted: $(TS_DIR)/.built
 	rm -rf $(TS_DIR)/web && cp -r generated/web $(TS_DIR)/web
 	cd $(TS_DIR) && node_modules/.bin/eslint --max-warnings 0 xfgcu/src driver/driver.ts driver/test web
+	touch $@
 
 typescript-unit: $(TS_DIR)/.built
 	node --test $(TS_DIR)/driver/dist/test/
