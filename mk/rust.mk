@@ -42,11 +42,23 @@ rust-clippy:
 	$(RUST_CARGO) clippy $(RUST_DRIVER) --all-targets -- -D warnings
 
 # The doctests (106, each its own program) are linked without debug info: 20% less CPU.
+# They run again only when the crate or the toolchain changed: the stamp holds `rustc -V`, and is
+# older than any file of the crate that changed (make generate rewrites only changed files).
 RUST_DOCTEST_FLAGS := RUSTDOCFLAGS="-C strip=debuginfo"
-rust-unit:
+RUST_UNIT_STAMP := $(RUST_TARGET_DIR)/.unit-passed
+RUST_CRATE_FILES := $(shell find generated/rust -type f 2>/dev/null)
+RUSTC_VERSION := $(shell rustc -V 2>/dev/null)
+ifneq ($(RUSTC_VERSION),$(shell cat $(RUST_UNIT_STAMP) 2>/dev/null))
+.PHONY: $(RUST_UNIT_STAMP)
+endif
+rust-unit: $(RUST_UNIT_STAMP)
+
+$(RUST_UNIT_STAMP): $(RUST_CRATE_FILES) mk/rust.mk
+	@rm -f $@
 	$(RUST_DOCTEST_FLAGS) $(RUST_CARGO) test --locked $(RUST_CRATE)
 	$(RUST_DOCTEST_FLAGS) $(RUST_CARGO) test --locked $(RUST_CRATE) --all-features
 	$(RUST_CARGO) run --locked --quiet $(RUST_CRATE) --example readme # the README's example, default features
+	@mkdir -p $(@D) && echo '$(RUSTC_VERSION)' > $@
 
 # The crate as crates.io would take it (packaged, then built from the package).
 rust-package:
