@@ -5,8 +5,6 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import pytest
-
 from generator.__main__ import load_or_exit
 from generator.render import Language, environment
 
