@@ -664,6 +664,49 @@ class Spec:
         """This revision's command enum that accepts the same values as `e` (its check can be shared), or None."""
         return next((n for n in self.command_enums if n.accepted == e.accepted), None)
 
+    # ---- the same type in another revision: what a typed API (Python) can share ----------------
+    # Stricter than the same layout: a shared class also carries its names (class, repr, error
+    # messages), an enum's member names and a frame's documented ranges (strict encoding), so each
+    # of those must be equal too. Documentation is still not compared.
+    def enum_like(self, e: Enum) -> Enum | None:
+        """This revision's enum with the layout of `e` (name, type, every value and its name), or None."""
+        return next((n for n in self.enums if n.layout == e.layout), None)
+
+    def frame_same(self, fr: Frame) -> Frame | None:
+        """This revision's frame whose class can stand for `fr` (of another revision), or None.
+
+        The same name and layout, the same documented ranges in every field, and every enum a
+        field names the same enum (enum_like): a packet decodes to the same values, members
+        and bitfields under either revision.
+        """
+        n = next((n for n in self.frames if n.name == fr.name and same_layout(n, fr)), None)
+        if n is None or any(a.ranges != b.ranges for a, b in zip(fr.fields, n.fields, strict=True)):
+            return None
+        return n if all(self.enum_like(f.enum) for f in fr.fields if f.enum) else None
+
+    def bitfield_same(self, fr: Frame, f: Field) -> Field | None:
+        """This revision's bitfield whose class can stand for field `f` of frame `fr`, or None.
+
+        The field of the same name in the frame of the same name, with the same bits (type, names,
+        places, widths); a renamed one (bitfield_like finds it) has another class name.
+        """
+        n = next((n for n in self.frames if n.name == fr.name), None)
+        g = next((g for g in n.fields if g.name == f.name), None) if n else None
+        return g if g is not None and f.bits and g.bits_layout == f.bits_layout else None
+
+    def command_same(self, c: Command) -> Command | None:
+        """This revision's command whose class can stand for `c` (of another revision), or None.
+
+        The same name, order and parameters (same_layout, with what decode accepts), and every
+        enum a parameter names the same enum (enum_like), so that its ORDER, NAME, FINGERPRINT
+        and decoded members are the same. A command without parameters qualifies too. Execution
+        states are not compared: they are a revision's table, not part of the command's class.
+        """
+        n = next((n for n in self.commands if n.name == c.name and n.order == c.order), None)
+        if n is None or not same_layout(n, c):
+            return None
+        return n if all(self.enum_like(p.enum) for p in c.params if p.enum) else None
+
 
 def same_layout(a: Field | Frame | Command, b: Field | Frame | Command) -> bool:
     """True when two fields, frames or commands (usually of two revisions) are the same layout.
