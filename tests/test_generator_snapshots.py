@@ -481,8 +481,7 @@ UNRENDERABLE: dict[str, tuple[str, list[str], str | None]] = {
     "no-command-enum": (
         "python",
         ["{op: remove, at: commands/zoom_to/params/step}", "{op: remove, at: enums/zoom_step}"],
-        "templates/python/xfgcu/{protocol}/commands.py.j2 writes `from .enums import ` with no name when no command"
-        " parameter has an enum (a syntax error, so ruff fails)",
+        None,  # fixed: commands.py.j2 imports only the enums its own command classes use
     ),
     "no-attitude": (
         "python",

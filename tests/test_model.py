@@ -110,6 +110,65 @@ def test_what_decode_accepts_is_a_command_s_layout_not_a_frame_s() -> None:
     assert renamed.accepted == q.enum.accepted  # a check of either accepts the same values
 
 
+def test_the_same_type_in_two_protocol_versions() -> None:
+    """What a typed API shares (Spec.enum_like, frame_same, bitfield_same, command_same): the same
+    layout, and also the names a class carries, an enum's member names and a frame's documented ranges."""
+    assert [e.name for e in V01.enums if not NEWEST.enum_like(e)] == ["pod_mode"]  # V0.1 has fpv (0x10)
+    assert NEWEST.enum_like(V01.enum("sub_request")) is NEWEST.enum("sub_request")
+    assert [fr.name for fr in V01.frames if NEWEST.frame_same(fr)] == ["host_main", "host_sub"]
+    host_main = frame(V01, "host_main")
+    assert NEWEST.frame_same(host_main) is frame(NEWEST, "host_main")
+    # the same layout, but strict encoding checks documented ranges: not the same class
+    narrowed = dataclasses.replace(host_main, fields=(dataclasses.replace(host_main.fields[0], ranges=((0, 1),)), *host_main.fields[1:]))
+    assert NEWEST.frame_like(narrowed) is not None and NEWEST.frame_same(narrowed) is None
+    assert NEWEST.frame_same(dataclasses.replace(host_main, name="host_other")) is None  # the class is named after it
+    # an enum field whose enum names its values otherwise: a decoded value would change its name
+    i, f = next((i, f) for i, f in enumerate(host_main.fields) if f.enum)
+    assert f.enum is not None
+    renamed = dataclasses.replace(f.enum, values=tuple(dataclasses.replace(v, name=v.name + "_x") for v in f.enum.values))
+    other = dataclasses.replace(host_main, fields=(*host_main.fields[:i], dataclasses.replace(f, enum=renamed), *host_main.fields[i + 1 :]))
+    assert NEWEST.frame_like(other) is not None and NEWEST.enum_like(renamed) is None and NEWEST.frame_same(other) is None
+    # a bitfield renamed in V2.0.5 has the same bits (bitfield_like) but another class name
+    status = field(frame(V01, "gcu_main"), "camera_status")
+    assert NEWEST.bitfield_like(status) is not None and NEWEST.bitfield_same(frame(V01, "gcu_main"), status) is None
+    assert NEWEST.bitfield_same(host_main, field(host_main, "status")) is field(frame(NEWEST, "host_main"), "status")
+    # commands: the same name, order and parameters; one without parameters too
+    assert NEWEST.command_same(V01.command("null")) is NEWEST.command("null")
+    assert NEWEST.command_same(V01.command("zoom_to")) is NEWEST.command("zoom_to")
+    assert NEWEST.command("fpv").order != V01.command("fpv").order and NEWEST.command_same(V01.command("fpv")) is None
+    assert compat.command_fingerprint(V01.command("zoom_to")) == compat.command_fingerprint(NEWEST.command("zoom_to"))
+    track = V01.command("track")
+    j, q = next((j, q) for j, q in enumerate(track.params) if q.enum)
+    assert q.enum is not None
+    renamed_q = dataclasses.replace(q.enum, values=tuple(dataclasses.replace(v, name=v.name + "_x") for v in q.enum.values))
+    other_track = dataclasses.replace(track, params=(*track.params[:j], dataclasses.replace(q, enum=renamed_q), *track.params[j + 1 :]))
+    assert m.same_layout(other_track, NEWEST.command("track")) and NEWEST.command_same(other_track) is None
+
+
+def test_the_python_package_shares_what_the_rule_shares() -> None:
+    """xfgcu.v0_1 holds V0.2's class exactly where the model says it is the same, and its own elsewhere."""
+    import xfgcu.v0_1 as old
+    import xfgcu.v0_2 as new
+
+    def camel(name: str) -> str:
+        return "".join(part.capitalize() for part in name.split("_"))
+
+    for e in V01.enums:
+        assert (getattr(old.enums, camel(e.name)) is getattr(new.enums, camel(e.name), None)) == bool(NEWEST.enum_like(e)), e.name
+    for fr in V01.frames:
+        assert (getattr(old.frames, camel(fr.name)) is getattr(new.frames, camel(fr.name), None)) == bool(NEWEST.frame_same(fr)), fr.name
+        for f in fr.fields:
+            if f.bits:
+                cls = camel(fr.name) + camel(f.name)
+                assert (getattr(old.frames, cls) is getattr(new.frames, cls, None)) == bool(NEWEST.bitfield_same(fr, f)), cls
+    for c in V01.commands:
+        assert (old.COMMANDS[c.order] is new.COMMANDS.get(c.order)) == bool(NEWEST.command_same(c)), c.name
+    # the tables stay each version's own: V0.1's fpv is 0x10, V0.2's is 0x1C
+    assert old.Order is not new.Order and old.COMMANDS is not new.COMMANDS and old.Feedback is not new.Feedback
+    assert old.COMMANDS[0x10].NAME == "fpv" and new.COMMANDS[0x1C].NAME == "fpv" and new.COMMANDS.get(0x10) is not old.COMMANDS[0x10]
+    assert old.enums.PodMode(0x10).name == "FPV" and new.enums.PodMode(0x10).name != "FPV"
+
+
 def test_the_targets_and_compat_use_the_rule() -> None:
     c = _language_filters(Language("c"))
     for fr in V01.frames:
@@ -137,11 +196,17 @@ def test_a_spec_loaded_alone_equals_the_one_of_the_set() -> None:
 def test_the_field_caption_is_what_the_python_and_typescript_codecs_write() -> None:
     """Field.caption is the head of the field descriptions of the targets (their macros write it
     today; this pins that the model's text is theirs, so that they can print it instead)."""
+
+    def python_of(p: m.Spec) -> str:
+        name = p.meta.protocol_version_name.lower().replace(".", "_")
+        return " ".join((ROOT / "generated" / "python" / "xfgcu" / name / "frames.py").read_text(encoding="utf-8").split())
+
     for p in m.protocols(REVISIONS):
         name = p.meta.protocol_version_name.lower().replace(".", "_")
-        python = " ".join((ROOT / "generated" / "python" / "xfgcu" / name / "frames.py").read_text(encoding="utf-8").split())
         typescript = " ".join((ROOT / "generated" / "typescript" / "src" / name / "frames.ts").read_text(encoding="utf-8").split())
         for fr in p.frames:
+            # an older frame that the newest version has the same (Spec.frame_same) is the newest's class, written there
+            python = python_of(NEWEST if p is not NEWEST and NEWEST.frame_same(fr) else p)
             for f in fr.fields:
                 assert f'"""{f.caption}. ' in python, (name, fr.name, f.name, f.caption)
                 assert f"/** {f.caption}" in typescript, (name, fr.name, f.name, f.caption)

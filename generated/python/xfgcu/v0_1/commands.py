@@ -50,6 +50,7 @@ NightVision = _v0_2.NightVision
 Osd = _v0_2.Osd
 Lighting = _v0_2.Lighting
 Ranging = _v0_2.Ranging
+
 MAX_PAYLOAD = 185
 
 
