@@ -486,7 +486,7 @@ UNRENDERABLE: dict[str, tuple[str, list[str], str | None]] = {
     "no-attitude": (
         "python",
         ["{op: remove, at: attitude}"],
-        "templates/python/xfgcu/attitude.py.j2 reads spec.attitude.doc; `attitude` is optional in spec/schema.json and the model",
+        None,  # fixed: without the section the module says so and defines nothing
     ),
     "six-pod-codes": (
         "rust",
