@@ -84,6 +84,11 @@ def seal(body: bytes | bytearray) -> bytes:
     return bytes(body) + binascii.crc_hqx(bytes(body), 0).to_bytes(2, "big")
 
 
+def crc_ok(packet: bytes | bytearray) -> bool:
+    """True when the packet's last two bytes are the CRC-16/XMODEM of the rest, high byte first (as `seal` writes)."""
+    return len(packet) >= 2 and binascii.crc_hqx(bytes(packet[:-2]), 0) == int.from_bytes(packet[-2:], "big")
+
+
 @cache
 def version_offset() -> int:
     """Where the version byte sits, from the newest spec's packet layout (the model)."""
@@ -92,6 +97,18 @@ def version_offset() -> int:
 
     offset: int = load_spec(spec_files()[-1]).packet.version_offset
     return offset
+
+
+@cache
+def framing() -> tuple[tuple[bytes, ...], int, int, int]:
+    """The newest spec's framing: the two header bytes of each direction, where the length sits,
+    and the shortest and longest packet."""
+    from generator.__main__ import spec_files
+    from generator.loader import load_spec
+
+    spec = load_spec(spec_files()[-1])
+    headers = tuple(bytes(d.header) for d in spec.directions)
+    return headers, spec.packet.length_offset, spec.packet.min_length, spec.packet.max_length
 
 
 def as_version(packet: bytes | bytearray, version: int) -> bytes:

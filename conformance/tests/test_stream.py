@@ -9,10 +9,10 @@ import binascii
 import random
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from conformance.harness import Driver, packets
+from conformance.harness import Driver, crc_ok, framing, packets
 
 GOLDEN = [bytes.fromhex(v["hex"]) for v in packets()]
 SETTINGS = settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
@@ -30,6 +30,21 @@ def corrupted(packet: bytes, rng: random.Random) -> bytes:
     i = rng.randrange(5, 69)
     data[i] ^= 1 << rng.randrange(8)
     return bytes(data)
+
+
+def chance_packets(data: bytes, planted: set[int]) -> list[int]:
+    """Where `data` holds a CRC-valid packet that was not planted there (an accident of the noise)."""
+    headers, length_at, shortest, longest = framing()
+    found = []
+    for header in headers:
+        pos = data.find(header)
+        while pos >= 0:
+            length = int.from_bytes(data[pos + length_at : pos + length_at + 2], "little")
+            whole = pos + length <= len(data)
+            if pos not in planted and shortest <= length <= longest and whole and crc_ok(data[pos : pos + length]):
+                found.append(pos)
+            pos = data.find(header, pos + 1)
+    return found
 
 
 def false_header(rng: random.Random) -> bytes:
@@ -54,15 +69,18 @@ def noisy_streams(draw: st.DrawFn) -> tuple[bytes, list[bytes], int, list[int]]:
             out += corrupted(rng.choice(GOLDEN), rng)
             corrupt += 1
         p = rng.choice(GOLDEN)
-        valid.append(p)
+        valid.append((len(out), p))
         out += p
+    # Noise can hold a packet by chance: a false header whose random bytes carry a good CRC
+    # (one in 65,536). The oracle is the planted packets, so such a stream is not drawn.
+    assume(not chance_packets(bytes(out), {start for start, _ in valid}))
     chunks = []
     left = len(out)
     while left > 0:
         n = rng.choice([1, 2, 3, 7, 64, 100, 257, 1000])
         chunks.append(n)
         left -= n
-    return bytes(out), valid, corrupt, chunks
+    return bytes(out), [p for _, p in valid], corrupt, chunks
 
 
 @SETTINGS
