@@ -253,6 +253,10 @@ class Rig:
             lambda: self.bridge.carrier.position_valid(time.monotonic()) and self.bridge.carrier.ins_valid(time.monotonic()), 3.0
         ):
             raise RuntimeError("no carrier data reached the bridge")
+        # and through the bridge's client to the pod: a test may send a gaze command at once, which the pod
+        # refuses without a valid INS (seen once: ROI acked FAILED when the pod had no carrier data yet)
+        if self.autopilot.flight.streaming and not wait_until(lambda: self.pod(lambda p: p.gnss is not None and p.ins_valid), 3.0):
+            raise RuntimeError("no carrier data reached the pod")
         return self
 
     def stop(self) -> None:
