@@ -232,7 +232,9 @@ class Rig:
         self.client = Client.tcp(*self.sim.tcp_address, timeout=1.0)
         self.link = MavLink(f"udpout:127.0.0.1:{self.autopilot.companion_port}", 1, (154, 100))
         # 1 s without an attitude makes the INS invalid: a shared test machine can stall threads for 0.5 s
-        self.config = Config(**{"zoom_max": 30.0, "attitude_timeout": 1.0, **config})
+        # Timeouts with room for a loaded build machine (two fresh-clone CI runs acked a gaze command
+        # FAILED while cargo builds ran beside the tests); the tests that watch them read these values.
+        self.config = Config(**{"zoom_max": 30.0, "attitude_timeout": 2.0, "command_timeout": 3.0, **config})
         self.bridge = Bridge(self.client, self.link, self.config)
         self.received: list[Any] = []
         self._lock = threading.Lock()

@@ -97,8 +97,8 @@ def test_stale_carrier_data_is_marked_invalid(rig: Rig) -> None:
     packets = capture_host_packets(rig)
     assert wait_until(lambda: bool(packets) and packets[-1].main.status.ins_valid, 3.0)
     rig.autopilot.flight.streaming = False  # heartbeats only
-    assert wait_until(lambda: not packets[-1].main.status.ins_valid, 3.0)
-    assert wait_until(lambda: packets[-1].sub is None or packets[-1].sub.header == 0, 4.0)
+    assert wait_until(lambda: not packets[-1].main.status.ins_valid, rig.config.attitude_timeout + 3.0)
+    assert wait_until(lambda: packets[-1].sub is None or packets[-1].sub.header == 0, rig.config.position_timeout + 3.0)
     assert rig.pod(lambda p: p.ins_valid) is False
     rig.autopilot.flight.streaming = True
     assert wait_until(lambda: packets[-1].main.status.ins_valid and packets[-1].sub is not None, 2.0)
@@ -256,11 +256,13 @@ def test_acknowledgements_tell_the_truth() -> None:
         # fail: gaze needs the carrier's INS, and the autopilot stopped streaming
         rig.autopilot.flight.streaming = False
 
-        def stale() -> bool:  # no attitude for 0.5 s, and the pod saw it (a late datagram can still arrive on a busy machine)
+        def stale() -> (
+            bool
+        ):  # no attitude for longer than the timeout, and the pod saw it (a late datagram can still arrive on a busy machine)
             at = rig.bridge.carrier.attitude_at
-            return at is not None and time.monotonic() - at > 1.2 and not rig.pod(lambda p: p.ins_valid)
+            return at is not None and time.monotonic() - at > rig.config.attitude_timeout + 0.2 and not rig.pod(lambda p: p.ins_valid)
 
-        assert wait_until(stale, 4.0)
+        assert wait_until(stale, 8.0)
         f = rig.autopilot.flight
         ack = rig.command(GIMBAL, mav.MAV_CMD_DO_SET_ROI_LOCATION, 0, 0, 0, 0, f.lat_deg, f.lon_deg, f.alt_m)
         assert (ack.result, ack.result_param2) == (FAILED, 1)
@@ -299,7 +301,8 @@ def test_roi_as_command_int(rig: Rig) -> None:
     rig.gcs.mav.command_int_send(1, GIMBAL, frame, mav.MAV_CMD_DO_SET_ROI_LOCATION, 0, 0, 0, 0, 0, 0, lat, lon, f.alt_m)
     assert wait_until(lambda: any(m.get_type() == "COMMAND_ACK" for m in rig.received[before:]), 3.0)
     ack = next(m for m in rig.received[before:] if m.get_type() == "COMMAND_ACK")
-    assert (ack.command, ack.result) == (mav.MAV_CMD_DO_SET_ROI_LOCATION, ACCEPTED)
+    why = (ack.result_param2, rig.bridge.last_error, rig.pod(lambda p: (p.ins_valid, p.gnss is not None, p.mode)), rig.bridge.pod_code)
+    assert (ack.command, ack.result) == (mav.MAV_CMD_DO_SET_ROI_LOCATION, ACCEPTED), why
     gaze = [c for c, _f in rig.executed if c.order == 0x15][-1]
     assert (gaze.lat, gaze.lon, gaze.alt) == (lat, lon, round(f.alt_m * 1000))
     assert wait_until(lambda: wrap180(rig.pod(lambda p: p.absolute()[2])) == pytest.approx(-90.0, abs=0.5), 3.0)  # due west
