@@ -90,23 +90,24 @@ def crc_ok(packet: bytes | bytearray) -> bool:
 
 
 @cache
-def version_offset() -> int:
-    """Where the version byte sits, from the newest spec's packet layout (the model)."""
+def newest_spec() -> Any:
+    """The newest spec revision as the generator's model (loaded once per process)."""
     from generator.__main__ import spec_files
     from generator.loader import load_spec
 
-    offset: int = load_spec(spec_files()[-1]).packet.version_offset
+    return load_spec(spec_files()[-1])
+
+
+def version_offset() -> int:
+    """Where the version byte sits, from the newest spec's packet layout (the model)."""
+    offset: int = newest_spec().packet.version_offset
     return offset
 
 
-@cache
 def framing() -> tuple[tuple[bytes, ...], int, int, int]:
     """The newest spec's framing: the two header bytes of each direction, where the length sits,
     and the shortest and longest packet."""
-    from generator.__main__ import spec_files
-    from generator.loader import load_spec
-
-    spec = load_spec(spec_files()[-1])
+    spec = newest_spec()
     headers = tuple(bytes(d.header) for d in spec.directions)
     return headers, spec.packet.length_offset, spec.packet.min_length, spec.packet.max_length
 

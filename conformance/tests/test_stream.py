@@ -5,7 +5,6 @@ The oracle is the list of valid packets put into the stream, nothing else.
 
 from __future__ import annotations
 
-import binascii
 import random
 
 import pytest
@@ -134,7 +133,7 @@ def test_crc_false_accepts_are_rare(driver: Driver) -> None:
         body = b"\xa8\xe5\x48\x00" + rng.randbytes(68)
         frames.append(body)
     ans = driver.one({"op": "stream", "data": b"".join(frames).hex()})
-    good = [f for f in frames if binascii.crc_hqx(f[:-2], 0) == int.from_bytes(f[-2:], "big")]
+    good = [f for f in frames if crc_ok(f)]
     assert len(ans["frames"]) <= len(good) + 1  # (a frame can also start inside another)
 
 
