@@ -52,6 +52,7 @@ Lighting = _v0_2.Lighting
 Ranging = _v0_2.Ranging
 
 MAX_PAYLOAD = 185
+_new = object.__new__
 
 
 class Order:
@@ -176,7 +177,9 @@ class Palette:
             raise BadParams(f"palette: parameter byte 0 is 0x{byte0:02X}, expected 0x02")
         if not (0 <= palette <= 100):
             raise BadParams(f"palette.palette: {palette} is outside [0, 100]")
-        return cls(palette)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.palette = palette
+        return command
 
 
 _PIP_STRUCT = struct.Struct("<B")
@@ -226,7 +229,9 @@ class Pip:
         mode = data[offset]  # one unsigned byte: no struct call
         if not (0 <= mode <= 0):
             raise BadParams(f"pip.mode: {mode} is outside [0, 0]")
-        return cls(mode)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.mode = mode
+        return command
 
 
 @dataclass(slots=True)

@@ -287,10 +287,25 @@ class GcuMain:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 5) -> GcuMain:
-        raw = _unpack_gcu_main(data, offset)
-        frame = cls(*raw)  # then the fields that hold more than the raw integer:
-        frame.mode = _POD_MODE[raw[0]]
-        frame.camera_status = _int_new(GcuMainCameraStatus, raw[1])
+        frame = _new(cls)
+        (
+            mode_raw,
+            camera_status_raw,
+            frame.miss_horizontal,
+            frame.miss_vertical,
+            frame.rel_angle_x,
+            frame.rel_angle_y,
+            frame.rel_angle_z,
+            frame.abs_roll,
+            frame.abs_pitch,
+            frame.abs_yaw,
+            frame.ang_vel_x,
+            frame.ang_vel_y,
+            frame.ang_vel_z,
+            frame.reserved_30_36,
+        ) = _unpack_gcu_main(data, offset)
+        frame.mode = _POD_MODE[mode_raw]
+        frame.camera_status = _int_new(GcuMainCameraStatus, camera_status_raw)
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
@@ -502,9 +517,22 @@ class GcuSub:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 37) -> GcuSub:
-        raw = _unpack_gcu_sub(data, offset)
-        frame = cls(*raw)  # then the fields that hold more than the raw integer:
-        frame.pod_code = _POD_CODE[raw[3]]
+        frame = _new(cls)
+        (
+            frame.header,
+            frame.hw_version,
+            frame.fw_version,
+            pod_code_raw,
+            frame.reserved_41_42,
+            frame.target_distance,
+            frame.target_lon,
+            frame.target_lat,
+            frame.target_alt,
+            frame.zoom_cam1,
+            frame.zoom_cam2,
+            frame.reserved_63_68,
+        ) = _unpack_gcu_sub(data, offset)
+        frame.pod_code = _POD_CODE[pod_code_raw]
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:

@@ -32,6 +32,7 @@ from .enums import (
 )
 
 MAX_PAYLOAD = 185
+_new = object.__new__
 _VALUES_ON_OFF = frozenset(OnOff.__members__.values())
 _ON_OFF = lookup(OnOff)
 _VALUES_TRACK_ACTION = frozenset(TrackAction.__members__.values())
@@ -505,7 +506,11 @@ class GazeGuide:
         if size != 12:
             raise BadParams(f"gaze_guide: {size} parameter bytes, expected 12")
         (lon, lat, alt) = _GAZE_GUIDE_STRUCT.unpack_from(data, offset)
-        return cls(lon, lat, alt)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.lon = lon
+        command.lat = lat
+        command.alt = alt
+        return command
 
 
 @dataclass(slots=True)
@@ -654,7 +659,13 @@ class Track:
             raise BadParams(f"track.x1: {x1} is outside [0, 10000]")
         if not (0 <= y1 <= 10000):
             raise BadParams(f"track.y1: {y1} is outside [0, 10000]")
-        return cls(_TRACK_ACTION[action], x0, y0, x1, y1)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.action = _TRACK_ACTION[action]
+        command.x0 = x0
+        command.y0 = y0
+        command.x1 = x1
+        command.y1 = y1
+        return command
 
 
 _CLICK_TO_AIM_STRUCT = struct.Struct("<BHH")
@@ -727,7 +738,10 @@ class ClickToAim:
             raise BadParams(f"click_to_aim.x: {x} is outside [0, 10000]")
         if not (0 <= y <= 10000):
             raise BadParams(f"click_to_aim.y: {y} is outside [0, 10000]")
-        return cls(x, y)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.x = x
+        command.y = y
+        return command
 
 
 @dataclass(slots=True)
@@ -820,7 +834,9 @@ class OsdCoordinate:
         coord = data[offset]  # one unsigned byte: no struct call
         if coord not in _VALUES_OSD_COORD_SOURCE:
             raise BadParams(f"osd_coordinate.coord: 0x{coord:02X} is not one of 0x00, 0x01")
-        return cls(_OSD_COORD_SOURCE[coord])
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.coord = _OSD_COORD_SOURCE[coord]
+        return command
 
 
 _IMAGE_REVERSE_STRUCT = struct.Struct("<B")
@@ -874,7 +890,9 @@ class ImageReverse:
         reverse = data[offset]  # one unsigned byte: no struct call
         if reverse not in _VALUES_IMAGE_REVERSE_MODE:
             raise BadParams(f"image_reverse.reverse: 0x{reverse:02X} is not one of 0x00, 0x01")
-        return cls(_IMAGE_REVERSE_MODE[reverse])
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.reverse = _IMAGE_REVERSE_MODE[reverse]
+        return command
 
 
 _TIME_ZONE_STRUCT = struct.Struct("<b")
@@ -921,7 +939,9 @@ class TimeZone:
         if size != 1:
             raise BadParams(f"time_zone: {size} parameter bytes, expected 1")
         (zone,) = _TIME_ZONE_STRUCT.unpack_from(data, offset)
-        return cls(zone)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.zone = zone
+        return command
 
 
 _SHUTTER_STRUCT = struct.Struct("<B")
@@ -971,7 +991,9 @@ class Shutter:
         if size != 1:
             raise BadParams(f"shutter: {size} parameter bytes, expected 1")
         cameras = data[offset]  # one unsigned byte: no struct call
-        return cls(cameras)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.cameras = cameras
+        return command
 
 
 _RECORD_STRUCT = struct.Struct("<B")
@@ -1025,7 +1047,9 @@ class Record:
         if size != 1:
             raise BadParams(f"record: {size} parameter bytes, expected 1")
         cameras = data[offset]  # one unsigned byte: no struct call
-        return cls(cameras)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.cameras = cameras
+        return command
 
 
 _ZOOM_IN_STRUCT = struct.Struct("<B")
@@ -1072,7 +1096,9 @@ class ZoomIn:
         if size != 1:
             raise BadParams(f"zoom_in: {size} parameter bytes, expected 1")
         cameras = data[offset]  # one unsigned byte: no struct call
-        return cls(cameras)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.cameras = cameras
+        return command
 
 
 _ZOOM_OUT_STRUCT = struct.Struct("<B")
@@ -1119,7 +1145,9 @@ class ZoomOut:
         if size != 1:
             raise BadParams(f"zoom_out: {size} parameter bytes, expected 1")
         cameras = data[offset]  # one unsigned byte: no struct call
-        return cls(cameras)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.cameras = cameras
+        return command
 
 
 _ZOOM_STOP_STRUCT = struct.Struct("<B")
@@ -1166,7 +1194,9 @@ class ZoomStop:
         if size != 1:
             raise BadParams(f"zoom_stop: {size} parameter bytes, expected 1")
         cameras = data[offset]  # one unsigned byte: no struct call
-        return cls(cameras)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.cameras = cameras
+        return command
 
 
 _ZOOM_TO_STRUCT = struct.Struct("<Bh")
@@ -1235,7 +1265,10 @@ class ZoomTo:
         (cameras, zoom) = _ZOOM_TO_STRUCT.unpack_from(data, offset)
         if not (-32768 <= zoom <= -10 or 1 <= zoom <= 10000):
             raise BadParams(f"zoom_to.zoom: {zoom} is outside [-32768, -10] or [1, 10000]")
-        return cls(cameras, zoom)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.cameras = cameras
+        command.zoom = zoom
+        return command
 
 
 _FOCUS_STRUCT = struct.Struct("<B")
@@ -1333,7 +1366,9 @@ class Palette:
             raise BadParams(f"palette: parameter byte 0 is 0x{byte0:02X}, expected 0x02")
         if not (0 <= palette <= 10):
             raise BadParams(f"palette.palette: {palette} is outside [0, 10]")
-        return cls(palette)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.palette = palette
+        return command
 
 
 _NIGHT_VISION_STRUCT = struct.Struct("<BB")
@@ -1387,7 +1422,9 @@ class NightVision:
             raise BadParams(f"night_vision: parameter byte 0 is 0x{byte0:02X}, expected 0x01")
         if mode not in _VALUES_NIGHT_VISION_MODE:
             raise BadParams(f"night_vision.mode: 0x{mode:02X} is not one of 0x00, 0x01, 0x02")
-        return cls(_NIGHT_VISION_MODE[mode])
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.mode = _NIGHT_VISION_MODE[mode]
+        return command
 
 
 _AREA_TEMP_STRUCT = struct.Struct("<BBHHHH")
@@ -1493,7 +1530,13 @@ class AreaTemp:
             raise BadParams(f"area_temp.x1: {x1} is outside [0, 10000]")
         if not (0 <= y1 <= 10000):
             raise BadParams(f"area_temp.y1: {y1} is outside [0, 10000]")
-        return cls(_ON_OFF[action], x0, y0, x1, y1)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.action = _ON_OFF[action]
+        command.x0 = x0
+        command.y0 = y0
+        command.x1 = x1
+        command.y1 = y1
+        return command
 
 
 _TEMP_ALERT_STRUCT = struct.Struct("<BBhh")
@@ -1586,7 +1629,11 @@ class TempAlert:
             raise BadParams(f"temp_alert: parameter byte 0 is 0x{byte0:02X}, expected 0x02")
         if action not in _VALUES_ON_OFF:
             raise BadParams(f"temp_alert.action: 0x{action:02X} is not one of 0x00, 0x01")
-        return cls(_ON_OFF[action], high, low)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.action = _ON_OFF[action]
+        command.high = high
+        command.low = low
+        return command
 
 
 _ISOTHERM_STRUCT = struct.Struct("<BBhh")
@@ -1679,7 +1726,11 @@ class Isotherm:
             raise BadParams(f"isotherm: parameter byte 0 is 0x{byte0:02X}, expected 0x02")
         if mode not in _VALUES_ISOTHERM_MODE:
             raise BadParams(f"isotherm.mode: 0x{mode:02X} is not one of 0x00, 0x01")
-        return cls(_ISOTHERM_MODE[mode], high, low)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.mode = _ISOTHERM_MODE[mode]
+        command.high = high
+        command.low = low
+        return command
 
 
 _SPOT_TEMP_STRUCT = struct.Struct("<BBHH")
@@ -1762,7 +1813,11 @@ class SpotTemp:
             raise BadParams(f"spot_temp.x: {x} is outside [0, 10000]")
         if not (0 <= y <= 10000):
             raise BadParams(f"spot_temp.y: {y} is outside [0, 10000]")
-        return cls(_ON_OFF[action], x, y)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.action = _ON_OFF[action]
+        command.x = x
+        command.y = y
+        return command
 
 
 _OSD_STRUCT = struct.Struct("<B")
@@ -1815,7 +1870,9 @@ class Osd:
         display = data[offset]  # one unsigned byte: no struct call
         if display not in _VALUES_ON_OFF:
             raise BadParams(f"osd.display: 0x{display:02X} is not one of 0x00, 0x01")
-        return cls(_ON_OFF[display])
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.display = _ON_OFF[display]
+        return command
 
 
 _PIP_STRUCT = struct.Struct("<B")
@@ -1865,7 +1922,9 @@ class Pip:
         mode = data[offset]  # one unsigned byte: no struct call
         if not (0 <= mode <= 4):
             raise BadParams(f"pip.mode: {mode} is outside [0, 4]")
-        return cls(mode)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.mode = mode
+        return command
 
 
 _DETECTION_STRUCT = struct.Struct("<B")
@@ -1915,7 +1974,9 @@ class Detection:
         enable = data[offset]  # one unsigned byte: no struct call
         if enable not in _VALUES_ON_OFF:
             raise BadParams(f"detection.enable: 0x{enable:02X} is not one of 0x00, 0x01")
-        return cls(_ON_OFF[enable])
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.enable = _ON_OFF[enable]
+        return command
 
 
 _DIGITAL_ZOOM_STRUCT = struct.Struct("<B")
@@ -1965,7 +2026,9 @@ class DigitalZoom:
         enable = data[offset]  # one unsigned byte: no struct call
         if enable not in _VALUES_ON_OFF:
             raise BadParams(f"digital_zoom.enable: 0x{enable:02X} is not one of 0x00, 0x01")
-        return cls(_ON_OFF[enable])
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.enable = _ON_OFF[enable]
+        return command
 
 
 _LIGHTING_STRUCT = struct.Struct("<B")
@@ -2018,7 +2081,9 @@ class Lighting:
         if size != 1:
             raise BadParams(f"lighting: {size} parameter bytes, expected 1")
         intensity = data[offset]  # one unsigned byte: no struct call
-        return cls(intensity)
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.intensity = intensity
+        return command
 
 
 _RANGING_STRUCT = struct.Struct("<B")
@@ -2070,7 +2135,9 @@ class Ranging:
         mode = data[offset]  # one unsigned byte: no struct call
         if mode not in _VALUES_RANGING_MODE:
             raise BadParams(f"ranging.mode: 0x{mode:02X} is not one of 0x00, 0x02")
-        return cls(_RANGING_MODE[mode])
+        command = _new(cls)  # the fields stored straight into the slots: no __init__ call
+        command.mode = _RANGING_MODE[mode]
+        return command
 
 
 @dataclass(slots=True)

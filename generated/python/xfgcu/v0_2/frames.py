@@ -216,10 +216,26 @@ class HostMain:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 5) -> HostMain:
-        raw = _unpack_host_main(data, offset)
-        frame = cls(*raw)  # then the fields that hold more than the raw integer:
-        frame.status = _HOST_MAIN_STATUS_VALUES[raw[3]]
-        frame.sub_request = _SUB_REQUEST[raw[13]]
+        frame = _new(cls)
+        (
+            frame.roll_control,
+            frame.pitch_control,
+            frame.yaw_control,
+            status_raw,
+            frame.carrier_roll,
+            frame.carrier_pitch,
+            frame.carrier_yaw,
+            frame.carrier_accel_north,
+            frame.carrier_accel_east,
+            frame.carrier_accel_up,
+            frame.carrier_vel_north,
+            frame.carrier_vel_east,
+            frame.carrier_vel_up,
+            sub_request_raw,
+            frame.reserved_31_36,
+        ) = _unpack_host_main(data, offset)
+        frame.status = _HOST_MAIN_STATUS_VALUES[status_raw]
+        frame.sub_request = _SUB_REQUEST[sub_request_raw]
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
@@ -427,7 +443,18 @@ class HostSub:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 37) -> HostSub:
-        frame = cls(*_unpack_host_sub(data, offset))
+        frame = _new(cls)
+        (
+            frame.header,
+            frame.carrier_lon,
+            frame.carrier_lat,
+            frame.carrier_alt,
+            frame.satellites,
+            frame.gnss_time_ms,
+            frame.gnss_week,
+            frame.relative_height,
+            frame.reserved_61_68,
+        ) = _unpack_host_sub(data, offset)
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:
@@ -771,10 +798,25 @@ class GcuMain:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 5) -> GcuMain:
-        raw = _unpack_gcu_main(data, offset)
-        frame = cls(*raw)  # then the fields that hold more than the raw integer:
-        frame.mode = _POD_MODE[raw[0]]
-        frame.pod_status = _int_new(GcuMainPodStatus, raw[1])
+        frame = _new(cls)
+        (
+            mode_raw,
+            pod_status_raw,
+            frame.miss_horizontal,
+            frame.miss_vertical,
+            frame.rel_angle_x,
+            frame.rel_angle_y,
+            frame.rel_angle_z,
+            frame.abs_roll,
+            frame.abs_pitch,
+            frame.abs_yaw,
+            frame.ang_vel_x,
+            frame.ang_vel_y,
+            frame.ang_vel_z,
+            frame.reserved_30_36,
+        ) = _unpack_gcu_main(data, offset)
+        frame.mode = _POD_MODE[mode_raw]
+        frame.pod_status = _int_new(GcuMainPodStatus, pod_status_raw)
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 5) -> None:
@@ -1438,12 +1480,28 @@ class GcuSub:
 
     @classmethod
     def unpack_from(cls, data: Buffer, offset: int = 37) -> GcuSub:
-        raw = _unpack_gcu_sub(data, offset)
-        frame = cls(*raw)  # then the fields that hold more than the raw integer:
-        frame.pod_code = _POD_CODE[raw[3]]
-        frame.error_code = _int_new(GcuSubErrorCode, raw[4])
-        frame.thermal_status = _GCU_SUB_THERMAL_STATUS_VALUES[raw[11]]
-        frame.camera_status = _int_new(GcuSubCameraStatus, raw[12])
+        frame = _new(cls)
+        (
+            frame.header,
+            frame.hw_version,
+            frame.fw_version,
+            pod_code_raw,
+            error_code_raw,
+            frame.target_distance,
+            frame.target_lon,
+            frame.target_lat,
+            frame.target_alt,
+            frame.zoom_cam1,
+            frame.zoom_cam2,
+            thermal_status_raw,
+            camera_status_raw,
+            frame.time_zone,
+            frame.reserved_67_68,
+        ) = _unpack_gcu_sub(data, offset)
+        frame.pod_code = _POD_CODE[pod_code_raw]
+        frame.error_code = _int_new(GcuSubErrorCode, error_code_raw)
+        frame.thermal_status = _GCU_SUB_THERMAL_STATUS_VALUES[thermal_status_raw]
+        frame.camera_status = _int_new(GcuSubCameraStatus, camera_status_raw)
         return frame
 
     def pack_into(self, buf: bytearray, offset: int = 37) -> None:

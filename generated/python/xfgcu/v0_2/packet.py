@@ -20,6 +20,7 @@ from ..errors import BadHeader, InvalidValue, UnsupportedVersion
 from ..framing import (
     GCU_HEADER,
     HOST_HEADER,
+    MAX_LENGTH,
     MIN_LENGTH,
     ORDER_OFFSET,
     PAYLOAD_OFFSET,
@@ -57,6 +58,21 @@ FINGERPRINT = 0xE8A50FE7
 _SUB = slice(37, 69)
 _NO_SUB = bytes(32)
 _feedback_from_payload = Feedback.from_payload  # bound once: see frames.py on why
+
+
+def _prefix(header: bytes, length: int) -> bytes:
+    """Bytes 0-4 of a packet of `length` bytes: its header, length field and version byte."""
+    buf = bytearray(5)
+    buf[0:2] = header
+    buf[2] = length & 0xFF
+    buf[3] = length >> 8
+    buf[4] = VERSION
+    return bytes(buf)
+
+
+# encode starts every packet with one of these, by direction and payload size: one copy, not four stores
+_HOST_PREFIX = tuple(_prefix(HOST_HEADER, n) for n in range(MIN_LENGTH, MAX_LENGTH + 1))
+_GCU_PREFIX = tuple(_prefix(GCU_HEADER, n) for n in range(MIN_LENGTH, MAX_LENGTH + 1))
 
 
 @dataclass(slots=True)
@@ -99,14 +115,14 @@ def encode(packet: Packet, *, strict: bool = False) -> bytes:
     so that every packet `decode` accepts encodes back to the same bytes.
     """
     if isinstance(packet, HostPacket):
-        header = HOST_HEADER
+        prefixes = _HOST_PREFIX
         command = packet.command
         payload = command.pack_params()
         order = _order_of(command.__class__)
         if order is None:  # UnknownCommand, or a class of the caller's
             order = command.order
     elif isinstance(packet, GcuPacket):
-        header = GCU_HEADER
+        prefixes = _GCU_PREFIX
         payload = packet.feedback.payload()
         order = packet.feedback.order
     else:
@@ -125,11 +141,10 @@ def encode(packet: Packet, *, strict: bool = False) -> bytes:
             if problems:
                 raise InvalidValue(problems[0])
     length = MIN_LENGTH + len(payload)
+    if length > MAX_LENGTH:  # a command class of the caller's can return any bytes
+        raise InvalidValue(f"{len(payload)} parameter bytes, at most {MAX_LENGTH - MIN_LENGTH}")
     buf = bytearray(length)
-    buf[0:2] = header
-    buf[2] = length & 0xFF
-    buf[3] = length >> 8
-    buf[4] = packet.version
+    buf[0:5] = prefixes[length - MIN_LENGTH]  # header, length, version (checked above)
     main = packet.main
     if (
         main.__class__ is HostMain
@@ -207,13 +222,40 @@ def decode_body(data: Buffer) -> Packet:
     order = data[ORDER_OFFSET]
     has_sub = data[37] != 0 or data[_SUB] != _NO_SUB  # the header byte decides it cheaply
     if data[0] == HOST_HEADER[0]:
-        raw = _unpack_host_main(data, 5)
-        main = HostMain(*raw)  # then the fields that hold more than the raw integer:
-        main.status = _HOST_MAIN_STATUS_VALUES[raw[3]]
-        main.sub_request = _SUB_REQUEST[raw[13]]
+        main = _new(HostMain)
+        (
+            main.roll_control,
+            main.pitch_control,
+            main.yaw_control,
+            status_raw,
+            main.carrier_roll,
+            main.carrier_pitch,
+            main.carrier_yaw,
+            main.carrier_accel_north,
+            main.carrier_accel_east,
+            main.carrier_accel_up,
+            main.carrier_vel_north,
+            main.carrier_vel_east,
+            main.carrier_vel_up,
+            sub_request_raw,
+            main.reserved_31_36,
+        ) = _unpack_host_main(data, 5)
+        main.status = _HOST_MAIN_STATUS_VALUES[status_raw]
+        main.sub_request = _SUB_REQUEST[sub_request_raw]
         host_sub: HostSub | None = None
         if has_sub:
-            host_sub = HostSub(*_unpack_host_sub(data, 37))
+            host_sub = _new(HostSub)
+            (
+                host_sub.header,
+                host_sub.carrier_lon,
+                host_sub.carrier_lat,
+                host_sub.carrier_alt,
+                host_sub.satellites,
+                host_sub.gnss_time_ms,
+                host_sub.gnss_week,
+                host_sub.relative_height,
+                host_sub.reserved_61_68,
+            ) = _unpack_host_sub(data, 37)
         unpack = _decoder_of(order)
         host = _new(HostPacket)  # every field is set here: cheaper than the dataclass __init__
         host.main = main
@@ -225,18 +267,49 @@ def decode_body(data: Buffer) -> Packet:
         )
         host.version = data[4]
         return host
-    raw = _unpack_gcu_main(data, 5)
-    gcu_main = GcuMain(*raw)  # then the fields that hold more than the raw integer:
-    gcu_main.mode = _POD_MODE[raw[0]]
-    gcu_main.pod_status = _int_new(GcuMainPodStatus, raw[1])
+    gcu_main = _new(GcuMain)
+    (
+        mode_raw,
+        pod_status_raw,
+        gcu_main.miss_horizontal,
+        gcu_main.miss_vertical,
+        gcu_main.rel_angle_x,
+        gcu_main.rel_angle_y,
+        gcu_main.rel_angle_z,
+        gcu_main.abs_roll,
+        gcu_main.abs_pitch,
+        gcu_main.abs_yaw,
+        gcu_main.ang_vel_x,
+        gcu_main.ang_vel_y,
+        gcu_main.ang_vel_z,
+        gcu_main.reserved_30_36,
+    ) = _unpack_gcu_main(data, 5)
+    gcu_main.mode = _POD_MODE[mode_raw]
+    gcu_main.pod_status = _int_new(GcuMainPodStatus, pod_status_raw)
     gcu_sub: GcuSub | None = None
     if has_sub:
-        raw = _unpack_gcu_sub(data, 37)
-        gcu_sub = GcuSub(*raw)  # then the fields that hold more than the raw integer:
-        gcu_sub.pod_code = _POD_CODE[raw[3]]
-        gcu_sub.error_code = _int_new(GcuSubErrorCode, raw[4])
-        gcu_sub.thermal_status = _GCU_SUB_THERMAL_STATUS_VALUES[raw[11]]
-        gcu_sub.camera_status = _int_new(GcuSubCameraStatus, raw[12])
+        gcu_sub = _new(GcuSub)
+        (
+            gcu_sub.header,
+            gcu_sub.hw_version,
+            gcu_sub.fw_version,
+            pod_code_raw,
+            error_code_raw,
+            gcu_sub.target_distance,
+            gcu_sub.target_lon,
+            gcu_sub.target_lat,
+            gcu_sub.target_alt,
+            gcu_sub.zoom_cam1,
+            gcu_sub.zoom_cam2,
+            thermal_status_raw,
+            camera_status_raw,
+            gcu_sub.time_zone,
+            gcu_sub.reserved_67_68,
+        ) = _unpack_gcu_sub(data, 37)
+        gcu_sub.pod_code = _POD_CODE[pod_code_raw]
+        gcu_sub.error_code = _int_new(GcuSubErrorCode, error_code_raw)
+        gcu_sub.thermal_status = _GCU_SUB_THERMAL_STATUS_VALUES[thermal_status_raw]
+        gcu_sub.camera_status = _int_new(GcuSubCameraStatus, camera_status_raw)
     gcu = _new(GcuPacket)
     gcu.main = gcu_main
     gcu.sub = gcu_sub
