@@ -63,6 +63,48 @@ def verify() -> None:
             raise AssertionError(f"{decode.__name__} accepted a bad CRC")
 
 
+def _field_readers() -> tuple[Callable[[bytes], Any], Callable[[bytes], Any]]:
+    """Decoders that also read every decoded value once, ours by attribute and the baseline by index.
+
+    Each side reads its frames, sub frames and parameters through one C-level getter per shape
+    (operator.attrgetter of every field name; operator.itemgetter of every tuple index), so that
+    the reading costs the same on both sides and the figure counts whatever a decoder left to
+    first access.
+    """
+    from dataclasses import fields
+    from operator import attrgetter, itemgetter
+
+    from xfgcu.v0_2 import commands as v0_2_commands
+    from xfgcu.v0_2 import frames as v0_2_frames
+
+    frame_classes = (v0_2_frames.HostMain, v0_2_frames.HostSub, v0_2_frames.GcuMain, v0_2_frames.GcuSub)
+    getters: dict[type, Callable[[Any], Any]] = {cls: attrgetter(*(f[0] for f in cls.FIELDS)) for cls in frame_classes}
+    for cls in (*v0_2_commands.COMMANDS.values(), v0_2_commands.UnknownCommand, v0_2_commands.Feedback):
+        names = [f.name for f in fields(cls)]
+        getters[cls] = attrgetter(*names) if names else (lambda _c: None)
+    by_index = {n: itemgetter(*range(n)) for n in range(2, 16)}
+
+    def ours(data: bytes) -> Any:
+        p = xfgcu.decode(data)
+        getters[p.main.__class__](p.main)
+        if p.sub is not None:
+            getters[p.sub.__class__](p.sub)
+        c = p.command if p.__class__ is xfgcu.HostPacket else p.feedback
+        getters[c.__class__](c)
+        return p.version
+
+    def hand(data: bytes) -> Any:
+        p = base.handwritten_decode(data)
+        by_index[len(p[1])](p[1])
+        if p[2] is not None:
+            by_index[len(p[2])](p[2])
+        if p[4].__class__ is tuple and len(p[4]) > 1:
+            by_index[len(p[4])](p[4])
+        return p[3]
+
+    return ours, hand
+
+
 def per_packet_ns(fn: Callable[[Any], Any], items: list[Any], loops: int) -> float:
     start = time.perf_counter_ns()
     for _ in range(loops):
@@ -115,9 +157,12 @@ def main() -> int:
     ours_pk = [xfgcu.decode(d) for d in GOLDEN]
     cons_pk = [base.construct_decode(d) for d in GOLDEN]
     hand_pk = [base.handwritten_decode(d) for d in GOLDEN]
+    ours_read, hand_read = _field_readers()
     t = compare(
         {
             "ours-decode": (xfgcu.decode, GOLDEN),
+            "ours-decode-read": (ours_read, GOLDEN),
+            "handwritten-decode-read": (hand_read, GOLDEN),
             "construct-decode": (base.construct_decode, GOLDEN),
             "handwritten-decode": (base.handwritten_decode, GOLDEN),
             "ours-encode": (xfgcu.encode, ours_pk),
@@ -167,6 +212,12 @@ def main() -> int:
             "ours_ns": t["ours-decode"],
             "baseline": "struct.unpack_from, one crc_hqx pass, bitfields as ints",
             "baseline_ns": t["handwritten-decode"],
+        },
+        {
+            "name": "python-decode-read-all/handwritten-struct",
+            "ours_ns": t["ours-decode-read"],
+            "baseline": "the same decoders, then every decoded value read once (attrgetter / itemgetter)",
+            "baseline_ns": t["handwritten-decode-read"],
         },
         {
             "name": "python-encode/handwritten-struct",
