@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from generator import model as m
+from generator.render import camel, protocol_name
 
 _LANG = yaml.safe_load((Path(__file__).parent / "language.yaml").read_text(encoding="utf-8"))
 _TYPES: dict[str, dict[str, str]] = _LANG["types"]
@@ -93,7 +95,172 @@ def unit_example(f: Any) -> dict[str, str]:
     return {"raw": str(raw), "value": text if "." in text else text + ".0"}
 
 
+def caption(f: m.Field) -> str:
+    """The doc line of a frame field: the model's caption (generator/model.py Field.caption), its doc, its erratum."""
+    return f"{f.caption}. {f.doc}" + (f" See erratum {f.erratum}." if f.erratum else "")
+
+
+def param_caption(p: m.Field) -> str:
+    """The doc line of a command parameter: type, resolution, the ranges decode checks, camera mask, doc.
+
+    Not the model's Field.caption: a parameter's offset is relative to the first parameter
+    byte, so the document's byte numbers are not written.
+    """
+    text = p.type
+    if p.scale:
+        text += f", resolution {p.scale}" + (f" {p.unit}" if p.unit else "")
+    if p.checked_ranges:
+        text += ", range " + " or ".join(str([lo, hi]) for lo, hi in p.checked_ranges)
+    if p.camera_mask:
+        text += ", camera mask"
+    return f"{text}. {p.doc}"
+
+
+def checks_params(c: m.Command) -> bool:
+    """True when a command's parameter check tests anything: an enum or a range narrower than the type."""
+    return any(p.enum or p.checked_ranges for p in c.named_params)
+
+
+def bits_name(fr: m.Frame, f: m.Field) -> str:
+    """The newtype of bitfield `f` of frame `fr`: HostMainStatus."""
+    return camel(fr.name) + camel(f.name)
+
+
+def endian(byte_order: str) -> str:
+    """`le` or `be`: the suffix of Rust's to_/from_<..>_bytes for a byte order of the spec."""
+    return "le" if byte_order == "little" else "be"
+
+
+@dataclass(frozen=True)
+class Version:
+    """What the templates of one protocol version print: its names and which of its types it shares.
+
+    An older version uses (`pub use`) the newest version's type wherever the typed model says the
+    two are the same (generator/model.py Spec.enum_like, frame_same, bitfield_same, command_same),
+    and defines only the types that differ.
+    """
+
+    spec: m.Spec
+    module: str  # v0_1
+    path: str  # xfgcu::v0_1, for doctests
+    newest_module: str  # v0_2 (the module itself for the newest version)
+    older: bool
+    endian: str  # le | be: the packet's integers
+    crc_endian: str  # le | be: the CRC field
+    enums: tuple[m.Enum, ...]  # defined here
+    shared_enums: tuple[m.Enum, ...]  # the newest version's
+    camera_mask_shared: bool
+    frames: tuple[m.Frame, ...]  # defined here
+    shared_frames: tuple[m.Frame, ...]
+    bits: tuple[tuple[m.Frame, m.Field], ...]  # bitfields defined here
+    shared_bits: tuple[tuple[m.Frame, m.Field], ...]  # bitfields of the frames defined here that are the newest's
+    structs: tuple[m.Command, ...]  # parameter structs defined here
+    shared_structs: tuple[m.Command, ...]
+    states: tuple[str, ...]  # the execution states of every order, in first-seen order
+    failed_cameras: bool  # an order's failure names cameras
+    uncovered: tuple[str, ...]  # commands whose parameters leave bytes undescribed
+
+    @property
+    def shares(self) -> bool:
+        return bool(self.shared_enums or self.camera_mask_shared or self.shared_frames or self.shared_bits or self.shared_structs)
+
+    def uses(self, names: list[str] | tuple[str, ...]) -> str:
+        """`pub use crate::v0_2::{A, B};` for names of the newest version, "" for none."""
+        if not names:
+            return ""
+        inner = names[0] if len(names) == 1 else "{" + ", ".join(sorted(names)) + "}"
+        return f"pub use crate::{self.newest_module}::{inner};"
+
+    @property
+    def shared_enum_names(self) -> list[str]:
+        names = [camel(e.name) for e in self.shared_enums]
+        if self.camera_mask_shared:
+            names.append("CameraMask")
+        if any(e.name == "pod_code" for e in self.shared_enums):
+            names.append("model_name")
+        return names
+
+    @property
+    def shared_frame_names(self) -> list[str]:
+        names = [camel(fr.name) for fr in self.shared_frames]
+        names += [bits_name(fr, f) for fr in self.shared_frames for f in fr.fields if f.is_bitfield]
+        return names + [bits_name(fr, f) for fr, f in self.shared_bits]
+
+    @property
+    def shared_struct_names(self) -> list[str]:
+        return [camel(c.name) for c in self.shared_structs]
+
+
+_VERSIONS: dict[tuple[int, int], tuple[m.Spec, m.Spec, Version]] = {}
+
+
+def version(spec: m.Spec, protocols: Any) -> Version:
+    """The view of protocol version `spec` among `protocols` (oldest first); built once per pair."""
+    newest = tuple(protocols)[-1]
+    key = (id(spec), id(newest))
+    if key not in _VERSIONS:
+        _VERSIONS[key] = (spec, newest, _version(spec, newest))  # keeps both alive, so their ids stay theirs
+    return _VERSIONS[key][2]
+
+
+def _version(spec: m.Spec, newest: m.Spec) -> Version:
+    older = spec.version != newest.version
+    cameras = tuple((c.bit, c.name) for c in spec.camera_mask.cameras)
+    mask_shared = older and cameras == tuple((c.bit, c.name) for c in newest.camera_mask.cameras)
+    shared_enums = tuple(e for e in spec.enums if older and newest.enum_like(e))
+    shared_frames = tuple(fr for fr in spec.frames if older and newest.frame_same(fr))
+    own_frames = tuple(fr for fr in spec.frames if fr not in shared_frames)
+    shared_bits = tuple((fr, f) for fr in own_frames for f in fr.fields if f.is_bitfield and older and newest.bitfield_same(fr, f))
+    bits = tuple((fr, f) for fr in own_frames for f in fr.fields if f.is_bitfield and (fr, f) not in shared_bits)
+
+    def struct_shared(c: m.Command) -> bool:
+        # the struct's fields are the newest's types: its enums (command_same) and its camera mask
+        return older and newest.command_same(c) is not None and (mask_shared or not any(p.camera_mask for p in c.params))
+
+    with_params = tuple(c for c in spec.commands if c.named_params)
+    states: list[str] = []
+    for c in spec.commands:
+        states += [s.name for s in c.states if s.name not in states]
+    return Version(
+        spec=spec,
+        module=protocol_name(spec),
+        path=f"xfgcu::{protocol_name(spec)}",
+        newest_module=protocol_name(newest),
+        older=older,
+        endian=endian(spec.packet.byte_order),
+        crc_endian=endian(spec.crc.byte_order),
+        enums=tuple(e for e in spec.enums if e not in shared_enums),
+        shared_enums=shared_enums,
+        camera_mask_shared=mask_shared,
+        frames=own_frames,
+        shared_frames=shared_frames,
+        bits=bits,
+        shared_bits=shared_bits,
+        structs=tuple(c for c in with_params if not struct_shared(c)),
+        shared_structs=tuple(c for c in with_params if struct_shared(c)),
+        states=tuple(states),
+        failed_cameras=any(c.failed_cameras for c in spec.commands),
+        uncovered=tuple(c.name for c in spec.commands if _leaves_gaps(c)),
+    )
+
+
+def _leaves_gaps(c: m.Command) -> bool:
+    """True when some parameter byte of `c` belongs to no parameter (encode writes in place)."""
+    at = 0
+    for p in sorted(c.params, key=lambda p: p.offset):
+        if p.offset != at:
+            return True
+        at = p.offset + p.size
+    return False
+
+
 FILTERS = {
+    "version": version,
+    "caption": caption,
+    "param_caption": param_caption,
+    "bits_name": bits_name,
+    "checks_params": checks_params,
+    "endian": endian,
     "unit_example": unit_example,
     "rs_type": rs_type,
     "rs_float": rs_float,

@@ -1,8 +1,12 @@
-"""templates/rust/filters.py: Rust literals, types and doc text."""
+"""templates/rust/filters.py: Rust literals, types, doc text, captions and the view model of a protocol version."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+from pathlib import Path
+
 from generator import model as m
+from generator.__main__ import load_or_exit
 from generator.render import Language, environment
 
 F = environment(Language("rust"), None).filters
@@ -52,3 +56,56 @@ def test_float_literals_and_unit_examples_are_exact() -> None:
     assert F["unit_example"](m.Field("v", 0, "u8", 1, scale=0.1)) == {"raw": "123", "value": "12.3"}
     assert F["unit_example"](m.Field("t", 0, "u16", 2, scale=1)) == {"raw": "1234", "value": "1234.0"}
     assert F["epoch_seconds"]([1980, 1, 6, 0, 0, 0]) == 315964800  # the GPS epoch
+
+
+# ---- the view model of a protocol version (Version) --------------------------------------------
+
+ROOT = Path(__file__).resolve().parent.parent.parent
+FIXTURES = ROOT / "tests" / "fixtures" / "specs"
+
+
+def test_captions_are_the_model_s_with_the_doc_and_erratum() -> None:
+    f = m.Field("carrier_roll", 12, "s16", 2, doc="Roll.", ranges=((-18000, 18000),), scale=0.01, unit="deg", erratum="E-X")
+    assert F["caption"](f) == "Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 18000]. Roll. See erratum E-X."
+    assert F["caption"](m.Field("reserved", 31, "bytes", 6, doc="Reserved.")) == "Bytes 31-36, bytes[6]. Reserved."
+    zoom = m.Field("zoom", 1, "u16", 2, doc="Zoom.", ranges=((1, 300), (1000, 30000)))
+    assert F["param_caption"](zoom) == "u16, range [1, 300] or [1000, 30000]. Zoom."
+    mask = m.Field("cameras", 0, "u8", 1, doc="Cameras.", ranges=((0, 255),), camera_mask=True)
+    assert F["param_caption"](mask) == "u8, camera mask. Cameras."  # the type's own range is not written
+    assert F["checks_params"](m.Command("zoom_to", 0x25, "g", "t", (mask, zoom), ()))
+    assert not F["checks_params"](m.Command("shutter", 0x20, "g", "t", (mask,), ()))
+
+
+def test_an_older_version_uses_the_newest_s_types_where_the_model_says_they_are_the_same() -> None:
+    older = load_or_exit(FIXTURES / "older-version.yaml")
+    newer = load_or_exit(FIXTURES / "minimal.yaml")
+    old, new = (F["version"](s, (older, newer)) for s in (older, newer))
+    assert (old.module, old.path, old.newest_module, old.older) == ("v0_1", "xfgcu::v0_1", "v0_2", True)
+    # pod_mode has a value only V0.1 names (Spec.enum_like); the GCU frames name it, and gcu_sub has an s32 of its own
+    assert [e.name for e in old.enums] == ["pod_mode"]
+    assert old.shared_enum_names == ["SubRequest", "ZoomStep", "PodCode", "CameraMask", "model_name"]
+    assert [fr.name for fr in old.frames] == ["gcu_main", "gcu_sub"] and old.shared_frame_names == ["HostMain", "HostSub"]
+    assert old.structs == () and old.shared_struct_names == ["ZoomTo"]
+    assert old.uses(old.shared_struct_names) == "pub use crate::v0_2::ZoomTo;"
+    assert old.uses(["B", "A"]) == "pub use crate::v0_2::{A, B};" and old.uses([]) == ""
+    # the newest version defines everything, and its own view is built once
+    assert not new.older and not new.shares and len(new.frames) == 4 and [c.name for c in new.structs] == ["zoom_to"]
+    assert F["version"](newer, (older, newer)) is new
+    assert (new.endian, new.crc_endian, new.states, new.failed_cameras, new.uncovered) == ("le", "be", ("success",), True, ())
+
+
+def test_the_real_v0_1_defines_only_what_differs() -> None:
+    revisions = tuple(load_or_exit(ROOT / "spec" / f) for f in ("gcu-v2.0.2.yaml", "gcu-v2.0.6.yaml"))
+    old = F["version"](revisions[0], revisions)
+    assert [e.name for e in old.enums] == ["pod_mode"]
+    assert [fr.name for fr in old.frames] == ["gcu_main", "gcu_sub"]
+    assert old.shared_frame_names == ["HostMain", "HostSub", "HostMainStatus"]
+    # palette and pip differ from V0.2's (Spec.command_same; fpv has no parameter struct); the other 13 are V0.2's
+    assert [c.name for c in old.structs] == ["palette", "pip"] and len(old.shared_structs) == 13
+
+
+def test_a_parameter_gap_is_reported() -> None:
+    a, b = m.Field("a", 0, "u8", 1), m.Field("b", 2, "u8", 1)
+    spec = load_or_exit(FIXTURES / "minimal.yaml")
+    gappy = replace(spec, commands=(*spec.commands, m.Command("gappy", 0x77, "g", "t", (a, b), ())))
+    assert F["version"](gappy, (gappy,)).uncovered == ("gappy",)

@@ -5,7 +5,7 @@
 //! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 use crate::error::{Error, Invalid, Reason};
-use crate::framing::{check_frame, Direction};
+use crate::framing::{check_frame, Direction, MAX_LENGTH};
 use crate::reflect::{DynFields, ParamInfo, ParamValues};
 use crate::v0_1;
 use crate::v0_2;
@@ -45,6 +45,18 @@ pub fn order_name(version: u8, order: u8) -> Option<&'static str> {
         1 => v0_1::Order::from_raw(order).map(v0_1::Order::name),
         2 => v0_2::Order::from_raw(order).map(v0_2::Order::name),
         _ => None,
+    }
+}
+
+/// The longest packet protocol `version` allows for `order` from the host (`false`) or the GCU
+/// (`true`): any length up to [`MAX_LENGTH`] for an order or a version this crate does not
+/// define. The stream parser rejects a longer length field at once.
+#[inline]
+pub(crate) fn max_length(version: u8, order: u8, from_gcu: bool) -> usize {
+    match version {
+        1 => v0_1::Order::from_raw(order).map_or(MAX_LENGTH, |o| o.max_length(from_gcu)),
+        2 => v0_2::Order::from_raw(order).map_or(MAX_LENGTH, |o| o.max_length(from_gcu)),
+        _ => MAX_LENGTH,
     }
 }
 

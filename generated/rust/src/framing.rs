@@ -1,33 +1,17 @@
-//! Framing shared by every protocol version: header, length, CRC, version byte.
-//!
-//! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
-//!
-//! Layout (both directions): header (2 bytes), length S (u16, the whole packet), protocol
-//! version (1), main frame (32), sub frame (32), order (1), parameters or execution
-//! state (S - 72 bytes), CRC-16 big-endian. The CRC covers bytes 0..S-3.
+// Copied from runtime/rust/src/framing.rs by generator/ (make generate). Edit that file, not this copy.
+// SPDX-License-Identifier: MIT OR Apache-2.0
+//! Framing shared by every protocol version: header, length, CRC, version byte. The places
+//! and sizes are the spec's (`framing/layout.rs`).
 
 use crate::crc::crc16;
-use crate::error::Error;
-use crate::wire::{byte, take};
+use crate::error::{Error, Invalid, Reason};
+use crate::wire::{byte, put, take};
 
-/// The protocol version bytes this crate reads and writes, oldest first (V0.1 = 1, V0.2 = 2).
-pub const VERSIONS: [u8; 2] = [1, 2];
-/// The shortest packet: no parameter / no execution state.
-pub const MIN_LENGTH: usize = 72;
-/// The longest packet (the document's CRC routine takes a `uint8_t` length: S - 2 <= 255).
-pub const MAX_LENGTH: usize = 257;
-/// The header of a packet from the host.
-pub const HOST_HEADER: [u8; 2] = [0xA8, 0xE5];
-/// The header of a packet from the GCU.
-pub const GCU_HEADER: [u8; 2] = [0x8A, 0x5E];
+mod layout;
 
-pub(crate) const LENGTH_AT: usize = 2;
-pub(crate) const VERSION_AT: usize = 4;
-pub(crate) const MAIN_AT: usize = 5;
-pub(crate) const SUB_AT: usize = 37;
-pub(crate) const ORDER_AT: usize = 69;
-pub(crate) const PAYLOAD_AT: usize = 70;
-pub(crate) const FRAME: usize = 32;
+pub(crate) use layout::{crc_bytes, crc_from, length_bytes, length_from};
+pub(crate) use layout::{FRAME, LENGTH_AT, MAIN_AT, ORDER_AT, PAYLOAD_AT, SUB_AT, VERSION_AT};
+pub use layout::{GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH, VERSIONS};
 
 /// Who sent a packet.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -60,7 +44,7 @@ impl Direction {
 /// version byte (one of [`VERSIONS`]).
 ///
 /// The checks, in this order: the header bytes present ([`Error::BadHeader`]), at least 4
-/// bytes ([`Error::Truncated`]), 72 <= S <= 257 ([`Error::BadLength`]), at least S bytes
+/// bytes ([`Error::Truncated`]), [`MIN_LENGTH`] <= S <= [`MAX_LENGTH`] ([`Error::BadLength`]), at least S bytes
 /// ([`Error::Truncated`]), exactly S bytes ([`Error::BadLength`]), the CRC ([`Error::BadCrc`]),
 /// a version byte this crate implements ([`Error::UnsupportedVersion`]).
 pub fn check_frame(data: &[u8]) -> Result<(Direction, u8), Error> {
@@ -79,7 +63,7 @@ pub fn check_frame(data: &[u8]) -> Result<(Direction, u8), Error> {
     if n < 4 {
         return Err(Error::Truncated { len: n, needed: 4 });
     }
-    let length = usize::from(u16::from_le_bytes(take(data, LENGTH_AT)));
+    let length = usize::from(length_from(take(data, LENGTH_AT)));
     if !(MIN_LENGTH..=MAX_LENGTH).contains(&length) {
         return Err(Error::BadLength { length, len: n });
     }
@@ -94,7 +78,7 @@ pub fn check_frame(data: &[u8]) -> Result<(Direction, u8), Error> {
     }
     let crc_at = length.saturating_sub(2);
     let computed = crc16(data.get(..crc_at).unwrap_or(&[]));
-    let sent = u16::from_be_bytes(take(data, crc_at));
+    let sent = crc_from(take(data, crc_at));
     if computed != sent {
         return Err(Error::BadCrc { sent, computed });
     }
@@ -103,4 +87,64 @@ pub fn check_frame(data: &[u8]) -> Result<(Direction, u8), Error> {
         return Err(Error::UnsupportedVersion { version });
     }
     Ok((direction, version))
+}
+
+// ---- the steps every protocol version's packet.rs takes ----------------------------------------
+
+/// The frame of `out` at `at`, to be written in place (`None` past the end: callers check lengths first).
+#[inline]
+pub(crate) fn frame_mut(out: &mut [u8], at: usize) -> Option<&mut [u8; FRAME]> {
+    out.get_mut(at..at.saturating_add(FRAME))
+        .and_then(|s| s.try_into().ok())
+}
+
+/// The frame of `data` at `at`, borrowed (all zero past the end: callers check lengths first).
+#[inline]
+pub(crate) fn frame_at(data: &[u8], at: usize) -> &[u8; FRAME] {
+    data.get(at..at.saturating_add(FRAME))
+        .and_then(|s| s.try_into().ok())
+        .unwrap_or(&[0; FRAME])
+}
+
+/// The length of a packet with `payload` bytes after its order byte, once `version` is
+/// `expected` (the encoding module's) and `out` has room for it.
+#[inline]
+pub(crate) fn check_room(
+    out: &[u8],
+    version: u8,
+    expected: u8,
+    payload: usize,
+) -> Result<usize, Error> {
+    if version != expected {
+        return Err(Error::InvalidValue(Invalid {
+            field: "version",
+            value: i64::from(version),
+            reason: Reason::UnsupportedVersion,
+        }));
+    }
+    let length = MIN_LENGTH.saturating_add(payload);
+    if out.len() < length {
+        return Err(Error::BufferTooSmall {
+            needed: length,
+            len: out.len(),
+        });
+    }
+    Ok(length)
+}
+
+/// Writes the length field, the version byte and the CRC of the packet that fills `out`;
+/// returns its length.
+#[inline]
+pub(crate) fn seal(out: &mut [u8], version: u8) -> usize {
+    let length = out.len();
+    let crc_at = length.saturating_sub(2);
+    put(
+        out,
+        LENGTH_AT,
+        &length_bytes(u16::try_from(length).unwrap_or(u16::MAX)),
+    );
+    put(out, VERSION_AT, &[version]);
+    let crc = crc16(out.get(..crc_at).unwrap_or(&[]));
+    put(out, crc_at, &crc_bytes(crc));
+    length
 }

@@ -82,6 +82,7 @@ mod crc;
 mod error;
 mod framing;
 mod gpstime;
+mod payload;
 pub mod reflect;
 mod stream;
 pub mod v0_1;

@@ -7,14 +7,21 @@
 //! and checked by the codec and have no field. Parameter values are checked on both encode
 //! ([`Error::InvalidValue`]) and decode ([`Error::BadParams`]). An order the spec does not
 //! define is kept as [`Command::Unknown`] / [`Feedback::Unknown`] with its bytes.
+//!
+//! A parameter struct the newest version (v0_2) has with the same name, order and
+//! parameters is that version's type (generator/model.py `Spec.command_same`), so its `ORDER` is
+//! an [`crate::v0_2::Order`]; [`Order`], [`Command`] and [`Feedback`] are this version's.
+
+pub use crate::v0_2::{
+    ClickToAim, GazeGuide, Lighting, NightVision, Osd, Ranging, Record, Shutter, Track, ZoomIn,
+    ZoomOut, ZoomStop, ZoomTo,
+};
 
 #[allow(unused_imports)]
 use super::enums::*;
 use crate::error::{Error, Invalid, Reason};
+pub use crate::payload::{Payload, MAX_PAYLOAD};
 use crate::wire::{put, take};
-
-/// The most bytes a packet carries after its order byte (bytes 70..S-3).
-pub const MAX_PAYLOAD: usize = 185;
 
 /// The order codes (byte 69) the spec defines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -467,642 +474,12 @@ impl ExecutionState {
     }
 }
 
-/// Up to [`MAX_PAYLOAD`] raw bytes: the parameters of an unknown order, or what a GCU sent
-/// after one. A fixed-capacity buffer, so nothing is allocated.
-///
-/// ```
-/// let p = xfgcu::v0_1::Payload::from_slice(&[1, 2, 3]).unwrap();
-/// assert_eq!(p.as_slice(), &[1, 2, 3]);
-/// assert!(xfgcu::v0_1::Payload::from_slice(&[0; 200]).is_err());
-/// ```
-#[derive(Clone, Copy)]
-pub struct Payload {
-    len: u8,
-    bytes: [u8; MAX_PAYLOAD],
-}
-
-impl Payload {
-    /// The capacity in bytes.
-    pub const CAPACITY: usize = MAX_PAYLOAD;
-
-    /// No bytes.
-    pub const fn new() -> Self {
-        Self {
-            len: 0,
-            bytes: [0; MAX_PAYLOAD],
-        }
-    }
-
-    /// A copy of `data`; more than [`Payload::CAPACITY`] bytes is [`Error::InvalidValue`].
-    pub fn from_slice(data: &[u8]) -> Result<Self, Error> {
-        let too_long = || {
-            Error::InvalidValue(Invalid {
-                field: "payload",
-                value: i64::try_from(data.len()).unwrap_or(i64::MAX),
-                reason: Reason::TooLong(MAX_PAYLOAD),
-            })
-        };
-        let len = u8::try_from(data.len()).map_err(|_| too_long())?;
-        let mut out = Self::new();
-        out.bytes
-            .get_mut(..data.len())
-            .ok_or_else(too_long)?
-            .copy_from_slice(data);
-        out.len = len;
-        Ok(out)
-    }
-
-    /// The bytes.
-    pub fn as_slice(&self) -> &[u8] {
-        self.bytes.get(..usize::from(self.len)).unwrap_or(&[])
-    }
-
-    /// The number of bytes.
-    pub const fn len(&self) -> usize {
-        self.len as usize
-    }
-
-    /// True when there are no bytes.
-    pub const fn is_empty(&self) -> bool {
-        self.len == 0
-    }
-}
-
-impl Default for Payload {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl AsRef<[u8]> for Payload {
-    fn as_ref(&self) -> &[u8] {
-        self.as_slice()
-    }
-}
-
-impl core::ops::Deref for Payload {
-    type Target = [u8];
-    fn deref(&self) -> &[u8] {
-        self.as_slice()
-    }
-}
-
-impl core::fmt::Debug for Payload {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_tuple("Payload").field(&self.as_slice()).finish()
-    }
-}
-
-impl PartialEq for Payload {
-    fn eq(&self, other: &Self) -> bool {
-        self.as_slice() == other.as_slice()
-    }
-}
-
-impl Eq for Payload {}
-
-impl core::hash::Hash for Payload {
-    fn hash<H: core::hash::Hasher>(&self, state: &mut H) {
-        self.as_slice().hash(state);
-    }
-}
-
 fn bad_size(field: &'static str, len: usize, expected: usize) -> Error {
     Error::BadParams(Invalid {
         field,
         value: i64::try_from(len).unwrap_or(i64::MAX),
         reason: Reason::WrongSize(expected),
     })
-}
-
-/// Gaze (geo-coordinates guide) (order 0x15): the parameters.
-///
-/// The pod constantly aims at the given geo-coordinate point while the control values are 0
-/// or invalid; when they are valid and not 0 it switches to gaze (geo-target lock). Needs
-/// valid carrier INS data.
-///
-/// See erratum E-GAZE-GUIDE-CONTROL-VALUES.
-///
-/// Parameter bytes: 12.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct GazeGuide {
-    /// s32, resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP)
-    pub lon: i32,
-    /// s32, resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ)
-    pub lat: i32,
-    /// s32, resolution 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR)
-    pub alt: i32,
-}
-
-impl GazeGuide {
-    /// The order of this command.
-    pub const ORDER: Order = Order::GazeGuide;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.lon.to_le_bytes());
-        put(out, 4, &self.lat.to_le_bytes());
-        put(out, 8, &self.alt.to_le_bytes());
-    }
-
-    #[inline]
-    fn read(p: &[u8; 12]) -> Result<Self, Error> {
-        let value = Self {
-            lon: i32::from_le_bytes(take(p, 0)),
-            lat: i32::from_le_bytes(take(p, 4)),
-            alt: i32::from_le_bytes(take(p, 8)),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-
-    /// `lon` in deg (raw / 10000000).
-    ///
-    /// ```
-    /// let mut x = xfgcu::v0_1::GazeGuide::default();
-    /// x.lon = 123456789;
-    /// assert_eq!(x.lon_deg(), 12.3456789);
-    /// x.set_lon_deg(12.3456789).unwrap();
-    /// assert_eq!(x.lon, 123456789);
-    /// ```
-    pub fn lon_deg(&self) -> f64 {
-        f64::from(self.lon) / 10000000.0
-    }
-
-    /// Sets `lon` from deg, rounded half to even; a value
-    /// the raw s32 cannot hold is [`Error::InvalidValue`].
-    pub fn set_lon_deg(&mut self, value: f64) -> Result<(), Error> {
-        let scaled = value * 10000000.0;
-        self.lon = crate::wire::round_to(scaled, "gaze_guide.lon")?;
-        Ok(())
-    }
-
-    /// `lat` in deg (raw / 10000000).
-    ///
-    /// ```
-    /// let mut x = xfgcu::v0_1::GazeGuide::default();
-    /// x.lat = 123456789;
-    /// assert_eq!(x.lat_deg(), 12.3456789);
-    /// x.set_lat_deg(12.3456789).unwrap();
-    /// assert_eq!(x.lat, 123456789);
-    /// ```
-    pub fn lat_deg(&self) -> f64 {
-        f64::from(self.lat) / 10000000.0
-    }
-
-    /// Sets `lat` from deg, rounded half to even; a value
-    /// the raw s32 cannot hold is [`Error::InvalidValue`].
-    pub fn set_lat_deg(&mut self, value: f64) -> Result<(), Error> {
-        let scaled = value * 10000000.0;
-        self.lat = crate::wire::round_to(scaled, "gaze_guide.lat")?;
-        Ok(())
-    }
-
-    /// `alt` in m (raw / 1000).
-    ///
-    /// ```
-    /// let mut x = xfgcu::v0_1::GazeGuide::default();
-    /// x.alt = 123456789;
-    /// assert_eq!(x.alt_m(), 123456.789);
-    /// x.set_alt_m(123456.789).unwrap();
-    /// assert_eq!(x.alt, 123456789);
-    /// ```
-    pub fn alt_m(&self) -> f64 {
-        f64::from(self.alt) / 1000.0
-    }
-
-    /// Sets `alt` from m, rounded half to even; a value
-    /// the raw s32 cannot hold is [`Error::InvalidValue`].
-    pub fn set_alt_m(&mut self, value: f64) -> Result<(), Error> {
-        let scaled = value * 1000.0;
-        self.alt = crate::wire::round_to(scaled, "gaze_guide.alt")?;
-        Ok(())
-    }
-}
-
-impl From<GazeGuide> for Command {
-    fn from(params: GazeGuide) -> Self {
-        Self::GazeGuide(params)
-    }
-}
-
-/// Track (order 0x17): the parameters.
-///
-/// Realised by the pod's built-in image processing unit. Screen coordinates: origin
-/// top-left, X rightwards, Y downwards; the screen spans \[0,0\]..\[10000,10000\].
-///
-/// Parameter bytes: 10, constant byte 0 = 0x01.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct Track {
-    /// u8. TT
-    pub action: TrackAction,
-    /// u16, range \[0, 10000\]. Target frame top-left corner, horizontal
-    pub x0: u16,
-    /// u16, range \[0, 10000\]. Target frame top-left corner, vertical
-    pub y0: u16,
-    /// u16, range \[0, 10000\]. Target frame lower-right corner, horizontal
-    pub x1: u16,
-    /// u16, range \[0, 10000\]. Target frame lower-right corner, vertical
-    pub y1: u16,
-}
-
-impl Track {
-    /// The order of this command.
-    pub const ORDER: Order = Order::Track;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !self.action.is_known() {
-            return Err(wrap(Invalid {
-                field: "track.action",
-                value: i64::from(self.action.raw()),
-                reason: Reason::NotAMember,
-            }));
-        }
-        if !matches!(self.x0, 0..=10_000) {
-            return Err(wrap(Invalid::out_of_range("track.x0", i64::from(self.x0))));
-        }
-        if !matches!(self.y0, 0..=10_000) {
-            return Err(wrap(Invalid::out_of_range("track.y0", i64::from(self.y0))));
-        }
-        if !matches!(self.x1, 0..=10_000) {
-            return Err(wrap(Invalid::out_of_range("track.x1", i64::from(self.x1))));
-        }
-        if !matches!(self.y1, 0..=10_000) {
-            return Err(wrap(Invalid::out_of_range("track.y1", i64::from(self.y1))));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &0x01u8.to_le_bytes());
-        put(out, 1, &self.action.raw().to_le_bytes());
-        put(out, 2, &self.x0.to_le_bytes());
-        put(out, 4, &self.y0.to_le_bytes());
-        put(out, 6, &self.x1.to_le_bytes());
-        put(out, 8, &self.y1.to_le_bytes());
-    }
-
-    #[inline]
-    fn read(p: &[u8; 10]) -> Result<Self, Error> {
-        let raw = u8::from_le_bytes(take(p, 0));
-        if raw != 0x01 {
-            return Err(Error::BadParams(Invalid {
-                field: "track[0]",
-                value: i64::from(raw),
-                reason: Reason::WrongConstant(0x01),
-            }));
-        }
-
-        let value = Self {
-            action: TrackAction::from_raw(u8::from_le_bytes(take(p, 1))),
-            x0: u16::from_le_bytes(take(p, 2)),
-            y0: u16::from_le_bytes(take(p, 4)),
-            x1: u16::from_le_bytes(take(p, 6)),
-            y1: u16::from_le_bytes(take(p, 8)),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<Track> for Command {
-    fn from(params: Track) -> Self {
-        Self::Track(params)
-    }
-}
-
-/// Click to aim (order 0x1A): the parameters.
-///
-/// Aims at the given screen point, then switches to head lock. The control values should be
-/// invalid while this command is in progress.
-///
-/// Parameter bytes: 5, constant byte 0 = 0x01.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct ClickToAim {
-    /// u16, range \[0, 10000\]. Target, horizontal screen coordinate
-    pub x: u16,
-    /// u16, range \[0, 10000\]. Target, vertical screen coordinate
-    pub y: u16,
-}
-
-impl ClickToAim {
-    /// The order of this command.
-    pub const ORDER: Order = Order::ClickToAim;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !matches!(self.x, 0..=10_000) {
-            return Err(wrap(Invalid::out_of_range(
-                "click_to_aim.x",
-                i64::from(self.x),
-            )));
-        }
-        if !matches!(self.y, 0..=10_000) {
-            return Err(wrap(Invalid::out_of_range(
-                "click_to_aim.y",
-                i64::from(self.y),
-            )));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &0x01u8.to_le_bytes());
-        put(out, 1, &self.x.to_le_bytes());
-        put(out, 3, &self.y.to_le_bytes());
-    }
-
-    #[inline]
-    fn read(p: &[u8; 5]) -> Result<Self, Error> {
-        let raw = u8::from_le_bytes(take(p, 0));
-        if raw != 0x01 {
-            return Err(Error::BadParams(Invalid {
-                field: "click_to_aim[0]",
-                value: i64::from(raw),
-                reason: Reason::WrongConstant(0x01),
-            }));
-        }
-
-        let value = Self {
-            x: u16::from_le_bytes(take(p, 1)),
-            y: u16::from_le_bytes(take(p, 3)),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<ClickToAim> for Command {
-    fn from(params: ClickToAim) -> Self {
-        Self::ClickToAim(params)
-    }
-}
-
-/// Shutter (order 0x20): the parameters.
-///
-/// See erratum E-SHUTTER-RECORD-PARAM.
-///
-/// Parameter bytes: 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct Shutter {
-    /// u8, camera mask. KK: cameras to operate (the cell is illegible, see
-    /// E-SHUTTER-RECORD-PARAM)
-    pub cameras: CameraMask,
-}
-
-impl Shutter {
-    /// The order of this command.
-    pub const ORDER: Order = Order::Shutter;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.cameras.0.to_le_bytes());
-    }
-
-    #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
-        let value = Self {
-            cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<Shutter> for Command {
-    fn from(params: Shutter) -> Self {
-        Self::Shutter(params)
-    }
-}
-
-/// Start/stop recording (order 0x21): the parameters.
-///
-/// Starts or stops recording (the document's title is 'Start/stop recording'; whether the
-/// pod toggles or reads the byte as start/stop is open, see E-SHUTTER-RECORD-PARAM).
-///
-/// See erratum E-SHUTTER-RECORD-PARAM.
-///
-/// Parameter bytes: 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct Record {
-    /// u8, camera mask. KK: cameras to operate (the cell is illegible, see
-    /// E-SHUTTER-RECORD-PARAM)
-    pub cameras: CameraMask,
-}
-
-impl Record {
-    /// The order of this command.
-    pub const ORDER: Order = Order::Record;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.cameras.0.to_le_bytes());
-    }
-
-    #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
-        let value = Self {
-            cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<Record> for Command {
-    fn from(params: Record) -> Self {
-        Self::Record(params)
-    }
-}
-
-/// Zoom in continuously (order 0x22): the parameters.
-///
-/// Parameter bytes: 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct ZoomIn {
-    /// u8, camera mask. KK: cameras to operate
-    pub cameras: CameraMask,
-}
-
-impl ZoomIn {
-    /// The order of this command.
-    pub const ORDER: Order = Order::ZoomIn;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.cameras.0.to_le_bytes());
-    }
-
-    #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
-        let value = Self {
-            cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<ZoomIn> for Command {
-    fn from(params: ZoomIn) -> Self {
-        Self::ZoomIn(params)
-    }
-}
-
-/// Zoom out continuously (order 0x23): the parameters.
-///
-/// Parameter bytes: 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct ZoomOut {
-    /// u8, camera mask. KK: cameras to operate
-    pub cameras: CameraMask,
-}
-
-impl ZoomOut {
-    /// The order of this command.
-    pub const ORDER: Order = Order::ZoomOut;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.cameras.0.to_le_bytes());
-    }
-
-    #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
-        let value = Self {
-            cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<ZoomOut> for Command {
-    fn from(params: ZoomOut) -> Self {
-        Self::ZoomOut(params)
-    }
-}
-
-/// Zoom stop (order 0x24): the parameters.
-///
-/// Parameter bytes: 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct ZoomStop {
-    /// u8, camera mask. KK: cameras to operate
-    pub cameras: CameraMask,
-}
-
-impl ZoomStop {
-    /// The order of this command.
-    pub const ORDER: Order = Order::ZoomStop;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.cameras.0.to_le_bytes());
-    }
-
-    #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
-        let value = Self {
-            cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<ZoomStop> for Command {
-    fn from(params: ZoomStop) -> Self {
-        Self::ZoomStop(params)
-    }
-}
-
-/// Zoom to specified rate (order 0x25): the parameters.
-///
-/// A negative ZZ is the desired zoom rate, resolution 0.1x (-10 is 1x, -150 is 15x). A
-/// positive ZZ is the desired fraction of the zoom range: 1 is the minimum rate, 10000 the
-/// maximum (on a 30x camera -10 and 1 give 1x, -150 and 5000 give 15x, -300 and 10000 give
-/// 30x). The attainable maximum depends on the product.
-///
-/// Parameter bytes: 3.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct ZoomTo {
-    /// u8, camera mask. KK: cameras to operate
-    pub cameras: CameraMask,
-    /// s16, range \[-32768, -10\] or \[1, 10000\]. ZZ: negative = rate in 0.1x;
-    /// positive = ratio of the zoom range
-    pub zoom: i16,
-}
-
-impl ZoomTo {
-    /// The order of this command.
-    pub const ORDER: Order = Order::ZoomTo;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !matches!(self.zoom, -32_768..=-10 | 1..=10_000) {
-            return Err(wrap(Invalid::out_of_range(
-                "zoom_to.zoom",
-                i64::from(self.zoom),
-            )));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.cameras.0.to_le_bytes());
-        put(out, 1, &self.zoom.to_le_bytes());
-    }
-
-    #[inline]
-    fn read(p: &[u8; 3]) -> Result<Self, Error> {
-        let value = Self {
-            cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
-            zoom: i16::from_le_bytes(take(p, 1)),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<ZoomTo> for Command {
-    fn from(params: ZoomTo) -> Self {
-        Self::ZoomTo(params)
-    }
 }
 
 /// Palette (order 0x2A): the parameters.
@@ -1132,13 +509,13 @@ impl Palette {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x02u8.to_le_bytes());
         put(out, 1, &self.palette.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 2]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 2]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
             return Err(Error::BadParams(Invalid {
@@ -1159,110 +536,6 @@ impl Palette {
 impl From<Palette> for Command {
     fn from(params: Palette) -> Self {
         Self::Palette(params)
-    }
-}
-
-/// Night vision (order 0x2B): the parameters.
-///
-/// Parameter bytes: 2, constant byte 0 = 0x01.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct NightVision {
-    /// u8.
-    pub mode: NightVisionMode,
-}
-
-impl NightVision {
-    /// The order of this command.
-    pub const ORDER: Order = Order::NightVision;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !self.mode.is_known() {
-            return Err(wrap(Invalid {
-                field: "night_vision.mode",
-                value: i64::from(self.mode.raw()),
-                reason: Reason::NotAMember,
-            }));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &0x01u8.to_le_bytes());
-        put(out, 1, &self.mode.raw().to_le_bytes());
-    }
-
-    #[inline]
-    fn read(p: &[u8; 2]) -> Result<Self, Error> {
-        let raw = u8::from_le_bytes(take(p, 0));
-        if raw != 0x01 {
-            return Err(Error::BadParams(Invalid {
-                field: "night_vision[0]",
-                value: i64::from(raw),
-                reason: Reason::WrongConstant(0x01),
-            }));
-        }
-
-        let value = Self {
-            mode: NightVisionMode::from_raw(u8::from_le_bytes(take(p, 1))),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<NightVision> for Command {
-    fn from(params: NightVision) -> Self {
-        Self::NightVision(params)
-    }
-}
-
-/// OSD (order 0x73): the parameters.
-///
-/// See erratum E-OSD-PARAM-MEANING.
-///
-/// Parameter bytes: 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct Osd {
-    /// u8. TT: 0x01 OSD on, 0x00 OSD off (examples; the table has them swapped)
-    pub display: OnOff,
-}
-
-impl Osd {
-    /// The order of this command.
-    pub const ORDER: Order = Order::Osd;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !self.display.is_known() {
-            return Err(wrap(Invalid {
-                field: "osd.display",
-                value: i64::from(self.display.raw()),
-                reason: Reason::NotAMember,
-            }));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.display.raw().to_le_bytes());
-    }
-
-    #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
-        let value = Self {
-            display: OnOff::from_raw(u8::from_le_bytes(take(p, 0))),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
-    }
-}
-
-impl From<Osd> for Command {
-    fn from(params: Osd) -> Self {
-        Self::Osd(params)
     }
 }
 
@@ -1292,12 +565,12 @@ impl Pip {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.mode.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             mode: u8::from_le_bytes(take(p, 0)),
         };
@@ -1312,87 +585,75 @@ impl From<Pip> for Command {
     }
 }
 
-/// Lighting (order 0x80): the parameters.
-///
-/// Turning the light on turns night vision on too; turning it off does not turn night
-/// vision off.
-///
-/// See erratum E-LIGHTING-OFF.
-///
-/// Parameter bytes: 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct Lighting {
-    /// u8. TT: lighting intensity; 0 switches the light off (the example)
-    pub intensity: u8,
+impl From<GazeGuide> for Command {
+    fn from(params: GazeGuide) -> Self {
+        Self::GazeGuide(params)
+    }
 }
 
-impl Lighting {
-    /// The order of this command.
-    pub const ORDER: Order = Order::Lighting;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, _wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        Ok(())
+impl From<Track> for Command {
+    fn from(params: Track) -> Self {
+        Self::Track(params)
     }
+}
 
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.intensity.to_le_bytes());
+impl From<ClickToAim> for Command {
+    fn from(params: ClickToAim) -> Self {
+        Self::ClickToAim(params)
     }
+}
 
-    #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
-        let value = Self {
-            intensity: u8::from_le_bytes(take(p, 0)),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
+impl From<Shutter> for Command {
+    fn from(params: Shutter) -> Self {
+        Self::Shutter(params)
+    }
+}
+
+impl From<Record> for Command {
+    fn from(params: Record) -> Self {
+        Self::Record(params)
+    }
+}
+
+impl From<ZoomIn> for Command {
+    fn from(params: ZoomIn) -> Self {
+        Self::ZoomIn(params)
+    }
+}
+
+impl From<ZoomOut> for Command {
+    fn from(params: ZoomOut) -> Self {
+        Self::ZoomOut(params)
+    }
+}
+
+impl From<ZoomStop> for Command {
+    fn from(params: ZoomStop) -> Self {
+        Self::ZoomStop(params)
+    }
+}
+
+impl From<ZoomTo> for Command {
+    fn from(params: ZoomTo) -> Self {
+        Self::ZoomTo(params)
+    }
+}
+
+impl From<NightVision> for Command {
+    fn from(params: NightVision) -> Self {
+        Self::NightVision(params)
+    }
+}
+
+impl From<Osd> for Command {
+    fn from(params: Osd) -> Self {
+        Self::Osd(params)
     }
 }
 
 impl From<Lighting> for Command {
     fn from(params: Lighting) -> Self {
         Self::Lighting(params)
-    }
-}
-
-/// Continuous ranging (order 0x81): the parameters.
-///
-/// Parameter bytes: 1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct Ranging {
-    /// u8.
-    pub mode: RangingMode,
-}
-
-impl Ranging {
-    /// The order of this command.
-    pub const ORDER: Order = Order::Ranging;
-
-    /// Checks every parameter against the spec's ranges and enums; `wrap` makes the error
-    /// ([`Error::InvalidValue`] when encoding, [`Error::BadParams`] when decoding).
-    pub fn check(&self, wrap: fn(Invalid) -> Error) -> Result<(), Error> {
-        if !self.mode.is_known() {
-            return Err(wrap(Invalid {
-                field: "ranging.mode",
-                value: i64::from(self.mode.raw()),
-                reason: Reason::NotAMember,
-            }));
-        }
-        Ok(())
-    }
-
-    fn write(&self, out: &mut [u8]) {
-        put(out, 0, &self.mode.raw().to_le_bytes());
-    }
-
-    #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
-        let value = Self {
-            mode: RangingMode::from_raw(u8::from_le_bytes(take(p, 0))),
-        };
-        value.check(Error::BadParams)?;
-        Ok(value)
     }
 }
 

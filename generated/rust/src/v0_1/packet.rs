@@ -9,13 +9,12 @@
 
 use super::commands::{Command, Feedback};
 use super::frames::{GcuMain, GcuSub, HostMain, HostSub};
-use crate::crc::crc16;
-use crate::error::{Error, Invalid, Reason};
+use crate::error::Error;
 #[allow(unused_imports)]
 use crate::framing::MAX_LENGTH;
 use crate::framing::{
-    check_frame, Direction, FRAME, GCU_HEADER, HOST_HEADER, LENGTH_AT, MAIN_AT, MIN_LENGTH,
-    ORDER_AT, PAYLOAD_AT, SUB_AT, VERSION_AT,
+    check_frame, check_room, frame_at, frame_mut, seal, Direction, FRAME, GCU_HEADER, HOST_HEADER,
+    MAIN_AT, ORDER_AT, PAYLOAD_AT, SUB_AT, VERSION_AT,
 };
 use crate::wire::{byte, put};
 
@@ -142,7 +141,7 @@ impl HostPacket {
     /// ```
     pub fn encode(&self, out: &mut [u8]) -> Result<usize, Error> {
         self.command.validate()?;
-        let length = check_room(out, self.version, self.command.params_len())?;
+        let length = check_room(out, self.version, VERSION, self.command.params_len())?;
         let out = out.get_mut(..length).unwrap_or(&mut []);
         put(out, 0, &HOST_HEADER);
         if let Some(b) = frame_mut(out, MAIN_AT) {
@@ -165,7 +164,7 @@ impl GcuPacket {
     /// Encodes into `out` (at least [`MAX_LENGTH`] bytes always suffice); returns the packet's length.
     pub fn encode(&self, out: &mut [u8]) -> Result<usize, Error> {
         self.feedback.validate()?;
-        let length = check_room(out, self.version, self.feedback.payload_len())?;
+        let length = check_room(out, self.version, VERSION, self.feedback.payload_len())?;
         let out = out.get_mut(..length).unwrap_or(&mut []);
         put(out, 0, &GCU_HEADER);
         if let Some(b) = frame_mut(out, MAIN_AT) {
@@ -182,48 +181,6 @@ impl GcuPacket {
             .write_payload(out.get_mut(PAYLOAD_AT..).unwrap_or(&mut []));
         Ok(seal(out, self.version))
     }
-}
-
-/// The frame of `out` at `at`, to be written in place (`None` past the end: callers check lengths first).
-fn frame_mut(out: &mut [u8], at: usize) -> Option<&mut [u8; FRAME]> {
-    out.get_mut(at..at.saturating_add(FRAME))
-        .and_then(|s| s.try_into().ok())
-}
-
-/// The length of a packet with `payload` bytes after its order byte, once `version` is this
-/// module's and `out` has room for it.
-fn check_room(out: &[u8], version: u8, payload: usize) -> Result<usize, Error> {
-    if version != VERSION {
-        return Err(Error::InvalidValue(Invalid {
-            field: "version",
-            value: i64::from(version),
-            reason: Reason::UnsupportedVersion,
-        }));
-    }
-    let length = MIN_LENGTH.saturating_add(payload);
-    if out.len() < length {
-        return Err(Error::BufferTooSmall {
-            needed: length,
-            len: out.len(),
-        });
-    }
-    Ok(length)
-}
-
-/// Writes the length field, the version byte and the CRC of the packet that fills `out`;
-/// returns its length.
-fn seal(out: &mut [u8], version: u8) -> usize {
-    let length = out.len();
-    let crc_at = length.saturating_sub(2);
-    put(
-        out,
-        LENGTH_AT,
-        &u16::try_from(length).unwrap_or(u16::MAX).to_le_bytes(),
-    );
-    put(out, VERSION_AT, &[version]);
-    let crc = crc16(out.get(..crc_at).unwrap_or(&[]));
-    put(out, crc_at, &crc.to_be_bytes());
-    length
 }
 
 /// Encodes `packet` into `out`; returns the packet's length.
@@ -292,13 +249,6 @@ pub(crate) fn decode_body(data: &[u8], direction: Direction) -> Result<Packet, E
             })
         }
     })
-}
-
-/// The frame of `data` at `at`, borrowed (all zero past the end: callers check lengths first).
-fn frame_at(data: &[u8], at: usize) -> &[u8; FRAME] {
-    data.get(at..at.saturating_add(FRAME))
-        .and_then(|s| s.try_into().ok())
-        .unwrap_or(&[0; FRAME])
 }
 
 /// Decodes one packet that must come from the host: [`Error::BadHeader`] for a GCU packet,

@@ -11,10 +11,8 @@
 #[allow(unused_imports)]
 use super::enums::*;
 use crate::error::{Error, Invalid, Reason};
+pub use crate::payload::{Payload, MAX_PAYLOAD};
 use crate::wire::{put, take};
-
-/// The most bytes a packet carries after its order byte (bytes 70..S-3).
-pub const MAX_PAYLOAD: usize = 185;
 
 /// The order codes (byte 69) the spec defines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -607,106 +605,6 @@ impl ExecutionState {
     }
 }
 
-/// Up to [`MAX_PAYLOAD`] raw bytes: the parameters of an unknown order, or what a GCU sent
-/// after one. A fixed-capacity buffer, so nothing is allocated.
-///
-/// ```
-/// let p = xfgcu::v0_2::Payload::from_slice(&[1, 2, 3]).unwrap();
-/// assert_eq!(p.as_slice(), &[1, 2, 3]);
-/// assert!(xfgcu::v0_2::Payload::from_slice(&[0; 200]).is_err());
-/// ```
-#[derive(Clone, Copy)]
-pub struct Payload {
-    len: u8,
-    bytes: [u8; MAX_PAYLOAD],
-}
-
-impl Payload {
-    /// The capacity in bytes.
-    pub const CAPACITY: usize = MAX_PAYLOAD;
-
-    /// No bytes.
-    pub const fn new() -> Self {
-        Self {
-            len: 0,
-            bytes: [0; MAX_PAYLOAD],
-        }
-    }
-
-    /// A copy of `data`; more than [`Payload::CAPACITY`] bytes is [`Error::InvalidValue`].
-    pub fn from_slice(data: &[u8]) -> Result<Self, Error> {
-        let too_long = || {
-            Error::InvalidValue(Invalid {
-                field: "payload",
-                value: i64::try_from(data.len()).unwrap_or(i64::MAX),
-                reason: Reason::TooLong(MAX_PAYLOAD),
-            })
-        };
-        let len = u8::try_from(data.len()).map_err(|_| too_long())?;
-        let mut out = Self::new();
-        out.bytes
-            .get_mut(..data.len())
-            .ok_or_else(too_long)?
-            .copy_from_slice(data);
-        out.len = len;
-        Ok(out)
-    }
-
-    /// The bytes.
-    pub fn as_slice(&self) -> &[u8] {
-        self.bytes.get(..usize::from(self.len)).unwrap_or(&[])
-    }
-
-    /// The number of bytes.
-    pub const fn len(&self) -> usize {
-        self.len as usize
-    }
-
-    /// True when there are no bytes.
-    pub const fn is_empty(&self) -> bool {
-        self.len == 0
-    }
-}
-
-impl Default for Payload {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl AsRef<[u8]> for Payload {
-    fn as_ref(&self) -> &[u8] {
-        self.as_slice()
-    }
-}
-
-impl core::ops::Deref for Payload {
-    type Target = [u8];
-    fn deref(&self) -> &[u8] {
-        self.as_slice()
-    }
-}
-
-impl core::fmt::Debug for Payload {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.debug_tuple("Payload").field(&self.as_slice()).finish()
-    }
-}
-
-impl PartialEq for Payload {
-    fn eq(&self, other: &Self) -> bool {
-        self.as_slice() == other.as_slice()
-    }
-}
-
-impl Eq for Payload {}
-
-impl core::hash::Hash for Payload {
-    fn hash<H: core::hash::Hasher>(&self, state: &mut H) {
-        self.as_slice().hash(state);
-    }
-}
-
 fn bad_size(field: &'static str, len: usize, expected: usize) -> Error {
     Error::BadParams(Invalid {
         field,
@@ -744,14 +642,14 @@ impl GazeGuide {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.lon.to_le_bytes());
         put(out, 4, &self.lat.to_le_bytes());
         put(out, 8, &self.alt.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 12]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 12]) -> Result<Self, Error> {
         let value = Self {
             lon: i32::from_le_bytes(take(p, 0)),
             lat: i32::from_le_bytes(take(p, 4)),
@@ -880,7 +778,7 @@ impl Track {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x01u8.to_le_bytes());
         put(out, 1, &self.action.raw().to_le_bytes());
         put(out, 2, &self.x0.to_le_bytes());
@@ -890,7 +788,7 @@ impl Track {
     }
 
     #[inline]
-    fn read(p: &[u8; 10]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 10]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x01 {
             return Err(Error::BadParams(Invalid {
@@ -954,14 +852,14 @@ impl ClickToAim {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x01u8.to_le_bytes());
         put(out, 1, &self.x.to_le_bytes());
         put(out, 3, &self.y.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 5]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 5]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x01 {
             return Err(Error::BadParams(Invalid {
@@ -1012,12 +910,12 @@ impl OsdCoordinate {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.coord.raw().to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             coord: OsdCoordSource::from_raw(u8::from_le_bytes(take(p, 0))),
         };
@@ -1058,12 +956,12 @@ impl ImageReverse {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.reverse.raw().to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             reverse: ImageReverseMode::from_raw(u8::from_le_bytes(take(p, 0))),
         };
@@ -1097,12 +995,12 @@ impl TimeZone {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.zone.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             zone: i8::from_le_bytes(take(p, 0)),
         };
@@ -1139,12 +1037,12 @@ impl Shutter {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.cameras.0.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -1184,12 +1082,12 @@ impl Record {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.cameras.0.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -1223,12 +1121,12 @@ impl ZoomIn {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.cameras.0.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -1262,12 +1160,12 @@ impl ZoomOut {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.cameras.0.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -1301,12 +1199,12 @@ impl ZoomStop {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.cameras.0.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
         };
@@ -1354,13 +1252,13 @@ impl ZoomTo {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.cameras.0.to_le_bytes());
         put(out, 1, &self.zoom.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 3]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 3]) -> Result<Self, Error> {
         let value = Self {
             cameras: CameraMask(u8::from_le_bytes(take(p, 0))),
             zoom: i16::from_le_bytes(take(p, 1)),
@@ -1403,13 +1301,13 @@ impl Palette {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x02u8.to_le_bytes());
         put(out, 1, &self.palette.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 2]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 2]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
             return Err(Error::BadParams(Invalid {
@@ -1459,13 +1357,13 @@ impl NightVision {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x01u8.to_le_bytes());
         put(out, 1, &self.mode.raw().to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 2]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 2]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x01 {
             return Err(Error::BadParams(Invalid {
@@ -1550,7 +1448,7 @@ impl AreaTemp {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x02u8.to_le_bytes());
         put(out, 1, &self.action.raw().to_le_bytes());
         put(out, 2, &self.x0.to_le_bytes());
@@ -1560,7 +1458,7 @@ impl AreaTemp {
     }
 
     #[inline]
-    fn read(p: &[u8; 10]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 10]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
             return Err(Error::BadParams(Invalid {
@@ -1620,7 +1518,7 @@ impl TempAlert {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x02u8.to_le_bytes());
         put(out, 1, &self.action.raw().to_le_bytes());
         put(out, 2, &self.high.to_le_bytes());
@@ -1628,7 +1526,7 @@ impl TempAlert {
     }
 
     #[inline]
-    fn read(p: &[u8; 6]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 6]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
             return Err(Error::BadParams(Invalid {
@@ -1728,7 +1626,7 @@ impl Isotherm {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x02u8.to_le_bytes());
         put(out, 1, &self.mode.raw().to_le_bytes());
         put(out, 2, &self.high.to_le_bytes());
@@ -1736,7 +1634,7 @@ impl Isotherm {
     }
 
     #[inline]
-    fn read(p: &[u8; 6]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 6]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
             return Err(Error::BadParams(Invalid {
@@ -1848,7 +1746,7 @@ impl SpotTemp {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x02u8.to_le_bytes());
         put(out, 1, &self.action.raw().to_le_bytes());
         put(out, 2, &self.x.to_le_bytes());
@@ -1856,7 +1754,7 @@ impl SpotTemp {
     }
 
     #[inline]
-    fn read(p: &[u8; 6]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 6]) -> Result<Self, Error> {
         let raw = u8::from_le_bytes(take(p, 0));
         if raw != 0x02 {
             return Err(Error::BadParams(Invalid {
@@ -1910,12 +1808,12 @@ impl Osd {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.display.raw().to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             display: OnOff::from_raw(u8::from_le_bytes(take(p, 0))),
         };
@@ -1955,12 +1853,12 @@ impl Pip {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.mode.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             mode: u8::from_le_bytes(take(p, 0)),
         };
@@ -2001,12 +1899,12 @@ impl Detection {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.enable.raw().to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             enable: OnOff::from_raw(u8::from_le_bytes(take(p, 0))),
         };
@@ -2047,12 +1945,12 @@ impl DigitalZoom {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.enable.raw().to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             enable: OnOff::from_raw(u8::from_le_bytes(take(p, 0))),
         };
@@ -2091,12 +1989,12 @@ impl Lighting {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.intensity.to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             intensity: u8::from_le_bytes(take(p, 0)),
         };
@@ -2137,12 +2035,12 @@ impl Ranging {
         Ok(())
     }
 
-    fn write(&self, out: &mut [u8]) {
+    pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.mode.raw().to_le_bytes());
     }
 
     #[inline]
-    fn read(p: &[u8; 1]) -> Result<Self, Error> {
+    pub(crate) fn read(p: &[u8; 1]) -> Result<Self, Error> {
         let value = Self {
             mode: RangingMode::from_raw(u8::from_le_bytes(take(p, 0))),
         };

@@ -1,24 +1,24 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
 //! A resynchronising stream parser: bytes in, complete CRC-valid packets out.
 //!
-//! Generated from tests/fixtures/specs/crc-profibus.yaml (document V9.0.1, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
+//! Feed it chunks of any size; it holds at most one maximum-size packet ([`MAX_LENGTH`]
+//! bytes) of state, in a fixed buffer. A candidate packet starts at a header byte pair and is
+//! rejected when its length field is impossible (below [`MIN_LENGTH`], above [`MAX_LENGTH`],
+//! or above the largest the spec allows for its order) or when its CRC does not match. On a
+//! rejection the parser drops ONE byte and rescans from the next, so a valid packet that
+//! starts inside rejected bytes is still found.
 //!
-//! Feed it chunks of any size; it holds at most one maximum-size packet (257 bytes) of
-//! state, in a fixed buffer. A candidate packet starts at a header byte pair and is rejected
-//! when its length field is impossible (below 72, above 257, or above the largest the spec
-//! allows for its order) or when its CRC does not match. On a rejection the parser drops ONE
-//! byte and rescans from the next, so a valid packet that starts inside rejected bytes is
-//! still found.
-//!
-//! A false header can claim up to 257 bytes and so hold back the packets behind it until
-//! that many bytes have arrived. The document forbids a bus idle inside a packet, so call
-//! [`StreamParser::finish`] at the end of the data or when the link goes idle: the incomplete
-//! candidate is then rejected like any other and the bytes held behind it are parsed.
+//! A false header can claim up to [`MAX_LENGTH`] bytes and so hold back the packets behind it
+//! until that many bytes have arrived. The document forbids a bus idle inside a packet, so
+//! call [`StreamParser::finish`] at the end of the data or when the link goes idle: the
+//! incomplete candidate is then rejected like any other and the bytes held behind it are
+//! parsed.
 
+use crate::any::max_length;
 use crate::crc::crc16;
-use crate::framing::{GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH};
+use crate::framing::{crc_from, length_from, GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH};
+use crate::framing::{LENGTH_AT, ORDER_AT, VERSION_AT};
 use crate::wire::{byte, take};
-
-const ORDER_AT: usize = 69;
 
 /// Incremental framing with one-byte resynchronisation; see the module documentation.
 ///
@@ -197,7 +197,7 @@ impl StreamParser {
             if rest.len() < 4 {
                 break; // a header pair (or a lone first byte at the end): wait for the length
             }
-            let length = usize::from(u16::from_le_bytes(take(rest, 2)));
+            let length = usize::from(length_from(take(rest, LENGTH_AT)));
             if !(MIN_LENGTH..=MAX_LENGTH).contains(&length) {
                 self.bad_lengths = self.bad_lengths.saturating_add(1);
                 self.skip(1);
@@ -208,7 +208,7 @@ impl StreamParser {
                 break;
             }
             let from_gcu = byte(rest, 0) == GCU_HEADER[0];
-            let limit = limit(byte(rest, 4), byte(rest, ORDER_AT), from_gcu);
+            let limit = max_length(byte(rest, VERSION_AT), byte(rest, ORDER_AT), from_gcu);
             if length > limit {
                 self.bad_lengths = self.bad_lengths.saturating_add(1);
                 self.skip(1);
@@ -219,7 +219,7 @@ impl StreamParser {
                 break;
             }
             let crc_at = length.saturating_sub(2);
-            let sent = u16::from_be_bytes(take(rest, crc_at));
+            let sent = crc_from(take(rest, crc_at));
             if crc16(rest.get(..crc_at).unwrap_or(&[])) != sent {
                 self.crc_errors = self.crc_errors.saturating_add(1);
                 self.skip(1);
@@ -232,15 +232,6 @@ impl StreamParser {
             at = at.saturating_add(length);
         }
         at
-    }
-}
-
-/// The longest packet protocol `version` allows for `order` (any length up to [`MAX_LENGTH`]
-/// for an order or a version this crate does not define).
-fn limit(version: u8, order: u8, from_gcu: bool) -> usize {
-    match version {
-        2 => crate::v0_2::Order::from_raw(order).map_or(MAX_LENGTH, |o| o.max_length(from_gcu)),
-        _ => MAX_LENGTH,
     }
 }
 

@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: MIT OR Apache-2.0
+//! Framing shared by every protocol version: header, length, CRC, version byte. The places
+//! and sizes are the spec's (`framing/layout.rs`).
+
+use crate::crc::crc16;
+use crate::error::{Error, Invalid, Reason};
+use crate::wire::{byte, put, take};
+
+mod layout;
+
+pub(crate) use layout::{crc_bytes, crc_from, length_bytes, length_from};
+pub(crate) use layout::{FRAME, LENGTH_AT, MAIN_AT, ORDER_AT, PAYLOAD_AT, SUB_AT, VERSION_AT};
+pub use layout::{GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH, VERSIONS};
+
+/// Who sent a packet.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Direction {
+    /// From the host computer (flight controller, companion computer, ground station) to the GCU.
+    Host,
+    /// From the GCU (gimbal control unit of the pod) to the host, one answer per valid host packet.
+    Gcu,
+}
+
+impl Direction {
+    /// The two header bytes of this direction.
+    pub const fn header(self) -> [u8; 2] {
+        match self {
+            Self::Host => HOST_HEADER,
+            Self::Gcu => GCU_HEADER,
+        }
+    }
+
+    /// `"host"` or `"gcu"`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Host => "host",
+            Self::Gcu => "gcu",
+        }
+    }
+}
+
+/// Checks header, length, CRC and version of one packet; returns who sent it and its
+/// version byte (one of [`VERSIONS`]).
+///
+/// The checks, in this order: the header bytes present ([`Error::BadHeader`]), at least 4
+/// bytes ([`Error::Truncated`]), [`MIN_LENGTH`] <= S <= [`MAX_LENGTH`] ([`Error::BadLength`]), at least S bytes
+/// ([`Error::Truncated`]), exactly S bytes ([`Error::BadLength`]), the CRC ([`Error::BadCrc`]),
+/// a version byte this crate implements ([`Error::UnsupportedVersion`]).
+pub fn check_frame(data: &[u8]) -> Result<(Direction, u8), Error> {
+    let n = data.len();
+    let direction = match data.first() {
+        None => Direction::Host,
+        Some(&b) if b == HOST_HEADER[0] => Direction::Host,
+        Some(&b) if b == GCU_HEADER[0] => Direction::Gcu,
+        Some(&b) => return Err(Error::BadHeader { offset: 0, byte: b }),
+    };
+    if let Some(&b) = data.get(1) {
+        if b != direction.header()[1] {
+            return Err(Error::BadHeader { offset: 1, byte: b });
+        }
+    }
+    if n < 4 {
+        return Err(Error::Truncated { len: n, needed: 4 });
+    }
+    let length = usize::from(length_from(take(data, LENGTH_AT)));
+    if !(MIN_LENGTH..=MAX_LENGTH).contains(&length) {
+        return Err(Error::BadLength { length, len: n });
+    }
+    if n < length {
+        return Err(Error::Truncated {
+            len: n,
+            needed: length,
+        });
+    }
+    if n > length {
+        return Err(Error::BadLength { length, len: n });
+    }
+    let crc_at = length.saturating_sub(2);
+    let computed = crc16(data.get(..crc_at).unwrap_or(&[]));
+    let sent = crc_from(take(data, crc_at));
+    if computed != sent {
+        return Err(Error::BadCrc { sent, computed });
+    }
+    let version = byte(data, VERSION_AT);
+    if !VERSIONS.contains(&version) {
+        return Err(Error::UnsupportedVersion { version });
+    }
+    Ok((direction, version))
+}
+
+// ---- the steps every protocol version's packet.rs takes ----------------------------------------
+
+/// The frame of `out` at `at`, to be written in place (`None` past the end: callers check lengths first).
+#[inline]
+pub(crate) fn frame_mut(out: &mut [u8], at: usize) -> Option<&mut [u8; FRAME]> {
+    out.get_mut(at..at.saturating_add(FRAME))
+        .and_then(|s| s.try_into().ok())
+}
+
+/// The frame of `data` at `at`, borrowed (all zero past the end: callers check lengths first).
+#[inline]
+pub(crate) fn frame_at(data: &[u8], at: usize) -> &[u8; FRAME] {
+    data.get(at..at.saturating_add(FRAME))
+        .and_then(|s| s.try_into().ok())
+        .unwrap_or(&[0; FRAME])
+}
+
+/// The length of a packet with `payload` bytes after its order byte, once `version` is
+/// `expected` (the encoding module's) and `out` has room for it.
+#[inline]
+pub(crate) fn check_room(
+    out: &[u8],
+    version: u8,
+    expected: u8,
+    payload: usize,
+) -> Result<usize, Error> {
+    if version != expected {
+        return Err(Error::InvalidValue(Invalid {
+            field: "version",
+            value: i64::from(version),
+            reason: Reason::UnsupportedVersion,
+        }));
+    }
+    let length = MIN_LENGTH.saturating_add(payload);
+    if out.len() < length {
+        return Err(Error::BufferTooSmall {
+            needed: length,
+            len: out.len(),
+        });
+    }
+    Ok(length)
+}
+
+/// Writes the length field, the version byte and the CRC of the packet that fills `out`;
+/// returns its length.
+#[inline]
+pub(crate) fn seal(out: &mut [u8], version: u8) -> usize {
+    let length = out.len();
+    let crc_at = length.saturating_sub(2);
+    put(
+        out,
+        LENGTH_AT,
+        &length_bytes(u16::try_from(length).unwrap_or(u16::MAX)),
+    );
+    put(out, VERSION_AT, &[version]);
+    let crc = crc16(out.get(..crc_at).unwrap_or(&[]));
+    put(out, crc_at, &crc_bytes(crc));
+    length
+}
