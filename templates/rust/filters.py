@@ -10,10 +10,11 @@ from typing import Any
 import yaml
 
 from generator import model as m
-from generator.render import camel, protocol_name
+from generator.render import Language, camel, protocol_name, scale_expr
 
 _LANG = yaml.safe_load((Path(__file__).parent / "language.yaml").read_text(encoding="utf-8"))
 _TYPES: dict[str, dict[str, str]] = _LANG["types"]
+_LANGUAGE = Language("rust")
 
 
 def rs_type(f: Any) -> str:
@@ -126,6 +127,80 @@ def bits_name(fr: m.Frame, f: m.Field) -> str:
     return camel(fr.name) + camel(f.name)
 
 
+@dataclass(frozen=True)
+class Member:
+    """How one member of a bitfield is read and written in Rust."""
+
+    name: str  # the member's spec name (the setter is set_<name>)
+    ident: str  # the getter's name
+    type: str  # bool, or the smallest unsigned type that holds it
+    mask: str  # its bits in place in the raw value, as a literal
+    width_mask: str  # its value's mask before the shift, as a literal
+    get: str  # the getter's body
+    set: str  # for a multi-bit member: the new raw value from `value` (checked before)
+    doc: str  # "B1~B6 (reserved): ..."
+    path: str  # frame.field.member, for errors
+
+
+def member(b: m.Bit, fr: m.Frame, f: m.Field) -> Member:
+    """The Rust view of member `b` of bitfield `f` of frame `fr`."""
+    raw, kind = rs_type(f), bits_type(b.width)
+    mask, width_mask = lit(shifted(b.mask, b.lsb)), lit(b.mask)
+    value = f"(self.0 >> {b.lsb})" if b.lsb else "self.0"
+    if kind == "bool":
+        get = f"self.0 & {mask} != 0"
+    elif kind == raw:
+        get = f"{value} & {width_mask}"
+    else:
+        get = f"({value} & {width_mask}) as {kind}"
+    widened = "value" if kind == raw else f"{raw}::from(value)"
+    place = f"B{b.lsb}" + (f"~B{b.lsb + b.width - 1}" if b.width > 1 else "") + (" (reserved)" if b.reserved else "")
+    return Member(
+        name=b.name,
+        ident=_LANGUAGE.ident(b.name),
+        type=kind,
+        mask=mask,
+        width_mask=width_mask,
+        get=get,
+        set=f"(self.0 & !{mask}) | {widened}.wrapping_shl({b.lsb})",
+        doc=f"{place}: {rdoc(b.doc)}",
+        path=f"{fr.name}.{f.name}.{b.name}",
+    )
+
+
+@dataclass(frozen=True)
+class Unit:
+    """The engineering-unit getter and setter of a scaled field or parameter."""
+
+    name: str  # <field>_<suffix>: the getter; the setter is set_<name>
+    float: str  # f32 or f64
+    op: str  # / or *: raw -> units
+    k: str  # the operand
+    get: str  # the getter's body
+    scaled: str  # the setter's raw value (before rounding) from `value`
+    example_raw: str
+    example_value: str
+
+
+def unit(f: m.Field) -> Unit:
+    """The Rust view of the unit accessors of scaled field `f`."""
+    op, k = scale_expr(float(f.scale or 1))
+    ft = rs_float(f)
+    value = "value" if ft == "f64" else "f64::from(value)"
+    raw = f"{ft}::from(self.{_LANGUAGE.ident(f.name)})"
+    example = unit_example(f)
+    return Unit(
+        name=f"{f.name}_{_LANGUAGE.unit_suffix(f.unit)}",
+        float=ft,
+        op=op,
+        k=k,
+        get=f"{raw} / {k}.0" if op == "/" else f"{raw} * {k}",
+        scaled=f"{value} * {k}.0" if op == "/" else f"{value} / {k}",
+        example_raw=example["raw"],
+        example_value=example["value"],
+    )
+
+
 def endian(byte_order: str) -> str:
     """`le` or `be`: the suffix of Rust's to_/from_<..>_bytes for a byte order of the spec."""
     return "le" if byte_order == "little" else "be"
@@ -170,6 +245,21 @@ class Version:
             return ""
         inner = names[0] if len(names) == 1 else "{" + ", ".join(sorted(names)) + "}"
         return f"pub use crate::{self.newest_module}::{inner};"
+
+    @property
+    def checks_bit_widths(self) -> bool:
+        """True when a bitfield defined here has a member wider than one bit (its setter checks the value)."""
+        return any(b.width > 1 for _, f in self.bits for b in f.bits)
+
+    @property
+    def reflects_bits(self) -> bool:
+        """True when a frame defined here has a bitfield (its reflection lists the members)."""
+        return any(f.is_bitfield for fr in self.frames for f in fr.fields)
+
+    @property
+    def reads_params(self) -> bool:
+        """True when this version's code reads parameter bytes: a struct defined here, or a constant byte."""
+        return bool(self.structs) or any(p.const is not None for c in self.spec.commands for p in c.params)
 
     @property
     def shared_enum_names(self) -> list[str]:
@@ -259,6 +349,8 @@ FILTERS = {
     "caption": caption,
     "param_caption": param_caption,
     "bits_name": bits_name,
+    "member": member,
+    "unit": unit,
     "checks_params": checks_params,
     "endian": endian,
     "unit_example": unit_example,

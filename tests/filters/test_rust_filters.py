@@ -109,3 +109,41 @@ def test_a_parameter_gap_is_reported() -> None:
     spec = load_or_exit(FIXTURES / "minimal.yaml")
     gappy = replace(spec, commands=(*spec.commands, m.Command("gappy", 0x77, "g", "t", (a, b), ())))
     assert F["version"](gappy, (gappy,)).uncovered == ("gappy",)
+
+
+def test_bitfield_members_read_and_write_their_bits() -> None:
+    fr = m.Frame("gcu_main", "gcu", "main", 5, 32, ())
+    status = m.Field(
+        "camera_status",
+        30,
+        "u16",
+        2,
+        bits=(m.Bit("tracking_success", 0, 1, False, "Tracking."), m.Bit("reserved_b1_6", 1, 6, True, "Reserved")),
+    )
+    flag, run = (F["member"](b, fr, status) for b in status.bits)
+    assert (flag.type, flag.get, flag.mask) == ("bool", "self.0 & 0x01 != 0", "0x01")
+    assert flag.doc == "B0: Tracking." and flag.path == "gcu_main.camera_status.tracking_success"
+    assert (run.type, run.get, run.width_mask, run.doc) == ("u8", "((self.0 >> 1) & 0x3F) as u8", "0x3F", "B1~B6 (reserved): Reserved")
+    assert run.set == "(self.0 & !0x7E) | u16::from(value).wrapping_shl(1)"
+    byte = m.Field("status", 11, "u8", 1, bits=(m.Bit("mode", 4, 3, False),))
+    assert F["member"](byte.bits[0], fr, byte).set == "(self.0 & !0x70) | value.wrapping_shl(4)"  # no widening
+    assert F["member"](m.Bit("type", 0, 1, False), fr, byte).ident == "type_"  # a Rust keyword
+
+
+def test_unit_accessors_divide_exactly_where_the_scale_is_a_reciprocal() -> None:
+    roll = F["unit"](m.Field("carrier_roll", 12, "s16", 2, scale=0.01, unit="deg"))
+    assert (roll.name, roll.float, roll.get, roll.scaled) == (
+        "carrier_roll_deg",
+        "f32",
+        "f32::from(self.carrier_roll) / 100.0",
+        "f64::from(value) * 100.0",
+    )
+    lat = F["unit"](m.Field("lat", 20, "s32", 4, scale=1e-7, unit="deg"))
+    assert (lat.float, lat.get, lat.scaled, lat.example_value) == (
+        "f64",
+        "f64::from(self.lat) / 10000000.0",
+        "value * 10000000.0",
+        "12.3456789",
+    )
+    odd = F["unit"](m.Field("v", 0, "u8", 1, scale=0.3, unit="m/s"))
+    assert (odd.name, odd.op, odd.get) == ("v_mps", "*", "f32::from(self.v) * 0.3")
