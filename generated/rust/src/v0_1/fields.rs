@@ -522,270 +522,84 @@ impl Fields for GcuSub {
     }
 }
 
+impl Palette {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "palette",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[],
+        ranges: &[(0, 100)],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.palette)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            palette: int(v0, "palette.palette")?,
+        }))
+    }
+}
+
+impl Pip {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "mode",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[],
+        ranges: &[(0, 0)],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.mode)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            mode: int(v0, "pip.mode")?,
+        }))
+    }
+}
+
 /// The named parameters of `order`, in wire order (constant bytes are not listed).
 pub const fn params(order: Order) -> &'static [ParamInfo] {
     match order {
-        Order::GazeGuide => &[
-            ParamInfo {
-                name: "lon",
-                ty: "s32",
-                min: -2_147_483_648,
-                max: 2_147_483_647,
-                members: &[],
-                ranges: &[],
-                camera_mask: false,
-                scale: Some(1e-07),
-                unit: "deg",
-            },
-            ParamInfo {
-                name: "lat",
-                ty: "s32",
-                min: -2_147_483_648,
-                max: 2_147_483_647,
-                members: &[],
-                ranges: &[],
-                camera_mask: false,
-                scale: Some(1e-07),
-                unit: "deg",
-            },
-            ParamInfo {
-                name: "alt",
-                ty: "s32",
-                min: -2_147_483_648,
-                max: 2_147_483_647,
-                members: &[],
-                ranges: &[],
-                camera_mask: false,
-                scale: Some(0.001),
-                unit: "m",
-            },
-        ],
-        Order::Track => &[
-            ParamInfo {
-                name: "action",
-                ty: "u8",
-                min: 0,
-                max: 255,
-                members: &[0, 1],
-                ranges: &[],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "x0",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "y0",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "x1",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "y1",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-        ],
-        Order::ClickToAim => &[
-            ParamInfo {
-                name: "x",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "y",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-        ],
-        Order::Shutter => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::Record => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::ZoomIn => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::ZoomOut => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::ZoomStop => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::ZoomTo => &[
-            ParamInfo {
-                name: "cameras",
-                ty: "u8",
-                min: 0,
-                max: 255,
-                members: &[],
-                ranges: &[],
-                camera_mask: true,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "zoom",
-                ty: "s16",
-                min: -32_768,
-                max: 32_767,
-                members: &[],
-                ranges: &[(-32_768, -10), (1, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-        ],
-        Order::Palette => &[ParamInfo {
-            name: "palette",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[(0, 100)],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::NightVision => &[ParamInfo {
-            name: "mode",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[0, 1, 2],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::Osd => &[ParamInfo {
-            name: "display",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[0, 1],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::Pip => &[ParamInfo {
-            name: "mode",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[(0, 0)],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::Lighting => &[ParamInfo {
-            name: "intensity",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::Ranging => &[ParamInfo {
-            name: "mode",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[0, 2],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
+        Order::GazeGuide => GazeGuide::PARAMS,
+        Order::Track => Track::PARAMS,
+        Order::ClickToAim => ClickToAim::PARAMS,
+        Order::Shutter => Shutter::PARAMS,
+        Order::Record => Record::PARAMS,
+        Order::ZoomIn => ZoomIn::PARAMS,
+        Order::ZoomOut => ZoomOut::PARAMS,
+        Order::ZoomStop => ZoomStop::PARAMS,
+        Order::ZoomTo => ZoomTo::PARAMS,
+        Order::Palette => Palette::PARAMS,
+        Order::NightVision => NightVision::PARAMS,
+        Order::Osd => Osd::PARAMS,
+        Order::Pip => Pip::PARAMS,
+        Order::Lighting => Lighting::PARAMS,
+        Order::Ranging => Ranging::PARAMS,
         _ => &[],
     }
 }
@@ -800,31 +614,24 @@ impl Command {
     /// assert_eq!(cmd.param_values().as_slice(), &[1, 1, 2, 3, 4]);
     /// ```
     pub fn param_values(&self) -> ParamValues {
-        let values: &[i64] = match self {
-            Self::GazeGuide(p) => &[i64::from(p.lon), i64::from(p.lat), i64::from(p.alt)],
-            Self::Track(p) => &[
-                i64::from(p.action.raw()),
-                i64::from(p.x0),
-                i64::from(p.y0),
-                i64::from(p.x1),
-                i64::from(p.y1),
-            ],
-            Self::ClickToAim(p) => &[i64::from(p.x), i64::from(p.y)],
-            Self::Shutter(p) => &[i64::from(p.cameras.0)],
-            Self::Record(p) => &[i64::from(p.cameras.0)],
-            Self::ZoomIn(p) => &[i64::from(p.cameras.0)],
-            Self::ZoomOut(p) => &[i64::from(p.cameras.0)],
-            Self::ZoomStop(p) => &[i64::from(p.cameras.0)],
-            Self::ZoomTo(p) => &[i64::from(p.cameras.0), i64::from(p.zoom)],
-            Self::Palette(p) => &[i64::from(p.palette)],
-            Self::NightVision(p) => &[i64::from(p.mode.raw())],
-            Self::Osd(p) => &[i64::from(p.display.raw())],
-            Self::Pip(p) => &[i64::from(p.mode)],
-            Self::Lighting(p) => &[i64::from(p.intensity)],
-            Self::Ranging(p) => &[i64::from(p.mode.raw())],
-            _ => &[],
-        };
-        ParamValues::from_slice(values)
+        match self {
+            Self::GazeGuide(p) => p.values(),
+            Self::Track(p) => p.values(),
+            Self::ClickToAim(p) => p.values(),
+            Self::Shutter(p) => p.values(),
+            Self::Record(p) => p.values(),
+            Self::ZoomIn(p) => p.values(),
+            Self::ZoomOut(p) => p.values(),
+            Self::ZoomStop(p) => p.values(),
+            Self::ZoomTo(p) => p.values(),
+            Self::Palette(p) => p.values(),
+            Self::NightVision(p) => p.values(),
+            Self::Osd(p) => p.values(),
+            Self::Pip(p) => p.values(),
+            Self::Lighting(p) => p.values(),
+            Self::Ranging(p) => p.values(),
+            _ => ParamValues::from_slice(&[]),
+        }
     }
 
     /// The command of `order` from the raw values of its named parameters, in the order of
@@ -878,112 +685,39 @@ impl Command {
                 [] => Self::EulerControl,
                 _ => return Err(wrong_count()),
             },
-            Order::GazeGuide => match *values {
-                [v0, v1, v2] => Self::GazeGuide(GazeGuide {
-                    lon: int(v0, "gaze_guide.lon")?,
-                    lat: int(v1, "gaze_guide.lat")?,
-                    alt: int(v2, "gaze_guide.alt")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
+            Order::GazeGuide => {
+                Self::GazeGuide(GazeGuide::from_values(values)?.ok_or_else(wrong_count)?)
+            }
             Order::GazeLock => match values {
                 [] => Self::GazeLock,
                 _ => return Err(wrong_count()),
             },
-            Order::Track => match *values {
-                [v0, v1, v2, v3, v4] => Self::Track(Track {
-                    action: TrackAction::from_raw(int(v0, "track.action")?),
-                    x0: int(v1, "track.x0")?,
-                    y0: int(v2, "track.y0")?,
-                    x1: int(v3, "track.x1")?,
-                    y1: int(v4, "track.y1")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ClickToAim => match *values {
-                [v0, v1] => Self::ClickToAim(ClickToAim {
-                    x: int(v0, "click_to_aim.x")?,
-                    y: int(v1, "click_to_aim.y")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Shutter => match *values {
-                [v0] => Self::Shutter(Shutter {
-                    cameras: CameraMask(int(v0, "shutter.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Record => match *values {
-                [v0] => Self::Record(Record {
-                    cameras: CameraMask(int(v0, "record.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ZoomIn => match *values {
-                [v0] => Self::ZoomIn(ZoomIn {
-                    cameras: CameraMask(int(v0, "zoom_in.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ZoomOut => match *values {
-                [v0] => Self::ZoomOut(ZoomOut {
-                    cameras: CameraMask(int(v0, "zoom_out.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ZoomStop => match *values {
-                [v0] => Self::ZoomStop(ZoomStop {
-                    cameras: CameraMask(int(v0, "zoom_stop.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ZoomTo => match *values {
-                [v0, v1] => Self::ZoomTo(ZoomTo {
-                    cameras: CameraMask(int(v0, "zoom_to.cameras")?),
-                    zoom: int(v1, "zoom_to.zoom")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
+            Order::Track => Self::Track(Track::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::ClickToAim => {
+                Self::ClickToAim(ClickToAim::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::Shutter => Self::Shutter(Shutter::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::Record => Self::Record(Record::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::ZoomIn => Self::ZoomIn(ZoomIn::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::ZoomOut => Self::ZoomOut(ZoomOut::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::ZoomStop => {
+                Self::ZoomStop(ZoomStop::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::ZoomTo => Self::ZoomTo(ZoomTo::from_values(values)?.ok_or_else(wrong_count)?),
             Order::Focus => match values {
                 [] => Self::Focus,
                 _ => return Err(wrong_count()),
             },
-            Order::Palette => match *values {
-                [v0] => Self::Palette(Palette {
-                    palette: int(v0, "palette.palette")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::NightVision => match *values {
-                [v0] => Self::NightVision(NightVision {
-                    mode: NightVisionMode::from_raw(int(v0, "night_vision.mode")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Osd => match *values {
-                [v0] => Self::Osd(Osd {
-                    display: OnOff::from_raw(int(v0, "osd.display")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Pip => match *values {
-                [v0] => Self::Pip(Pip {
-                    mode: int(v0, "pip.mode")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Lighting => match *values {
-                [v0] => Self::Lighting(Lighting {
-                    intensity: int(v0, "lighting.intensity")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Ranging => match *values {
-                [v0] => Self::Ranging(Ranging {
-                    mode: RangingMode::from_raw(int(v0, "ranging.mode")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
+            Order::Palette => Self::Palette(Palette::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::NightVision => {
+                Self::NightVision(NightVision::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::Osd => Self::Osd(Osd::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::Pip => Self::Pip(Pip::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::Lighting => {
+                Self::Lighting(Lighting::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::Ranging => Self::Ranging(Ranging::from_values(values)?.ok_or_else(wrong_count)?),
         };
         cmd.validate()?;
         Ok(cmd)

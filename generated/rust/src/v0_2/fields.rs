@@ -1144,487 +1144,1013 @@ impl Fields for GcuSub {
     }
 }
 
+impl GazeGuide {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[
+        ParamInfo {
+            name: "lon",
+            ty: "s32",
+            min: -2_147_483_648,
+            max: 2_147_483_647,
+            members: &[],
+            ranges: &[],
+            camera_mask: false,
+            scale: Some(1e-07),
+            unit: "deg",
+        },
+        ParamInfo {
+            name: "lat",
+            ty: "s32",
+            min: -2_147_483_648,
+            max: 2_147_483_647,
+            members: &[],
+            ranges: &[],
+            camera_mask: false,
+            scale: Some(1e-07),
+            unit: "deg",
+        },
+        ParamInfo {
+            name: "alt",
+            ty: "s32",
+            min: -2_147_483_648,
+            max: 2_147_483_647,
+            members: &[],
+            ranges: &[],
+            camera_mask: false,
+            scale: Some(0.001),
+            unit: "m",
+        },
+    ];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[
+            i64::from(self.lon),
+            i64::from(self.lat),
+            i64::from(self.alt),
+        ])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0, v1, v2] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            lon: int(v0, "gaze_guide.lon")?,
+            lat: int(v1, "gaze_guide.lat")?,
+            alt: int(v2, "gaze_guide.alt")?,
+        }))
+    }
+}
+
+impl Track {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[
+        ParamInfo {
+            name: "action",
+            ty: "u8",
+            min: 0,
+            max: 255,
+            members: &[0, 1],
+            ranges: &[],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "x0",
+            ty: "u16",
+            min: 0,
+            max: 65_535,
+            members: &[],
+            ranges: &[(0, 10_000)],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "y0",
+            ty: "u16",
+            min: 0,
+            max: 65_535,
+            members: &[],
+            ranges: &[(0, 10_000)],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "x1",
+            ty: "u16",
+            min: 0,
+            max: 65_535,
+            members: &[],
+            ranges: &[(0, 10_000)],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "y1",
+            ty: "u16",
+            min: 0,
+            max: 65_535,
+            members: &[],
+            ranges: &[(0, 10_000)],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+    ];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[
+            i64::from(self.action.raw()),
+            i64::from(self.x0),
+            i64::from(self.y0),
+            i64::from(self.x1),
+            i64::from(self.y1),
+        ])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0, v1, v2, v3, v4] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            action: TrackAction::from_raw(int(v0, "track.action")?),
+            x0: int(v1, "track.x0")?,
+            y0: int(v2, "track.y0")?,
+            x1: int(v3, "track.x1")?,
+            y1: int(v4, "track.y1")?,
+        }))
+    }
+}
+
+impl ClickToAim {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[
+        ParamInfo {
+            name: "x",
+            ty: "u16",
+            min: 0,
+            max: 65_535,
+            members: &[],
+            ranges: &[(0, 10_000)],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "y",
+            ty: "u16",
+            min: 0,
+            max: 65_535,
+            members: &[],
+            ranges: &[(0, 10_000)],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+    ];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.x), i64::from(self.y)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0, v1] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            x: int(v0, "click_to_aim.x")?,
+            y: int(v1, "click_to_aim.y")?,
+        }))
+    }
+}
+
+impl OsdCoordinate {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "coord",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[0, 1],
+        ranges: &[],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.coord.raw())])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            coord: OsdCoordSource::from_raw(int(v0, "osd_coordinate.coord")?),
+        }))
+    }
+}
+
+impl ImageReverse {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "reverse",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[0, 1],
+        ranges: &[],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.reverse.raw())])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            reverse: ImageReverseMode::from_raw(int(v0, "image_reverse.reverse")?),
+        }))
+    }
+}
+
+impl TimeZone {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "zone",
+        ty: "s8",
+        min: -128,
+        max: 127,
+        members: &[],
+        ranges: &[],
+        camera_mask: false,
+        scale: None,
+        unit: "h",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.zone)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            zone: int(v0, "time_zone.zone")?,
+        }))
+    }
+}
+
+impl Shutter {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "cameras",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[],
+        ranges: &[],
+        camera_mask: true,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.cameras.0)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            cameras: CameraMask(int(v0, "shutter.cameras")?),
+        }))
+    }
+}
+
+impl Record {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "cameras",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[],
+        ranges: &[],
+        camera_mask: true,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.cameras.0)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            cameras: CameraMask(int(v0, "record.cameras")?),
+        }))
+    }
+}
+
+impl ZoomIn {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "cameras",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[],
+        ranges: &[],
+        camera_mask: true,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.cameras.0)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            cameras: CameraMask(int(v0, "zoom_in.cameras")?),
+        }))
+    }
+}
+
+impl ZoomOut {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "cameras",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[],
+        ranges: &[],
+        camera_mask: true,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.cameras.0)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            cameras: CameraMask(int(v0, "zoom_out.cameras")?),
+        }))
+    }
+}
+
+impl ZoomStop {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "cameras",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[],
+        ranges: &[],
+        camera_mask: true,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.cameras.0)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            cameras: CameraMask(int(v0, "zoom_stop.cameras")?),
+        }))
+    }
+}
+
+impl ZoomTo {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[
+        ParamInfo {
+            name: "cameras",
+            ty: "u8",
+            min: 0,
+            max: 255,
+            members: &[],
+            ranges: &[],
+            camera_mask: true,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "zoom",
+            ty: "s16",
+            min: -32_768,
+            max: 32_767,
+            members: &[],
+            ranges: &[(-32_768, -10), (1, 10_000)],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+    ];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.cameras.0), i64::from(self.zoom)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0, v1] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            cameras: CameraMask(int(v0, "zoom_to.cameras")?),
+            zoom: int(v1, "zoom_to.zoom")?,
+        }))
+    }
+}
+
+impl Palette {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "palette",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[],
+        ranges: &[(0, 10)],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.palette)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            palette: int(v0, "palette.palette")?,
+        }))
+    }
+}
+
+impl NightVision {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "mode",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[0, 1, 2],
+        ranges: &[],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.mode.raw())])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            mode: NightVisionMode::from_raw(int(v0, "night_vision.mode")?),
+        }))
+    }
+}
+
+impl AreaTemp {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[
+        ParamInfo {
+            name: "action",
+            ty: "u8",
+            min: 0,
+            max: 255,
+            members: &[0, 1],
+            ranges: &[],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "x0",
+            ty: "u16",
+            min: 0,
+            max: 65_535,
+            members: &[],
+            ranges: &[(0, 10_000)],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "y0",
+            ty: "u16",
+            min: 0,
+            max: 65_535,
+            members: &[],
+            ranges: &[(0, 10_000)],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "x1",
+            ty: "u16",
+            min: 0,
+            max: 65_535,
+            members: &[],
+            ranges: &[(0, 10_000)],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "y1",
+            ty: "u16",
+            min: 0,
+            max: 65_535,
+            members: &[],
+            ranges: &[(0, 10_000)],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+    ];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[
+            i64::from(self.action.raw()),
+            i64::from(self.x0),
+            i64::from(self.y0),
+            i64::from(self.x1),
+            i64::from(self.y1),
+        ])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0, v1, v2, v3, v4] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            action: OnOff::from_raw(int(v0, "area_temp.action")?),
+            x0: int(v1, "area_temp.x0")?,
+            y0: int(v2, "area_temp.y0")?,
+            x1: int(v3, "area_temp.x1")?,
+            y1: int(v4, "area_temp.y1")?,
+        }))
+    }
+}
+
+impl TempAlert {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[
+        ParamInfo {
+            name: "action",
+            ty: "u8",
+            min: 0,
+            max: 255,
+            members: &[0, 1],
+            ranges: &[],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "high",
+            ty: "s16",
+            min: -32_768,
+            max: 32_767,
+            members: &[],
+            ranges: &[],
+            camera_mask: false,
+            scale: Some(0.1),
+            unit: "degC",
+        },
+        ParamInfo {
+            name: "low",
+            ty: "s16",
+            min: -32_768,
+            max: 32_767,
+            members: &[],
+            ranges: &[],
+            camera_mask: false,
+            scale: Some(0.1),
+            unit: "degC",
+        },
+    ];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[
+            i64::from(self.action.raw()),
+            i64::from(self.high),
+            i64::from(self.low),
+        ])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0, v1, v2] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            action: OnOff::from_raw(int(v0, "temp_alert.action")?),
+            high: int(v1, "temp_alert.high")?,
+            low: int(v2, "temp_alert.low")?,
+        }))
+    }
+}
+
+impl Isotherm {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[
+        ParamInfo {
+            name: "mode",
+            ty: "u8",
+            min: 0,
+            max: 255,
+            members: &[0, 1],
+            ranges: &[],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "high",
+            ty: "s16",
+            min: -32_768,
+            max: 32_767,
+            members: &[],
+            ranges: &[],
+            camera_mask: false,
+            scale: Some(0.1),
+            unit: "degC",
+        },
+        ParamInfo {
+            name: "low",
+            ty: "s16",
+            min: -32_768,
+            max: 32_767,
+            members: &[],
+            ranges: &[],
+            camera_mask: false,
+            scale: Some(0.1),
+            unit: "degC",
+        },
+    ];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[
+            i64::from(self.mode.raw()),
+            i64::from(self.high),
+            i64::from(self.low),
+        ])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0, v1, v2] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            mode: IsothermMode::from_raw(int(v0, "isotherm.mode")?),
+            high: int(v1, "isotherm.high")?,
+            low: int(v2, "isotherm.low")?,
+        }))
+    }
+}
+
+impl SpotTemp {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[
+        ParamInfo {
+            name: "action",
+            ty: "u8",
+            min: 0,
+            max: 255,
+            members: &[0, 1],
+            ranges: &[],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "x",
+            ty: "u16",
+            min: 0,
+            max: 65_535,
+            members: &[],
+            ranges: &[(0, 10_000)],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+        ParamInfo {
+            name: "y",
+            ty: "u16",
+            min: 0,
+            max: 65_535,
+            members: &[],
+            ranges: &[(0, 10_000)],
+            camera_mask: false,
+            scale: None,
+            unit: "",
+        },
+    ];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[
+            i64::from(self.action.raw()),
+            i64::from(self.x),
+            i64::from(self.y),
+        ])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0, v1, v2] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            action: OnOff::from_raw(int(v0, "spot_temp.action")?),
+            x: int(v1, "spot_temp.x")?,
+            y: int(v2, "spot_temp.y")?,
+        }))
+    }
+}
+
+impl Osd {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "display",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[0, 1],
+        ranges: &[],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.display.raw())])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            display: OnOff::from_raw(int(v0, "osd.display")?),
+        }))
+    }
+}
+
+impl Pip {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "mode",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[],
+        ranges: &[(0, 4)],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.mode)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            mode: int(v0, "pip.mode")?,
+        }))
+    }
+}
+
+impl Detection {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "enable",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[0, 1],
+        ranges: &[],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.enable.raw())])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            enable: OnOff::from_raw(int(v0, "detection.enable")?),
+        }))
+    }
+}
+
+impl DigitalZoom {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "enable",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[0, 1],
+        ranges: &[],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.enable.raw())])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            enable: OnOff::from_raw(int(v0, "digital_zoom.enable")?),
+        }))
+    }
+}
+
+impl Lighting {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "intensity",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[],
+        ranges: &[],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.intensity)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            intensity: int(v0, "lighting.intensity")?,
+        }))
+    }
+}
+
+impl Ranging {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "mode",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[0, 2],
+        ranges: &[],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.mode.raw())])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            mode: RangingMode::from_raw(int(v0, "ranging.mode")?),
+        }))
+    }
+}
+
 /// The named parameters of `order`, in wire order (constant bytes are not listed).
 pub const fn params(order: Order) -> &'static [ParamInfo] {
     match order {
-        Order::OsdCoordinate => &[ParamInfo {
-            name: "coord",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[0, 1],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::ImageReverse => &[ParamInfo {
-            name: "reverse",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[0, 1],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::TimeZone => &[ParamInfo {
-            name: "zone",
-            ty: "s8",
-            min: -128,
-            max: 127,
-            members: &[],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "h",
-        }],
-        Order::GazeGuide => &[
-            ParamInfo {
-                name: "lon",
-                ty: "s32",
-                min: -2_147_483_648,
-                max: 2_147_483_647,
-                members: &[],
-                ranges: &[],
-                camera_mask: false,
-                scale: Some(1e-07),
-                unit: "deg",
-            },
-            ParamInfo {
-                name: "lat",
-                ty: "s32",
-                min: -2_147_483_648,
-                max: 2_147_483_647,
-                members: &[],
-                ranges: &[],
-                camera_mask: false,
-                scale: Some(1e-07),
-                unit: "deg",
-            },
-            ParamInfo {
-                name: "alt",
-                ty: "s32",
-                min: -2_147_483_648,
-                max: 2_147_483_647,
-                members: &[],
-                ranges: &[],
-                camera_mask: false,
-                scale: Some(0.001),
-                unit: "m",
-            },
-        ],
-        Order::Track => &[
-            ParamInfo {
-                name: "action",
-                ty: "u8",
-                min: 0,
-                max: 255,
-                members: &[0, 1],
-                ranges: &[],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "x0",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "y0",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "x1",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "y1",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-        ],
-        Order::ClickToAim => &[
-            ParamInfo {
-                name: "x",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "y",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-        ],
-        Order::Shutter => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::Record => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::ZoomIn => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::ZoomOut => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::ZoomStop => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::ZoomTo => &[
-            ParamInfo {
-                name: "cameras",
-                ty: "u8",
-                min: 0,
-                max: 255,
-                members: &[],
-                ranges: &[],
-                camera_mask: true,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "zoom",
-                ty: "s16",
-                min: -32_768,
-                max: 32_767,
-                members: &[],
-                ranges: &[(-32_768, -10), (1, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-        ],
-        Order::Palette => &[ParamInfo {
-            name: "palette",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[(0, 10)],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::NightVision => &[ParamInfo {
-            name: "mode",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[0, 1, 2],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::AreaTemp => &[
-            ParamInfo {
-                name: "action",
-                ty: "u8",
-                min: 0,
-                max: 255,
-                members: &[0, 1],
-                ranges: &[],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "x0",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "y0",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "x1",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "y1",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-        ],
-        Order::TempAlert => &[
-            ParamInfo {
-                name: "action",
-                ty: "u8",
-                min: 0,
-                max: 255,
-                members: &[0, 1],
-                ranges: &[],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "high",
-                ty: "s16",
-                min: -32_768,
-                max: 32_767,
-                members: &[],
-                ranges: &[],
-                camera_mask: false,
-                scale: Some(0.1),
-                unit: "degC",
-            },
-            ParamInfo {
-                name: "low",
-                ty: "s16",
-                min: -32_768,
-                max: 32_767,
-                members: &[],
-                ranges: &[],
-                camera_mask: false,
-                scale: Some(0.1),
-                unit: "degC",
-            },
-        ],
-        Order::Isotherm => &[
-            ParamInfo {
-                name: "mode",
-                ty: "u8",
-                min: 0,
-                max: 255,
-                members: &[0, 1],
-                ranges: &[],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "high",
-                ty: "s16",
-                min: -32_768,
-                max: 32_767,
-                members: &[],
-                ranges: &[],
-                camera_mask: false,
-                scale: Some(0.1),
-                unit: "degC",
-            },
-            ParamInfo {
-                name: "low",
-                ty: "s16",
-                min: -32_768,
-                max: 32_767,
-                members: &[],
-                ranges: &[],
-                camera_mask: false,
-                scale: Some(0.1),
-                unit: "degC",
-            },
-        ],
-        Order::SpotTemp => &[
-            ParamInfo {
-                name: "action",
-                ty: "u8",
-                min: 0,
-                max: 255,
-                members: &[0, 1],
-                ranges: &[],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "x",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "y",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-        ],
-        Order::Osd => &[ParamInfo {
-            name: "display",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[0, 1],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::Pip => &[ParamInfo {
-            name: "mode",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[(0, 4)],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::Detection => &[ParamInfo {
-            name: "enable",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[0, 1],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::DigitalZoom => &[ParamInfo {
-            name: "enable",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[0, 1],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::Lighting => &[ParamInfo {
-            name: "intensity",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::Ranging => &[ParamInfo {
-            name: "mode",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[0, 2],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
+        Order::OsdCoordinate => OsdCoordinate::PARAMS,
+        Order::ImageReverse => ImageReverse::PARAMS,
+        Order::TimeZone => TimeZone::PARAMS,
+        Order::GazeGuide => GazeGuide::PARAMS,
+        Order::Track => Track::PARAMS,
+        Order::ClickToAim => ClickToAim::PARAMS,
+        Order::Shutter => Shutter::PARAMS,
+        Order::Record => Record::PARAMS,
+        Order::ZoomIn => ZoomIn::PARAMS,
+        Order::ZoomOut => ZoomOut::PARAMS,
+        Order::ZoomStop => ZoomStop::PARAMS,
+        Order::ZoomTo => ZoomTo::PARAMS,
+        Order::Palette => Palette::PARAMS,
+        Order::NightVision => NightVision::PARAMS,
+        Order::AreaTemp => AreaTemp::PARAMS,
+        Order::TempAlert => TempAlert::PARAMS,
+        Order::Isotherm => Isotherm::PARAMS,
+        Order::SpotTemp => SpotTemp::PARAMS,
+        Order::Osd => Osd::PARAMS,
+        Order::Pip => Pip::PARAMS,
+        Order::Detection => Detection::PARAMS,
+        Order::DigitalZoom => DigitalZoom::PARAMS,
+        Order::Lighting => Lighting::PARAMS,
+        Order::Ranging => Ranging::PARAMS,
         _ => &[],
     }
 }
@@ -1639,50 +2165,33 @@ impl Command {
     /// assert_eq!(cmd.param_values().as_slice(), &[1, 1, 2, 3, 4]);
     /// ```
     pub fn param_values(&self) -> ParamValues {
-        let values: &[i64] = match self {
-            Self::OsdCoordinate(p) => &[i64::from(p.coord.raw())],
-            Self::ImageReverse(p) => &[i64::from(p.reverse.raw())],
-            Self::TimeZone(p) => &[i64::from(p.zone)],
-            Self::GazeGuide(p) => &[i64::from(p.lon), i64::from(p.lat), i64::from(p.alt)],
-            Self::Track(p) => &[
-                i64::from(p.action.raw()),
-                i64::from(p.x0),
-                i64::from(p.y0),
-                i64::from(p.x1),
-                i64::from(p.y1),
-            ],
-            Self::ClickToAim(p) => &[i64::from(p.x), i64::from(p.y)],
-            Self::Shutter(p) => &[i64::from(p.cameras.0)],
-            Self::Record(p) => &[i64::from(p.cameras.0)],
-            Self::ZoomIn(p) => &[i64::from(p.cameras.0)],
-            Self::ZoomOut(p) => &[i64::from(p.cameras.0)],
-            Self::ZoomStop(p) => &[i64::from(p.cameras.0)],
-            Self::ZoomTo(p) => &[i64::from(p.cameras.0), i64::from(p.zoom)],
-            Self::Palette(p) => &[i64::from(p.palette)],
-            Self::NightVision(p) => &[i64::from(p.mode.raw())],
-            Self::AreaTemp(p) => &[
-                i64::from(p.action.raw()),
-                i64::from(p.x0),
-                i64::from(p.y0),
-                i64::from(p.x1),
-                i64::from(p.y1),
-            ],
-            Self::TempAlert(p) => &[
-                i64::from(p.action.raw()),
-                i64::from(p.high),
-                i64::from(p.low),
-            ],
-            Self::Isotherm(p) => &[i64::from(p.mode.raw()), i64::from(p.high), i64::from(p.low)],
-            Self::SpotTemp(p) => &[i64::from(p.action.raw()), i64::from(p.x), i64::from(p.y)],
-            Self::Osd(p) => &[i64::from(p.display.raw())],
-            Self::Pip(p) => &[i64::from(p.mode)],
-            Self::Detection(p) => &[i64::from(p.enable.raw())],
-            Self::DigitalZoom(p) => &[i64::from(p.enable.raw())],
-            Self::Lighting(p) => &[i64::from(p.intensity)],
-            Self::Ranging(p) => &[i64::from(p.mode.raw())],
-            _ => &[],
-        };
-        ParamValues::from_slice(values)
+        match self {
+            Self::OsdCoordinate(p) => p.values(),
+            Self::ImageReverse(p) => p.values(),
+            Self::TimeZone(p) => p.values(),
+            Self::GazeGuide(p) => p.values(),
+            Self::Track(p) => p.values(),
+            Self::ClickToAim(p) => p.values(),
+            Self::Shutter(p) => p.values(),
+            Self::Record(p) => p.values(),
+            Self::ZoomIn(p) => p.values(),
+            Self::ZoomOut(p) => p.values(),
+            Self::ZoomStop(p) => p.values(),
+            Self::ZoomTo(p) => p.values(),
+            Self::Palette(p) => p.values(),
+            Self::NightVision(p) => p.values(),
+            Self::AreaTemp(p) => p.values(),
+            Self::TempAlert(p) => p.values(),
+            Self::Isotherm(p) => p.values(),
+            Self::SpotTemp(p) => p.values(),
+            Self::Osd(p) => p.values(),
+            Self::Pip(p) => p.values(),
+            Self::Detection(p) => p.values(),
+            Self::DigitalZoom(p) => p.values(),
+            Self::Lighting(p) => p.values(),
+            Self::Ranging(p) => p.values(),
+            _ => ParamValues::from_slice(&[]),
+        }
     }
 
     /// The command of `order` from the raw values of its named parameters, in the order of
@@ -1716,24 +2225,15 @@ impl Command {
                 [] => Self::Neutral,
                 _ => return Err(wrong_count()),
             },
-            Order::OsdCoordinate => match *values {
-                [v0] => Self::OsdCoordinate(OsdCoordinate {
-                    coord: OsdCoordSource::from_raw(int(v0, "osd_coordinate.coord")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ImageReverse => match *values {
-                [v0] => Self::ImageReverse(ImageReverse {
-                    reverse: ImageReverseMode::from_raw(int(v0, "image_reverse.reverse")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::TimeZone => match *values {
-                [v0] => Self::TimeZone(TimeZone {
-                    zone: int(v0, "time_zone.zone")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
+            Order::OsdCoordinate => {
+                Self::OsdCoordinate(OsdCoordinate::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::ImageReverse => {
+                Self::ImageReverse(ImageReverse::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::TimeZone => {
+                Self::TimeZone(TimeZone::from_values(values)?.ok_or_else(wrong_count)?)
+            }
             Order::AngleControl => match values {
                 [] => Self::AngleControl,
                 _ => return Err(wrong_count()),
@@ -1754,162 +2254,61 @@ impl Command {
                 [] => Self::EulerControl,
                 _ => return Err(wrong_count()),
             },
-            Order::GazeGuide => match *values {
-                [v0, v1, v2] => Self::GazeGuide(GazeGuide {
-                    lon: int(v0, "gaze_guide.lon")?,
-                    lat: int(v1, "gaze_guide.lat")?,
-                    alt: int(v2, "gaze_guide.alt")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
+            Order::GazeGuide => {
+                Self::GazeGuide(GazeGuide::from_values(values)?.ok_or_else(wrong_count)?)
+            }
             Order::GazeLock => match values {
                 [] => Self::GazeLock,
                 _ => return Err(wrong_count()),
             },
-            Order::Track => match *values {
-                [v0, v1, v2, v3, v4] => Self::Track(Track {
-                    action: TrackAction::from_raw(int(v0, "track.action")?),
-                    x0: int(v1, "track.x0")?,
-                    y0: int(v2, "track.y0")?,
-                    x1: int(v3, "track.x1")?,
-                    y1: int(v4, "track.y1")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ClickToAim => match *values {
-                [v0, v1] => Self::ClickToAim(ClickToAim {
-                    x: int(v0, "click_to_aim.x")?,
-                    y: int(v1, "click_to_aim.y")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
+            Order::Track => Self::Track(Track::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::ClickToAim => {
+                Self::ClickToAim(ClickToAim::from_values(values)?.ok_or_else(wrong_count)?)
+            }
             Order::Fpv => match values {
                 [] => Self::Fpv,
                 _ => return Err(wrong_count()),
             },
-            Order::Shutter => match *values {
-                [v0] => Self::Shutter(Shutter {
-                    cameras: CameraMask(int(v0, "shutter.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Record => match *values {
-                [v0] => Self::Record(Record {
-                    cameras: CameraMask(int(v0, "record.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ZoomIn => match *values {
-                [v0] => Self::ZoomIn(ZoomIn {
-                    cameras: CameraMask(int(v0, "zoom_in.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ZoomOut => match *values {
-                [v0] => Self::ZoomOut(ZoomOut {
-                    cameras: CameraMask(int(v0, "zoom_out.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ZoomStop => match *values {
-                [v0] => Self::ZoomStop(ZoomStop {
-                    cameras: CameraMask(int(v0, "zoom_stop.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ZoomTo => match *values {
-                [v0, v1] => Self::ZoomTo(ZoomTo {
-                    cameras: CameraMask(int(v0, "zoom_to.cameras")?),
-                    zoom: int(v1, "zoom_to.zoom")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
+            Order::Shutter => Self::Shutter(Shutter::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::Record => Self::Record(Record::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::ZoomIn => Self::ZoomIn(ZoomIn::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::ZoomOut => Self::ZoomOut(ZoomOut::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::ZoomStop => {
+                Self::ZoomStop(ZoomStop::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::ZoomTo => Self::ZoomTo(ZoomTo::from_values(values)?.ok_or_else(wrong_count)?),
             Order::Focus => match values {
                 [] => Self::Focus,
                 _ => return Err(wrong_count()),
             },
-            Order::Palette => match *values {
-                [v0] => Self::Palette(Palette {
-                    palette: int(v0, "palette.palette")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::NightVision => match *values {
-                [v0] => Self::NightVision(NightVision {
-                    mode: NightVisionMode::from_raw(int(v0, "night_vision.mode")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::AreaTemp => match *values {
-                [v0, v1, v2, v3, v4] => Self::AreaTemp(AreaTemp {
-                    action: OnOff::from_raw(int(v0, "area_temp.action")?),
-                    x0: int(v1, "area_temp.x0")?,
-                    y0: int(v2, "area_temp.y0")?,
-                    x1: int(v3, "area_temp.x1")?,
-                    y1: int(v4, "area_temp.y1")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::TempAlert => match *values {
-                [v0, v1, v2] => Self::TempAlert(TempAlert {
-                    action: OnOff::from_raw(int(v0, "temp_alert.action")?),
-                    high: int(v1, "temp_alert.high")?,
-                    low: int(v2, "temp_alert.low")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Isotherm => match *values {
-                [v0, v1, v2] => Self::Isotherm(Isotherm {
-                    mode: IsothermMode::from_raw(int(v0, "isotherm.mode")?),
-                    high: int(v1, "isotherm.high")?,
-                    low: int(v2, "isotherm.low")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::SpotTemp => match *values {
-                [v0, v1, v2] => Self::SpotTemp(SpotTemp {
-                    action: OnOff::from_raw(int(v0, "spot_temp.action")?),
-                    x: int(v1, "spot_temp.x")?,
-                    y: int(v2, "spot_temp.y")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Osd => match *values {
-                [v0] => Self::Osd(Osd {
-                    display: OnOff::from_raw(int(v0, "osd.display")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Pip => match *values {
-                [v0] => Self::Pip(Pip {
-                    mode: int(v0, "pip.mode")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Detection => match *values {
-                [v0] => Self::Detection(Detection {
-                    enable: OnOff::from_raw(int(v0, "detection.enable")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::DigitalZoom => match *values {
-                [v0] => Self::DigitalZoom(DigitalZoom {
-                    enable: OnOff::from_raw(int(v0, "digital_zoom.enable")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Lighting => match *values {
-                [v0] => Self::Lighting(Lighting {
-                    intensity: int(v0, "lighting.intensity")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Ranging => match *values {
-                [v0] => Self::Ranging(Ranging {
-                    mode: RangingMode::from_raw(int(v0, "ranging.mode")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
+            Order::Palette => Self::Palette(Palette::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::NightVision => {
+                Self::NightVision(NightVision::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::AreaTemp => {
+                Self::AreaTemp(AreaTemp::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::TempAlert => {
+                Self::TempAlert(TempAlert::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::Isotherm => {
+                Self::Isotherm(Isotherm::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::SpotTemp => {
+                Self::SpotTemp(SpotTemp::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::Osd => Self::Osd(Osd::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::Pip => Self::Pip(Pip::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::Detection => {
+                Self::Detection(Detection::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::DigitalZoom => {
+                Self::DigitalZoom(DigitalZoom::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::Lighting => {
+                Self::Lighting(Lighting::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::Ranging => Self::Ranging(Ranging::from_values(values)?.ok_or_else(wrong_count)?),
         };
         cmd.validate()?;
         Ok(cmd)
