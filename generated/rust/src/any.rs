@@ -51,7 +51,6 @@ pub fn order_name(version: u8, order: u8) -> Option<&'static str> {
 /// The longest packet protocol `version` allows for `order` from the host (`false`) or the GCU
 /// (`true`): any length up to [`MAX_LENGTH`] for an order or a version this crate does not
 /// define. The stream parser rejects a longer length field at once.
-#[inline]
 pub(crate) fn max_length(version: u8, order: u8, from_gcu: bool) -> usize {
     match version {
         1 => v0_1::Order::from_raw(order).map_or(MAX_LENGTH, |o| o.max_length(from_gcu)),

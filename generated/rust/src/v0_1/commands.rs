@@ -509,6 +509,7 @@ impl Palette {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x02u8.to_le_bytes());
         put(out, 1, &self.palette.to_le_bytes());
@@ -565,6 +566,7 @@ impl Pip {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.mode.to_le_bytes());
     }

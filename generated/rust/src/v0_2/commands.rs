@@ -642,6 +642,7 @@ impl GazeGuide {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.lon.to_le_bytes());
         put(out, 4, &self.lat.to_le_bytes());
@@ -778,6 +779,7 @@ impl Track {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x01u8.to_le_bytes());
         put(out, 1, &self.action.raw().to_le_bytes());
@@ -852,6 +854,7 @@ impl ClickToAim {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x01u8.to_le_bytes());
         put(out, 1, &self.x.to_le_bytes());
@@ -910,6 +913,7 @@ impl OsdCoordinate {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.coord.raw().to_le_bytes());
     }
@@ -956,6 +960,7 @@ impl ImageReverse {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.reverse.raw().to_le_bytes());
     }
@@ -995,6 +1000,7 @@ impl TimeZone {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.zone.to_le_bytes());
     }
@@ -1037,6 +1043,7 @@ impl Shutter {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.cameras.0.to_le_bytes());
     }
@@ -1082,6 +1089,7 @@ impl Record {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.cameras.0.to_le_bytes());
     }
@@ -1121,6 +1129,7 @@ impl ZoomIn {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.cameras.0.to_le_bytes());
     }
@@ -1160,6 +1169,7 @@ impl ZoomOut {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.cameras.0.to_le_bytes());
     }
@@ -1199,6 +1209,7 @@ impl ZoomStop {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.cameras.0.to_le_bytes());
     }
@@ -1252,6 +1263,7 @@ impl ZoomTo {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.cameras.0.to_le_bytes());
         put(out, 1, &self.zoom.to_le_bytes());
@@ -1301,6 +1313,7 @@ impl Palette {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x02u8.to_le_bytes());
         put(out, 1, &self.palette.to_le_bytes());
@@ -1357,6 +1370,7 @@ impl NightVision {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x01u8.to_le_bytes());
         put(out, 1, &self.mode.raw().to_le_bytes());
@@ -1448,6 +1462,7 @@ impl AreaTemp {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x02u8.to_le_bytes());
         put(out, 1, &self.action.raw().to_le_bytes());
@@ -1518,6 +1533,7 @@ impl TempAlert {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x02u8.to_le_bytes());
         put(out, 1, &self.action.raw().to_le_bytes());
@@ -1626,6 +1642,7 @@ impl Isotherm {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x02u8.to_le_bytes());
         put(out, 1, &self.mode.raw().to_le_bytes());
@@ -1746,6 +1763,7 @@ impl SpotTemp {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &0x02u8.to_le_bytes());
         put(out, 1, &self.action.raw().to_le_bytes());
@@ -1808,6 +1826,7 @@ impl Osd {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.display.raw().to_le_bytes());
     }
@@ -1853,6 +1872,7 @@ impl Pip {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.mode.to_le_bytes());
     }
@@ -1899,6 +1919,7 @@ impl Detection {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.enable.raw().to_le_bytes());
     }
@@ -1945,6 +1966,7 @@ impl DigitalZoom {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.enable.raw().to_le_bytes());
     }
@@ -1989,6 +2011,7 @@ impl Lighting {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.intensity.to_le_bytes());
     }
@@ -2035,6 +2058,7 @@ impl Ranging {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn write(&self, out: &mut [u8]) {
         put(out, 0, &self.mode.raw().to_le_bytes());
     }
