@@ -236,6 +236,11 @@ class Version:
     uncovered: tuple[str, ...]  # commands whose parameters leave bytes undescribed
 
     @property
+    def variant(self) -> str:
+        """The variant of `AnyPacket` that holds a packet of this version: V0_1."""
+        return self.module.upper()
+
+    @property
     def shares(self) -> bool:
         return bool(self.shared_enums or self.camera_mask_shared or self.shared_frames or self.shared_bits or self.shared_structs)
 
@@ -293,6 +298,11 @@ def version(spec: m.Spec, protocols: Any) -> Version:
     return _VERSIONS[key][2]
 
 
+def versions(protocols: Any) -> tuple[Version, ...]:
+    """The view of every protocol version, oldest first."""
+    return tuple(version(p, protocols) for p in protocols)
+
+
 def _version(spec: m.Spec, newest: m.Spec) -> Version:
     older = spec.version != newest.version
     cameras = tuple((c.bit, c.name) for c in spec.camera_mask.cameras)
@@ -344,8 +354,39 @@ def _leaves_gaps(c: m.Command) -> bool:
     return False
 
 
+def most_params(protocols: Any) -> int:
+    """The most named parameters of any command of any protocol version (reflect::MAX_PARAMS)."""
+    return max((len(c.named_params) for p in protocols for c in p.commands), default=0)
+
+
+@dataclass(frozen=True)
+class SupportExample:
+    """What the doctest of `supports` asserts: the table's first command, a model that supports it
+    and one that does not (None where there is none), and a command the table does not list."""
+
+    order: str  # the Order variant of the table's first row, "" for an empty table
+    supported: int | None
+    unsupported: int | None
+    unlisted: str  # the Order variant of the first command (by order) the table does not list, ""
+
+
+def support_example(spec: m.Spec) -> SupportExample:
+    sup = spec.support
+    listed = {row.command.name for row in sup.rows}
+    unlisted = next((camel(c.name) for c in spec.commands_by_order if c.name not in listed), "")
+    if not sup.rows:
+        return SupportExample("", None, None, unlisted)
+    row = sup.rows[0]
+    yes = [v.value for v, ok in zip(sup.models, row.supported, strict=True) if ok]
+    no = [v.value for v, ok in zip(sup.models, row.supported, strict=True) if not ok and v.value not in yes]
+    return SupportExample(camel(row.command.name), yes[0] if yes else None, no[0] if no else None, unlisted)
+
+
 FILTERS = {
+    "most_params": most_params,
+    "support_example": support_example,
     "version": version,
+    "versions": versions,
     "caption": caption,
     "param_caption": param_caption,
     "bits_name": bits_name,

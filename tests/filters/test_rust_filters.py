@@ -7,7 +7,7 @@ from pathlib import Path
 
 from generator import model as m
 from generator.__main__ import load_or_exit
-from generator.render import Language, environment
+from generator.render import Language, camel, environment
 
 F = environment(Language("rust"), None).filters
 
@@ -147,3 +147,20 @@ def test_unit_accessors_divide_exactly_where_the_scale_is_a_reciprocal() -> None
     )
     odd = F["unit"](m.Field("v", 0, "u8", 1, scale=0.3, unit="m/s"))
     assert (odd.name, odd.op, odd.get) == ("v_mps", "*", "f32::from(self.v) * 0.3")
+
+
+def test_every_version_s_view_and_the_tables_of_the_doctests() -> None:
+    older = load_or_exit(FIXTURES / "older-version.yaml")
+    newer = load_or_exit(FIXTURES / "minimal.yaml")
+    views = F["versions"]((older, newer))
+    assert [(v.module, v.variant, v.spec.version) for v in views] == [("v0_1", "V0_1", 1), ("v0_2", "V0_2", 2)]
+    assert F["most_params"]((older, newer)) == 3  # zoom_to: cameras, step, zoom
+    real = load_or_exit(ROOT / "spec" / "gcu-v2.0.6.yaml")
+    example = F["support_example"](real)
+    row = real.support.rows[0]
+    assert example.order == camel(row.command.name)
+    ok = dict(zip((v.value for v in real.support.models), row.supported, strict=True))
+    assert ok[example.supported] and (example.unsupported is None or not ok[example.unsupported])
+    assert example.unlisted and example.unlisted not in {camel(r.command.name) for r in real.support.rows}
+    empty = replace(newer, support=replace(newer.support, rows=()))
+    assert F["support_example"](empty) == type(example)("", None, None, "Null")
