@@ -7,6 +7,7 @@ import io
 import os
 import selectors
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -114,6 +115,7 @@ def test_the_monitor_says_when_there_is_no_gcu() -> None:
         (["--udp-reply", "broadcast"], "invalid choice: 'broadcast'"),
         (["--drop", "2"], "2 is not a rate in [0, 1]"),
         (["--tcp-idle-timeout", "nan"], "nan is not a number of seconds"),
+        (["--udp-host-port", "0"], "argument --udp-host-port: 0 is not a port number (1-65535)"),
     ],
 )
 def test_bad_arguments_exit_2_with_a_message(args: list[str], message: str) -> None:
@@ -123,8 +125,6 @@ def test_bad_arguments_exit_2_with_a_message(args: list[str], message: str) -> N
 
 
 def test_a_busy_port_names_the_protocol_and_the_port() -> None:
-    import socket
-
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as udp, socket.socket() as tcp:
         udp.bind(("127.0.0.1", 0))
         tcp.bind(("127.0.0.1", 0))
@@ -139,9 +139,17 @@ def test_a_busy_port_names_the_protocol_and_the_port() -> None:
     assert done.returncode == 2 and "'192.0.2.1' is not an address of this machine" in done.stderr
 
 
-def test_the_status_line_counts_what_was_dropped() -> None:
-    import socket
+def test_a_host_that_does_not_resolve_is_named_as_such() -> None:
+    """bind() resolves in C, past socket.getaddrinfo: the resolver's error is given directly,
+    so that the test asks no name server."""
+    from xfgcu.sim import _bind_error
 
+    exc = socket.gaierror(socket.EAI_NONAME, "Name or service not known")
+    message = str(_bind_error("UDP", "gcu.invalid", 2337, exc))
+    assert message == "UDP gcu.invalid:2337: cannot resolve host 'gcu.invalid' (Name or service not known)"
+
+
+def test_the_status_line_counts_what_was_dropped() -> None:
     from xfgcu import HostMain, HostPacket, Null, encode
 
     args = ["-m", "xfgcu.sim", "--udp-port", "0", "--udp-reply", "source", "--no-tcp", "--status", "0.1"]
@@ -173,8 +181,6 @@ def test_the_status_line_counts_what_was_dropped() -> None:
 
 def test_the_monitor_on_the_host_port_reads_the_default_virtual_gcu() -> None:
     """The real roles: the GCU answers to port 2338 of the sender; the monitor listens there."""
-    import socket
-
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as probe:  # a free port standing for 2338
         probe.bind(("127.0.0.1", 0))
         host_port = probe.getsockname()[1]
@@ -184,3 +190,8 @@ def test_the_monitor_on_the_host_port_reads_the_default_virtual_gcu() -> None:
         args = _args(udp=f"{host}:{port}", local_port=host_port, count=2, interval=0.01)
         assert monitor.run(args, out=screen) == 0
     assert "mode      head_follow" in screen.getvalue()
+
+
+def test_answers_never_go_to_port_0() -> None:
+    with pytest.raises(ValueError, match="udp_host_port 0 is not a port number"):
+        Simulator(udp_port=0, udp_host_port=0, tcp_port=None)

@@ -244,9 +244,10 @@ def parse_model(text: str) -> int:
     raise ValueError(f"unknown model {text!r}; `python -m xfgcu.sim --list-models` lists them")
 
 
-def _check_port(name: str, port: int | None) -> None:
-    if port is not None and not (isinstance(port, int) and 0 <= port <= 65535):
-        raise ValueError(f"{name} {port!r} is not a port number (0-65535)")
+def _check_port(name: str, port: int | None, lowest: int = 0) -> None:
+    """A port to bind (0: a free one) or, with lowest=1, a port to send to."""
+    if port is not None and not (isinstance(port, int) and lowest <= port <= 65535):
+        raise ValueError(f"{name} {port!r} is not a port number ({lowest}-65535)")
 
 
 class Simulator:
@@ -272,8 +273,8 @@ class Simulator:
         on_execute: Callable[[Command, Feedback], None] | None = None,
         on_event: Callable[[str], None] | None = None,
     ) -> None:
-        for name, port in (("udp_port", udp_port), ("udp_host_port", udp_host_port)):
-            _check_port(name, port)
+        _check_port("udp_port", udp_port)
+        _check_port("udp_host_port", udp_host_port, lowest=1)  # answers go there: never 0
         _check_port("udp_source_port", udp_source_port)
         _check_port("tcp_port", tcp_port)
         if udp_reply not in UDP_REPLIES:
@@ -842,7 +843,9 @@ def _bind_error(proto: str, host: str, port: int, exc: OSError) -> SimError:
         )
     if exc.errno == errno.EACCES:
         return SimError(f"{where}: permission denied (ports below 1024 need privileges)")
-    if isinstance(exc, socket.gaierror) or exc.errno == errno.EADDRNOTAVAIL:
+    if isinstance(exc, socket.gaierror):
+        return SimError(f"{where}: cannot resolve host {host!r} ({exc.strerror or exc})")
+    if exc.errno == errno.EADDRNOTAVAIL:
         return SimError(f"{where}: {host!r} is not an address of this machine")
     return SimError(f"cannot open {where}: {exc.strerror or exc}")
 
@@ -879,14 +882,19 @@ def _name(sock: socket.socket) -> tuple[str, int]:
 # ---- command line ----------------------------------------------------------------------
 
 
-def _port(text: str) -> int:
+def _port(text: str, lowest: int = 0) -> int:
     try:
         port = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"{text!r} is not a port number") from None
-    if not 0 <= port <= 65535:
-        raise argparse.ArgumentTypeError(f"{port} is not a port number (0-65535)")
+    if not lowest <= port <= 65535:
+        raise argparse.ArgumentTypeError(f"{port} is not a port number ({lowest}-65535)")
     return port
+
+
+def _destination_port(text: str) -> int:
+    """A port answers are sent to: 0 is no destination."""
+    return _port(text, lowest=1)
 
 
 def _at_least_one(text: str) -> int:
@@ -940,7 +948,7 @@ def build_parser() -> argparse.ArgumentParser:
     udp.add_argument("--udp-port", type=_port, default=UDP_GCU_PORT, help="the GCU's own port")
     udp.add_argument(
         "--udp-host-port",
-        type=_port,
+        type=_destination_port,
         default=UDP_HOST_PORT,
         help="the port answers go to (with --udp-reply host-port)",
     )
