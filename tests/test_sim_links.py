@@ -357,6 +357,44 @@ def test_the_udp_peer_table_is_bounded_and_holds_only_valid_hosts(make_sim: Call
     assert stats.answered == 100
 
 
+def test_a_source_address_flood_leaves_memory_flat(make_sim: Callable[..., Simulator]) -> None:
+    """Issue 15: 9-byte garbage from 959,168 source addresses took the simulator from 50 MB to 641 MB.
+
+    From each of 2,000 loopback addresses, 9 bytes of garbage and one valid packet (the worst
+    case: every address earns a peer record), with the default peer table of 64. Python's own
+    allocations (tracemalloc, all threads) are counted while the flood goes on. Measured on
+    2026-12-17: 0.13 MB (three runs), and 3.49 MB with a table that keeps every address
+    (udp_peers=10**6, or the previous simulator's record for every source: both fail here).
+    """
+    import tracemalloc
+
+    sim = make_sim(udp_reply="source", tcp_port=None)
+    sources = [f"127.{1 + i // 250}.{i % 250}.{2 + i % 7}" for i in range(2000 + 64)]
+
+    def flood(addresses: list[str]) -> None:
+        start = sim.snapshot().received
+        for first in range(0, len(addresses), 50):  # 50 at a time: see the test above
+            batch = addresses[first : first + 50]
+            for address in batch:
+                with udp_socket(address) as s:
+                    s.sendto(b"\x8a\x5e\x49\x00\x02garb", sim.udp_address)
+                    s.sendto(packet(), sim.udp_address)
+            want = start + first + len(batch)
+            wait_until(lambda want=want: sim.snapshot().received >= want, "the flood to be read", timeout=4 * WAIT)
+
+    flood(sources[:64])  # the table is full before the count starts
+    tracemalloc.start()
+    try:
+        base = tracemalloc.get_traced_memory()[0]
+        flood(sources[64:])
+        grown = tracemalloc.get_traced_memory()[0] - base
+    finally:
+        tracemalloc.stop()
+    assert grown < 1024 * 1024, f"{grown / 1e6:.2f} MB more after 2,000 source addresses"
+    stats = sim.snapshot()
+    assert stats.udp_peers == 64 and stats.answered == len(sources)
+
+
 def test_a_pty_nobody_reads_loses_answers_whole_and_stalls_nobody(make_sim: Callable[..., Simulator]) -> None:
     import os
     import tty
