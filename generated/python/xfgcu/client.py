@@ -711,15 +711,16 @@ class Client:
                 return
         if not self._connected.is_set():
             return
+        with self._lock:  # counted first: the answer can arrive before send() returns
+            self.stats.sent += 1
         try:
             self.link.send(data)
         except OSError as exc:
             with self._lock:
+                self.stats.sent -= 1
                 self.stats.send_errors += 1
                 self._noise.send_errors += 1
                 self._noise.last_send_error = str(exc)
-        else:
-            self.stats.sent += 1
 
     def _next_command(self, now: float) -> Command:
         """The command for the next packet (the lock is held)."""
