@@ -65,6 +65,14 @@ def test_raw_and_degrees_agree() -> None:
         assert all(math.isclose(r * 0.01, d, abs_tol=1e-9) for r, d in zip(raw, deg, strict=True))
 
 
+@pytest.mark.parametrize("angle_z", [-90 - 1e-14, 270 - 1e-14, -450 - 1e-13, 269.999999999999, -90.0])
+def test_the_yaw_in_degrees_stays_below_a_full_turn(angle_z: float) -> None:
+    # A float remainder can round up to the divisor itself: (-1e-14) % 360 is 360.0.
+    # [0, 360) is the range of GCU bytes 22-23 that WARP is read to reduce into.
+    yaw = euler_from_axes_deg(0.0, 0.0, angle_z)[2]
+    assert 0.0 <= yaw < 360.0, yaw
+
+
 @pytest.mark.parametrize("bad", [1.5, True, "10", None])
 def test_raw_takes_integers_only(bad: object) -> None:
     with pytest.raises(InvalidValue, match="angle_y"):

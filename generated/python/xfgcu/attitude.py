@@ -55,6 +55,13 @@ YAW_WRAP_RAW = 36000
 """CamPsi is reduced into [0, YAW_WRAP_RAW) (360 deg)."""
 
 
+def _reduce(angle: float, span: float) -> float:
+    """`angle` reduced into [0, span): a float remainder can round up to `span` itself
+    (-1e-14 % 360 is 360.0), which is the same angle as 0."""
+    reduced = angle % span
+    return 0.0 if reduced >= span else reduced
+
+
 def euler_from_axes_raw(angle_x: int, angle_y: int, angle_z: int) -> tuple[int, int, int]:
     """(roll, pitch, yaw) in raw units of 0.01 deg, as GCU bytes 18-23 carry them,
     from the camera's X/Y/Z-axis angles in the same raw units. Exact integer arithmetic."""
@@ -78,4 +85,4 @@ def euler_from_axes_deg(
                 f"euler_from_axes_deg: {name} must be a finite number, not {value!r}"
             )
     angle_x, angle_y, angle_z = float(angle_x), float(angle_y), float(angle_z)
-    return (angle_y, -angle_x, (angle_z + 90) % 360)
+    return (angle_y, -angle_x, _reduce(angle_z + 90, 360))
