@@ -104,4 +104,8 @@ patch:
   - {op: set, at: errata/E-LIGHTING-OFF/unknown, value: "The 'Lighting off' example is in Appendix 5, renewed in V2.0.5; whether intensity 0 meant off in V2.0.2 is not documented."}
   - {op: set, at: errata/E-ROLL-CONTROL-MODES/unknown, value: "In V2.0.2 FPV is the name of 0x10 and there is no 0x1C, so the host table's sentence agrees with the command table here; the inconsistency is in the V2.0.6 wording."}
   - {op: set, at: errata/E-APPENDIX-NUMBERING/unknown, value: "In V2.0.2 the appendices were numbered as its history says (2: carrier, 3: camera coordinate system), so the frame tables' pointers were right then; the Appendix 4 cited here is V2.0.6's."}
+  # V2.0.5 history 2.1 added angle control 2 (0x1C) to the mode list.
+  - {op: set, at: errata/E-MODE-LIST-GAPS/readings/0/says, value: "0x10-0x14, 0x16, 0x17 (V2.0.6's list without 0x1C, angle control 2, which V2.0.5 added)"}
+  - {op: set, at: errata/E-MODE-LIST-GAPS/resolution, value: "pod_mode keeps only the document's seven values; commands record the mode they lead to (enters_mode). Other mode bytes decode as unknown values and are kept."}
+  - {op: set, at: errata/E-MODE-LIST-GAPS/unknown, value: "The V2.0.2 mode list is not in hand: it is taken as V2.0.6's without 0x1C (V2.0.5 history 2.1). Whether V2.0.2's tables also left 0x15 and 0x1A without a mode is not known."}
   - {op: set, at: errata/E-CAMERA-YAW-SIGNED/unknown, value: "The two pods that send a signed yaw answer with protocol version byte 2 (V0.2); what a V0.1 firmware sends in bytes 22-23 is not known. The table's U16 is kept."}
