@@ -1120,7 +1120,7 @@ errata:
     title: "Carrier velocity resolution: 0.1 m/s (table) or 0.01 m/s (Appendix 1)"
     readings:
       - {source: "Main data frame from host, bytes 24-29 (seed lines 273-276)", says: "S16, resolution 0.1 m/s, stated for each of the three axes"}
-      - {source: "Appendix 1, bytes 24-29", says: "21.123 m/s -> 2112 (40 08), -21.123 m/s -> -2112 (C0 F7): resolution 0.01 m/s"}
+      - {source: "Appendix 1, bytes 24-29 (seed lines 1015-1022)", says: "21.123 m/s -> 2112 (40 08), -21.123 m/s -> -2112 (C0 F7): resolution 0.01 m/s"}
       - {source: "ArduPilot libraries/AP_Mount/AP_Mount_XFRobot.cpp (commits 00f02a67266abf4a5ac287a22ea9a98fdb38561f and d420971136c6db2430273e91d117ad8c9044bcee), outside the document", says: "sends velocity_ef * 10 (decimetres per second, the table's 0.1 m/s) under the comment 'ToDo: check scale (cm/s or decimeter/s)'; vector ardupilot-angle-control-ins"}
       - {source: "cmeng3952/gimbal_control include/gimbal/gcu_packet_builder.hpp (commit c19e5054e72908815226a0086d3c10b467b39792), outside the document", says: "writes every carrier value as float * 100 into an int16, velocities included: 5 m/s goes out as 500 (centimetres per second, Appendix 1's 0.01 m/s); vector cmeng3952-angle-with-aircraft"}
       - {source: "cybird-robotics/cybflight crates/drivers/src/gimbal.rs and crates/cybflight/src/gimbal.rs (commit 2b0abbf3c008d441182a83fcc257fb683f9d8f9d), outside the document", says: "CarrierIns carries the velocity in 0.01 m/s and the task maps m/s * 100 into it (Appendix 1's reading); vectors cybflight-euler-unit-test and cybflight-euler-tracking"}
@@ -1151,8 +1151,9 @@ errata:
     kind: semantic
     title: "Appendix 2 parses pod status bytes 01 80 big-endian"
     readings:
-      - {source: "Packet structure", says: "This protocol uses little-endian byte order (except CRC): bytes 01 80 are 0x8001 = tracking success (B0) + reserved B15"}
-      - {source: "Appendix 2, bytes 6-7", says: "01 80 = 0000 0001 1000 0000 = 'Ranging on. Range and target coordinate valid' (0x0180, B8 + B7)"}
+      - {source: "Packet structure (seed line 229)", says: "This protocol uses little-endian byte order (except CRC): bytes 01 80 are 0x8001 = tracking success (B0) + reserved B15"}
+      - {source: "Appendix 2, bytes 6-7 (seed lines 1072-1075)", says: "01 80 = 0000 0001 1000 0000 = 'Ranging on. Range and target coordinate valid' (0x0180, B8 + B7)"}
+      - {source: "Appendix 2, bytes 5 and 43-58 (seed lines 1071, 1101-1104)", says: "pod operating mode 0x12, head follow; distance from target 06 17 00 00 = 589.4 m; target longitude 170.9175332 deg, latitude 38.0300822 deg, altitude 41.123 m"}
     evidence: "The packet is CRC-valid with bytes 01 80 at offsets 6-7. For little-endian: the document's general rule, and every other multi-byte field of the same example decodes correctly little-endian (0C FE = -500, F4 01 = 500, 06 17 00 00 = 589.4 m). For the example's big-endian reading: the same packet's sub frame reports a ranging result, distance 589.4 m (positive, so not the '-1 m or 0 m' invalid value) and a target position (170.9175332 deg, 38.0300822 deg, 41.123 m), which is what 'ranging on, range and target coordinate valid' announces; under little-endian the same packet says ranging off and range invalid beside a valid range, reports tracking success in head-follow mode (byte 5 = 0x12) and sets reserved bit B15. The semantic evidence favours the example's reading; the byte-order rule favours little-endian. No capture of a real pod is in hand."
     resolution: "Little-endian, as the document's general rule: the example decodes as 0x8001. The example's reading is recorded as a doc_claim; a pod that really sends 80 01 for ranging-on decodes as intended, and one that sends 01 80 for it would show up as tracking success + B15."
     affects: [gcu_main.pod_status]
