@@ -944,7 +944,7 @@ commands:
 # Appendix 4 (seed lines 1123-1163): the camera's coordinate system, its rotate order and the
 # transformation from the camera's X/Y/Z-axis absolute angles to its Euler angles (GCU bytes 18-23).
 attitude:
-  doc: "Appendix 4, definition of the camera's coordinate system and rotate order. The coordinate systems themselves are drawn in figures (downward and upward power-on) that the OCR text does not hold; Appendix 3 defines the carrier's coordinate system by a figure only."
+  doc: "Appendix 4 (seed lines 1123-1164), definition of the camera's coordinate system and rotate order: mounting (1130-1133), rotate order (1135), angle transformation (1137-1164). The coordinate systems themselves are drawn in figures (downward and upward power-on) that the OCR text does not hold; Appendix 3 defines the carrier's coordinate system by a figure only."
   mounting:
     - "The control port of the pod points to the carrier's negative X direction."
     - "The damping platform is parallel to the carrier's XOY plane."

@@ -2,10 +2,11 @@
 
 Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
-Appendix 4, definition of the camera's coordinate system and rotate order. The
-coordinate systems themselves are drawn in figures (downward and upward
-power-on) that the OCR text does not hold; Appendix 3 defines the carrier's
-coordinate system by a figure only.
+Appendix 4 (seed lines 1123-1164), definition of the camera's coordinate system
+and rotate order: mounting (1130-1133), rotate order (1135), angle
+transformation (1137-1164). The coordinate systems themselves are drawn in
+figures (downward and upward power-on) that the OCR text does not hold; Appendix
+3 defines the carrier's coordinate system by a figure only.
 
 Rotate order: Z -> Y -> X. The document transforms the angles as
 
