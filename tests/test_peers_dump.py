@@ -17,7 +17,7 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from xfgcu import GcuPacket, PodCode, StreamParser, decode
+from xfgcu import GcuPacket, PodCode, StreamParser, decode, supports
 from xfgcu.sim import Simulator
 
 from conformance.harness import ROOT, VECTORS, vectors
@@ -130,6 +130,7 @@ def test_the_virtual_gcu_answers_what_decodes_and_counts_what_is_rejected() -> N
     peers: list[dict[str, Any]] = list(vectors("peers")["vectors"])
     answered = [v for v in peers if v["direction"] == "host" and "expect" in v]
     dropped = [v for v in peers if v not in answered]
+    unsupported: set[str] = set()
     sim = Simulator(PodCode.Z_1PRO, udp_port=0, tcp_port=None, udp_reply="source").start()
     try:
         with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as host:
@@ -138,7 +139,13 @@ def test_the_virtual_gcu_answers_what_decodes_and_counts_what_is_rejected() -> N
             for vec in answered:
                 host.sendto(bytes.fromhex(vec["hex"]), sim.udp_address)
                 answer = decode(host.recvfrom(1024)[0])
-                assert isinstance(answer, GcuPacket) and answer.feedback.order == vec["expect"]["order"], vec["id"]
+                order = vec["expect"]["order"]
+                assert isinstance(answer, GcuPacket) and answer.feedback.order == order, vec["id"]
+                if not supports(PodCode.Z_1PRO, order):  # Appendix 8: answered with the fail state
+                    assert answer.feedback.state not in (None, 0x00), vec["id"]
+                    unsupported.add(vec["id"])
+                if vec["id"] == "ardupilot-record-stop":
+                    assert answer.feedback.state == 0x00  # success, as ArduPilot reads it
             probe = bytes.fromhex(answered[0]["hex"])
             for vec in dropped:
                 before = sim.snapshot()
@@ -150,5 +157,6 @@ def test_the_virtual_gcu_answers_what_decodes_and_counts_what_is_rejected() -> N
                 assert after.answered == before.answered + 1, vec["id"]  # the probe's answer only
     finally:
         sim.stop()
+    assert {"ardupilot-pip-4", "ardupilot-pip-2", "ardupilot-pip-1"} <= unsupported
     reasons = Counter(_sim_reason(v) for v in dropped)
     assert reasons["bad_params"] and reasons["bad_length"] and reasons["not_host"] == 6
