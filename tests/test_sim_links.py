@@ -131,6 +131,48 @@ def test_a_connected_socket_gets_answers_only_with_udp_reply_source(make_sim: Ca
     assert other_reading.udp_source_address != other_reading.udp_address
 
 
+def _free_udp_port() -> int:
+    with udp_socket() as probe:
+        return int(probe.getsockname()[1])
+
+
+def test_the_other_readings_of_the_port_roles(make_sim: Callable[..., Simulator], host_port: socket.socket) -> None:
+    """E-UDP-PORT-ROLES' readings B and C, as the erratum and docs/peers.md set the virtual GCU up.
+
+    Free ports stand for 2337 and 2338. B (`--udp-port 2338 --udp-host-port 2337`): the GCU
+    listens on 2338 and answers from it to the host's 2337. C (`--udp-port 2338
+    --udp-source-port 2337`): it listens on 2338 and answers from 2337 to port 2338, so the
+    host, on an address of its own (127.0.0.2), receives on the same port number. ArduPilot's
+    Ethernet set-up, a socket connected to the GCU's 2338, gets answers with `--udp-reply
+    source` under B, and never under C, since they come from another port.
+    """
+    b = make_sim(udp_host_port=host_port.getsockname()[1])  # host_port stands for 2337
+    host_port.sendto(packet(Shutter(cameras=0x01)), b.udp_address)
+    data, source = host_port.recvfrom(1024)
+    assert source == b.udp_address and answer_of(data).feedback.order == Shutter.ORDER
+    b_source = make_sim(udp_host_port=host_port.getsockname()[1], udp_reply="source")
+    with udp_socket("127.0.0.3") as connected:
+        connected.connect(b_source.udp_address)
+        connected.send(packet(Record(cameras=0x01)))
+        assert answer_of(connected.recv(1024)).feedback.order == Record.ORDER
+    port_2338 = _free_udp_port()
+    c = make_sim(udp_port=port_2338, udp_host_port=port_2338, udp_source_port=0)
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as host:
+        host.bind(("127.0.0.2", port_2338))
+        host.settimeout(WAIT)
+        host.sendto(packet(Shutter(cameras=0x01)), c.udp_address)
+        data, source = host.recvfrom(1024)
+        assert source == c.udp_source_address != c.udp_address
+        assert answer_of(data).feedback.order == Shutter.ORDER
+    c_source = make_sim(udp_port=_free_udp_port(), udp_source_port=0, udp_reply="source")
+    with udp_socket("127.0.0.3", timeout=0.3) as connected:
+        connected.connect(c_source.udp_address)
+        connected.send(packet())
+        with pytest.raises(TimeoutError):
+            connected.recv(1024)
+    assert c_source.snapshot().answered == 1  # answered, and the kernel dropped it
+
+
 def test_a_datagram_is_read_as_a_stream_of_packets(make_sim: Callable[..., Simulator]) -> None:
     sim = make_sim(udp_reply="source")
     with udp_socket() as host:

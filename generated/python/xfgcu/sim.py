@@ -12,7 +12,9 @@ packet it reads or writes goes through the generated codec, and every port is th
   virtual GCU answers the sender only). `udp_reply="source"` (`--udp-reply source`) answers
   to the packet's source address and port instead, which a host with a connected UDP
   socket needs (ArduPilot's UDP client). `udp_source_port` (`--udp-source-port`) answers
-  from another port: the other reading of the erratum. A datagram is read as a stream of
+  from another port; with `udp_port` and `udp_host_port` it models the erratum's readings B
+  (`--udp-port 2338 --udp-host-port 2337`) and C (`--udp-port 2338 --udp-source-port
+  2337`). A datagram is read as a stream of
   packets: a host that writes back to back may coalesce several into one datagram, and
   each is answered.
 - TCP: a server on 2332 that takes `tcp_clients` clients at once (1, as a real Z-1 Mini is
@@ -964,7 +966,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--udp-source-port",
         type=_port,
         default=None,
-        help="answer from this port instead of --udp-port (the other reading of E-UDP-PORT-ROLES)",
+        help="answer from this port instead of --udp-port (E-UDP-PORT-ROLES' reading C: "
+        "--udp-port 2338 --udp-source-port 2337)",
     )
     udp.add_argument("--udp-peers", type=_at_least_one, default=64, help="UDP hosts remembered")
     udp.add_argument("--no-udp", action="store_true", help="do not serve UDP")
