@@ -188,6 +188,26 @@ def test_a_datagram_is_read_as_a_stream_of_packets(make_sim: Callable[..., Simul
     assert stats.garbage_bytes == 3 + 40 and stats.rejected == {"truncated": 1}
 
 
+def test_a_datagram_of_false_headers_is_given_up(make_sim: Callable[..., Simulator]) -> None:
+    """64 KB of `a8 e5 48 00` is 16,250 candidates with a CRC to check each (a flood of them held
+    every UDP host's answer back by 0.46 s, median; docs/reliability.md); after 16 bad CRCs the
+    datagram is given up. A datagram of coalesced packets with a few bad ones is still read."""
+    sim = make_sim(udp_reply="source")
+    flood = b"\xa8\xe5\x48\x00" * 16250
+    with udp_socket() as host:
+        host.sendto(flood, sim.udp_address)
+        host.sendto(packet(Null()), sim.udp_address)
+        assert answer_of(host.recvfrom(1024)[0]).feedback.order == 0
+        stats = sim.snapshot()
+        assert stats.rejected["bad_datagram"] == 1 and stats.crc_errors <= 32, dict(stats.rejected)
+        assert stats.garbage_bytes == len(flood)
+        bad = bytearray(packet(Shutter(cameras=0x01)))
+        bad[-1] ^= 1
+        host.sendto(bytes(bad) * 10 + packet(Record(cameras=0x01)), sim.udp_address)
+        assert answer_of(host.recvfrom(1024)[0]).feedback.order == Record.ORDER
+    assert sim.snapshot().rejected["bad_datagram"] == 1
+
+
 # ---- every dropped packet is counted by reason -----------------------------------------
 
 

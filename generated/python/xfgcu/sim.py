@@ -82,6 +82,7 @@ from . import (
     encode,
 )
 from .facts import TCP_GCU_PORT, UDP_GCU_PORT, UDP_HOST_PORT
+from .framing import GCU_HEADER, HOST_HEADER
 from .pod import Pod, Profile, Session
 
 T = TypeVar("T")
@@ -94,6 +95,8 @@ _TCP_SNDBUF = 16384  # a pod's send buffer is small; the kernel's share per clie
 _BACKLOG = 128
 _GCU_PACKETS = tuple(module.GcuPacket for module in BY_VERSION.values())
 _PARSER_REASONS = ("bad_crc", "bad_length", "truncated")  # StreamParser's rejected candidates
+_DATAGRAM_BAD_CRCS = 16  # a datagram with more bad-CRC candidates is given up (bad_datagram)
+_DATAGRAM_STEP = 64  # bytes of a datagram parsed between two checks of that count
 
 UDP_REPLIES = ("host-port", "source")
 """Where UDP answers go: port UDP_HOST_PORT of the sender's address, or the sender's port."""
@@ -136,7 +139,7 @@ class SimStats:
     rejected: Counter[str] = field(default_factory=Counter)
     """Packets dropped, by reason: bad_crc, bad_length, truncated (cut off by the end of a
     datagram or an idle bus), bad_params, unsupported_version (protocol V0.1 included),
-    not_host (a GCU packet)."""
+    not_host (a GCU packet), bad_datagram (a UDP datagram given up: see _datagram_frames)."""
     garbage_bytes: int = 0
     """Bytes outside any packet (stray bytes, and the bytes of rejected candidates)."""
     carrier_adjusted: Counter[str] = field(default_factory=Counter)
@@ -315,7 +318,6 @@ class Simulator:
         self._paused = False
         self._udp: socket.socket | None = None
         self._udp_src: socket.socket | None = None
-        self._udp_parser = StreamParser()
         self._udp_peers: OrderedDict[tuple[str, int], _Peer] = OrderedDict()
         self._tcp: socket.socket | None = None
         self._tcp_peers: dict[socket.socket, _Peer] = {}
@@ -541,12 +543,33 @@ class Simulator:
         try:
             packets: list[Any] = [decode(data)]
         except DecodeError:
-            frames = self._parsed(self._udp_parser, lambda: self._udp_parser.feed(data))
-            frames += self._parsed(self._udp_parser, self._udp_parser.finish)
-            packets = [p for p in map(self._decoded, frames) if p is not None]
+            packets = [p for p in map(self._decoded, self._datagram_frames(data)) if p is not None]
         for packet in packets:
             if self._host_packet(packet):
                 self._packet(self._udp_peer(source), packet)
+
+    def _datagram_frames(self, data: bytes) -> list[bytes]:
+        """The packets of a datagram, found as StreamParser finds them (fed, then finished).
+
+        Every candidate with a plausible length costs a CRC pass, so a datagram of false
+        headers (`a8 e5 48 00` over and over: 16,250 candidates in 64 KB) would keep the
+        loop busy while every other UDP host's packets wait in the one socket's queue. A
+        datagram with more than _DATAGRAM_BAD_CRCS bad CRCs, which no host sends, is given up
+        where it is: counted as bad_datagram, its other bytes as skipped.
+        """
+        parser = StreamParser()
+        frames: list[bytes] = []
+        view = memoryview(data)
+        headers = data.count(HOST_HEADER) + data.count(GCU_HEADER)  # each at most one CRC pass
+        step = len(data) if headers <= _DATAGRAM_BAD_CRCS else _DATAGRAM_STEP
+        for at in range(0, len(data), step):
+            chunk = view[at : at + step]
+            frames += self._parsed(parser, functools.partial(parser.feed, chunk))
+            if parser.crc_errors > _DATAGRAM_BAD_CRCS:
+                self.stats.rejected["bad_datagram"] += 1
+                self.stats.garbage_bytes += parser.pending + len(data) - at - len(chunk)
+                return frames
+        return frames + self._parsed(parser, parser.finish)
 
     def _udp_peer(self, source: tuple[str, int]) -> _Peer:
         """The peer record of a host that sent a valid packet (least recently used goes first)."""
