@@ -403,3 +403,43 @@ def test_cli_json_log_lines_and_status() -> None:
     assert statuses[-1]["carrier"]["ins_valid"] is True
     kinds = {m.get_srcComponent() for m in ap.messages("HEARTBEAT")}
     assert {GIMBAL, CAMERA} <= kinds
+
+
+def test_device_only_leaves_the_manager_role_to_the_autopilot() -> None:
+    """--no-manager (PX4 with MNT_MODE_IN=4 is the gimbal manager): the bridge is a gimbal device and a camera only.
+
+    The manager's messages and commands (ground stations address them to PX4's manager, or broadcast them)
+    must not move the pod behind PX4's back: broadcast, they are left to the autopilot (no answer);
+    addressed to the gimbal device, they are UNSUPPORTED. PX4's GIMBAL_DEVICE_SET_ATTITUDE still moves it."""
+    with Rig(manager=False) as rig:
+        executed = len(rig.executed)
+        rig.gcs.mav.gimbal_manager_set_pitchyaw_send(
+            1, 0, mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK, 0, math.radians(-20), math.radians(30), math.nan, math.nan
+        )
+        rig.gcs.mav.gimbal_manager_set_attitude_send(
+            1, GIMBAL, mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK, GIMBAL, euler_to_quaternion(0, math.radians(-20), 0), math.nan, math.nan, math.nan
+        )
+        pitchyaw = (-20, 30, math.nan, math.nan, mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK, 0, GIMBAL)
+        with pytest.raises(AssertionError, match="no COMMAND_ACK"):  # broadcast: PX4's manager answers it
+            rig.command(0, mav.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, *pitchyaw, timeout=0.5)
+        assert rig.command(GIMBAL, mav.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, *pitchyaw).result == UNSUPPORTED
+        f = rig.autopilot.flight
+        assert rig.command(GIMBAL, mav.MAV_CMD_DO_SET_ROI_LOCATION, 0, 0, 0, 0, f.lat_deg, f.lon_deg + 0.001, f.alt_m).result == UNSUPPORTED
+        assert rig.command(GIMBAL, mav.MAV_CMD_DO_SET_ROI_NONE).result == UNSUPPORTED
+        assert rig.command(GIMBAL, mav.MAV_CMD_DO_GIMBAL_MANAGER_CONFIGURE, -2, -2, -1, -1).result == UNSUPPORTED
+        assert rig.command(GIMBAL, mav.MAV_CMD_REQUEST_MESSAGE, mav.MAVLINK_MSG_ID_GIMBAL_MANAGER_INFORMATION).result == UNSUPPORTED
+        time.sleep(0.5)  # the setpoint messages would have changed the pod's mode by now
+        assert rig.executed[executed:] == [] and rig.pod(lambda p: p.mode) != PodMode.EULER_CONTROL
+        assert rig.messages("GIMBAL_MANAGER_STATUS") == [] and rig.messages("GIMBAL_MANAGER_INFORMATION") == []
+
+        q = euler_to_quaternion(0.0, math.radians(-25), math.radians(40))
+        flags = mav.GIMBAL_DEVICE_FLAGS_ROLL_LOCK | mav.GIMBAL_DEVICE_FLAGS_PITCH_LOCK | mav.GIMBAL_DEVICE_FLAGS_YAW_LOCK
+        for _ in range(5):
+            rig.autopilot.send_to_bridge(mav.MAVLink_gimbal_device_set_attitude_message(1, GIMBAL, flags, q, math.nan, math.nan, math.nan))
+            time.sleep(0.02)
+        assert wait_until(lambda: rig.pod(lambda p: p.mode) == PodMode.EULER_CONTROL, 2.0)
+        assert wait_until(lambda: rig.pod(lambda p: p.absolute()[1:]) == (pytest.approx(-25, abs=0.1), pytest.approx(40, abs=0.1)), 3.0)
+        assert rig.command(CAMERA, mav.MAV_CMD_IMAGE_START_CAPTURE, 0, 0, 1, 1).result == ACCEPTED  # still the camera
+        assert rig.pod(lambda p: p.photos) == 1
+        rig.wait_message("GIMBAL_DEVICE_ATTITUDE_STATUS", src_comp=GIMBAL)
+        assert rig.messages("GIMBAL_MANAGER_STATUS") == []

@@ -73,6 +73,9 @@ def test_every_route_has_a_unique_key_and_known_orders() -> None:
         assert all(order in COMMANDS for order in route.orders), route
     with pytest.raises(KeyError):
         mapping.route("MAV_CMD_DO_DIGICAM_CONTROL")
+    # the manager's inputs (not taken with --no-manager) are rows of the table, and the device's own is not one
+    assert set(mapping.MANAGER_INPUTS) <= {r.mavlink for r in mapping.ROUTES}
+    assert "GIMBAL_DEVICE_SET_ATTITUDE" not in mapping.MANAGER_INPUTS
 
 
 # ---- MAVLink -> GCU, end to end -----------------------------------------------------------

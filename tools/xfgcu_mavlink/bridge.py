@@ -298,6 +298,7 @@ class Bridge:
         self._secondary: tuple[int, int] = (0, 0)
         self._sent_info = False
         self._peers: dict[tuple[int, int], float] = {}
+        self._manager_commands = {int(getattr(self.mav, n)) for n in mapping.MANAGER_INPUTS if n.startswith("MAV_CMD_")}
         self.last_error: Exception | None = None
 
     # ---- life cycle ----------------------------------------------------------------------
@@ -397,6 +398,8 @@ class Bridge:
                 self.on_command(cmd)
             return
         setpoint = kind in ("GIMBAL_DEVICE_SET_ATTITUDE", "GIMBAL_MANAGER_SET_ATTITUDE", "GIMBAL_MANAGER_SET_PITCHYAW")
+        if setpoint and not self.config.manager and kind in mapping.MANAGER_INPUTS:
+            setpoint = False  # the autopilot is the gimbal manager: it sends GIMBAL_DEVICE_SET_ATTITUDE
         if setpoint and self._for_us(msg.target_system, msg.target_component, gimbal=True):
             self._setpoint_message(kind, msg)
             return
@@ -611,6 +614,9 @@ class Bridge:
 
         def job(name: str, case: str, commands: list[Command], after: Callable[[], None] | None = None) -> Job:
             return Job(cmd, mapping.route(name, case), commands, compid, after)
+
+        if not self.config.manager and c in self._manager_commands:
+            return Outcome("MAV_RESULT_UNSUPPORTED", 0, f"command {c}: the autopilot is the gimbal manager (--no-manager)", foreign=True)
 
         if c == mav.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW:
             if p[6] not in (0, self.config.gimbal_compid):

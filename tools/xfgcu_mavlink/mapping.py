@@ -87,6 +87,18 @@ ROUTES: tuple[Route, ...] = (
     Route("MAV_CMD_REQUEST_MESSAGE", "other messages", (), "", "unsupported"),
 )
 
+MANAGER_INPUTS: tuple[str, ...] = (
+    "GIMBAL_MANAGER_SET_ATTITUDE",
+    "GIMBAL_MANAGER_SET_PITCHYAW",
+    "MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW",
+    "MAV_CMD_DO_GIMBAL_MANAGER_CONFIGURE",
+    "MAV_CMD_DO_SET_ROI_LOCATION",
+    "MAV_CMD_DO_SET_ROI_NONE",
+)
+"""The inputs of a gimbal manager (Gimbal Protocol v2): the bridge takes them only as the manager
+(`Config.manager`); with `--no-manager` the autopilot (PX4, MNT_MODE_IN=4) is the manager and turns
+them into GIMBAL_DEVICE_SET_ATTITUDE."""
+
 BY_KEY: dict[tuple[str, str], Route] = {route.key: route for route in ROUTES}
 if len(BY_KEY) != len(ROUTES):
     raise AssertionError("two routes share a key")
@@ -160,7 +172,8 @@ ACKS: tuple[tuple[str, str, int], ...] = (
     ("the GCU's execution state is success (every order of the route)", "MAV_RESULT_ACCEPTED", 0),
     ("the support matrix: the pod's model cannot do an order of the route", "MAV_RESULT_UNSUPPORTED", 0),
     ("a MAVLink input the tables do not carry out", "MAV_RESULT_UNSUPPORTED", 0),
-    ("the same, sent to all components (target component 0)", "none: left to the others", 0),
+    ("a gimbal manager command with `--no-manager` (the autopilot is the manager)", "MAV_RESULT_UNSUPPORTED", 0),
+    ("either of these two, sent to all components (target component 0)", "none: left to the others", 0),
     ("the GCU's execution state is fail", "MAV_RESULT_FAILED", 1),
     ("the GCU's execution state names failed cameras", "MAV_RESULT_FAILED", 3),
     ("no answer of the order within the timeout (silent pod, link down)", "MAV_RESULT_FAILED", 2),
