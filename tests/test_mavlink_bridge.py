@@ -387,7 +387,10 @@ def test_cli_json_log_lines_and_status() -> None:
         host, port = sim.tcp_address
         env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT / "generated" / "python"), str(ROOT / "tools")])}
         args = [sys.executable, "-m", "xfgcu_mavlink", "--gcu", f"tcp:{host}:{port}", "--mavlink", f"udpout:127.0.0.1:{ap.companion_port}"]
-        proc = subprocess.Popen([*args, "--json", "--status", "0.2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, text=True)
+        ids = ["--sysid", "7", "--gimbal-compid", "171", "--camera-compid", "101"]  # MAV_COMP_ID_GIMBAL2, MAV_COMP_ID_CAMERA2
+        proc = subprocess.Popen(
+            [*args, *ids, "--json", "--status", "0.2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, text=True
+        )
         try:
             assert wait_until(lambda: ap.router.bridge_addr is not None and len(ap.messages("HEARTBEAT")) >= 2, 10.0)
             assert wait_until(lambda: len(ap.messages("GIMBAL_DEVICE_ATTITUDE_STATUS")) >= 5, 5.0)
@@ -401,8 +404,11 @@ def test_cli_json_log_lines_and_status() -> None:
     statuses = [r for r in records if r["event"] == "status"]
     assert statuses and statuses[-1]["pod"] == "D-80AI" and statuses[-1]["gcu"]["received"] > 0
     assert statuses[-1]["carrier"]["ins_valid"] is True
-    kinds = {m.get_srcComponent() for m in ap.messages("HEARTBEAT")}
-    assert {GIMBAL, CAMERA} <= kinds
+    # identity: a heartbeat from each component, with the ids given on the command line
+    heartbeats = {(m.get_srcSystem(), m.get_srcComponent(), m.type) for m in ap.messages("HEARTBEAT")}
+    assert heartbeats == {(7, 171, mav.MAV_TYPE_GIMBAL), (7, 101, mav.MAV_TYPE_CAMERA)}
+    assert {(m.get_srcSystem(), m.get_srcComponent()) for m in ap.messages("GIMBAL_DEVICE_ATTITUDE_STATUS")} == {(7, 171)}
+    assert {m.get_srcComponent() for m in ap.messages("CAMERA_CAPTURE_STATUS")} == {101}
 
 
 def test_device_only_leaves_the_manager_role_to_the_autopilot() -> None:
@@ -443,3 +449,61 @@ def test_device_only_leaves_the_manager_role_to_the_autopilot() -> None:
         assert rig.pod(lambda p: p.photos) == 1
         rig.wait_message("GIMBAL_DEVICE_ATTITUDE_STATUS", src_comp=GIMBAL)
         assert rig.messages("GIMBAL_MANAGER_STATUS") == []
+
+
+def test_bad_parameters_are_denied_and_failed_cameras_are_named() -> None:
+    """The acknowledgement table's DENIED row and its FAILED row with result_param2 3 (failed cameras)."""
+    # cameras 1 and 3: a D-80AI has camera 1 only (its profile: no thermal camera), so the pod names camera 3 as failed
+    with Rig(PodCode.D_80AI, cameras=0x05) as rig:
+        executed = len(rig.executed)
+        assert rig.command(CAMERA, mav.MAV_CMD_SET_CAMERA_ZOOM, mav.ZOOM_TYPE_RANGE, 150.0).result == mav.MAV_RESULT_DENIED
+        assert rig.command(CAMERA, mav.MAV_CMD_CAMERA_TRACK_POINT, math.nan, 0.5, 0.1).result == mav.MAV_RESULT_DENIED
+        assert rig.command(CAMERA, mav.MAV_CMD_CAMERA_TRACK_RECTANGLE, 0.1, 0.1, 3.0, 0.5).result == mav.MAV_RESULT_DENIED
+        assert rig.command(GIMBAL, mav.MAV_CMD_DO_SET_ROI_LOCATION, 0, 0, 0, 0, 91.0, 8.0, 400.0).result == mav.MAV_RESULT_DENIED
+        assert rig.command(GIMBAL, mav.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, math.nan, math.nan, math.nan, math.nan, 0, 0, GIMBAL).result == (
+            mav.MAV_RESULT_DENIED
+        )
+        assert rig.executed[executed:] == []  # nothing of a denied command reached the pod
+        ack = rig.command(CAMERA, mav.MAV_CMD_SET_CAMERA_ZOOM, mav.ZOOM_TYPE_CONTINUOUS, 1)
+        assert (ack.result, ack.result_param2) == (FAILED, 3)
+        feedback = rig.executed[-1][1]
+        assert rig.executed[-1][0].order == 0x22 and feedback.state == 0x04  # the pod's execution state: camera 3's bit
+        assert rig.pod(lambda p: p.zoom[0].direction) == 1  # camera 1 zooms all the same; the ack says not all did
+
+
+def test_gimbal_device_information_and_a_steady_attitude_status(rig: Rig) -> None:
+    info_ack = rig.command(GIMBAL, mav.MAV_CMD_REQUEST_MESSAGE, mav.MAVLINK_MSG_ID_GIMBAL_DEVICE_INFORMATION)
+    assert info_ack.result == ACCEPTED and info_ack.get_srcComponent() == GIMBAL
+    info = rig.wait_message("GIMBAL_DEVICE_INFORMATION", src_comp=GIMBAL)
+    assert info.vendor_name.rstrip("\0") == "XF"  # char[32] in pymavlink: a str
+    assert info.model_name.rstrip("\0") == "D-80AI"  # the pod code of the GCU's sub frame (Appendix 7)
+    # the model sends the document's example versions (Appendix 2: hardware 0x1F = V3.1, firmware 0x32 = V5.0)
+    assert (info.hardware_version, info.firmware_version) == (3 | 1 << 8, 5)
+    assert [round(math.degrees(v)) for v in (info.roll_min, info.roll_max, info.pitch_min, info.pitch_max)] == [-90, 90, -180, 180]
+    want = (
+        mav.GIMBAL_DEVICE_CAP_FLAGS_HAS_PITCH_AXIS
+        | mav.GIMBAL_DEVICE_CAP_FLAGS_HAS_YAW_AXIS
+        | mav.GIMBAL_DEVICE_CAP_FLAGS_HAS_YAW_LOCK
+        | mav.GIMBAL_DEVICE_CAP_FLAGS_HAS_YAW_FOLLOW
+        | mav.GIMBAL_DEVICE_CAP_FLAGS_HAS_NEUTRAL
+    )
+    assert info.cap_flags & want == want
+    # GIMBAL_DEVICE_ATTITUDE_STATUS at a steady rate (--attitude-hz, 20 by default): counted over 2 s of the
+    # bridge's own clock (time_boot_ms), with room for a loaded machine
+    first = rig.wait_message("GIMBAL_DEVICE_ATTITUDE_STATUS", src_comp=GIMBAL).time_boot_ms
+    assert wait_until(lambda: rig.messages("GIMBAL_DEVICE_ATTITUDE_STATUS")[-1].time_boot_ms - first >= 2000, 6.0)
+    stamps = [m.time_boot_ms for m in rig.messages("GIMBAL_DEVICE_ATTITUDE_STATUS") if first < m.time_boot_ms <= first + 2000]
+    assert 20 <= len(stamps) <= 42, len(stamps)  # 40 at 20 Hz
+    assert max(b - a for a, b in zip(stamps, stamps[1:], strict=False)) < 500
+
+
+def test_the_peer_table_is_bounded() -> None:
+    """A ground station per heartbeat source is remembered to greet it; a flood of new sources does not grow it."""
+    with Rig() as rig:
+        enc = mav.MAVLink(None, srcSystem=0, srcComponent=0)
+        for i in range(200):
+            enc.srcSystem, enc.srcComponent = 2 + i % 200, 190
+            rig.autopilot.send_raw_to_bridge(mav.MAVLink_heartbeat_message(mav.MAV_TYPE_GCS, 8, 0, 0, 4, 3).pack(enc))
+        assert wait_until(lambda: rig.bridge.stats.mav_received > 200, 5.0)
+        assert len(rig.bridge._peers) <= 16
+        assert rig.command(CAMERA, mav.MAV_CMD_IMAGE_START_CAPTURE, 0, 0, 1, 1).result == ACCEPTED

@@ -63,6 +63,8 @@ def test_the_numbers_taken_from_the_spec() -> None:
     assert params["zoom_to"]["zoom"]["range"][1] == [1, mapping.ZOOM_RATIO_SPAN]
     for name, resolution in mapping.GAZE_RESOLUTION.items():
         assert params["gaze_guide"][name]["scale"] == resolution
+    for name, raw_range in mapping.GAZE_RAW_RANGE.items():
+        assert params["gaze_guide"][name]["range"] == list(raw_range)
 
 
 def test_every_route_has_a_unique_key_and_known_orders() -> None:

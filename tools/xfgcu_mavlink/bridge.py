@@ -651,6 +651,10 @@ class Bridge:
             if not (math.isfinite(lat) and math.isfinite(lon) and math.isfinite(p[6])):
                 return Outcome("MAV_RESULT_DENIED", 0, "no location")
             gaze = GazeGuide(lon=round(lon / res["lon"]), lat=round(lat / res["lat"]), alt=round(p[6] / res["alt"]))
+            for axis, raw in (("lat", gaze.lat), ("lon", gaze.lon)):
+                lo, hi = mapping.GAZE_RAW_RANGE[axis]
+                if not lo <= raw <= hi:
+                    raise ValueError(f"ROI {axis} {raw * res[axis]:g} deg is not a {'latitude' if axis == 'lat' else 'longitude'}")
             gaze.validate()
             return job("MAV_CMD_DO_SET_ROI_LOCATION", "", [gaze], self._forget_mode)
         if c == mav.MAV_CMD_DO_SET_ROI_NONE:

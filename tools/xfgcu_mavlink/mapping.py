@@ -126,6 +126,16 @@ for _name in ("lon", "lat", "alt"):
         raise AssertionError(f"gaze_guide.{_name} has no resolution in the spec")
     GAZE_RESOLUTION[_name] = _scale
 
+GAZE_RAW_RANGE: dict[str, tuple[int, int]] = {}
+"""The raw latitude and longitude of a location: the spec's ranges of a latitude and a longitude
+(the document gives only the type; the codec accepts the type's limits, the bridge denies a MAVLink
+location outside these)."""
+for _name in ("lat", "lon"):
+    _unstated = PARAMS[("gaze_guide", _name)].unstated
+    if len(_unstated) != 1:
+        raise AssertionError(f"gaze_guide.{_name} has no range of a location in the spec")
+    GAZE_RAW_RANGE[_name] = _unstated[0]
+
 # ---- GCU -> MAVLink ----------------------------------------------------------------------
 
 
