@@ -507,3 +507,16 @@ def test_the_peer_table_is_bounded() -> None:
         assert wait_until(lambda: rig.bridge.stats.mav_received > 200, 5.0)
         assert len(rig.bridge._peers) <= 16
         assert rig.command(CAMERA, mav.MAV_CMD_IMAGE_START_CAPTURE, 0, 0, 1, 1).result == ACCEPTED
+
+
+def test_a_udpout_link_is_bound_where_it_sends() -> None:
+    """udpout to a peer on loopback listens on loopback only (pymavlink would bind it to 0.0.0.0 at the first send)."""
+    from xfgcu_mavlink.bridge import MavLink
+
+    link = MavLink("udpout:127.0.0.1:9", 1, (GIMBAL, CAMERA))
+    link.open()
+    try:
+        link.send(GIMBAL, mav.MAVLink_heartbeat_message(mav.MAV_TYPE_GIMBAL, mav.MAV_AUTOPILOT_INVALID, 0, 0, 4, 3))
+        assert link.conn.port.getsockname()[0] == "127.0.0.1"
+    finally:
+        link.close()

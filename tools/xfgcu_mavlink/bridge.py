@@ -21,6 +21,7 @@ import math
 import os
 import queue
 import select
+import socket
 import struct
 import sys
 import threading
@@ -209,6 +210,8 @@ class MavLink:
         if self.url.split(":", 1)[0] not in ("udpin", "udpout", "udp", "tcp", "tcpin", "udpbcast"):
             kw["baud"] = self.baud
         self.conn = self.mavutil.mavlink_connection(self.url, **kw)
+        if self.url.startswith("udpout:"):
+            _bind_source(self.conn.port, self.conn.destination_addr)
 
     def close(self) -> None:
         conn, self.conn = self.conn, None
@@ -255,6 +258,18 @@ class MavLink:
         encoder = self._encoders[compid]
         with self._lock:  # one sequence number per component, in order
             encoder.send(msg)
+
+
+def _bind_source(sock: socket.socket, destination: tuple[str, int]) -> None:
+    """Bind a udpout socket to the local address its datagrams leave from (127.0.0.1 for a peer
+    on loopback). pymavlink leaves it unbound, so the first send binds it to every address."""
+    try:
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as probe:
+            probe.connect(destination)  # no datagram: the kernel picks the route and the source address
+            local = probe.getsockname()[0]
+        sock.bind((local, 0))
+    except OSError:  # no route yet (an interface still coming up): the kernel binds it at the first send
+        pass
 
 
 class _Writer:
