@@ -1,7 +1,7 @@
 """Test peers of the MAVLink bridge, on loopback: a fake autopilot that routes, and a rig.
 
 `FakeAutopilot` plays PX4: it streams HEARTBEAT, ATTITUDE, GLOBAL_POSITION_INT,
-GPS_RAW_INT and SYSTEM_TIME as system 1 component 1, and routes datagrams between its
+GPS_RAW_INT and SYSTEM_TIME as system 1 (or `sysid`) component 1, and routes datagrams between its
 companion side (the bridge connects to it with udpout) and its ground side (it sends to
 a ground station's udpin port, which answers to where the datagrams came from), as PX4
 forwards MAVLink between its instances. Every loop is bounded by `stop()` and timeouts.
@@ -68,7 +68,7 @@ class Router:
 
 
 class FakeAutopilot:
-    def __init__(self, ground_port: int, *, rate_hz: float = 20.0, flight: Flight | None = None) -> None:
+    def __init__(self, ground_port: int, *, rate_hz: float = 20.0, flight: Flight | None = None, sysid: int = 1) -> None:
         self.flight = flight or Flight()
         self.router = Router()
         self.rate_hz = rate_hz
@@ -77,8 +77,8 @@ class FakeAutopilot:
         self.ground = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.ground.bind(("127.0.0.1", 0))
         self.ground_addr = ("127.0.0.1", ground_port)
-        self._enc = mav.MAVLink(None, srcSystem=1, srcComponent=1)
-        self._parser = mav.MAVLink(None, srcSystem=1, srcComponent=1)
+        self._enc = mav.MAVLink(None, srcSystem=sysid, srcComponent=1)
+        self._parser = mav.MAVLink(None, srcSystem=sysid, srcComponent=1)
         self._parser.robust_parsing = True
         self._stop = threading.Event()
         self._started = time.monotonic()
@@ -107,7 +107,7 @@ class FakeAutopilot:
         self.stop()
 
     def send_to_bridge(self, msg: Any) -> None:
-        """Send one message of the autopilot (system 1, component 1) to the bridge."""
+        """Send one message of the autopilot (its system, component 1) to the bridge."""
         if self.router.bridge_addr is not None:
             self.companion.sendto(msg.pack(self._enc), self.router.bridge_addr)
             self._enc.seq = (self._enc.seq + 1) % 256

@@ -104,6 +104,26 @@ def test_stale_carrier_data_is_marked_invalid(rig: Rig) -> None:
     assert wait_until(lambda: packets[-1].main.status.ins_valid and packets[-1].sub is not None, 2.0)
 
 
+def test_carrier_data_only_from_the_vehicles_own_system(rig: Rig) -> None:
+    """Another vehicle on a shared link (system 2) does not feed the carrier data of this one (system 1)."""
+    rig.autopilot.flight.streaming = False  # this vehicle's autopilot goes quiet (heartbeats only)
+    other = mav.MAVLink(None, srcSystem=2, srcComponent=1)
+    ignored = rig.bridge.stats.mav_ignored
+    deadline = time.monotonic() + rig.config.attitude_timeout + 1.5
+    while time.monotonic() < deadline:
+        for msg in (
+            mav.MAVLink_attitude_message(0, 0.5, 0.2, 1.0, 0, 0, 0),
+            mav.MAVLink_global_position_int_message(0, 100_000_000, 200_000_000, 10_000, 5_000, 0, 0, 0, 0),
+        ):
+            rig.autopilot.send_raw_to_bridge(msg.pack(other))
+        time.sleep(0.05)
+    assert not rig.bridge.carrier.ins_valid(time.monotonic())
+    assert wait_until(lambda: not rig.pod(lambda p: p.ins_valid), 2.0)
+    lat = rig.bridge.carrier.position[0] if rig.bridge.carrier.position is not None else None
+    assert lat == pytest.approx(rig.autopilot.flight.lat_deg, abs=1e-7)  # system 2's 10 deg north never taken
+    assert rig.bridge.stats.mav_ignored - ignored >= 40
+
+
 def test_camera_commands_reach_the_pod_and_are_acknowledged(rig: Rig) -> None:
     ack = rig.command(CAMERA, mav.MAV_CMD_IMAGE_START_CAPTURE, 0, 0, 1, 1)
     assert ack.result == ACCEPTED and ack.get_srcComponent() == CAMERA
@@ -383,11 +403,12 @@ def test_cli_json_log_lines_and_status() -> None:
     from mavlink_peers import FakeAutopilot, free_udp_port
     from xfgcu.sim import Simulator
 
-    with Simulator(PodCode.D_80AI, udp_port=None, tcp_port=0).start() as sim, FakeAutopilot(free_udp_port()) as ap:
+    with Simulator(PodCode.D_80AI, udp_port=None, tcp_port=0).start() as sim, FakeAutopilot(free_udp_port(), sysid=7) as ap:
         host, port = sim.tcp_address
         env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT / "generated" / "python"), str(ROOT / "tools")])}
         args = [sys.executable, "-m", "xfgcu_mavlink", "--gcu", f"tcp:{host}:{port}", "--mavlink", f"udpout:127.0.0.1:{ap.companion_port}"]
-        ids = ["--sysid", "7", "--gimbal-compid", "171", "--camera-compid", "101"]  # MAV_COMP_ID_GIMBAL2, MAV_COMP_ID_CAMERA2
+        # the vehicle's system id (the autopilot's, 7 here), MAV_COMP_ID_GIMBAL2, MAV_COMP_ID_CAMERA2
+        ids = ["--sysid", "7", "--gimbal-compid", "171", "--camera-compid", "101"]
         proc = subprocess.Popen(
             [*args, *ids, "--json", "--status", "0.2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, text=True
         )

@@ -402,8 +402,8 @@ class Bridge:
         if msg.get_srcSystem() == self.config.sysid and msg.get_srcComponent() in self._own():
             self.stats.mav_ignored += 1  # our own messages, echoed by a router
             return
-        if self.carrier.feed(msg):
-            return
+        if msg.get_srcSystem() == self.config.sysid and self.carrier.feed(msg):
+            return  # carrier data of this vehicle only: another vehicle's on a shared link is ignored below
         if kind == "HEARTBEAT":
             self._heartbeat_in(msg)
             return
