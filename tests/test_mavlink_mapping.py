@@ -320,3 +320,41 @@ def test_unsupported_wherever_the_support_matrix_says_the_model_cannot() -> None
     assert cases >= 10  # the matrix has gaps for several of these orders (D-90AI cannot track, ...): 10 since Z-1Pro zooms to a rate
     results = {result for _when, result, _p in mapping.ACKS if result.startswith("MAV_RESULT_")}
     assert all(hasattr(mav, r) for r in results)
+
+
+@pytest.mark.parametrize("kind", ["GIMBAL_DEVICE", "GIMBAL_MANAGER"])
+def test_the_yaw_frame_flags_take_precedence_over_yaw_lock(kind: str) -> None:
+    """MAVLink (common.xml, GIMBAL_DEVICE_FLAGS): YAW_IN_VEHICLE_FRAME / YAW_IN_EARTH_FRAME say the frame
+    of the yaw; only when neither is set does YAW_LOCK say it. An angle in the vehicle frame is the
+    pod's angle control (yaw relative to the carrier), in the earth frame its Euler control."""
+    from xfgcu import Order
+
+    bridge = offline_bridge()
+    enc = mav.MAVLink(None, srcSystem=1, srcComponent=1)
+    parser = mav.MAVLink(None)
+    lock, vehicle, earth = (getattr(mav, f"{kind}_FLAGS_{name}") for name in ("YAW_LOCK", "YAW_IN_VEHICLE_FRAME", "YAW_IN_EARTH_FRAME"))
+    cases = {
+        lock | vehicle: Order.ANGLE_CONTROL,
+        vehicle: Order.ANGLE_CONTROL,
+        earth: Order.EULER_CONTROL,
+        lock | earth: Order.EULER_CONTROL,
+        lock: Order.EULER_CONTROL,
+        0: Order.ANGLE_CONTROL,
+    }
+    for flags, order in cases.items():
+        if kind == "GIMBAL_DEVICE":
+            msg = mav.MAVLink_gimbal_device_set_attitude_message(1, GIMBAL, flags, Q_DOWN_EAST, NAN, NAN, NAN)
+        else:
+            msg = mav.MAVLink_gimbal_manager_set_attitude_message(1, GIMBAL, flags, GIMBAL, Q_DOWN_EAST, NAN, NAN, NAN)
+        bridge.handle(parser.parse_char(msg.pack(enc)))
+        assert bridge._setpoint is not None and bridge._setpoint.order == order, (kind, flags)
+    if kind == "GIMBAL_MANAGER":  # and MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW's flags (param5)
+        from xfgcu_mavlink.bridge import CommandIn, Job
+
+        for flags, order in cases.items():
+            planned = bridge.plan(
+                CommandIn(mav.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, (-40, 10, NAN, NAN, flags, 0, GIMBAL), (255, 190), GIMBAL)
+            )
+            assert isinstance(planned, Job)
+            frame = "earth" if order == Order.EULER_CONTROL else "vehicle"
+            assert planned.route.case == f"angles, yaw in {frame} frame", flags

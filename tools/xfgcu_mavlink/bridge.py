@@ -467,10 +467,20 @@ class Bridge:
         mav = self.mav
         flags = int(msg.flags)
         if kind == "GIMBAL_DEVICE_SET_ATTITUDE":
-            earth = self._yaw_earth(flags, mav.GIMBAL_DEVICE_FLAGS_YAW_LOCK, mav.GIMBAL_DEVICE_FLAGS_YAW_IN_EARTH_FRAME)
+            earth = self._yaw_earth(
+                flags,
+                mav.GIMBAL_DEVICE_FLAGS_YAW_LOCK,
+                mav.GIMBAL_DEVICE_FLAGS_YAW_IN_EARTH_FRAME,
+                mav.GIMBAL_DEVICE_FLAGS_YAW_IN_VEHICLE_FRAME,
+            )
             neutral = bool(flags & mav.GIMBAL_DEVICE_FLAGS_NEUTRAL)
         else:
-            earth = self._yaw_earth(flags, mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK, mav.GIMBAL_MANAGER_FLAGS_YAW_IN_EARTH_FRAME)
+            earth = self._yaw_earth(
+                flags,
+                mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK,
+                mav.GIMBAL_MANAGER_FLAGS_YAW_IN_EARTH_FRAME,
+                mav.GIMBAL_MANAGER_FLAGS_YAW_IN_VEHICLE_FRAME,
+            )
             neutral = bool(flags & mav.GIMBAL_MANAGER_FLAGS_NEUTRAL)
         if kind != "GIMBAL_DEVICE_SET_ATTITUDE" and msg.gimbal_device_id not in (0, self.config.gimbal_compid):
             self.stats.mav_ignored += 1
@@ -491,8 +501,14 @@ class Bridge:
             self._setpoint = sp
 
     @staticmethod
-    def _yaw_earth(flags: int, lock: int, earth: int) -> bool:
-        return bool(flags & (lock | earth))
+    def _yaw_earth(flags: int, lock: int, earth: int, vehicle: int) -> bool:
+        """Whether the yaw is in the earth frame: the frame flags say so, YAW_LOCK only when neither
+        is set (common.xml, GIMBAL_DEVICE_FLAGS_YAW_LOCK and _YAW_IN_VEHICLE_FRAME)."""
+        if flags & vehicle:
+            return False
+        if flags & earth:
+            return True
+        return bool(flags & lock)
 
     def attitude_setpoint(self, q: tuple[float, ...], rates: tuple[float, float, float], yaw_earth: bool) -> Setpoint | None:
         """A quaternion (or, if it is NaN, rates in rad/s) as a setpoint."""
@@ -640,7 +656,12 @@ class Bridge:
             name = "MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW"
             if flags & mav.GIMBAL_MANAGER_FLAGS_NEUTRAL:
                 return job(name, "neutral flag", [Neutral()], self._forget_mode)
-            earth = self._yaw_earth(flags, mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK, mav.GIMBAL_MANAGER_FLAGS_YAW_IN_EARTH_FRAME)
+            earth = self._yaw_earth(
+                flags,
+                mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK,
+                mav.GIMBAL_MANAGER_FLAGS_YAW_IN_EARTH_FRAME,
+                mav.GIMBAL_MANAGER_FLAGS_YAW_IN_VEHICLE_FRAME,
+            )
             sp = self.pitchyaw_setpoint(p[0], p[1], p[2], p[3], earth, radians=False)
             if sp is None:
                 return Outcome("MAV_RESULT_DENIED", 0, "no angle and no rate")
