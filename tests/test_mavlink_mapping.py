@@ -324,7 +324,7 @@ def test_unsupported_wherever_the_support_matrix_says_the_model_cannot() -> None
 
 @pytest.mark.parametrize("kind", ["GIMBAL_DEVICE", "GIMBAL_MANAGER"])
 def test_the_yaw_frame_flags_take_precedence_over_yaw_lock(kind: str) -> None:
-    """MAVLink (common.xml, GIMBAL_DEVICE_FLAGS): YAW_IN_VEHICLE_FRAME / YAW_IN_EARTH_FRAME say the frame
+    """MAVLink (common.xml, GIMBAL_DEVICE_SET_ATTITUDE): YAW_IN_VEHICLE_FRAME / YAW_IN_EARTH_FRAME say the frame
     of the yaw; only when neither is set does YAW_LOCK say it. An angle in the vehicle frame is the
     pod's angle control (yaw relative to the carrier), in the earth frame its Euler control."""
     from xfgcu import Order

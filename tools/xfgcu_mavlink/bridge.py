@@ -503,7 +503,7 @@ class Bridge:
     @staticmethod
     def _yaw_earth(flags: int, lock: int, earth: int, vehicle: int) -> bool:
         """Whether the yaw is in the earth frame: the frame flags say so, YAW_LOCK only when neither
-        is set (common.xml, GIMBAL_DEVICE_FLAGS_YAW_LOCK and _YAW_IN_VEHICLE_FRAME)."""
+        is set (common.xml, the description of GIMBAL_DEVICE_SET_ATTITUDE)."""
         if flags & vehicle:
             return False
         if flags & earth:
