@@ -358,3 +358,24 @@ def test_the_yaw_frame_flags_take_precedence_over_yaw_lock(kind: str) -> None:
             assert isinstance(planned, Job)
             frame = "earth" if order == Order.EULER_CONTROL else "vehicle"
             assert planned.route.case == f"angles, yaw in {frame} frame", flags
+
+
+def test_capability_flags_follow_the_models_support_matrix() -> None:
+    """CAMERA_INFORMATION, GIMBAL_DEVICE_INFORMATION and GIMBAL_MANAGER_INFORMATION of each model (Appendix 8)."""
+    from xfgcu import Order
+
+    kinds = set()
+    for code in MODEL_NAMES:
+        bridge = offline_bridge(code)
+        camera = bridge.camera_information().flags
+        tracking = mav.CAMERA_CAP_FLAGS_HAS_TRACKING_POINT | mav.CAMERA_CAP_FLAGS_HAS_TRACKING_RECTANGLE
+        assert (camera & tracking == tracking) is supports(code, Order.TRACK) and bool(camera & tracking) is supports(code, Order.TRACK)
+        assert bool(camera & mav.CAMERA_CAP_FLAGS_HAS_BASIC_FOCUS) is supports(code, Order.FOCUS)
+        zoom = supports(code, Order.ZOOM_TO) or supports(code, Order.ZOOM_IN)
+        assert bool(camera & mav.CAMERA_CAP_FLAGS_HAS_BASIC_ZOOM) is zoom
+        device = bridge.gimbal_device_information().cap_flags
+        assert bool(device & mav.GIMBAL_DEVICE_CAP_FLAGS_HAS_NEUTRAL) is supports(code, Order.NEUTRAL)
+        manager = bridge.gimbal_manager_information().cap_flags
+        assert bool(manager & mav.GIMBAL_MANAGER_CAP_FLAGS_CAN_POINT_LOCATION_GLOBAL) is supports(code, Order.GAZE_GUIDE)
+        kinds.add((supports(code, Order.TRACK), supports(code, Order.GAZE_GUIDE)))
+    assert len(kinds) > 1  # the models differ (a D-90AI cannot track)
