@@ -63,6 +63,8 @@ def test_the_numbers_taken_from_the_spec() -> None:
     assert params["zoom_to"]["zoom"]["range"][1] == [1, mapping.ZOOM_RATIO_SPAN]
     for name, resolution in mapping.GAZE_RESOLUTION.items():
         assert params["gaze_guide"][name]["scale"] == resolution
+    for name, raw_range in mapping.GAZE_RAW_RANGE.items():
+        assert params["gaze_guide"][name]["range"] == list(raw_range)
 
 
 def test_every_route_has_a_unique_key_and_known_orders() -> None:
@@ -73,6 +75,9 @@ def test_every_route_has_a_unique_key_and_known_orders() -> None:
         assert all(order in COMMANDS for order in route.orders), route
     with pytest.raises(KeyError):
         mapping.route("MAV_CMD_DO_DIGICAM_CONTROL")
+    # the manager's inputs (not taken with --no-manager) are rows of the table, and the device's own is not one
+    assert set(mapping.MANAGER_INPUTS) <= {r.mavlink for r in mapping.ROUTES}
+    assert "GIMBAL_DEVICE_SET_ATTITUDE" not in mapping.MANAGER_INPUTS
 
 
 # ---- MAVLink -> GCU, end to end -----------------------------------------------------------
@@ -315,3 +320,62 @@ def test_unsupported_wherever_the_support_matrix_says_the_model_cannot() -> None
     assert cases >= 10  # the matrix has gaps for several of these orders (D-90AI cannot track, ...): 10 since Z-1Pro zooms to a rate
     results = {result for _when, result, _p in mapping.ACKS if result.startswith("MAV_RESULT_")}
     assert all(hasattr(mav, r) for r in results)
+
+
+@pytest.mark.parametrize("kind", ["GIMBAL_DEVICE", "GIMBAL_MANAGER"])
+def test_the_yaw_frame_flags_take_precedence_over_yaw_lock(kind: str) -> None:
+    """MAVLink (common.xml, GIMBAL_DEVICE_SET_ATTITUDE): YAW_IN_VEHICLE_FRAME / YAW_IN_EARTH_FRAME say the frame
+    of the yaw; only when neither is set does YAW_LOCK say it. An angle in the vehicle frame is the
+    pod's angle control (yaw relative to the carrier), in the earth frame its Euler control."""
+    from xfgcu import Order
+
+    bridge = offline_bridge()
+    enc = mav.MAVLink(None, srcSystem=1, srcComponent=1)
+    parser = mav.MAVLink(None)
+    lock, vehicle, earth = (getattr(mav, f"{kind}_FLAGS_{name}") for name in ("YAW_LOCK", "YAW_IN_VEHICLE_FRAME", "YAW_IN_EARTH_FRAME"))
+    cases = {
+        lock | vehicle: Order.ANGLE_CONTROL,
+        vehicle: Order.ANGLE_CONTROL,
+        earth: Order.EULER_CONTROL,
+        lock | earth: Order.EULER_CONTROL,
+        lock: Order.EULER_CONTROL,
+        0: Order.ANGLE_CONTROL,
+    }
+    for flags, order in cases.items():
+        if kind == "GIMBAL_DEVICE":
+            msg = mav.MAVLink_gimbal_device_set_attitude_message(1, GIMBAL, flags, Q_DOWN_EAST, NAN, NAN, NAN)
+        else:
+            msg = mav.MAVLink_gimbal_manager_set_attitude_message(1, GIMBAL, flags, GIMBAL, Q_DOWN_EAST, NAN, NAN, NAN)
+        bridge.handle(parser.parse_char(msg.pack(enc)))
+        assert bridge._setpoint is not None and bridge._setpoint.order == order, (kind, flags)
+    if kind == "GIMBAL_MANAGER":  # and MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW's flags (param5)
+        from xfgcu_mavlink.bridge import CommandIn, Job
+
+        for flags, order in cases.items():
+            planned = bridge.plan(
+                CommandIn(mav.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, (-40, 10, NAN, NAN, flags, 0, GIMBAL), (255, 190), GIMBAL)
+            )
+            assert isinstance(planned, Job)
+            frame = "earth" if order == Order.EULER_CONTROL else "vehicle"
+            assert planned.route.case == f"angles, yaw in {frame} frame", flags
+
+
+def test_capability_flags_follow_the_models_support_matrix() -> None:
+    """CAMERA_INFORMATION, GIMBAL_DEVICE_INFORMATION and GIMBAL_MANAGER_INFORMATION of each model (Appendix 8)."""
+    from xfgcu import Order
+
+    kinds = set()
+    for code in MODEL_NAMES:
+        bridge = offline_bridge(code)
+        camera = bridge.camera_information().flags
+        tracking = mav.CAMERA_CAP_FLAGS_HAS_TRACKING_POINT | mav.CAMERA_CAP_FLAGS_HAS_TRACKING_RECTANGLE
+        assert (camera & tracking == tracking) is supports(code, Order.TRACK) and bool(camera & tracking) is supports(code, Order.TRACK)
+        assert bool(camera & mav.CAMERA_CAP_FLAGS_HAS_BASIC_FOCUS) is supports(code, Order.FOCUS)
+        zoom = supports(code, Order.ZOOM_TO) or supports(code, Order.ZOOM_IN)
+        assert bool(camera & mav.CAMERA_CAP_FLAGS_HAS_BASIC_ZOOM) is zoom
+        device = bridge.gimbal_device_information().cap_flags
+        assert bool(device & mav.GIMBAL_DEVICE_CAP_FLAGS_HAS_NEUTRAL) is supports(code, Order.NEUTRAL)
+        manager = bridge.gimbal_manager_information().cap_flags
+        assert bool(manager & mav.GIMBAL_MANAGER_CAP_FLAGS_CAN_POINT_LOCATION_GLOBAL) is supports(code, Order.GAZE_GUIDE)
+        kinds.add((supports(code, Order.TRACK), supports(code, Order.GAZE_GUIDE)))
+    assert len(kinds) > 1  # the models differ (a D-90AI cannot track)

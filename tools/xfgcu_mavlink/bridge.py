@@ -21,6 +21,7 @@ import math
 import os
 import queue
 import select
+import socket
 import struct
 import sys
 import threading
@@ -209,6 +210,8 @@ class MavLink:
         if self.url.split(":", 1)[0] not in ("udpin", "udpout", "udp", "tcp", "tcpin", "udpbcast"):
             kw["baud"] = self.baud
         self.conn = self.mavutil.mavlink_connection(self.url, **kw)
+        if self.url.startswith("udpout:"):
+            _bind_source(self.conn.port, self.conn.destination_addr)
 
     def close(self) -> None:
         conn, self.conn = self.conn, None
@@ -257,6 +260,18 @@ class MavLink:
             encoder.send(msg)
 
 
+def _bind_source(sock: socket.socket, destination: tuple[str, int]) -> None:
+    """Bind a udpout socket to the local address its datagrams leave from (127.0.0.1 for a peer
+    on loopback). pymavlink leaves it unbound, so the first send binds it to every address."""
+    try:
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as probe:
+            probe.connect(destination)  # no datagram: the kernel picks the route and the source address
+            local = probe.getsockname()[0]
+        sock.bind((local, 0))
+    except OSError:  # no route yet (an interface still coming up): the kernel binds it at the first send
+        pass
+
+
 class _Writer:
     def __init__(self, link: MavLink) -> None:
         self.link = link
@@ -298,6 +313,7 @@ class Bridge:
         self._secondary: tuple[int, int] = (0, 0)
         self._sent_info = False
         self._peers: dict[tuple[int, int], float] = {}
+        self._manager_commands = {int(getattr(self.mav, n)) for n in mapping.MANAGER_INPUTS if n.startswith("MAV_CMD_")}
         self.last_error: Exception | None = None
 
     # ---- life cycle ----------------------------------------------------------------------
@@ -386,8 +402,8 @@ class Bridge:
         if msg.get_srcSystem() == self.config.sysid and msg.get_srcComponent() in self._own():
             self.stats.mav_ignored += 1  # our own messages, echoed by a router
             return
-        if self.carrier.feed(msg):
-            return
+        if msg.get_srcSystem() == self.config.sysid and self.carrier.feed(msg):
+            return  # carrier data of this vehicle only: another vehicle's on a shared link is ignored below
         if kind == "HEARTBEAT":
             self._heartbeat_in(msg)
             return
@@ -397,6 +413,8 @@ class Bridge:
                 self.on_command(cmd)
             return
         setpoint = kind in ("GIMBAL_DEVICE_SET_ATTITUDE", "GIMBAL_MANAGER_SET_ATTITUDE", "GIMBAL_MANAGER_SET_PITCHYAW")
+        if setpoint and not self.config.manager and kind in mapping.MANAGER_INPUTS:
+            setpoint = False  # the autopilot is the gimbal manager: it sends GIMBAL_DEVICE_SET_ATTITUDE
         if setpoint and self._for_us(msg.target_system, msg.target_component, gimbal=True):
             self._setpoint_message(kind, msg)
             return
@@ -449,10 +467,20 @@ class Bridge:
         mav = self.mav
         flags = int(msg.flags)
         if kind == "GIMBAL_DEVICE_SET_ATTITUDE":
-            earth = self._yaw_earth(flags, mav.GIMBAL_DEVICE_FLAGS_YAW_LOCK, mav.GIMBAL_DEVICE_FLAGS_YAW_IN_EARTH_FRAME)
+            earth = self._yaw_earth(
+                flags,
+                mav.GIMBAL_DEVICE_FLAGS_YAW_LOCK,
+                mav.GIMBAL_DEVICE_FLAGS_YAW_IN_EARTH_FRAME,
+                mav.GIMBAL_DEVICE_FLAGS_YAW_IN_VEHICLE_FRAME,
+            )
             neutral = bool(flags & mav.GIMBAL_DEVICE_FLAGS_NEUTRAL)
         else:
-            earth = self._yaw_earth(flags, mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK, mav.GIMBAL_MANAGER_FLAGS_YAW_IN_EARTH_FRAME)
+            earth = self._yaw_earth(
+                flags,
+                mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK,
+                mav.GIMBAL_MANAGER_FLAGS_YAW_IN_EARTH_FRAME,
+                mav.GIMBAL_MANAGER_FLAGS_YAW_IN_VEHICLE_FRAME,
+            )
             neutral = bool(flags & mav.GIMBAL_MANAGER_FLAGS_NEUTRAL)
         if kind != "GIMBAL_DEVICE_SET_ATTITUDE" and msg.gimbal_device_id not in (0, self.config.gimbal_compid):
             self.stats.mav_ignored += 1
@@ -473,8 +501,14 @@ class Bridge:
             self._setpoint = sp
 
     @staticmethod
-    def _yaw_earth(flags: int, lock: int, earth: int) -> bool:
-        return bool(flags & (lock | earth))
+    def _yaw_earth(flags: int, lock: int, earth: int, vehicle: int) -> bool:
+        """Whether the yaw is in the earth frame: the frame flags say so, YAW_LOCK only when neither
+        is set (common.xml, the description of GIMBAL_DEVICE_SET_ATTITUDE)."""
+        if flags & vehicle:
+            return False
+        if flags & earth:
+            return True
+        return bool(flags & lock)
 
     def attitude_setpoint(self, q: tuple[float, ...], rates: tuple[float, float, float], yaw_earth: bool) -> Setpoint | None:
         """A quaternion (or, if it is NaN, rates in rad/s) as a setpoint."""
@@ -612,6 +646,9 @@ class Bridge:
         def job(name: str, case: str, commands: list[Command], after: Callable[[], None] | None = None) -> Job:
             return Job(cmd, mapping.route(name, case), commands, compid, after)
 
+        if not self.config.manager and c in self._manager_commands:
+            return Outcome("MAV_RESULT_UNSUPPORTED", 0, f"command {c}: the autopilot is the gimbal manager (--no-manager)", foreign=True)
+
         if c == mav.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW:
             if p[6] not in (0, self.config.gimbal_compid):
                 return Outcome("MAV_RESULT_DENIED", 0, f"gimbal device id {p[6]:g} is not this gimbal")
@@ -619,7 +656,12 @@ class Bridge:
             name = "MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW"
             if flags & mav.GIMBAL_MANAGER_FLAGS_NEUTRAL:
                 return job(name, "neutral flag", [Neutral()], self._forget_mode)
-            earth = self._yaw_earth(flags, mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK, mav.GIMBAL_MANAGER_FLAGS_YAW_IN_EARTH_FRAME)
+            earth = self._yaw_earth(
+                flags,
+                mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK,
+                mav.GIMBAL_MANAGER_FLAGS_YAW_IN_EARTH_FRAME,
+                mav.GIMBAL_MANAGER_FLAGS_YAW_IN_VEHICLE_FRAME,
+            )
             sp = self.pitchyaw_setpoint(p[0], p[1], p[2], p[3], earth, radians=False)
             if sp is None:
                 return Outcome("MAV_RESULT_DENIED", 0, "no angle and no rate")
@@ -645,6 +687,10 @@ class Bridge:
             if not (math.isfinite(lat) and math.isfinite(lon) and math.isfinite(p[6])):
                 return Outcome("MAV_RESULT_DENIED", 0, "no location")
             gaze = GazeGuide(lon=round(lon / res["lon"]), lat=round(lat / res["lat"]), alt=round(p[6] / res["alt"]))
+            for axis, raw in (("lat", gaze.lat), ("lon", gaze.lon)):
+                lo, hi = mapping.GAZE_RAW_RANGE[axis]
+                if not lo <= raw <= hi:
+                    raise ValueError(f"ROI {axis} {raw * res[axis]:g} deg is not a {'latitude' if axis == 'lat' else 'longitude'}")
             gaze.validate()
             return job("MAV_CMD_DO_SET_ROI_LOCATION", "", [gaze], self._forget_mode)
         if c == mav.MAV_CMD_DO_SET_ROI_NONE:
