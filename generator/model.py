@@ -46,6 +46,11 @@ def span(offset: int, size: int) -> str:
     return str(offset) if size == 1 else f"{offset}-{offset + size - 1}"
 
 
+def place(offset: int, size: int) -> str:
+    """Where bytes are, as running text: 'byte 5', or 'bytes 12-13' (see span)."""
+    return f"byte{'s' if size > 1 else ''} {span(offset, size)}"
+
+
 def epoch_seconds(date: Sequence[int]) -> int:
     """Seconds since 1970 of [Y, M, D, h, m, s] (UTC, no leap seconds)."""
     y, mo, d, h, mi, s = (int(v) for v in date)
@@ -177,15 +182,58 @@ class Field:
         return span(self.offset, self.size)
 
     @property
+    def place(self) -> str:
+        """Where the field is, as running text: 'byte 5' or 'bytes 12-13' (relative for a parameter)."""
+        return place(self.offset, self.size)
+
+    @property
+    def type_label(self) -> str:
+        """Its wire type as a caption writes it: 's16', or 'bytes[6]' for a byte run."""
+        return f"{self.type}[{self.size}]" if self.is_bytes else self.type
+
+    @property
+    def resolution_label(self) -> str:
+        """'resolution 0.01 deg' (the unit only if it has one); "" without a scale."""
+        return f"resolution {self.scale}" + (f" {self.unit}" if self.unit else "") if self.scale else ""
+
+    @property
+    def unit_label(self) -> str:
+        """'in h' for a unit without a scale (a raw value in that unit); "" otherwise."""
+        return f"in {self.unit}" if self.unit and not self.scale else ""
+
+    @property
+    def ranges_label(self) -> str:
+        """The ranges to enforce as a caption writes them, '[-9000, 9000]' or '[a, b] or [c, d]'; "" when
+        the type's own limits suffice (checked_ranges) and for a byte run."""
+        if self.is_bytes or not self.checked_ranges:
+            return ""
+        return " or ".join(str([lo, hi]) for lo, hi in self.checked_ranges)
+
+    def caption_parts(self, *, place: bool = True, unit: bool = False) -> tuple[str, ...]:
+        """The pieces of the caption that every target writes, in order, empty ones left out:
+        the bytes ('Bytes 12-13'; place=False leaves them out, as for a parameter, whose offset is
+        relative), the wire type, the resolution (or, with unit=True, 'in <unit>' for a unit
+        without a scale) and the documented range ('range [-18000, 18000]')."""
+        parts = [self.place[0].upper() + self.place[1:]] if place else []
+        parts.append(self.type_label)
+        parts.append(self.resolution_label or (self.unit_label if unit else ""))
+        parts.append(f"range {self.ranges_label}" if self.ranges_label else "")
+        return tuple(p for p in parts if p)
+
+    @property
     def caption(self) -> str:
         """The head of the one-line description the targets write for a frame field:
         'Bytes 12-13, s16, resolution 0.01 deg, range [-18000, 18000]' (the doc follows it)."""
-        text = f"Byte{'s' if self.size > 1 else ''} {self.span}, {self.type}" + (f"[{self.size}]" if self.is_bytes else "")
-        if self.scale:
-            text += f", resolution {self.scale}" + (f" {self.unit}" if self.unit else "")
-        if self.checked_ranges and not self.is_bytes:
-            text += ", range " + " or ".join(str([lo, hi]) for lo, hi in self.checked_ranges)
-        return text
+        return ", ".join(self.caption_parts())
+
+    def describe(self, *extra: str, place: bool = True, unit: bool = False, doc: str | None = None) -> str:
+        """The whole one-line description: caption_parts, then a target's own `extra` parts (its
+        name of the enum type, a camera-mask note), '. ', the doc (`doc` replaces the field's own,
+        e.g. escaped for the target) and the erratum it follows:
+        'Bytes 12-13, s16, resolution 0.01 deg. Roll. See erratum E-X.'"""
+        text = ", ".join((*self.caption_parts(place=place, unit=unit), *(e for e in extra if e)))
+        text += ". " + (self.doc if doc is None else doc)
+        return text + (f" See erratum {self.erratum}." if self.erratum else "")
 
     @property
     def struct_format(self) -> str:
@@ -277,6 +325,16 @@ class Frame:
     size: int
     fields: tuple[Field, ...]
     doc: str = ""
+
+    @property
+    def span(self) -> str:
+        """The frame's bytes as the document numbers them: '5-36'."""
+        return span(self.offset, self.size)
+
+    @property
+    def place(self) -> str:
+        """Where the frame is, as running text: 'bytes 5-36'."""
+        return place(self.offset, self.size)
 
     @property
     def layout(self) -> tuple[str, str, int, int, tuple[FieldLayout, ...]]:

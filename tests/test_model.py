@@ -226,3 +226,26 @@ def test_an_optional_doc_the_spec_leaves_out_is_empty(tmp_path: Path) -> None:
     render(spec, "docs", tmp_path / "out", (spec,), None, None)
     page = (tmp_path / "out" / "docs" / f"gcu-v{spec.meta.document_version}.md").read_text(encoding="utf-8")
     assert f"port {spec.transport.tcp.port}" in page or str(spec.transport.tcp.port) in page
+
+
+def test_the_caption_parts_and_the_description() -> None:
+    """Field.caption_parts are the pieces every target's description starts with; describe adds a
+    target's own parts, the doc and the erratum. Field.caption is their head, unchanged."""
+    roll = field(frame(NEWEST, "host_main"), "roll_control")
+    assert roll.caption_parts() == ("Bytes 5-6", "s16")
+    lat = field(frame(NEWEST, "host_sub"), "carrier_lat")
+    assert lat.caption_parts() == ("Bytes 42-45", "s32", "resolution 1e-07 deg", "range [-900000000, 900000000]")
+    assert lat.caption == ", ".join(lat.caption_parts())
+    assert lat.caption_parts(place=False)[0] == "s32"
+    zone = field(frame(NEWEST, "gcu_sub"), "time_zone")  # a unit without a scale: only unit=True names it
+    assert (zone.unit, zone.scale, zone.unit_label) == ("h", None, "in h")
+    assert zone.caption_parts() == ("Byte 66", "s8") and zone.caption_parts(unit=True) == ("Byte 66", "s8", "in h")
+    run = next(f for fr in NEWEST.frames for f in fr.fields if f.is_bytes and f.size > 1)
+    assert run.type_label == f"bytes[{run.size}]" and run.ranges_label == ""
+    two = m.Field("z", 0, "s16", 2, ranges=((-32768, -10), (1, 10000)))
+    assert two.ranges_label == "[-32768, -10] or [1, 10000]"
+    assert m.Field("f", 0, "u8", 1, ranges=((0, 255),)).ranges_label == ""  # the type's own limits: no range
+    f = m.Field("speed", 3, "u16", 2, doc="Speed.", scale=0.1, unit="m/s", erratum="E-X")
+    assert f.describe() == "Bytes 3-4, u16, resolution 0.1 m/s. Speed. See erratum E-X."
+    assert f.describe("", "enum e", place=False, doc="Esc.") == "u16, resolution 0.1 m/s, enum e. Esc. See erratum E-X."
+    assert (f.place, m.place(7, 1), frame(NEWEST, "host_main").place) == ("bytes 3-4", "byte 7", "bytes 5-36")

@@ -103,6 +103,15 @@ def comment(text: Any) -> str:
     return str(text).replace("*/", "* /").replace("/*", "/ *")
 
 
+def caption(f: m.Field, n: Names, relative: bool = False) -> str:
+    """The comment of a frame field (or, `relative`, of a command parameter, whose bytes are not
+    absolute): the model's description (Field.describe, with 'in <unit>' for a unit without a
+    scale), plus the C type of its enum and a camera-mask note, safe inside /* */."""
+    enum = f"gcu_{n.prefix}{f.enum.name}" if f.enum else ""
+    mask = "camera mask (GCU_CAMERA_*)" if f.camera_mask else ""
+    return comment(f.describe(enum, mask, place=not relative, unit=True))
+
+
 def cstr(text: Any) -> str:
     """A C string literal."""
     out = []
@@ -248,6 +257,7 @@ FILTERS = {
     "param_checks": param_checks,
     "checked_bits": checked_bits,
     "comment": comment,
+    "caption": caption,
     "cstr": cstr,
     "epoch_seconds": epoch_seconds,
     "require": require,

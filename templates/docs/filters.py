@@ -253,14 +253,14 @@ def example_block(example: Any, spec: Any) -> str:
     for label, fr in (("main", d.main), ("sub", d.sub)):
         body = data[fr.offset : fr.offset + fr.size]
         if label == "sub" and not any(body):
-            rows.append(("sub", f"00 x {fr.size}", f"bytes {span(fr.offset, fr.size)} all zero: no sub frame"))
+            rows.append(("sub", f"00 x {fr.size}", f"{fr.place} all zero: no sub frame"))
             continue
         control = {}
         if cmd is not None and label == "main" and d.name == "host":
             control = {f"{axis}_control": (kind, spec.control_values[kind]) for axis, kind in cmd.control.items()}
         notes = _wrap_notes(_frame_values(fr, data, spec, control)) or ["all zero"]
         hexrows = [hexbytes(body[i : i + 16]) for i in range(0, len(body), 16)]
-        rows.append((label, hexrows[0], f"bytes {span(fr.offset, fr.size)}, {fr.name}:"))
+        rows.append((label, hexrows[0], f"{fr.place}, {fr.name}:"))
         for i in range(max(len(hexrows) - 1, len(notes))):
             rows.append(("", hexrows[i + 1] if i + 1 < len(hexrows) else "", "  " + notes[i] if i < len(notes) else ""))
     rows.append(("order", f"{order:02X}", f"0x{order:02X} {cmd.name if cmd else '(undefined)'}"))

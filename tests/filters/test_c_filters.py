@@ -157,3 +157,19 @@ def test_checked_bits_are_the_members_wider_in_storage_than_on_the_wire() -> Non
     assert checked and all(b.width not in (8, 16, 32) for b in checked)
     for f in fields:
         assert [b for b in f.bits if b not in F["checked_bits"](f)] == [b for b in f.bits if b.width in (8, 16, 32)]
+
+
+def test_caption_is_the_model_description_with_the_c_parts() -> None:
+    newest = load_or_exit(ROOT / "spec" / "gcu-v2.0.6.yaml")
+    older = load_or_exit(FIXTURES / "older-version.yaml")
+    new, old = F["names"](newest, newest), F["names"](older, load_or_exit(FIXTURES / "minimal.yaml"))
+    zone = next(f for fr in newest.frames for f in fr.fields if f.name == "time_zone")
+    assert F["caption"](zone, new) == zone.describe(unit=True) == "Byte 66, s8, in h. " + zone.doc
+    mode = next(f for fr in newest.frames for f in fr.fields if f.enum)
+    assert F["caption"](mode, new).startswith(f"{mode.caption}, gcu_{mode.enum.name}. ")
+    assert F["caption"](mode, old).startswith(f"{mode.caption}, gcu_{old.prefix}{mode.enum.name}. ")
+    cams = newest.command("zoom_to").params[0]
+    assert cams.camera_mask and F["caption"](cams, new, relative=True) == f"u8, camera mask (GCU_CAMERA_*). {cams.doc}"
+    # the whole text is safe inside a comment, the doc included
+    odd = m.Field("x", 0, "u8", 1, doc="a */ b", erratum="E-Y")
+    assert F["caption"](odd, new) == "Byte 0, u8. a * / b See erratum E-Y."
