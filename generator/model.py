@@ -372,6 +372,11 @@ class Command:
         return tuple(p for p in self.params if p.const is None)
 
     @property
+    def const_params(self) -> tuple[Field, ...]:
+        """The fixed parameter bytes (const set): written by encode, checked by decode."""
+        return tuple(p for p in self.params if p.const is not None)
+
+    @property
     def has_state(self) -> bool:
         return bool(self.states) or self.failed_cameras
 

@@ -4,6 +4,8 @@
  * Internal to the C codec: what its files share. gcu.c (generated from the spec) and
  * the hand-written stream parser gcu_stream.c include it (gcu_time.c and gcu_status.c
  * need only gcu.h); applications include gcu.h only, and nothing here is part of the API.
+ * What gcu.c's code needs that does not depend on the spec is here: the wire helpers, the
+ * CRC loop over gcu.c's tables, the framing checks and the command-table helpers.
  *
  * Values cross the wire only through the helpers below (little-endian, sign by
  * arithmetic rather than by conversion), so the code has no implementation-defined
@@ -66,6 +68,74 @@ static inline bool any_nonzero(const uint8_t *p, size_t n)
         acc |= p[i];
     }
     return acc != 0u;
+}
+
+/* ---- CRC and framing ---------------------------------------------------- */
+
+/* The spec's CRC-16 of data[0..len-1], continued from register `crc`: MSB first and not
+ * reflected (generator/loader.py accepts no other), one byte at a time through tables[0], the
+ * byte table of the spec's polynomial. Built with GCU_CRC_SLICE8, eight bytes at a time first
+ * (slice-by-8): tables[k][i] is the register after byte i enters an all-zero register and k
+ * zero bytes follow it, so eight bytes take eight independent loads instead of a chain of
+ * eight. gcu.c holds the tables (one, or eight with GCU_CRC_SLICE8). */
+static inline uint16_t crc16_msb_first(uint16_t crc, const uint8_t *data, size_t len, const uint16_t tables[][256])
+{
+    /* c may carry bits above bit 15: none is ever read back (the index takes bits 8-15, the result bits 0-15) */
+    unsigned c = crc;
+    size_t i = 0;
+#ifdef GCU_CRC_SLICE8
+    for (; len - i >= 8u; i += 8u) {
+        const uint8_t *b = data + i;
+        /* the six lookups that do not depend on c first, off the critical path */
+        unsigned rest = (unsigned)tables[5][b[2]] ^ (unsigned)tables[4][b[3]] ^ (unsigned)tables[3][b[4]] ^
+                        (unsigned)tables[2][b[5]] ^ (unsigned)tables[1][b[6]] ^ (unsigned)tables[0][b[7]];
+        c = (unsigned)tables[7][((c >> 8) ^ (unsigned)b[0]) & 0xFFu] ^ (unsigned)tables[6][(c ^ (unsigned)b[1]) & 0xFFu] ^ rest;
+    }
+#endif
+    for (; i < len; i++) {
+        c = (c << 8) ^ (unsigned)tables[0][((c >> 8) ^ (unsigned)data[i]) & 0xFFu];
+    }
+    return (uint16_t)c;
+}
+
+/* True when the last two bytes of p[0..len-1] are the CRC of the others, high byte first
+ * (len >= 2). */
+static inline bool crc_matches(const uint8_t *p, size_t len)
+{
+    uint16_t crc = gcu_crc16(p, len - 2u);
+    return p[len - 2u] == (uint8_t)(crc >> 8) && p[len - 1u] == (uint8_t)(crc & 0xFFu);
+}
+
+/* The checks of gcu_check_frame() before the version byte, in the order of gcu.h: a header
+ * of either direction (the host's or the GCU's), a length field in [GCU_MIN_LENGTH,
+ * GCU_MAX_LENGTH] that is len, and the CRC. GCU_OK, or the first error. gcu.c adds the
+ * versions it builds. */
+static inline int check_framing(const uint8_t *data, size_t len)
+{
+    size_t length;
+    if (data == NULL && len > 0u) {
+        return GCU_ERR_INVALID_VALUE;
+    }
+    if (len >= 1u && data[0] != GCU_HOST_HEADER_0 && data[0] != GCU_GCU_HEADER_0) {
+        return GCU_ERR_BAD_HEADER;
+    }
+    if (len >= 2u && data[1] != (data[0] == GCU_HOST_HEADER_0 ? GCU_HOST_HEADER_1 : GCU_GCU_HEADER_1)) {
+        return GCU_ERR_BAD_HEADER;
+    }
+    if (len < (size_t)GCU_LENGTH_OFFSET + 2u) {
+        return GCU_ERR_TRUNCATED;
+    }
+    length = get_u16(data + GCU_LENGTH_OFFSET);
+    if (length < GCU_MIN_LENGTH || length > GCU_MAX_LENGTH) {
+        return GCU_ERR_BAD_LENGTH;
+    }
+    if (len < length) {
+        return GCU_ERR_TRUNCATED;
+    }
+    if (len > length) {
+        return GCU_ERR_BAD_LENGTH;
+    }
+    return crc_matches(data, length) ? GCU_OK : GCU_ERR_BAD_CRC;
 }
 
 /* ---- Command tables ----------------------------------------------------- */

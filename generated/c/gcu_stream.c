@@ -54,7 +54,6 @@ static bool stream_scan(gcu_stream *s, const uint8_t *p, size_t n, size_t *start
     size_t i = 0;
     for (;;) {
         size_t at = find_header(p, i, n), len;
-        uint16_t crc;
         if (at > i) {
             stream_drop(s, at - i);
             i = at;
@@ -81,8 +80,7 @@ static bool stream_scan(gcu_stream *s, const uint8_t *p, size_t n, size_t *start
         if (n - i < len) {
             break;
         }
-        crc = gcu_crc16(p + i, len - 2u);
-        if (p[i + len - 2u] != (uint8_t)(crc >> 8) || p[i + len - 1u] != (uint8_t)(crc & 0xFFu)) {
+        if (!crc_matches(p + i, len)) {
             s->crc_errors++;
             stream_drop(s, 1u);
             i++;

@@ -6,7 +6,7 @@ warning-free under -Wconversion -Wtype-limits, validity expressions and comments
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -86,13 +86,17 @@ def checked_bits(f: Any) -> list[Any]:
     return [b for b in f.bits if bit_needs_check(b)]
 
 
+def _ident(name: str) -> str:
+    """The ident filter of generator/render.py for C: a reserved word gets a trailing underscore."""
+    return name + "_" if name in _RESERVED else name
+
+
 def param_checks(c: Any, newest: Any, prefix: str = "") -> list[str]:
     """What valid_<prefix><command>() joins with &&: valid_expr of each named parameter of `c` that
     not every value passes (as p->name; an alternative of ranges in parentheses)."""
     out = []
     for q in c.named_params:
-        name = q.name + "_" if q.name in _RESERVED else q.name  # the ident filter of generator/render.py
-        e = valid_expr(q, f"p->{name}", newest, prefix)
+        e = valid_expr(q, f"p->{_ident(q.name)}", newest, prefix)
         if e:
             out.append(f"({e})" if "||" in e else e)
     return out
@@ -217,6 +221,8 @@ class Names:
 
     The newest version has the plain names (gcu_encode_host, GCU_VERSION); an older one has its
     protocol name in them (gcu_v0_1_encode_host, GCU_V0_1_VERSION) and is left out with its guard.
+    An older version's frame, bitfield, parameter struct or enum check that is the newest one's
+    (twin_*) is a typedef of it and uses its code: the *_code names are then the newest one's.
     """
 
     newest: bool
@@ -226,19 +232,150 @@ class Names:
     guard: str  # the macro that leaves the version out: "" (the newest is always built) or "GCU_NO_V0_1"
     version: str  # the macro of its version byte: "GCU_VERSION" or "GCU_V0_1_VERSION"
     title: str  # "V0.2"
+    spec: Any = field(default=None, compare=False, repr=False)  # the version's spec
+    newest_spec: Any = field(default=None, compare=False, repr=False)
+
+    # ---- what this version shares with the newest (None for the newest itself) ----
+    def twin_frame(self, fr: m.Frame) -> m.Frame | None:
+        return None if self.newest else twin_frame(fr, self.newest_spec)
+
+    def twin_bits(self, fr: m.Frame, f: m.Field) -> tuple[m.Frame, m.Field] | None:
+        """The newest version's bitfield that field `f` of frame `fr` is: the same field of the
+        twin frame, else one with the same bits (twin_bits); None when it has its own type."""
+        if self.newest:
+            return None
+        tw = self.twin_frame(fr)
+        if tw is not None:
+            return tw, next(g for g in tw.fields if g.name == f.name)
+        return twin_bits(f, self.newest_spec)
+
+    def twin_command(self, c: m.Command) -> m.Command | None:
+        return None if self.newest else twin_command(c, self.newest_spec)
+
+    def twin_enum(self, e: m.Enum) -> m.Enum | None:
+        return None if self.newest else twin_enum(e, self.newest_spec)
+
+    @property
+    def own_frames(self) -> list[m.Frame]:
+        """The frames this version has code of its own for (not a twin's)."""
+        return [fr for fr in self.spec.frames if self.twin_frame(fr) is None]
+
+    def own_bitfields(self, fr: m.Frame) -> list[m.Field]:
+        """The bitfields of own frame `fr` with code of their own (not the same bits as the newest's)."""
+        return [f for f in fr.fields if f.is_bitfield and (self.newest or twin_bits(f, self.newest_spec) is None)]
+
+    @property
+    def own_command_enums(self) -> list[m.Enum]:
+        """The command enums this version checks with a function of its own."""
+        return [e for e in self.spec.command_enums if self.twin_enum(e) is None]
+
+    @property
+    def own_param_commands(self) -> list[m.Command]:
+        """The commands with parameters (by order) whose encode/decode functions are this version's own."""
+        return [c for c in self.spec.commands_by_order if c.params and self.twin_command(c) is None]
+
+    @property
+    def state_commands(self) -> list[m.Command]:
+        """The commands (by order) with named execution states."""
+        return [c for c in self.spec.commands_by_order if c.states]
+
+    @property
+    def shared_states(self) -> bool:
+        """An older version whose execution states are the newest's, order by order (it has no table)."""
+        return not self.newest and same_states(self.spec, self.newest_spec)
+
+    @property
+    def shared_models(self) -> bool:
+        """An older version with the newest's pod codes and model names."""
+        return not self.newest and same_models(self.spec, self.newest_spec)
+
+    def param_checks(self, c: m.Command) -> list[str]:
+        return param_checks(c, self.newest_spec, self.prefix)
+
+    # ---- C names ----
+    def frame_type(self, fr: m.Frame) -> str:
+        return f"gcu_{self.prefix}{fr.name}"
+
+    def bits_type(self, fr: m.Frame, f: m.Field) -> str:
+        return f"gcu_{self.prefix}{fr.name}_{f.name}"
+
+    def bits_macro(self, fr: m.Frame, f: m.Field, b: m.Bit) -> str:
+        """The prefix of a bit's _SHIFT and _MASK macros."""
+        return f"GCU_{self.macro}{fr.name}_{f.name}_{b.name}".upper()
+
+    def params_type(self, c: m.Command) -> str:
+        return f"gcu_{self.prefix}{c.name}_params"
+
+    def packet_type(self, d: m.Direction) -> str:
+        return f"gcu_{self.prefix}{d.name}_packet"
+
+    def packet_member(self, d: m.Direction) -> str:
+        """The member of gcu_packet's union that holds this version's packets of direction `d`: u.v0_1_host."""
+        return _ident(self.prefix + d.name)
+
+    def order_macro(self, c: m.Command) -> str:
+        return f"GCU_{self.macro}ORDER_{c.name.upper()}"
+
+    def frame_code(self, fr: m.Frame) -> str:
+        """What follows pack_ / unpack_ in the names of the functions that pack and unpack frame `fr`."""
+        tw = self.twin_frame(fr)
+        return tw.name if tw is not None else self.prefix + fr.name
+
+    def bits_code(self, fr: m.Frame, f: m.Field) -> str:
+        """What follows pack_ / unpack_ in the names of the functions of bitfield `f` of frame `fr`."""
+        tb = self.twin_bits(fr, f)
+        return f"{tb[0].name}_{tb[1].name}" if tb is not None else f"{self.prefix}{fr.name}_{f.name}"
+
+    def command_code(self, c: m.Command) -> str:
+        """What follows encode_ / decode_ in the names of the functions of command `c`'s parameters."""
+        tc = self.twin_command(c)
+        return tc.name if tc is not None else self.prefix + c.name
 
 
 def names(p: Any, newest: Any) -> Names:
     """The C names of protocol version `p`, `newest` being the newest spec."""
     if p.version == newest.version:
-        return Names(True, "", "", "", "", "GCU_VERSION", str(p.meta.protocol_version_name))
+        return Names(True, "", "", "", "", "GCU_VERSION", str(p.meta.protocol_version_name), p, newest)
     tag, title = protocol_name(p), str(p.meta.protocol_version_name)
     big = tag.upper()
-    return Names(False, f"{tag}_", f"{big}_", f"_{big}", f"GCU_NO_{big}", f"GCU_{big}_VERSION", title)
+    return Names(False, f"{tag}_", f"{big}_", f"_{big}", f"GCU_NO_{big}", f"GCU_{big}_VERSION", title, p, newest)
+
+
+def payload_member(d: m.Direction) -> str:
+    """The member of a direction's packet struct that holds its order and payload."""
+    return "command" if d.payload == "parameters" else "feedback"
+
+
+def bits_wide(f: m.Field) -> str:
+    """The type a bitfield's bits are shifted in: unsigned, or uint32_t for a u32 (unsigned may be 16 bits)."""
+    return "uint32_t" if f.type == "u32" else "unsigned"
+
+
+def type_enum(type_name: str) -> str:
+    """gcu_reflect.h's gcu_type of a spec type: GCU_TYPE_S16."""
+    return f"GCU_TYPE_{type_name.upper()}"
+
+
+def kind_enum(f: m.Field) -> str:
+    """gcu_reflect.h's gcu_kind of a field or parameter."""
+    return "GCU_KIND_" + ("BYTES" if f.is_bytes else "BITS" if f.is_bitfield else "ENUM" if f.enum else "INT")
+
+
+def limits_init(f: m.Field) -> str:
+    """The min, max initialisers of a gcu_field_info: the type's limits (int64_t; LL beyond int32), 0, 0 for a byte run."""
+    if f.is_bytes:
+        return "0, 0"
+    lo, hi = f.limits
+    return f"{lo}{'LL' if lo < -2147483647 else ''}, {hi}{'LL' if hi > 2147483647 else ''}"
 
 
 FILTERS = {
     "names": names,
+    "payload_member": payload_member,
+    "bits_wide": bits_wide,
+    "type_enum": type_enum,
+    "kind_enum": kind_enum,
+    "limits_init": limits_init,
     "crc_slices": crc_slices,
     "twin_frame": twin_frame,
     "twin_bits": twin_bits,

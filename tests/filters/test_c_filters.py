@@ -173,3 +173,61 @@ def test_caption_is_the_model_description_with_the_c_parts() -> None:
     # the whole text is safe inside a comment, the doc included
     odd = m.Field("x", 0, "u8", 1, doc="a */ b", erratum="E-Y")
     assert F["caption"](odd, new) == "Byte 0, u8. a * / b See erratum E-Y."
+
+
+def test_names_spell_types_macros_and_the_code_an_older_version_shares() -> None:
+    older = load_or_exit(FIXTURES / "older-version.yaml")
+    newer = load_or_exit(FIXTURES / "minimal.yaml")
+    new, old = F["names"](newer, newer), F["names"](older, newer)
+    host = older.direction("host")
+    main = next(fr for fr in older.frames if fr.name == "host_main")
+    sub = next(fr for fr in older.frames if fr.name == "gcu_sub")  # V0.1's own: an s32 where V0.2 has reserved bytes
+    zoom = older.command("zoom_to")
+    p = old.prefix
+    assert (old.frame_type(main), old.params_type(zoom), old.packet_type(host)) == (
+        f"gcu_{p}host_main",
+        f"gcu_{p}zoom_to_params",
+        f"gcu_{p}host_packet",
+    )
+    assert old.order_macro(zoom) == f"GCU_{old.macro}ORDER_ZOOM_TO" and new.order_macro(zoom) == "GCU_ORDER_ZOOM_TO"
+    assert (old.packet_member(host), new.packet_member(host)) == (f"{p}host", "host")
+    # what an older version shares, it names by the newest one's code; what it does not, by its own
+    assert old.twin_frame(main) is not None and old.frame_code(main) == "host_main"
+    assert old.twin_frame(sub) is None and old.frame_code(sub) == f"{p}gcu_sub"
+    assert old.twin_command(zoom) is not None and old.command_code(zoom) == "zoom_to"
+    assert [fr.name for fr in old.own_frames] == [fr.name for fr in older.frames if not F["twin_frame"](fr, newer)]
+    assert sub in old.own_frames and main not in old.own_frames and zoom not in old.own_param_commands
+    assert old.shared_states and old.shared_models and not new.shared_states and not new.shared_models
+    # the newest version shares nothing: its own names everywhere
+    assert new.twin_frame(main) is None and new.frame_code(main) == "host_main" and new.own_frames == list(newer.frames)
+
+
+def test_an_older_bitfield_with_the_newest_bits_uses_the_newest_code() -> None:
+    from generator.loader import load_revisions
+
+    v01, v02 = m.protocols(load_revisions([ROOT / "spec" / f"gcu-v{v}.yaml" for v in ("2.0.2", "2.0.5", "2.0.6")]))
+    new, old = F["names"](v02, v02), F["names"](v01, v02)
+    gcu_main = next(fr for fr in v01.frames if fr.name == "gcu_main")
+    camera = next(f for f in gcu_main.fields if f.name == "camera_status")
+    assert old.twin_frame(gcu_main) is None and gcu_main in old.own_frames  # V0.1's gcu_main is its own
+    tb = old.twin_bits(gcu_main, camera)  # but its camera_status has the bits of V0.2's gcu_main.pod_status
+    assert tb is not None and (tb[0].name, tb[1].name) == ("gcu_main", "pod_status")
+    assert old.bits_code(gcu_main, camera) == "gcu_main_pod_status" and camera not in old.own_bitfields(gcu_main)
+    assert old.bits_type(gcu_main, camera) == f"gcu_{old.prefix}gcu_main_camera_status"
+    b = camera.bits[0]
+    assert old.bits_macro(gcu_main, camera, b) == f"GCU_{old.macro}GCU_MAIN_CAMERA_STATUS_{b.name.upper()}"
+    pod = next(f for fr in v02.frames for f in fr.fields if f.name == "pod_status")
+    assert new.twin_bits(tb[0], pod) is None and new.bits_code(tb[0], pod) == "gcu_main_pod_status"
+
+
+def test_reflection_spellings() -> None:
+    assert F["type_enum"]("s16") == "GCU_TYPE_S16"
+    assert F["kind_enum"](m.Field("r", 0, "bytes", 2)) == "GCU_KIND_BYTES"
+    assert F["kind_enum"](m.Field("b", 0, "u8", 1, bits=(m.Bit("x", 0, 8, False),))) == "GCU_KIND_BITS"
+    assert F["kind_enum"](param("u8", enum=m.Enum("e", "u8", ()))) == "GCU_KIND_ENUM"
+    assert F["kind_enum"](param("s8")) == "GCU_KIND_INT"
+    # an int64_t initialiser: LL only beyond int32_t, and 0, 0 for a byte run
+    assert [F["limits_init"](param(t)) for t in ("s8", "u32", "s32")] == ["-128, 127", "0, 4294967295LL", "-2147483648LL, 2147483647"]
+    assert F["limits_init"](m.Field("r", 0, "bytes", 2)) == "0, 0"
+    assert F["bits_wide"](param("u32")) == "uint32_t" and F["bits_wide"](param("u16")) == "unsigned"
+    assert [F["payload_member"](d) for d in load_or_exit(FIXTURES / "minimal.yaml").directions] == ["command", "feedback"]
