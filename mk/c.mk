@@ -106,6 +106,12 @@ $(C_OUT)/test_codec_newest: $(C_TESTS)/test_codec.c $(C_CODEC)
 	@mkdir -p $(@D)
 	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) $(GCU_NEWEST_ONLY) -o $@ $< $(GCU_SRCS)
 
+# The slice-by-8 CRC (-DGCU_CRC_SLICE8) under the sanitizers: the golden packets decode only if it
+# computes the byte table's CRC.
+$(C_OUT)/test_codec_slice8: $(C_TESTS)/test_codec.c $(C_CODEC)
+	@mkdir -p $(@D)
+	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -DGCU_CRC_SLICE8 -o $@ $< $(GCU_SRCS)
+
 $(C_OUT)/test_codec: $(C_TESTS)/test_codec.c $(C_SAN_CODEC)
 	@mkdir -p $(@D)
 	$(C_GCC) $(C_WARN) -O1 -g $(C_SAN) $(GCU_CFLAGS) -o $@ $< $(C_SAN_CODEC)
@@ -129,11 +135,12 @@ $(C_OUT)/golden.hex: conformance/vectors/packets.yaml
 	@mkdir -p $(@D)
 	@sed -n 's/^ *hex: *"\([0-9a-fA-F]*\)".*/\1/p' $< > $@
 
-c-test: $(C_OBJECTS) $(C_NEWEST_OBJECTS) $(C_RUNTIME_OBJECTS) $(C_OUT)/test_codec $(C_OUT)/test_codec_clang $(C_OUT)/test_codec_newest $(C_OUT)/stream_tool $(C_OUT)/example $(C_OUT)/golden.hex $(C_OUT)/conformance-driver $(C_OUT)/conformance-driver-clang
+c-test: $(C_OBJECTS) $(C_NEWEST_OBJECTS) $(C_RUNTIME_OBJECTS) $(C_OUT)/test_codec $(C_OUT)/test_codec_clang $(C_OUT)/test_codec_newest $(C_OUT)/test_codec_slice8 $(C_OUT)/stream_tool $(C_OUT)/example $(C_OUT)/golden.hex $(C_OUT)/conformance-driver $(C_OUT)/conformance-driver-clang
 	@test "$(GCU_SRCS)" = "generated/c/gcu.c $(patsubst $(C_RUNTIME_DIR)/%,generated/c/%,$(sort $(C_RUNTIME_SRCS)))" || { echo "gcu.mk: GCU_SRCS is '$(GCU_SRCS)'"; exit 1; }
 	$(C_OUT)/test_codec $(C_OUT)/golden.hex
 	$(C_OUT)/test_codec_clang $(C_OUT)/golden.hex
 	$(C_OUT)/test_codec_newest $(C_OUT)/golden.hex
+	$(C_OUT)/test_codec_slice8 $(C_OUT)/golden.hex
 	$(C_OUT)/example | diff -u $(C_TESTS)/example.expected -
 	$(C_OUT)/conformance-driver < $(C_TESTS)/driver_smoke.jsonl > $(C_OUT)/driver_smoke.out
 	@test "$$(wc -l < $(C_OUT)/driver_smoke.out)" -eq "$$(grep -c '[^ ]' $(C_TESTS)/driver_smoke.jsonl)" || { echo "driver: one answer per request expected"; exit 1; }
