@@ -124,8 +124,25 @@ class Bit:
         return (self.name, self.lsb, self.width, self.reserved)
 
 
+class _Bytes:
+    """What a field, a parameter and a frame say about the bytes `offset` .. `offset + size - 1` they take."""
+
+    offset: int
+    size: int
+
+    @property
+    def span(self) -> str:
+        """The bytes as the document numbers them: '12', '12-13' (relative for a parameter)."""
+        return span(self.offset, self.size)
+
+    @property
+    def place(self) -> str:
+        """The bytes as running text: 'byte 5', 'bytes 12-13'."""
+        return place(self.offset, self.size)
+
+
 @dataclass(frozen=True)
-class Field:
+class Field(_Bytes):
     """A frame field or a command parameter.
 
     `offset` is absolute for frame fields and relative to the first parameter
@@ -175,16 +192,6 @@ class Field:
     def max(self) -> int:
         """The largest value of the integer type (255, per byte, for a bytes field)."""
         return self.limits[1]
-
-    @property
-    def span(self) -> str:
-        """The field's bytes as the document numbers them: '12' or '12-13'."""
-        return span(self.offset, self.size)
-
-    @property
-    def place(self) -> str:
-        """Where the field is, as running text: 'byte 5' or 'bytes 12-13' (relative for a parameter)."""
-        return place(self.offset, self.size)
 
     @property
     def type_label(self) -> str:
@@ -317,7 +324,7 @@ class Accepts:
 
 
 @dataclass(frozen=True)
-class Frame:
+class Frame(_Bytes):
     name: str
     direction: str  # host | gcu
     role: str  # main | sub
@@ -325,16 +332,6 @@ class Frame:
     size: int
     fields: tuple[Field, ...]
     doc: str = ""
-
-    @property
-    def span(self) -> str:
-        """The frame's bytes as the document numbers them: '5-36'."""
-        return span(self.offset, self.size)
-
-    @property
-    def place(self) -> str:
-        """Where the frame is, as running text: 'bytes 5-36'."""
-        return place(self.offset, self.size)
 
     @property
     def layout(self) -> tuple[str, str, int, int, tuple[FieldLayout, ...]]:
