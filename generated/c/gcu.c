@@ -1,9 +1,10 @@
 /*
  * Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
  *
- * The codec of gcu.h: the code that depends on the spec. The wire helpers and the
- * command-table helpers are in gcu_internal.h, the stream parser, GPS time and status
- * strings in gcu_stream.c, gcu_time.c and gcu_status.c (hand-written, in runtime/c/).
+ * The codec of gcu.h: the code that depends on the spec. The wire helpers, the CRC loop,
+ * the framing checks and the command-table helpers are in gcu_internal.h, the stream
+ * parser, GPS time and status strings in gcu_stream.c, gcu_time.c and gcu_status.c
+ * (hand-written, in runtime/c/).
  * The code of each protocol version follows the shared code; an older version's frame
  * or command that is the same as the newest one's uses the newest one's code.
  */

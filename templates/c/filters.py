@@ -146,6 +146,50 @@ def require(ok: Any, message: str) -> str:
     return ""
 
 
+def c_unsupported(spec: m.Spec, protocols: Any) -> list[str]:
+    """What a spec set (`spec` the newest, `protocols` one spec per protocol version) breaks of
+    what the C codec assumes: one message per assumption, none when it can be rendered.
+
+    Some repeat, as guards, what the loader checks with file:line (one framing for every
+    revision); the others are the C code's own: its integer types, its runtime (runtime/c/
+    knows the directions host and gcu), the tables it shares between versions.
+    """
+    out = []
+    if spec.gps_time.min_year < 1970:
+        out.append("the GPS-time arithmetic assumes years from 1970 (non-negative divisions)")
+    if spec.gps_time.max_week > 32767:
+        out.append("gcu_time2gps returns the week as int16_t (the host sub frame gnss_week)")
+    if len({d.header[0] for d in spec.directions}) != len(spec.directions):
+        out.append("the stream parser tells the directions apart by their first header byte")
+    if [d.name for d in spec.directions] != ["host", "gcu"]:
+        out.append(
+            "the framing checks and the stream parser (runtime/c/gcu_internal.h, gcu_stream.c) "
+            "know the directions host and gcu, in that order"
+        )
+    for p in protocols:
+        if p.crc != spec.crc or p.crc.byte_order != "big":
+            out.append("every protocol version has the CRC of the newest, written high byte first")
+        if p.packet.byte_order != "little":
+            out.append("multi-byte fields are little-endian")
+        if p.packet != spec.packet or [d.header for d in p.directions] != [d.header for d in spec.directions]:
+            out.append("every protocol version shares the framing (header, length, offsets)")
+        if p.camera_mask != spec.camera_mask or [(d.name, d.payload) for d in p.directions] != [
+            (d.name, d.payload) for d in spec.directions
+        ]:
+            out.append("every protocol version has the same directions, payload kinds and camera mask")
+        if p.packet.max_payload > 255:
+            out.append("GCU_MAX_PAYLOAD must fit gcu_raw_payload.len (uint8_t)")
+        if p.support.rows and not spec.support.rows:
+            out.append("an older version with a supported-command list needs one in the newest (supported_in)")
+    return list(dict.fromkeys(out))
+
+
+def c_assumptions(spec: m.Spec, protocols: Any) -> str:
+    """Stop rendering (require) at the first assumption of the C codec that the spec set breaks (c_unsupported)."""
+    broken = c_unsupported(spec, protocols)
+    return require(not broken, broken[0] if broken else "")
+
+
 def wire_types(spec: Any) -> list[str]:
     """The wire types the frames and parameters use."""
     used = {f.type for fr in spec.frames for f in fr.fields} | {p.type for c in spec.commands for p in c.params}
@@ -398,6 +442,8 @@ FILTERS = {
     "cstr": cstr,
     "epoch_seconds": epoch_seconds,
     "require": require,
+    "c_unsupported": c_unsupported,
+    "c_assumptions": c_assumptions,
     "wire_types": wire_types,
     "bitset_bytes": bitset_bytes,
 }

@@ -231,3 +231,42 @@ def test_reflection_spellings() -> None:
     assert F["limits_init"](m.Field("r", 0, "bytes", 2)) == "0, 0"
     assert F["bits_wide"](param("u32")) == "uint32_t" and F["bits_wide"](param("u16")) == "unsigned"
     assert [F["payload_member"](d) for d in load_or_exit(FIXTURES / "minimal.yaml").directions] == ["command", "feedback"]
+
+
+def test_c_unsupported_names_each_assumption_a_spec_set_breaks() -> None:
+    import dataclasses as dc
+
+    newer = load_or_exit(FIXTURES / "minimal.yaml")
+    older = load_or_exit(FIXTURES / "older-version.yaml")
+    assert F["c_unsupported"](newer, (older, newer)) == [] and F["c_assumptions"](newer, (older, newer)) == ""
+
+    def broken(spec: m.Spec, protocols: tuple[m.Spec, ...] | None = None) -> list[str]:
+        return list(F["c_unsupported"](spec, protocols or (spec,)))
+
+    gps = newer.gps_time
+    assert broken(dc.replace(newer, gps_time=dc.replace(gps, min_year=1969))) == [
+        "the GPS-time arithmetic assumes years from 1970 (non-negative divisions)"
+    ]
+    assert "int16_t" in broken(dc.replace(newer, gps_time=dc.replace(gps, max_week=40000)))[0]
+    host, gcu = newer.directions
+    swapped = dc.replace(newer, directions=(gcu, host))
+    assert broken(swapped) and "host and gcu, in that order" in broken(swapped)[0]
+    same_first = dc.replace(newer, directions=(host, dc.replace(gcu, header=(host.header[0], 0x00))))
+    assert broken(same_first) == ["the stream parser tells the directions apart by their first header byte"]
+    little = dc.replace(older, crc=dc.replace(older.crc, byte_order="little"))
+    assert "every protocol version has the CRC of the newest, written high byte first" in broken(newer, (little, newer))
+    wide = dc.replace(older, packet=dc.replace(older.packet, max_length=older.packet.min_length + 256))
+    assert "GCU_MAX_PAYLOAD must fit gcu_raw_payload.len (uint8_t)" in broken(newer, (wide, newer))
+    with pytest.raises(ValueError, match="templates/c: the GPS-time arithmetic"):
+        F["c_assumptions"](dc.replace(newer, gps_time=dc.replace(gps, min_year=1969)), (newer,))
+
+
+def test_rendering_c_stops_at_a_broken_assumption(tmp_path: Path) -> None:
+    import dataclasses as dc
+
+    from generator.render import render
+
+    newer = load_or_exit(FIXTURES / "minimal.yaml")
+    bad = dc.replace(newer, gps_time=dc.replace(newer.gps_time, max_week=40000))
+    with pytest.raises(ValueError, match="templates/c: gcu_time2gps returns the week as int16_t"):
+        render(bad, "c", tmp_path, (bad,), None, None)
