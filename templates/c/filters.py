@@ -385,6 +385,16 @@ def names(p: Any, newest: Any) -> Names:
     return Names(False, f"{tag}_", f"{big}_", f"_{big}", f"GCU_NO_{big}", f"GCU_{big}_VERSION", title, p, newest)
 
 
+def versions(protocols: Any, newest: Any) -> list[Names]:
+    """The names of every protocol version, newest first: the order of the C codec's code and switches."""
+    return [names(p, newest) for p in reversed(tuple(protocols))]
+
+
+def older_versions(protocols: Any, newest: Any) -> list[Names]:
+    """The names of the older protocol versions (each left out with its guard), newest first."""
+    return [n for n in versions(protocols, newest) if not n.newest]
+
+
 def payload_member(d: m.Direction) -> str:
     """The member of a direction's packet struct that holds its order and payload."""
     return "command" if d.payload == "parameters" else "feedback"
@@ -415,6 +425,8 @@ def limits_init(f: m.Field) -> str:
 
 FILTERS = {
     "names": names,
+    "versions": versions,
+    "older_versions": older_versions,
     "payload_member": payload_member,
     "bits_wide": bits_wide,
     "type_enum": type_enum,

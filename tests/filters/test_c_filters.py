@@ -270,3 +270,12 @@ def test_rendering_c_stops_at_a_broken_assumption(tmp_path: Path) -> None:
     bad = dc.replace(newer, gps_time=dc.replace(newer.gps_time, max_week=40000))
     with pytest.raises(ValueError, match="templates/c: gcu_time2gps returns the week as int16_t"):
         render(bad, "c", tmp_path, (bad,), None, None)
+
+
+def test_versions_are_newest_first() -> None:
+    older = load_or_exit(FIXTURES / "older-version.yaml")
+    newer = load_or_exit(FIXTURES / "minimal.yaml")
+    all_ = F["versions"]((older, newer), newer)
+    assert [n.newest for n in all_] == [True, False] and [n.spec for n in all_] == [newer, older]
+    assert [n.guard for n in F["older_versions"]((older, newer), newer)] == [all_[1].guard]
+    assert F["older_versions"]((newer,), newer) == []
