@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -249,3 +250,37 @@ def test_the_caption_parts_and_the_description() -> None:
     assert f.describe() == "Bytes 3-4, u16, resolution 0.1 m/s. Speed. See erratum E-X."
     assert f.describe("", "enum e", place=False, doc="Esc.") == "u16, resolution 0.1 m/s, enum e. Esc. See erratum E-X."
     assert (f.place, m.place(7, 1), frame(NEWEST, "host_main").place) == ("bytes 3-4", "byte 7", "bytes 5-36")
+
+
+def test_field_describe_is_the_field_line_of_every_target() -> None:
+    """Field.describe is the whole description every target writes of a frame field (each in its
+    own escaping and wrapping): Python as it is, Rust through its rdoc filter, TypeScript with its
+    enum's name, C with the parts of templates/c/filters.py caption. A target that prints it
+    instead of building the line itself writes the same bytes."""
+    rdoc = _language_filters(Language("rust"))["rdoc"]
+    c = _language_filters(Language("c"))
+
+    def text(*parts: str, comment: str = "") -> str:
+        body = (ROOT / "generated").joinpath(*parts).read_text(encoding="utf-8")
+        return " ".join(re.sub(rf"\n\s*{comment}", " ", body).split()) if comment else " ".join(body.split())
+
+    header = text("c", "gcu.h", comment=r"\* ?")
+    for p in m.protocols(REVISIONS):
+        name = p.meta.protocol_version_name.lower().replace(".", "_")
+        n = c["names"](p, NEWEST)
+        for fr in p.frames:
+            # an older frame the newest version has the same (Spec.frame_same) is the newest's class, written there
+            owner = NEWEST if p is not NEWEST and NEWEST.frame_same(fr) else p
+            shared = NEWEST.frame_same(fr) if owner is NEWEST else fr
+            assert shared is not None
+            where = owner.meta.protocol_version_name.lower().replace(".", "_")
+            python = text("python", "xfgcu", where, "frames.py")
+            rust = text("rust", "src", where, "frames.rs", comment="/// ?")
+            typescript = text("typescript", "src", name, "frames.ts", comment=r"\* ?")
+            for f, g in zip(fr.fields, shared.fields, strict=True):
+                assert f'"""{" ".join(g.describe().split())}"""' in python, (name, fr.name, f.name)
+                assert rdoc(g.describe()) in rust, (name, fr.name, f.name)
+                camel = "".join(w.capitalize() for w in f.enum.name.split("_")) if f.enum else ""
+                assert " ".join(f.describe(f"enum {camel}" if f.enum else "").split()) in typescript, (name, fr.name, f.name)
+                if n.twin_frame(fr) is None:
+                    assert " ".join(c["caption"](f, n).split()) in header, (name, fr.name, f.name)
