@@ -284,3 +284,25 @@ def test_field_describe_is_the_field_line_of_every_target() -> None:
                 assert " ".join(f.describe(f"enum {camel}" if f.enum else "").split()) in typescript, (name, fr.name, f.name)
                 if n.twin_frame(fr) is None:
                     assert " ".join(c["caption"](f, n).split()) in header, (name, fr.name, f.name)
+
+
+def test_parameter_describe_is_the_parameter_line_of_rust_and_c() -> None:
+    """A command parameter's line: describe(place=False) (its offset is relative), with 'camera mask'
+    in Rust and the C parts in C (TypeScript writes its parameters' ranges before the resolution)."""
+    rdoc = _language_filters(Language("rust"))["rdoc"]
+    c = _language_filters(Language("c"))
+    rust = " ".join(
+        " ".join(re.sub(r"\n\s*/// ?", " ", f.read_text(encoding="utf-8")).split())
+        for f in sorted((ROOT / "generated" / "rust" / "src").rglob("*.rs"))
+    )
+    header = " ".join(re.sub(r"\n\s*\* ?", " ", (ROOT / "generated" / "c" / "gcu.h").read_text(encoding="utf-8")).split())
+    count = 0
+    for p in m.protocols(REVISIONS):
+        n = c["names"](p, NEWEST)
+        for cmd in p.commands:
+            for q in cmd.named_params:
+                assert rdoc(q.describe("camera mask" if q.camera_mask else "", place=False)) in rust, (cmd.name, q.name)
+                if n.twin_command(cmd) is None:
+                    assert " ".join(c["caption"](q, n, relative=True).split()) in header, (cmd.name, q.name)
+                count += 1
+    assert count > 60
