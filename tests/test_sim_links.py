@@ -131,6 +131,48 @@ def test_a_connected_socket_gets_answers_only_with_udp_reply_source(make_sim: Ca
     assert other_reading.udp_source_address != other_reading.udp_address
 
 
+def _free_udp_port() -> int:
+    with udp_socket() as probe:
+        return int(probe.getsockname()[1])
+
+
+def test_the_other_readings_of_the_port_roles(make_sim: Callable[..., Simulator], host_port: socket.socket) -> None:
+    """E-UDP-PORT-ROLES' readings B and C, as the erratum and docs/peers.md set the virtual GCU up.
+
+    Free ports stand for 2337 and 2338. B (`--udp-port 2338 --udp-host-port 2337`): the GCU
+    listens on 2338 and answers from it to the host's 2337. C (`--udp-port 2338
+    --udp-source-port 2337`): it listens on 2338 and answers from 2337 to port 2338, so the
+    host, on an address of its own (127.0.0.2), receives on the same port number. ArduPilot's
+    Ethernet set-up, a socket connected to the GCU's 2338, gets answers with `--udp-reply
+    source` under B, and never under C, since they come from another port.
+    """
+    b = make_sim(udp_host_port=host_port.getsockname()[1])  # host_port stands for 2337
+    host_port.sendto(packet(Shutter(cameras=0x01)), b.udp_address)
+    data, source = host_port.recvfrom(1024)
+    assert source == b.udp_address and answer_of(data).feedback.order == Shutter.ORDER
+    b_source = make_sim(udp_host_port=host_port.getsockname()[1], udp_reply="source")
+    with udp_socket("127.0.0.3") as connected:
+        connected.connect(b_source.udp_address)
+        connected.send(packet(Record(cameras=0x01)))
+        assert answer_of(connected.recv(1024)).feedback.order == Record.ORDER
+    port_2338 = _free_udp_port()
+    c = make_sim(udp_port=port_2338, udp_host_port=port_2338, udp_source_port=0)
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as host:
+        host.bind(("127.0.0.2", port_2338))
+        host.settimeout(WAIT)
+        host.sendto(packet(Shutter(cameras=0x01)), c.udp_address)
+        data, source = host.recvfrom(1024)
+        assert source == c.udp_source_address != c.udp_address
+        assert answer_of(data).feedback.order == Shutter.ORDER
+    c_source = make_sim(udp_port=_free_udp_port(), udp_source_port=0, udp_reply="source")
+    with udp_socket("127.0.0.3", timeout=0.3) as connected:
+        connected.connect(c_source.udp_address)
+        connected.send(packet())
+        with pytest.raises(TimeoutError):
+            connected.recv(1024)
+    assert c_source.snapshot().answered == 1  # answered, and the kernel dropped it
+
+
 def test_a_datagram_is_read_as_a_stream_of_packets(make_sim: Callable[..., Simulator]) -> None:
     sim = make_sim(udp_reply="source")
     with udp_socket() as host:
@@ -144,6 +186,26 @@ def test_a_datagram_is_read_as_a_stream_of_packets(make_sim: Callable[..., Simul
     stats = sim.snapshot()
     assert (stats.received, stats.answered, stats.executed) == (4, 4, 2)
     assert stats.garbage_bytes == 3 + 40 and stats.rejected == {"truncated": 1}
+
+
+def test_a_datagram_of_false_headers_is_given_up(make_sim: Callable[..., Simulator]) -> None:
+    """64 KB of `a8 e5 48 00` is 16,250 candidates with a CRC to check each (a flood of them held
+    every UDP host's answer back by 0.46 s, median; docs/reliability.md); after 16 bad CRCs the
+    datagram is given up. A datagram of coalesced packets with a few bad ones is still read."""
+    sim = make_sim(udp_reply="source")
+    flood = b"\xa8\xe5\x48\x00" * 16250
+    with udp_socket() as host:
+        host.sendto(flood, sim.udp_address)
+        host.sendto(packet(Null()), sim.udp_address)
+        assert answer_of(host.recvfrom(1024)[0]).feedback.order == 0
+        stats = sim.snapshot()
+        assert stats.rejected["bad_datagram"] == 1 and stats.crc_errors <= 32, dict(stats.rejected)
+        assert stats.garbage_bytes == len(flood)
+        bad = bytearray(packet(Shutter(cameras=0x01)))
+        bad[-1] ^= 1
+        host.sendto(bytes(bad) * 10 + packet(Record(cameras=0x01)), sim.udp_address)
+        assert answer_of(host.recvfrom(1024)[0]).feedback.order == Record.ORDER
+    assert sim.snapshot().rejected["bad_datagram"] == 1
 
 
 # ---- every dropped packet is counted by reason -----------------------------------------
@@ -355,6 +417,44 @@ def test_the_udp_peer_table_is_bounded_and_holds_only_valid_hosts(make_sim: Call
     stats = sim.snapshot()
     assert stats.udp_peers == 16 and stats.peer_drops["udp_evicted"] == 84
     assert stats.answered == 100
+
+
+def test_a_source_address_flood_leaves_memory_flat(make_sim: Callable[..., Simulator]) -> None:
+    """Issue 15: 9-byte garbage from 959,168 source addresses took the simulator from 50 MB to 641 MB.
+
+    From each of 2,000 loopback addresses, 9 bytes of garbage and one valid packet (the worst
+    case: every address earns a peer record), with the default peer table of 64. Python's own
+    allocations (tracemalloc, all threads) are counted while the flood goes on. Measured on
+    2026-12-17: 0.13 MB (three runs), and 3.49 MB with a table that keeps every address
+    (udp_peers=10**6, or the previous simulator's record for every source: both fail here).
+    """
+    import tracemalloc
+
+    sim = make_sim(udp_reply="source", tcp_port=None)
+    sources = [f"127.{1 + i // 250}.{i % 250}.{2 + i % 7}" for i in range(2000 + 64)]
+
+    def flood(addresses: list[str]) -> None:
+        start = sim.snapshot().received
+        for first in range(0, len(addresses), 50):  # 50 at a time: see the test above
+            batch = addresses[first : first + 50]
+            for address in batch:
+                with udp_socket(address) as s:
+                    s.sendto(b"\x8a\x5e\x49\x00\x02garb", sim.udp_address)
+                    s.sendto(packet(), sim.udp_address)
+            want = start + first + len(batch)
+            wait_until(lambda want=want: sim.snapshot().received >= want, "the flood to be read", timeout=4 * WAIT)
+
+    flood(sources[:64])  # the table is full before the count starts
+    tracemalloc.start()
+    try:
+        base = tracemalloc.get_traced_memory()[0]
+        flood(sources[64:])
+        grown = tracemalloc.get_traced_memory()[0] - base
+    finally:
+        tracemalloc.stop()
+    assert grown < 1024 * 1024, f"{grown / 1e6:.2f} MB more after 2,000 source addresses"
+    stats = sim.snapshot()
+    assert stats.udp_peers == 64 and stats.answered == len(sources)
 
 
 def test_a_pty_nobody_reads_loses_answers_whole_and_stalls_nobody(make_sim: Callable[..., Simulator]) -> None:
