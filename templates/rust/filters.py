@@ -97,24 +97,14 @@ def unit_example(f: Any) -> dict[str, str]:
 
 
 def caption(f: m.Field) -> str:
-    """The doc line of a frame field: the model's caption (generator/model.py Field.caption), its doc, its erratum."""
-    return f"{f.caption}. {f.doc}" + (f" See erratum {f.erratum}." if f.erratum else "")
+    """The doc line of a frame field: the model's (generator/model.py Field.describe), caption, doc, erratum."""
+    return f.describe()
 
 
 def param_caption(p: m.Field) -> str:
-    """The doc line of a command parameter: type, resolution, the ranges decode checks, camera mask, doc.
-
-    Not the model's Field.caption: a parameter's offset is relative to the first parameter
-    byte, so the document's byte numbers are not written.
-    """
-    text = p.type
-    if p.scale:
-        text += f", resolution {p.scale}" + (f" {p.unit}" if p.unit else "")
-    if p.checked_ranges:
-        text += ", range " + " or ".join(str([lo, hi]) for lo, hi in p.checked_ranges)
-    if p.camera_mask:
-        text += ", camera mask"
-    return f"{text}. {p.doc}"
+    """The doc line of a command parameter: the model's without the bytes (a parameter's offset is
+    relative to the first parameter byte), with Rust's note of a camera mask."""
+    return p.describe("camera mask" if p.camera_mask else "", place=False)
 
 
 def checks_params(c: m.Command) -> bool:
@@ -264,7 +254,7 @@ class Version:
     @property
     def reads_params(self) -> bool:
         """True when this version's code reads parameter bytes: a struct defined here, or a constant byte."""
-        return bool(self.structs) or any(p.const is not None for c in self.spec.commands for p in c.params)
+        return bool(self.structs) or any(c.const_params for c in self.spec.commands)
 
     @property
     def shared_enum_names(self) -> list[str]:
