@@ -41,7 +41,7 @@ rust-clippy:
 	$(RUST_CARGO) clippy --locked $(RUST_CRATE) --all-targets --all-features -- -D warnings
 	$(RUST_CARGO) clippy $(RUST_DRIVER) --all-targets -- -D warnings
 
-# The doctests (106, each its own program) are linked without debug info: 20% less CPU.
+# The doctests (85, each its own program) are linked without debug info: 20% less CPU.
 # They run again only when the crate or the toolchain changed: the stamp holds `rustc -V`, and is
 # older than any file of the crate that changed (make generate rewrites only changed files).
 RUST_DOCTEST_FLAGS := RUSTDOCFLAGS="-C strip=debuginfo"
