@@ -56,6 +56,11 @@ export interface FieldInfo {
   readonly doc: string;
 }
 
+/** The member names of an enum object by value (value -> name), in the order of its members. */
+export function memberNames(members: Readonly<Record<string, number>>): ReadonlyMap<number, string> {
+  return new Map(Object.entries(members).map(([name, value]) => [value, name]));
+}
+
 /** The value of a raw field in its engineering units (the raw value when it has no scale). */
 export function inUnits(info: FieldInfo, raw: number): number {
   return info.scale === null ? raw : Number((raw * info.scale).toFixed(info.decimals));

@@ -36,7 +36,10 @@ import {
   time2gps,
   toDict,
   toHex,
+  orderOf,
   v0_1,
+  v0_2,
+  type Command,
   type FieldInfo,
 } from "xfgcu";
 
@@ -129,6 +132,34 @@ await test("encode rejects values by name; strict enforces the documented ranges
   assert.throws(() => encode(pitch, { strict: true }), InvalidValue);
   assert.throws(() => encode(hostPacket({ command: { command: "zoom_to", cameras: 1, zoom: 0 } })), InvalidValue);
   assert.throws(() => encode(hostPacket({ command: { command: null, order: 0x25, payload: new Uint8Array(3) } })), InvalidValue);
+});
+
+await test("a command object that names no command of its version is an InvalidValue, not order 0", () => {
+  // Built by hand (not by fromDict), as JavaScript callers and casts can: a misspelt name, a name
+  // Object.prototype has, a V0.2 command in a V0.1 packet, and no name at all.
+  const misspelt = { command: "zoom_too", cameras: 1, zoom: 5000 } as unknown as Command;
+  const inherited = { command: "toString" } as unknown as Command;
+  const nameless = {} as unknown as Command;
+  for (const command of [misspelt, inherited, nameless]) {
+    const named = (e: unknown): boolean => e instanceof InvalidValue && e.message.startsWith("command: ");
+    assert.throws(() => encode(hostPacket({ command })), named);
+    assert.throws(() => {
+      v0_2.checkCommand(command);
+    }, named);
+    assert.throws(() => orderOf(command), named);
+    assert.throws(() => toDict(hostPacket({ command })), named);
+  }
+  assert.throws(() => {
+    v0_2.checkCommand(misspelt, BadParams);
+  }, BadParams);
+  const newer = { command: "time_zone", zone: 8 } as unknown as v0_1.Command;
+  assert.throws(
+    () => v0_1.encode(v0_1.hostPacket({ command: newer })),
+    (e: unknown) => e instanceof InvalidValue && e.message.includes('"time_zone"') && e.message.includes("V0.1"),
+  );
+  // what is defined still encodes, in both versions
+  assert.equal(encode(hostPacket({ command: { command: "time_zone", zone: 8 } })).length, 73);
+  assert.equal(v0_1.encode(v0_1.hostPacket({ command: { command: "zoom_to", cameras: 1, zoom: 5000 } })).length, 75);
 });
 
 await test("PACKET dictionaries round-trip, and V0.1 is chosen by the version byte", () => {

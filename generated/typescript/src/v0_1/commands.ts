@@ -9,12 +9,99 @@
  * are checked on encode (InvalidValue) and on decode (BadParams). An order the spec does not
  * define is kept as an {@link UnknownCommand} / a {@link Feedback} with `raw` bytes.
  *
+ * A command the newest version (V0.2) has with the same name, order and parameters (and
+ * the same enums) is that version's: its interface, its check and its entry in COMMANDS are
+ * re-exported, and its parameters are written and read by that version's code
+ * (generator/model.py Spec.command_same). So are UnknownCommand and Feedback, which every version
+ * shares. The tables (Order, COMMANDS, ORDER_OF) are this version's.
+ *
  * @module
  */
 
-import { BadParams, InvalidValue, type ErrorClass } from "../errors.js";
-import { badInteger, checkBytes, checkInteger, hexByte, notMember, outOfRanges, type FieldInfo } from "../fields.js";
-import { NightVisionMode, OnOff, RangingMode, TrackAction } from "./enums.js";
+import { BadParams, InvalidValue, type ErrorClass, type GcuError } from "../errors.js";
+import { badInteger, checkBytes, checkInteger, hexByte, outOfRanges, show, type FieldInfo } from "../fields.js";
+import {
+  COMMANDS as NEWEST_COMMANDS,
+  readParams as newestReadParams,
+  writeParams as newestWriteParams,
+  checkGazeGuide,
+  checkTrack,
+  checkClickToAim,
+  checkShutter,
+  checkRecord,
+  checkZoomIn,
+  checkZoomOut,
+  checkZoomStop,
+  checkZoomTo,
+  checkNightVision,
+  checkOsd,
+  checkLighting,
+  checkRanging,
+  type Feedback,
+  type UnknownCommand,
+  type Null,
+  type Calibration,
+  type Neutral,
+  type HeadLock,
+  type HeadFollow,
+  type Orthoview,
+  type EulerControl,
+  type GazeGuide,
+  type GazeLock,
+  type Track,
+  type ClickToAim,
+  type Shutter,
+  type Record,
+  type ZoomIn,
+  type ZoomOut,
+  type ZoomStop,
+  type ZoomTo,
+  type Focus,
+  type NightVision,
+  type Osd,
+  type Lighting,
+  type Ranging,
+} from "../v0_2/commands.js";
+
+export {
+  checkGazeGuide,
+  checkTrack,
+  checkClickToAim,
+  checkShutter,
+  checkRecord,
+  checkZoomIn,
+  checkZoomOut,
+  checkZoomStop,
+  checkZoomTo,
+  checkNightVision,
+  checkOsd,
+  checkLighting,
+  checkRanging,
+  type Feedback,
+  type UnknownCommand,
+  type Null,
+  type Calibration,
+  type Neutral,
+  type HeadLock,
+  type HeadFollow,
+  type Orthoview,
+  type EulerControl,
+  type GazeGuide,
+  type GazeLock,
+  type Track,
+  type ClickToAim,
+  type Shutter,
+  type Record,
+  type ZoomIn,
+  type ZoomOut,
+  type ZoomStop,
+  type ZoomTo,
+  type Focus,
+  type NightVision,
+  type Osd,
+  type Lighting,
+  type Ranging,
+};
 
 /** The most bytes a packet carries after its order byte (bytes 70..S-3). */
 export const MAX_PAYLOAD = 185;
@@ -48,193 +135,17 @@ export const Order = Object.freeze({
   RANGING: 0x81,
 } as const);
 
-const VALUES_ON_OFF: ReadonlySet<number> = new Set(Object.values(OnOff));
-
-const VALUES_TRACK_ACTION: ReadonlySet<number> = new Set(Object.values(TrackAction));
-
-const VALUES_NIGHT_VISION_MODE: ReadonlySet<number> = new Set(Object.values(NightVisionMode));
-
-const VALUES_RANGING_MODE: ReadonlySet<number> = new Set(Object.values(RangingMode));
-
 /**
- * Null (order 0x00). Separates commands with the same order (see transport.repeat_rule). */
-export interface Null {
-  readonly command: "null";
-}
-
-/**
- * Calibration (order 0x01). The pod must keep static while calibrating, which lasts a few seconds. */
-export interface Calibration {
-  readonly command: "calibration";
-}
-
-/**
- * Neutral (order 0x03). Head lock and head follow: the pod returns its pitch and yaw to neutral without switching
- * mode. Orthoview: returns its yaw to neutral. No response in angle control, Euler angle
- * control, gaze, track and FPV modes. The control values should be invalid while this
- * command is in progress. *
- * See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
+ * FPV (order 0x10). Roll and pitch are desired Euler angles, yaw the desired relative angle.
  */
-export interface Neutral {
-  readonly command: "neutral";
-}
-
-/**
- * FPV (order 0x10). Roll and pitch are desired Euler angles, yaw the desired relative angle. */
 export interface Fpv {
   readonly command: "fpv";
 }
 
 /**
- * Head lock (order 0x11). */
-export interface HeadLock {
-  readonly command: "head_lock";
-}
-
-/**
- * Head follow (order 0x12). The yaw follows the carrier when its control value is 0 or invalid. */
-export interface HeadFollow {
-  readonly command: "head_follow";
-}
-
-/**
- * Orthoview (order 0x13). Pitch is held at -90 deg Euler angle. The yaw follows the carrier when its control value
- * is 0 or invalid after switching from head follow. *
- * See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
- */
-export interface Orthoview {
-  readonly command: "orthoview";
-}
-
-/**
- * Euler angle control (order 0x14). */
-export interface EulerControl {
-  readonly command: "euler_control";
-}
-
-/**
- * Gaze (geo-coordinates guide) (order 0x15). The pod constantly aims at the given geo-coordinate point while the control values are 0
- * or invalid; when they are valid and not 0 it switches to gaze (geo-target lock). Needs
- * valid carrier INS data. *
- * See erratum E-GAZE-GUIDE-CONTROL-VALUES.
- */
-export interface GazeGuide {
-  readonly command: "gaze_guide";
-  /** s32, resolution 1e-07 deg. Longitude of the point of interest (PP PP PP PP) */
-  lon: number;
-  /** s32, resolution 1e-07 deg. Latitude of the point of interest (QQ QQ QQ QQ) */
-  lat: number;
-  /** s32, resolution 0.001 m. Altitude of the point of interest, 1 mm (RR RR RR RR) */
-  alt: number;
-}
-
-/**
- * Gaze (geo-target lock) (order 0x16). The pod constantly aims at the geographic target in the centre of view while the control
- * values are 0 or invalid. Needs valid carrier INS data. */
-export interface GazeLock {
-  readonly command: "gaze_lock";
-}
-
-/**
- * Track (order 0x17). Realised by the pod's built-in image processing unit. Screen coordinates: origin
- * top-left, X rightwards, Y downwards; the screen spans [0,0]..[10000,10000]. *
- * Constant parameter byte: 0 = 0x01.
- */
-export interface Track {
-  readonly command: "track";
-  /** u8, enum TrackAction. TT */
-  action: number;
-  /** u16, [0, 10000]. Target frame top-left corner, horizontal */
-  x0: number;
-  /** u16, [0, 10000]. Target frame top-left corner, vertical */
-  y0: number;
-  /** u16, [0, 10000]. Target frame lower-right corner, horizontal */
-  x1: number;
-  /** u16, [0, 10000]. Target frame lower-right corner, vertical */
-  y1: number;
-}
-
-/**
- * Click to aim (order 0x1A). Aims at the given screen point, then switches to head lock. The control values should be
- * invalid while this command is in progress. *
- * Constant parameter byte: 0 = 0x01.
- */
-export interface ClickToAim {
-  readonly command: "click_to_aim";
-  /** u16, [0, 10000]. Target, horizontal screen coordinate */
-  x: number;
-  /** u16, [0, 10000]. Target, vertical screen coordinate */
-  y: number;
-}
-
-/**
- * Shutter (order 0x20). *
- * See erratum E-SHUTTER-RECORD-PARAM.
- */
-export interface Shutter {
-  readonly command: "shutter";
-  /** u8, camera mask (bit n = camera n+1). KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM) */
-  cameras: number;
-}
-
-/**
- * Start/stop recording (order 0x21). Starts or stops recording (the document's title is 'Start/stop recording'; whether the
- * pod toggles or reads the byte as start/stop is open, see E-SHUTTER-RECORD-PARAM). *
- * See erratum E-SHUTTER-RECORD-PARAM.
- */
-export interface Record {
-  readonly command: "record";
-  /** u8, camera mask (bit n = camera n+1). KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM) */
-  cameras: number;
-}
-
-/**
- * Zoom in continuously (order 0x22). */
-export interface ZoomIn {
-  readonly command: "zoom_in";
-  /** u8, camera mask (bit n = camera n+1). KK: cameras to operate */
-  cameras: number;
-}
-
-/**
- * Zoom out continuously (order 0x23). */
-export interface ZoomOut {
-  readonly command: "zoom_out";
-  /** u8, camera mask (bit n = camera n+1). KK: cameras to operate */
-  cameras: number;
-}
-
-/**
- * Zoom stop (order 0x24). */
-export interface ZoomStop {
-  readonly command: "zoom_stop";
-  /** u8, camera mask (bit n = camera n+1). KK: cameras to operate */
-  cameras: number;
-}
-
-/**
- * Zoom to specified rate (order 0x25). A negative ZZ is the desired zoom rate, resolution 0.1x (-10 is 1x, -150 is 15x). A
- * positive ZZ is the desired fraction of the zoom range: 1 is the minimum rate, 10000 the
- * maximum (on a 30x camera -10 and 1 give 1x, -150 and 5000 give 15x, -300 and 10000 give
- * 30x). The attainable maximum depends on the product. */
-export interface ZoomTo {
-  readonly command: "zoom_to";
-  /** u8, camera mask (bit n = camera n+1). KK: cameras to operate */
-  cameras: number;
-  /** s16, [-32768, -10] or [1, 10000]. ZZ: negative = rate in 0.1x; positive = ratio of the zoom range */
-  zoom: number;
-}
-
-/**
- * Focus (order 0x26). *
- * Constant parameter byte: 0 = 0x01.
- */
-export interface Focus {
-  readonly command: "focus";
-}
-
-/**
- * Palette (order 0x2A). The leading 0x02 and the fail state 0x02 read as the camera-2 (thermal) mask. *
+ * Palette (order 0x2A). The leading 0x02 and the fail state 0x02 read as the camera-2 (thermal)
+ * mask.
+ *
  * Constant parameter byte: 0 = 0x02.
  */
 export interface Palette {
@@ -244,59 +155,12 @@ export interface Palette {
 }
 
 /**
- * Night vision (order 0x2B). *
- * Constant parameter byte: 0 = 0x01.
+ * Pic-in-pic (order 0x74).
  */
-export interface NightVision {
-  readonly command: "night_vision";
-  /** u8, enum NightVisionMode. */
-  mode: number;
-}
-
-/**
- * OSD (order 0x73). *
- * See erratum E-OSD-PARAM-MEANING.
- */
-export interface Osd {
-  readonly command: "osd";
-  /** u8, enum OnOff. TT: 0x01 OSD on, 0x00 OSD off (examples; the table has them swapped) */
-  display: number;
-}
-
-/**
- * Pic-in-pic (order 0x74). */
 export interface Pip {
   readonly command: "pip";
   /** u8, [0, 0]. TT: 0x00 - next pic-in-pic option (the only value before V2.0.5) */
   mode: number;
-}
-
-/**
- * Lighting (order 0x80). Turning the light on turns night vision on too; turning it off does not turn night vision
- * off. *
- * See erratum E-LIGHTING-OFF.
- */
-export interface Lighting {
-  readonly command: "lighting";
-  /** u8. TT: lighting intensity; 0 switches the light off (the example) */
-  intensity: number;
-}
-
-/**
- * Continuous ranging (order 0x81). */
-export interface Ranging {
-  readonly command: "ranging";
-  /** u8, enum RangingMode. */
-  mode: number;
-}
-
-/** An order the spec does not define, with its raw parameter bytes. */
-export interface UnknownCommand {
-  readonly command: null;
-  /** The order byte; not one the spec defines. */
-  order: number;
-  /** Bytes 70..S-3, at most 185. */
-  payload: Uint8Array;
 }
 
 /** The command of a host packet. */
@@ -352,53 +216,20 @@ export interface CommandInfo {
   readonly doc: string;
 }
 
+/** V0.2's entry of `order`, a command that is the same in both versions (see the module's comment). */
+function shared(order: number): CommandInfo {
+  const info = NEWEST_COMMANDS.get(order);
+  if (info === undefined) {
+    throw new Error(`order ${hexByte(order)} is not one of V0.2`); // the generator shares only commands V0.2 has
+  }
+  return info as CommandInfo; // its name is a command name of this version too
+}
+
 /** Every command the spec defines, by order code. */
 export const COMMANDS: ReadonlyMap<number, CommandInfo> = new Map<number, CommandInfo>([
-  [
-    0x00,
-    {
-      name: "null",
-      order: 0x00,
-      title: "Null",
-      paramSize: 0,
-      fingerprint: 0x8c108f48,
-      params: [],
-      states: new Map([]),
-      failedCameras: false,
-      hasState: false,
-      doc: "Separates commands with the same order (see transport.repeat_rule).",
-    },
-  ],
-  [
-    0x01,
-    {
-      name: "calibration",
-      order: 0x01,
-      title: "Calibration",
-      paramSize: 0,
-      fingerprint: 0xe4bd5f7e,
-      params: [],
-      states: new Map([[0x00, "success"], [0x01, "fail"], [0x02, "operating"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "The pod must keep static while calibrating, which lasts a few seconds.",
-    },
-  ],
-  [
-    0x03,
-    {
-      name: "neutral",
-      order: 0x03,
-      title: "Neutral",
-      paramSize: 0,
-      fingerprint: 0x042f51c3,
-      params: [],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "Head lock and head follow: the pod returns its pitch and yaw to neutral without switching mode. Orthoview: returns its yaw to neutral. No response in angle control, Euler angle control, gaze, track and FPV modes. The control values should be invalid while this command is in progress.",
-    },
-  ],
+  [0x00, shared(0x00)],
+  [0x01, shared(0x01)],
+  [0x03, shared(0x03)],
   [
     0x10,
     {
@@ -414,561 +245,21 @@ export const COMMANDS: ReadonlyMap<number, CommandInfo> = new Map<number, Comman
       doc: "Roll and pitch are desired Euler angles, yaw the desired relative angle.",
     },
   ],
-  [
-    0x11,
-    {
-      name: "head_lock",
-      order: 0x11,
-      title: "Head lock",
-      paramSize: 0,
-      fingerprint: 0x6e008e48,
-      params: [],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "",
-    },
-  ],
-  [
-    0x12,
-    {
-      name: "head_follow",
-      order: 0x12,
-      title: "Head follow",
-      paramSize: 0,
-      fingerprint: 0x497cca24,
-      params: [],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "The yaw follows the carrier when its control value is 0 or invalid.",
-    },
-  ],
-  [
-    0x13,
-    {
-      name: "orthoview",
-      order: 0x13,
-      title: "Orthoview",
-      paramSize: 0,
-      fingerprint: 0x627ce0ce,
-      params: [],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "Pitch is held at -90 deg Euler angle. The yaw follows the carrier when its control value is 0 or invalid after switching from head follow.",
-    },
-  ],
-  [
-    0x14,
-    {
-      name: "euler_control",
-      order: 0x14,
-      title: "Euler angle control",
-      paramSize: 0,
-      fingerprint: 0xca9fa60c,
-      params: [],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "",
-    },
-  ],
-  [
-    0x15,
-    {
-      name: "gaze_guide",
-      order: 0x15,
-      title: "Gaze (geo-coordinates guide)",
-      paramSize: 12,
-      fingerprint: 0x0609d876,
-      params: [
-        {
-          name: "lon",
-          offset: 0,
-          type: "s32",
-          size: 4,
-          scale: 1e-07,
-          unit: "deg",
-          decimals: 7,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "Longitude of the point of interest (PP PP PP PP)",
-        },
-        {
-          name: "lat",
-          offset: 4,
-          type: "s32",
-          size: 4,
-          scale: 1e-07,
-          unit: "deg",
-          decimals: 7,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "Latitude of the point of interest (QQ QQ QQ QQ)",
-        },
-        {
-          name: "alt",
-          offset: 8,
-          type: "s32",
-          size: 4,
-          scale: 0.001,
-          unit: "m",
-          decimals: 3,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "Altitude of the point of interest, 1 mm (RR RR RR RR)",
-        },
-      ],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "The pod constantly aims at the given geo-coordinate point while the control values are 0 or invalid; when they are valid and not 0 it switches to gaze (geo-target lock). Needs valid carrier INS data.",
-    },
-  ],
-  [
-    0x16,
-    {
-      name: "gaze_lock",
-      order: 0x16,
-      title: "Gaze (geo-target lock)",
-      paramSize: 0,
-      fingerprint: 0x09f617e4,
-      params: [],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "The pod constantly aims at the geographic target in the centre of view while the control values are 0 or invalid. Needs valid carrier INS data.",
-    },
-  ],
-  [
-    0x17,
-    {
-      name: "track",
-      order: 0x17,
-      title: "Track",
-      paramSize: 10,
-      fingerprint: 0xe533b78c,
-      params: [
-        {
-          name: "",
-          offset: 0,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: 1,
-          cameraMask: false,
-          doc: "",
-        },
-        {
-          name: "action",
-          offset: 1,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: "track_action",
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "TT",
-        },
-        {
-          name: "x0",
-          offset: 2,
-          type: "u16",
-          size: 2,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [[0, 10000]],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "Target frame top-left corner, horizontal",
-        },
-        {
-          name: "y0",
-          offset: 4,
-          type: "u16",
-          size: 2,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [[0, 10000]],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "Target frame top-left corner, vertical",
-        },
-        {
-          name: "x1",
-          offset: 6,
-          type: "u16",
-          size: 2,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [[0, 10000]],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "Target frame lower-right corner, horizontal",
-        },
-        {
-          name: "y1",
-          offset: 8,
-          type: "u16",
-          size: 2,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [[0, 10000]],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "Target frame lower-right corner, vertical",
-        },
-      ],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "Realised by the pod's built-in image processing unit. Screen coordinates: origin top-left, X rightwards, Y downwards; the screen spans [0,0]..[10000,10000].",
-    },
-  ],
-  [
-    0x1A,
-    {
-      name: "click_to_aim",
-      order: 0x1A,
-      title: "Click to aim",
-      paramSize: 5,
-      fingerprint: 0x7a0a3e2c,
-      params: [
-        {
-          name: "",
-          offset: 0,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: 1,
-          cameraMask: false,
-          doc: "",
-        },
-        {
-          name: "x",
-          offset: 1,
-          type: "u16",
-          size: 2,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [[0, 10000]],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "Target, horizontal screen coordinate",
-        },
-        {
-          name: "y",
-          offset: 3,
-          type: "u16",
-          size: 2,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [[0, 10000]],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "Target, vertical screen coordinate",
-        },
-      ],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "Aims at the given screen point, then switches to head lock. The control values should be invalid while this command is in progress.",
-    },
-  ],
-  [
-    0x20,
-    {
-      name: "shutter",
-      order: 0x20,
-      title: "Shutter",
-      paramSize: 1,
-      fingerprint: 0xd5bb766a,
-      params: [
-        {
-          name: "cameras",
-          offset: 0,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: true,
-          doc: "KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)",
-        },
-      ],
-      states: new Map([[0x00, "success"]]),
-      failedCameras: true,
-      hasState: true,
-      doc: "",
-    },
-  ],
-  [
-    0x21,
-    {
-      name: "record",
-      order: 0x21,
-      title: "Start/stop recording",
-      paramSize: 1,
-      fingerprint: 0xe4eb9319,
-      params: [
-        {
-          name: "cameras",
-          offset: 0,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: true,
-          doc: "KK: cameras to operate (the cell is illegible, see E-SHUTTER-RECORD-PARAM)",
-        },
-      ],
-      states: new Map([[0x00, "success"]]),
-      failedCameras: true,
-      hasState: true,
-      doc: "Starts or stops recording (the document's title is 'Start/stop recording'; whether the pod toggles or reads the byte as start/stop is open, see E-SHUTTER-RECORD-PARAM).",
-    },
-  ],
-  [
-    0x22,
-    {
-      name: "zoom_in",
-      order: 0x22,
-      title: "Zoom in continuously",
-      paramSize: 1,
-      fingerprint: 0xa3e4a43f,
-      params: [
-        {
-          name: "cameras",
-          offset: 0,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: true,
-          doc: "KK: cameras to operate",
-        },
-      ],
-      states: new Map([[0x00, "success"]]),
-      failedCameras: true,
-      hasState: true,
-      doc: "",
-    },
-  ],
-  [
-    0x23,
-    {
-      name: "zoom_out",
-      order: 0x23,
-      title: "Zoom out continuously",
-      paramSize: 1,
-      fingerprint: 0x62e6aeff,
-      params: [
-        {
-          name: "cameras",
-          offset: 0,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: true,
-          doc: "KK: cameras to operate",
-        },
-      ],
-      states: new Map([[0x00, "success"]]),
-      failedCameras: true,
-      hasState: true,
-      doc: "",
-    },
-  ],
-  [
-    0x24,
-    {
-      name: "zoom_stop",
-      order: 0x24,
-      title: "Zoom stop",
-      paramSize: 1,
-      fingerprint: 0xf16002e6,
-      params: [
-        {
-          name: "cameras",
-          offset: 0,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: true,
-          doc: "KK: cameras to operate",
-        },
-      ],
-      states: new Map([[0x00, "success"]]),
-      failedCameras: true,
-      hasState: true,
-      doc: "",
-    },
-  ],
-  [
-    0x25,
-    {
-      name: "zoom_to",
-      order: 0x25,
-      title: "Zoom to specified rate",
-      paramSize: 3,
-      fingerprint: 0xa8c13c61,
-      params: [
-        {
-          name: "cameras",
-          offset: 0,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: true,
-          doc: "KK: cameras to operate",
-        },
-        {
-          name: "zoom",
-          offset: 1,
-          type: "s16",
-          size: 2,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [[-32768, -10], [1, 10000]],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "ZZ: negative = rate in 0.1x; positive = ratio of the zoom range",
-        },
-      ],
-      states: new Map([[0x00, "success"]]),
-      failedCameras: true,
-      hasState: true,
-      doc: "A negative ZZ is the desired zoom rate, resolution 0.1x (-10 is 1x, -150 is 15x). A positive ZZ is the desired fraction of the zoom range: 1 is the minimum rate, 10000 the maximum (on a 30x camera -10 and 1 give 1x, -150 and 5000 give 15x, -300 and 10000 give 30x). The attainable maximum depends on the product.",
-    },
-  ],
-  [
-    0x26,
-    {
-      name: "focus",
-      order: 0x26,
-      title: "Focus",
-      paramSize: 1,
-      fingerprint: 0x8a777ccc,
-      params: [
-        {
-          name: "",
-          offset: 0,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: 1,
-          cameraMask: false,
-          doc: "",
-        },
-      ],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "",
-    },
-  ],
+  [0x11, shared(0x11)],
+  [0x12, shared(0x12)],
+  [0x13, shared(0x13)],
+  [0x14, shared(0x14)],
+  [0x15, shared(0x15)],
+  [0x16, shared(0x16)],
+  [0x17, shared(0x17)],
+  [0x1A, shared(0x1A)],
+  [0x20, shared(0x20)],
+  [0x21, shared(0x21)],
+  [0x22, shared(0x22)],
+  [0x23, shared(0x23)],
+  [0x24, shared(0x24)],
+  [0x25, shared(0x25)],
+  [0x26, shared(0x26)],
   [
     0x2A,
     {
@@ -1017,86 +308,8 @@ export const COMMANDS: ReadonlyMap<number, CommandInfo> = new Map<number, Comman
       doc: "The leading 0x02 and the fail state 0x02 read as the camera-2 (thermal) mask.",
     },
   ],
-  [
-    0x2B,
-    {
-      name: "night_vision",
-      order: 0x2B,
-      title: "Night vision",
-      paramSize: 2,
-      fingerprint: 0xd699584d,
-      params: [
-        {
-          name: "",
-          offset: 0,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: 1,
-          cameraMask: false,
-          doc: "",
-        },
-        {
-          name: "mode",
-          offset: 1,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: "night_vision_mode",
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "",
-        },
-      ],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "",
-    },
-  ],
-  [
-    0x73,
-    {
-      name: "osd",
-      order: 0x73,
-      title: "OSD",
-      paramSize: 1,
-      fingerprint: 0xb9fa7fb5,
-      params: [
-        {
-          name: "display",
-          offset: 0,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: "on_off",
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "TT: 0x01 OSD on, 0x00 OSD off (examples; the table has them swapped)",
-        },
-      ],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "",
-    },
-  ],
+  [0x2B, shared(0x2B)],
+  [0x73, shared(0x73)],
   [
     0x74,
     {
@@ -1129,70 +342,8 @@ export const COMMANDS: ReadonlyMap<number, CommandInfo> = new Map<number, Comman
       doc: "",
     },
   ],
-  [
-    0x80,
-    {
-      name: "lighting",
-      order: 0x80,
-      title: "Lighting",
-      paramSize: 1,
-      fingerprint: 0x08945bc9,
-      params: [
-        {
-          name: "intensity",
-          offset: 0,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: null,
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "TT: lighting intensity; 0 switches the light off (the example)",
-        },
-      ],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "Turning the light on turns night vision on too; turning it off does not turn night vision off.",
-    },
-  ],
-  [
-    0x81,
-    {
-      name: "ranging",
-      order: 0x81,
-      title: "Continuous ranging",
-      paramSize: 1,
-      fingerprint: 0xfc9201c7,
-      params: [
-        {
-          name: "mode",
-          offset: 0,
-          type: "u8",
-          size: 1,
-          scale: null,
-          unit: "",
-          decimals: 0,
-          enum: "ranging_mode",
-          bits: [],
-          ranges: [],
-          reserved: false,
-          constant: null,
-          cameraMask: false,
-          doc: "",
-        },
-      ],
-      states: new Map([[0x00, "success"], [0x01, "fail"]]),
-      failedCameras: false,
-      hasState: true,
-      doc: "",
-    },
-  ],
+  [0x80, shared(0x80)],
+  [0x81, shared(0x81)],
 ]);
 
 /** The order code of each command name. */
@@ -1224,70 +375,21 @@ export const ORDER_OF: { readonly [name in CommandName]: number } = {
   ranging: 0x81,
 };
 
-/** The order byte of `command`. */
+/** The error for a command object whose `command` is no command name of this version (nor null). */
+function unknownName(err: ErrorClass, command: unknown): GcuError {
+  const name = (command as { command: unknown }).command;
+  return new err(`command: ${show(name)} is not a command of protocol V0.1 (an undefined order is given as { command: null, order, payload })`);
+}
+
+/** The order byte of `command`; InvalidValue when its `command` names no command of this version. */
 export function orderOf(command: Command): number {
-  return command.command === null ? command.order : ORDER_OF[command.command];
-}
-
-/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
-export function checkGazeGuide(command: GazeGuide, err: ErrorClass): void {
-  if ((command.lon | 0) !== command.lon) throw badInteger(err, "gaze_guide.lon", command.lon, -2147483648, 2147483647);
-  if ((command.lat | 0) !== command.lat) throw badInteger(err, "gaze_guide.lat", command.lat, -2147483648, 2147483647);
-  if ((command.alt | 0) !== command.alt) throw badInteger(err, "gaze_guide.alt", command.alt, -2147483648, 2147483647);
-}
-
-/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
-export function checkTrack(command: Track, err: ErrorClass): void {
-  if ((command.action & 0xff) !== command.action) throw badInteger(err, "track.action", command.action, 0, 255);
-  if (!VALUES_TRACK_ACTION.has(command.action)) throw notMember(err, "track.action", command.action, VALUES_TRACK_ACTION);
-  if ((command.x0 & 0xffff) !== command.x0) throw badInteger(err, "track.x0", command.x0, 0, 65535);
-  if (!(command.x0 >= 0 && command.x0 <= 10000)) throw outOfRanges(err, "track.x0", command.x0, [[0, 10000]]);
-  if ((command.y0 & 0xffff) !== command.y0) throw badInteger(err, "track.y0", command.y0, 0, 65535);
-  if (!(command.y0 >= 0 && command.y0 <= 10000)) throw outOfRanges(err, "track.y0", command.y0, [[0, 10000]]);
-  if ((command.x1 & 0xffff) !== command.x1) throw badInteger(err, "track.x1", command.x1, 0, 65535);
-  if (!(command.x1 >= 0 && command.x1 <= 10000)) throw outOfRanges(err, "track.x1", command.x1, [[0, 10000]]);
-  if ((command.y1 & 0xffff) !== command.y1) throw badInteger(err, "track.y1", command.y1, 0, 65535);
-  if (!(command.y1 >= 0 && command.y1 <= 10000)) throw outOfRanges(err, "track.y1", command.y1, [[0, 10000]]);
-}
-
-/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
-export function checkClickToAim(command: ClickToAim, err: ErrorClass): void {
-  if ((command.x & 0xffff) !== command.x) throw badInteger(err, "click_to_aim.x", command.x, 0, 65535);
-  if (!(command.x >= 0 && command.x <= 10000)) throw outOfRanges(err, "click_to_aim.x", command.x, [[0, 10000]]);
-  if ((command.y & 0xffff) !== command.y) throw badInteger(err, "click_to_aim.y", command.y, 0, 65535);
-  if (!(command.y >= 0 && command.y <= 10000)) throw outOfRanges(err, "click_to_aim.y", command.y, [[0, 10000]]);
-}
-
-/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
-export function checkShutter(command: Shutter, err: ErrorClass): void {
-  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "shutter.cameras", command.cameras, 0, 255);
-}
-
-/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
-export function checkRecord(command: Record, err: ErrorClass): void {
-  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "record.cameras", command.cameras, 0, 255);
-}
-
-/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
-export function checkZoomIn(command: ZoomIn, err: ErrorClass): void {
-  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "zoom_in.cameras", command.cameras, 0, 255);
-}
-
-/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
-export function checkZoomOut(command: ZoomOut, err: ErrorClass): void {
-  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "zoom_out.cameras", command.cameras, 0, 255);
-}
-
-/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
-export function checkZoomStop(command: ZoomStop, err: ErrorClass): void {
-  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "zoom_stop.cameras", command.cameras, 0, 255);
-}
-
-/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
-export function checkZoomTo(command: ZoomTo, err: ErrorClass): void {
-  if ((command.cameras & 0xff) !== command.cameras) throw badInteger(err, "zoom_to.cameras", command.cameras, 0, 255);
-  if ((command.zoom << 16) >> 16 !== command.zoom) throw badInteger(err, "zoom_to.zoom", command.zoom, -32768, 32767);
-  if (!((command.zoom >= -32768 && command.zoom <= -10) || (command.zoom >= 1 && command.zoom <= 10000))) throw outOfRanges(err, "zoom_to.zoom", command.zoom, [[-32768, -10], [1, 10000]]);
+  if (command.command === null) {
+    return command.order;
+  }
+  if (!Object.hasOwn(ORDER_OF, command.command)) {
+    throw unknownName(InvalidValue, command);
+  }
+  return ORDER_OF[command.command];
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
@@ -1297,38 +399,15 @@ export function checkPalette(command: Palette, err: ErrorClass): void {
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
-export function checkNightVision(command: NightVision, err: ErrorClass): void {
-  if ((command.mode & 0xff) !== command.mode) throw badInteger(err, "night_vision.mode", command.mode, 0, 255);
-  if (!VALUES_NIGHT_VISION_MODE.has(command.mode)) throw notMember(err, "night_vision.mode", command.mode, VALUES_NIGHT_VISION_MODE);
-}
-
-/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
-export function checkOsd(command: Osd, err: ErrorClass): void {
-  if ((command.display & 0xff) !== command.display) throw badInteger(err, "osd.display", command.display, 0, 255);
-  if (!VALUES_ON_OFF.has(command.display)) throw notMember(err, "osd.display", command.display, VALUES_ON_OFF);
-}
-
-/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
 export function checkPip(command: Pip, err: ErrorClass): void {
   if ((command.mode & 0xff) !== command.mode) throw badInteger(err, "pip.mode", command.mode, 0, 255);
   if (!(command.mode >= 0 && command.mode <= 0)) throw outOfRanges(err, "pip.mode", command.mode, [[0, 0]]);
 }
 
-/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
-export function checkLighting(command: Lighting, err: ErrorClass): void {
-  if ((command.intensity & 0xff) !== command.intensity) throw badInteger(err, "lighting.intensity", command.intensity, 0, 255);
-}
-
-/** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
-export function checkRanging(command: Ranging, err: ErrorClass): void {
-  if ((command.mode & 0xff) !== command.mode) throw badInteger(err, "ranging.mode", command.mode, 0, 255);
-  if (!VALUES_RANGING_MODE.has(command.mode)) throw notMember(err, "ranging.mode", command.mode, VALUES_RANGING_MODE);
-}
-
 /**
- * Throws `err` (InvalidValue by default) unless `command` can be encoded: its parameters within
- * their ranges and enums, an unknown order really undefined and its payload at most
- * 185 bytes.
+ * Throws `err` (InvalidValue by default) unless `command` can be encoded: its `command` a name of
+ * this version, its parameters within their ranges and enums, an unknown order really undefined
+ * and its payload at most 185 bytes.
  */
 export function checkCommand(command: Command, err: ErrorClass = InvalidValue): void {
   switch (command.command) {
@@ -1377,6 +456,17 @@ export function checkCommand(command: Command, err: ErrorClass = InvalidValue): 
     case "ranging":
       checkRanging(command, err);
       return;
+    case "null":
+    case "calibration":
+    case "neutral":
+    case "fpv":
+    case "head_lock":
+    case "head_follow":
+    case "orthoview":
+    case "euler_control":
+    case "gaze_lock":
+    case "focus":
+      return;
     case null: {
       checkInteger(err, "order", command.order, 0, 255);
       const known = COMMANDS.get(command.order);
@@ -1387,13 +477,13 @@ export function checkCommand(command: Command, err: ErrorClass = InvalidValue): 
       return;
     }
     default:
-      return;
+      throw unknownName(err, command);
   }
 }
 
 /** The number of parameter bytes of `command` (checked). */
 export function paramsLength(command: Command): number {
-  return command.command === null ? command.payload.length : (COMMANDS.get(ORDER_OF[command.command])?.paramSize ?? 0);
+  return command.command === null ? command.payload.length : (COMMANDS.get(orderOf(command))?.paramSize ?? 0);
 }
 
 /**
@@ -1413,78 +503,27 @@ export function writeParams(command: Command, view: DataView, data: Uint8Array, 
     case "gaze_lock":
       return 0;
     case "gaze_guide":
-      checkGazeGuide(command, InvalidValue);
-      view.setInt32(at, command.lon, true);
-      view.setInt32(at + 4, command.lat, true);
-      view.setInt32(at + 8, command.alt, true);
-      return 12;
     case "track":
-      checkTrack(command, InvalidValue);
-      view.setUint8(at, 0x01);
-      view.setUint8(at + 1, command.action);
-      view.setUint16(at + 2, command.x0, true);
-      view.setUint16(at + 4, command.y0, true);
-      view.setUint16(at + 6, command.x1, true);
-      view.setUint16(at + 8, command.y1, true);
-      return 10;
     case "click_to_aim":
-      checkClickToAim(command, InvalidValue);
-      view.setUint8(at, 0x01);
-      view.setUint16(at + 1, command.x, true);
-      view.setUint16(at + 3, command.y, true);
-      return 5;
     case "shutter":
-      checkShutter(command, InvalidValue);
-      view.setUint8(at, command.cameras);
-      return 1;
     case "record":
-      checkRecord(command, InvalidValue);
-      view.setUint8(at, command.cameras);
-      return 1;
     case "zoom_in":
-      checkZoomIn(command, InvalidValue);
-      view.setUint8(at, command.cameras);
-      return 1;
     case "zoom_out":
-      checkZoomOut(command, InvalidValue);
-      view.setUint8(at, command.cameras);
-      return 1;
     case "zoom_stop":
-      checkZoomStop(command, InvalidValue);
-      view.setUint8(at, command.cameras);
-      return 1;
     case "zoom_to":
-      checkZoomTo(command, InvalidValue);
-      view.setUint8(at, command.cameras);
-      view.setInt16(at + 1, command.zoom, true);
-      return 3;
     case "focus":
-      view.setUint8(at, 0x01);
-      return 1;
+    case "night_vision":
+    case "osd":
+    case "lighting":
+    case "ranging":
+      return newestWriteParams(command, view, data, at); // the same command: V0.2 writes it
     case "palette":
       checkPalette(command, InvalidValue);
       view.setUint8(at, 0x02);
       view.setUint8(at + 1, command.palette);
       return 2;
-    case "night_vision":
-      checkNightVision(command, InvalidValue);
-      view.setUint8(at, 0x01);
-      view.setUint8(at + 1, command.mode);
-      return 2;
-    case "osd":
-      checkOsd(command, InvalidValue);
-      view.setUint8(at, command.display);
-      return 1;
     case "pip":
       checkPip(command, InvalidValue);
-      view.setUint8(at, command.mode);
-      return 1;
-    case "lighting":
-      checkLighting(command, InvalidValue);
-      view.setUint8(at, command.intensity);
-      return 1;
-    case "ranging":
-      checkRanging(command, InvalidValue);
       view.setUint8(at, command.mode);
       return 1;
     case null:
@@ -1492,7 +531,7 @@ export function writeParams(command: Command, view: DataView, data: Uint8Array, 
       data.set(command.payload, at);
       return command.payload.length;
     default:
-      return 0;
+      throw unknownName(InvalidValue, command);
   }
 }
 
@@ -1511,175 +550,34 @@ function badConstant(name: string, offset: number, value: number, expected: numb
 export function readParams(order: number, view: DataView, data: Uint8Array, start: number, end: number): Command {
   const size = end - start;
   switch (order) {
-    case 0x00: {
-      if (size !== 0) {
-        throw badSize("null", size, 0);
-      }
-      return { command: "null" };
-    }
-    case 0x01: {
-      if (size !== 0) {
-        throw badSize("calibration", size, 0);
-      }
-      return { command: "calibration" };
-    }
-    case 0x03: {
-      if (size !== 0) {
-        throw badSize("neutral", size, 0);
-      }
-      return { command: "neutral" };
-    }
+    case 0x00:
+    case 0x01:
+    case 0x03:
+    case 0x11:
+    case 0x12:
+    case 0x13:
+    case 0x14:
+    case 0x15:
+    case 0x16:
+    case 0x17:
+    case 0x1A:
+    case 0x20:
+    case 0x21:
+    case 0x22:
+    case 0x23:
+    case 0x24:
+    case 0x25:
+    case 0x26:
+    case 0x2B:
+    case 0x73:
+    case 0x80:
+    case 0x81:
+      return newestReadParams(order, view, data, start, end) as Command; // the same command: V0.2 reads it
     case 0x10: {
       if (size !== 0) {
         throw badSize("fpv", size, 0);
       }
       return { command: "fpv" };
-    }
-    case 0x11: {
-      if (size !== 0) {
-        throw badSize("head_lock", size, 0);
-      }
-      return { command: "head_lock" };
-    }
-    case 0x12: {
-      if (size !== 0) {
-        throw badSize("head_follow", size, 0);
-      }
-      return { command: "head_follow" };
-    }
-    case 0x13: {
-      if (size !== 0) {
-        throw badSize("orthoview", size, 0);
-      }
-      return { command: "orthoview" };
-    }
-    case 0x14: {
-      if (size !== 0) {
-        throw badSize("euler_control", size, 0);
-      }
-      return { command: "euler_control" };
-    }
-    case 0x15: {
-      if (size !== 12) {
-        throw badSize("gaze_guide", size, 12);
-      }
-      const command: GazeGuide = {
-        command: "gaze_guide",
-        lon: view.getInt32(start, true),
-        lat: view.getInt32(start + 4, true),
-        alt: view.getInt32(start + 8, true),
-      };
-      return command;
-    }
-    case 0x16: {
-      if (size !== 0) {
-        throw badSize("gaze_lock", size, 0);
-      }
-      return { command: "gaze_lock" };
-    }
-    case 0x17: {
-      if (size !== 10) {
-        throw badSize("track", size, 10);
-      }
-      if (view.getUint8(start) !== 0x01) {
-        throw badConstant("track", 0, view.getUint8(start), 0x01);
-      }
-      const command: Track = {
-        command: "track",
-        action: view.getUint8(start + 1),
-        x0: view.getUint16(start + 2, true),
-        y0: view.getUint16(start + 4, true),
-        x1: view.getUint16(start + 6, true),
-        y1: view.getUint16(start + 8, true),
-      };
-      checkTrack(command, BadParams);
-      return command;
-    }
-    case 0x1A: {
-      if (size !== 5) {
-        throw badSize("click_to_aim", size, 5);
-      }
-      if (view.getUint8(start) !== 0x01) {
-        throw badConstant("click_to_aim", 0, view.getUint8(start), 0x01);
-      }
-      const command: ClickToAim = {
-        command: "click_to_aim",
-        x: view.getUint16(start + 1, true),
-        y: view.getUint16(start + 3, true),
-      };
-      checkClickToAim(command, BadParams);
-      return command;
-    }
-    case 0x20: {
-      if (size !== 1) {
-        throw badSize("shutter", size, 1);
-      }
-      const command: Shutter = {
-        command: "shutter",
-        cameras: view.getUint8(start),
-      };
-      return command;
-    }
-    case 0x21: {
-      if (size !== 1) {
-        throw badSize("record", size, 1);
-      }
-      const command: Record = {
-        command: "record",
-        cameras: view.getUint8(start),
-      };
-      return command;
-    }
-    case 0x22: {
-      if (size !== 1) {
-        throw badSize("zoom_in", size, 1);
-      }
-      const command: ZoomIn = {
-        command: "zoom_in",
-        cameras: view.getUint8(start),
-      };
-      return command;
-    }
-    case 0x23: {
-      if (size !== 1) {
-        throw badSize("zoom_out", size, 1);
-      }
-      const command: ZoomOut = {
-        command: "zoom_out",
-        cameras: view.getUint8(start),
-      };
-      return command;
-    }
-    case 0x24: {
-      if (size !== 1) {
-        throw badSize("zoom_stop", size, 1);
-      }
-      const command: ZoomStop = {
-        command: "zoom_stop",
-        cameras: view.getUint8(start),
-      };
-      return command;
-    }
-    case 0x25: {
-      if (size !== 3) {
-        throw badSize("zoom_to", size, 3);
-      }
-      const command: ZoomTo = {
-        command: "zoom_to",
-        cameras: view.getUint8(start),
-        zoom: view.getInt16(start + 1, true),
-      };
-      checkZoomTo(command, BadParams);
-      return command;
-    }
-    case 0x26: {
-      if (size !== 1) {
-        throw badSize("focus", size, 1);
-      }
-      if (view.getUint8(start) !== 0x01) {
-        throw badConstant("focus", 0, view.getUint8(start), 0x01);
-      }
-      return { command: "focus" };
     }
     case 0x2A: {
       if (size !== 2) {
@@ -1695,31 +593,6 @@ export function readParams(order: number, view: DataView, data: Uint8Array, star
       checkPalette(command, BadParams);
       return command;
     }
-    case 0x2B: {
-      if (size !== 2) {
-        throw badSize("night_vision", size, 2);
-      }
-      if (view.getUint8(start) !== 0x01) {
-        throw badConstant("night_vision", 0, view.getUint8(start), 0x01);
-      }
-      const command: NightVision = {
-        command: "night_vision",
-        mode: view.getUint8(start + 1),
-      };
-      checkNightVision(command, BadParams);
-      return command;
-    }
-    case 0x73: {
-      if (size !== 1) {
-        throw badSize("osd", size, 1);
-      }
-      const command: Osd = {
-        command: "osd",
-        display: view.getUint8(start),
-      };
-      checkOsd(command, BadParams);
-      return command;
-    }
     case 0x74: {
       if (size !== 1) {
         throw badSize("pip", size, 1);
@@ -1731,42 +604,9 @@ export function readParams(order: number, view: DataView, data: Uint8Array, star
       checkPip(command, BadParams);
       return command;
     }
-    case 0x80: {
-      if (size !== 1) {
-        throw badSize("lighting", size, 1);
-      }
-      const command: Lighting = {
-        command: "lighting",
-        intensity: view.getUint8(start),
-      };
-      return command;
-    }
-    case 0x81: {
-      if (size !== 1) {
-        throw badSize("ranging", size, 1);
-      }
-      const command: Ranging = {
-        command: "ranging",
-        mode: view.getUint8(start),
-      };
-      checkRanging(command, BadParams);
-      return command;
-    }
     default:
       return { command: null, order, payload: data.slice(start, end) };
   }
-}
-
-/**
- * The GCU's order byte and execution state.
- *
- * `state` is null when the GCU sent no execution state. For an order the spec does not define,
- * `raw` holds the bytes after the order and `state` is null; otherwise `raw` is null.
- */
-export interface Feedback {
-  order: number;
-  state: number | null;
-  raw: Uint8Array | null;
 }
 
 /** Throws `err` (InvalidValue by default) unless `feedback` can be encoded. */

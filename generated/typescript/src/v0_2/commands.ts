@@ -12,8 +12,8 @@
  * @module
  */
 
-import { BadParams, InvalidValue, type ErrorClass } from "../errors.js";
-import { badInteger, checkBytes, checkInteger, hexByte, notMember, outOfRanges, type FieldInfo } from "../fields.js";
+import { BadParams, InvalidValue, type ErrorClass, type GcuError } from "../errors.js";
+import { badInteger, checkBytes, checkInteger, hexByte, notMember, outOfRanges, show, type FieldInfo } from "../fields.js";
 import { ImageReverseMode, IsothermMode, NightVisionMode, OnOff, OsdCoordSource, RangingMode, TrackAction } from "./enums.js";
 
 /** The most bytes a packet carries after its order byte (bytes 70..S-3). */
@@ -73,22 +73,25 @@ const VALUES_ISOTHERM_MODE: ReadonlySet<number> = new Set(Object.values(Isotherm
 const VALUES_RANGING_MODE: ReadonlySet<number> = new Set(Object.values(RangingMode));
 
 /**
- * Null (order 0x00). Separates commands with the same order (see transport.repeat_rule). */
+ * Null (order 0x00). Separates commands with the same order (see transport.repeat_rule).
+ */
 export interface Null {
   readonly command: "null";
 }
 
 /**
- * Calibration (order 0x01). The pod must keep static while calibrating, which lasts a few seconds. */
+ * Calibration (order 0x01). The pod must keep static while calibrating, which lasts a few seconds.
+ */
 export interface Calibration {
   readonly command: "calibration";
 }
 
 /**
- * Neutral (order 0x03). Head lock and head follow: the pod returns its pitch and yaw to neutral without switching
- * mode. Orthoview: returns its yaw to neutral. No response in angle control, Euler angle
- * control, gaze, track and FPV modes. The control values should be invalid while this
- * command is in progress. *
+ * Neutral (order 0x03). Head lock and head follow: the pod returns its pitch and yaw to neutral
+ * without switching mode. Orthoview: returns its yaw to neutral. No response in angle control,
+ * Euler angle control, gaze, track and FPV modes. The control values should be invalid while this
+ * command is in progress.
+ *
  * See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
  */
 export interface Neutral {
@@ -96,26 +99,31 @@ export interface Neutral {
 }
 
 /**
- * Angle control (order 0x10). Roll and pitch are desired Euler angles, yaw the desired relative angle. */
+ * Angle control (order 0x10). Roll and pitch are desired Euler angles, yaw the desired relative
+ * angle.
+ */
 export interface AngleControl {
   readonly command: "angle_control";
 }
 
 /**
- * Head lock (order 0x11). */
+ * Head lock (order 0x11).
+ */
 export interface HeadLock {
   readonly command: "head_lock";
 }
 
 /**
- * Head follow (order 0x12). The yaw follows the carrier when its control value is 0 or invalid. */
+ * Head follow (order 0x12). The yaw follows the carrier when its control value is 0 or invalid.
+ */
 export interface HeadFollow {
   readonly command: "head_follow";
 }
 
 /**
- * Orthoview (order 0x13). Pitch is held at -90 deg Euler angle. The yaw follows the carrier when its control value
- * is 0 or invalid after switching from head follow. *
+ * Orthoview (order 0x13). Pitch is held at -90 deg Euler angle. The yaw follows the carrier when
+ * its control value is 0 or invalid after switching from head follow.
+ *
  * See erratum E-NEUTRAL-ORTHOVIEW-ORDER.
  */
 export interface Orthoview {
@@ -123,15 +131,17 @@ export interface Orthoview {
 }
 
 /**
- * Euler angle control (order 0x14). */
+ * Euler angle control (order 0x14).
+ */
 export interface EulerControl {
   readonly command: "euler_control";
 }
 
 /**
- * Gaze (geo-coordinates guide) (order 0x15). The pod constantly aims at the given geo-coordinate point while the control values are 0
- * or invalid; when they are valid and not 0 it switches to gaze (geo-target lock). Needs
- * valid carrier INS data. *
+ * Gaze (geo-coordinates guide) (order 0x15). The pod constantly aims at the given geo-coordinate
+ * point while the control values are 0 or invalid; when they are valid and not 0 it switches to
+ * gaze (geo-target lock). Needs valid carrier INS data.
+ *
  * See erratum E-GAZE-GUIDE-CONTROL-VALUES.
  */
 export interface GazeGuide {
@@ -145,15 +155,17 @@ export interface GazeGuide {
 }
 
 /**
- * Gaze (geo-target lock) (order 0x16). The pod constantly aims at the geographic target in the centre of view while the control
- * values are 0 or invalid. Needs valid carrier INS data. */
+ * Gaze (geo-target lock) (order 0x16). The pod constantly aims at the geographic target in the
+ * centre of view while the control values are 0 or invalid. Needs valid carrier INS data.
+ */
 export interface GazeLock {
   readonly command: "gaze_lock";
 }
 
 /**
- * Track (order 0x17). Realised by the pod's built-in image processing unit. Screen coordinates: origin
- * top-left, X rightwards, Y downwards; the screen spans [0,0]..[10000,10000]. *
+ * Track (order 0x17). Realised by the pod's built-in image processing unit. Screen coordinates:
+ * origin top-left, X rightwards, Y downwards; the screen spans [0,0]..[10000,10000].
+ *
  * Constant parameter byte: 0 = 0x01.
  */
 export interface Track {
@@ -171,8 +183,9 @@ export interface Track {
 }
 
 /**
- * Click to aim (order 0x1A). Aims at the given screen point, then switches to head lock. The control values should be
- * invalid while this command is in progress. *
+ * Click to aim (order 0x1A). Aims at the given screen point, then switches to head lock. The
+ * control values should be invalid while this command is in progress.
+ *
  * Constant parameter byte: 0 = 0x01.
  */
 export interface ClickToAim {
@@ -184,14 +197,16 @@ export interface ClickToAim {
 }
 
 /**
- * FPV (order 0x1C). The control values are desired relative angles between pod and carrier; the pod follows
- * the carrier while they are invalid. */
+ * FPV (order 0x1C). The control values are desired relative angles between pod and carrier; the pod
+ * follows the carrier while they are invalid.
+ */
 export interface Fpv {
   readonly command: "fpv";
 }
 
 /**
- * OSD coordinate (order 0x06). */
+ * OSD coordinate (order 0x06).
+ */
 export interface OsdCoordinate {
   readonly command: "osd_coordinate";
   /** u8, enum OsdCoordSource. */
@@ -199,7 +214,8 @@ export interface OsdCoordinate {
 }
 
 /**
- * Image auto reverse (order 0x07). */
+ * Image auto reverse (order 0x07).
+ */
 export interface ImageReverse {
   readonly command: "image_reverse";
   /** u8, enum ImageReverseMode. */
@@ -207,7 +223,8 @@ export interface ImageReverse {
 }
 
 /**
- * Time zone (order 0x08). */
+ * Time zone (order 0x08).
+ */
 export interface TimeZone {
   readonly command: "time_zone";
   /** s8. Hours from UTC (TT: S8) */
@@ -215,7 +232,8 @@ export interface TimeZone {
 }
 
 /**
- * Shutter (order 0x20). *
+ * Shutter (order 0x20).
+ *
  * See erratum E-SHUTTER-RECORD-PARAM.
  */
 export interface Shutter {
@@ -225,8 +243,10 @@ export interface Shutter {
 }
 
 /**
- * Start/stop recording (order 0x21). Starts or stops recording (the document's title is 'Start/stop recording'; whether the
- * pod toggles or reads the byte as start/stop is open, see E-SHUTTER-RECORD-PARAM). *
+ * Start/stop recording (order 0x21). Starts or stops recording (the document's title is 'Start/stop
+ * recording'; whether the pod toggles or reads the byte as start/stop is open, see
+ * E-SHUTTER-RECORD-PARAM).
+ *
  * See erratum E-SHUTTER-RECORD-PARAM.
  */
 export interface Record {
@@ -236,7 +256,8 @@ export interface Record {
 }
 
 /**
- * Zoom in continuously (order 0x22). */
+ * Zoom in continuously (order 0x22).
+ */
 export interface ZoomIn {
   readonly command: "zoom_in";
   /** u8, camera mask (bit n = camera n+1). KK: cameras to operate */
@@ -244,7 +265,8 @@ export interface ZoomIn {
 }
 
 /**
- * Zoom out continuously (order 0x23). */
+ * Zoom out continuously (order 0x23).
+ */
 export interface ZoomOut {
   readonly command: "zoom_out";
   /** u8, camera mask (bit n = camera n+1). KK: cameras to operate */
@@ -252,7 +274,8 @@ export interface ZoomOut {
 }
 
 /**
- * Zoom stop (order 0x24). */
+ * Zoom stop (order 0x24).
+ */
 export interface ZoomStop {
   readonly command: "zoom_stop";
   /** u8, camera mask (bit n = camera n+1). KK: cameras to operate */
@@ -260,10 +283,11 @@ export interface ZoomStop {
 }
 
 /**
- * Zoom to specified rate (order 0x25). A negative ZZ is the desired zoom rate, resolution 0.1x (-10 is 1x, -150 is 15x). A
- * positive ZZ is the desired fraction of the zoom range: 1 is the minimum rate, 10000 the
- * maximum (on a 30x camera -10 and 1 give 1x, -150 and 5000 give 15x, -300 and 10000 give
- * 30x). The attainable maximum depends on the product. */
+ * Zoom to specified rate (order 0x25). A negative ZZ is the desired zoom rate, resolution 0.1x (-10
+ * is 1x, -150 is 15x). A positive ZZ is the desired fraction of the zoom range: 1 is the minimum
+ * rate, 10000 the maximum (on a 30x camera -10 and 1 give 1x, -150 and 5000 give 15x, -300 and
+ * 10000 give 30x). The attainable maximum depends on the product.
+ */
 export interface ZoomTo {
   readonly command: "zoom_to";
   /** u8, camera mask (bit n = camera n+1). KK: cameras to operate */
@@ -273,7 +297,8 @@ export interface ZoomTo {
 }
 
 /**
- * Focus (order 0x26). *
+ * Focus (order 0x26).
+ *
  * Constant parameter byte: 0 = 0x01.
  */
 export interface Focus {
@@ -281,7 +306,9 @@ export interface Focus {
 }
 
 /**
- * Palette (order 0x2A). The leading 0x02 and the fail state 0x02 read as the camera-2 (thermal) mask. *
+ * Palette (order 0x2A). The leading 0x02 and the fail state 0x02 read as the camera-2 (thermal)
+ * mask.
+ *
  * Constant parameter byte: 0 = 0x02.
  */
 export interface Palette {
@@ -291,7 +318,8 @@ export interface Palette {
 }
 
 /**
- * Night vision (order 0x2B). *
+ * Night vision (order 0x2B).
+ *
  * Constant parameter byte: 0 = 0x01.
  */
 export interface NightVision {
@@ -301,8 +329,9 @@ export interface NightVision {
 }
 
 /**
- * Area temperature measurement (order 0x30). Measurement area corners in screen coordinates (origin top-left, X rightwards, Y
- * downwards, [0,0]..[10000,10000]). *
+ * Area temperature measurement (order 0x30). Measurement area corners in screen coordinates (origin
+ * top-left, X rightwards, Y downwards, [0,0]..[10000,10000]).
+ *
  * Constant parameter byte: 0 = 0x02.
  */
 export interface AreaTemp {
@@ -320,7 +349,8 @@ export interface AreaTemp {
 }
 
 /**
- * Temperature alert (order 0x31). *
+ * Temperature alert (order 0x31).
+ *
  * See erratum E-TEMP-ALERT-TT-TEXT.
  *
  * Constant parameter byte: 0 = 0x02.
@@ -336,7 +366,8 @@ export interface TempAlert {
 }
 
 /**
- * Isotherm (order 0x32). *
+ * Isotherm (order 0x32).
+ *
  * See erratum E-ISOTHERM-ORDER.
  *
  * Constant parameter byte: 0 = 0x02.
@@ -352,7 +383,8 @@ export interface Isotherm {
 }
 
 /**
- * Spot temperature measurement (order 0x33). *
+ * Spot temperature measurement (order 0x33).
+ *
  * See erratum E-SPOT-TEMP-OFF-COORDINATES.
  *
  * Constant parameter byte: 0 = 0x02.
@@ -368,7 +400,8 @@ export interface SpotTemp {
 }
 
 /**
- * OSD (order 0x73). *
+ * OSD (order 0x73).
+ *
  * See erratum E-OSD-PARAM-MEANING.
  */
 export interface Osd {
@@ -378,7 +411,8 @@ export interface Osd {
 }
 
 /**
- * Pic-in-pic (order 0x74). */
+ * Pic-in-pic (order 0x74).
+ */
 export interface Pip {
   readonly command: "pip";
   /** u8, [0, 4]. TT: desired pic-in-pic mode; 0x00 - next pic-in-pic option */
@@ -386,7 +420,8 @@ export interface Pip {
 }
 
 /**
- * Target detection (order 0x75). */
+ * Target detection (order 0x75).
+ */
 export interface Detection {
   readonly command: "detection";
   /** u8, enum OnOff. */
@@ -394,7 +429,8 @@ export interface Detection {
 }
 
 /**
- * Zoom camera digital zoom (order 0x76). */
+ * Zoom camera digital zoom (order 0x76).
+ */
 export interface DigitalZoom {
   readonly command: "digital_zoom";
   /** u8, enum OnOff. */
@@ -402,8 +438,9 @@ export interface DigitalZoom {
 }
 
 /**
- * Lighting (order 0x80). Turning the light on turns night vision on too; turning it off does not turn night vision
- * off. *
+ * Lighting (order 0x80). Turning the light on turns night vision on too; turning it off does not
+ * turn night vision off.
+ *
  * See erratum E-LIGHTING-OFF.
  */
 export interface Lighting {
@@ -413,7 +450,8 @@ export interface Lighting {
 }
 
 /**
- * Continuous ranging (order 0x81). */
+ * Continuous ranging (order 0x81).
+ */
 export interface Ranging {
   readonly command: "ranging";
   /** u8, enum RangingMode. */
@@ -1901,9 +1939,21 @@ export const ORDER_OF: { readonly [name in CommandName]: number } = {
   ranging: 0x81,
 };
 
-/** The order byte of `command`. */
+/** The error for a command object whose `command` is no command name of this version (nor null). */
+function unknownName(err: ErrorClass, command: unknown): GcuError {
+  const name = (command as { command: unknown }).command;
+  return new err(`command: ${show(name)} is not a command of protocol V0.2 (an undefined order is given as { command: null, order, payload })`);
+}
+
+/** The order byte of `command`; InvalidValue when its `command` names no command of this version. */
 export function orderOf(command: Command): number {
-  return command.command === null ? command.order : ORDER_OF[command.command];
+  if (command.command === null) {
+    return command.order;
+  }
+  if (!Object.hasOwn(ORDER_OF, command.command)) {
+    throw unknownName(InvalidValue, command);
+  }
+  return ORDER_OF[command.command];
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
@@ -2072,9 +2122,9 @@ export function checkRanging(command: Ranging, err: ErrorClass): void {
 }
 
 /**
- * Throws `err` (InvalidValue by default) unless `command` can be encoded: its parameters within
- * their ranges and enums, an unknown order really undefined and its payload at most
- * 185 bytes.
+ * Throws `err` (InvalidValue by default) unless `command` can be encoded: its `command` a name of
+ * this version, its parameters within their ranges and enums, an unknown order really undefined
+ * and its payload at most 185 bytes.
  */
 export function checkCommand(command: Command, err: ErrorClass = InvalidValue): void {
   switch (command.command) {
@@ -2150,6 +2200,18 @@ export function checkCommand(command: Command, err: ErrorClass = InvalidValue): 
     case "ranging":
       checkRanging(command, err);
       return;
+    case "null":
+    case "calibration":
+    case "neutral":
+    case "angle_control":
+    case "head_lock":
+    case "head_follow":
+    case "orthoview":
+    case "euler_control":
+    case "gaze_lock":
+    case "fpv":
+    case "focus":
+      return;
     case null: {
       checkInteger(err, "order", command.order, 0, 255);
       const known = COMMANDS.get(command.order);
@@ -2160,13 +2222,13 @@ export function checkCommand(command: Command, err: ErrorClass = InvalidValue): 
       return;
     }
     default:
-      return;
+      throw unknownName(err, command);
   }
 }
 
 /** The number of parameter bytes of `command` (checked). */
 export function paramsLength(command: Command): number {
-  return command.command === null ? command.payload.length : (COMMANDS.get(ORDER_OF[command.command])?.paramSize ?? 0);
+  return command.command === null ? command.payload.length : (COMMANDS.get(orderOf(command))?.paramSize ?? 0);
 }
 
 /**
@@ -2316,7 +2378,7 @@ export function writeParams(command: Command, view: DataView, data: Uint8Array, 
       data.set(command.payload, at);
       return command.payload.length;
     default:
-      return 0;
+      throw unknownName(InvalidValue, command);
   }
 }
 

@@ -8,7 +8,7 @@
 import { InvalidValue, MissingField, UnknownField } from "../errors.js";
 import { LIMITS, checkInteger, hexByte, show, toHex } from "../fields.js";
 import { frameFromDict, frameToDict, hexValue, mapping, noUnknown, optional, take, type PacketDict } from "../dicts.js";
-import { COMMANDS, ORDER_OF, checkCommand, checkFeedback, type Command } from "./commands.js";
+import { COMMANDS, checkCommand, checkFeedback, orderOf, type Command } from "./commands.js";
 import {
   HOST_MAIN_FIELDS,
   HOST_SUB_FIELDS,
@@ -34,7 +34,7 @@ export function toDict(packet: Packet): PacketDict {
     if (command.command === null) {
       return { ...base, order: command.order, command: null, params: null, raw: toHex(command.payload) };
     }
-    const order = ORDER_OF[command.command];
+    const order = orderOf(command);
     const values = command as unknown as Readonly<Record<string, number>>;
     const params: Record<string, number> = {};
     for (const p of COMMANDS.get(order)?.params ?? []) {

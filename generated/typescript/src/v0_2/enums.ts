@@ -9,6 +9,8 @@
  * @module
  */
 
+import { memberNames } from "../fields.js";
+
 /** Pod operating mode (GCU byte 5). The modes are entered with the order of the same code. */
 export const PodMode = Object.freeze({
   /** Angle control (named FPV in V2.0.2, angle control 1 in V2.0.5) */
@@ -161,16 +163,16 @@ export type RangingMode = (typeof RangingMode)[keyof typeof RangingMode];
 
 /** Every enum by its spec name: value -> member name. */
 export const ENUMS: ReadonlyMap<string, ReadonlyMap<number, string>> = new Map([
-  ["pod_mode", new Map([[0x10, "ANGLE_CONTROL"], [0x11, "HEAD_LOCK"], [0x12, "HEAD_FOLLOW"], [0x13, "ORTHOVIEW"], [0x14, "EULER_CONTROL"], [0x16, "GAZE"], [0x17, "TRACK"], [0x1C, "FPV"]])],
-  ["sub_request", new Map([[0x00, "NONE"], [0x01, "SUB_FRAME_1"]])],
-  ["pod_code", new Map([[0x00, "Z_6A"], [0x02, "Z_6C"], [0x19, "Z_8RB"], [0x1A, "Z_8RC"], [0x1F, "Z_9B_V3"], [0x28, "D_80AI"], [0x29, "D_90AI"], [0x2C, "D_80PRO"], [0x2D, "D_90PRO_TA"], [0x31, "Z_1PRO"], [0x32, "Z_1MINI"], [0x34, "Z_2MINI"], [0x35, "D_125AI_T"], [0x37, "D_90DE"], [0x39, "D_125AI_V"], [0x3A, "Z_9B_V4_T"], [0x3B, "Z_9B_V4_V"], [0x3C, "D_90PRO_VA"], [0x3D, "D_90PRO_T"], [0x3E, "D_90PRO_V"]])],
-  ["on_off", new Map([[0x00, "OFF"], [0x01, "ON"]])],
-  ["track_action", new Map([[0x00, "EXIT"], [0x01, "START"]])],
-  ["osd_coord_source", new Map([[0x00, "CARRIER"], [0x01, "TARGET"]])],
-  ["image_reverse_mode", new Map([[0x00, "AUTO_ON"], [0x01, "AUTO_OFF"]])],
-  ["night_vision_mode", new Map([[0x00, "OFF"], [0x01, "ON"], [0x02, "AUTO"]])],
-  ["isotherm_mode", new Map([[0x00, "OFF"], [0x01, "INTERVAL"]])],
-  ["ranging_mode", new Map([[0x00, "OFF"], [0x02, "ON"]])],
+  ["pod_mode", memberNames(PodMode)],
+  ["sub_request", memberNames(SubRequest)],
+  ["pod_code", memberNames(PodCode)],
+  ["on_off", memberNames(OnOff)],
+  ["track_action", memberNames(TrackAction)],
+  ["osd_coord_source", memberNames(OsdCoordSource)],
+  ["image_reverse_mode", memberNames(ImageReverseMode)],
+  ["night_vision_mode", memberNames(NightVisionMode)],
+  ["isotherm_mode", memberNames(IsothermMode)],
+  ["ranging_mode", memberNames(RangingMode)],
 ]);
 
 /** The member name of `value` in the enum `enumName` (a spec name), or `UNKNOWN_<value>`. */
