@@ -195,6 +195,7 @@ class ProtocolView:
     commands: tuple[CommandView, ...]  # spec order
     by_order: tuple[CommandView, ...]
     value_sets: tuple[m.Enum, ...]  # the enums whose VALUES_<ENUM> sets this version's own checks use
+    same_commands: bool  # older, and its commands are exactly the newest version's: Command is the same type
 
     @property
     def own_frames(self) -> tuple[FrameView, ...]:
@@ -336,6 +337,7 @@ def protocol(spec: m.Spec, protocols: Any) -> ProtocolView:
         commands=commands,
         by_order=tuple(sorted(commands, key=lambda c: c.command.order)),
         value_sets=_in_order(used, spec.command_enums),
+        same_commands=older and not own and len(commands) == len(newest.commands),
     )
 
 
