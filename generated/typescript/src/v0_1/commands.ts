@@ -386,10 +386,11 @@ export function orderOf(command: Command): number {
   if (command.command === null) {
     return command.order;
   }
-  if (!Object.hasOwn(ORDER_OF, command.command)) {
+  const order: number | undefined = ORDER_OF[command.command]; // undefined, or inherited (toString), for no name of it
+  if (typeof order !== "number") {
     throw unknownName(InvalidValue, command);
   }
-  return ORDER_OF[command.command];
+  return order;
 }
 
 /** Throws `err` naming the first parameter of `command` that is out of its range or enum. */
