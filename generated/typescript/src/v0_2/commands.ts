@@ -14,7 +14,10 @@
 
 import { BadParams, InvalidValue, type ErrorClass, type GcuError } from "../errors.js";
 import { badInteger, checkBytes, checkInteger, hexByte, notMember, outOfRanges, show, type FieldInfo } from "../fields.js";
+import { checkFeedbackIn, commandNameIn, failedCamerasIn, readFeedbackIn, stateNameIn, type Feedback } from "../feedback.js";
 import { ImageReverseMode, IsothermMode, NightVisionMode, OnOff, OsdCoordSource, RangingMode, TrackAction } from "./enums.js";
+
+export type { Feedback };
 
 /** The most bytes a packet carries after its order byte (bytes 70..S-3). */
 export const MAX_PAYLOAD = 185;
@@ -2770,77 +2773,27 @@ export function readParams(order: number, view: DataView, data: Uint8Array, star
   }
 }
 
-/**
- * The GCU's order byte and execution state.
- *
- * `state` is null when the GCU sent no execution state. For an order the spec does not define,
- * `raw` holds the bytes after the order and `state` is null; otherwise `raw` is null.
- */
-export interface Feedback {
-  order: number;
-  state: number | null;
-  raw: Uint8Array | null;
-}
-
 /** Throws `err` (InvalidValue by default) unless `feedback` can be encoded. */
 export function checkFeedback(feedback: Feedback, err: ErrorClass = InvalidValue): void {
-  checkInteger(err, "order", feedback.order, 0, 255);
-  const known = COMMANDS.get(feedback.order);
-  if (known === undefined) {
-    if (feedback.state !== null) {
-      throw new err(`order ${hexByte(feedback.order)} is not defined; give its bytes as raw, not state`);
-    }
-    if (feedback.raw === null) {
-      throw new err(`order ${hexByte(feedback.order)} is not defined: raw is required`);
-    }
-    checkBytes(err, "raw", feedback.raw, MAX_PAYLOAD, false);
-    return;
-  }
-  if (feedback.raw !== null) {
-    throw new err(`order ${hexByte(feedback.order)} is ${known.name}: raw is only for undefined orders`);
-  }
-  if (feedback.state !== null) {
-    if (!known.hasState) {
-      throw new err(`${known.name}: has no execution state`);
-    }
-    checkInteger(err, "state", feedback.state, 0, 255);
-  }
+  checkFeedbackIn(COMMANDS, feedback, err);
 }
 
 /** The feedback of `order` from the bytes after it, `data[start .. end)`; BadParams if they do not fit. */
 export function readFeedback(order: number, data: Uint8Array, start: number, end: number): Feedback {
-  const known = COMMANDS.get(order);
-  if (known === undefined) {
-    return { order, state: null, raw: data.slice(start, end) };
-  }
-  if (start === end) {
-    return { order, state: null, raw: null };
-  }
-  if (end - start !== 1 || !known.hasState) {
-    throw new BadParams(`${known.name}: ${String(end - start)} execution state bytes, expected ${known.hasState ? "1" : "0"}`);
-  }
-  return { order, state: data[start], raw: null };
+  return readFeedbackIn(COMMANDS, order, data, start, end);
 }
 
 /** The name of the command of `order`, or null when the spec does not define it. */
 export function commandName(order: number): CommandName | null {
-  return COMMANDS.get(order)?.name ?? null;
+  return commandNameIn(COMMANDS, order);
 }
 
 /** What the execution state means: its name, "failed_cameras", or null (no state, or unnamed). */
 export function stateName(feedback: Feedback): string | null {
-  const known = COMMANDS.get(feedback.order);
-  if (known === undefined || feedback.state === null) {
-    return null;
-  }
-  return known.states.get(feedback.state) ?? (known.failedCameras ? "failed_cameras" : null);
+  return stateNameIn(COMMANDS, feedback);
 }
 
 /** The NN mask of the cameras that failed (bit n = camera n+1); 0 unless the state is one. */
 export function failedCameras(feedback: Feedback): number {
-  const known = COMMANDS.get(feedback.order);
-  if (known === undefined || feedback.state === null || !known.failedCameras || known.states.has(feedback.state)) {
-    return 0;
-  }
-  return feedback.state;
+  return failedCamerasIn(COMMANDS, feedback);
 }
