@@ -219,6 +219,16 @@ class ProtocolView:
         return tuple(c for c in self.by_order if c.shared)
 
     @property
+    def shared_checks(self) -> tuple[str, ...]:
+        """The check functions of the newest version's commands that this version imports and re-exports."""
+        return tuple(c.check for c in self.shared_commands if c.check)
+
+    @property
+    def max_payload(self) -> int:
+        """The most bytes a packet carries after its order byte."""
+        return self.spec.packet.max_length - self.spec.packet.min_length
+
+    @property
     def frame_imports(self) -> tuple[str, ...]:
         """What frames.ts needs from fields.ts for its own frames and bitfields (sorted)."""
         own = self.own_frames
