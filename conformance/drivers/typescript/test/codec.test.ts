@@ -176,6 +176,33 @@ await test("PACKET dictionaries round-trip, and V0.1 is chosen by the version by
   assert.throws(() => fromDict({ ...dict, extra: 1 }), (e: unknown) => e instanceof Error && "kind" in e && e.kind === "unknown_field");
 });
 
+await test("V0.1 is V0.2 where the two are the same, and its own where they differ", () => {
+  // the same: V0.2's functions and tables, re-exported
+  assert.equal(v0_1.hostMain, v0_2.hostMain);
+  assert.equal(v0_1.HOST_SUB_FIELDS, v0_2.HOST_SUB_FIELDS);
+  assert.equal(v0_1.checkZoomTo, v0_2.checkZoomTo);
+  assert.equal(v0_1.PodCode, v0_2.PodCode);
+  assert.equal(v0_1.COMMANDS.get(0x25), v0_2.COMMANDS.get(0x25));
+  // what differs: the GCU main frame (camera_status, and 0x10 is FPV), palette's command
+  assert.notEqual(v0_1.GCU_MAIN_FIELDS, v0_2.GCU_MAIN_FIELDS);
+  assert.notEqual(v0_1.COMMANDS.get(0x2a), v0_2.COMMANDS.get(0x2a));
+  const fpv = GCU_A2.slice();
+  fpv[4] = 1;
+  fpv[5] = 0x10;
+  const old = v0_1.decodeGcu(reseal(fpv));
+  assert.ok("camera_status" in old.main && !("pod_status" in old.main));
+  assert.equal(v0_1.enumName("pod_mode", old.main.mode), "FPV");
+  assert.equal(enumName("pod_mode", 0x10), "ANGLE_CONTROL");
+  assert.equal(v0_1.stateName(old.feedback), "success");
+  assert.equal(toHex(v0_1.encode(old)), toHex(reseal(fpv)));
+  // a command V0.1 shares is decoded by V0.2's code, under V0.1's version byte
+  const zoom = fromHex(ZOOM_TO) as Uint8Array;
+  zoom[4] = 1;
+  const pkt = v0_1.decodeHost(reseal(zoom));
+  assert.deepEqual(pkt.command, { command: "zoom_to", cameras: 1, zoom: 5000 });
+  assert.equal(toHex(v0_1.encode(pkt)), toHex(reseal(zoom)));
+});
+
 await test("StreamParser finds packets in garbage, in any chunking, with its counters", () => {
   const garbage = new Uint8Array([0x00, 0xa8, 0xe5, 0x01, 0x8a, 0x55]);
   const stream = new Uint8Array([...garbage, ...HOST_A1, 0x8a, ...GCU_A2, ...garbage]);
