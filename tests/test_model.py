@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -226,3 +227,82 @@ def test_an_optional_doc_the_spec_leaves_out_is_empty(tmp_path: Path) -> None:
     render(spec, "docs", tmp_path / "out", (spec,), None, None)
     page = (tmp_path / "out" / "docs" / f"gcu-v{spec.meta.document_version}.md").read_text(encoding="utf-8")
     assert f"port {spec.transport.tcp.port}" in page or str(spec.transport.tcp.port) in page
+
+
+def test_the_caption_parts_and_the_description() -> None:
+    """Field.caption_parts are the pieces every target's description starts with; describe adds a
+    target's own parts, the doc and the erratum. Field.caption is their head, unchanged."""
+    roll = field(frame(NEWEST, "host_main"), "roll_control")
+    assert roll.caption_parts() == ("Bytes 5-6", "s16")
+    lat = field(frame(NEWEST, "host_sub"), "carrier_lat")
+    assert lat.caption_parts() == ("Bytes 42-45", "s32", "resolution 1e-07 deg", "range [-900000000, 900000000]")
+    assert lat.caption == ", ".join(lat.caption_parts())
+    assert lat.caption_parts(place=False)[0] == "s32"
+    zone = field(frame(NEWEST, "gcu_sub"), "time_zone")  # a unit without a scale: only unit=True names it
+    assert (zone.unit, zone.scale, zone.unit_label) == ("h", None, "in h")
+    assert zone.caption_parts() == ("Byte 66", "s8") and zone.caption_parts(unit=True) == ("Byte 66", "s8", "in h")
+    run = next(f for fr in NEWEST.frames for f in fr.fields if f.is_bytes and f.size > 1)
+    assert run.type_label == f"bytes[{run.size}]" and run.ranges_label == ""
+    two = m.Field("z", 0, "s16", 2, ranges=((-32768, -10), (1, 10000)))
+    assert two.ranges_label == "[-32768, -10] or [1, 10000]"
+    assert m.Field("f", 0, "u8", 1, ranges=((0, 255),)).ranges_label == ""  # the type's own limits: no range
+    f = m.Field("speed", 3, "u16", 2, doc="Speed.", scale=0.1, unit="m/s", erratum="E-X")
+    assert f.describe() == "Bytes 3-4, u16, resolution 0.1 m/s. Speed. See erratum E-X."
+    assert f.describe("", "enum e", place=False, doc="Esc.") == "u16, resolution 0.1 m/s, enum e. Esc. See erratum E-X."
+    assert (f.place, m.place(7, 1), frame(NEWEST, "host_main").place) == ("bytes 3-4", "byte 7", "bytes 5-36")
+
+
+def test_field_describe_is_the_field_line_of_every_target() -> None:
+    """Field.describe is the whole description every target writes of a frame field (each in its
+    own escaping and wrapping): Python as it is, Rust through its rdoc filter, TypeScript with its
+    enum's name, C with the parts of templates/c/filters.py caption. A target that prints it
+    instead of building the line itself writes the same bytes."""
+    rdoc = _language_filters(Language("rust"))["rdoc"]
+    c = _language_filters(Language("c"))
+
+    def text(*parts: str, comment: str = "") -> str:
+        body = (ROOT / "generated").joinpath(*parts).read_text(encoding="utf-8")
+        return " ".join(re.sub(rf"\n\s*{comment}", " ", body).split()) if comment else " ".join(body.split())
+
+    header = text("c", "gcu.h", comment=r"\* ?")
+    for p in m.protocols(REVISIONS):
+        name = p.meta.protocol_version_name.lower().replace(".", "_")
+        n = c["names"](p, NEWEST)
+        for fr in p.frames:
+            # an older frame the newest version has the same (Spec.frame_same) is the newest's class, written there
+            owner = NEWEST if p is not NEWEST and NEWEST.frame_same(fr) else p
+            shared = NEWEST.frame_same(fr) if owner is NEWEST else fr
+            assert shared is not None
+            where = owner.meta.protocol_version_name.lower().replace(".", "_")
+            python = text("python", "xfgcu", where, "frames.py")
+            rust = text("rust", "src", where, "frames.rs", comment="/// ?")
+            typescript = text("typescript", "src", name, "frames.ts", comment=r"\* ?")
+            for f, g in zip(fr.fields, shared.fields, strict=True):
+                assert f'"""{" ".join(g.describe().split())}"""' in python, (name, fr.name, f.name)
+                assert rdoc(g.describe()) in rust, (name, fr.name, f.name)
+                camel = "".join(w.capitalize() for w in f.enum.name.split("_")) if f.enum else ""
+                assert " ".join(f.describe(f"enum {camel}" if f.enum else "").split()) in typescript, (name, fr.name, f.name)
+                if n.twin_frame(fr) is None:
+                    assert " ".join(c["caption"](f, n).split()) in header, (name, fr.name, f.name)
+
+
+def test_parameter_describe_is_the_parameter_line_of_rust_and_c() -> None:
+    """A command parameter's line: describe(place=False) (its offset is relative), with 'camera mask'
+    in Rust and the C parts in C (TypeScript writes its parameters' ranges before the resolution)."""
+    rdoc = _language_filters(Language("rust"))["rdoc"]
+    c = _language_filters(Language("c"))
+    rust = " ".join(
+        " ".join(re.sub(r"\n\s*/// ?", " ", f.read_text(encoding="utf-8")).split())
+        for f in sorted((ROOT / "generated" / "rust" / "src").rglob("*.rs"))
+    )
+    header = " ".join(re.sub(r"\n\s*\* ?", " ", (ROOT / "generated" / "c" / "gcu.h").read_text(encoding="utf-8")).split())
+    count = 0
+    for p in m.protocols(REVISIONS):
+        n = c["names"](p, NEWEST)
+        for cmd in p.commands:
+            for q in cmd.named_params:
+                assert rdoc(q.describe("camera mask" if q.camera_mask else "", place=False)) in rust, (cmd.name, q.name)
+                if n.twin_command(cmd) is None:
+                    assert " ".join(c["caption"](q, n, relative=True).split()) in header, (cmd.name, q.name)
+                count += 1
+    assert count > 60

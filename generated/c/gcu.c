@@ -1,9 +1,10 @@
 /*
  * Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
  *
- * The codec of gcu.h: the code that depends on the spec. The wire helpers and the
- * command-table helpers are in gcu_internal.h, the stream parser, GPS time and status
- * strings in gcu_stream.c, gcu_time.c and gcu_status.c (hand-written, in runtime/c/).
+ * The codec of gcu.h: the code that depends on the spec. The wire helpers, the CRC loop,
+ * the framing checks and the command-table helpers are in gcu_internal.h, the stream
+ * parser, GPS time and status strings in gcu_stream.c, gcu_time.c and gcu_status.c
+ * (hand-written, in runtime/c/).
  * The code of each protocol version follows the shared code; an older version's frame
  * or command that is the same as the newest one's uses the newest one's code.
  */
@@ -13,12 +14,15 @@
 
 /* ---- CRC ---------------------------------------------------------------- */
 
+/* CRC-16/XMODEM, the byte table of poly 0x1021 (MSB first), and with GCU_CRC_SLICE8 the
+ * seven more of slice-by-8 (4096 bytes of tables against 512; the same results): the loop
+ * over them is crc16_msb_first() in gcu_internal.h. */
 #ifdef GCU_CRC_SLICE8
-/* CRC-16/XMODEM, slice-by-8 (build option GCU_CRC_SLICE8): CRC_SLICES[k][i] is the
- * register after byte i enters an all-zero register and k zero bytes follow it, so eight
- * bytes take eight independent loads instead of a chain of eight. 4096 bytes of tables
- * (the byte table is CRC_SLICES[0]) against 512; the same results. */
-static const uint16_t CRC_SLICES[8][256] = {
+#define CRC_TABLE_COUNT 8
+#else
+#define CRC_TABLE_COUNT 1
+#endif
+static const uint16_t CRC_TABLES[CRC_TABLE_COUNT][256] = {
     {
         0x0000u, 0x1021u, 0x2042u, 0x3063u, 0x4084u, 0x50A5u, 0x60C6u, 0x70E7u,
         0x8108u, 0x9129u, 0xA14Au, 0xB16Bu, 0xC18Cu, 0xD1ADu, 0xE1CEu, 0xF1EFu,
@@ -53,6 +57,7 @@ static const uint16_t CRC_SLICES[8][256] = {
         0xEF1Fu, 0xFF3Eu, 0xCF5Du, 0xDF7Cu, 0xAF9Bu, 0xBFBAu, 0x8FD9u, 0x9FF8u,
         0x6E17u, 0x7E36u, 0x4E55u, 0x5E74u, 0x2E93u, 0x3EB2u, 0x0ED1u, 0x1EF0u
     },
+#ifdef GCU_CRC_SLICE8
     {
         0x0000u, 0x3331u, 0x6662u, 0x5553u, 0xCCC4u, 0xFFF5u, 0xAAA6u, 0x9997u,
         0x89A9u, 0xBA98u, 0xEFCBu, 0xDCFAu, 0x456Du, 0x765Cu, 0x230Fu, 0x103Eu,
@@ -291,64 +296,12 @@ static const uint16_t CRC_SLICES[8][256] = {
         0x4D8Du, 0x0A5Eu, 0xC22Bu, 0x85F8u, 0x42E0u, 0x0533u, 0xCD46u, 0x8A95u,
         0x5357u, 0x1484u, 0xDCF1u, 0x9B22u, 0x5C3Au, 0x1BE9u, 0xD39Cu, 0x944Fu
     }
-};
-#define CRC_TABLE CRC_SLICES[0]
-#else
-/* CRC-16/XMODEM: the byte table of poly 0x1021, MSB first. */
-static const uint16_t CRC_TABLE[256] = {
-    0x0000u, 0x1021u, 0x2042u, 0x3063u, 0x4084u, 0x50A5u, 0x60C6u, 0x70E7u,
-    0x8108u, 0x9129u, 0xA14Au, 0xB16Bu, 0xC18Cu, 0xD1ADu, 0xE1CEu, 0xF1EFu,
-    0x1231u, 0x0210u, 0x3273u, 0x2252u, 0x52B5u, 0x4294u, 0x72F7u, 0x62D6u,
-    0x9339u, 0x8318u, 0xB37Bu, 0xA35Au, 0xD3BDu, 0xC39Cu, 0xF3FFu, 0xE3DEu,
-    0x2462u, 0x3443u, 0x0420u, 0x1401u, 0x64E6u, 0x74C7u, 0x44A4u, 0x5485u,
-    0xA56Au, 0xB54Bu, 0x8528u, 0x9509u, 0xE5EEu, 0xF5CFu, 0xC5ACu, 0xD58Du,
-    0x3653u, 0x2672u, 0x1611u, 0x0630u, 0x76D7u, 0x66F6u, 0x5695u, 0x46B4u,
-    0xB75Bu, 0xA77Au, 0x9719u, 0x8738u, 0xF7DFu, 0xE7FEu, 0xD79Du, 0xC7BCu,
-    0x48C4u, 0x58E5u, 0x6886u, 0x78A7u, 0x0840u, 0x1861u, 0x2802u, 0x3823u,
-    0xC9CCu, 0xD9EDu, 0xE98Eu, 0xF9AFu, 0x8948u, 0x9969u, 0xA90Au, 0xB92Bu,
-    0x5AF5u, 0x4AD4u, 0x7AB7u, 0x6A96u, 0x1A71u, 0x0A50u, 0x3A33u, 0x2A12u,
-    0xDBFDu, 0xCBDCu, 0xFBBFu, 0xEB9Eu, 0x9B79u, 0x8B58u, 0xBB3Bu, 0xAB1Au,
-    0x6CA6u, 0x7C87u, 0x4CE4u, 0x5CC5u, 0x2C22u, 0x3C03u, 0x0C60u, 0x1C41u,
-    0xEDAEu, 0xFD8Fu, 0xCDECu, 0xDDCDu, 0xAD2Au, 0xBD0Bu, 0x8D68u, 0x9D49u,
-    0x7E97u, 0x6EB6u, 0x5ED5u, 0x4EF4u, 0x3E13u, 0x2E32u, 0x1E51u, 0x0E70u,
-    0xFF9Fu, 0xEFBEu, 0xDFDDu, 0xCFFCu, 0xBF1Bu, 0xAF3Au, 0x9F59u, 0x8F78u,
-    0x9188u, 0x81A9u, 0xB1CAu, 0xA1EBu, 0xD10Cu, 0xC12Du, 0xF14Eu, 0xE16Fu,
-    0x1080u, 0x00A1u, 0x30C2u, 0x20E3u, 0x5004u, 0x4025u, 0x7046u, 0x6067u,
-    0x83B9u, 0x9398u, 0xA3FBu, 0xB3DAu, 0xC33Du, 0xD31Cu, 0xE37Fu, 0xF35Eu,
-    0x02B1u, 0x1290u, 0x22F3u, 0x32D2u, 0x4235u, 0x5214u, 0x6277u, 0x7256u,
-    0xB5EAu, 0xA5CBu, 0x95A8u, 0x8589u, 0xF56Eu, 0xE54Fu, 0xD52Cu, 0xC50Du,
-    0x34E2u, 0x24C3u, 0x14A0u, 0x0481u, 0x7466u, 0x6447u, 0x5424u, 0x4405u,
-    0xA7DBu, 0xB7FAu, 0x8799u, 0x97B8u, 0xE75Fu, 0xF77Eu, 0xC71Du, 0xD73Cu,
-    0x26D3u, 0x36F2u, 0x0691u, 0x16B0u, 0x6657u, 0x7676u, 0x4615u, 0x5634u,
-    0xD94Cu, 0xC96Du, 0xF90Eu, 0xE92Fu, 0x99C8u, 0x89E9u, 0xB98Au, 0xA9ABu,
-    0x5844u, 0x4865u, 0x7806u, 0x6827u, 0x18C0u, 0x08E1u, 0x3882u, 0x28A3u,
-    0xCB7Du, 0xDB5Cu, 0xEB3Fu, 0xFB1Eu, 0x8BF9u, 0x9BD8u, 0xABBBu, 0xBB9Au,
-    0x4A75u, 0x5A54u, 0x6A37u, 0x7A16u, 0x0AF1u, 0x1AD0u, 0x2AB3u, 0x3A92u,
-    0xFD2Eu, 0xED0Fu, 0xDD6Cu, 0xCD4Du, 0xBDAAu, 0xAD8Bu, 0x9DE8u, 0x8DC9u,
-    0x7C26u, 0x6C07u, 0x5C64u, 0x4C45u, 0x3CA2u, 0x2C83u, 0x1CE0u, 0x0CC1u,
-    0xEF1Fu, 0xFF3Eu, 0xCF5Du, 0xDF7Cu, 0xAF9Bu, 0xBFBAu, 0x8FD9u, 0x9FF8u,
-    0x6E17u, 0x7E36u, 0x4E55u, 0x5E74u, 0x2E93u, 0x3EB2u, 0x0ED1u, 0x1EF0u
-};
 #endif
+};
 
 uint16_t gcu_crc16_update(uint16_t crc, const uint8_t *data, size_t len)
 {
-    /* c may carry bits above bit 15: none is ever read back (the index takes bits 8-15, the result bits 0-15) */
-    unsigned c = crc;
-    size_t i = 0;
-#ifdef GCU_CRC_SLICE8
-    for (; len - i >= 8u; i += 8u) {
-        const uint8_t *b = data + i;
-        /* the six lookups that do not depend on c first, off the critical path */
-        unsigned rest = (unsigned)CRC_SLICES[5][b[2]] ^ (unsigned)CRC_SLICES[4][b[3]] ^ (unsigned)CRC_SLICES[3][b[4]] ^
-                        (unsigned)CRC_SLICES[2][b[5]] ^ (unsigned)CRC_SLICES[1][b[6]] ^ (unsigned)CRC_SLICES[0][b[7]];
-        c = (unsigned)CRC_SLICES[7][((c >> 8) ^ (unsigned)b[0]) & 0xFFu] ^ (unsigned)CRC_SLICES[6][(c ^ (unsigned)b[1]) & 0xFFu] ^ rest;
-    }
-#endif
-    for (; i < len; i++) {
-        c = (c << 8) ^ (unsigned)CRC_TABLE[((c >> 8) ^ (unsigned)data[i]) & 0xFFu];
-    }
-    return (uint16_t)c;
+    return crc16_msb_first(crc, data, len, CRC_TABLES);
 }
 
 uint16_t gcu_crc16(const uint8_t *data, size_t len)
@@ -2317,40 +2270,14 @@ static bool version_ok(uint8_t version)
     }
 }
 
+/* The framing checks (gcu_internal.h), then a version byte built in. */
 int gcu_check_frame(const uint8_t *data, size_t len)
 {
-    size_t length;
-    uint16_t crc;
-    if (data == NULL && len > 0u) {
-        return GCU_ERR_INVALID_VALUE;
-    }
-    if (len >= 1u && data[0] != GCU_HOST_HEADER_0 && data[0] != GCU_GCU_HEADER_0) {
-        return GCU_ERR_BAD_HEADER;
-    }
-    if (len >= 2u && data[1] != (data[0] == GCU_HOST_HEADER_0 ? GCU_HOST_HEADER_1 : GCU_GCU_HEADER_1)) {
-        return GCU_ERR_BAD_HEADER;
-    }
-    if (len < 4u) {
-        return GCU_ERR_TRUNCATED;
-    }
-    length = get_u16(data + GCU_LENGTH_OFFSET);
-    if (length < GCU_MIN_LENGTH || length > GCU_MAX_LENGTH) {
-        return GCU_ERR_BAD_LENGTH;
-    }
-    if (len < length) {
-        return GCU_ERR_TRUNCATED;
-    }
-    if (len > length) {
-        return GCU_ERR_BAD_LENGTH;
-    }
-    crc = gcu_crc16(data, length - 2u);
-    if (data[length - 2u] != (uint8_t)(crc >> 8) || data[length - 1u] != (uint8_t)(crc & 0xFFu)) {
-        return GCU_ERR_BAD_CRC;
-    }
-    if (!version_ok(data[GCU_VERSION_OFFSET])) {
+    int rc = check_framing(data, len);
+    if (rc == GCU_OK && !version_ok(data[GCU_VERSION_OFFSET])) {
         return GCU_ERR_UNSUPPORTED_VERSION;
     }
-    return GCU_OK;
+    return rc;
 }
 
 /* ---- Stream parser (gcu_stream.c) --------------------------------------- */

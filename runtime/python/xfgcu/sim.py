@@ -11,7 +11,9 @@ packet it reads or writes goes through the generated codec, and every port is th
   virtual GCU answers the sender only). `udp_reply="source"` (`--udp-reply source`) answers
   to the packet's source address and port instead, which a host with a connected UDP
   socket needs (ArduPilot's UDP client). `udp_source_port` (`--udp-source-port`) answers
-  from another port: the other reading of the erratum. A datagram is read as a stream of
+  from another port; with `udp_port` and `udp_host_port` it models the erratum's readings B
+  (`--udp-port 2338 --udp-host-port 2337`) and C (`--udp-port 2338 --udp-source-port
+  2337`). A datagram is read as a stream of
   packets: a host that writes back to back may coalesce several into one datagram, and
   each is answered.
 - TCP: a server on 2332 that takes `tcp_clients` clients at once (1, as a real Z-1 Mini is
@@ -79,6 +81,7 @@ from . import (
     encode,
 )
 from .facts import TCP_GCU_PORT, UDP_GCU_PORT, UDP_HOST_PORT
+from .framing import GCU_HEADER, HOST_HEADER
 from .pod import Pod, Profile, Session
 
 T = TypeVar("T")
@@ -91,6 +94,8 @@ _TCP_SNDBUF = 16384  # a pod's send buffer is small; the kernel's share per clie
 _BACKLOG = 128
 _GCU_PACKETS = tuple(module.GcuPacket for module in BY_VERSION.values())
 _PARSER_REASONS = ("bad_crc", "bad_length", "truncated")  # StreamParser's rejected candidates
+_DATAGRAM_BAD_CRCS = 16  # a datagram with more bad-CRC candidates is given up (bad_datagram)
+_DATAGRAM_STEP = 64  # bytes of a datagram parsed between two checks of that count
 
 UDP_REPLIES = ("host-port", "source")
 """Where UDP answers go: port UDP_HOST_PORT of the sender's address, or the sender's port."""
@@ -133,7 +138,7 @@ class SimStats:
     rejected: Counter[str] = field(default_factory=Counter)
     """Packets dropped, by reason: bad_crc, bad_length, truncated (cut off by the end of a
     datagram or an idle bus), bad_params, unsupported_version (protocol V0.1 included),
-    not_host (a GCU packet)."""
+    not_host (a GCU packet), bad_datagram (a UDP datagram given up: see _datagram_frames)."""
     garbage_bytes: int = 0
     """Bytes outside any packet (stray bytes, and the bytes of rejected candidates)."""
     carrier_adjusted: Counter[str] = field(default_factory=Counter)
@@ -244,9 +249,10 @@ def parse_model(text: str) -> int:
     raise ValueError(f"unknown model {text!r}; `python -m xfgcu.sim --list-models` lists them")
 
 
-def _check_port(name: str, port: int | None) -> None:
-    if port is not None and not (isinstance(port, int) and 0 <= port <= 65535):
-        raise ValueError(f"{name} {port!r} is not a port number (0-65535)")
+def _check_port(name: str, port: int | None, lowest: int = 0) -> None:
+    """A port to bind (0: a free one) or, with lowest=1, a port to send to."""
+    if port is not None and not (isinstance(port, int) and lowest <= port <= 65535):
+        raise ValueError(f"{name} {port!r} is not a port number ({lowest}-65535)")
 
 
 class Simulator:
@@ -272,8 +278,8 @@ class Simulator:
         on_execute: Callable[[Command, Feedback], None] | None = None,
         on_event: Callable[[str], None] | None = None,
     ) -> None:
-        for name, port in (("udp_port", udp_port), ("udp_host_port", udp_host_port)):
-            _check_port(name, port)
+        _check_port("udp_port", udp_port)
+        _check_port("udp_host_port", udp_host_port, lowest=1)  # answers go there: never 0
         _check_port("udp_source_port", udp_source_port)
         _check_port("tcp_port", tcp_port)
         if udp_reply not in UDP_REPLIES:
@@ -311,7 +317,6 @@ class Simulator:
         self._paused = False
         self._udp: socket.socket | None = None
         self._udp_src: socket.socket | None = None
-        self._udp_parser = StreamParser()
         self._udp_peers: OrderedDict[tuple[str, int], _Peer] = OrderedDict()
         self._tcp: socket.socket | None = None
         self._tcp_peers: dict[socket.socket, _Peer] = {}
@@ -537,12 +542,33 @@ class Simulator:
         try:
             packets: list[Any] = [decode(data)]
         except DecodeError:
-            frames = self._parsed(self._udp_parser, lambda: self._udp_parser.feed(data))
-            frames += self._parsed(self._udp_parser, self._udp_parser.finish)
-            packets = [p for p in map(self._decoded, frames) if p is not None]
+            packets = [p for p in map(self._decoded, self._datagram_frames(data)) if p is not None]
         for packet in packets:
             if self._host_packet(packet):
                 self._packet(self._udp_peer(source), packet)
+
+    def _datagram_frames(self, data: bytes) -> list[bytes]:
+        """The packets of a datagram, found as StreamParser finds them (fed, then finished).
+
+        Every candidate with a plausible length costs a CRC pass, so a datagram of false
+        headers (`a8 e5 48 00` over and over: 16,250 candidates in 64 KB) would keep the
+        loop busy while every other UDP host's packets wait in the one socket's queue. A
+        datagram with more than _DATAGRAM_BAD_CRCS bad CRCs, which no host sends, is given up
+        where it is: counted as bad_datagram, its other bytes as skipped.
+        """
+        parser = StreamParser()
+        frames: list[bytes] = []
+        view = memoryview(data)
+        headers = data.count(HOST_HEADER) + data.count(GCU_HEADER)  # each at most one CRC pass
+        step = len(data) if headers <= _DATAGRAM_BAD_CRCS else _DATAGRAM_STEP
+        for at in range(0, len(data), step):
+            chunk = view[at : at + step]
+            frames += self._parsed(parser, functools.partial(parser.feed, chunk))
+            if parser.crc_errors > _DATAGRAM_BAD_CRCS:
+                self.stats.rejected["bad_datagram"] += 1
+                self.stats.garbage_bytes += parser.pending + len(data) - at - len(chunk)
+                return frames
+        return frames + self._parsed(parser, parser.finish)
 
     def _udp_peer(self, source: tuple[str, int]) -> _Peer:
         """The peer record of a host that sent a valid packet (least recently used goes first)."""
@@ -842,7 +868,9 @@ def _bind_error(proto: str, host: str, port: int, exc: OSError) -> SimError:
         )
     if exc.errno == errno.EACCES:
         return SimError(f"{where}: permission denied (ports below 1024 need privileges)")
-    if isinstance(exc, socket.gaierror) or exc.errno == errno.EADDRNOTAVAIL:
+    if isinstance(exc, socket.gaierror):
+        return SimError(f"{where}: cannot resolve host {host!r} ({exc.strerror or exc})")
+    if exc.errno == errno.EADDRNOTAVAIL:
         return SimError(f"{where}: {host!r} is not an address of this machine")
     return SimError(f"cannot open {where}: {exc.strerror or exc}")
 
@@ -879,14 +907,19 @@ def _name(sock: socket.socket) -> tuple[str, int]:
 # ---- command line ----------------------------------------------------------------------
 
 
-def _port(text: str) -> int:
+def _port(text: str, lowest: int = 0) -> int:
     try:
         port = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"{text!r} is not a port number") from None
-    if not 0 <= port <= 65535:
-        raise argparse.ArgumentTypeError(f"{port} is not a port number (0-65535)")
+    if not lowest <= port <= 65535:
+        raise argparse.ArgumentTypeError(f"{port} is not a port number ({lowest}-65535)")
     return port
+
+
+def _destination_port(text: str) -> int:
+    """A port answers are sent to: 0 is no destination."""
+    return _port(text, lowest=1)
 
 
 def _at_least_one(text: str) -> int:
@@ -940,7 +973,7 @@ def build_parser() -> argparse.ArgumentParser:
     udp.add_argument("--udp-port", type=_port, default=UDP_GCU_PORT, help="the GCU's own port")
     udp.add_argument(
         "--udp-host-port",
-        type=_port,
+        type=_destination_port,
         default=UDP_HOST_PORT,
         help="the port answers go to (with --udp-reply host-port)",
     )
@@ -955,7 +988,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--udp-source-port",
         type=_port,
         default=None,
-        help="answer from this port instead of --udp-port (the other reading of E-UDP-PORT-ROLES)",
+        help="answer from this port instead of --udp-port (E-UDP-PORT-ROLES' reading C: "
+        "--udp-port 2338 --udp-source-port 2337)",
     )
     udp.add_argument("--udp-peers", type=_at_least_one, default=64, help="UDP hosts remembered")
     udp.add_argument("--no-udp", action="store_true", help="do not serve UDP")
