@@ -69,25 +69,20 @@ def lower_camel(name: str) -> str:
     return parts[0] + "".join(p[:1].upper() + p[1:] for p in parts[1:]) if parts else name
 
 
-# ---- captions: the model's head (generator/model.py Field.caption), TypeScript's tail -----------
+# ---- captions: the model's (generator/model.py Field.describe), with TypeScript's parts ---------
 
 
 def caption(f: m.Field) -> str:
-    """The one-line description of a frame field: the model's caption, then its enum, its doc and
-    its erratum ('Bytes 12-13, s16, resolution 0.01 deg, range [-9000, 9000]. Pitch ...')."""
-    text = f.caption + (f", enum {camel(f.enum.name)}" if f.enum else "") + f". {f.doc}"
-    return text + (f" See erratum {f.erratum}." if f.erratum else "")
+    """The one-line description of a frame field: the model's, with the name of its enum type
+    ('Bytes 12-13, s16, resolution 0.01 deg, range [-9000, 9000]. Pitch ... See erratum E-X.')."""
+    return f.describe(f"enum {camel(f.enum.name)}" if f.enum else "")
 
 
 def param_caption(p: m.Field) -> str:
-    """The one-line description of a command parameter: type, ranges, resolution, enum, camera mask, doc."""
-    text = p.type + (", " + " or ".join(str([lo, hi]) for lo, hi in p.checked_ranges) if p.checked_ranges else "")
-    if p.scale:
-        text += f", resolution {p.scale}" + (f" {p.unit}" if p.unit else "")
-    if p.enum:
-        text += f", enum {camel(p.enum.name)}"
-    if p.camera_mask:
-        text += ", camera mask (bit n = camera n+1)"
+    """The one-line description of a command parameter, from the model's labels: type, ranges (before
+    the resolution, unlike a frame field's), resolution, enum type, camera mask, doc."""
+    parts = (p.type, p.ranges_label, p.resolution_label, f"enum {camel(p.enum.name)}" if p.enum else "")
+    text = ", ".join(x for x in parts if x) + (", camera mask (bit n = camera n+1)" if p.camera_mask else "")
     return f"{text}. {p.doc}"
 
 
@@ -275,7 +270,7 @@ def _frame(fr: m.Frame, newest: m.Spec, older: bool) -> FrameView:
         read=f"read{name}",
         check=f"check{name}",
         write=f"write{name}",
-        span=m.span(fr.offset, fr.size),
+        span=fr.span,
         end=fr.offset + fr.size,
         bitfields=bits,
         ranged=ranged,
