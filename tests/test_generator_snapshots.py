@@ -91,6 +91,7 @@ FIXTURES = (
             "c": ("gcu.c", "gcu.h"),
             "python": ("xfgcu/__init__.py", "xfgcu/v0_1/*"),
             "rust": ("src/any.rs", "src/v0_1/*"),
+            "typescript": ("src/v0_1/*",),
             "schema": ("packet-v0_1.schema.json",),
             "docs": ("index.md", "gcu-v9.0.0.md"),
             "sigrok": ("xfgcu/pd.py",),
@@ -426,6 +427,19 @@ def test_the_c_codec_of_a_fixture_compiles_and_encodes(name: str, rendered_root:
         run = subprocess.run([str(exe)], capture_output=True, text=True, timeout=30, check=False)
         assert run.returncode == 0, f"check exited {run.returncode}"
         assert run.stdout.split() == [f"{fixture.crc.check:04x}", host_zoom_packet(fixture.crc).hex()]
+
+
+TSC = ROOT / "build" / "typescript" / "node_modules" / ".bin" / "tsc"  # make typescript-tools (make test builds it first)
+
+
+@pytest.mark.skipif(not TSC.exists(), reason="needs make typescript-tools")
+@pytest.mark.parametrize("name", _params("typescript"))
+def test_the_typescript_codec_of_a_fixture_compiles_strict(name: str, rendered_root: Path, tmp_path: Path) -> None:
+    """tsc --strict (the package's own tsconfig) over a fixture's TypeScript: its version-sharing branches compile."""
+    ts = tmp_path / "typescript"
+    shutil.copytree(rendered(name, rendered_root) / "typescript", ts)
+    done = subprocess.run([str(TSC), "-p", str(ts), "--noEmit"], capture_output=True, text=True, timeout=180, check=False)
+    assert done.returncode == 0, done.stdout[:3000] + done.stderr[:1000]
 
 
 INSPECTOR_CHECK = r"""

@@ -202,12 +202,17 @@ def test_the_field_caption_is_what_the_python_and_typescript_codecs_write() -> N
         name = p.meta.protocol_version_name.lower().replace(".", "_")
         return " ".join((ROOT / "generated" / "python" / "xfgcu" / name / "frames.py").read_text(encoding="utf-8").split())
 
+    def typescript_of(p: m.Spec) -> str:
+        name = p.meta.protocol_version_name.lower().replace(".", "_")
+        return " ".join((ROOT / "generated" / "typescript" / "src" / name / "frames.ts").read_text(encoding="utf-8").split())
+
     for p in m.protocols(REVISIONS):
         name = p.meta.protocol_version_name.lower().replace(".", "_")
-        typescript = " ".join((ROOT / "generated" / "typescript" / "src" / name / "frames.ts").read_text(encoding="utf-8").split())
         for fr in p.frames:
-            # an older frame that the newest version has the same (Spec.frame_same) is the newest's class, written there
-            python = python_of(NEWEST if p is not NEWEST and NEWEST.frame_same(fr) else p)
+            # an older frame that the newest version has the same (Spec.frame_same) is the newest's
+            # class (Python) or interface (TypeScript, re-exported), written there
+            owner = NEWEST if p is not NEWEST and NEWEST.frame_same(fr) else p
+            python, typescript = python_of(owner), typescript_of(owner)
             for f in fr.fields:
                 assert f'"""{f.caption}. ' in python, (name, fr.name, f.name, f.caption)
                 assert f"/** {f.caption}" in typescript, (name, fr.name, f.name, f.caption)
@@ -276,12 +281,12 @@ def test_field_describe_is_the_field_line_of_every_target() -> None:
             where = owner.meta.protocol_version_name.lower().replace(".", "_")
             python = text("python", "xfgcu", where, "frames.py")
             rust = text("rust", "src", where, "frames.rs", comment="/// ?")
-            typescript = text("typescript", "src", name, "frames.ts", comment=r"\* ?")
+            typescript = text("typescript", "src", where, "frames.ts", comment=r"\* ?")
             for f, g in zip(fr.fields, shared.fields, strict=True):
                 assert f'"""{" ".join(g.describe().split())}"""' in python, (name, fr.name, f.name)
                 assert rdoc(g.describe()) in rust, (name, fr.name, f.name)
-                camel = "".join(w.capitalize() for w in f.enum.name.split("_")) if f.enum else ""
-                assert " ".join(f.describe(f"enum {camel}" if f.enum else "").split()) in typescript, (name, fr.name, f.name)
+                camel = "".join(w.capitalize() for w in g.enum.name.split("_")) if g.enum else ""
+                assert " ".join(g.describe(f"enum {camel}" if g.enum else "").split()) in typescript, (name, fr.name, f.name)
                 if n.twin_frame(fr) is None:
                     assert " ".join(c["caption"](f, n).split()) in header, (name, fr.name, f.name)
 
