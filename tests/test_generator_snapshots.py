@@ -104,7 +104,7 @@ FIXTURES = (
         snapshot={
             "c": ("gcu.c",),
             "python": ("xfgcu/crc.py", "xfgcu/codec.py", "xfgcu/framing.py", "xfgcu/stream.py", "xfgcu/v0_2/packet.py"),
-            "rust": ("src/crc.rs", "src/framing.rs", "src/stream.rs", "src/v0_2/packet.rs"),
+            "rust": ("src/crc/table.rs", "src/framing/layout.rs", "src/v0_2/packet.rs"),
             "typescript": ("src/crc.ts", "src/framing.ts", "src/stream.ts", "src/codec.ts"),
             "wireshark": ("gcu.lua",),
             "docs": ("gcu-v9.0.1.md",),
@@ -427,6 +427,23 @@ def test_the_c_codec_of_a_fixture_compiles_and_encodes(name: str, rendered_root:
         run = subprocess.run([str(exe)], capture_output=True, text=True, timeout=30, check=False)
         assert run.returncode == 0, f"check exited {run.returncode}"
         assert run.stdout.split() == [f"{fixture.crc.check:04x}", host_zoom_packet(fixture.crc).hex()]
+
+
+@pytest.mark.skipif(shutil.which("cargo") is None, reason="needs cargo")
+@pytest.mark.parametrize("name", _params("rust"))
+def test_the_rust_crate_of_a_fixture_passes_clippy(name: str, rendered_root: Path, tmp_path: Path) -> None:
+    """cargo clippy -D warnings over a fixture's crate (the library: its doctests and examples name the real spec's commands)."""
+    crate = rendered(name, rendered_root) / "rust"
+    env = {**os.environ, "CARGO_TARGET_DIR": str(tmp_path / "target")}
+    done = subprocess.run(
+        ["cargo", "clippy", "--quiet", "--offline", "--lib", "--manifest-path", str(crate / "Cargo.toml"), "--", "-D", "warnings"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+        env=env,
+    )
+    assert done.returncode == 0, done.stderr[-3000:]
 
 
 TSC = ROOT / "build" / "typescript" / "node_modules" / ".bin" / "tsc"  # make typescript-tools (make test builds it first)
