@@ -104,6 +104,26 @@ def test_stale_carrier_data_is_marked_invalid(rig: Rig) -> None:
     assert wait_until(lambda: packets[-1].main.status.ins_valid and packets[-1].sub is not None, 2.0)
 
 
+def test_carrier_data_only_from_the_vehicles_own_system(rig: Rig) -> None:
+    """Another vehicle on a shared link (system 2) does not feed the carrier data of this one (system 1)."""
+    rig.autopilot.flight.streaming = False  # this vehicle's autopilot goes quiet (heartbeats only)
+    other = mav.MAVLink(None, srcSystem=2, srcComponent=1)
+    ignored = rig.bridge.stats.mav_ignored
+    deadline = time.monotonic() + rig.config.attitude_timeout + 1.5
+    while time.monotonic() < deadline:
+        for msg in (
+            mav.MAVLink_attitude_message(0, 0.5, 0.2, 1.0, 0, 0, 0),
+            mav.MAVLink_global_position_int_message(0, 100_000_000, 200_000_000, 10_000, 5_000, 0, 0, 0, 0),
+        ):
+            rig.autopilot.send_raw_to_bridge(msg.pack(other))
+        time.sleep(0.05)
+    assert not rig.bridge.carrier.ins_valid(time.monotonic())
+    assert wait_until(lambda: not rig.pod(lambda p: p.ins_valid), 2.0)
+    lat = rig.bridge.carrier.position[0] if rig.bridge.carrier.position is not None else None
+    assert lat == pytest.approx(rig.autopilot.flight.lat_deg, abs=1e-7)  # system 2's 10 deg north never taken
+    assert rig.bridge.stats.mav_ignored - ignored >= 40
+
+
 def test_camera_commands_reach_the_pod_and_are_acknowledged(rig: Rig) -> None:
     ack = rig.command(CAMERA, mav.MAV_CMD_IMAGE_START_CAPTURE, 0, 0, 1, 1)
     assert ack.result == ACCEPTED and ack.get_srcComponent() == CAMERA
@@ -383,11 +403,15 @@ def test_cli_json_log_lines_and_status() -> None:
     from mavlink_peers import FakeAutopilot, free_udp_port
     from xfgcu.sim import Simulator
 
-    with Simulator(PodCode.D_80AI, udp_port=None, tcp_port=0).start() as sim, FakeAutopilot(free_udp_port()) as ap:
+    with Simulator(PodCode.D_80AI, udp_port=None, tcp_port=0).start() as sim, FakeAutopilot(free_udp_port(), sysid=7) as ap:
         host, port = sim.tcp_address
         env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT / "generated" / "python"), str(ROOT / "tools")])}
         args = [sys.executable, "-m", "xfgcu_mavlink", "--gcu", f"tcp:{host}:{port}", "--mavlink", f"udpout:127.0.0.1:{ap.companion_port}"]
-        proc = subprocess.Popen([*args, "--json", "--status", "0.2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, text=True)
+        # the vehicle's system id (the autopilot's, 7 here), MAV_COMP_ID_GIMBAL2, MAV_COMP_ID_CAMERA2
+        ids = ["--sysid", "7", "--gimbal-compid", "171", "--camera-compid", "101"]
+        proc = subprocess.Popen(
+            [*args, *ids, "--json", "--status", "0.2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, text=True
+        )
         try:
             assert wait_until(lambda: ap.router.bridge_addr is not None and len(ap.messages("HEARTBEAT")) >= 2, 10.0)
             assert wait_until(lambda: len(ap.messages("GIMBAL_DEVICE_ATTITUDE_STATUS")) >= 5, 5.0)
@@ -401,5 +425,119 @@ def test_cli_json_log_lines_and_status() -> None:
     statuses = [r for r in records if r["event"] == "status"]
     assert statuses and statuses[-1]["pod"] == "D-80AI" and statuses[-1]["gcu"]["received"] > 0
     assert statuses[-1]["carrier"]["ins_valid"] is True
-    kinds = {m.get_srcComponent() for m in ap.messages("HEARTBEAT")}
-    assert {GIMBAL, CAMERA} <= kinds
+    # identity: a heartbeat from each component, with the ids given on the command line
+    heartbeats = {(m.get_srcSystem(), m.get_srcComponent(), m.type) for m in ap.messages("HEARTBEAT")}
+    assert heartbeats == {(7, 171, mav.MAV_TYPE_GIMBAL), (7, 101, mav.MAV_TYPE_CAMERA)}
+    assert {(m.get_srcSystem(), m.get_srcComponent()) for m in ap.messages("GIMBAL_DEVICE_ATTITUDE_STATUS")} == {(7, 171)}
+    assert {m.get_srcComponent() for m in ap.messages("CAMERA_CAPTURE_STATUS")} == {101}
+
+
+def test_device_only_leaves_the_manager_role_to_the_autopilot() -> None:
+    """--no-manager (PX4 with MNT_MODE_IN=4 is the gimbal manager): the bridge is a gimbal device and a camera only.
+
+    The manager's messages and commands (ground stations address them to PX4's manager, or broadcast them)
+    must not move the pod behind PX4's back: broadcast, they are left to the autopilot (no answer);
+    addressed to the gimbal device, they are UNSUPPORTED. PX4's GIMBAL_DEVICE_SET_ATTITUDE still moves it."""
+    with Rig(manager=False) as rig:
+        executed = len(rig.executed)
+        rig.gcs.mav.gimbal_manager_set_pitchyaw_send(
+            1, 0, mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK, 0, math.radians(-20), math.radians(30), math.nan, math.nan
+        )
+        rig.gcs.mav.gimbal_manager_set_attitude_send(
+            1, GIMBAL, mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK, GIMBAL, euler_to_quaternion(0, math.radians(-20), 0), math.nan, math.nan, math.nan
+        )
+        pitchyaw = (-20, 30, math.nan, math.nan, mav.GIMBAL_MANAGER_FLAGS_YAW_LOCK, 0, GIMBAL)
+        with pytest.raises(AssertionError, match="no COMMAND_ACK"):  # broadcast: PX4's manager answers it
+            rig.command(0, mav.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, *pitchyaw, timeout=0.5)
+        assert rig.command(GIMBAL, mav.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, *pitchyaw).result == UNSUPPORTED
+        f = rig.autopilot.flight
+        assert rig.command(GIMBAL, mav.MAV_CMD_DO_SET_ROI_LOCATION, 0, 0, 0, 0, f.lat_deg, f.lon_deg + 0.001, f.alt_m).result == UNSUPPORTED
+        assert rig.command(GIMBAL, mav.MAV_CMD_DO_SET_ROI_NONE).result == UNSUPPORTED
+        assert rig.command(GIMBAL, mav.MAV_CMD_DO_GIMBAL_MANAGER_CONFIGURE, -2, -2, -1, -1).result == UNSUPPORTED
+        assert rig.command(GIMBAL, mav.MAV_CMD_REQUEST_MESSAGE, mav.MAVLINK_MSG_ID_GIMBAL_MANAGER_INFORMATION).result == UNSUPPORTED
+        time.sleep(0.5)  # the setpoint messages would have changed the pod's mode by now
+        assert rig.executed[executed:] == [] and rig.pod(lambda p: p.mode) != PodMode.EULER_CONTROL
+        assert rig.messages("GIMBAL_MANAGER_STATUS") == [] and rig.messages("GIMBAL_MANAGER_INFORMATION") == []
+
+        q = euler_to_quaternion(0.0, math.radians(-25), math.radians(40))
+        flags = mav.GIMBAL_DEVICE_FLAGS_ROLL_LOCK | mav.GIMBAL_DEVICE_FLAGS_PITCH_LOCK | mav.GIMBAL_DEVICE_FLAGS_YAW_LOCK
+        for _ in range(5):
+            rig.autopilot.send_to_bridge(mav.MAVLink_gimbal_device_set_attitude_message(1, GIMBAL, flags, q, math.nan, math.nan, math.nan))
+            time.sleep(0.02)
+        assert wait_until(lambda: rig.pod(lambda p: p.mode) == PodMode.EULER_CONTROL, 2.0)
+        assert wait_until(lambda: rig.pod(lambda p: p.absolute()[1:]) == (pytest.approx(-25, abs=0.1), pytest.approx(40, abs=0.1)), 3.0)
+        assert rig.command(CAMERA, mav.MAV_CMD_IMAGE_START_CAPTURE, 0, 0, 1, 1).result == ACCEPTED  # still the camera
+        assert rig.pod(lambda p: p.photos) == 1
+        rig.wait_message("GIMBAL_DEVICE_ATTITUDE_STATUS", src_comp=GIMBAL)
+        assert rig.messages("GIMBAL_MANAGER_STATUS") == []
+
+
+def test_bad_parameters_are_denied_and_failed_cameras_are_named() -> None:
+    """The acknowledgement table's DENIED row and its FAILED row with result_param2 3 (failed cameras)."""
+    # cameras 1 and 3: a D-80AI has camera 1 only (its profile: no thermal camera), so the pod names camera 3 as failed
+    with Rig(PodCode.D_80AI, cameras=0x05) as rig:
+        executed = len(rig.executed)
+        assert rig.command(CAMERA, mav.MAV_CMD_SET_CAMERA_ZOOM, mav.ZOOM_TYPE_RANGE, 150.0).result == mav.MAV_RESULT_DENIED
+        assert rig.command(CAMERA, mav.MAV_CMD_CAMERA_TRACK_POINT, math.nan, 0.5, 0.1).result == mav.MAV_RESULT_DENIED
+        assert rig.command(CAMERA, mav.MAV_CMD_CAMERA_TRACK_RECTANGLE, 0.1, 0.1, 3.0, 0.5).result == mav.MAV_RESULT_DENIED
+        assert rig.command(GIMBAL, mav.MAV_CMD_DO_SET_ROI_LOCATION, 0, 0, 0, 0, 91.0, 8.0, 400.0).result == mav.MAV_RESULT_DENIED
+        assert rig.command(GIMBAL, mav.MAV_CMD_DO_GIMBAL_MANAGER_PITCHYAW, math.nan, math.nan, math.nan, math.nan, 0, 0, GIMBAL).result == (
+            mav.MAV_RESULT_DENIED
+        )
+        assert rig.executed[executed:] == []  # nothing of a denied command reached the pod
+        ack = rig.command(CAMERA, mav.MAV_CMD_SET_CAMERA_ZOOM, mav.ZOOM_TYPE_CONTINUOUS, 1)
+        assert (ack.result, ack.result_param2) == (FAILED, 3)
+        feedback = rig.executed[-1][1]
+        assert rig.executed[-1][0].order == 0x22 and feedback.state == 0x04  # the pod's execution state: camera 3's bit
+        assert rig.pod(lambda p: p.zoom[0].direction) == 1  # camera 1 zooms all the same; the ack says not all did
+
+
+def test_gimbal_device_information_and_a_steady_attitude_status(rig: Rig) -> None:
+    info_ack = rig.command(GIMBAL, mav.MAV_CMD_REQUEST_MESSAGE, mav.MAVLINK_MSG_ID_GIMBAL_DEVICE_INFORMATION)
+    assert info_ack.result == ACCEPTED and info_ack.get_srcComponent() == GIMBAL
+    info = rig.wait_message("GIMBAL_DEVICE_INFORMATION", src_comp=GIMBAL)
+    assert info.vendor_name.rstrip("\0") == "XF"  # char[32] in pymavlink: a str
+    assert info.model_name.rstrip("\0") == "D-80AI"  # the pod code of the GCU's sub frame (Appendix 7)
+    # the model sends the document's example versions (Appendix 2: hardware 0x1F = V3.1, firmware 0x32 = V5.0)
+    assert (info.hardware_version, info.firmware_version) == (3 | 1 << 8, 5)
+    assert [round(math.degrees(v)) for v in (info.roll_min, info.roll_max, info.pitch_min, info.pitch_max)] == [-90, 90, -180, 180]
+    want = (
+        mav.GIMBAL_DEVICE_CAP_FLAGS_HAS_PITCH_AXIS
+        | mav.GIMBAL_DEVICE_CAP_FLAGS_HAS_YAW_AXIS
+        | mav.GIMBAL_DEVICE_CAP_FLAGS_HAS_YAW_LOCK
+        | mav.GIMBAL_DEVICE_CAP_FLAGS_HAS_YAW_FOLLOW
+        | mav.GIMBAL_DEVICE_CAP_FLAGS_HAS_NEUTRAL
+    )
+    assert info.cap_flags & want == want
+    # GIMBAL_DEVICE_ATTITUDE_STATUS at a steady rate (--attitude-hz, 20 by default): counted over 2 s of the
+    # bridge's own clock (time_boot_ms), with room for a loaded machine
+    first = rig.wait_message("GIMBAL_DEVICE_ATTITUDE_STATUS", src_comp=GIMBAL).time_boot_ms
+    assert wait_until(lambda: rig.messages("GIMBAL_DEVICE_ATTITUDE_STATUS")[-1].time_boot_ms - first >= 2000, 6.0)
+    stamps = [m.time_boot_ms for m in rig.messages("GIMBAL_DEVICE_ATTITUDE_STATUS") if first < m.time_boot_ms <= first + 2000]
+    assert 20 <= len(stamps) <= 42, len(stamps)  # 40 at 20 Hz
+    assert max(b - a for a, b in zip(stamps, stamps[1:], strict=False)) < 500
+
+
+def test_the_peer_table_is_bounded() -> None:
+    """A ground station per heartbeat source is remembered to greet it; a flood of new sources does not grow it."""
+    with Rig() as rig:
+        enc = mav.MAVLink(None, srcSystem=0, srcComponent=0)
+        for i in range(200):
+            enc.srcSystem, enc.srcComponent = 2 + i % 200, 190
+            rig.autopilot.send_raw_to_bridge(mav.MAVLink_heartbeat_message(mav.MAV_TYPE_GCS, 8, 0, 0, 4, 3).pack(enc))
+        assert wait_until(lambda: rig.bridge.stats.mav_received > 200, 5.0)
+        assert len(rig.bridge._peers) <= 16
+        assert rig.command(CAMERA, mav.MAV_CMD_IMAGE_START_CAPTURE, 0, 0, 1, 1).result == ACCEPTED
+
+
+def test_a_udpout_link_is_bound_where_it_sends() -> None:
+    """udpout to a peer on loopback listens on loopback only (pymavlink would bind it to 0.0.0.0 at the first send)."""
+    from xfgcu_mavlink.bridge import MavLink
+
+    link = MavLink("udpout:127.0.0.1:9", 1, (GIMBAL, CAMERA))
+    link.open()
+    try:
+        link.send(GIMBAL, mav.MAVLink_heartbeat_message(mav.MAV_TYPE_GIMBAL, mav.MAV_AUTOPILOT_INVALID, 0, 0, 4, 3))
+        assert link.conn.port.getsockname()[0] == "127.0.0.1"
+    finally:
+        link.close()

@@ -157,3 +157,125 @@ def test_checked_bits_are_the_members_wider_in_storage_than_on_the_wire() -> Non
     assert checked and all(b.width not in (8, 16, 32) for b in checked)
     for f in fields:
         assert [b for b in f.bits if b not in F["checked_bits"](f)] == [b for b in f.bits if b.width in (8, 16, 32)]
+
+
+def test_caption_is_the_model_description_with_the_c_parts() -> None:
+    newest = load_or_exit(ROOT / "spec" / "gcu-v2.0.6.yaml")
+    older = load_or_exit(FIXTURES / "older-version.yaml")
+    new, old = F["names"](newest, newest), F["names"](older, load_or_exit(FIXTURES / "minimal.yaml"))
+    zone = next(f for fr in newest.frames for f in fr.fields if f.name == "time_zone")
+    assert F["caption"](zone, new) == zone.describe(unit=True) == "Byte 66, s8, in h. " + zone.doc
+    mode = next(f for fr in newest.frames for f in fr.fields if f.enum)
+    assert F["caption"](mode, new).startswith(f"{mode.caption}, gcu_{mode.enum.name}. ")
+    assert F["caption"](mode, old).startswith(f"{mode.caption}, gcu_{old.prefix}{mode.enum.name}. ")
+    cams = newest.command("zoom_to").params[0]
+    assert cams.camera_mask and F["caption"](cams, new, relative=True) == f"u8, camera mask (GCU_CAMERA_*). {cams.doc}"
+    # the whole text is safe inside a comment, the doc included
+    odd = m.Field("x", 0, "u8", 1, doc="a */ b", erratum="E-Y")
+    assert F["caption"](odd, new) == "Byte 0, u8. a * / b See erratum E-Y."
+
+
+def test_names_spell_types_macros_and_the_code_an_older_version_shares() -> None:
+    older = load_or_exit(FIXTURES / "older-version.yaml")
+    newer = load_or_exit(FIXTURES / "minimal.yaml")
+    new, old = F["names"](newer, newer), F["names"](older, newer)
+    host = older.direction("host")
+    main = next(fr for fr in older.frames if fr.name == "host_main")
+    sub = next(fr for fr in older.frames if fr.name == "gcu_sub")  # V0.1's own: an s32 where V0.2 has reserved bytes
+    zoom = older.command("zoom_to")
+    p = old.prefix
+    assert (old.frame_type(main), old.params_type(zoom), old.packet_type(host)) == (
+        f"gcu_{p}host_main",
+        f"gcu_{p}zoom_to_params",
+        f"gcu_{p}host_packet",
+    )
+    assert old.order_macro(zoom) == f"GCU_{old.macro}ORDER_ZOOM_TO" and new.order_macro(zoom) == "GCU_ORDER_ZOOM_TO"
+    assert (old.packet_member(host), new.packet_member(host)) == (f"{p}host", "host")
+    # what an older version shares, it names by the newest one's code; what it does not, by its own
+    assert old.twin_frame(main) is not None and old.frame_code(main) == "host_main"
+    assert old.twin_frame(sub) is None and old.frame_code(sub) == f"{p}gcu_sub"
+    assert old.twin_command(zoom) is not None and old.command_code(zoom) == "zoom_to"
+    assert [fr.name for fr in old.own_frames] == [fr.name for fr in older.frames if not F["twin_frame"](fr, newer)]
+    assert sub in old.own_frames and main not in old.own_frames and zoom not in old.own_param_commands
+    assert old.shared_states and old.shared_models and not new.shared_states and not new.shared_models
+    # the newest version shares nothing: its own names everywhere
+    assert new.twin_frame(main) is None and new.frame_code(main) == "host_main" and new.own_frames == list(newer.frames)
+
+
+def test_an_older_bitfield_with_the_newest_bits_uses_the_newest_code() -> None:
+    from generator.loader import load_revisions
+
+    v01, v02 = m.protocols(load_revisions([ROOT / "spec" / f"gcu-v{v}.yaml" for v in ("2.0.2", "2.0.5", "2.0.6")]))
+    new, old = F["names"](v02, v02), F["names"](v01, v02)
+    gcu_main = next(fr for fr in v01.frames if fr.name == "gcu_main")
+    camera = next(f for f in gcu_main.fields if f.name == "camera_status")
+    assert old.twin_frame(gcu_main) is None and gcu_main in old.own_frames  # V0.1's gcu_main is its own
+    tb = old.twin_bits(gcu_main, camera)  # but its camera_status has the bits of V0.2's gcu_main.pod_status
+    assert tb is not None and (tb[0].name, tb[1].name) == ("gcu_main", "pod_status")
+    assert old.bits_code(gcu_main, camera) == "gcu_main_pod_status" and camera not in old.own_bitfields(gcu_main)
+    assert old.bits_type(gcu_main, camera) == f"gcu_{old.prefix}gcu_main_camera_status"
+    b = camera.bits[0]
+    assert old.bits_macro(gcu_main, camera, b) == f"GCU_{old.macro}GCU_MAIN_CAMERA_STATUS_{b.name.upper()}"
+    pod = next(f for fr in v02.frames for f in fr.fields if f.name == "pod_status")
+    assert new.twin_bits(tb[0], pod) is None and new.bits_code(tb[0], pod) == "gcu_main_pod_status"
+
+
+def test_reflection_spellings() -> None:
+    assert F["type_enum"]("s16") == "GCU_TYPE_S16"
+    assert F["kind_enum"](m.Field("r", 0, "bytes", 2)) == "GCU_KIND_BYTES"
+    assert F["kind_enum"](m.Field("b", 0, "u8", 1, bits=(m.Bit("x", 0, 8, False),))) == "GCU_KIND_BITS"
+    assert F["kind_enum"](param("u8", enum=m.Enum("e", "u8", ()))) == "GCU_KIND_ENUM"
+    assert F["kind_enum"](param("s8")) == "GCU_KIND_INT"
+    # an int64_t initialiser: LL only beyond int32_t, and 0, 0 for a byte run
+    assert [F["limits_init"](param(t)) for t in ("s8", "u32", "s32")] == ["-128, 127", "0, 4294967295LL", "-2147483648LL, 2147483647"]
+    assert F["limits_init"](m.Field("r", 0, "bytes", 2)) == "0, 0"
+    assert F["bits_wide"](param("u32")) == "uint32_t" and F["bits_wide"](param("u16")) == "unsigned"
+    assert [F["payload_member"](d) for d in load_or_exit(FIXTURES / "minimal.yaml").directions] == ["command", "feedback"]
+
+
+def test_c_unsupported_names_each_assumption_a_spec_set_breaks() -> None:
+    import dataclasses as dc
+
+    newer = load_or_exit(FIXTURES / "minimal.yaml")
+    older = load_or_exit(FIXTURES / "older-version.yaml")
+    assert F["c_unsupported"](newer, (older, newer)) == [] and F["c_assumptions"](newer, (older, newer)) == ""
+
+    def broken(spec: m.Spec, protocols: tuple[m.Spec, ...] | None = None) -> list[str]:
+        return list(F["c_unsupported"](spec, protocols or (spec,)))
+
+    gps = newer.gps_time
+    assert broken(dc.replace(newer, gps_time=dc.replace(gps, min_year=1969))) == [
+        "the GPS-time arithmetic assumes years from 1970 (non-negative divisions)"
+    ]
+    assert "int16_t" in broken(dc.replace(newer, gps_time=dc.replace(gps, max_week=40000)))[0]
+    host, gcu = newer.directions
+    swapped = dc.replace(newer, directions=(gcu, host))
+    assert broken(swapped) and "host and gcu, in that order" in broken(swapped)[0]
+    same_first = dc.replace(newer, directions=(host, dc.replace(gcu, header=(host.header[0], 0x00))))
+    assert broken(same_first) == ["the stream parser tells the directions apart by their first header byte"]
+    little = dc.replace(older, crc=dc.replace(older.crc, byte_order="little"))
+    assert "every protocol version has the CRC of the newest, written high byte first" in broken(newer, (little, newer))
+    wide = dc.replace(older, packet=dc.replace(older.packet, max_length=older.packet.min_length + 256))
+    assert "GCU_MAX_PAYLOAD must fit gcu_raw_payload.len (uint8_t)" in broken(newer, (wide, newer))
+    with pytest.raises(ValueError, match="templates/c: the GPS-time arithmetic"):
+        F["c_assumptions"](dc.replace(newer, gps_time=dc.replace(gps, min_year=1969)), (newer,))
+
+
+def test_rendering_c_stops_at_a_broken_assumption(tmp_path: Path) -> None:
+    import dataclasses as dc
+
+    from generator.render import render
+
+    newer = load_or_exit(FIXTURES / "minimal.yaml")
+    bad = dc.replace(newer, gps_time=dc.replace(newer.gps_time, max_week=40000))
+    with pytest.raises(ValueError, match="templates/c: gcu_time2gps returns the week as int16_t"):
+        render(bad, "c", tmp_path, (bad,), None, None)
+
+
+def test_versions_are_newest_first() -> None:
+    older = load_or_exit(FIXTURES / "older-version.yaml")
+    newer = load_or_exit(FIXTURES / "minimal.yaml")
+    all_ = F["versions"]((older, newer), newer)
+    assert [n.newest for n in all_] == [True, False] and [n.spec for n in all_] == [newer, older]
+    assert [n.guard for n in F["older_versions"]((older, newer), newer)] == [all_[1].guard]
+    assert F["older_versions"]((newer,), newer) == []
