@@ -339,3 +339,25 @@ def test_memoryviews_that_are_not_plain_bytes_get_a_type_error() -> None:
     ):
         with pytest.raises(TypeError, match=words):
             xfgcu.decode(view)
+
+
+def test_encode_rejects_a_payload_the_length_field_cannot_hold() -> None:
+    """A command class of the caller's may return any bytes: more than a packet holds is an InvalidValue.
+
+    Before, encode wrote such a packet (its length field past MAX_LENGTH) and decode then refused it.
+    """
+
+    class Raw:
+        order = 0x99
+
+        def __init__(self, size: int) -> None:
+            self.size = size
+
+        def pack_params(self) -> bytes:
+            return bytes(self.size)
+
+    most = xfgcu.framing.MAX_LENGTH - xfgcu.framing.MIN_LENGTH
+    data = encode(HostPacket(command=Raw(most)))  # type: ignore[arg-type]
+    assert len(data) == xfgcu.framing.MAX_LENGTH and decode(data).command == xfgcu.v0_2.UnknownCommand(0x99, bytes(most))
+    with pytest.raises(InvalidValue, match=f"at most {most}"):
+        encode(HostPacket(command=Raw(most + 1)))  # type: ignore[arg-type]
