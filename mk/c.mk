@@ -25,11 +25,13 @@ C_ARM_SIZE ?= arm-none-eabi-size
 C_ARM_FLAGS := -mcpu=cortex-m4 -mthumb -Os
 C_CMAKE ?= cmake
 C_CODEC := $(GCU_SRCS) $(GCU_HDRS) $(GCU_REFLECT_SRCS) $(GCU_REFLECT_HDRS)
-# The codec's translation units: gcu.c (generated) and the runtime copied beside it (gcu_stream.c ...).
+# The codec's translation units: gcu.c (generated) and the runtime copied beside it (gcu_stream.c ...);
+# the optional reflection tables' units: gcu_reflect.c (generated) and gcu_reflect_find.c (runtime).
 C_UNITS := $(notdir $(basename $(GCU_SRCS)))
-C_OBJECTS := $(foreach cc,gcc clang arm,$(foreach u,$(C_UNITS) gcu_reflect,$(C_OUT)/$(cc)/$(u).o))
+C_REFLECT_UNITS := $(notdir $(basename $(GCU_REFLECT_SRCS)))
+C_OBJECTS := $(foreach cc,gcc clang arm,$(foreach u,$(C_UNITS) $(C_REFLECT_UNITS),$(C_OUT)/$(cc)/$(u).o))
 # The codec once more built with only the newest protocol version (GCU_NEWEST_ONLY: -DGCU_NO_V0_1 ...).
-C_NEWEST_OBJECTS := $(foreach cc,gcc clang arm,$(foreach u,$(C_UNITS) gcu_reflect,$(C_OUT)/$(cc)-newest/$(u).o))
+C_NEWEST_OBJECTS := $(foreach cc,gcc clang arm,$(foreach u,$(C_UNITS) $(C_REFLECT_UNITS),$(C_OUT)/$(cc)-newest/$(u).o))
 # The hand-written runtime (runtime/c/) compiled where it lives, against the generated gcu.h, by
 # every compiler: its own lint, apart from the copies in generated/c.
 C_RUNTIME_DIR := runtime/c
@@ -47,9 +49,9 @@ c-driver: $(C_OUT)/conformance-driver
 # The codec compiled once per compiler and flags, and linked into every program below that
 # uses those flags (gcu.c under the sanitizers takes a few seconds: once, not once per program).
 C_SAN_CODEC := $(foreach u,$(C_UNITS),$(C_OUT)/san/$(u).o)
-C_SAN_OBJECTS := $(C_SAN_CODEC) $(C_OUT)/san/gcu_reflect.o
+C_SAN_OBJECTS := $(C_SAN_CODEC) $(foreach u,$(C_REFLECT_UNITS),$(C_OUT)/san/$(u).o)
 C_CLANG_CODEC := $(foreach u,$(C_UNITS),$(C_OUT)/clang/$(u).o)
-C_CLANG_OBJECTS := $(C_CLANG_CODEC) $(C_OUT)/clang/gcu_reflect.o
+C_CLANG_OBJECTS := $(C_CLANG_CODEC) $(foreach u,$(C_REFLECT_UNITS),$(C_OUT)/clang/$(u).o)
 
 $(C_OUT)/san/%.o: $(GCU_DIR)/%.c $(C_CODEC)
 	@test -n "$(GCU_SRCS)" || { echo "generated/c/gcu.mk is missing: run .venv/bin/python -m generator generate --lang c"; exit 1; }
@@ -90,15 +92,15 @@ $(C_OUT)/arm-newest/%.o: $(GCU_DIR)/%.c $(C_CODEC) mk/c.mk
 	@mkdir -p $(@D)
 	$(C_ARM_CC) $(C_WARN) $(C_ARM_FLAGS) $(GCU_NEWEST_ONLY) -fcallgraph-info=su -c $< -o $@
 
-$(C_OUT)/runtime-gcc/%.o: $(C_RUNTIME_DIR)/%.c $(wildcard $(C_RUNTIME_DIR)/*.h) $(GCU_HDRS)
+$(C_OUT)/runtime-gcc/%.o: $(C_RUNTIME_DIR)/%.c $(wildcard $(C_RUNTIME_DIR)/*.h) $(GCU_HDRS) $(GCU_REFLECT_HDRS)
 	@mkdir -p $(@D)
 	$(C_GCC) $(C_WARN) -O2 $(GCU_CFLAGS) -c $< -o $@
 
-$(C_OUT)/runtime-clang/%.o: $(C_RUNTIME_DIR)/%.c $(wildcard $(C_RUNTIME_DIR)/*.h) $(GCU_HDRS)
+$(C_OUT)/runtime-clang/%.o: $(C_RUNTIME_DIR)/%.c $(wildcard $(C_RUNTIME_DIR)/*.h) $(GCU_HDRS) $(GCU_REFLECT_HDRS)
 	@mkdir -p $(@D)
 	$(C_CLANG) $(C_WARN) -O2 $(GCU_CFLAGS) -c $< -o $@
 
-$(C_OUT)/runtime-arm/%.o: $(C_RUNTIME_DIR)/%.c $(wildcard $(C_RUNTIME_DIR)/*.h) $(GCU_HDRS) mk/c.mk
+$(C_OUT)/runtime-arm/%.o: $(C_RUNTIME_DIR)/%.c $(wildcard $(C_RUNTIME_DIR)/*.h) $(GCU_HDRS) $(GCU_REFLECT_HDRS) mk/c.mk
 	@mkdir -p $(@D)
 	$(C_ARM_CC) $(C_WARN) $(C_ARM_FLAGS) $(GCU_CFLAGS) -c $< -o $@
 
@@ -136,7 +138,8 @@ $(C_OUT)/golden.hex: conformance/vectors/packets.yaml
 	@sed -n 's/^ *hex: *"\([0-9a-fA-F]*\)".*/\1/p' $< > $@
 
 c-test: $(C_OBJECTS) $(C_NEWEST_OBJECTS) $(C_RUNTIME_OBJECTS) $(C_OUT)/test_codec $(C_OUT)/test_codec_clang $(C_OUT)/test_codec_newest $(C_OUT)/test_codec_slice8 $(C_OUT)/stream_tool $(C_OUT)/example $(C_OUT)/golden.hex $(C_OUT)/conformance-driver $(C_OUT)/conformance-driver-clang
-	@test "$(GCU_SRCS)" = "generated/c/gcu.c $(patsubst $(C_RUNTIME_DIR)/%,generated/c/%,$(sort $(C_RUNTIME_SRCS)))" || { echo "gcu.mk: GCU_SRCS is '$(GCU_SRCS)'"; exit 1; }
+	@test "$(GCU_SRCS)" = "generated/c/gcu.c $(patsubst $(C_RUNTIME_DIR)/%,generated/c/%,$(sort $(filter-out $(C_RUNTIME_DIR)/gcu_reflect%,$(C_RUNTIME_SRCS))))" || { echo "gcu.mk: GCU_SRCS is '$(GCU_SRCS)'"; exit 1; }
+	@test "$(GCU_REFLECT_SRCS)" = "generated/c/gcu_reflect.c $(patsubst $(C_RUNTIME_DIR)/%,generated/c/%,$(sort $(filter $(C_RUNTIME_DIR)/gcu_reflect%,$(C_RUNTIME_SRCS))))" || { echo "gcu.mk: GCU_REFLECT_SRCS is '$(GCU_REFLECT_SRCS)'"; exit 1; }
 	$(C_OUT)/test_codec $(C_OUT)/golden.hex
 	$(C_OUT)/test_codec_clang $(C_OUT)/golden.hex
 	$(C_OUT)/test_codec_newest $(C_OUT)/golden.hex
@@ -159,15 +162,16 @@ c-test: $(C_OBJECTS) $(C_NEWEST_OBJECTS) $(C_RUNTIME_OBJECTS) $(C_OUT)/test_code
 C_STACK_LIMIT ?= 256
 C_ARM_CODEC := $(foreach u,$(C_UNITS),$(C_OUT)/arm/$(u).o)
 C_ARM_NEWEST_CODEC := $(foreach u,$(C_UNITS),$(C_OUT)/arm-newest/$(u).o)
-c-size: $(C_ARM_CODEC) $(C_OUT)/arm/gcu_reflect.o $(C_ARM_NEWEST_CODEC)
+C_ARM_REFLECT := $(foreach u,$(C_REFLECT_UNITS),$(C_OUT)/arm/$(u).o)
+c-size: $(C_ARM_CODEC) $(C_ARM_REFLECT) $(C_ARM_NEWEST_CODEC)
 	@for o in $(C_ARM_CODEC) $(C_ARM_NEWEST_CODEC); do \
 		$(C_ARM_SIZE) -A $$o | awk -v o=$$o '$$1 ~ /^\.(data|bss)/ && $$2 > 0 { print o " has writable data: " $$0; bad = 1 } END { exit bad }' || exit 1; \
 	done
-	@$(C_ARM_SIZE) $(C_ARM_CODEC) $(C_OUT)/arm/gcu_reflect.o $(C_ARM_NEWEST_CODEC)
+	@$(C_ARM_SIZE) $(C_ARM_CODEC) $(C_ARM_REFLECT) $(C_ARM_NEWEST_CODEC)
 	@$(C_ARM_SIZE) -A $(C_ARM_CODEC) | awk '$$1 == ".text" { t += $$2 } $$1 ~ /^\.rodata/ { r += $$2 } END { printf "C codec for Cortex-M4 (-Os): .text %d bytes, .rodata %d bytes (tables and names), no .data/.bss\n", t, r }'
 	@$(C_ARM_SIZE) -A $(C_ARM_NEWEST_CODEC) | awk '$$1 == ".text" { t += $$2 } $$1 ~ /^\.rodata/ { r += $$2 } END { printf "  newest protocol only ($(GCU_NEWEST_ONLY)): .text %d bytes, .rodata %d bytes\n", t, r }'
 	@echo "C codec for Cortex-M4 (-Os): worst-case stack of the public functions (limit $(C_STACK_LIMIT) bytes)"
-	@$(PYTHON) tests/c/stack_usage.py $(C_STACK_LIMIT) $(C_ARM_CODEC:.o=.ci) $(C_OUT)/arm/gcu_reflect.ci
+	@$(PYTHON) tests/c/stack_usage.py $(C_STACK_LIMIT) $(C_ARM_CODEC:.o=.ci) $(C_ARM_REFLECT:.o=.ci)
 
 # ---- Fuzzing (`make fuzz-c`, also run by `make fuzz`) ----------------------------------------
 # libFuzzer targets in fuzz/c/, built with clang under AddressSanitizer and

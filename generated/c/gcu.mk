@@ -4,7 +4,7 @@
 #   include path/to/generated/c/gcu.mk
 #   CFLAGS += $(GCU_CFLAGS)
 #   SRCS   += $(GCU_SRCS)              # gcu.c and its hand-written parts: the codec
-#   # SRCS += $(GCU_REFLECT_SRCS)      # gcu_reflect.c: optional field tables
+#   # SRCS += $(GCU_REFLECT_SRCS)      # gcu_reflect.c, gcu_reflect_find.c: optional field tables
 #   # CFLAGS += $(GCU_NEWEST_ONLY)     # leave out the older protocol versions (smaller)
 # GCU_DIR is where this file is, unless you set it before including it.
 ifndef GCU_DIR
@@ -17,7 +17,7 @@ GCU_DOCUMENT_REVISION := 2.0.6
 GCU_SRCS := $(GCU_DIR)/gcu.c $(GCU_DIR)/gcu_status.c $(GCU_DIR)/gcu_stream.c $(GCU_DIR)/gcu_time.c
 # gcu.h is the API; gcu_internal.h is shared by the codec's files only.
 GCU_HDRS := $(GCU_DIR)/gcu.h $(GCU_DIR)/gcu_internal.h
-GCU_REFLECT_SRCS := $(GCU_DIR)/gcu_reflect.c
+GCU_REFLECT_SRCS := $(GCU_DIR)/gcu_reflect.c $(GCU_DIR)/gcu_reflect_find.c
 GCU_REFLECT_HDRS := $(GCU_DIR)/gcu_reflect.h
 GCU_CFLAGS := -I$(GCU_DIR)
 # Every older protocol version left out: only V0.2 (version byte 2) is built.

@@ -1,11 +1,10 @@
 /*
  * Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
  *
- * The reflection tables of gcu_reflect.h.
+ * The reflection tables of gcu_reflect.h, and the accessors of a decoded packet's parts.
+ * The lookups over these tables are hand-written: gcu_reflect_find.c (from runtime/c/).
  */
 #include "gcu_reflect.h"
-
-#include <string.h>
 
 /* ==== Protocol V0.2 ==== */
 
@@ -482,72 +481,6 @@ const gcu_protocol_info gcu_protocols_info[] = {
 
 const size_t gcu_protocols_count = sizeof gcu_protocols_info / sizeof gcu_protocols_info[0];
 
-const gcu_protocol_info *gcu_reflect_protocol(uint8_t version)
-{
-    size_t i;
-    for (i = 0; i < gcu_protocols_count; i++) {
-        if (gcu_protocols_info[i].version == version) {
-            return &gcu_protocols_info[i];
-        }
-    }
-    return NULL;
-}
-
-const gcu_command_info *gcu_reflect_protocol_command(const gcu_protocol_info *protocol, uint8_t order)
-{
-    size_t i;
-    for (i = 0; protocol != NULL && i < protocol->ncommands; i++) {
-        if (protocol->commands[i].order == order) {
-            return &protocol->commands[i];
-        }
-    }
-    return NULL;
-}
-
-const gcu_direction_info *gcu_reflect_protocol_direction(const gcu_protocol_info *protocol, const char *name)
-{
-    size_t i;
-    for (i = 0; protocol != NULL && name != NULL && i < protocol->ndirections; i++) {
-        if (strcmp(protocol->directions[i].name, name) == 0) {
-            return &protocol->directions[i];
-        }
-    }
-    return NULL;
-}
-
-const gcu_command_info *gcu_reflect_command(uint8_t order)
-{
-    size_t i;
-    for (i = 0; i < gcu_commands_count; i++) {
-        if (gcu_commands_info[i].order == order) {
-            return &gcu_commands_info[i];
-        }
-    }
-    return NULL;
-}
-
-const gcu_direction_info *gcu_reflect_direction_named(const char *name)
-{
-    size_t i;
-    for (i = 0; name != NULL && i < gcu_directions_count; i++) {
-        if (strcmp(gcu_directions_info[i].name, name) == 0) {
-            return &gcu_directions_info[i];
-        }
-    }
-    return NULL;
-}
-
-const gcu_direction_info *gcu_reflect_direction(gcu_direction direction)
-{
-    size_t i;
-    for (i = 0; i < gcu_directions_count; i++) {
-        if (gcu_directions_info[i].direction == direction) {
-            return &gcu_directions_info[i];
-        }
-    }
-    return NULL;
-}
-
 const gcu_protocol_info *gcu_packet_protocol(const gcu_packet *pkt)
 {
     switch (pkt->direction) {
@@ -662,14 +595,6 @@ gcu_feedback *gcu_packet_feedback(gcu_packet *pkt)
         return pkt->u.gcu.version == GCU_VERSION ? &pkt->u.gcu.feedback : NULL;
     }
     return NULL;
-}
-
-uint8_t *gcu_packet_order(gcu_packet *pkt)
-{
-    void *cmd = gcu_packet_command(pkt);
-    gcu_feedback *fb = gcu_packet_feedback(pkt);
-    /* the order is the first member of every gcu_*command */
-    return cmd != NULL ? (uint8_t *)cmd : fb != NULL ? &fb->order : NULL;
 }
 
 gcu_raw_payload *gcu_packet_raw(gcu_packet *pkt)
