@@ -3,8 +3,11 @@
  * baseline (bench/c/handwritten.c), both built with -O2, in one process, interleaved.
  *
  *   bench_c GOLDEN_HEX                        verify, time, print ONE JSON line on stdout
- *   bench_c GOLDEN_HEX --instructions N M     ... with N, M instructions per decode (callgrind)
- *   bench_c GOLDEN_HEX --callgrind ours|hw    only run decodes in callgrind_decode_{ours,hw}()
+ *   bench_c GOLDEN_HEX --instructions N M [C] ... with N, M instructions per decode (callgrind),
+ *                                             and C per bare CRC pass over the same bytes
+ *   bench_c GOLDEN_HEX --callgrind ours|hw|crc  only run decodes (or bare CRC passes) in
+ *                                             callgrind_decode_{ours,hw,crc}()
+ *   bench_c GOLDEN_HEX --callgrind encode-ours|encode-hw  only encodes, in callgrind_encode_*()
  *
  * Before timing anything it verifies the baseline: every golden packet of
  * conformance/vectors/packets.yaml decodes in both codecs to the same values, field
@@ -13,9 +16,11 @@
  * (The generated codec itself is checked against the documented values by the
  * conformance suite.) A difference is reported on stderr and the exit status is 1.
  *
- * Timing: clock_gettime(CLOCK_MONOTONIC) around batches of every golden packet, the
- * two codecs alternating batch by batch (their order swapped every repeat), the
- * median over the repeats. The stream parser runs over a clean stream (the golden
+ * Timing: clock_gettime(CLOCK_MONOTONIC) around batches of every golden packet (about
+ * 0.2 ms each), the two codecs alternating batch by batch (their order swapped every
+ * repeat): the ns figures are the medians over the repeats, each ratio the median of
+ * the ratios of the two batches of one repeat. A full decode is timed likewise against
+ * a bare CRC pass (gcu_crc16, the loop both decoders run) over the same bytes. The stream parser runs over a clean stream (the golden
  * packets back to back) and a ~50%-garbage one (random bytes as long as each packet
  * before it), fed in 4 KiB reads; CRC throughput over 1 MiB.
  */
@@ -29,7 +34,7 @@
 #include "handwritten.h"
 
 #define MAX_PACKETS 128
-#define REPEATS 31
+#define REPEATS 201
 
 /* Both codecs use the same CRC: the byte table, or slice-by-8 in the build with
  * -DGCU_CRC_SLICE8 -DHW_CRC_SLICE8 (results named c-slice8-...). */
@@ -450,10 +455,14 @@ static double time_encode_hw(size_t iters)
     return (now_ns() - t0) / (double)(iters * count);
 }
 
-/* Median ns per call of `a` and of `b`, timed in alternation. */
-static void interleaved(double (*a)(size_t), double (*b)(size_t), size_t iters, double *ma, double *mb)
+/* Median ns per call of `a` and of `b`, timed in alternation (their order swapped every repeat),
+ * and *a_over_b: the median over the repeats of a's time over b's in the same repeat. Two
+ * batches a few milliseconds apart see the same machine, so the ratio of each pair holds
+ * still where the times themselves move with the load; a batch that was preempted makes one
+ * outlying pair, which the median leaves out. */
+static void interleaved(double (*a)(size_t), double (*b)(size_t), size_t iters, double *ma, double *mb, double *a_over_b)
 {
-    double va[REPEATS], vb[REPEATS];
+    double va[REPEATS], vb[REPEATS], ratio[REPEATS];
     int r;
     a(iters / 4); /* warm up */
     b(iters / 4);
@@ -465,9 +474,11 @@ static void interleaved(double (*a)(size_t), double (*b)(size_t), size_t iters, 
             vb[r] = b(iters);
             va[r] = a(iters);
         }
+        ratio[r] = va[r] / vb[r];
     }
     *ma = median(va, REPEATS);
     *mb = median(vb, REPEATS);
+    *a_over_b = median(ratio, REPEATS);
 }
 
 static uint64_t rng_state = 0x9E3779B97F4A7C15u;
@@ -565,6 +576,7 @@ static int mutants(const char *path)
 
 void callgrind_decode_ours(void);
 void callgrind_decode_hw(void);
+void callgrind_decode_crc(void);
 
 void callgrind_decode_ours(void)
 {
@@ -586,16 +598,53 @@ void callgrind_decode_hw(void)
     }
 }
 
+void callgrind_encode_ours(void);
+void callgrind_encode_hw(void);
+
+void callgrind_encode_ours(void)
+{
+    uint8_t buf[GCU_MAX_LENGTH];
+    size_t it, i;
+    for (it = 0; it < CALLGRIND_PASSES; it++) {
+        for (i = 0; i < count; i++) {
+            sink += (unsigned)gcu_encode(&ours_pkts[i], buf, sizeof buf) + buf[70];
+        }
+    }
+}
+
+void callgrind_encode_hw(void)
+{
+    uint8_t buf[GCU_MAX_LENGTH];
+    size_t it, i;
+    for (it = 0; it < CALLGRIND_PASSES; it++) {
+        for (i = 0; i < count; i++) {
+            sink += (unsigned)hw_encode(&hw_pkts[i], buf, sizeof buf) + buf[70];
+        }
+    }
+}
+
+/* The floor of a decode: the bare CRC pass of time_crc_golden over the same bytes. */
+void callgrind_decode_crc(void)
+{
+    size_t it, i;
+    for (it = 0; it < CALLGRIND_PASSES; it++) {
+        for (i = 0; i < count; i++) {
+            sink += gcu_crc16(golden[i], sizes[i]);
+        }
+    }
+}
+
 int main(int argc, char **argv)
 {
-    double dec_ours, dec_hw, enc_ours, enc_hw, clean, dirty, crc, dec_ours2, crc_golden;
-    double ins_ours = -1, ins_hw = -1;
+    double dec_ours, dec_hw, enc_ours, enc_hw, clean, dirty, crc, dec_ours2, crc_golden, dec_hw2, crc_golden2;
+    double dec_ratio, enc_ratio, ours_over_crc, hw_over_crc;
+    double ins_ours = -1, ins_hw = -1, ins_crc = -1;
     size_t checks, i, n_clean = 0, n_dirty = 0, total = 0, found_clean, found_dirty, iters;
     uint8_t *clean_buf, *dirty_buf;
     const size_t stream_size = 8u << 20;
 
     if (argc < 2) {
-        fprintf(stderr, "usage: %s GOLDEN_HEX [--instructions OURS HW | --callgrind ours|hw]\n", argv[0]);
+        fprintf(stderr, "usage: %s GOLDEN_HEX [--instructions OURS HW [CRC] | --callgrind ours|hw|crc]\n", argv[0]);
         return 2;
     }
     hw_crc_init();
@@ -605,17 +654,29 @@ int main(int argc, char **argv)
         return mutants(argv[3]);
     }
     if (argc == 4 && strcmp(argv[2], "--callgrind") == 0) {
+        for (i = 0; i < count; i++) {
+            if (gcu_decode(golden[i], sizes[i], &ours_pkts[i]) != GCU_OK || hw_decode(golden[i], sizes[i], &hw_pkts[i]) != HW_OK) {
+                return 1;
+            }
+        }
         if (strcmp(argv[3], "ours") == 0) {
             callgrind_decode_ours();
+        } else if (strcmp(argv[3], "crc") == 0) {
+            callgrind_decode_crc();
+        } else if (strcmp(argv[3], "encode-ours") == 0) {
+            callgrind_encode_ours();
+        } else if (strcmp(argv[3], "encode-hw") == 0) {
+            callgrind_encode_hw();
         } else {
             callgrind_decode_hw();
         }
         printf("%zu\n", (size_t)CALLGRIND_PASSES * count); /* decodes run */
         return 0;
     }
-    if (argc == 5 && strcmp(argv[2], "--instructions") == 0) {
+    if ((argc == 5 || argc == 6) && strcmp(argv[2], "--instructions") == 0) {
         ins_ours = atof(argv[3]);
         ins_hw = atof(argv[4]);
+        ins_crc = argc == 6 ? atof(argv[5]) : -1;
     }
 
     checks = verify();
@@ -630,14 +691,16 @@ int main(int argc, char **argv)
         }
     }
 
-    /* about 5 ms a batch */
-    iters = (size_t)(5e6 / (time_decode_ours(20) * (double)count)) + 1;
-    interleaved(time_decode_ours, time_decode_hw, iters, &dec_ours, &dec_hw);
-    iters = (size_t)(5e6 / (time_encode_ours(20) * (double)count)) + 1;
-    interleaved(time_encode_ours, time_encode_hw, iters, &enc_ours, &enc_hw);
-    /* a full decode against a bare CRC pass over the same bytes, interleaved likewise */
-    iters = (size_t)(5e6 / (time_decode_ours(20) * (double)count)) + 1;
-    interleaved(time_decode_ours, time_crc_golden, iters, &dec_ours2, &crc_golden);
+    /* about 0.2 ms a batch: most batches then run without being preempted */
+    iters = (size_t)(2e5 / (time_decode_ours(20) * (double)count)) + 1;
+    interleaved(time_decode_ours, time_decode_hw, iters, &dec_ours, &dec_hw, &dec_ratio);
+    iters = (size_t)(2e5 / (time_encode_ours(20) * (double)count)) + 1;
+    interleaved(time_encode_ours, time_encode_hw, iters, &enc_ours, &enc_hw, &enc_ratio);
+    /* a full decode against a bare CRC pass over the same bytes, interleaved likewise, for
+     * both codecs */
+    iters = (size_t)(2e5 / (time_decode_ours(20) * (double)count)) + 1;
+    interleaved(time_decode_ours, time_crc_golden, iters, &dec_ours2, &crc_golden, &ours_over_crc);
+    interleaved(time_decode_hw, time_crc_golden, iters, &dec_hw2, &crc_golden2, &hw_over_crc);
 
     clean_buf = malloc(stream_size + 2 * GCU_MAX_LENGTH);
     dirty_buf = malloc(stream_size + 2 * GCU_MAX_LENGTH);
@@ -671,10 +734,14 @@ int main(int argc, char **argv)
            "{\"name\":\"" PREFIX "-decode/handwritten\",\"ours_ns\":%.1f,\"baseline\":\"" BASELINE "\",\"baseline_ns\":%.1f,\"speedup\":%.3f},"
            "{\"name\":\"" PREFIX "-encode/handwritten\",\"ours_ns\":%.1f,\"baseline\":\"" BASELINE "\",\"baseline_ns\":%.1f,\"speedup\":%.3f}],"
            "\"absolute\":{\"" PREFIX "-stream-clean-MBps\":%.1f,\"" PREFIX "-stream-garbage50-MBps\":%.1f,\"" PREFIX "-crc-MBps\":%.1f,"
-           "\"" PREFIX "-decode-over-bare-crc\":%.3f",
-           dec_ours, dec_hw, dec_hw / dec_ours, enc_ours, enc_hw, enc_hw / enc_ours, clean, dirty, crc, dec_ours2 / crc_golden);
+           "\"" PREFIX "-decode-over-bare-crc\":%.3f,\"" PREFIX "-decode-handwritten-over-bare-crc\":%.3f,\"" PREFIX "-bare-crc-ns\":%.1f",
+           dec_ours, dec_hw, 1.0 / dec_ratio, enc_ours, enc_hw, 1.0 / enc_ratio, clean, dirty, crc, ours_over_crc, hw_over_crc,
+           crc_golden);
     if (ins_ours >= 0 && ins_hw >= 0) {
         printf(",\"" PREFIX "-decode-instructions\":%.1f,\"" PREFIX "-decode-handwritten-instructions\":%.1f", ins_ours, ins_hw);
+    }
+    if (ins_crc >= 0) {
+        printf(",\"" PREFIX "-bare-crc-instructions\":%.1f", ins_crc);
     }
     printf("}}\n");
     return 0;

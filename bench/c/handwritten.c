@@ -169,7 +169,7 @@ static int read_params(uint8_t order, const uint8_t *d, hw_params *q)
 int hw_decode(const uint8_t *p, size_t n, hw_packet *out)
 {
     size_t len, i;
-    uint16_t crc;
+    uint64_t sub_words[4];
     int size;
     if (n >= 1 && p[0] != 0xA8 && p[0] != 0x8A) return HW_BAD_HEADER;
     if (n >= 2 && p[1] != (p[0] == 0xA8 ? 0xE5 : 0x5E)) return HW_BAD_HEADER;
@@ -178,19 +178,13 @@ int hw_decode(const uint8_t *p, size_t n, hw_packet *out)
     if (len < 72 || len > 257) return HW_BAD_LENGTH;
     if (n < len) return HW_TRUNCATED;
     if (n > len) return HW_BAD_LENGTH;
-    crc = hw_crc16(p, len - 2);
-    if (p[len - 2] != (crc >> 8) || p[len - 1] != (crc & 0xFF)) return HW_BAD_CRC;
+    if (hw_crc16(p, len) != 0) return HW_BAD_CRC; /* one pass over the CRC field too: 0 when it is right */
     if (p[4] != 2) return HW_BAD_VERSION;
 
     out->host = p[0] == 0xA8;
     out->version = p[4];
-    out->has_sub = false;
-    for (i = 37; i < 69; i++) {
-        if (p[i]) {
-            out->has_sub = true;
-            break;
-        }
-    }
+    memcpy(sub_words, p + 37, sizeof sub_words); /* the 32 bytes of the sub frame, as four words */
+    out->has_sub = (sub_words[0] | sub_words[1] | sub_words[2] | sub_words[3]) != 0;
     out->order = p[69];
     size = param_size(p[69]);
     if (out->host) {

@@ -3,9 +3,10 @@
  * for protocol V0.2 (document V2.0.6), without the generator. It reads and
  * writes every field with shifts (no memcpy of structs, no packed structs), keeps
  * the same fields as generated/c/gcu.h (bitfields as one member per bit, reserved
- * bytes, the sub frame's presence), checks header, length, CRC (byte table) and
- * version, and checks the command parameters' constants, ranges and enums, as
- * the generated codec does. bench/c/bench.c verifies it against the golden
+ * bytes, the sub frame's presence), checks header, length, CRC (byte table, or
+ * slice-by-8 with HW_CRC_SLICE8: one pass over the whole packet, CRC field
+ * included, compared with 0) and version, and checks the command parameters'
+ * constants, ranges and enums, as the generated codec does. bench/c/bench.c verifies it against the golden
  * packets and against the generated codec before timing anything.
  */
 #ifndef HW_H

@@ -559,7 +559,8 @@ static bool pack_gcu_sub_camera_status(const gcu_gcu_sub_camera_status *in, uint
 
 /* ---- Frames (offsets are absolute packet offsets) ----------------------- */
 
-static void unpack_host_main(const uint8_t *b, gcu_host_main *f)
+/* unpack_*: inline, since a decode is mostly these loads and stores (and the CRC). */
+static inline void unpack_host_main(const uint8_t *b, gcu_host_main *f)
 {
     f->roll_control = s16_of(get_u16(b + 5));
     f->pitch_control = s16_of(get_u16(b + 7));
@@ -602,7 +603,7 @@ static bool pack_host_main(const gcu_host_main *f, uint8_t *b)
     return true;
 }
 
-static void unpack_host_sub(const uint8_t *b, gcu_host_sub *f)
+static inline void unpack_host_sub(const uint8_t *b, gcu_host_sub *f)
 {
     f->header = b[37];
     f->carrier_lon = s32_of(get_u32(b + 38));
@@ -629,7 +630,7 @@ static bool pack_host_sub(const gcu_host_sub *f, uint8_t *b)
     return true;
 }
 
-static void unpack_gcu_main(const uint8_t *b, gcu_gcu_main *f)
+static inline void unpack_gcu_main(const uint8_t *b, gcu_gcu_main *f)
 {
     f->mode = b[5];
     unpack_gcu_main_pod_status(get_u16(b + 6), &f->pod_status);
@@ -670,7 +671,7 @@ static bool pack_gcu_main(const gcu_gcu_main *f, uint8_t *b)
     return true;
 }
 
-static void unpack_gcu_sub(const uint8_t *b, gcu_gcu_sub *f)
+static inline void unpack_gcu_sub(const uint8_t *b, gcu_gcu_sub *f)
 {
     f->header = b[37];
     f->hw_version = b[38];
@@ -1458,72 +1459,78 @@ static int encode_params(const gcu_command *cmd, uint8_t *d)
     }
 }
 
-/* Decode the n parameter bytes at d of `order` into cmd->params. */
+/* Decode the n parameter bytes at d of `order` into cmd->params. Each defined order's case
+ * checks n against its parameter byte count (param_size in COMMANDS): the switch is
+ * the only lookup of the order. */
 static int decode_params(uint8_t order, const uint8_t *d, size_t n, gcu_command *cmd)
 {
-    const command_row *row = find_command(order);
     cmd->order = order;
-    if (row == NULL) {
+    switch (order) {
+    case GCU_ORDER_OSD_COORDINATE:
+        return n == 1u ? decode_osd_coordinate(d, &cmd->params.osd_coordinate) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_IMAGE_REVERSE:
+        return n == 1u ? decode_image_reverse(d, &cmd->params.image_reverse) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_TIME_ZONE:
+        return n == 1u ? decode_time_zone(d, &cmd->params.time_zone) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_GAZE_GUIDE:
+        return n == 12u ? decode_gaze_guide(d, &cmd->params.gaze_guide) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_TRACK:
+        return n == 10u ? decode_track(d, &cmd->params.track) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_CLICK_TO_AIM:
+        return n == 5u ? decode_click_to_aim(d, &cmd->params.click_to_aim) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_SHUTTER:
+        return n == 1u ? decode_shutter(d, &cmd->params.shutter) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_RECORD:
+        return n == 1u ? decode_record(d, &cmd->params.record) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_ZOOM_IN:
+        return n == 1u ? decode_zoom_in(d, &cmd->params.zoom_in) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_ZOOM_OUT:
+        return n == 1u ? decode_zoom_out(d, &cmd->params.zoom_out) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_ZOOM_STOP:
+        return n == 1u ? decode_zoom_stop(d, &cmd->params.zoom_stop) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_ZOOM_TO:
+        return n == 3u ? decode_zoom_to(d, &cmd->params.zoom_to) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_FOCUS:
+        return n == 1u ? decode_focus(d) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_PALETTE:
+        return n == 2u ? decode_palette(d, &cmd->params.palette) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_NIGHT_VISION:
+        return n == 2u ? decode_night_vision(d, &cmd->params.night_vision) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_AREA_TEMP:
+        return n == 10u ? decode_area_temp(d, &cmd->params.area_temp) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_TEMP_ALERT:
+        return n == 6u ? decode_temp_alert(d, &cmd->params.temp_alert) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_ISOTHERM:
+        return n == 6u ? decode_isotherm(d, &cmd->params.isotherm) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_SPOT_TEMP:
+        return n == 6u ? decode_spot_temp(d, &cmd->params.spot_temp) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_OSD:
+        return n == 1u ? decode_osd(d, &cmd->params.osd) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_PIP:
+        return n == 1u ? decode_pip(d, &cmd->params.pip) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_DETECTION:
+        return n == 1u ? decode_detection(d, &cmd->params.detection) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_DIGITAL_ZOOM:
+        return n == 1u ? decode_digital_zoom(d, &cmd->params.digital_zoom) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_LIGHTING:
+        return n == 1u ? decode_lighting(d, &cmd->params.lighting) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_RANGING:
+        return n == 1u ? decode_ranging(d, &cmd->params.ranging) : GCU_ERR_BAD_PARAMS;
+    case GCU_ORDER_NULL:
+    case GCU_ORDER_CALIBRATION:
+    case GCU_ORDER_NEUTRAL:
+    case GCU_ORDER_ANGLE_CONTROL:
+    case GCU_ORDER_HEAD_LOCK:
+    case GCU_ORDER_HEAD_FOLLOW:
+    case GCU_ORDER_ORTHOVIEW:
+    case GCU_ORDER_EULER_CONTROL:
+    case GCU_ORDER_GAZE_LOCK:
+    case GCU_ORDER_FPV:
+        return n == 0u ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    default:
         memcpy(cmd->params.raw.data, d, n);
         cmd->params.raw.len = (uint8_t)n;
         return GCU_OK;
-    }
-    if (n != row->param_size) {
-        return GCU_ERR_BAD_PARAMS;
-    }
-    switch (order) {
-    case GCU_ORDER_OSD_COORDINATE:
-        return decode_osd_coordinate(d, &cmd->params.osd_coordinate);
-    case GCU_ORDER_IMAGE_REVERSE:
-        return decode_image_reverse(d, &cmd->params.image_reverse);
-    case GCU_ORDER_TIME_ZONE:
-        return decode_time_zone(d, &cmd->params.time_zone);
-    case GCU_ORDER_GAZE_GUIDE:
-        return decode_gaze_guide(d, &cmd->params.gaze_guide);
-    case GCU_ORDER_TRACK:
-        return decode_track(d, &cmd->params.track);
-    case GCU_ORDER_CLICK_TO_AIM:
-        return decode_click_to_aim(d, &cmd->params.click_to_aim);
-    case GCU_ORDER_SHUTTER:
-        return decode_shutter(d, &cmd->params.shutter);
-    case GCU_ORDER_RECORD:
-        return decode_record(d, &cmd->params.record);
-    case GCU_ORDER_ZOOM_IN:
-        return decode_zoom_in(d, &cmd->params.zoom_in);
-    case GCU_ORDER_ZOOM_OUT:
-        return decode_zoom_out(d, &cmd->params.zoom_out);
-    case GCU_ORDER_ZOOM_STOP:
-        return decode_zoom_stop(d, &cmd->params.zoom_stop);
-    case GCU_ORDER_ZOOM_TO:
-        return decode_zoom_to(d, &cmd->params.zoom_to);
-    case GCU_ORDER_FOCUS:
-        return decode_focus(d);
-    case GCU_ORDER_PALETTE:
-        return decode_palette(d, &cmd->params.palette);
-    case GCU_ORDER_NIGHT_VISION:
-        return decode_night_vision(d, &cmd->params.night_vision);
-    case GCU_ORDER_AREA_TEMP:
-        return decode_area_temp(d, &cmd->params.area_temp);
-    case GCU_ORDER_TEMP_ALERT:
-        return decode_temp_alert(d, &cmd->params.temp_alert);
-    case GCU_ORDER_ISOTHERM:
-        return decode_isotherm(d, &cmd->params.isotherm);
-    case GCU_ORDER_SPOT_TEMP:
-        return decode_spot_temp(d, &cmd->params.spot_temp);
-    case GCU_ORDER_OSD:
-        return decode_osd(d, &cmd->params.osd);
-    case GCU_ORDER_PIP:
-        return decode_pip(d, &cmd->params.pip);
-    case GCU_ORDER_DETECTION:
-        return decode_detection(d, &cmd->params.detection);
-    case GCU_ORDER_DIGITAL_ZOOM:
-        return decode_digital_zoom(d, &cmd->params.digital_zoom);
-    case GCU_ORDER_LIGHTING:
-        return decode_lighting(d, &cmd->params.lighting);
-    case GCU_ORDER_RANGING:
-        return decode_ranging(d, &cmd->params.ranging);
-    default:
-        return GCU_OK; /* no parameters */
     }
 }
 
@@ -1803,7 +1810,8 @@ bool gcu_supports(uint8_t pod_code, uint8_t order)
 
 /* ---- Frames (offsets are absolute packet offsets) ----------------------- */
 
-static void unpack_v0_1_gcu_main(const uint8_t *b, gcu_v0_1_gcu_main *f)
+/* unpack_*: inline, since a decode is mostly these loads and stores (and the CRC). */
+static inline void unpack_v0_1_gcu_main(const uint8_t *b, gcu_v0_1_gcu_main *f)
 {
     f->mode = b[5];
     unpack_gcu_main_pod_status(get_u16(b + 6), &f->camera_status);
@@ -1844,7 +1852,7 @@ static bool pack_v0_1_gcu_main(const gcu_v0_1_gcu_main *f, uint8_t *b)
     return true;
 }
 
-static void unpack_v0_1_gcu_sub(const uint8_t *b, gcu_v0_1_gcu_sub *f)
+static inline void unpack_v0_1_gcu_sub(const uint8_t *b, gcu_v0_1_gcu_sub *f)
 {
     f->header = b[37];
     f->hw_version = b[38];
@@ -2017,54 +2025,59 @@ static int encode_v0_1_params(const gcu_v0_1_command *cmd, uint8_t *d)
     }
 }
 
-/* Decode the n parameter bytes at d of `order` into cmd->params. */
+/* Decode the n parameter bytes at d of `order` into cmd->params. Each defined order's case
+ * checks n against its parameter byte count (param_size in COMMANDS_V0_1): the switch is
+ * the only lookup of the order. */
 static int decode_v0_1_params(uint8_t order, const uint8_t *d, size_t n, gcu_v0_1_command *cmd)
 {
-    const command_row *row = find_v0_1_command(order);
     cmd->order = order;
-    if (row == NULL) {
+    switch (order) {
+    case GCU_V0_1_ORDER_GAZE_GUIDE:
+        return n == 12u ? decode_gaze_guide(d, &cmd->params.gaze_guide) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_TRACK:
+        return n == 10u ? decode_track(d, &cmd->params.track) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_CLICK_TO_AIM:
+        return n == 5u ? decode_click_to_aim(d, &cmd->params.click_to_aim) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_SHUTTER:
+        return n == 1u ? decode_shutter(d, &cmd->params.shutter) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_RECORD:
+        return n == 1u ? decode_record(d, &cmd->params.record) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_ZOOM_IN:
+        return n == 1u ? decode_zoom_in(d, &cmd->params.zoom_in) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_ZOOM_OUT:
+        return n == 1u ? decode_zoom_out(d, &cmd->params.zoom_out) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_ZOOM_STOP:
+        return n == 1u ? decode_zoom_stop(d, &cmd->params.zoom_stop) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_ZOOM_TO:
+        return n == 3u ? decode_zoom_to(d, &cmd->params.zoom_to) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_FOCUS:
+        return n == 1u ? decode_focus(d) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_PALETTE:
+        return n == 2u ? decode_v0_1_palette(d, &cmd->params.palette) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_NIGHT_VISION:
+        return n == 2u ? decode_night_vision(d, &cmd->params.night_vision) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_OSD:
+        return n == 1u ? decode_osd(d, &cmd->params.osd) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_PIP:
+        return n == 1u ? decode_v0_1_pip(d, &cmd->params.pip) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_LIGHTING:
+        return n == 1u ? decode_lighting(d, &cmd->params.lighting) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_RANGING:
+        return n == 1u ? decode_ranging(d, &cmd->params.ranging) : GCU_ERR_BAD_PARAMS;
+    case GCU_V0_1_ORDER_NULL:
+    case GCU_V0_1_ORDER_CALIBRATION:
+    case GCU_V0_1_ORDER_NEUTRAL:
+    case GCU_V0_1_ORDER_FPV:
+    case GCU_V0_1_ORDER_HEAD_LOCK:
+    case GCU_V0_1_ORDER_HEAD_FOLLOW:
+    case GCU_V0_1_ORDER_ORTHOVIEW:
+    case GCU_V0_1_ORDER_EULER_CONTROL:
+    case GCU_V0_1_ORDER_GAZE_LOCK:
+        return n == 0u ? GCU_OK : GCU_ERR_BAD_PARAMS;
+    default:
         memcpy(cmd->params.raw.data, d, n);
         cmd->params.raw.len = (uint8_t)n;
         return GCU_OK;
-    }
-    if (n != row->param_size) {
-        return GCU_ERR_BAD_PARAMS;
-    }
-    switch (order) {
-    case GCU_V0_1_ORDER_GAZE_GUIDE:
-        return decode_gaze_guide(d, &cmd->params.gaze_guide);
-    case GCU_V0_1_ORDER_TRACK:
-        return decode_track(d, &cmd->params.track);
-    case GCU_V0_1_ORDER_CLICK_TO_AIM:
-        return decode_click_to_aim(d, &cmd->params.click_to_aim);
-    case GCU_V0_1_ORDER_SHUTTER:
-        return decode_shutter(d, &cmd->params.shutter);
-    case GCU_V0_1_ORDER_RECORD:
-        return decode_record(d, &cmd->params.record);
-    case GCU_V0_1_ORDER_ZOOM_IN:
-        return decode_zoom_in(d, &cmd->params.zoom_in);
-    case GCU_V0_1_ORDER_ZOOM_OUT:
-        return decode_zoom_out(d, &cmd->params.zoom_out);
-    case GCU_V0_1_ORDER_ZOOM_STOP:
-        return decode_zoom_stop(d, &cmd->params.zoom_stop);
-    case GCU_V0_1_ORDER_ZOOM_TO:
-        return decode_zoom_to(d, &cmd->params.zoom_to);
-    case GCU_V0_1_ORDER_FOCUS:
-        return decode_focus(d);
-    case GCU_V0_1_ORDER_PALETTE:
-        return decode_v0_1_palette(d, &cmd->params.palette);
-    case GCU_V0_1_ORDER_NIGHT_VISION:
-        return decode_night_vision(d, &cmd->params.night_vision);
-    case GCU_V0_1_ORDER_OSD:
-        return decode_osd(d, &cmd->params.osd);
-    case GCU_V0_1_ORDER_PIP:
-        return decode_v0_1_pip(d, &cmd->params.pip);
-    case GCU_V0_1_ORDER_LIGHTING:
-        return decode_lighting(d, &cmd->params.lighting);
-    case GCU_V0_1_ORDER_RANGING:
-        return decode_ranging(d, &cmd->params.ranging);
-    default:
-        return GCU_OK; /* no parameters */
     }
 }
 

@@ -1668,6 +1668,9 @@ size_t gcu_stream_pending(const gcu_stream *s);
 
 #define GCU_CRC16_INIT 0x0000u
 #define GCU_CRC16_CHECK 0x31C3u /* CRC of "123456789" */
+/* gcu_crc16 of a whole packet, header to CRC field, when its CRC field is right, and only then:
+ * one CRC pass over the packet checks it (the decoders and the stream parser do). */
+#define GCU_CRC16_RESIDUE 0x0000u
 
 /* CRC-16/XMODEM (poly 0x1021) of data[0..len-1], table-driven: by default one
  * byte at a time from a 512-byte table (small, for microcontrollers); built with

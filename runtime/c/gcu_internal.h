@@ -59,11 +59,18 @@ static inline int32_t s32_of(uint32_t u)
     return u < 0x80000000u ? (int32_t)u : -(int32_t)(0xFFFFFFFFu - u) - 1;
 }
 
+/* Whether any of p[0..n-1] is non-zero: eight bytes at a time, each copied into a word (one
+ * unaligned load where the target has one; no alignment assumed, and the byte order of the word
+ * does not matter to "non-zero"), with no early exit. */
 static inline bool any_nonzero(const uint8_t *p, size_t n)
 {
-    unsigned acc = 0; /* no early exit, so that compilers vectorise the loop */
-    size_t i;
-    for (i = 0; i < n; i++) {
+    uint64_t acc = 0, word;
+    size_t i = 0;
+    for (; n - i >= 8u; i += 8u) {
+        memcpy(&word, p + i, sizeof word);
+        acc |= word;
+    }
+    for (; i < n; i++) {
         acc |= p[i];
     }
     return acc != 0u;
@@ -98,11 +105,12 @@ static inline uint16_t crc16_msb_first(uint16_t crc, const uint8_t *data, size_t
 }
 
 /* True when the last two bytes of p[0..len-1] are the CRC of the others, high byte first
- * (len >= 2). */
+ * (len >= 2): the CRC of all len bytes is then GCU_CRC16_RESIDUE, and only then (gcu.h). One
+ * pass over the whole packet, so the bytes go through the same loop as any other CRC of
+ * them, with no byte-at-a-time tail where the CRC field starts. */
 static inline bool crc_matches(const uint8_t *p, size_t len)
 {
-    uint16_t crc = gcu_crc16(p, len - 2u);
-    return p[len - 2u] == (uint8_t)(crc >> 8) && p[len - 1u] == (uint8_t)(crc & 0xFFu);
+    return gcu_crc16(p, len) == GCU_CRC16_RESIDUE;
 }
 
 /* The checks of gcu_check_frame() before the version byte, in the order of gcu.h: a header

@@ -166,6 +166,8 @@ def c_unsupported(spec: m.Spec, protocols: Any) -> list[str]:
             "the framing checks and the stream parser (runtime/c/gcu_internal.h, gcu_stream.c) "
             "know the directions host and gcu, in that order"
         )
+    if spec.crc.poly & 1 == 0:
+        out.append("the one-pass CRC check (GCU_CRC16_RESIDUE) needs a polynomial with its x^0 term")
     for p in protocols:
         if p.crc != spec.crc or p.crc.byte_order != "big":
             out.append("every protocol version has the CRC of the newest, written high byte first")
@@ -247,6 +249,18 @@ def same_states(a: Any, newest: Any) -> bool:
 def same_models(a: Any, b: Any) -> bool:
     """True when two specs name the same pod codes with the same model names."""
     return [(v.value, v.model) for v in a.enum("pod_code").values] == [(v.value, v.model) for v in b.enum("pod_code").values]
+
+
+def crc_residue(crc: m.Crc) -> int:
+    """gcu_crc16 of a whole packet whose CRC field is right (high byte first after the bytes it
+    covers): the register after the two bytes of xor_out, from 0, then xor_out (0 for XMODEM).
+    Over a prefix with register R, bytes B give (R ^ B) * x^16 mod P: with B = R ^ xor_out that is
+    this value for every packet, and for any other B another one when P has its x^0 term
+    (c_unsupported requires it), so comparing with it is the same check as comparing the field."""
+    reg = 0
+    for byte in (crc.xor_out >> 8, crc.xor_out & 0xFF):
+        reg = ((reg << 8) & 0xFFFF) ^ crc.table[(reg >> 8) ^ byte]
+    return reg ^ crc.xor_out
 
 
 def crc_slices(table: Any, count: int) -> list[tuple[int, ...]]:
@@ -432,6 +446,7 @@ FILTERS = {
     "type_enum": type_enum,
     "kind_enum": kind_enum,
     "limits_init": limits_init,
+    "crc_residue": crc_residue,
     "crc_slices": crc_slices,
     "twin_frame": twin_frame,
     "twin_bits": twin_bits,

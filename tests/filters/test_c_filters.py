@@ -112,6 +112,32 @@ def test_crc_slices_extend_the_byte_table_by_zero_bytes() -> None:
             assert slices[k][i] == crc_plain(bytes([i]) + bytes(k)), (k, i)
 
 
+def crc_bitwise(data: bytes, crc: m.Crc) -> int:
+    """The spec's CRC bit by bit (unreflected), as its parameters define it."""
+    reg = crc.init
+    for byte in data:
+        reg ^= byte << 8
+        for _ in range(8):
+            reg = ((reg << 1) ^ crc.poly) & 0xFFFF if reg & 0x8000 else (reg << 1) & 0xFFFF
+    return reg ^ crc.xor_out
+
+
+@pytest.mark.parametrize("fixture", ["minimal.yaml", "crc-profibus.yaml"])
+def test_crc_residue_is_the_crc_of_every_packet_with_its_crc_and_of_no_other(fixture: str) -> None:
+    import random
+
+    crc = load_or_exit(FIXTURES / fixture).crc
+    residue = F["crc_residue"](crc)
+    assert residue == (0 if crc.xor_out == 0 else 0x1C6B)  # CRC-16/PROFIBUS: 0x1C6B
+    rng = random.Random(18)
+    for _ in range(300):
+        data = bytes(rng.randrange(256) for _ in range(rng.randrange(0, 90)))
+        value = crc_bitwise(data, crc)
+        assert crc_bitwise(data + value.to_bytes(2, "big"), crc) == residue
+        wrong = value ^ rng.randrange(1, 0x10000)
+        assert crc_bitwise(data + wrong.to_bytes(2, "big"), crc) != residue
+
+
 def test_twins_of_the_two_versions_fixture() -> None:
     older = load_or_exit(FIXTURES / "older-version.yaml")
     newer = load_or_exit(FIXTURES / "minimal.yaml")
@@ -255,6 +281,8 @@ def test_c_unsupported_names_each_assumption_a_spec_set_breaks() -> None:
     assert broken(same_first) == ["the stream parser tells the directions apart by their first header byte"]
     little = dc.replace(older, crc=dc.replace(older.crc, byte_order="little"))
     assert "every protocol version has the CRC of the newest, written high byte first" in broken(newer, (little, newer))
+    even = dc.replace(newer, crc=dc.replace(newer.crc, poly=0x1020))
+    assert broken(even) == ["the one-pass CRC check (GCU_CRC16_RESIDUE) needs a polynomial with its x^0 term"]
     wide = dc.replace(older, packet=dc.replace(older.packet, max_length=older.packet.min_length + 256))
     assert "GCU_MAX_PAYLOAD must fit gcu_raw_payload.len (uint8_t)" in broken(newer, (wide, newer))
     with pytest.raises(ValueError, match="templates/c: the GPS-time arithmetic"):
