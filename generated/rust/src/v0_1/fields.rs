@@ -2,6 +2,9 @@
 //! for each frame, the named parameters of each order, and raw parameter values.
 //!
 //! Generated from spec/gcu-v2.0.2.yaml (document V2.0.2, protocol V0.1) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
+//!
+//! The frames that are the newest version's types (`HostMain`, `HostSub`) have that
+//! version's [`crate::reflect::Fields`].
 
 use super::commands::*;
 #[allow(unused_imports)]
@@ -30,435 +33,6 @@ fn wrong_kind(field: &'static str) -> Error {
         value: 0,
         reason: Reason::OutOfRange,
     })
-}
-
-const HOST_MAIN_STATUS: [Bit; 4] = [
-    Bit {
-        name: "ins_valid",
-        lsb: 0,
-        width: 1,
-        reserved: false,
-    },
-    Bit {
-        name: "reserved_b1",
-        lsb: 1,
-        width: 1,
-        reserved: true,
-    },
-    Bit {
-        name: "control_valid",
-        lsb: 2,
-        width: 1,
-        reserved: false,
-    },
-    Bit {
-        name: "reserved_b3_7",
-        lsb: 3,
-        width: 5,
-        reserved: true,
-    },
-];
-
-impl Fields for HostMain {
-    const NAME: &'static str = "host_main";
-    const FIELDS: &'static [FieldInfo] = &[
-        FieldInfo {
-            name: "roll_control",
-            kind: Kind::Int,
-            ty: "s16",
-            offset: 5,
-            size: 2,
-            min: -32_768,
-            max: 32_767,
-            ranges: &[(-32_768, 32_767)],
-            scale: None,
-            unit: "",
-        },
-        FieldInfo {
-            name: "pitch_control",
-            kind: Kind::Int,
-            ty: "s16",
-            offset: 7,
-            size: 2,
-            min: -32_768,
-            max: 32_767,
-            ranges: &[(-32_768, 32_767)],
-            scale: None,
-            unit: "",
-        },
-        FieldInfo {
-            name: "yaw_control",
-            kind: Kind::Int,
-            ty: "s16",
-            offset: 9,
-            size: 2,
-            min: -32_768,
-            max: 32_767,
-            ranges: &[(-32_768, 32_767)],
-            scale: None,
-            unit: "",
-        },
-        FieldInfo {
-            name: "status",
-            kind: Kind::Bits(&HOST_MAIN_STATUS),
-            ty: "u8",
-            offset: 11,
-            size: 1,
-            min: 0,
-            max: 255,
-            ranges: &[(0, 255)],
-            scale: None,
-            unit: "",
-        },
-        FieldInfo {
-            name: "carrier_roll",
-            kind: Kind::Int,
-            ty: "s16",
-            offset: 12,
-            size: 2,
-            min: -32_768,
-            max: 32_767,
-            ranges: &[(-18_000, 17_999)],
-            scale: Some(0.01),
-            unit: "deg",
-        },
-        FieldInfo {
-            name: "carrier_pitch",
-            kind: Kind::Int,
-            ty: "s16",
-            offset: 14,
-            size: 2,
-            min: -32_768,
-            max: 32_767,
-            ranges: &[(-9000, 9000)],
-            scale: Some(0.01),
-            unit: "deg",
-        },
-        FieldInfo {
-            name: "carrier_yaw",
-            kind: Kind::Int,
-            ty: "u16",
-            offset: 16,
-            size: 2,
-            min: 0,
-            max: 65_535,
-            ranges: &[(0, 35_999)],
-            scale: Some(0.01),
-            unit: "deg",
-        },
-        FieldInfo {
-            name: "carrier_accel_north",
-            kind: Kind::Int,
-            ty: "s16",
-            offset: 18,
-            size: 2,
-            min: -32_768,
-            max: 32_767,
-            ranges: &[(-32_768, 32_767)],
-            scale: Some(0.01),
-            unit: "m/s^2",
-        },
-        FieldInfo {
-            name: "carrier_accel_east",
-            kind: Kind::Int,
-            ty: "s16",
-            offset: 20,
-            size: 2,
-            min: -32_768,
-            max: 32_767,
-            ranges: &[(-32_768, 32_767)],
-            scale: Some(0.01),
-            unit: "m/s^2",
-        },
-        FieldInfo {
-            name: "carrier_accel_up",
-            kind: Kind::Int,
-            ty: "s16",
-            offset: 22,
-            size: 2,
-            min: -32_768,
-            max: 32_767,
-            ranges: &[(-32_768, 32_767)],
-            scale: Some(0.01),
-            unit: "m/s^2",
-        },
-        FieldInfo {
-            name: "carrier_vel_north",
-            kind: Kind::Int,
-            ty: "s16",
-            offset: 24,
-            size: 2,
-            min: -32_768,
-            max: 32_767,
-            ranges: &[(-32_768, 32_767)],
-            scale: Some(0.1),
-            unit: "m/s",
-        },
-        FieldInfo {
-            name: "carrier_vel_east",
-            kind: Kind::Int,
-            ty: "s16",
-            offset: 26,
-            size: 2,
-            min: -32_768,
-            max: 32_767,
-            ranges: &[(-32_768, 32_767)],
-            scale: Some(0.1),
-            unit: "m/s",
-        },
-        FieldInfo {
-            name: "carrier_vel_up",
-            kind: Kind::Int,
-            ty: "s16",
-            offset: 28,
-            size: 2,
-            min: -32_768,
-            max: 32_767,
-            ranges: &[(-32_768, 32_767)],
-            scale: Some(0.1),
-            unit: "m/s",
-        },
-        FieldInfo {
-            name: "sub_request",
-            kind: Kind::Enum,
-            ty: "u8",
-            offset: 30,
-            size: 1,
-            min: 0,
-            max: 255,
-            ranges: &[(0, 255)],
-            scale: None,
-            unit: "",
-        },
-        FieldInfo {
-            name: "reserved_31_36",
-            kind: Kind::Bytes,
-            ty: "bytes",
-            offset: 31,
-            size: 6,
-            min: 0,
-            max: 0,
-            ranges: &[],
-            scale: None,
-            unit: "",
-        },
-    ];
-
-    fn get(&self, index: usize) -> Option<Value<'_>> {
-        match index {
-            0 => Some(Value::Int(i64::from(self.roll_control))),
-            1 => Some(Value::Int(i64::from(self.pitch_control))),
-            2 => Some(Value::Int(i64::from(self.yaw_control))),
-            3 => Some(Value::Int(i64::from(self.status.0))),
-            4 => Some(Value::Int(i64::from(self.carrier_roll))),
-            5 => Some(Value::Int(i64::from(self.carrier_pitch))),
-            6 => Some(Value::Int(i64::from(self.carrier_yaw))),
-            7 => Some(Value::Int(i64::from(self.carrier_accel_north))),
-            8 => Some(Value::Int(i64::from(self.carrier_accel_east))),
-            9 => Some(Value::Int(i64::from(self.carrier_accel_up))),
-            10 => Some(Value::Int(i64::from(self.carrier_vel_north))),
-            11 => Some(Value::Int(i64::from(self.carrier_vel_east))),
-            12 => Some(Value::Int(i64::from(self.carrier_vel_up))),
-            13 => Some(Value::Int(i64::from(self.sub_request.raw()))),
-            14 => Some(Value::Bytes(&self.reserved_31_36)),
-            _ => None,
-        }
-    }
-
-    fn set(&mut self, index: usize, value: Value<'_>) -> Result<(), Error> {
-        match (index, value) {
-            (0, Value::Int(v)) => self.roll_control = int(v, "host_main.roll_control")?,
-            (0, _) => return Err(wrong_kind("host_main.roll_control")),
-            (1, Value::Int(v)) => self.pitch_control = int(v, "host_main.pitch_control")?,
-            (1, _) => return Err(wrong_kind("host_main.pitch_control")),
-            (2, Value::Int(v)) => self.yaw_control = int(v, "host_main.yaw_control")?,
-            (2, _) => return Err(wrong_kind("host_main.yaw_control")),
-            (3, Value::Int(v)) => self.status = HostMainStatus(int(v, "host_main.status")?),
-            (3, _) => return Err(wrong_kind("host_main.status")),
-            (4, Value::Int(v)) => self.carrier_roll = int(v, "host_main.carrier_roll")?,
-            (4, _) => return Err(wrong_kind("host_main.carrier_roll")),
-            (5, Value::Int(v)) => self.carrier_pitch = int(v, "host_main.carrier_pitch")?,
-            (5, _) => return Err(wrong_kind("host_main.carrier_pitch")),
-            (6, Value::Int(v)) => self.carrier_yaw = int(v, "host_main.carrier_yaw")?,
-            (6, _) => return Err(wrong_kind("host_main.carrier_yaw")),
-            (7, Value::Int(v)) => {
-                self.carrier_accel_north = int(v, "host_main.carrier_accel_north")?
-            }
-            (7, _) => return Err(wrong_kind("host_main.carrier_accel_north")),
-            (8, Value::Int(v)) => self.carrier_accel_east = int(v, "host_main.carrier_accel_east")?,
-            (8, _) => return Err(wrong_kind("host_main.carrier_accel_east")),
-            (9, Value::Int(v)) => self.carrier_accel_up = int(v, "host_main.carrier_accel_up")?,
-            (9, _) => return Err(wrong_kind("host_main.carrier_accel_up")),
-            (10, Value::Int(v)) => self.carrier_vel_north = int(v, "host_main.carrier_vel_north")?,
-            (10, _) => return Err(wrong_kind("host_main.carrier_vel_north")),
-            (11, Value::Int(v)) => self.carrier_vel_east = int(v, "host_main.carrier_vel_east")?,
-            (11, _) => return Err(wrong_kind("host_main.carrier_vel_east")),
-            (12, Value::Int(v)) => self.carrier_vel_up = int(v, "host_main.carrier_vel_up")?,
-            (12, _) => return Err(wrong_kind("host_main.carrier_vel_up")),
-            (13, Value::Int(v)) => {
-                self.sub_request = SubRequest::from_raw(int(v, "host_main.sub_request")?)
-            }
-            (13, _) => return Err(wrong_kind("host_main.sub_request")),
-            (14, Value::Bytes(v)) => self.reserved_31_36 = bytes(v, "host_main.reserved_31_36")?,
-            (14, _) => return Err(wrong_kind("host_main.reserved_31_36")),
-            _ => return Err(wrong_kind(Self::NAME)),
-        }
-        Ok(())
-    }
-}
-
-impl Fields for HostSub {
-    const NAME: &'static str = "host_sub";
-    const FIELDS: &'static [FieldInfo] = &[
-        FieldInfo {
-            name: "header",
-            kind: Kind::Int,
-            ty: "u8",
-            offset: 37,
-            size: 1,
-            min: 0,
-            max: 255,
-            ranges: &[(0, 255)],
-            scale: None,
-            unit: "",
-        },
-        FieldInfo {
-            name: "carrier_lon",
-            kind: Kind::Int,
-            ty: "s32",
-            offset: 38,
-            size: 4,
-            min: -2_147_483_648,
-            max: 2_147_483_647,
-            ranges: &[(-1_800_000_000, 1_800_000_000)],
-            scale: Some(1e-07),
-            unit: "deg",
-        },
-        FieldInfo {
-            name: "carrier_lat",
-            kind: Kind::Int,
-            ty: "s32",
-            offset: 42,
-            size: 4,
-            min: -2_147_483_648,
-            max: 2_147_483_647,
-            ranges: &[(-900_000_000, 900_000_000)],
-            scale: Some(1e-07),
-            unit: "deg",
-        },
-        FieldInfo {
-            name: "carrier_alt",
-            kind: Kind::Int,
-            ty: "s32",
-            offset: 46,
-            size: 4,
-            min: -2_147_483_648,
-            max: 2_147_483_647,
-            ranges: &[(-2_147_483_648, 2_147_483_647)],
-            scale: Some(0.001),
-            unit: "m",
-        },
-        FieldInfo {
-            name: "satellites",
-            kind: Kind::Int,
-            ty: "u8",
-            offset: 50,
-            size: 1,
-            min: 0,
-            max: 255,
-            ranges: &[(0, 255)],
-            scale: None,
-            unit: "",
-        },
-        FieldInfo {
-            name: "gnss_time_ms",
-            kind: Kind::Int,
-            ty: "u32",
-            offset: 51,
-            size: 4,
-            min: 0,
-            max: 4_294_967_295,
-            ranges: &[(0, 604_799_999)],
-            scale: Some(0.001),
-            unit: "s",
-        },
-        FieldInfo {
-            name: "gnss_week",
-            kind: Kind::Int,
-            ty: "s16",
-            offset: 55,
-            size: 2,
-            min: -32_768,
-            max: 32_767,
-            ranges: &[(-32_768, 32_767)],
-            scale: None,
-            unit: "",
-        },
-        FieldInfo {
-            name: "relative_height",
-            kind: Kind::Int,
-            ty: "s32",
-            offset: 57,
-            size: 4,
-            min: -2_147_483_648,
-            max: 2_147_483_647,
-            ranges: &[(-2_147_483_648, 2_147_483_647)],
-            scale: Some(0.001),
-            unit: "m",
-        },
-        FieldInfo {
-            name: "reserved_61_68",
-            kind: Kind::Bytes,
-            ty: "bytes",
-            offset: 61,
-            size: 8,
-            min: 0,
-            max: 0,
-            ranges: &[],
-            scale: None,
-            unit: "",
-        },
-    ];
-
-    fn get(&self, index: usize) -> Option<Value<'_>> {
-        match index {
-            0 => Some(Value::Int(i64::from(self.header))),
-            1 => Some(Value::Int(i64::from(self.carrier_lon))),
-            2 => Some(Value::Int(i64::from(self.carrier_lat))),
-            3 => Some(Value::Int(i64::from(self.carrier_alt))),
-            4 => Some(Value::Int(i64::from(self.satellites))),
-            5 => Some(Value::Int(i64::from(self.gnss_time_ms))),
-            6 => Some(Value::Int(i64::from(self.gnss_week))),
-            7 => Some(Value::Int(i64::from(self.relative_height))),
-            8 => Some(Value::Bytes(&self.reserved_61_68)),
-            _ => None,
-        }
-    }
-
-    fn set(&mut self, index: usize, value: Value<'_>) -> Result<(), Error> {
-        match (index, value) {
-            (0, Value::Int(v)) => self.header = int(v, "host_sub.header")?,
-            (0, _) => return Err(wrong_kind("host_sub.header")),
-            (1, Value::Int(v)) => self.carrier_lon = int(v, "host_sub.carrier_lon")?,
-            (1, _) => return Err(wrong_kind("host_sub.carrier_lon")),
-            (2, Value::Int(v)) => self.carrier_lat = int(v, "host_sub.carrier_lat")?,
-            (2, _) => return Err(wrong_kind("host_sub.carrier_lat")),
-            (3, Value::Int(v)) => self.carrier_alt = int(v, "host_sub.carrier_alt")?,
-            (3, _) => return Err(wrong_kind("host_sub.carrier_alt")),
-            (4, Value::Int(v)) => self.satellites = int(v, "host_sub.satellites")?,
-            (4, _) => return Err(wrong_kind("host_sub.satellites")),
-            (5, Value::Int(v)) => self.gnss_time_ms = int(v, "host_sub.gnss_time_ms")?,
-            (5, _) => return Err(wrong_kind("host_sub.gnss_time_ms")),
-            (6, Value::Int(v)) => self.gnss_week = int(v, "host_sub.gnss_week")?,
-            (6, _) => return Err(wrong_kind("host_sub.gnss_week")),
-            (7, Value::Int(v)) => self.relative_height = int(v, "host_sub.relative_height")?,
-            (7, _) => return Err(wrong_kind("host_sub.relative_height")),
-            (8, Value::Bytes(v)) => self.reserved_61_68 = bytes(v, "host_sub.reserved_61_68")?,
-            (8, _) => return Err(wrong_kind("host_sub.reserved_61_68")),
-            _ => return Err(wrong_kind(Self::NAME)),
-        }
-        Ok(())
-    }
 }
 
 const GCU_MAIN_CAMERA_STATUS: [Bit; 9] = [
@@ -948,270 +522,84 @@ impl Fields for GcuSub {
     }
 }
 
+impl Palette {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "palette",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[],
+        ranges: &[(0, 100)],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.palette)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            palette: int(v0, "palette.palette")?,
+        }))
+    }
+}
+
+impl Pip {
+    /// The named parameters, in wire order (constant bytes are not listed).
+    pub(crate) const PARAMS: &'static [ParamInfo] = &[ParamInfo {
+        name: "mode",
+        ty: "u8",
+        min: 0,
+        max: 255,
+        members: &[],
+        ranges: &[(0, 0)],
+        camera_mask: false,
+        scale: None,
+        unit: "",
+    }];
+
+    /// The raw values of the named parameters, in that order.
+    pub(crate) fn values(&self) -> ParamValues {
+        ParamValues::from_slice(&[i64::from(self.mode)])
+    }
+
+    /// The parameters from raw values in that order, unchecked; `None` for the wrong number.
+    pub(crate) fn from_values(values: &[i64]) -> Result<Option<Self>, Error> {
+        let [v0] = *values else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            mode: int(v0, "pip.mode")?,
+        }))
+    }
+}
+
 /// The named parameters of `order`, in wire order (constant bytes are not listed).
 pub const fn params(order: Order) -> &'static [ParamInfo] {
     match order {
-        Order::GazeGuide => &[
-            ParamInfo {
-                name: "lon",
-                ty: "s32",
-                min: -2_147_483_648,
-                max: 2_147_483_647,
-                members: &[],
-                ranges: &[],
-                camera_mask: false,
-                scale: Some(1e-07),
-                unit: "deg",
-            },
-            ParamInfo {
-                name: "lat",
-                ty: "s32",
-                min: -2_147_483_648,
-                max: 2_147_483_647,
-                members: &[],
-                ranges: &[],
-                camera_mask: false,
-                scale: Some(1e-07),
-                unit: "deg",
-            },
-            ParamInfo {
-                name: "alt",
-                ty: "s32",
-                min: -2_147_483_648,
-                max: 2_147_483_647,
-                members: &[],
-                ranges: &[],
-                camera_mask: false,
-                scale: Some(0.001),
-                unit: "m",
-            },
-        ],
-        Order::Track => &[
-            ParamInfo {
-                name: "action",
-                ty: "u8",
-                min: 0,
-                max: 255,
-                members: &[0, 1],
-                ranges: &[],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "x0",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "y0",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "x1",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "y1",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-        ],
-        Order::ClickToAim => &[
-            ParamInfo {
-                name: "x",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "y",
-                ty: "u16",
-                min: 0,
-                max: 65_535,
-                members: &[],
-                ranges: &[(0, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-        ],
-        Order::Shutter => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::Record => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::ZoomIn => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::ZoomOut => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::ZoomStop => &[ParamInfo {
-            name: "cameras",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: true,
-            scale: None,
-            unit: "",
-        }],
-        Order::ZoomTo => &[
-            ParamInfo {
-                name: "cameras",
-                ty: "u8",
-                min: 0,
-                max: 255,
-                members: &[],
-                ranges: &[],
-                camera_mask: true,
-                scale: None,
-                unit: "",
-            },
-            ParamInfo {
-                name: "zoom",
-                ty: "s16",
-                min: -32_768,
-                max: 32_767,
-                members: &[],
-                ranges: &[(-32_768, -10), (1, 10_000)],
-                camera_mask: false,
-                scale: None,
-                unit: "",
-            },
-        ],
-        Order::Palette => &[ParamInfo {
-            name: "palette",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[(0, 100)],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::NightVision => &[ParamInfo {
-            name: "mode",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[0, 1, 2],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::Osd => &[ParamInfo {
-            name: "display",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[0, 1],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::Pip => &[ParamInfo {
-            name: "mode",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[(0, 0)],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::Lighting => &[ParamInfo {
-            name: "intensity",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
-        Order::Ranging => &[ParamInfo {
-            name: "mode",
-            ty: "u8",
-            min: 0,
-            max: 255,
-            members: &[0, 2],
-            ranges: &[],
-            camera_mask: false,
-            scale: None,
-            unit: "",
-        }],
+        Order::GazeGuide => GazeGuide::PARAMS,
+        Order::Track => Track::PARAMS,
+        Order::ClickToAim => ClickToAim::PARAMS,
+        Order::Shutter => Shutter::PARAMS,
+        Order::Record => Record::PARAMS,
+        Order::ZoomIn => ZoomIn::PARAMS,
+        Order::ZoomOut => ZoomOut::PARAMS,
+        Order::ZoomStop => ZoomStop::PARAMS,
+        Order::ZoomTo => ZoomTo::PARAMS,
+        Order::Palette => Palette::PARAMS,
+        Order::NightVision => NightVision::PARAMS,
+        Order::Osd => Osd::PARAMS,
+        Order::Pip => Pip::PARAMS,
+        Order::Lighting => Lighting::PARAMS,
+        Order::Ranging => Ranging::PARAMS,
         _ => &[],
     }
 }
@@ -1226,31 +614,24 @@ impl Command {
     /// assert_eq!(cmd.param_values().as_slice(), &[1, 1, 2, 3, 4]);
     /// ```
     pub fn param_values(&self) -> ParamValues {
-        let values: &[i64] = match self {
-            Self::GazeGuide(p) => &[i64::from(p.lon), i64::from(p.lat), i64::from(p.alt)],
-            Self::Track(p) => &[
-                i64::from(p.action.raw()),
-                i64::from(p.x0),
-                i64::from(p.y0),
-                i64::from(p.x1),
-                i64::from(p.y1),
-            ],
-            Self::ClickToAim(p) => &[i64::from(p.x), i64::from(p.y)],
-            Self::Shutter(p) => &[i64::from(p.cameras.0)],
-            Self::Record(p) => &[i64::from(p.cameras.0)],
-            Self::ZoomIn(p) => &[i64::from(p.cameras.0)],
-            Self::ZoomOut(p) => &[i64::from(p.cameras.0)],
-            Self::ZoomStop(p) => &[i64::from(p.cameras.0)],
-            Self::ZoomTo(p) => &[i64::from(p.cameras.0), i64::from(p.zoom)],
-            Self::Palette(p) => &[i64::from(p.palette)],
-            Self::NightVision(p) => &[i64::from(p.mode.raw())],
-            Self::Osd(p) => &[i64::from(p.display.raw())],
-            Self::Pip(p) => &[i64::from(p.mode)],
-            Self::Lighting(p) => &[i64::from(p.intensity)],
-            Self::Ranging(p) => &[i64::from(p.mode.raw())],
-            _ => &[],
-        };
-        ParamValues::from_slice(values)
+        match self {
+            Self::GazeGuide(p) => p.values(),
+            Self::Track(p) => p.values(),
+            Self::ClickToAim(p) => p.values(),
+            Self::Shutter(p) => p.values(),
+            Self::Record(p) => p.values(),
+            Self::ZoomIn(p) => p.values(),
+            Self::ZoomOut(p) => p.values(),
+            Self::ZoomStop(p) => p.values(),
+            Self::ZoomTo(p) => p.values(),
+            Self::Palette(p) => p.values(),
+            Self::NightVision(p) => p.values(),
+            Self::Osd(p) => p.values(),
+            Self::Pip(p) => p.values(),
+            Self::Lighting(p) => p.values(),
+            Self::Ranging(p) => p.values(),
+            _ => ParamValues::from_slice(&[]),
+        }
     }
 
     /// The command of `order` from the raw values of its named parameters, in the order of
@@ -1304,112 +685,39 @@ impl Command {
                 [] => Self::EulerControl,
                 _ => return Err(wrong_count()),
             },
-            Order::GazeGuide => match *values {
-                [v0, v1, v2] => Self::GazeGuide(GazeGuide {
-                    lon: int(v0, "gaze_guide.lon")?,
-                    lat: int(v1, "gaze_guide.lat")?,
-                    alt: int(v2, "gaze_guide.alt")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
+            Order::GazeGuide => {
+                Self::GazeGuide(GazeGuide::from_values(values)?.ok_or_else(wrong_count)?)
+            }
             Order::GazeLock => match values {
                 [] => Self::GazeLock,
                 _ => return Err(wrong_count()),
             },
-            Order::Track => match *values {
-                [v0, v1, v2, v3, v4] => Self::Track(Track {
-                    action: TrackAction::from_raw(int(v0, "track.action")?),
-                    x0: int(v1, "track.x0")?,
-                    y0: int(v2, "track.y0")?,
-                    x1: int(v3, "track.x1")?,
-                    y1: int(v4, "track.y1")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ClickToAim => match *values {
-                [v0, v1] => Self::ClickToAim(ClickToAim {
-                    x: int(v0, "click_to_aim.x")?,
-                    y: int(v1, "click_to_aim.y")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Shutter => match *values {
-                [v0] => Self::Shutter(Shutter {
-                    cameras: CameraMask(int(v0, "shutter.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Record => match *values {
-                [v0] => Self::Record(Record {
-                    cameras: CameraMask(int(v0, "record.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ZoomIn => match *values {
-                [v0] => Self::ZoomIn(ZoomIn {
-                    cameras: CameraMask(int(v0, "zoom_in.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ZoomOut => match *values {
-                [v0] => Self::ZoomOut(ZoomOut {
-                    cameras: CameraMask(int(v0, "zoom_out.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ZoomStop => match *values {
-                [v0] => Self::ZoomStop(ZoomStop {
-                    cameras: CameraMask(int(v0, "zoom_stop.cameras")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::ZoomTo => match *values {
-                [v0, v1] => Self::ZoomTo(ZoomTo {
-                    cameras: CameraMask(int(v0, "zoom_to.cameras")?),
-                    zoom: int(v1, "zoom_to.zoom")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
+            Order::Track => Self::Track(Track::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::ClickToAim => {
+                Self::ClickToAim(ClickToAim::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::Shutter => Self::Shutter(Shutter::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::Record => Self::Record(Record::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::ZoomIn => Self::ZoomIn(ZoomIn::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::ZoomOut => Self::ZoomOut(ZoomOut::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::ZoomStop => {
+                Self::ZoomStop(ZoomStop::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::ZoomTo => Self::ZoomTo(ZoomTo::from_values(values)?.ok_or_else(wrong_count)?),
             Order::Focus => match values {
                 [] => Self::Focus,
                 _ => return Err(wrong_count()),
             },
-            Order::Palette => match *values {
-                [v0] => Self::Palette(Palette {
-                    palette: int(v0, "palette.palette")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::NightVision => match *values {
-                [v0] => Self::NightVision(NightVision {
-                    mode: NightVisionMode::from_raw(int(v0, "night_vision.mode")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Osd => match *values {
-                [v0] => Self::Osd(Osd {
-                    display: OnOff::from_raw(int(v0, "osd.display")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Pip => match *values {
-                [v0] => Self::Pip(Pip {
-                    mode: int(v0, "pip.mode")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Lighting => match *values {
-                [v0] => Self::Lighting(Lighting {
-                    intensity: int(v0, "lighting.intensity")?,
-                }),
-                _ => return Err(wrong_count()),
-            },
-            Order::Ranging => match *values {
-                [v0] => Self::Ranging(Ranging {
-                    mode: RangingMode::from_raw(int(v0, "ranging.mode")?),
-                }),
-                _ => return Err(wrong_count()),
-            },
+            Order::Palette => Self::Palette(Palette::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::NightVision => {
+                Self::NightVision(NightVision::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::Osd => Self::Osd(Osd::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::Pip => Self::Pip(Pip::from_values(values)?.ok_or_else(wrong_count)?),
+            Order::Lighting => {
+                Self::Lighting(Lighting::from_values(values)?.ok_or_else(wrong_count)?)
+            }
+            Order::Ranging => Self::Ranging(Ranging::from_values(values)?.ok_or_else(wrong_count)?),
         };
         cmd.validate()?;
         Ok(cmd)
