@@ -2,14 +2,18 @@
 
 The templates print the Python names and spellings computed here instead of
 building them with macros: the class and the value table of a bitfield, the
-kind a frame's FIELDS table records for a field and the type hint of a field.
+kind a frame's FIELDS table records for a field and the type hint of a field;
+and `version`, what one protocol version's modules print: their names, what
+they import, and which classes an older version takes from the newest.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
-from generator.render import camel
+from generator import model as m
+from generator.render import camel, protocol_name
 
 
 def bits_class(f: Any, fr: Any) -> str:
@@ -20,6 +24,11 @@ def bits_class(f: Any, fr: Any) -> str:
 def bits_table(f: Any, fr: Any) -> str:
     """The tuple of every value of a byte-wide bitfield, which decode indexes: _HOST_MAIN_STATUS_VALUES."""
     return f"_{fr.name.upper()}_{f.name.upper()}_VALUES"
+
+
+def bit_place(b: m.Bit) -> str:
+    """The bits of bitfield member `b`, as the document writes them: B3, or B1~B6."""
+    return f"B{b.lsb}" + (f"~B{b.lsb + b.width - 1}" if b.width > 1 else "")
 
 
 def field_kind(f: Any) -> str:
@@ -36,7 +45,170 @@ def field_hint(f: Any, fr: Any) -> str:
     return camel(f.enum.name) if f.enum else "int"
 
 
+def bits_classes(spec: m.Spec) -> list[str]:
+    """The class of every bitfield of the spec's frames, frame by frame: HostMainStatus, ..."""
+    return [bits_class(f, fr) for fr in spec.frames for f in fr.fields if f.is_bitfield]
+
+
+@dataclass(frozen=True)
+class Version:
+    """What the modules of one protocol version print (v0_1/enums.py, frames.py, commands.py, packet.py).
+
+    An older version takes the newest version's class wherever the typed model says the two are the
+    same (generator/model.py Spec.enum_like, frame_same, bitfield_same, command_same), and defines only
+    the ones that differ; the newest version shares nothing.
+    """
+
+    spec: m.Spec
+    newest: m.Spec
+    older: bool
+    newest_module: str  # v0_2
+    alias: str  # _v0_2: the name an older version imports the newest's module as
+    enums: tuple[m.Enum, ...]  # defined here
+    shared_enums: tuple[m.Enum, ...]  # the newest version's
+    models_shared: bool  # MODEL_NAMES and model_name are the newest version's
+    frames: tuple[m.Frame, ...]  # defined here
+    shared_frames: tuple[m.Frame, ...]
+    shared_bits: tuple[tuple[m.Frame, m.Field], ...]  # bitfields of the frames defined here that are the newest's
+    commands: tuple[m.Command, ...]  # parameter classes defined here
+    shared_commands: tuple[m.Command, ...]
+    command_enums: tuple[m.Enum, ...]  # the enums a command class defined here checks its parameters against
+
+    @property
+    def enum_bases(self) -> list[str]:
+        """The OpenEnum classes of the enums defined here: OpenU8Enum, ..."""
+        return [f"Open{t.upper()}Enum" for t in sorted({e.type for e in self.enums})]
+
+    @property
+    def shares_frames(self) -> bool:
+        """True when a frame or a bitfield class here is the newest version's."""
+        return bool(self.shared_frames or self.shared_bits)
+
+    def own_bits(self, fr: m.Frame) -> list[m.Field]:
+        """The bitfields of frame `fr` (one defined here) whose class is defined here too."""
+        return [f for f in fr.fields if f.is_bitfield and (fr, f) not in self.shared_bits]
+
+    @property
+    def wide_bits(self) -> bool:
+        """True when a frame has a bitfield wider than a byte (decode builds it with _int_new, not a table)."""
+        return any(f.is_bitfield and f.size > 1 for fr in self.spec.frames for f in fr.fields)
+
+    @property
+    def has_params(self) -> bool:
+        """True when a command class defined here has parameters."""
+        return any(c.params for c in self.commands)
+
+
+_VERSIONS: dict[tuple[int, int], tuple[m.Spec, m.Spec, Version]] = {}
+
+
+def version(spec: m.Spec, protocols: Any) -> Version:
+    """The view of protocol version `spec` among `protocols` (oldest first); built once per pair."""
+    newest = tuple(protocols)[-1]
+    key = (id(spec), id(newest))
+    if key not in _VERSIONS:
+        _VERSIONS[key] = (spec, newest, _version(spec, newest))  # keeps both alive, so their ids stay theirs
+    return _VERSIONS[key][2]
+
+
+def _version(spec: m.Spec, newest: m.Spec) -> Version:
+    older = spec.version != newest.version
+    shared_enums = tuple(e for e in spec.enums if older and newest.enum_like(e))
+    pod = spec.enum("pod_code")
+    new_pod = newest.enum_like(pod) if older else None
+    models_shared = new_pod is not None and [v.model for v in pod.values] == [v.model for v in new_pod.values]
+    shared_frames = tuple(fr for fr in spec.frames if older and newest.frame_same(fr))
+    frames = tuple(fr for fr in spec.frames if fr not in shared_frames)
+    shared_bits = tuple((fr, f) for fr in frames for f in fr.fields if f.is_bitfield and older and newest.bitfield_same(fr, f))
+    shared_commands = tuple(c for c in spec.commands if older and newest.command_same(c))
+    commands = tuple(c for c in spec.commands if c not in shared_commands)
+    checked = {p.enum.name for c in commands for p in c.params if p.enum}
+    return Version(
+        spec=spec,
+        newest=newest,
+        older=older,
+        newest_module=protocol_name(newest),
+        alias="_" + protocol_name(newest),
+        enums=tuple(e for e in spec.enums if e not in shared_enums),
+        shared_enums=shared_enums,
+        models_shared=models_shared,
+        frames=frames,
+        shared_frames=shared_frames,
+        shared_bits=shared_bits,
+        commands=commands,
+        shared_commands=shared_commands,
+        command_enums=tuple(e for e in spec.command_enums if e.name in checked),
+    )
+
+
+# The names xfgcu/__init__.py exports that do not come from the spec's tables
+# (CONTROL, ENTERS_MODE: the newest version's control-value table and mode transitions, for xfgcu.pod).
+_RUNTIME_EXPORTS = [
+    "BY_VERSION",
+    "COMMANDS",
+    "CONTROL",
+    "ENTERS_MODE",
+    "DOCUMENT_REVISION",
+    "FINGERPRINT",
+    "PROTOCOL_VERSION",
+    "STATES",
+    "MODEL_NAMES",
+    "VERSION",
+    "VERSIONS",
+    "CameraMask",
+    "Command",
+    "Feedback",
+    "Order",
+    "UnknownCommand",
+    "OpenEnum",
+    "BadCrc",
+    "BadHeader",
+    "BadLength",
+    "BadParams",
+    "DecodeError",
+    "EncodeError",
+    "GcuError",
+    "InvalidValue",
+    "MissingField",
+    "Truncated",
+    "UnknownField",
+    "UnsupportedVersion",
+    "GcuPacket",
+    "HostPacket",
+    "Packet",
+    "StreamParser",
+    "crc16",
+    "crc16_table",
+    "decode",
+    "decode_gcu",
+    "decode_host",
+    "encode",
+    "epoch2time",
+    "from_dict",
+    "gpst2time",
+    "model_name",
+    "supports",
+    "time2gps",
+    "to_dict",
+]
+
+
+def exports(spec: m.Spec, protocols: Any) -> list[str]:
+    """xfgcu.__all__, sorted: the runtime names, every version's module, and the newest version's
+    commands, enums, frames and bitfields."""
+    names = list(_RUNTIME_EXPORTS)
+    names += [protocol_name(p) for p in protocols]
+    names += [camel(c.name) for c in spec.commands]
+    names += [camel(e.name) for e in spec.enums]
+    names += [camel(fr.name) for fr in spec.frames]
+    return sorted(names + bits_classes(spec))
+
+
 FILTERS = {
+    "bit_place": bit_place,
+    "exports": exports,
+    "bits_classes": bits_classes,
+    "version": version,
     "bits_class": bits_class,
     "bits_table": bits_table,
     "field_kind": field_kind,

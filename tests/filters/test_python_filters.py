@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 from generator.__main__ import load_or_exit
@@ -35,3 +36,60 @@ def test_each_field_has_the_kind_and_hint_of_what_it_holds() -> None:
     assert kinds == {"status": "bits", "sub_request": "enum", "carrier_roll": "int", "reserved_31_36": "bytes"}
     hints = {name: F["field_hint"](host_main[name], fr) for name in ("sub_request", "carrier_roll", "reserved_31_36")}
     assert hints == {"sub_request": "SubRequest", "carrier_roll": "int", "reserved_31_36": "bytes"}
+
+
+FIXTURES = ROOT / "tests" / "fixtures" / "specs"
+
+
+def test_a_bitfield_member_is_placed_as_the_document_writes_it() -> None:
+    spec = load_or_exit(ROOT / "spec" / "gcu-v2.0.6.yaml")
+    status = _fields("host_main")["status"]
+    # the document's Table 1: B0 INS valid, B1 reserved, B2 control valid, B3~B7 reserved
+    assert [F["bit_place"](b) for b in status.bits] == ["B0", "B1", "B2", "B3~B7"]
+    assert F["bits_classes"](spec) == ["HostMainStatus", "GcuMainPodStatus", "GcuSubErrorCode", "GcuSubThermalStatus", "GcuSubCameraStatus"]
+
+
+def test_an_older_version_takes_the_newest_s_classes_where_the_model_says_they_are_the_same() -> None:
+    older = load_or_exit(FIXTURES / "older-version.yaml")
+    newer = load_or_exit(FIXTURES / "minimal.yaml")
+    old, new = (F["version"](s, (older, newer)) for s in (older, newer))
+    assert (old.older, old.newest_module, old.alias) == (True, "v0_2", "_v0_2")
+    # pod_mode has a value only V0.1 names (Spec.enum_like); the GCU frames name it, and gcu_sub has an s32 of its own
+    assert [e.name for e in old.enums] == ["pod_mode"] and old.enum_bases == ["OpenU8Enum"]
+    assert [e.name for e in old.shared_enums] == ["sub_request", "zoom_step", "pod_code"] and old.models_shared
+    assert [fr.name for fr in old.frames] == ["gcu_main", "gcu_sub"]
+    assert [fr.name for fr in old.shared_frames] == ["host_main", "host_sub"] and old.shares_frames
+    assert old.commands == () and [c.name for c in old.shared_commands] == ["null", "zoom_to"]
+    assert old.command_enums == () and not old.has_params
+    # the newest version defines everything, and its own view is built once
+    assert not new.older and not new.shares_frames and not new.shared_enums and not new.shared_commands
+    assert len(new.frames) == 4 and [c.name for c in new.commands] == ["null", "zoom_to"] and new.has_params
+    assert F["version"](newer, (older, newer)) is new
+    # a command class with no parameters needs no struct
+    assert not replace(new, commands=new.commands[:1]).has_params
+
+
+def test_the_real_v0_1_defines_only_what_differs() -> None:
+    revisions = tuple(load_or_exit(ROOT / "spec" / f) for f in ("gcu-v2.0.2.yaml", "gcu-v2.0.6.yaml"))
+    old, new = (F["version"](s, revisions) for s in revisions)
+    assert [e.name for e in old.enums] == ["pod_mode"]
+    assert [fr.name for fr in old.frames] == ["gcu_main", "gcu_sub"]
+    assert [fr.name for fr in old.shared_frames] == ["host_main", "host_sub"]
+    # gcu_main's camera_status bitfield differs from V0.2's; no bitfield of V0.1's own frames is V0.2's
+    assert old.shared_bits == () and [f.name for f in old.own_bits(old.frames[0])] == ["camera_status"]
+    # a bitfield the newest version shares is not defined again
+    camera_status = old.own_bits(old.frames[0])[0]
+    assert replace(old, shared_bits=((old.frames[0], camera_status),)).own_bits(old.frames[0]) == []
+    # palette and pip differ from V0.2's (Spec.command_same); the other commands are V0.2's classes
+    own = [c.name for c in old.commands]
+    assert "palette" in own and "pip" in own and len(old.shared_commands) == len(old.spec.commands) - len(own)
+    assert all(p.enum in old.command_enums for c in old.commands for p in c.params if p.enum)
+    assert {e.name for e in new.command_enums} == {e.name for e in new.spec.command_enums}
+    assert old.wide_bits == any(f.is_bitfield and f.size > 1 for fr in old.spec.frames for f in fr.fields)
+
+
+def test_the_package_exports_the_runtime_names_and_the_newest_version_s_tables() -> None:
+    revisions = tuple(load_or_exit(ROOT / "spec" / f) for f in ("gcu-v2.0.2.yaml", "gcu-v2.0.6.yaml"))
+    names = F["exports"](revisions[-1], revisions)
+    assert names == sorted(names) and len(names) == len(set(names))
+    assert {"decode", "encode", "StreamParser", "v0_1", "v0_2", "HostMain", "HostMainStatus", "ZoomTo", "PodCode"} <= set(names)
