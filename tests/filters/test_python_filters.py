@@ -46,6 +46,7 @@ def test_a_bitfield_member_is_placed_as_the_document_writes_it() -> None:
     status = _fields("host_main")["status"]
     # the document's Table 1: B0 INS valid, B1 reserved, B2 control valid, B3~B7 reserved
     assert [F["bit_place"](b) for b in status.bits] == ["B0", "B1", "B2", "B3~B7"]
+    assert F["bit_place"](replace(status.bits[0], width=2)) == "B0~B1"  # the narrowest multi-bit member
     assert F["bits_classes"](spec) == ["HostMainStatus", "GcuMainPodStatus", "GcuSubErrorCode", "GcuSubThermalStatus", "GcuSubCameraStatus"]
 
 
