@@ -105,12 +105,21 @@ def _field_readers() -> tuple[Callable[[bytes], Any], Callable[[bytes], Any]]:
     return ours, hand
 
 
+# Every sample is this process's CPU time, not wall time. A sample lasts a few
+# milliseconds, about one scheduler tick: on a shared machine a run that is
+# preempted once reads 2-3 times slower in wall time while its CPU time does not
+# move (issue 18: StreamParser's 50%-garbage runs read 28 MB/s instead of 74
+# whenever the median of its 9 runs fell on preempted ones, with the CPU time of
+# the same runs unchanged and no garbage collection in them).
+_clock = time.process_time_ns
+
+
 def per_packet_ns(fn: Callable[[Any], Any], items: list[Any], loops: int) -> float:
-    start = time.perf_counter_ns()
+    start = _clock()
     for _ in range(loops):
         for item in items:
             fn(item)
-    return (time.perf_counter_ns() - start) / (loops * len(items))
+    return (_clock() - start) / (loops * len(items))
 
 
 def compare(pairs: dict[str, tuple[Callable[[Any], Any], list[Any]]], repeats: int, loops: int) -> dict[str, float]:
@@ -181,14 +190,14 @@ def main() -> int:
     for name, data in (("clean", clean), ("garbage50", bytes(noisy))):
         chunks = [data[i : i + 4096] for i in range(0, len(data), 4096)]
         runs: dict[str, list[int]] = {"ours": [], "find": []}
-        for r in range(9):  # interleaved, the order alternating
+        for r in range(15):  # interleaved, the order alternating
             for who in ("ours", "find") if r % 2 else ("find", "ours"):
                 parser: Any = xfgcu.StreamParser() if who == "ours" else FindScanner(_STREAM_LIMITS)
                 feed = parser.feed
-                start = time.perf_counter_ns()
+                start = _clock()
                 for chunk in chunks:
                     feed(chunk)
-                runs[who].append(time.perf_counter_ns() - start)
+                runs[who].append(_clock() - start)
                 assert parser.packets == len(GOLDEN) * 20, (who, parser.packets)
         stream[name] = len(data) / statistics.median(runs["ours"]) * 1e3  # MB/s
         stream[name + "-find"] = len(data) / statistics.median(runs["find"]) * 1e3
