@@ -361,3 +361,20 @@ def test_encode_rejects_a_payload_the_length_field_cannot_hold() -> None:
     assert len(data) == xfgcu.framing.MAX_LENGTH and decode(data).command == xfgcu.v0_2.UnknownCommand(0x99, bytes(most))
     with pytest.raises(InvalidValue, match=f"at most {most}"):
         encode(HostPacket(command=Raw(most + 1)))  # type: ignore[arg-type]
+
+
+def test_from_dict_bounds_the_byte_fields_by_the_u8_limits_and_names_the_field() -> None:
+    # xfgcu._dicts checks version, order and state against the u8 limits the version module passes in
+    host = xfgcu.to_dict(HostPacket(HostMain(), None, ZoomTo(cameras=1, zoom=5000)))
+    stated = next(order for order, (_, _, has_state) in xfgcu.STATES.items() if has_state)
+    gcu = xfgcu.to_dict(GcuPacket(feedback=xfgcu.Feedback(stated, 0)))
+    for base, key in ((host, "version"), (host, "order"), (gcu, "state")):
+        for bad in (-1, 256):
+            with pytest.raises(InvalidValue, match=f"^{key}: "):
+                xfgcu.from_dict({**base, key: bad})
+    # the ends of the range are accepted: version 0 is for encode to reject, not for the dictionary reader
+    assert xfgcu.v0_2.from_dict({**host, "version": 0}).version == 0
+    assert xfgcu.from_dict({**gcu, "state": 255}).feedback.state == 255
+    # a parameter beyond every wire type is refused before its command class sees it
+    with pytest.raises(InvalidValue, match="^params.zoom: "):
+        xfgcu.from_dict({**host, "params": {**host["params"], "zoom": 1 << 32}})
