@@ -140,8 +140,12 @@ impl HostPacket {
     /// assert_eq!(xfgcu::v0_1::decode_host(&buf[..n]).unwrap(), pkt);
     /// ```
     pub fn encode(&self, out: &mut [u8]) -> Result<usize, Error> {
-        self.command.validate()?;
-        let length = check_room(out, self.version, VERSION, self.command.params_len())?;
+        let length = check_room(
+            out,
+            self.version,
+            VERSION,
+            self.command.checked_params_len()?,
+        )?;
         let out = out.get_mut(..length).unwrap_or(&mut []);
         put(out, 0, &HOST_HEADER);
         if let Some(b) = frame_mut(out, MAIN_AT) {
@@ -226,29 +230,35 @@ pub(crate) fn decode_body(data: &[u8], direction: Direction) -> Result<Packet, E
     let payload = data
         .get(PAYLOAD_AT..data.len().saturating_sub(2))
         .unwrap_or(&[]);
-    // The command first (the only step that can fail), then the frames straight into the
-    // packet: read after the command's match, they are not kept in registers and spilled
-    // across it.
-    Ok(match direction {
+    // The frames first, then the match on the order, each of whose arms writes its command
+    // and the frames straight into the returned packet (see `Command::read_params`). This
+    // match is the function's value, so that nothing is gathered into a temporary on the way.
+    match direction {
         Direction::Host => {
-            let command = Command::read_params(order, payload)?;
-            Packet::Host(HostPacket {
-                version,
-                main: HostMain::from_bytes(main),
-                sub: has_sub.then(|| HostSub::from_bytes(sub)),
-                command,
+            let main = HostMain::from_bytes(main);
+            let sub = has_sub.then(|| HostSub::from_bytes(sub));
+            Command::read_params(order, payload, |command| {
+                Packet::Host(HostPacket {
+                    version,
+                    main,
+                    sub,
+                    command,
+                })
             })
         }
         Direction::Gcu => {
-            let feedback = Feedback::read_payload(order, payload)?;
-            Packet::Gcu(GcuPacket {
-                version,
-                main: GcuMain::from_bytes(main),
-                sub: has_sub.then(|| GcuSub::from_bytes(sub)),
-                feedback,
+            let main = GcuMain::from_bytes(main);
+            let sub = has_sub.then(|| GcuSub::from_bytes(sub));
+            Feedback::read_payload(order, payload, |feedback| {
+                Packet::Gcu(GcuPacket {
+                    version,
+                    main,
+                    sub,
+                    feedback,
+                })
             })
         }
-    })
+    }
 }
 
 /// Decodes one packet that must come from the host: [`Error::BadHeader`] for a GCU packet,

@@ -2229,87 +2229,63 @@ impl Command {
     /// Checks what encode checks: parameter ranges and enums, and that an unknown order is
     /// really undefined. Errors are [`Error::InvalidValue`].
     pub fn validate(&self) -> Result<(), Error> {
+        self.checked_params_len().map(|_| ())
+    }
+
+    /// [`Command::validate`], and then the number of parameter bytes: the order's size, or an
+    /// unknown order's payload length. One match for both, which encode takes before it
+    /// writes anything.
+    #[inline]
+    pub(crate) fn checked_params_len(&self) -> Result<usize, Error> {
         match self {
-            Self::OsdCoordinate(p) => p.check(Error::InvalidValue),
-            Self::ImageReverse(p) => p.check(Error::InvalidValue),
-            Self::TimeZone(p) => p.check(Error::InvalidValue),
-            Self::GazeGuide(p) => p.check(Error::InvalidValue),
-            Self::Track(p) => p.check(Error::InvalidValue),
-            Self::ClickToAim(p) => p.check(Error::InvalidValue),
-            Self::Shutter(p) => p.check(Error::InvalidValue),
-            Self::Record(p) => p.check(Error::InvalidValue),
-            Self::ZoomIn(p) => p.check(Error::InvalidValue),
-            Self::ZoomOut(p) => p.check(Error::InvalidValue),
-            Self::ZoomStop(p) => p.check(Error::InvalidValue),
-            Self::ZoomTo(p) => p.check(Error::InvalidValue),
-            Self::Palette(p) => p.check(Error::InvalidValue),
-            Self::NightVision(p) => p.check(Error::InvalidValue),
-            Self::AreaTemp(p) => p.check(Error::InvalidValue),
-            Self::TempAlert(p) => p.check(Error::InvalidValue),
-            Self::Isotherm(p) => p.check(Error::InvalidValue),
-            Self::SpotTemp(p) => p.check(Error::InvalidValue),
-            Self::Osd(p) => p.check(Error::InvalidValue),
-            Self::Pip(p) => p.check(Error::InvalidValue),
-            Self::Detection(p) => p.check(Error::InvalidValue),
-            Self::DigitalZoom(p) => p.check(Error::InvalidValue),
-            Self::Lighting(p) => p.check(Error::InvalidValue),
-            Self::Ranging(p) => p.check(Error::InvalidValue),
-            Self::Unknown { order, .. } => match Order::from_raw(*order) {
+            Self::Null => Ok(0),
+            Self::Calibration => Ok(0),
+            Self::Neutral => Ok(0),
+            Self::OsdCoordinate(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::ImageReverse(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::TimeZone(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::AngleControl => Ok(0),
+            Self::HeadLock => Ok(0),
+            Self::HeadFollow => Ok(0),
+            Self::Orthoview => Ok(0),
+            Self::EulerControl => Ok(0),
+            Self::GazeGuide(p) => p.check(Error::InvalidValue).map(|()| 12),
+            Self::GazeLock => Ok(0),
+            Self::Track(p) => p.check(Error::InvalidValue).map(|()| 10),
+            Self::ClickToAim(p) => p.check(Error::InvalidValue).map(|()| 5),
+            Self::Fpv => Ok(0),
+            Self::Shutter(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::Record(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::ZoomIn(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::ZoomOut(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::ZoomStop(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::ZoomTo(p) => p.check(Error::InvalidValue).map(|()| 3),
+            Self::Focus => Ok(1),
+            Self::Palette(p) => p.check(Error::InvalidValue).map(|()| 2),
+            Self::NightVision(p) => p.check(Error::InvalidValue).map(|()| 2),
+            Self::AreaTemp(p) => p.check(Error::InvalidValue).map(|()| 10),
+            Self::TempAlert(p) => p.check(Error::InvalidValue).map(|()| 6),
+            Self::Isotherm(p) => p.check(Error::InvalidValue).map(|()| 6),
+            Self::SpotTemp(p) => p.check(Error::InvalidValue).map(|()| 6),
+            Self::Osd(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::Pip(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::Detection(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::DigitalZoom(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::Lighting(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::Ranging(p) => p.check(Error::InvalidValue).map(|()| 1),
+            Self::Unknown { order, payload } => match Order::from_raw(*order) {
                 Some(_) => Err(Error::InvalidValue(Invalid {
                     field: "order",
                     value: i64::from(*order),
                     reason: Reason::DefinedOrder,
                 })),
-                None => Ok(()),
+                None => Ok(payload.len()),
             },
-            _ => Ok(()),
-        }
-    }
-
-    /// The number of parameter bytes: the order's size, or an unknown order's payload length.
-    pub(crate) fn params_len(&self) -> usize {
-        match self {
-            Self::Null => 0,
-            Self::Calibration => 0,
-            Self::Neutral => 0,
-            Self::OsdCoordinate(_) => 1,
-            Self::ImageReverse(_) => 1,
-            Self::TimeZone(_) => 1,
-            Self::AngleControl => 0,
-            Self::HeadLock => 0,
-            Self::HeadFollow => 0,
-            Self::Orthoview => 0,
-            Self::EulerControl => 0,
-            Self::GazeGuide(_) => 12,
-            Self::GazeLock => 0,
-            Self::Track(_) => 10,
-            Self::ClickToAim(_) => 5,
-            Self::Fpv => 0,
-            Self::Shutter(_) => 1,
-            Self::Record(_) => 1,
-            Self::ZoomIn(_) => 1,
-            Self::ZoomOut(_) => 1,
-            Self::ZoomStop(_) => 1,
-            Self::ZoomTo(_) => 3,
-            Self::Focus => 1,
-            Self::Palette(_) => 2,
-            Self::NightVision(_) => 2,
-            Self::AreaTemp(_) => 10,
-            Self::TempAlert(_) => 6,
-            Self::Isotherm(_) => 6,
-            Self::SpotTemp(_) => 6,
-            Self::Osd(_) => 1,
-            Self::Pip(_) => 1,
-            Self::Detection(_) => 1,
-            Self::DigitalZoom(_) => 1,
-            Self::Lighting(_) => 1,
-            Self::Ranging(_) => 1,
-            Self::Unknown { payload, .. } => payload.len(),
         }
     }
 
     /// Writes the parameter bytes (constant bytes included) into `out`, which the caller has
-    /// validated the command for and sized to at least [`Command::params_len`]; nothing is
+    /// validated the command for and sized to at least [`Command::checked_params_len`]; nothing is
     /// written past the end of `out`.
     pub(crate) fn write_params(&self, out: &mut [u8]) {
         match self {
@@ -2345,12 +2321,22 @@ impl Command {
         }
     }
 
-    /// The command of `order` from its parameter bytes; [`Error::BadParams`] if they do not
-    /// fit: the order's size first, then its constant bytes, then its ranges and enums. One
-    /// match on the raw order byte, every arm knowing its size.
-    #[inline]
-    pub(crate) fn read_params(order: u8, p: &[u8]) -> Result<Self, Error> {
-        Ok(match order {
+    /// The command of `order` from its parameter bytes, handed to `wrap` (which builds the
+    /// packet around it); [`Error::BadParams`] if they do not fit: the order's size first,
+    /// then its constant bytes, then its ranges and enums. One match on the raw order byte,
+    /// every arm knowing its size.
+    ///
+    /// An unknown order returns from its own arm: gathered with the others into one
+    /// `Command`, its [`Payload`] would make the value as large as that, built on the stack
+    /// and copied whole into the packet (issue 18: that copy was a tenth of decode). The
+    /// defined orders' commands are a few bytes, which stay in registers.
+    #[inline(always)]
+    pub(crate) fn read_params<R>(
+        order: u8,
+        p: &[u8],
+        wrap: impl FnOnce(Self) -> R,
+    ) -> Result<R, Error> {
+        let command = match order {
             0x00 => {
                 if !p.is_empty() {
                     return Err(bad_size("null", p.len(), 0));
@@ -2598,9 +2584,10 @@ impl Command {
             _ => {
                 let payload = Payload::from_slice(p)
                     .map_err(|_| bad_size("payload", p.len(), MAX_PAYLOAD))?;
-                Self::Unknown { order, payload }
+                return Ok(wrap(Self::Unknown { order, payload }));
             }
-        })
+        };
+        Ok(wrap(command))
     }
 }
 
@@ -2734,22 +2721,28 @@ impl Feedback {
         }
     }
 
-    /// The feedback of `order` from the bytes after it; [`Error::BadParams`] if they do not fit.
-    #[inline]
-    pub(crate) fn read_payload(order: u8, p: &[u8]) -> Result<Self, Error> {
+    /// The feedback of `order` from the bytes after it, handed to `wrap` (which builds the
+    /// packet around it); [`Error::BadParams`] if they do not fit. Each arm builds its own
+    /// result, as in [`Command::read_params`].
+    #[inline(always)]
+    pub(crate) fn read_payload<R>(
+        order: u8,
+        p: &[u8],
+        wrap: impl FnOnce(Self) -> R,
+    ) -> Result<R, Error> {
         let Some(known) = Order::from_raw(order) else {
             let raw = Payload::from_slice(p).map_err(|_| bad_size("raw", p.len(), MAX_PAYLOAD))?;
-            return Ok(Self::Unknown { order, raw });
+            return Ok(wrap(Self::Unknown { order, raw }));
         };
         match p {
-            [] => Ok(Self::Known {
+            [] => Ok(wrap(Self::Known {
                 order: known,
                 state: None,
-            }),
-            [raw] if known.has_state() => Ok(Self::Known {
+            })),
+            [raw] if known.has_state() => Ok(wrap(Self::Known {
                 order: known,
                 state: Some(*raw),
-            }),
+            })),
             _ => Err(bad_size(
                 known.name(),
                 p.len(),
