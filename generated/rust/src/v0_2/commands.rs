@@ -2287,6 +2287,7 @@ impl Command {
     /// Writes the parameter bytes (constant bytes included) into `out`, which the caller has
     /// validated the command for and sized to at least [`Command::checked_params_len`]; nothing is
     /// written past the end of `out`.
+    #[inline]
     pub(crate) fn write_params(&self, out: &mut [u8]) {
         match self {
             Self::OsdCoordinate(p) => p.write(out),
