@@ -30,7 +30,7 @@ rust-test:
 # through stdin, since its modules name files that only the generated crate has.
 RUST_RUNTIME := $(sort $(shell find runtime/rust -name '*.rs'))
 rust-fmt:
-	@for f in $(RUST_RUNTIME); do rustfmt --edition 2021 --emit stdout < $$f | diff -u $$f - || { echo "rustfmt: $$f is not formatted"; exit 1; }; done
+	@for f in $(RUST_RUNTIME); do rustfmt --edition 2024 --emit stdout < $$f | diff -u $$f - || { echo "rustfmt: $$f is not formatted"; exit 1; }; done
 	cargo fmt --check $(RUST_CRATE)
 	cargo fmt --check $(RUST_DRIVER)
 	cargo fmt --check --manifest-path bench/rust/Cargo.toml
@@ -41,7 +41,8 @@ rust-clippy:
 	$(RUST_CARGO) clippy --locked $(RUST_CRATE) --all-targets --all-features -- -D warnings
 	$(RUST_CARGO) clippy $(RUST_DRIVER) --all-targets -- -D warnings
 
-# The doctests (85, each its own program) are linked without debug info: 20% less CPU.
+# The doctests (85; edition 2024 compiles them into one program: 2.0 s of CPU, against about
+# 18 s as 85 programs under edition 2021) are linked without debug info.
 # They run again only when the crate or the toolchain changed: the stamp holds `rustc -V`, and is
 # older than any file of the crate that changed (make generate rewrites only changed files).
 RUST_DOCTEST_FLAGS := RUSTDOCFLAGS="-C strip=debuginfo"

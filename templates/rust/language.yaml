@@ -44,7 +44,7 @@ unit_suffix:
 # Generated Rust files are formatted as `cargo fmt` would format them.
 formatter:
   "*.rs":
-    - [rustfmt, --edition, "2021", --emit, stdout]
+    - [rustfmt, --edition, "2024", --emit, stdout]
 # Runtime files (runtime/rust/) are copied into the crate after this line, by file pattern.
 copied_banner:
   "*.rs": "// Copied from {source} by generator/ (make generate). Edit that file, not this copy."

@@ -4,7 +4,7 @@
 // The Rust example of the project's README, as it is shown there (tests/test_packaging.py
 // checks that the two are the same). `make test` runs it with the default features.
 
-use xfgcu::{decode, CameraMask, Command, HostMain, HostPacket, Packet, SubRequest, ZoomTo};
+use xfgcu::{CameraMask, Command, HostMain, HostPacket, Packet, SubRequest, ZoomTo, decode};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut main = HostMain {

@@ -5,7 +5,7 @@
 //! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 use crate::error::{Error, Invalid, Reason};
-use crate::framing::{check_frame, Direction, MAX_LENGTH};
+use crate::framing::{Direction, MAX_LENGTH, check_frame};
 use crate::reflect::{DynFields, ParamInfo, ParamValues};
 use crate::v0_1;
 use crate::v0_2;
@@ -268,7 +268,7 @@ impl AnyPacket {
                             field: "state",
                             value: i64::from(s),
                             reason: Reason::NoExecutionState,
-                        }))
+                        }));
                     }
                 };
                 feedback.validate()?;
@@ -290,7 +290,7 @@ impl AnyPacket {
                             field: "state",
                             value: i64::from(s),
                             reason: Reason::NoExecutionState,
-                        }))
+                        }));
                     }
                 };
                 feedback.validate()?;

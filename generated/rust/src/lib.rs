@@ -89,15 +89,15 @@ pub mod v0_1;
 pub mod v0_2;
 mod wire;
 
-pub use any::{decode_any, order_name, order_params, AnyPacket};
-pub use crc::{crc16, crc16_update, CRC_CHECK, CRC_INIT, CRC_POLY, CRC_TABLE};
+pub use any::{AnyPacket, decode_any, order_name, order_params};
+pub use crc::{CRC_CHECK, CRC_INIT, CRC_POLY, CRC_TABLE, crc16, crc16_update};
 pub use error::{Error, Invalid, Reason};
 pub use framing::{
-    check_frame, Direction, GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH, VERSIONS,
+    Direction, GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH, VERSIONS, check_frame,
 };
 pub use gpstime::{
-    epoch2time, gpst2time, time2gps, GpsTime, GPS_EPOCH, MAX_WEEK, MAX_YEAR, MIN_YEAR,
-    SECONDS_PER_WEEK,
+    GPS_EPOCH, GpsTime, MAX_WEEK, MAX_YEAR, MIN_YEAR, SECONDS_PER_WEEK, epoch2time, gpst2time,
+    time2gps,
 };
 pub use stream::StreamParser;
 /// The newest protocol version, V0.2: its types are the crate's top-level types.

@@ -17,7 +17,7 @@
 
 use crate::any::max_length;
 use crate::crc::crc16;
-use crate::framing::{crc_from, length_from, GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH};
+use crate::framing::{GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH, crc_from, length_from};
 use crate::framing::{LENGTH_AT, ORDER_AT, VERSION_AT};
 use crate::wire::{byte, take};
 

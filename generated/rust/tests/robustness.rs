@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT OR Apache-2.0
 //! Decoding never panics, and whatever it accepts re-encodes to the same bytes.
 
-use xfgcu::{crc16, decode_any, StreamParser, MAX_LENGTH, MIN_LENGTH};
+use xfgcu::{MAX_LENGTH, MIN_LENGTH, StreamParser, crc16, decode_any};
 
 /// A small deterministic generator (xorshift64*), so the test needs no dependency.
 struct Rng(u64);

@@ -4,7 +4,7 @@
 //! (the parser's rules written out over the whole stream at once: header pair, length limits,
 //! CRC, one-byte resynchronisation), however the stream is cut into `feed` calls.
 
-use xfgcu::{crc16, GcuPacket, HostPacket, StreamParser, MAX_LENGTH, MIN_LENGTH};
+use xfgcu::{GcuPacket, HostPacket, MAX_LENGTH, MIN_LENGTH, StreamParser, crc16};
 
 struct Rng(u64);
 

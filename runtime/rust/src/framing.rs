@@ -8,9 +8,9 @@ use crate::wire::{byte, put, take};
 
 mod layout;
 
-pub(crate) use layout::{crc_bytes, crc_from, length_bytes, length_from};
 pub(crate) use layout::{FRAME, LENGTH_AT, MAIN_AT, ORDER_AT, PAYLOAD_AT, SUB_AT, VERSION_AT};
 pub use layout::{GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH, VERSIONS};
+pub(crate) use layout::{crc_bytes, crc_from, length_bytes, length_from};
 
 /// Who sent a packet.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

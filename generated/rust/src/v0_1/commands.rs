@@ -20,7 +20,7 @@ pub use crate::v0_2::{
 #[allow(unused_imports)]
 use super::enums::*;
 use crate::error::{Error, Invalid, Reason};
-pub use crate::payload::{Payload, MAX_PAYLOAD};
+pub use crate::payload::{MAX_PAYLOAD, Payload};
 use crate::wire::{put, take};
 
 /// The order codes (byte 69) the spec defines.
@@ -305,11 +305,7 @@ impl Order {
     /// The longest packet the spec allows for this order from the host (`false`) or the GCU (`true`).
     pub const fn max_length(self, from_gcu: bool) -> usize {
         if from_gcu {
-            if self.has_state() {
-                73
-            } else {
-                72
-            }
+            if self.has_state() { 73 } else { 72 }
         } else {
             self.param_size().saturating_add(72)
         }

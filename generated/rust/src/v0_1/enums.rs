@@ -8,7 +8,7 @@
 //! the cameras are the same.
 
 pub use crate::v0_2::{
-    model_name, CameraMask, NightVisionMode, OnOff, PodCode, RangingMode, SubRequest, TrackAction,
+    CameraMask, NightVisionMode, OnOff, PodCode, RangingMode, SubRequest, TrackAction, model_name,
 };
 
 use core::hash::{Hash, Hasher};

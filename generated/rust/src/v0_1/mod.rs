@@ -12,11 +12,11 @@ mod frames;
 mod packet;
 mod support;
 
-pub use crate::framing::{check_frame, Direction, GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH};
+pub use crate::framing::{Direction, GCU_HEADER, HOST_HEADER, MAX_LENGTH, MIN_LENGTH, check_frame};
 pub use commands::*;
 pub use enums::*;
 pub use fields::params;
 pub use frames::*;
 pub(crate) use packet::decode_body;
 pub use packet::*;
-pub use support::{inferred, supported_by, supports, MODELS};
+pub use support::{MODELS, inferred, supported_by, supports};

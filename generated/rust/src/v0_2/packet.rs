@@ -13,8 +13,8 @@ use crate::error::Error;
 #[allow(unused_imports)]
 use crate::framing::MAX_LENGTH;
 use crate::framing::{
-    check_frame, check_room, frame_at, frame_mut, seal, Direction, FRAME, GCU_HEADER, HOST_HEADER,
-    MAIN_AT, ORDER_AT, PAYLOAD_AT, SUB_AT, VERSION_AT,
+    Direction, FRAME, GCU_HEADER, HOST_HEADER, MAIN_AT, ORDER_AT, PAYLOAD_AT, SUB_AT, VERSION_AT,
+    check_frame, check_room, frame_at, frame_mut, seal,
 };
 use crate::wire::{byte, put};
 
