@@ -206,7 +206,7 @@ def test_crate_metadata() -> None:
     assert crate["readme"] == "README.md" and (GENERATED / "rust" / "README.md").exists()
     assert 1 <= len(crate["keywords"]) <= 5 and all(re.fullmatch(r"[a-z][a-z0-9_-]{0,19}", k) for k in crate["keywords"])
     assert {"embedded", "no-std"} <= set(crate["categories"])
-    assert crate["rust_version"] == "1.81"
+    assert crate["rust_version"] == "1.85"
     assert crate["repository"] is None and crate["homepage"] is None, "no URL is known: none is invented"
     assert [t["name"] for t in crate["targets"] if t["kind"] == ["example"]] == ["readme"]
 
