@@ -10,7 +10,7 @@
 cmake_minimum_required(VERSION 3.13)
 # VERSION: the codec's own (templates/c/language.yaml); it implements document V2.0.6.
 # SPDX-License-Identifier: MIT OR Apache-2.0
-project(gcu VERSION 0.3.0 DESCRIPTION "XF GCU Private Protocol codec (protocols V0.1, V0.2, document V2.0.6)" LANGUAGES C)
+project(gcu VERSION 0.4.0 DESCRIPTION "XF GCU Private Protocol codec (protocols V0.1, V0.2, document V2.0.6)" LANGUAGES C)
 
 add_library(gcu STATIC gcu.c gcu_status.c gcu_stream.c gcu_time.c gcu.h gcu_internal.h)
 add_library(gcu::gcu ALIAS gcu)

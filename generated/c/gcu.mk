@@ -12,7 +12,7 @@ GCU_DIR := $(patsubst %/,%,$(dir $(lastword $(MAKEFILE_LIST))))
 endif
 # The codec's own version, and the document revision it implements. (Not GCU_VERSION: that is
 # gcu.h's macro for the protocol version byte.)
-GCU_CODEC_VERSION := 0.3.0
+GCU_CODEC_VERSION := 0.4.0
 GCU_DOCUMENT_REVISION := 2.0.6
 GCU_SRCS := $(GCU_DIR)/gcu.c $(GCU_DIR)/gcu_status.c $(GCU_DIR)/gcu_stream.c $(GCU_DIR)/gcu_time.c
 # gcu.h is the API; gcu_internal.h is shared by the codec's files only.

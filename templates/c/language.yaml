@@ -5,7 +5,7 @@ banner: "Generated from {spec} (document V{document}, protocol {protocol}) by ge
 # The version of the C codec (CMake's project VERSION, gcu.mk's GCU_CODEC_VERSION): semantic versioning, bumped for
 # a codec fix as well as for a new spec revision. The document revision and protocol version
 # are the spec's (meta.document_version, meta.protocol_version_name), exposed as constants.
-version: "0.3.0"
+version: "0.4.0"
 # Jinja delimiters that leave C's braces and shift operators alone:
 #   <% for ... %>   <$ expression $>   <# comment #>
 delimiters:

@@ -4,7 +4,7 @@ banner: "Generated from {spec} (document V{document}, protocol {protocol}) by ge
 # The version of the Python package (pyproject.toml, xfgcu.__version__): semantic versioning, bumped for
 # a codec fix as well as for a new spec revision. The document revision and protocol version
 # are the spec's (meta.document_version, meta.protocol_version_name), exposed as constants.
-version: "0.3.0"
+version: "0.4.0"
 # Jinja2's default delimiters read well in Python.
 delimiters: {}
 # Words the generated code must not use as identifiers, besides Python's keywords.

@@ -4,7 +4,7 @@ banner: "Generated from {spec} (document V{document}, protocol {protocol}) by ge
 # The version of the crate (Cargo.toml, Cargo.lock): semantic versioning, bumped for
 # a codec fix as well as for a new spec revision. The document revision and protocol version
 # are the spec's (meta.document_version, meta.protocol_version_name), exposed as constants.
-version: "0.3.0"
+version: "0.4.0"
 # Jinja delimiters that keep Rust's braces readable: <% block %>, << expression >>, <# comment #>.
 # Templates never write Rust's `<<` operator (they use wrapping_shl), so `<<` is free for Jinja.
 delimiters:

@@ -4,7 +4,7 @@ banner: "Generated from {spec} (document V{document}, protocol {protocol}) by ge
 # The version of the npm package (package.json, PACKAGE_VERSION in src/index.ts): semantic versioning,
 # bumped for a codec fix as well as for a new spec revision. The document revision and protocol
 # version are the spec's (meta.document_version, meta.protocol_version_name), exposed as constants.
-version: "0.3.0"
+version: "0.4.0"
 # Jinja's default delimiters: the templates never write `{{`, `{%` or `{#` as TypeScript.
 delimiters: {}
 # Spec names are used as property names (the PACKET shape); none is a reserved word in property

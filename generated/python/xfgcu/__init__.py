@@ -107,7 +107,7 @@ from .v0_2.frames import (
 from .v0_2.packet import FINGERPRINT, VERSION, GcuPacket, HostPacket
 from .v0_2.support import supports
 
-__version__ = "0.3.0"
+__version__ = "0.4.0"
 """The version of this package (semantic versioning: a codec fix bumps it too)."""
 DOCUMENT_REVISION = "2.0.6"
 """The revision of the vendor document the top-level names follow (document V2.0.6)."""

@@ -123,8 +123,8 @@ export type {
   GcuSubThermalStatus,
   GcuSubCameraStatus,
 } from "./v0_2/index.js";
-/** The version of this package (0.3.0; semantic versioning). */
-export const PACKAGE_VERSION = "0.3.0";
+/** The version of this package (0.4.0; semantic versioning). */
+export const PACKAGE_VERSION = "0.4.0";
 /** The newest document revision the package implements. */
 export const DOCUMENT_REVISION = "2.0.6";
 /** The newest protocol version the package implements. */
