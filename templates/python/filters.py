@@ -13,7 +13,9 @@ from dataclasses import dataclass
 from typing import Any
 
 from generator import model as m
-from generator.render import camel, protocol_name
+from generator.render import Language, camel, protocol_name, scale_expr
+
+_LANGUAGE = Language("python")
 
 
 def bits_class(f: Any, fr: Any) -> str:
@@ -29,6 +31,36 @@ def bits_table(f: Any, fr: Any) -> str:
 def bit_place(b: m.Bit) -> str:
     """The bits of bitfield member `b`, as the document writes them: B3, or B1~B6."""
     return f"B{b.lsb}" + (f"~B{b.lsb + b.width - 1}" if b.width > 1 else "")
+
+
+@dataclass(frozen=True)
+class Unit:
+    """The engineering-unit property of a scaled field or parameter: <name>_<suffix>."""
+
+    name: str  # the property: zoom_x, lat_deg
+    op: str  # / or *: raw -> units
+    k: str  # the operand
+    inverse: str  # * or /: units -> raw (then rounded)
+
+
+def unit(f: Any) -> Unit:
+    """The Python view of the unit property of scaled field or parameter `f`."""
+    op, k = scale_expr(f.scale)
+    return Unit(name=f"{f.name}_{_LANGUAGE.unit_suffix(f.unit)}", op=op, k=k, inverse="*" if op == "/" else "/")
+
+
+def euler_expr(o: Any, raw: bool) -> str:
+    """The expression of attitude output `o` from angle_x/y/z: in raw units (integers, the
+    generated <NAME>_OFFSET_RAW and <NAME>_WRAP_RAW constants) or in degrees (the spec's figures)."""
+    term = ("-" if o.sign < 0 else "") + "angle_" + o.axis
+    if raw:
+        offset, wrap = f"{o.name.upper()}_OFFSET_RAW", f"{o.name.upper()}_WRAP_RAW"
+    else:
+        offset = f"{o.offset:g}"
+        wrap = f"{o.wrap:g}" if o.wrap is not None else ""
+    if o.wrap is not None:
+        return f"({term} + {offset}) % {wrap}" if raw else f"_reduce({term} + {offset}, {wrap})"
+    return f"{term} + {offset}" if o.offset else term
 
 
 def field_kind(f: Any) -> str:
@@ -205,6 +237,8 @@ def exports(spec: m.Spec, protocols: Any) -> list[str]:
 
 
 FILTERS = {
+    "unit": unit,
+    "euler_expr": euler_expr,
     "bit_place": bit_place,
     "exports": exports,
     "bits_classes": bits_classes,

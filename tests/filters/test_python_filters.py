@@ -94,3 +94,27 @@ def test_the_package_exports_the_runtime_names_and_the_newest_version_s_tables()
     names = F["exports"](revisions[-1], revisions)
     assert names == sorted(names) and len(names) == len(set(names))
     assert {"decode", "encode", "StreamParser", "v0_1", "v0_2", "HostMain", "HostMainStatus", "ZoomTo", "PodCode"} <= set(names)
+
+
+def test_a_scaled_value_has_a_unit_property_that_rounds_back() -> None:
+    spec = load_or_exit(ROOT / "spec" / "gcu-v2.0.6.yaml")
+    lat = next(p for c in spec.commands for p in c.params if p.name == "lat" and p.scale)
+    u = F["unit"](lat)
+    # the document's 1e-7 deg resolution: raw / 10000000 in degrees, degrees * 10000000 back
+    assert (u.name, u.op, u.k, u.inverse) == ("lat_deg", "/", "10000000", "*")
+    # the suffix is language.yaml's for the unit: deg/s -> dps, and a unitless value gets _value
+    fields = {f.name: f for fr in spec.frames for f in fr.fields}
+    assert (F["unit"](fields["ang_vel_x"]).name, F["unit"](fields["ang_vel_x"]).k) == ("ang_vel_x_dps", "100")
+    assert F["unit"](fields["fw_version"]).name == "fw_version_value"
+
+
+def test_the_euler_angles_follow_the_spec_s_attitude_outputs() -> None:
+    spec = load_or_exit(ROOT / "spec" / "gcu-v2.0.6.yaml")
+    raw = [F["euler_expr"](o, True) for o in spec.attitude.outputs]
+    deg = [F["euler_expr"](o, False) for o in spec.attitude.outputs]
+    # roll = Y, pitch = -X, yaw = Z + 90 deg reduced into [0, 360)
+    assert raw == ["angle_y", "-angle_x", "(angle_z + YAW_OFFSET_RAW) % YAW_WRAP_RAW"]
+    assert deg == ["angle_y", "-angle_x", "_reduce(angle_z + 90, 360)"]
+    yaw = spec.attitude.outputs[2]
+    assert F["euler_expr"](replace(yaw, wrap=None), False) == "angle_z + 90"
+    assert F["euler_expr"](replace(yaw, wrap=None, offset=0), True) == "angle_z"
