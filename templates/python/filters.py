@@ -63,6 +63,12 @@ def euler_expr(o: Any, raw: bool) -> str:
     return f"{term} + {offset}" if o.offset else term
 
 
+def enum_default(e: m.Enum) -> str:
+    """The default of a field or parameter of enum `e`: its member of value 0, else `E(0)`."""
+    zero = e.by_value(0)
+    return f"{camel(e.name)}.{zero.name.upper()}" if zero else f"{camel(e.name)}(0)"
+
+
 def field_kind(f: Any) -> str:
     """What a frame's FIELDS table says a field holds: bytes, bits, enum or int."""
     return "bytes" if f.is_bytes else "bits" if f.is_bitfield else "enum" if f.enum else "int"
@@ -237,6 +243,7 @@ def exports(spec: m.Spec, protocols: Any) -> list[str]:
 
 
 FILTERS = {
+    "enum_default": enum_default,
     "unit": unit,
     "euler_expr": euler_expr,
     "bit_place": bit_place,

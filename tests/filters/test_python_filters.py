@@ -118,3 +118,10 @@ def test_the_euler_angles_follow_the_spec_s_attitude_outputs() -> None:
     yaw = spec.attitude.outputs[2]
     assert F["euler_expr"](replace(yaw, wrap=None), False) == "angle_z + 90"
     assert F["euler_expr"](replace(yaw, wrap=None, offset=0), True) == "angle_z"
+
+
+def test_an_enum_defaults_to_its_zero_member_or_to_an_unnamed_zero() -> None:
+    spec = load_or_exit(ROOT / "spec" / "gcu-v2.0.6.yaml")
+    assert F["enum_default"](spec.enum("sub_request")) == "SubRequest.NONE"
+    # pod_mode names no value 0 (the document starts its modes at 0x10): an open enum keeps 0 unnamed
+    assert F["enum_default"](spec.enum("pod_mode")) == "PodMode(0)"
