@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: setup generate test test-steps check gate diff lint spec-check pytest package bench bench-run bench-generate fuzz fuzz-run clean snapshots
+.PHONY: setup generate test test-steps check gate diff lint spec-check pytest package bench bench-run bench-build bench-generate fuzz fuzz-run clean snapshots
 
 # Each language beyond Python adds its build, lint and test steps in mk/<lang>.mk:
 # it appends its driver build targets to DRIVERS (built before the conformance
@@ -115,8 +115,14 @@ check: gate
 bench: setup
 	@$(MAKE) --no-print-directory bench-run
 
-bench-run: $(STAMP) $(DRIVERS)
+# Not the conformance drivers: no benchmark runs them. bench/run.py builds what the benchmarks
+# run (bench-build, under -j) beside the Python instruction counts, then times one at a time.
+bench-run: $(STAMP)
 	$(PY) bench/run.py
+
+## bench-build: build what make bench runs (side by side under -j): the C benchmark in both CRC
+## builds, the Rust one with both features, the compiled TypeScript package
+bench-build: $(STAMP) $(C_OUT)/bench/bench_c_table $(C_OUT)/bench/bench_c_slice8 $(C_OUT)/golden.hex bench-rust-build $(TS_DIR)/.built
 
 ## bench-generate: only the `make generate` timings of `make bench` (bench/generate_bench.py), into bench/results.json
 bench-generate: $(STAMP)

@@ -3,18 +3,36 @@
 Each bench/<lang>_bench.* prints one JSON object {"ratios": [...], "absolute": {...}}.
 Ratios are taken within one run of one benchmark process (interleaved repeats),
 never across runs: the machine is shared and noisy.
+
+Two phases, so that a cold `make bench` (a fresh clone) stays short on 2 cores:
+1. Nothing timed, side by side: `make -jN bench-build` (the C benchmark in both CRC builds,
+   the Rust one with both features, the compiled TypeScript package) and, beside it, the
+   Python benchmark's callgrind instruction counts (about 100 s of CPU on one core; an
+   instruction count does not depend on the load, a time does). That second process is a
+   whole run of bench/python_bench.py: its instruction counts are kept, its times dropped.
+2. The timed benchmarks, one at a time, each alone on the machine (as far as make bench can
+   see to it). The Python one runs with no valgrind on its PATH, so it leaves the counts out
+   (bench/python_bench.py: "None without valgrind") and takes only its timings.
+Each step prints its wall time, its CPU time (user + sys of its processes) and the load
+average to stderr, and the end a total: the figures docs/performance.md quotes.
 """
 
 from __future__ import annotations
 
 import json
+import os
+import resource
+import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+JOBS = os.cpu_count() or 2
+PYTHON_BENCH = [sys.executable, str(ROOT / "bench" / "python_bench.py")]
 BENCHES = {
-    "python": [sys.executable, str(ROOT / "bench" / "python_bench.py")],
+    "python": PYTHON_BENCH,
     # each C build has the same CRC in both codecs: the byte table, then slice-by-8 (c-slice8-...)
     "c": ["make", "--no-print-directory", "-s", "bench-c"],
     "c-slice8": ["make", "--no-print-directory", "-s", "bench-c", "C_BENCH_CRC=slice8"],
@@ -27,6 +45,61 @@ BENCHES = {
     # `make generate`: cold, a spec changed, nothing changed (bench/generate_bench.py)
     "generate": [sys.executable, str(ROOT / "bench" / "generate_bench.py")],
 }
+# Phase 1 builds what these need; `bench/run.py generate` alone builds nothing.
+NEEDS_BUILD = {"c", "c-slice8", "rust", "rust-fast-crc", "typescript"}
+
+
+def _cpu() -> float:
+    """User + sys seconds of every child process waited for so far."""
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def _load() -> str:
+    return " ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
+def _report(step: str, wall: float, cpu: float, load_before: str) -> None:
+    print(f"bench step {step:24} {wall:6.1f} s wall {cpu:6.1f} s CPU  load {load_before} -> {_load()}", file=sys.stderr)
+
+
+def _part(lang: str, done: subprocess.CompletedProcess[str]) -> dict[str, object] | None:
+    if done.returncode != 0:
+        print(f"{lang} benchmark failed:\n{done.stderr}", file=sys.stderr)
+        return None
+    part: dict[str, object] = json.loads(done.stdout.strip().splitlines()[-1])
+    return part
+
+
+def _without_valgrind() -> dict[str, str]:
+    """The environment with no directory holding valgrind on PATH."""
+    path = [d for d in os.environ.get("PATH", "").split(os.pathsep) if d and not (Path(d) / "valgrind").exists()]
+    return {**os.environ, "PATH": os.pathsep.join(path)}
+
+
+def build_phase(only: list[str]) -> dict[str, object] | None | bool:
+    """Phase 1: the builds, beside the Python instruction counts. False on a failure;
+    the counting run's output (None when it did not run)."""
+    wanted = [lang for lang in BENCHES if not only or lang in only]
+    counting = None
+    start, cpu0, load0 = time.perf_counter(), _cpu(), _load()
+    if "python" in wanted and shutil.which("valgrind") is not None:
+        counting = subprocess.Popen(PYTHON_BENCH, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    ok = True
+    if NEEDS_BUILD & set(wanted):
+        built = subprocess.run(["make", "--no-print-directory", "-s", f"-j{JOBS}", "bench-build"], cwd=ROOT, capture_output=True, text=True)
+        if built.returncode != 0:
+            print(f"bench build failed:\n{built.stdout}{built.stderr}", file=sys.stderr)
+            ok = False
+        print(f"bench step {'build (make bench-build)':24} {time.perf_counter() - start:6.1f} s wall", file=sys.stderr)
+    part = None
+    if counting is not None:
+        out, err = counting.communicate()
+        part = _part("python (instruction counts)", subprocess.CompletedProcess(PYTHON_BENCH, counting.returncode, out, err))
+        ok = ok and part is not None
+        print(f"bench step {'python instruction counts':24} {time.perf_counter() - start:6.1f} s wall", file=sys.stderr)
+    _report("phase 1 (builds, counts)", time.perf_counter() - start, _cpu() - cpu0, load0)
+    return part if ok else False
 
 
 def main() -> int:
@@ -41,19 +114,37 @@ def main() -> int:
         ratios = results["ratios"]
         absolute = results["absolute"]
         assert isinstance(ratios, list) and isinstance(absolute, dict)
+    total_start, total_cpu0, total_load0 = time.perf_counter(), _cpu(), _load()
+    counted = build_phase(only)
+    if counted is False:
+        return 1
     for lang, argv in BENCHES.items():
         if only and lang not in only:
             continue
-        done = subprocess.run(argv, cwd=ROOT, capture_output=True, text=True)
-        if done.returncode != 0:
-            print(f"{lang} benchmark failed:\n{done.stderr}", file=sys.stderr)
+        start, cpu0, load0 = time.perf_counter(), _cpu(), _load()
+        env = _without_valgrind() if lang == "python" and counted is not None else None
+        part = _part(lang, subprocess.run(argv, cwd=ROOT, capture_output=True, text=True, env=env))
+        _report(lang, time.perf_counter() - start, _cpu() - cpu0, load0)
+        if part is None:
             return 1
-        part = json.loads(done.stdout.strip().splitlines()[-1])
-        names = {r["name"] for r in part["ratios"]}
-        ratios[:] = [r for r in ratios if r["name"] not in names] + part["ratios"]
-        absolute.update(part["absolute"])
+        if lang == "python" and isinstance(counted, dict):
+            # what only the run with valgrind measured: the instruction counts
+            timed = part["absolute"]
+            assert isinstance(timed, dict)
+            counts = counted["absolute"]
+            assert isinstance(counts, dict)
+            timed.update({k: v for k, v in counts.items() if k not in timed})
+        part_ratios = part["ratios"]
+        part_absolute = part["absolute"]
+        assert isinstance(part_ratios, list) and isinstance(part_absolute, dict)
+        names = {r["name"] for r in part_ratios}
+        ratios[:] = [r for r in ratios if r["name"] not in names] + part_ratios
+        absolute.update(part_absolute)
         if "generate" in part:
-            results["generate"] = part["generate"]
+            generate = part["generate"]
+            assert isinstance(generate, dict)
+            results["generate"] = generate
+    _report("total", time.perf_counter() - total_start, _cpu() - total_cpu0, total_load0)
     (ROOT / "bench" / "results.json").write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
     print(f"{'comparison':40} {'ours ns':>10} {'baseline ns':>12} {'speedup':>8}  baseline")
     for r in ratios:

@@ -102,17 +102,25 @@ RUST_FUZZ_TARGETS := decode stream
 
 FUZZERS += fuzz-rust
 
-.PHONY: bench-rust fuzz-rust
+.PHONY: bench-rust bench-rust-build fuzz-rust
 
 ## bench-rust: xfgcu against deku and a hand-written codec (Criterion); the last stdout line is JSON
 # Criterion's report goes to stdout before it; build messages and the summary table to stderr.
 # RUST_BENCH_FEATURES=fast-crc times the crate with that feature (results named rust-fast-crc-...).
 RUST_BENCH_FEATURES ?=
-# One target directory for both: a change of features rebuilds only xfgcu and the bench itself.
+# One target directory for both: a change of features rebuilds only xfgcu and the bench itself,
+# and cargo keeps both builds: going back to the other one relinks nothing, it copies the binary.
 bench-rust:
 	@CARGO_TARGET_DIR=$(RUST_BENCH_DIR) cargo build --quiet --release \
 	  --manifest-path bench/rust/Cargo.toml $(if $(RUST_BENCH_FEATURES),--features $(RUST_BENCH_FEATURES))
 	@CRITERION_HOME=$(RUST_BENCH_DIR)/criterion-$(or $(RUST_BENCH_FEATURES),default) $(RUST_BENCH_DIR)/release/xfgcu-bench
+
+# bench-rust-build: both builds of the benchmark, one after the other (they share the target directory)
+bench-rust-build:
+	@for features in "" fast-crc; do \
+	  CARGO_TARGET_DIR=$(RUST_BENCH_DIR) cargo build --quiet --release \
+	    --manifest-path bench/rust/Cargo.toml $${features:+--features $$features} || exit 1; \
+	done
 
 ## fuzz-rust: the cargo-fuzz targets of fuzz/rust (nightly, AddressSanitizer), FUZZ_SECONDS each
 # The targets are built by cargo-fuzz and run directly, so that crash artifacts land in
