@@ -86,18 +86,20 @@ def build_phase(only: list[str]) -> dict[str, object] | None | bool:
     if "python" in wanted and shutil.which("valgrind") is not None:
         counting = subprocess.Popen(PYTHON_BENCH, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     ok = True
+    # The counting process is waited for (and its CPU time counted) only after the build.
     if NEEDS_BUILD & set(wanted):
         built = subprocess.run(["make", "--no-print-directory", "-s", f"-j{JOBS}", "bench-build"], cwd=ROOT, capture_output=True, text=True)
         if built.returncode != 0:
             print(f"bench build failed:\n{built.stdout}{built.stderr}", file=sys.stderr)
             ok = False
-        print(f"bench step {'build (make bench-build)':24} {time.perf_counter() - start:6.1f} s wall", file=sys.stderr)
+        _report("build (make bench-build)", time.perf_counter() - start, _cpu() - cpu0, load0)
     part = None
     if counting is not None:
+        cpu1 = _cpu()
         out, err = counting.communicate()
         part = _part("python (instruction counts)", subprocess.CompletedProcess(PYTHON_BENCH, counting.returncode, out, err))
         ok = ok and part is not None
-        print(f"bench step {'python instruction counts':24} {time.perf_counter() - start:6.1f} s wall", file=sys.stderr)
+        _report("python instruction counts", time.perf_counter() - start, _cpu() - cpu1, load0)
     _report("phase 1 (builds, counts)", time.perf_counter() - start, _cpu() - cpu0, load0)
     return part if ok else False
 
