@@ -36,7 +36,10 @@ import {
   time2gps,
   toDict,
   toHex,
+  orderOf,
   v0_1,
+  v0_2,
+  type Command,
   type FieldInfo,
 } from "xfgcu";
 
@@ -131,6 +134,34 @@ await test("encode rejects values by name; strict enforces the documented ranges
   assert.throws(() => encode(hostPacket({ command: { command: null, order: 0x25, payload: new Uint8Array(3) } })), InvalidValue);
 });
 
+await test("a command object that names no command of its version is an InvalidValue, not order 0", () => {
+  // Built by hand (not by fromDict), as JavaScript callers and casts can: a misspelt name, a name
+  // Object.prototype has, a V0.2 command in a V0.1 packet, and no name at all.
+  const misspelt = { command: "zoom_too", cameras: 1, zoom: 5000 } as unknown as Command;
+  const inherited = { command: "toString" } as unknown as Command;
+  const nameless = {} as unknown as Command;
+  for (const command of [misspelt, inherited, nameless]) {
+    const named = (e: unknown): boolean => e instanceof InvalidValue && e.message.startsWith("command: ");
+    assert.throws(() => encode(hostPacket({ command })), named);
+    assert.throws(() => {
+      v0_2.checkCommand(command);
+    }, named);
+    assert.throws(() => orderOf(command), named);
+    assert.throws(() => toDict(hostPacket({ command })), named);
+  }
+  assert.throws(() => {
+    v0_2.checkCommand(misspelt, BadParams);
+  }, BadParams);
+  const newer = { command: "time_zone", zone: 8 } as unknown as v0_1.Command;
+  assert.throws(
+    () => v0_1.encode(v0_1.hostPacket({ command: newer })),
+    (e: unknown) => e instanceof InvalidValue && e.message.includes('"time_zone"') && e.message.includes("V0.1"),
+  );
+  // what is defined still encodes, in both versions
+  assert.equal(encode(hostPacket({ command: { command: "time_zone", zone: 8 } })).length, 73);
+  assert.equal(v0_1.encode(v0_1.hostPacket({ command: { command: "zoom_to", cameras: 1, zoom: 5000 } })).length, 75);
+});
+
 await test("PACKET dictionaries round-trip, and V0.1 is chosen by the version byte", () => {
   const dict = toDict(decode(GCU_A2));
   assert.equal(toHex(encode(fromDict(JSON.parse(JSON.stringify(dict)) as unknown))), toHex(GCU_A2));
@@ -143,6 +174,33 @@ await test("PACKET dictionaries round-trip, and V0.1 is chosen by the version by
   assert.equal(toHex(encode(old)), toHex(reseal(v1)));
   assert.throws(() => fromDict({ ...dict, version: 7 }), InvalidValue);
   assert.throws(() => fromDict({ ...dict, extra: 1 }), (e: unknown) => e instanceof Error && "kind" in e && e.kind === "unknown_field");
+});
+
+await test("V0.1 is V0.2 where the two are the same, and its own where they differ", () => {
+  // the same: V0.2's functions and tables, re-exported
+  assert.equal(v0_1.hostMain, v0_2.hostMain);
+  assert.equal(v0_1.HOST_SUB_FIELDS, v0_2.HOST_SUB_FIELDS);
+  assert.equal(v0_1.checkZoomTo, v0_2.checkZoomTo);
+  assert.equal(v0_1.PodCode, v0_2.PodCode);
+  assert.equal(v0_1.COMMANDS.get(0x25), v0_2.COMMANDS.get(0x25));
+  // what differs: the GCU main frame (camera_status, and 0x10 is FPV), palette's command
+  assert.notEqual(v0_1.GCU_MAIN_FIELDS, v0_2.GCU_MAIN_FIELDS);
+  assert.notEqual(v0_1.COMMANDS.get(0x2a), v0_2.COMMANDS.get(0x2a));
+  const fpv = GCU_A2.slice();
+  fpv[4] = 1;
+  fpv[5] = 0x10;
+  const old = v0_1.decodeGcu(reseal(fpv));
+  assert.ok("camera_status" in old.main && !("pod_status" in old.main));
+  assert.equal(v0_1.enumName("pod_mode", old.main.mode), "FPV");
+  assert.equal(enumName("pod_mode", 0x10), "ANGLE_CONTROL");
+  assert.equal(v0_1.stateName(old.feedback), "success");
+  assert.equal(toHex(v0_1.encode(old)), toHex(reseal(fpv)));
+  // a command V0.1 shares is decoded by V0.2's code, under V0.1's version byte
+  const zoom = fromHex(ZOOM_TO) as Uint8Array;
+  zoom[4] = 1;
+  const pkt = v0_1.decodeHost(reseal(zoom));
+  assert.deepEqual(pkt.command, { command: "zoom_to", cameras: 1, zoom: 5000 });
+  assert.equal(toHex(v0_1.encode(pkt)), toHex(reseal(zoom)));
 });
 
 await test("StreamParser finds packets in garbage, in any chunking, with its counters", () => {
