@@ -121,7 +121,7 @@ bench-run: $(STAMP)
 	$(PY) bench/run.py
 
 ## bench-build: build what make bench runs (side by side under -j): the C benchmark in both CRC
-## builds, the Rust one with both features, the compiled TypeScript package
+# builds, the Rust one with both features, the compiled TypeScript package
 bench-build: $(STAMP) $(C_OUT)/bench/bench_c_table $(C_OUT)/bench/bench_c_slice8 $(C_OUT)/golden.hex bench-rust-build $(TS_DIR)/.built
 
 ## bench-generate: only the `make generate` timings of `make bench` (bench/generate_bench.py), into bench/results.json
