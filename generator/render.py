@@ -27,9 +27,10 @@ import os
 import re
 import subprocess
 import sys
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import jinja2
 import yaml
@@ -41,6 +42,7 @@ from . import model as m
 ROOT = Path(__file__).resolve().parent.parent
 TEMPLATES = ROOT / "templates"
 RUNTIME = ROOT / "runtime"
+V = TypeVar("V")
 
 
 def camel(name: str) -> str:
@@ -76,6 +78,26 @@ class Language:
 def protocol_name(spec: m.Spec) -> str:
     """An identifier for the protocol version of `spec`: V0.2 -> v0_2."""
     return spec.meta.protocol_version_name.lower().replace(".", "_")
+
+
+def version_view(build: Callable[[m.Spec, m.Spec], V]) -> Callable[[m.Spec, Any], V]:
+    """A target's per-version view filter: `build(spec, newest)` once per (spec, newest) pair.
+
+    The filter is called as `spec | version(protocols)` (protocols oldest first) from many
+    templates; the view is computed on the first call and kept with both specs, so that their
+    ids stay theirs.
+    """
+    views: dict[tuple[int, int], tuple[m.Spec, m.Spec, V]] = {}
+
+    def view(spec: m.Spec, protocols: Any) -> V:
+        newest = tuple(protocols)[-1]
+        key = (id(spec), id(newest))
+        if key not in views:
+            views[key] = (spec, newest, build(spec, newest))
+        return views[key][2]
+
+    view.__doc__ = build.__doc__
+    return view
 
 
 def hex_literal(value: int, width: int = 2) -> str:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from generator import model as m
-from generator.render import Language, camel, protocol_name, scale_expr
+from generator.render import Language, camel, protocol_name, scale_expr, version_view
 
 _LANGUAGE = Language("python")
 
@@ -137,18 +137,6 @@ class Version:
         return any(c.params for c in self.commands)
 
 
-_VERSIONS: dict[tuple[int, int], tuple[m.Spec, m.Spec, Version]] = {}
-
-
-def version(spec: m.Spec, protocols: Any) -> Version:
-    """The view of protocol version `spec` among `protocols` (oldest first); built once per pair."""
-    newest = tuple(protocols)[-1]
-    key = (id(spec), id(newest))
-    if key not in _VERSIONS:
-        _VERSIONS[key] = (spec, newest, _version(spec, newest))  # keeps both alive, so their ids stay theirs
-    return _VERSIONS[key][2]
-
-
 def _version(spec: m.Spec, newest: m.Spec) -> Version:
     older = spec.version != newest.version
     shared_enums = tuple(e for e in spec.enums if older and newest.enum_like(e))
@@ -177,6 +165,10 @@ def _version(spec: m.Spec, newest: m.Spec) -> Version:
         shared_commands=shared_commands,
         command_enums=tuple(e for e in spec.command_enums if e.name in checked),
     )
+
+
+version = version_view(_version)
+"""The view of protocol version `spec` among `protocols` (oldest first): `spec | version(protocols)`."""
 
 
 # The names xfgcu/__init__.py exports that do not come from the spec's tables

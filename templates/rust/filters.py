@@ -10,7 +10,7 @@ from typing import Any
 import yaml
 
 from generator import model as m
-from generator.render import Language, camel, protocol_name, scale_expr
+from generator.render import Language, camel, protocol_name, scale_expr, version_view
 
 _LANG = yaml.safe_load((Path(__file__).parent / "language.yaml").read_text(encoding="utf-8"))
 _TYPES: dict[str, dict[str, str]] = _LANG["types"]
@@ -276,18 +276,6 @@ class Version:
         return [camel(c.name) for c in self.shared_structs]
 
 
-_VERSIONS: dict[tuple[int, int], tuple[m.Spec, m.Spec, Version]] = {}
-
-
-def version(spec: m.Spec, protocols: Any) -> Version:
-    """The view of protocol version `spec` among `protocols` (oldest first); built once per pair."""
-    newest = tuple(protocols)[-1]
-    key = (id(spec), id(newest))
-    if key not in _VERSIONS:
-        _VERSIONS[key] = (spec, newest, _version(spec, newest))  # keeps both alive, so their ids stay theirs
-    return _VERSIONS[key][2]
-
-
 def versions(protocols: Any) -> tuple[Version, ...]:
     """The view of every protocol version, oldest first."""
     return tuple(version(p, protocols) for p in protocols)
@@ -332,6 +320,10 @@ def _version(spec: m.Spec, newest: m.Spec) -> Version:
         failed_cameras=any(c.failed_cameras for c in spec.commands),
         uncovered=tuple(c.name for c in spec.commands if _leaves_gaps(c)),
     )
+
+
+version = version_view(_version)
+"""The view of protocol version `spec` among `protocols` (oldest first): `spec | version(protocols)`."""
 
 
 def _leaves_gaps(c: m.Command) -> bool:
