@@ -8,7 +8,9 @@ answer goes to a port the test does not hold. Every wait is bounded.
 from __future__ import annotations
 
 import contextlib
+import select
 import socket
+import threading
 import time
 from collections.abc import Callable, Iterator
 from typing import Any
@@ -385,14 +387,42 @@ def test_the_number_of_tcp_clients_is_configurable(make_sim: Callable[..., Simul
 
 
 def test_connect_and_close_loops_do_not_stall_connects(make_sim: Callable[..., Simulator]) -> None:
+    """A full accept backlog drops a SYN, and the client sends it again 1 s later (issue 15: the backlog was 4).
+
+    The simulator's loop is held busy for 0.8 s (as a loaded machine can hold it) while 100
+    connects are started: the kernel completes each handshake into the backlog, so with a backlog
+    of 128 all complete at once, and with a backlog of 4 most wait the 1 s. (A loop of one connect
+    at a time overflowed the small backlog only when the machine happened to be loaded.)
+    """
     sim = make_sim(udp_port=None)
-    worst = 0.0
-    for _ in range(300):
+    busy = threading.Event()
+
+    def hold() -> None:
+        busy.set()
+        time.sleep(0.8)
+
+    holder = threading.Thread(target=sim.call, args=(hold,))
+    holder.start()
+    burst = [socket.socket(socket.AF_INET, socket.SOCK_STREAM) for _ in range(100)]
+    try:
+        assert busy.wait(WAIT), "the simulator's loop did not run the hold"
         start = time.monotonic()
-        conn = socket.create_connection(sim.tcp_address, timeout=WAIT)
-        worst = max(worst, time.monotonic() - start)
-        conn.close()
-    assert worst < 0.5, f"a connect took {worst:.3f} s"  # a full backlog delays a SYN by 1 s
+        for s in burst:
+            s.setblocking(False)
+            s.connect_ex(sim.tcp_address)
+        pending = set(burst)
+        while pending and time.monotonic() - start < 3 * WAIT:
+            _, ready, _ = select.select([], list(pending), [], 0.05)
+            for s in ready:
+                assert s.getsockopt(socket.SOL_SOCKET, socket.SO_ERROR) == 0
+                pending.discard(s)
+        took = time.monotonic() - start
+    finally:
+        for s in burst:
+            s.close()
+        holder.join()
+    assert not pending, f"{len(pending)} of 100 connects did not complete"
+    assert took < 0.6, f"100 connects took {took:.3f} s"  # a dropped SYN is sent again after 1 s
 
 
 def test_the_udp_peer_table_is_bounded_and_holds_only_valid_hosts(make_sim: Callable[..., Simulator]) -> None:
