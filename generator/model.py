@@ -767,6 +767,37 @@ class Spec:
             return None
         return n if all(self.enum_like(p.enum) for p in c.params if p.enum) else None
 
+    def sharing(self, older: Spec) -> Sharing:
+        """What revision `older` can take from this (the newest) revision unchanged, by the rules above.
+
+        Empty when `older` is of this protocol version: a version shares nothing with itself.
+        """
+        if older.version == self.version:
+            return Sharing((), (), (), (), False)
+        frames = tuple(fr for fr in older.frames if self.frame_same(fr))
+        pod = older.enum("pod_code")
+        new_pod = self.enum_like(pod)
+        return Sharing(
+            enums=tuple(e for e in older.enums if self.enum_like(e)),
+            frames=frames,
+            bits=tuple(
+                (fr, f) for fr in older.frames if fr not in frames for f in fr.fields if f.is_bitfield and self.bitfield_same(fr, f)
+            ),
+            commands=tuple(c for c in older.commands if self.command_same(c)),
+            models=new_pod is not None and [v.model for v in pod.values] == [v.model for v in new_pod.values],
+        )
+
+
+@dataclass(frozen=True)
+class Sharing:
+    """What an older protocol version takes from the newest unchanged (Spec.sharing)."""
+
+    enums: tuple[Enum, ...]  # enum_like
+    frames: tuple[Frame, ...]  # frame_same
+    bits: tuple[tuple[Frame, Field], ...]  # bitfield_same, of the frames not shared whole
+    commands: tuple[Command, ...]  # command_same
+    models: bool  # the pod codes' model names are the same (MODEL_NAMES can be shared)
+
 
 def same_layout(a: Field | Frame | Command, b: Field | Frame | Command) -> bool:
     """True when two fields, frames or commands (usually of two revisions) are the same layout.

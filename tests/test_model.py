@@ -146,6 +146,19 @@ def test_the_same_type_in_two_protocol_versions() -> None:
     assert m.same_layout(other_track, NEWEST.command("track")) and NEWEST.command_same(other_track) is None
 
 
+def test_what_an_older_version_shares_is_the_rules_partition() -> None:
+    """Spec.sharing, which the Python, Rust and TypeScript view models read: the rules above applied
+    to each enum, frame, bitfield of a frame not shared whole, and command; nothing for a version itself."""
+    share = NEWEST.sharing(V01)
+    assert [e.name for e in share.enums] == [e.name for e in V01.enums if e.name != "pod_mode"]
+    assert [fr.name for fr in share.frames] == ["host_main", "host_sub"]
+    assert share.bits == tuple((fr, f) for fr in V01.frames if fr.name.startswith("gcu") for f in fr.fields if NEWEST.bitfield_same(fr, f))
+    assert [c.name for c in share.commands] == [c.name for c in V01.commands if NEWEST.command_same(c)]
+    assert "null" in [c.name for c in share.commands] and "fpv" not in [c.name for c in share.commands]
+    assert share.models is ([v.model for v in V01.enum("pod_code").values] == [v.model for v in NEWEST.enum("pod_code").values])
+    assert NEWEST.sharing(NEWEST) == m.Sharing((), (), (), (), False)
+
+
 def test_the_python_package_shares_what_the_rule_shares() -> None:
     """xfgcu.v0_1 holds V0.2's class exactly where the model says it is the same, and its own elsewhere."""
     import xfgcu.v0_1 as old

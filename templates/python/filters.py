@@ -139,14 +139,15 @@ class Version:
 
 def _version(spec: m.Spec, newest: m.Spec) -> Version:
     older = spec.version != newest.version
-    shared_enums = tuple(e for e in spec.enums if older and newest.enum_like(e))
-    pod = spec.enum("pod_code")
-    new_pod = newest.enum_like(pod) if older else None
-    models_shared = new_pod is not None and [v.model for v in pod.values] == [v.model for v in new_pod.values]
-    shared_frames = tuple(fr for fr in spec.frames if older and newest.frame_same(fr))
+    share = newest.sharing(spec)
+    shared_enums, models_shared, shared_frames, shared_bits, shared_commands = (
+        share.enums,
+        share.models,
+        share.frames,
+        share.bits,
+        share.commands,
+    )
     frames = tuple(fr for fr in spec.frames if fr not in shared_frames)
-    shared_bits = tuple((fr, f) for fr in frames for f in fr.fields if f.is_bitfield and older and newest.bitfield_same(fr, f))
-    shared_commands = tuple(c for c in spec.commands if older and newest.command_same(c))
     commands = tuple(c for c in spec.commands if c not in shared_commands)
     checked = {p.enum.name for c in commands for p in c.params if p.enum}
     return Version(

@@ -285,10 +285,9 @@ def _version(spec: m.Spec, newest: m.Spec) -> Version:
     older = spec.version != newest.version
     cameras = tuple((c.bit, c.name) for c in spec.camera_mask.cameras)
     mask_shared = older and cameras == tuple((c.bit, c.name) for c in newest.camera_mask.cameras)
-    shared_enums = tuple(e for e in spec.enums if older and newest.enum_like(e))
-    shared_frames = tuple(fr for fr in spec.frames if older and newest.frame_same(fr))
+    share = newest.sharing(spec)
+    shared_enums, shared_frames, shared_bits = share.enums, share.frames, share.bits
     own_frames = tuple(fr for fr in spec.frames if fr not in shared_frames)
-    shared_bits = tuple((fr, f) for fr in own_frames for f in fr.fields if f.is_bitfield and older and newest.bitfield_same(fr, f))
     bits = tuple((fr, f) for fr in own_frames for f in fr.fields if f.is_bitfield and (fr, f) not in shared_bits)
 
     def struct_shared(c: m.Command) -> bool:

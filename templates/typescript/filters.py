@@ -316,10 +316,8 @@ def protocol(spec: m.Spec, protocols: Any) -> ProtocolView:
     frames = tuple(_frame(fr, newest, older) for fr in spec.frames)
     by_name = {f.frame.name: f for f in frames}
     host, gcu = spec.direction("host"), spec.direction("gcu")
-    shared_enums = tuple(e for e in spec.enums if older and newest.enum_like(e) is not None)
-    pod = spec.enum("pod_code")
-    new_pod = newest.enum_like(pod) if older else None
-    share_models = new_pod is not None and [v.model for v in pod.values] == [v.model for v in new_pod.values]
+    share = newest.sharing(spec)
+    shared_enums, share_models = share.enums, share.models
     commands = tuple(_command(c, newest, older) for c in spec.commands)
     own = [c for c in commands if not c.shared]
     used = {p.enum.name for c in own for p in c.command.named_params if p.enum}
