@@ -4,23 +4,8 @@
 
 use xfgcu::{MAX_LENGTH, MIN_LENGTH, StreamParser, crc16, decode_any};
 
-/// A small deterministic generator (xorshift64*), so the test needs no dependency.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0.wrapping_shl(25);
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-    }
-    fn byte(&mut self) -> u8 {
-        (self.next() >> 56) as u8
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
+mod common;
+use common::Rng;
 
 /// Random candidates: real headers, a length field that fits, a version byte of this crate,
 /// any order and body, and a correct CRC, so that decoding reaches the parameters.

@@ -6,22 +6,8 @@
 
 use xfgcu::{GcuPacket, HostPacket, MAX_LENGTH, MIN_LENGTH, StreamParser, crc16};
 
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0.wrapping_shl(25);
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-    }
-    fn byte(&mut self) -> u8 {
-        (self.next() >> 56) as u8
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
+mod common;
+use common::Rng;
 
 const HEADERS: [[u8; 2]; 2] = [[0xA8, 0xE5], [0x8A, 0x5E]];
 
