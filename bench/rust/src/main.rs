@@ -185,7 +185,15 @@ fn main() {
         );
     }
     let blob: Vec<u8> = (0..=255u8).cycle().take(256 * 64).collect();
-    assert_eq!(xfgcu::crc16(&blob), model::crc16(&blob));
+    // Both CRCs agree, and with `fast-crc` on every length of the bytes left over after the
+    // 8-byte blocks.
+    for n in (0..64).chain([blob.len()]) {
+        assert_eq!(
+            xfgcu::crc16(&blob[..n]),
+            model::crc16(&blob[..n]),
+            "crc16 of {n} bytes"
+        );
+    }
 
     // `xfgcu-bench --mutants FILE`: the accept/reject test of the hand-written baseline.
     let args: Vec<String> = std::env::args().collect();
@@ -196,10 +204,83 @@ fn main() {
         std::process::exit(i32::from(differences > 0));
     }
 
+    // One pass of one workload over its data, outside Criterion: for `--profile` and `--blocks`.
+    let pass = |name: &str, buf: &mut [u8; 512]| match name {
+        "decode-ours" => golden.iter().for_each(|d| {
+            let _ = black_box(xfgcu::decode(black_box(d)));
+        }),
+        "decode-handwritten" => golden.iter().for_each(|d| {
+            let _ = black_box(handwritten::decode(black_box(d)));
+        }),
+        "decode-deku" => golden.iter().for_each(|d| {
+            let _ = black_box(deku_codec::decode(black_box(d)));
+        }),
+        "encode-ours" => ours_pk.iter().for_each(|p| {
+            let _ = black_box(xfgcu::encode(black_box(p), black_box(&mut buf[..])));
+        }),
+        "encode-handwritten" => hand_pk.iter().for_each(|p| {
+            let _ = black_box(handwritten::encode(black_box(p), black_box(&mut buf[..])));
+        }),
+        "encode-deku" => deku_pk.iter().for_each(|p| {
+            let _ = black_box(deku_codec::encode(black_box(p), black_box(&mut buf[..])));
+        }),
+        "stream-clean" => drop(black_box(stream(black_box(&clean)))),
+        "stream-garbage50" => drop(black_box(stream(black_box(&noisy)))),
+        "crc" => drop(black_box(xfgcu::crc16(black_box(&blob)))),
+        "frame-ours" => golden.iter().for_each(|d| {
+            let _ = black_box(xfgcu::check_frame(black_box(d)));
+        }),
+        "crc-handwritten" => drop(black_box(model::crc16(black_box(&blob)))),
+        // the bare CRC pass over every golden packet of the `-over-bare-crc` figure
+        "crc-golden" => golden.iter().for_each(|d| {
+            black_box(xfgcu::crc16(black_box(d)));
+        }),
+        _ => panic!("unknown workload {name}"),
+    };
+
+    // `xfgcu-bench --blocks [ROUNDS]`: the decode and encode pairs and the bare CRC pass
+    // timed in short blocks of BLOCK passes, interleaved (one block of each per round, ROUNDS
+    // rounds, default 2000); the minimum block of each, which a burst of load on a shared
+    // machine does not move as it moves a median. A quick check between two builds; the
+    // figures of record are Criterion's, below.
+    if args.len() > 1 && args[1] == "--blocks" {
+        const BLOCK: u32 = 20;
+        let rounds: u32 = args.get(2).map_or(2000, |n| n.parse().expect("rounds"));
+        let names = [
+            "decode-ours",
+            "decode-handwritten",
+            "encode-ours",
+            "encode-handwritten",
+            "crc-golden",
+        ];
+        let mut best = [f64::INFINITY; 5];
+        let mut buf = [0u8; 512];
+        for _ in 0..rounds {
+            for (k, name) in names.iter().enumerate() {
+                let start = std::time::Instant::now();
+                for _ in 0..BLOCK {
+                    pass(name, &mut buf);
+                }
+                let ns = start.elapsed().as_secs_f64() * 1e9 / f64::from(BLOCK);
+                best[k] = best[k].min(ns / golden.len() as f64);
+            }
+        }
+        for (name, ns) in names.iter().zip(best) {
+            eprintln!("{name:20} {ns:7.1} ns per packet (minimum of {rounds} blocks)");
+        }
+        eprintln!(
+            "decode / handwritten {:.3}, encode / handwritten {:.3}, decode / bare CRC {:.3}",
+            best[1] / best[0],
+            best[3] / best[2],
+            best[0] / best[4]
+        );
+        return;
+    }
+
     // `xfgcu-bench --profile NAME [PASSES]`: one workload alone, without Criterion, for 5 s
     // or for PASSES passes over its data (`perf record`, `valgrind --tool=callgrind`).
     if args.len() > 1 {
-        let usage = "usage: xfgcu-bench [--profile NAME [PASSES]]";
+        let usage = "usage: xfgcu-bench [--profile NAME [PASSES] | --blocks [ROUNDS]]";
         assert!(args.len() <= 4 && args[1] == "--profile", "{usage}");
         let name = args.get(2).expect(usage).as_str();
         let passes: Option<u64> = args.get(3).map(|n| n.parse().expect(usage));
@@ -208,34 +289,7 @@ fn main() {
         let mut done = 0u64;
         while passes.map_or(std::time::Instant::now() < end, |n| done < n) {
             done += 1;
-            match name {
-                "decode-ours" => golden.iter().for_each(|d| {
-                    let _ = black_box(xfgcu::decode(black_box(d)));
-                }),
-                "decode-handwritten" => golden.iter().for_each(|d| {
-                    let _ = black_box(handwritten::decode(black_box(d)));
-                }),
-                "decode-deku" => golden.iter().for_each(|d| {
-                    let _ = black_box(deku_codec::decode(black_box(d)));
-                }),
-                "encode-ours" => ours_pk.iter().for_each(|p| {
-                    let _ = black_box(xfgcu::encode(black_box(p), black_box(&mut buf[..])));
-                }),
-                "encode-handwritten" => hand_pk.iter().for_each(|p| {
-                    let _ = black_box(handwritten::encode(black_box(p), black_box(&mut buf[..])));
-                }),
-                "encode-deku" => deku_pk.iter().for_each(|p| {
-                    let _ = black_box(deku_codec::encode(black_box(p), black_box(&mut buf[..])));
-                }),
-                "stream-clean" => drop(black_box(stream(black_box(&clean)))),
-                "stream-garbage50" => drop(black_box(stream(black_box(&noisy)))),
-                "crc" => drop(black_box(xfgcu::crc16(black_box(&blob)))),
-                "frame-ours" => golden.iter().for_each(|d| {
-                    let _ = black_box(xfgcu::check_frame(black_box(d)));
-                }),
-                "crc-handwritten" => drop(black_box(model::crc16(black_box(&blob)))),
-                _ => panic!("unknown workload {name}"),
-            }
+            pass(name, &mut buf);
         }
         eprintln!("{name}: {done} passes");
         return;

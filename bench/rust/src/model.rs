@@ -497,8 +497,19 @@ pub fn crc16(data: &[u8]) -> u16 {
             ^ SLICES[1][usize::from(b[6])]
             ^ SLICES[0][usize::from(b[7])];
     }
-    for &b in blocks.remainder() {
-        crc = (crc << 8) ^ CRC_TABLE[usize::from((crc >> 8) as u8 ^ b)];
+    // The 0-7 bytes left over as one shorter block (the byte with k bytes after it through
+    // SLICES[k]), as xfgcu's fast-crc does: the same CRC on both sides.
+    let [hi, lo] = crc.to_be_bytes();
+    match blocks.remainder() {
+        [] => crc,
+        [a] => (u16::from(lo) << 8) ^ SLICES[0][usize::from(hi ^ a)],
+        [a, b, more @ ..] => {
+            let k = more.len();
+            let mut crc = SLICES[k + 1][usize::from(hi ^ a)] ^ SLICES[k][usize::from(lo ^ b)];
+            for (k, &byte) in more.iter().rev().enumerate() {
+                crc ^= SLICES[k][usize::from(byte)];
+            }
+            crc
+        }
     }
-    crc
 }

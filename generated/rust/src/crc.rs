@@ -25,14 +25,19 @@ pub fn crc16(data: &[u8]) -> u16 {
 /// feature, eight bytes at a time ("slice-by-8"): the eight table lookups of a block do not
 /// wait for one another, where the byte-at-a-time loop waits for one table load per byte;
 /// several times faster on a desktop CPU, for seven more tables (3584 bytes of flash). The
-/// 0-7 bytes left over go through [`CRC_TABLE`] one at a time. The results are the same.
+/// 0-7 bytes left over take one more step through the same tables. The results are the same.
 pub fn crc16_update(crc: u16, data: &[u8]) -> u16 {
     #[cfg(feature = "fast-crc")]
-    let (crc, data) = by_words(crc, data);
-    data.iter().fold(crc, |crc, &b| {
+    let crc = {
+        let (crc, rest) = by_words(crc, data);
+        by_slices(crc, rest)
+    };
+    #[cfg(not(feature = "fast-crc"))]
+    let crc = data.iter().fold(crc, |crc, &b| {
         let index = usize::from((crc >> 8) as u8 ^ b);
         crc.wrapping_shl(8) ^ CRC_TABLE.get(index).copied().unwrap_or(0)
-    })
+    });
+    crc
 }
 
 /// The CRC over the whole 8-byte blocks of `data`, and the bytes left over.
@@ -53,6 +58,29 @@ fn by_words(crc: u16, data: &[u8]) -> (u16, &[u8]) {
         (slice(7, hi ^ a) ^ slice(6, lo ^ b)) ^ independent
     });
     (crc, blocks.remainder())
+}
+
+/// The CRC over the 0-7 bytes after the last whole block, as one shorter block: the byte
+/// with `k` bytes after it goes through `CRC_SLICES[k]`. One table lookup on the register's
+/// path, where a byte at a time takes one per byte: a packet's CRC covers its length less
+/// two, which leaves 6 or 7 bytes over for most packets (issue 18).
+#[cfg(feature = "fast-crc")]
+#[inline(always)]
+fn by_slices(crc: u16, rest: &[u8]) -> u16 {
+    let [hi, lo] = crc.to_be_bytes();
+    match rest {
+        [] => crc,
+        [a] => u16::from(lo).wrapping_shl(8) ^ slice(0, hi ^ a),
+        [a, b, more @ ..] => {
+            let independent = more
+                .iter()
+                .rev()
+                .enumerate()
+                .fold(0, |sum, (k, &byte)| sum ^ slice(k, byte));
+            let k = more.len();
+            (slice(k.saturating_add(1), hi ^ a) ^ slice(k, lo ^ b)) ^ independent
+        }
+    }
 }
 
 /// `CRC_SLICES[k][i]`: the CRC register after byte `i` enters an all-zero register and `k`

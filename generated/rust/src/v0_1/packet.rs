@@ -13,8 +13,8 @@ use crate::error::Error;
 #[allow(unused_imports)]
 use crate::framing::MAX_LENGTH;
 use crate::framing::{
-    Direction, FRAME, GCU_HEADER, HOST_HEADER, MAIN_AT, ORDER_AT, PAYLOAD_AT, SUB_AT, VERSION_AT,
-    check_frame, check_room, frame_at, frame_mut, seal,
+    Checked, Direction, FRAME, GCU_HEADER, HOST_HEADER, MAIN_AT, ORDER_AT, PAYLOAD_AT, SUB_AT,
+    check_room, checked, frame_at, frame_mut, seal,
 };
 use crate::wire::{byte, put};
 
@@ -202,7 +202,7 @@ pub fn encode(packet: &Packet, out: &mut [u8]) -> Result<usize, Error> {
 
 /// Decodes exactly one packet of this protocol version (1), of either direction.
 ///
-/// See [`check_frame`] for the checks before the parameters; a version byte other than
+/// See [`check_frame`](crate::check_frame) for the checks before the parameters; a version byte other than
 /// 1 is [`Error::UnsupportedVersion`] (`xfgcu::decode_any` reads every version). Then
 /// the parameters (host) or execution state (GCU) must fit the order ([`Error::BadParams`]).
 /// Never panics.
@@ -212,59 +212,13 @@ pub fn encode(packet: &Packet, out: &mut [u8]) -> Result<usize, Error> {
 /// assert_eq!(pkt.unwrap_err(), xfgcu::Error::Truncated { len: 4, needed: 72 });
 /// ```
 pub fn decode(data: &[u8]) -> Result<Packet, Error> {
-    let (direction, version) = check_frame(data)?;
-    if version != VERSION {
-        return Err(Error::UnsupportedVersion { version });
-    }
-    decode_body(data, direction)
-}
-
-/// Decodes a packet that passed [`check_frame`] with this module's version byte.
-pub(crate) fn decode_body(data: &[u8], direction: Direction) -> Result<Packet, Error> {
-    let version = byte(data, VERSION_AT);
-    // The frames are read in place (a copy to the stack first costs store-forwarding stalls).
-    let main = frame_at(data, MAIN_AT);
-    let sub = frame_at(data, SUB_AT);
-    let has_sub = sub != &[0; FRAME];
-    let order = byte(data, ORDER_AT);
-    let payload = data
-        .get(PAYLOAD_AT..data.len().saturating_sub(2))
-        .unwrap_or(&[]);
-    // The frames first, then the match on the order, each of whose arms writes its command
-    // and the frames straight into the returned packet (see `Command::read_params`). This
-    // match is the function's value, so that nothing is gathered into a temporary on the way.
-    match direction {
-        Direction::Host => {
-            let main = HostMain::from_bytes(main);
-            let sub = has_sub.then(|| HostSub::from_bytes(sub));
-            Command::read_params(order, payload, |command| {
-                Packet::Host(HostPacket {
-                    version,
-                    main,
-                    sub,
-                    command,
-                })
-            })
-        }
-        Direction::Gcu => {
-            let main = GcuMain::from_bytes(main);
-            let sub = has_sub.then(|| GcuSub::from_bytes(sub));
-            Feedback::read_payload(order, payload, |feedback| {
-                Packet::Gcu(GcuPacket {
-                    version,
-                    main,
-                    sub,
-                    feedback,
-                })
-            })
-        }
-    }
+    decode_from(data, None)
 }
 
 /// Decodes one packet that must come from the host: [`Error::BadHeader`] for a GCU packet,
 /// right after the framing checks (before its parameters are looked at).
 pub fn decode_host(data: &[u8]) -> Result<HostPacket, Error> {
-    match decode_direction(data, Direction::Host)? {
+    match decode_from(data, Some(Direction::Host))? {
         Packet::Host(p) => Ok(p),
         Packet::Gcu(_) => Err(Error::BadHeader {
             offset: 0,
@@ -276,7 +230,7 @@ pub fn decode_host(data: &[u8]) -> Result<HostPacket, Error> {
 /// Decodes one packet that must come from the GCU: [`Error::BadHeader`] for a host packet,
 /// right after the framing checks (before its execution state is looked at).
 pub fn decode_gcu(data: &[u8]) -> Result<GcuPacket, Error> {
-    match decode_direction(data, Direction::Gcu)? {
+    match decode_from(data, Some(Direction::Gcu))? {
         Packet::Gcu(p) => Ok(p),
         Packet::Host(_) => Err(Error::BadHeader {
             offset: 0,
@@ -285,16 +239,59 @@ pub fn decode_gcu(data: &[u8]) -> Result<GcuPacket, Error> {
     }
 }
 
-fn decode_direction(data: &[u8], expected: Direction) -> Result<Packet, Error> {
-    let (direction, version) = check_frame(data)?;
+/// [`decode`], [`decode_host`] and [`decode_gcu`], with the framing checks: inlined into each,
+/// so that a decode is one call with one prologue, and `decode_host` (`decode_gcu`) keeps only
+/// the host (GCU) half (issue 18).
+#[inline(always)]
+fn decode_from(data: &[u8], expected: Option<Direction>) -> Result<Packet, Error> {
+    let Checked {
+        direction,
+        version,
+        head,
+        payload,
+    } = checked(data)?;
     if version != VERSION {
         return Err(Error::UnsupportedVersion { version });
     }
-    if direction != expected {
+    if expected.is_some_and(|e| e != direction) {
         return Err(Error::BadHeader {
             offset: 0,
             byte: direction.header()[0],
         });
     }
-    decode_body(data, direction)
+    // The frames are read in place (a copy to the stack first costs store-forwarding stalls),
+    // at constant offsets of `head`.
+    let main = frame_at(head, MAIN_AT);
+    let sub = frame_at(head, SUB_AT);
+    let has_sub = sub != &[0; FRAME];
+    let order = byte(head, ORDER_AT);
+    // The match on the order, each of whose arms writes its command and the frames straight
+    // into the returned packet (see `Command::read_params`). This match is the function's
+    // value, so that nothing is gathered into a temporary on the way.
+    match direction {
+        Direction::Host => {
+            let main = HostMain::from_bytes(main);
+            let sub = has_sub.then(|| HostSub::from_bytes(sub));
+            Command::read_params(order, payload, move |command| {
+                Packet::Host(HostPacket {
+                    version,
+                    main,
+                    sub,
+                    command,
+                })
+            })
+        }
+        Direction::Gcu => {
+            let main = GcuMain::from_bytes(main);
+            let sub = has_sub.then(|| GcuSub::from_bytes(sub));
+            Feedback::read_payload(order, payload, move |feedback| {
+                Packet::Gcu(GcuPacket {
+                    version,
+                    main,
+                    sub,
+                    feedback,
+                })
+            })
+        }
+    }
 }

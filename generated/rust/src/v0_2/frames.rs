@@ -151,6 +151,7 @@ impl HostMain {
     pub const SIZE: usize = 32;
 
     /// The frame from its 32 bytes.
+    #[inline(always)]
     pub fn from_bytes(b: &[u8; 32]) -> Self {
         Self {
             roll_control: i16::from_le_bytes(take(b, 0)),
@@ -425,6 +426,7 @@ impl HostSub {
     pub const SIZE: usize = 32;
 
     /// The frame from its 32 bytes.
+    #[inline(always)]
     pub fn from_bytes(b: &[u8; 32]) -> Self {
         Self {
             header: u8::from_le_bytes(take(b, 0)),
@@ -782,6 +784,7 @@ impl GcuMain {
     pub const SIZE: usize = 32;
 
     /// The frame from its 32 bytes.
+    #[inline(always)]
     pub fn from_bytes(b: &[u8; 32]) -> Self {
         Self {
             mode: PodMode::from_raw(u8::from_le_bytes(take(b, 0))),
@@ -1475,6 +1478,7 @@ impl GcuSub {
     pub const SIZE: usize = 32;
 
     /// The frame from its 32 bytes.
+    #[inline(always)]
     pub fn from_bytes(b: &[u8; 32]) -> Self {
         Self {
             header: u8::from_le_bytes(take(b, 0)),
