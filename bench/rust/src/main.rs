@@ -253,7 +253,7 @@ fn main() {
             "encode-handwritten",
             "crc-golden",
         ];
-        let mut best = [f64::INFINITY; 5];
+        let mut times: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
         let mut buf = [0u8; 512];
         for _ in 0..rounds {
             for (k, name) in names.iter().enumerate() {
@@ -262,18 +262,27 @@ fn main() {
                     pass(name, &mut buf);
                 }
                 let ns = start.elapsed().as_secs_f64() * 1e9 / f64::from(BLOCK);
-                best[k] = best[k].min(ns / golden.len() as f64);
+                times[k].push(ns / golden.len() as f64);
             }
         }
-        for (name, ns) in names.iter().zip(best) {
-            eprintln!("{name:20} {ns:7.1} ns per packet (minimum of {rounds} blocks)");
+        let best: Vec<f64> = times
+            .iter()
+            .map(|t| t.iter().copied().fold(f64::INFINITY, f64::min))
+            .collect();
+        let mid: Vec<f64> = times.into_iter().map(median).collect();
+        for ((name, ns), m) in names.iter().zip(&best).zip(&mid) {
+            eprintln!(
+                "{name:20} {ns:7.1} ns per packet (minimum of {rounds} blocks; median {m:.1})"
+            );
         }
-        eprintln!(
-            "decode / handwritten {:.3}, encode / handwritten {:.3}, decode / bare CRC {:.3}",
-            best[1] / best[0],
-            best[3] / best[2],
-            best[0] / best[4]
-        );
+        for (what, v) in [("minimum", &best), ("median", &mid)] {
+            eprintln!(
+                "{what}: decode / handwritten {:.3}, encode / handwritten {:.3}, decode / bare CRC {:.3}",
+                v[1] / v[0],
+                v[3] / v[2],
+                v[0] / v[4]
+            );
+        }
         return;
     }
 

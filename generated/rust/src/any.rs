@@ -5,11 +5,10 @@
 //! Generated from spec/gcu-v2.0.6.yaml (document V2.0.6, protocol V0.2) by generator/. Do not edit. SPDX-License-Identifier: MIT OR Apache-2.0
 
 use crate::error::{Error, Invalid, Reason};
-use crate::framing::{Direction, MAX_LENGTH, VERSION_AT, check_frame};
+use crate::framing::{Direction, MAX_LENGTH, check_frame};
 use crate::reflect::{DynFields, ParamInfo, ParamValues};
 use crate::v0_1;
 use crate::v0_2;
-use crate::wire::byte;
 
 /// A packet of any protocol version this crate implements.
 ///
@@ -32,16 +31,11 @@ pub enum AnyPacket {
 /// Decodes exactly one packet of any implemented protocol version, with the layout of its
 /// version byte. The checks are those of [`check_frame`] and then of the version's `decode`.
 pub fn decode_any(data: &[u8]) -> Result<AnyPacket, Error> {
-    // Every version's decode makes the checks of check_frame first, in their order, so the
-    // version byte may pick the decoder before they run. A byte no version has (or none: a
-    // short packet) gets check_frame's first failing check, at the latest this one.
-    match byte(data, VERSION_AT) {
-        1 => v0_1::decode(data).map(AnyPacket::V0_1),
-        2 => v0_2::decode(data).map(AnyPacket::V0_2),
-        _ => Err(match check_frame(data) {
-            Err(e) => e,
-            Ok((_, version)) => Error::UnsupportedVersion { version },
-        }),
+    let (direction, version) = check_frame(data)?;
+    match version {
+        1 => v0_1::decode_body(data, direction).map(AnyPacket::V0_1),
+        2 => v0_2::decode_body(data, direction).map(AnyPacket::V0_2),
+        version => Err(Error::UnsupportedVersion { version }),
     }
 }
 

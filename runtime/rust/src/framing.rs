@@ -47,74 +47,44 @@ impl Direction {
 /// ([`Error::Truncated`]), exactly S bytes ([`Error::BadLength`]), the CRC ([`Error::BadCrc`]),
 /// a version byte this crate implements ([`Error::UnsupportedVersion`]).
 pub fn check_frame(data: &[u8]) -> Result<(Direction, u8), Error> {
-    let packet = checked(data)?;
-    if !VERSIONS.contains(&packet.version) {
-        return Err(Error::UnsupportedVersion {
-            version: packet.version,
-        });
+    let Some(direction) = valid_frame(data) else {
+        return Err(frame_error(data));
+    };
+    let version = byte(data, VERSION_AT);
+    if !VERSIONS.contains(&version) {
+        return Err(Error::UnsupportedVersion { version });
     }
-    Ok((packet.direction, packet.version))
+    Ok((direction, version))
 }
 
-/// A packet that passed [`check_frame`], split where every protocol version has the same
-/// layout: the bytes up to and with the order byte as one array (its frames are read at
-/// constant offsets, with no bounds check left), and the bytes between the order byte and the CRC.
-#[derive(Clone, Copy)]
-pub(crate) struct Checked<'a> {
-    /// Who sent it.
-    pub(crate) direction: Direction,
-    /// Its version byte, not checked yet.
-    pub(crate) version: u8,
-    /// Bytes 0..=ORDER_AT.
-    pub(crate) head: &'a [u8; PAYLOAD_AT],
-    /// Bytes PAYLOAD_AT..S-3: the parameters or the execution state.
-    pub(crate) payload: &'a [u8],
-}
-
-/// [`check_frame`] but for the version byte, which it leaves to the caller (a decode of one
-/// version checks for that one, with the same error), keeping the split it leaves. Inlined
-/// into every decode: a few instructions, with the CRC and the errors out of line.
-#[inline(always)]
-pub(crate) fn checked(data: &[u8]) -> Result<Checked<'_>, Error> {
-    // The common case in a few instructions: the four bytes of header and length field at
-    // once, the length field equal to the size and in range. Any other input takes the
-    // checks one at a time, in their documented order, for its error.
+/// Who sent `data`, when it passes every check of [`check_frame`] before the version byte;
+/// `None` when it fails one ([`frame_error`] then says which). What every decode starts
+/// with: a few instructions around the CRC, the header and the length field read at once,
+/// and a result that fits in a register.
+#[inline]
+pub(crate) fn valid_frame(data: &[u8]) -> Option<Direction> {
     let n = data.len();
     let [h0, h1, l0, l1] = take(data, 0);
     let direction = match [h0, h1] {
         HOST_HEADER => Direction::Host,
         GCU_HEADER => Direction::Gcu,
-        _ => return Err(framing_error(data)),
+        _ => return None,
     };
     let length = usize::from(length_from([l0, l1]));
     if length != n || !(MIN_LENGTH..=MAX_LENGTH).contains(&length) {
-        return Err(framing_error(data));
+        return None;
     }
-    // MIN_LENGTH = PAYLOAD_AT + 2 <= n, so neither split fails.
-    let (Some((covered, &sent)), Some((head, rest))) = (
-        data.split_last_chunk::<2>(),
-        data.split_first_chunk::<PAYLOAD_AT>(),
-    ) else {
-        return Err(framing_error(data));
-    };
-    let computed = crc16(covered);
-    let sent = crc_from(sent);
-    if computed != sent {
-        return Err(Error::BadCrc { sent, computed });
-    }
-    Ok(Checked {
-        direction,
-        version: byte(head, VERSION_AT),
-        head,
-        payload: rest.get(..rest.len().saturating_sub(2)).unwrap_or(&[]),
-    })
+    let crc_at = n.saturating_sub(2);
+    let computed = crc16(data.get(..crc_at).unwrap_or(&[]));
+    (computed == crc_from(take(data, crc_at))).then_some(direction)
 }
 
-/// The first of the checks before the CRC that `data` fails, in the order [`check_frame`]
-/// documents (`checked` comes here only for a packet that fails one).
+/// The error of [`check_frame`] for a packet that [`valid_frame`] refuses: the first check it
+/// fails, in the documented order. Out of line: bad packets are rare, and this takes the
+/// checks one at a time (and the CRC again).
 #[cold]
 #[inline(never)]
-fn framing_error(data: &[u8]) -> Error {
+pub(crate) fn frame_error(data: &[u8]) -> Error {
     let n = data.len();
     let direction = match data.first() {
         None => Direction::Host,
@@ -131,13 +101,20 @@ fn framing_error(data: &[u8]) -> Error {
         return Error::Truncated { len: n, needed: 4 };
     }
     let length = usize::from(length_from(take(data, LENGTH_AT)));
-    if n < length && (MIN_LENGTH..=MAX_LENGTH).contains(&length) {
+    if !(MIN_LENGTH..=MAX_LENGTH).contains(&length) || n > length {
+        return Error::BadLength { length, len: n };
+    }
+    if n < length {
         return Error::Truncated {
             len: n,
             needed: length,
         };
     }
-    Error::BadLength { length, len: n }
+    let crc_at = length.saturating_sub(2);
+    let computed = crc16(data.get(..crc_at).unwrap_or(&[]));
+    let sent = crc_from(take(data, crc_at));
+    // (valid_frame refused it, so the CRC is what fails here)
+    Error::BadCrc { sent, computed }
 }
 
 // ---- the steps every protocol version's packet.rs takes ----------------------------------------

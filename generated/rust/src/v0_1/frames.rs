@@ -236,7 +236,6 @@ impl GcuMain {
     pub const SIZE: usize = 32;
 
     /// The frame from its 32 bytes.
-    #[inline(always)]
     pub fn from_bytes(b: &[u8; 32]) -> Self {
         Self {
             mode: PodMode::from_raw(u8::from_le_bytes(take(b, 0))),
@@ -520,7 +519,6 @@ impl GcuSub {
     pub const SIZE: usize = 32;
 
     /// The frame from its 32 bytes.
-    #[inline(always)]
     pub fn from_bytes(b: &[u8; 32]) -> Self {
         Self {
             header: u8::from_le_bytes(take(b, 0)),

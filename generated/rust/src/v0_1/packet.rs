@@ -13,8 +13,8 @@ use crate::error::Error;
 #[allow(unused_imports)]
 use crate::framing::MAX_LENGTH;
 use crate::framing::{
-    Checked, Direction, FRAME, GCU_HEADER, HOST_HEADER, MAIN_AT, ORDER_AT, PAYLOAD_AT, SUB_AT,
-    check_room, checked, frame_at, frame_mut, seal,
+    Direction, FRAME, GCU_HEADER, HOST_HEADER, MAIN_AT, ORDER_AT, PAYLOAD_AT, SUB_AT, VERSION_AT,
+    check_room, frame_at, frame_error, frame_mut, seal, valid_frame,
 };
 use crate::wire::{byte, put};
 
@@ -244,12 +244,10 @@ pub fn decode_gcu(data: &[u8]) -> Result<GcuPacket, Error> {
 /// the host (GCU) half (issue 18).
 #[inline(always)]
 fn decode_from(data: &[u8], expected: Option<Direction>) -> Result<Packet, Error> {
-    let Checked {
-        direction,
-        version,
-        head,
-        payload,
-    } = checked(data)?;
+    let Some(direction) = valid_frame(data) else {
+        return Err(frame_error(data));
+    };
+    let version = byte(data, VERSION_AT);
     if version != VERSION {
         return Err(Error::UnsupportedVersion { version });
     }
@@ -259,6 +257,19 @@ fn decode_from(data: &[u8], expected: Option<Direction>) -> Result<Packet, Error
             byte: direction.header()[0],
         });
     }
+    decode_body(data, direction)
+}
+
+/// Decodes a packet that passed [`check_frame`](crate::check_frame) with this module's version
+/// byte: [`decode_from`], and `xfgcu::decode_any` after its one `check_frame`.
+#[inline(always)]
+pub(crate) fn decode_body(data: &[u8], direction: Direction) -> Result<Packet, Error> {
+    // valid_frame saw at least MIN_LENGTH = PAYLOAD_AT + 2 bytes: the bytes up to the order
+    // byte as one array, and the parameters or execution state between it and the CRC.
+    let Some((head, rest)) = data.split_first_chunk::<PAYLOAD_AT>() else {
+        return Err(frame_error(data));
+    };
+    let payload = rest.get(..rest.len().saturating_sub(2)).unwrap_or(&[]);
     // The frames are read in place (a copy to the stack first costs store-forwarding stalls),
     // at constant offsets of `head`.
     let main = frame_at(head, MAIN_AT);
@@ -274,7 +285,7 @@ fn decode_from(data: &[u8], expected: Option<Direction>) -> Result<Packet, Error
             let sub = has_sub.then(|| HostSub::from_bytes(sub));
             Command::read_params(order, payload, move |command| {
                 Packet::Host(HostPacket {
-                    version,
+                    version: VERSION,
                     main,
                     sub,
                     command,
@@ -286,7 +297,7 @@ fn decode_from(data: &[u8], expected: Option<Direction>) -> Result<Packet, Error
             let sub = has_sub.then(|| GcuSub::from_bytes(sub));
             Feedback::read_payload(order, payload, move |feedback| {
                 Packet::Gcu(GcuPacket {
-                    version,
+                    version: VERSION,
                     main,
                     sub,
                     feedback,

@@ -151,7 +151,6 @@ impl HostMain {
     pub const SIZE: usize = 32;
 
     /// The frame from its 32 bytes.
-    #[inline(always)]
     pub fn from_bytes(b: &[u8; 32]) -> Self {
         Self {
             roll_control: i16::from_le_bytes(take(b, 0)),
@@ -426,7 +425,6 @@ impl HostSub {
     pub const SIZE: usize = 32;
 
     /// The frame from its 32 bytes.
-    #[inline(always)]
     pub fn from_bytes(b: &[u8; 32]) -> Self {
         Self {
             header: u8::from_le_bytes(take(b, 0)),
@@ -784,7 +782,6 @@ impl GcuMain {
     pub const SIZE: usize = 32;
 
     /// The frame from its 32 bytes.
-    #[inline(always)]
     pub fn from_bytes(b: &[u8; 32]) -> Self {
         Self {
             mode: PodMode::from_raw(u8::from_le_bytes(take(b, 0))),
@@ -1478,7 +1475,6 @@ impl GcuSub {
     pub const SIZE: usize = 32;
 
     /// The frame from its 32 bytes.
-    #[inline(always)]
     pub fn from_bytes(b: &[u8; 32]) -> Self {
         Self {
             header: u8::from_le_bytes(take(b, 0)),

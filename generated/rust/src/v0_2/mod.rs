@@ -17,5 +17,6 @@ pub use commands::*;
 pub use enums::*;
 pub use fields::params;
 pub use frames::*;
+pub(crate) use packet::decode_body;
 pub use packet::*;
 pub use support::{MODELS, inferred, supported_by, supports};
