@@ -29,6 +29,7 @@ import python_baselines as base  # noqa: E402
 import xfgcu  # noqa: E402
 import yaml  # noqa: E402
 from python_handwritten import FindScanner  # noqa: E402
+from python_typed_floor import typed_floor_decode  # noqa: E402
 from xfgcu.stream import _LIMITS as _STREAM_LIMITS  # noqa: E402
 
 GOLDEN = [bytes.fromhex(v["hex"]) for v in yaml.safe_load((ROOT / "conformance" / "vectors" / "packets.yaml").read_text())["vectors"]]
@@ -174,6 +175,7 @@ def main() -> int:
             "handwritten-decode-read": (hand_read, GOLDEN),
             "construct-decode": (base.construct_decode, GOLDEN),
             "handwritten-decode": (base.handwritten_decode, GOLDEN),
+            "typed-floor-decode": (typed_floor_decode, GOLDEN),
             "ours-encode": (xfgcu.encode, ours_pk),
             "construct-encode": (base.construct_encode, cons_pk),
             "handwritten-encode": (base.handwritten_encode, hand_pk),
@@ -223,6 +225,13 @@ def main() -> int:
             "baseline_ns": t["handwritten-decode"],
         },
         {
+            # not ours: the best ratio a decoder that returns objects can reach (bench/python_typed_floor.py)
+            "name": "python-typed-floor-decode/handwritten-struct",
+            "ours_ns": t["typed-floor-decode"],
+            "baseline": "struct.unpack_from, one crc_hqx pass, bitfields as ints",
+            "baseline_ns": t["handwritten-decode"],
+        },
+        {
             "name": "python-decode-read-all/handwritten-struct",
             "ours_ns": t["ours-decode-read"],
             "baseline": "the same decoders, then every decoded value read once (attrgetter / itemgetter)",
@@ -262,6 +271,9 @@ def main() -> int:
                 count = instructions_per_decode(name if what == "decode" else f"{name}-encode", hex_file)
                 if count is not None:
                     absolute[f"python-{what}-instructions-{name}"] = count
+        count = instructions_per_decode("typedfloor", hex_file)
+        if count is not None:
+            absolute["python-decode-instructions-typed-floor"] = count
     print(json.dumps({"ratios": ratios, "absolute": absolute}))
     return 0
 

@@ -1,8 +1,9 @@
 """The child that bench/python_bench.py runs under callgrind: ROUNDS decodes (or encodes) of every packet.
 
-    python bench/python_icount.py ours|handwritten|ours-encode|handwritten-encode ROUNDS HEX_FILE
+    python bench/python_icount.py ours|handwritten|typedfloor|ours-encode|handwritten-encode ROUNDS HEX_FILE
 
-The -encode names encode the packets, decoded once before the rounds, back to bytes.
+The -encode names encode the packets, decoded once before the rounds, back to bytes;
+typedfloor is bench/python_typed_floor.py's decoder.
 
 HEX_FILE holds the golden packets, one in hex per line. The child imports only
 xfgcu and the hand-written baseline (no YAML, no construct), so that its
@@ -20,12 +21,17 @@ sys.path.insert(0, str(ROOT / "generated" / "python"))
 sys.path.insert(0, str(ROOT / "bench"))
 
 import python_handwritten  # noqa: E402
+import python_typed_floor  # noqa: E402
 import xfgcu  # noqa: E402
 
 
 def main() -> int:
     name, rounds, hex_file = sys.argv[1], int(sys.argv[2]), Path(sys.argv[3])
-    decoders = {"ours": xfgcu.decode, "handwritten": python_handwritten.handwritten_decode}
+    decoders = {
+        "ours": xfgcu.decode,
+        "handwritten": python_handwritten.handwritten_decode,
+        "typedfloor": python_typed_floor.typed_floor_decode,
+    }
     encoders = {"ours": xfgcu.encode, "handwritten": python_handwritten.handwritten_encode}
     who, _, what = name.partition("-")
     packets: list[Any] = [bytes.fromhex(line) for line in hex_file.read_text(encoding="utf-8").split()]

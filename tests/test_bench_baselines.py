@@ -18,6 +18,7 @@ sys.path.insert(0, str(ROOT / "bench"))
 import mutants  # noqa: E402
 import python_bench  # noqa: E402
 import python_handwritten  # noqa: E402
+import python_typed_floor  # noqa: E402
 import xfgcu  # noqa: E402
 
 
@@ -46,6 +47,26 @@ def test_handwritten_baseline_accepts_exactly_what_the_codec_accepts() -> None:
             assert back == data, data.hex()
     # both outcomes are exercised, or the test shows nothing
     assert 500 < accepted < len(cases) - 500, (accepted, len(cases))
+
+
+def test_typed_floor_decodes_what_the_baseline_decodes() -> None:
+    """The lower bound of a decoder that returns objects does the baseline's checks and keeps its values."""
+    cases = mutants.mutants(random.Random(11), python_bench.GOLDEN)
+    accepted = 0
+    for data in cases:
+        try:
+            expected = python_handwritten.handwritten_decode(data)
+        except ValueError:
+            assert not _accepts(python_typed_floor.typed_floor_decode, data), data.hex()
+            continue
+        accepted += 1
+        assert python_typed_floor.as_tuple(python_typed_floor.typed_floor_decode(data)) == expected, data.hex()
+    assert 500 < accepted < len(cases) - 500, (accepted, len(cases))
+    for data in python_bench.GOLDEN:  # the mutants all carry a good CRC: a bad one must be rejected too
+        if data[4] == 2:
+            corrupted = bytearray(data)
+            corrupted[10] ^= 0x01
+            assert not _accepts(python_typed_floor.typed_floor_decode, bytes(corrupted)), data.hex()
 
 
 def _mutant_file(tmp_path: Path) -> tuple[Path, int]:

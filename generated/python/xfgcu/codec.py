@@ -19,7 +19,16 @@ from typing import Any, TypeAlias
 from . import v0_1, v0_2
 from .crc import INIT
 from .errors import BadHeader, InvalidValue, MissingField
-from .framing import MAX_LENGTH, MIN_LENGTH, VERSIONS, Buffer, _second_byte, check_frame, is_host
+from .framing import (
+    BUFFER_TYPES,
+    MAX_LENGTH,
+    MIN_LENGTH,
+    VERSIONS,
+    Buffer,
+    _second_byte,
+    check_frame,
+    is_host,
+)
 
 BY_VERSION: dict[int, ModuleType] = {1: v0_1, 2: v0_2}
 """The subpackage of each protocol version byte."""
@@ -37,19 +46,21 @@ _ENCODE: dict[int, Callable[..., bytes]] = {1: v0_1.packet.encode, 2: v0_2.packe
 
 def decode(data: Buffer) -> Packet:
     """Decode exactly one packet, of either direction and any implemented version."""
+    version = None
     try:  # check_frame's fast path, inlined: this is the hot call
         n = len(data)
-        good = (
-            isinstance(data, (bytes, bytearray, memoryview))
-            and _second_byte(data[0]) == data[1]
-            and data[2] | data[3] << 8 == n
+        if (
+            (data.__class__ is bytes or isinstance(data, BUFFER_TYPES))
             and MIN_LENGTH <= n <= MAX_LENGTH
+            and data[2] | data[3] << 8 == n
+            and _second_byte(data[0]) == data[1]
             and crc_hqx(data, INIT) == 0  # the CRC over the bytes and their CRC field is 0
             and data[4] in VERSIONS
-        )
+        ):
+            version = data[4]
     except Exception:  # noqa: BLE001 - check_frame names what went wrong
-        good = False
-    packet: Packet = _DECODE_BODY[data[4] if good else check_frame(data)](data)
+        pass
+    packet: Packet = _DECODE_BODY[check_frame(data) if version is None else version](data)
     return packet
 
 

@@ -21,6 +21,8 @@ from .crc import INIT, crc16
 from .errors import BadCrc, BadHeader, BadLength, Truncated, UnsupportedVersion
 
 Buffer = bytes | bytearray | memoryview
+BUFFER_TYPES = (bytes, bytearray, memoryview)
+"""The types of Buffer, for isinstance."""
 
 VERSIONS = frozenset({1, 2})
 """The protocol version bytes this package reads (V0.1, V0.2)."""
@@ -39,10 +41,10 @@ def check_frame(data: Buffer) -> int:
     try:
         n = len(data)
         if (
-            isinstance(data, (bytes, bytearray, memoryview))
-            and _second_byte(data[0]) == data[1]
-            and data[2] | data[3] << 8 == n
+            (data.__class__ is bytes or isinstance(data, BUFFER_TYPES))
             and MIN_LENGTH <= n <= MAX_LENGTH
+            and data[2] | data[3] << 8 == n
+            and _second_byte(data[0]) == data[1]
             and crc_hqx(data, INIT) == 0  # the CRC over the bytes and their CRC field is 0
             and data[4] in VERSIONS
         ):
@@ -54,7 +56,7 @@ def check_frame(data: Buffer) -> int:
 
 def _first_failure(data: Buffer) -> int:
     """check_frame, one check at a time: raise the first that fails."""
-    if not isinstance(data, (bytes, bytearray, memoryview)):
+    if not isinstance(data, BUFFER_TYPES):
         raise TypeError(f"expected bytes, bytearray or memoryview, got {type(data).__name__}")
     if isinstance(data, memoryview) and (
         data.format != "B" or data.ndim != 1 or not data.contiguous

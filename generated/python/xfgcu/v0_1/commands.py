@@ -404,6 +404,15 @@ _UNPACK: dict[int, Callable[[Buffer, int, int], Command]] = {
     order: cls._unpack_at for order, cls in COMMANDS.items()
 }
 _decoder_of = _UNPACK.get  # bound once, for packet.py: see frames.py on why
+# The same by order byte, and the one shared instance of each command without parameter bytes:
+# decode's hot path indexes these instead of calling a lookup and a decoder.
+_UNPACK_AT: tuple[Callable[[Buffer, int, int], Command] | None, ...] = tuple(
+    map(_decoder_of, range(256))
+)
+_PARAMETERLESS: tuple[Command | None, ...] = tuple(
+    unpack(b"", 0, 0) if unpack is not None and COMMANDS[order].PARAM_SIZE == 0 else None
+    for order, unpack in enumerate(_UNPACK_AT)
+)
 # class -> its order byte, for encode: a lookup instead of the `order` property
 _ORDER_OF: dict[type, int] = {cls: order for order, cls in COMMANDS.items()}
 _order_of = _ORDER_OF.get

@@ -27,7 +27,7 @@ from ..framing import (
     Buffer,
     check_frame,
 )
-from .commands import Command, Feedback, Null, UnknownCommand, _decoder_of, _order_of
+from .commands import _PARAMETERLESS, _UNPACK_AT, Command, Feedback, Null, UnknownCommand, _order_of
 from .frames import (
     _GCU_SUB_THERMAL_STATUS_VALUES,
     _HOST_MAIN_STATUS_VALUES,
@@ -256,16 +256,19 @@ def decode_body(data: Buffer) -> Packet:
                 host_sub.relative_height,
                 host_sub.reserved_61_68,
             ) = _unpack_host_sub(data, 37)
-        unpack = _decoder_of(order)
         host = _new(HostPacket)  # every field is set here: cheaper than the dataclass __init__
         host.main = main
         host.sub = host_sub
-        host.command = (
-            unpack(data, PAYLOAD_OFFSET, length - MIN_LENGTH)
-            if unpack is not None
-            else UnknownCommand(order, bytes(data[PAYLOAD_OFFSET : length - 2]))
-        )
-        host.version = data[4]
+        command = _PARAMETERLESS[order] if length == MIN_LENGTH else None
+        if command is None:
+            unpack = _UNPACK_AT[order]
+            command = (
+                unpack(data, PAYLOAD_OFFSET, length - MIN_LENGTH)
+                if unpack is not None
+                else UnknownCommand(order, bytes(data[PAYLOAD_OFFSET : length - 2]))
+            )
+        host.command = command
+        host.version = VERSION  # check_frame has read it
         return host
     gcu_main = _new(GcuMain)
     (
@@ -314,7 +317,7 @@ def decode_body(data: Buffer) -> Packet:
     gcu.main = gcu_main
     gcu.sub = gcu_sub
     gcu.feedback = _feedback_from_payload(order, data[PAYLOAD_OFFSET : length - 2])
-    gcu.version = data[4]
+    gcu.version = VERSION
     return gcu
 
 
