@@ -3,7 +3,8 @@
 Every baseline is first checked against the conformance vectors (same fields,
 CRC checked, byte-identical re-encode). Then each pair is timed in this one
 process, interleaved, and the median of the repeats is kept. Prints a table and
-writes its part of bench/results.json (see bench/run.py).
+writes its part of bench/results.json (see bench/run.py). With
+--instructions-only it prints only the callgrind instruction counts, timing nothing.
 """
 
 from __future__ import annotations
@@ -162,8 +163,28 @@ def instructions_per_decode(name: str, hex_file: Path) -> float | None:
     return (totals[1] - totals[0]) / (50 * len(GOLDEN))
 
 
+def instruction_counts() -> dict[str, float]:
+    """The callgrind counts per golden packet (empty without valgrind): no timing."""
+    counts: dict[str, float] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        hex_file = Path(tmp) / "golden.hex"
+        hex_file.write_text("".join(data.hex() + "\n" for data in GOLDEN), encoding="utf-8")
+        for name in ("ours", "handwritten"):
+            for what in ("decode", "encode"):
+                count = instructions_per_decode(name if what == "decode" else f"{name}-encode", hex_file)
+                if count is not None:
+                    counts[f"python-{what}-instructions-{name}"] = count
+        count = instructions_per_decode("typedfloor", hex_file)
+        if count is not None:
+            counts["python-decode-instructions-typed-floor"] = count
+    return counts
+
+
 def main() -> int:
     verify()
+    if sys.argv[1:] == ["--instructions-only"]:  # bench/run.py's first phase: the counts, beside the builds
+        print(json.dumps({"ratios": [], "absolute": instruction_counts()}))
+        return 0
     ours_pk = [xfgcu.decode(d) for d in GOLDEN]
     cons_pk = [base.construct_decode(d) for d in GOLDEN]
     hand_pk = [base.handwritten_decode(d) for d in GOLDEN]
@@ -263,17 +284,7 @@ def main() -> int:
         "python-stream-find-garbage50-MBps": stream["garbage50-find"],
         "python-crc-MBps": len(blob) / crc_ns * 1e3,
     }
-    with tempfile.TemporaryDirectory() as tmp:
-        hex_file = Path(tmp) / "golden.hex"
-        hex_file.write_text("".join(data.hex() + "\n" for data in GOLDEN), encoding="utf-8")
-        for name in ("ours", "handwritten"):
-            for what in ("decode", "encode"):
-                count = instructions_per_decode(name if what == "decode" else f"{name}-encode", hex_file)
-                if count is not None:
-                    absolute[f"python-{what}-instructions-{name}"] = count
-        count = instructions_per_decode("typedfloor", hex_file)
-        if count is not None:
-            absolute["python-decode-instructions-typed-floor"] = count
+    absolute.update(instruction_counts())
     print(json.dumps({"ratios": ratios, "absolute": absolute}))
     return 0
 

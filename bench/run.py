@@ -8,8 +8,8 @@ Two phases, so that a cold `make bench` (a fresh clone) stays short on 2 cores:
 1. Nothing timed, side by side: `make -jN bench-build` (the C benchmark in both CRC builds,
    the Rust one with both features, the compiled TypeScript package) and, beside it, the
    Python benchmark's callgrind instruction counts (about 100 s of CPU on one core; an
-   instruction count does not depend on the load, a time does). That second process is a
-   whole run of bench/python_bench.py: its instruction counts are kept, its times dropped.
+   instruction count does not depend on the load, a time does): bench/python_bench.py
+   --instructions-only, which times nothing.
 2. The timed benchmarks, one at a time, each alone on the machine (as far as make bench can
    see to it). The Python one runs with no valgrind on its PATH, so it leaves the counts out
    (bench/python_bench.py: "None without valgrind") and takes only its timings.
@@ -84,7 +84,9 @@ def build_phase(only: list[str]) -> dict[str, object] | None | bool:
     counting = None
     start, cpu0, load0 = time.perf_counter(), _cpu(), _load()
     if "python" in wanted and shutil.which("valgrind") is not None:
-        counting = subprocess.Popen(PYTHON_BENCH, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        counting = subprocess.Popen(
+            [*PYTHON_BENCH, "--instructions-only"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+        )
     ok = True
     # The counting process is waited for (and its CPU time counted) only after the build.
     if NEEDS_BUILD & set(wanted):
