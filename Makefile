@@ -71,6 +71,7 @@ lint: $(STAMP)
 	$(PY) -m mypy --strict generator generated/python/xfgcu conformance/drivers/python conformance/harness.py conformance/tools tools/xfgcu_mavlink
 	MYPYPATH=tests/stubs $(PY) -m mypy --strict generated/sigrok/xfgcu
 	@for f in templates/*/filters.py; do $(PY) -m mypy --strict --no-error-summary $$f || exit 1; done
+	$(PY) -m mypy --strict tests/filters
 
 # The generated package must build and install as users will install it.
 package: $(STAMP)

@@ -192,6 +192,7 @@ def test_caption_is_the_model_description_with_the_c_parts() -> None:
     zone = next(f for fr in newest.frames for f in fr.fields if f.name == "time_zone")
     assert F["caption"](zone, new) == zone.describe(unit=True) == "Byte 66, s8, in h. " + zone.doc
     mode = next(f for fr in newest.frames for f in fr.fields if f.enum)
+    assert mode.enum is not None
     assert F["caption"](mode, new).startswith(f"{mode.caption}, gcu_{mode.enum.name}. ")
     assert F["caption"](mode, old).startswith(f"{mode.caption}, gcu_{old.prefix}{mode.enum.name}. ")
     cams = newest.command("zoom_to").params[0]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 from generator.__main__ import load_or_exit
 from generator.render import Language, environment
@@ -12,7 +13,7 @@ ROOT = Path(__file__).resolve().parent.parent.parent
 F = environment(Language("python"), None).filters
 
 
-def _fields(frame_name: str) -> dict[str, object]:
+def _fields(frame_name: str) -> dict[str, Any]:
     spec = load_or_exit(ROOT / "spec" / "gcu-v2.0.6.yaml")
     for d in (spec.direction("host"), spec.direction("gcu")):
         for fr in (d.main, d.sub):
@@ -110,6 +111,7 @@ def test_a_scaled_value_has_a_unit_property_that_rounds_back() -> None:
 
 def test_the_euler_angles_follow_the_spec_s_attitude_outputs() -> None:
     spec = load_or_exit(ROOT / "spec" / "gcu-v2.0.6.yaml")
+    assert spec.attitude is not None
     raw = [F["euler_expr"](o, True) for o in spec.attitude.outputs]
     deg = [F["euler_expr"](o, False) for o in spec.attitude.outputs]
     # roll = Y, pitch = -X, yaw = Z + 90 deg reduced into [0, 360)
