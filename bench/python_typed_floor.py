@@ -10,7 +10,9 @@ integers, a command's parameters kept as the baseline's int or tuple in one slot
 It does less than xfgcu (no typed enums or bitfields, no named parameters), so its
 ratio to handwritten_decode bounds from above what any decoder with a typed API
 can reach on this interpreter. tests/test_bench_baselines.py checks that it accepts
-what the baseline accepts, with the same values.
+what the baseline accepts, with the same values. The checks are the baseline's
+lines again, not a shared function: a call would cost each side about 500
+instructions, and the baseline would no longer be what it is.
 """
 
 from __future__ import annotations
