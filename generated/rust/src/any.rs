@@ -33,8 +33,8 @@ pub enum AnyPacket {
 pub fn decode_any(data: &[u8]) -> Result<AnyPacket, Error> {
     let (direction, version) = check_frame(data)?;
     match version {
-        1 => v0_1::decode_body(data, direction).map(AnyPacket::V0_1),
-        2 => v0_2::decode_body(data, direction).map(AnyPacket::V0_2),
+        1 => v0_1::decode_body(data, direction, false).map(AnyPacket::V0_1),
+        2 => v0_2::decode_body(data, direction, false).map(AnyPacket::V0_2),
         version => Err(Error::UnsupportedVersion { version }),
     }
 }

@@ -58,11 +58,16 @@ pub fn check_frame(data: &[u8]) -> Result<(Direction, u8), Error> {
 }
 
 /// Who sent `data`, when it passes every check of [`check_frame`] before the version byte;
-/// `None` when it fails one ([`frame_error`] then says which). What every decode starts
-/// with: a few instructions around the CRC, the header and the length field read at once,
-/// and a result that fits in a register.
+/// `None` when it fails one ([`frame_error`] then says which).
 #[inline]
-pub(crate) fn valid_frame(data: &[u8]) -> Option<Direction> {
+fn valid_frame(data: &[u8]) -> Option<Direction> {
+    valid_header(data).filter(|_| valid_crc(data))
+}
+
+/// Who sent `data`, when its header and length field pass the checks of [`check_frame`]
+/// (the CRC not looked at): both read at once, a result that fits in a register.
+#[inline]
+pub(crate) fn valid_header(data: &[u8]) -> Option<Direction> {
     let n = data.len();
     let [h0, h1, l0, l1] = take(data, 0);
     let direction = match [h0, h1] {
@@ -71,12 +76,28 @@ pub(crate) fn valid_frame(data: &[u8]) -> Option<Direction> {
         _ => return None,
     };
     let length = usize::from(length_from([l0, l1]));
-    if length != n || !(MIN_LENGTH..=MAX_LENGTH).contains(&length) {
-        return None;
+    (length == n && (MIN_LENGTH..=MAX_LENGTH).contains(&length)).then_some(direction)
+}
+
+/// True when the CRC of `data` (a whole packet) is right.
+#[inline]
+pub(crate) fn valid_crc(data: &[u8]) -> bool {
+    let crc_at = data.len().saturating_sub(2);
+    crc16(data.get(..crc_at).unwrap_or(&[])) == crc_from(take(data, crc_at))
+}
+
+/// `error`, found by a check that comes after the CRC's in a packet whose header and
+/// length field passed ([`valid_header`]), unless the CRC is wrong: then its
+/// [`Error::BadCrc`]. For a decode that looks at the CRC later than the documented order
+/// says, so that its errors keep that order.
+#[cold]
+#[inline(never)]
+pub(crate) fn after_crc(data: &[u8], error: Error) -> Error {
+    if valid_crc(data) {
+        error
+    } else {
+        frame_error(data)
     }
-    let crc_at = n.saturating_sub(2);
-    let computed = crc16(data.get(..crc_at).unwrap_or(&[]));
-    (computed == crc_from(take(data, crc_at))).then_some(direction)
 }
 
 /// The error of [`check_frame`] for a packet that [`valid_frame`] refuses: the first check it

@@ -14,7 +14,7 @@ use crate::error::Error;
 use crate::framing::MAX_LENGTH;
 use crate::framing::{
     Direction, FRAME, GCU_HEADER, HOST_HEADER, MAIN_AT, ORDER_AT, PAYLOAD_AT, SUB_AT, VERSION_AT,
-    check_room, frame_at, frame_error, frame_mut, seal, valid_frame,
+    after_crc, check_room, frame_at, frame_error, frame_mut, seal, valid_crc, valid_header,
 };
 use crate::wire::{byte, put};
 
@@ -244,27 +244,38 @@ pub fn decode_gcu(data: &[u8]) -> Result<GcuPacket, Error> {
 /// the host (GCU) half (issue 18).
 #[inline(always)]
 fn decode_from(data: &[u8], expected: Option<Direction>) -> Result<Packet, Error> {
-    let Some(direction) = valid_frame(data) else {
+    let Some(direction) = valid_header(data) else {
         return Err(frame_error(data));
     };
+    // The checks that come after the CRC's in the documented order come first here (the CRC
+    // runs later, see decode_body): an error they find goes through `after_crc`, which
+    // returns the CRC's error instead when the CRC is wrong too.
     let version = byte(data, VERSION_AT);
     if version != VERSION {
-        return Err(Error::UnsupportedVersion { version });
+        return Err(after_crc(data, Error::UnsupportedVersion { version }));
     }
     if expected.is_some_and(|e| e != direction) {
-        return Err(Error::BadHeader {
-            offset: 0,
-            byte: direction.header()[0],
-        });
+        return Err(after_crc(
+            data,
+            Error::BadHeader {
+                offset: 0,
+                byte: direction.header()[0],
+            },
+        ));
     }
-    decode_body(data, direction)
+    decode_body(data, direction, true)
 }
 
-/// Decodes a packet that passed [`check_frame`](crate::check_frame) with this module's version
-/// byte: [`decode_from`], and `xfgcu::decode_any` after its one `check_frame`.
+/// Decodes a packet whose header and length field passed [`check_frame`](crate::check_frame)
+/// and whose version byte is this module's: the rest of `decode_from`, and `xfgcu::decode_any`
+/// after its `check_frame` (`check_crc` false: the CRC is checked already).
 #[inline(always)]
-pub(crate) fn decode_body(data: &[u8], direction: Direction) -> Result<Packet, Error> {
-    // valid_frame saw at least MIN_LENGTH = PAYLOAD_AT + 2 bytes: the bytes up to the order
+pub(crate) fn decode_body(
+    data: &[u8],
+    direction: Direction,
+    check_crc: bool,
+) -> Result<Packet, Error> {
+    // valid_header saw at least MIN_LENGTH = PAYLOAD_AT + 2 bytes: the bytes up to the order
     // byte as one array, and the parameters or execution state between it and the CRC.
     let Some((head, rest)) = data.split_first_chunk::<PAYLOAD_AT>() else {
         return Err(frame_error(data));
@@ -276,13 +287,21 @@ pub(crate) fn decode_body(data: &[u8], direction: Direction) -> Result<Packet, E
     let sub = frame_at(head, SUB_AT);
     let has_sub = sub != &[0; FRAME];
     let order = byte(head, ORDER_AT);
-    // The match on the order, each of whose arms writes its command and the frames straight
+    // The frames are read before the CRC runs and the parameters after it (issue 18): the
+    // CRC's loop is one long chain of dependent table loads, and the frames' loads and
+    // stores, which do not wait for it, fill its gaps (the byte-table decode 7% faster).
+    // Reading the parameters before it too made the newest-only Cortex-M4 build a third
+    // larger. Then
+    // the match on the order, each of whose arms writes its command and the frames straight
     // into the returned packet (see `Command::read_params`). This match is the function's
     // value, so that nothing is gathered into a temporary on the way.
     match direction {
         Direction::Host => {
             let main = HostMain::from_bytes(main);
             let sub = has_sub.then(|| HostSub::from_bytes(sub));
+            if check_crc && !valid_crc(data) {
+                return Err(frame_error(data));
+            }
             Command::read_params(order, payload, move |command| {
                 Packet::Host(HostPacket {
                     version: VERSION,
@@ -295,6 +314,9 @@ pub(crate) fn decode_body(data: &[u8], direction: Direction) -> Result<Packet, E
         Direction::Gcu => {
             let main = GcuMain::from_bytes(main);
             let sub = has_sub.then(|| GcuSub::from_bytes(sub));
+            if check_crc && !valid_crc(data) {
+                return Err(frame_error(data));
+            }
             Feedback::read_payload(order, payload, move |feedback| {
                 Packet::Gcu(GcuPacket {
                     version: VERSION,
