@@ -26,6 +26,8 @@ pub fn crc16(data: &[u8]) -> u16 {
 /// wait for one another, where the byte-at-a-time loop waits for one table load per byte;
 /// several times faster on a desktop CPU, for seven more tables (3584 bytes of flash). The
 /// 0-7 bytes left over take one more step through the same tables. The results are the same.
+// With `fast-crc` never inlined: decode, encode and the stream parser would each carry a copy
+// of its two loops in a microcontroller's flash.
 #[cfg_attr(feature = "fast-crc", inline(never))]
 pub fn crc16_update(crc: u16, data: &[u8]) -> u16 {
     #[cfg(feature = "fast-crc")]
