@@ -1534,11 +1534,57 @@ static int decode_params(uint8_t order, const uint8_t *d, size_t n, gcu_command 
     }
 }
 
-/* The parameter byte count of a command, or GCU_ERR_INVALID_VALUE. */
+/* The parameter byte count of a command (param_size in COMMANDS, as a switch: encode's
+ * one lookup of the order, without a search), or GCU_ERR_INVALID_VALUE. */
 static int command_size(const gcu_command *cmd)
 {
-    const command_row *row = find_command(cmd->order);
-    return row == NULL ? raw_size(&cmd->params.raw) : (int)row->param_size;
+    switch (cmd->order) {
+    case GCU_ORDER_NULL:
+    case GCU_ORDER_CALIBRATION:
+    case GCU_ORDER_NEUTRAL:
+    case GCU_ORDER_ANGLE_CONTROL:
+    case GCU_ORDER_HEAD_LOCK:
+    case GCU_ORDER_HEAD_FOLLOW:
+    case GCU_ORDER_ORTHOVIEW:
+    case GCU_ORDER_EULER_CONTROL:
+    case GCU_ORDER_GAZE_LOCK:
+    case GCU_ORDER_FPV:
+        return 0;
+    case GCU_ORDER_OSD_COORDINATE:
+    case GCU_ORDER_IMAGE_REVERSE:
+    case GCU_ORDER_TIME_ZONE:
+    case GCU_ORDER_SHUTTER:
+    case GCU_ORDER_RECORD:
+    case GCU_ORDER_ZOOM_IN:
+    case GCU_ORDER_ZOOM_OUT:
+    case GCU_ORDER_ZOOM_STOP:
+    case GCU_ORDER_FOCUS:
+    case GCU_ORDER_OSD:
+    case GCU_ORDER_PIP:
+    case GCU_ORDER_DETECTION:
+    case GCU_ORDER_DIGITAL_ZOOM:
+    case GCU_ORDER_LIGHTING:
+    case GCU_ORDER_RANGING:
+        return 1;
+    case GCU_ORDER_PALETTE:
+    case GCU_ORDER_NIGHT_VISION:
+        return 2;
+    case GCU_ORDER_ZOOM_TO:
+        return 3;
+    case GCU_ORDER_CLICK_TO_AIM:
+        return 5;
+    case GCU_ORDER_TEMP_ALERT:
+    case GCU_ORDER_ISOTHERM:
+    case GCU_ORDER_SPOT_TEMP:
+        return 6;
+    case GCU_ORDER_TRACK:
+    case GCU_ORDER_AREA_TEMP:
+        return 10;
+    case GCU_ORDER_GAZE_GUIDE:
+        return 12;
+    default:
+        return raw_size(&cmd->params.raw);
+    }
 }
 
 const char *gcu_command_name(uint8_t order)
@@ -2081,11 +2127,46 @@ static int decode_v0_1_params(uint8_t order, const uint8_t *d, size_t n, gcu_v0_
     }
 }
 
-/* The parameter byte count of a command, or GCU_ERR_INVALID_VALUE. */
+/* The parameter byte count of a command (param_size in COMMANDS_V0_1, as a switch: encode's
+ * one lookup of the order, without a search), or GCU_ERR_INVALID_VALUE. */
 static int v0_1_command_size(const gcu_v0_1_command *cmd)
 {
-    const command_row *row = find_v0_1_command(cmd->order);
-    return row == NULL ? raw_size(&cmd->params.raw) : (int)row->param_size;
+    switch (cmd->order) {
+    case GCU_V0_1_ORDER_NULL:
+    case GCU_V0_1_ORDER_CALIBRATION:
+    case GCU_V0_1_ORDER_NEUTRAL:
+    case GCU_V0_1_ORDER_FPV:
+    case GCU_V0_1_ORDER_HEAD_LOCK:
+    case GCU_V0_1_ORDER_HEAD_FOLLOW:
+    case GCU_V0_1_ORDER_ORTHOVIEW:
+    case GCU_V0_1_ORDER_EULER_CONTROL:
+    case GCU_V0_1_ORDER_GAZE_LOCK:
+        return 0;
+    case GCU_V0_1_ORDER_SHUTTER:
+    case GCU_V0_1_ORDER_RECORD:
+    case GCU_V0_1_ORDER_ZOOM_IN:
+    case GCU_V0_1_ORDER_ZOOM_OUT:
+    case GCU_V0_1_ORDER_ZOOM_STOP:
+    case GCU_V0_1_ORDER_FOCUS:
+    case GCU_V0_1_ORDER_OSD:
+    case GCU_V0_1_ORDER_PIP:
+    case GCU_V0_1_ORDER_LIGHTING:
+    case GCU_V0_1_ORDER_RANGING:
+        return 1;
+    case GCU_V0_1_ORDER_PALETTE:
+    case GCU_V0_1_ORDER_NIGHT_VISION:
+        return 2;
+    case GCU_V0_1_ORDER_ZOOM_TO:
+        return 3;
+    case GCU_V0_1_ORDER_CLICK_TO_AIM:
+        return 5;
+    case GCU_V0_1_ORDER_TRACK:
+        return 10;
+    case GCU_V0_1_ORDER_GAZE_GUIDE:
+        return 12;
+    default:
+        return raw_size(&cmd->params.raw);
+    }
 }
 
 const char *gcu_v0_1_command_name(uint8_t order)
