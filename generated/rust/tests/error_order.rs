@@ -6,8 +6,8 @@
 //! look at the CRC late, issue 18).
 
 use xfgcu::{
-    Direction, Error, MIN_LENGTH, VERSION, VERSIONS, check_frame, crc16, decode, decode_any,
-    decode_gcu, decode_host,
+    Direction, Error, VERSION, VERSIONS, check_frame, crc16, decode, decode_any, decode_gcu,
+    decode_host,
 };
 
 mod common;
@@ -16,14 +16,8 @@ use common::Rng;
 /// A packet with real headers and a length field that fits, and any version byte, order and
 /// body; its CRC right or wrong, its sub frame zero or not.
 fn candidate(rng: &mut Rng) -> Vec<u8> {
-    let len = MIN_LENGTH + rng.below(16);
-    let mut data: Vec<u8> = (0..len).map(|_| rng.byte()).collect();
-    data[..2].copy_from_slice(if rng.below(2) == 0 {
-        &[0xA8, 0xE5]
-    } else {
-        &[0x8A, 0x5E]
-    });
-    data[2..4].copy_from_slice(&(len as u16).to_le_bytes());
+    let mut data = common::framed(rng);
+    let len = data.len();
     data[4] = match rng.below(4) {
         0 => rng.byte(),
         _ => VERSIONS[rng.below(VERSIONS.len())],

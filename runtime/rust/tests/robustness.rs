@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT OR Apache-2.0
 //! Decoding never panics, and whatever it accepts re-encodes to the same bytes.
 
-use xfgcu::{MAX_LENGTH, MIN_LENGTH, StreamParser, crc16, decode_any};
+use xfgcu::{MAX_LENGTH, StreamParser, crc16, decode_any};
 
 mod common;
 use common::Rng;
@@ -9,14 +9,8 @@ use common::Rng;
 /// Random candidates: real headers, a length field that fits, a version byte of this crate,
 /// any order and body, and a correct CRC, so that decoding reaches the parameters.
 fn candidate(rng: &mut Rng) -> Vec<u8> {
-    let len = MIN_LENGTH + rng.below(16);
-    let mut data: Vec<u8> = (0..len).map(|_| rng.byte()).collect();
-    data[..2].copy_from_slice(if rng.below(2) == 0 {
-        &[0xA8, 0xE5]
-    } else {
-        &[0x8A, 0x5E]
-    });
-    data[2..4].copy_from_slice(&(len as u16).to_le_bytes());
+    let mut data = common::framed(rng);
+    let len = data.len();
     data[4] = xfgcu::VERSIONS[rng.below(xfgcu::VERSIONS.len())];
     if rng.below(2) == 0 {
         data[37..69].fill(0);
