@@ -291,10 +291,9 @@ pub(crate) fn decode_body(
     // CRC's loop is one long chain of dependent table loads, and the frames' loads and
     // stores, which do not wait for it, fill its gaps (the byte-table decode 7% faster).
     // Reading the parameters before it too made the newest-only Cortex-M4 build a third
-    // larger. Then
-    // the match on the order, each of whose arms writes its command and the frames straight
-    // into the returned packet (see `Command::read_params`). This match is the function's
-    // value, so that nothing is gathered into a temporary on the way.
+    // larger. Then the match on the order, each of whose arms writes its command and the
+    // frames straight into the returned packet (see `Command::read_params`). This match is
+    // the function's value, so that nothing is gathered into a temporary on the way.
     match direction {
         Direction::Host => {
             let main = HostMain::from_bytes(main);
