@@ -78,7 +78,7 @@ package: $(STAMP)
 	rm -rf build/pkg build/src && mkdir -p build/pkg
 	$(PY) -c "import shutil; shutil.copytree('generated/python', 'build/src', ignore=shutil.ignore_patterns('__pycache__'))"
 	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation --target build/pkg ./build/src
-	cd build/pkg && ../../$(PY) -c "import xfgcu, pathlib; assert (pathlib.Path(xfgcu.__file__).parent / 'py.typed').exists(); print('package ok:', xfgcu.__file__)"
+	cd build/pkg && ../../$(PY) -c "import xfgcu, pathlib; assert (pathlib.Path(xfgcu.__file__).parent / 'py.typed').exists(); assert xfgcu.codec.ACCELERATED, 'pip did not build xfgcu._accel'; print('package ok, with its C decoder:', xfgcu.__file__)"
 
 PYTEST = $(PY) -m pytest -q $(if $(filter-out 0 1,$(PYTEST_WORKERS)),-n $(PYTEST_WORKERS) --dist worksteal)
 pytest: $(STAMP) $(DRIVERS) $(PYTEST_NEEDS)
@@ -118,7 +118,7 @@ bench: setup
 
 # Not the conformance drivers: no benchmark runs them. bench/run.py builds what the benchmarks
 # run (bench-build, under -j) beside the Python instruction counts, then times one at a time.
-bench-run: $(STAMP)
+bench-run: $(STAMP) $(ACCEL_SO)
 	$(PY) bench/run.py
 
 ## bench-build: build what make bench runs (side by side under -j): the C benchmark in both CRC

@@ -1,5 +1,9 @@
 """Python benchmark: xfgcu against construct and a hand-written struct codec.
 
+xfgcu.decode is the C decoder of xfgcu._accel where that module is built (make bench builds it:
+mk/python-accel.mk); the python-decode-pure rows time xfgcu.codec.decode_python, the decoder
+that runs without it.
+
 Every baseline is first checked against the conformance vectors (same fields,
 CRC checked, byte-identical re-encode). Then each pair is timed in this one
 process, interleaved, and the median of the repeats is kept. Prints a table and
@@ -31,6 +35,7 @@ import xfgcu  # noqa: E402
 import yaml  # noqa: E402
 from python_handwritten import FindScanner  # noqa: E402
 from python_typed_floor import typed_floor_decode  # noqa: E402
+from xfgcu.codec import ACCELERATED, decode_python  # noqa: E402
 from xfgcu.stream import _LIMITS as _STREAM_LIMITS  # noqa: E402
 
 GOLDEN = [bytes.fromhex(v["hex"]) for v in yaml.safe_load((ROOT / "conformance" / "vectors" / "packets.yaml").read_text())["vectors"]]
@@ -57,7 +62,7 @@ def verify() -> None:
         if ours["command"] and "params" in ours and ours["params"]:
             assert {k: c.params[k] for k in ours["params"]} == ours["params"]
         corrupted = data[:-1] + bytes([data[-1] ^ 1])
-        for decode in (xfgcu.decode, base.construct_decode, base.handwritten_decode):
+        for decode in (xfgcu.decode, decode_python, base.construct_decode, base.handwritten_decode):
             try:
                 decode(corrupted)
             except ValueError:
@@ -174,6 +179,9 @@ def instruction_counts() -> dict[str, float]:
                 count = instructions_per_decode(name if what == "decode" else f"{name}-encode", hex_file)
                 if count is not None:
                     counts[f"python-{what}-instructions-{name}"] = count
+        count = instructions_per_decode("ourspure", hex_file)
+        if count is not None:
+            counts["python-decode-instructions-ours-pure"] = count
         count = instructions_per_decode("typedfloor", hex_file)
         if count is not None:
             counts["python-decode-instructions-typed-floor"] = count
@@ -192,6 +200,7 @@ def main() -> int:
     t = compare(
         {
             "ours-decode": (xfgcu.decode, GOLDEN),
+            "ours-pure-decode": (decode_python, GOLDEN),
             "ours-decode-read": (ours_read, GOLDEN),
             "handwritten-decode-read": (hand_read, GOLDEN),
             "construct-decode": (base.construct_decode, GOLDEN),
@@ -240,10 +249,19 @@ def main() -> int:
             "baseline_ns": t["construct-encode"],
         },
         {
+            # xfgcu.decode as a user gets it: its C decoder (xfgcu._accel) when built, as make bench does
             "name": "python-decode/handwritten-struct",
             "ours_ns": t["ours-decode"],
             "baseline": "struct.unpack_from, one crc_hqx pass, bitfields as ints",
             "baseline_ns": t["handwritten-decode"],
+            "ours": "xfgcu.decode, with its C decoder" if ACCELERATED else "xfgcu.decode, pure Python (xfgcu._accel not built)",
+        },
+        {
+            "name": "python-decode-pure/handwritten-struct",
+            "ours_ns": t["ours-pure-decode"],
+            "baseline": "struct.unpack_from, one crc_hqx pass, bitfields as ints",
+            "baseline_ns": t["handwritten-decode"],
+            "ours": "xfgcu.codec.decode_python: the decoder without xfgcu._accel",
         },
         {
             # not ours: the best ratio a decoder that returns objects can reach (bench/python_typed_floor.py)

@@ -1,9 +1,10 @@
 """The child that bench/python_bench.py runs under callgrind: ROUNDS decodes (or encodes) of every packet.
 
-    python bench/python_icount.py ours|handwritten|typedfloor|ours-encode|handwritten-encode ROUNDS HEX_FILE
+    python bench/python_icount.py ours|ourspure|handwritten|typedfloor|ours-encode|handwritten-encode ROUNDS HEX_FILE
 
 The -encode names encode the packets, decoded once before the rounds, back to bytes;
-typedfloor is bench/python_typed_floor.py's decoder.
+ours is xfgcu.decode (with its C decoder where xfgcu._accel is built), ourspure
+xfgcu.codec.decode_python, typedfloor bench/python_typed_floor.py's decoder.
 
 HEX_FILE holds the golden packets, one in hex per line. The child imports only
 xfgcu and the hand-written baseline (no YAML, no construct), so that its
@@ -29,6 +30,7 @@ def main() -> int:
     name, rounds, hex_file = sys.argv[1], int(sys.argv[2]), Path(sys.argv[3])
     decoders = {
         "ours": xfgcu.decode,
+        "ourspure": xfgcu.codec.decode_python,
         "handwritten": python_handwritten.handwritten_decode,
         "typedfloor": python_typed_floor.typed_floor_decode,
     }

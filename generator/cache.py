@@ -42,11 +42,14 @@ INPUTS = ("generator", "templates", "runtime", "spec", "conformance/vectors", "r
 # or any folder above it, or the user's configuration folder.
 FORMATTER_CONFIGS = ("pyproject.toml", "ruff.toml", ".ruff.toml", "rustfmt.toml", ".rustfmt.toml")
 _SKIPPED_PARTS = {"__pycache__", ".mypy_cache", ".ruff_cache", ".pytest_cache"}
+# What a build writes beside its sources in an output tree: Python's compiled modules, and the
+# extension module make builds in place from generated/python/xfgcu/_accel.c (mk/python-accel.mk).
+_BUILT_SUFFIXES = (".pyc", ".so", ".pyd")
 
 
 def is_cache(path: Path) -> bool:
-    """A tool's cache folder (or an egg-info) inside a source or output tree: never an input or output."""
-    return any(part in _SKIPPED_PARTS or part.endswith(".egg-info") for part in path.parts)
+    """A tool's cache folder (or an egg-info), or a file a build wrote: never an input or output."""
+    return path.name.endswith(_BUILT_SUFFIXES) or any(part in _SKIPPED_PARTS or part.endswith(".egg-info") for part in path.parts)
 
 
 def _files(top: Path) -> Iterator[Path]:
@@ -56,7 +59,7 @@ def _files(top: Path) -> Iterator[Path]:
     for dirpath, dirnames, filenames in os.walk(top):
         dirnames[:] = sorted(d for d in dirnames if d not in _SKIPPED_PARTS and not d.endswith(".egg-info"))
         for name in sorted(filenames):
-            if not name.endswith(".pyc"):
+            if not name.endswith(_BUILT_SUFFIXES):
                 yield Path(dirpath) / name
 
 

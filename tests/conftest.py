@@ -23,8 +23,9 @@ from typing import Any
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-# The generated package is imported from the tree, as the conformance driver does.
-sys.path.insert(0, str(ROOT / "generated" / "python"))
+# The generated package is imported from the tree, as the conformance driver does, or from the copy
+# XFGCU_PACKAGE_DIR names (make python-accel-test: one with its C decoder built under the sanitizers).
+sys.path.insert(0, os.environ.get("XFGCU_PACKAGE_DIR") or str(ROOT / "generated" / "python"))
 
 DURATIONS = ROOT / "build" / "pytest-durations.json"
 _KEY = "xfgcu_durations"

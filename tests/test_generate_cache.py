@@ -14,7 +14,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from generator.cache import DIR, INPUTS, ROOT
+from generator.cache import DIR, INPUTS, ROOT, is_cache
 
 
 def copy_tree(dest: Path) -> Path:
@@ -44,7 +44,8 @@ def same_tree(a: Path, b: Path) -> list[str]:
     diffs: list[str] = []
 
     def walk(c: filecmp.dircmp[str], prefix: str) -> None:
-        diffs.extend(prefix + n for n in c.left_only + c.right_only + c.funny_files)
+        # a file a build wrote beside the outputs (the in-place C decoder of generated/python) is no output
+        diffs.extend(prefix + n for n in c.left_only + c.right_only + c.funny_files if not is_cache(Path(n)))
         # dircmp compares by os.stat signature only: compare the bytes
         diffs.extend(prefix + n for n in c.common_files if not filecmp.cmp(Path(c.left) / n, Path(c.right) / n, shallow=False))
         for name, sub in c.subdirs.items():

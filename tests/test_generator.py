@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from generator.__main__ import load_revisions
+from generator.cache import is_cache
 from generator.render import ROOT, render
 
 REVISIONS = load_revisions()
@@ -15,9 +16,7 @@ SPEC = REVISIONS[-1]
 
 
 def tree(path: Path) -> dict[str, str]:
-    files = [
-        p for p in sorted(path.rglob("*")) if p.is_file() and not any(part == "__pycache__" or part.startswith(".") for part in p.parts)
-    ]
+    files = [p for p in sorted(path.rglob("*")) if p.is_file() and not is_cache(p) and not any(part.startswith(".") for part in p.parts)]
     return {str(p.relative_to(path)): p.read_text(encoding="utf-8") for p in files}
 
 

@@ -20,6 +20,7 @@ import xfgcu
 import yaml
 
 from generator.__main__ import load_revisions
+from generator.cache import is_cache
 from tests.tools import installed
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -57,11 +58,7 @@ def copied(path: Path) -> bool:
 
 def test_every_generated_file_carries_the_spdx_identifier() -> None:
     """Every file rendered from a template, and every hand-written source file copied into a package."""
-    files = [
-        p
-        for p in GENERATED.rglob("*")
-        if p.is_file() and "__pycache__" not in p.parts and ".ruff_cache" not in p.parts and (not copied(p) or p.suffix == ".py")
-    ]
+    files = [p for p in GENERATED.rglob("*") if p.is_file() and not is_cache(p) and (not copied(p) or p.suffix == ".py")]
     assert len(files) > 50
     missing = [
         str(p.relative_to(ROOT))

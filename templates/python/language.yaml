@@ -39,3 +39,5 @@ formatter:
 # Runtime files (runtime/python/) are copied into the package after this line, by file pattern.
 copied_banner:
   "*.py": "# Copied from {source} by generator/ (make generate). Edit that file, not this copy."
+  "*.pyi": "# Copied from {source} by generator/ (make generate). Edit that file, not this copy."
+  "*.c": "/* Copied from {source} by generator/ (make generate). Edit that file, not this copy. */"

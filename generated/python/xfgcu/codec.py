@@ -11,16 +11,19 @@ V0.2; build older ones from their subpackage (xfgcu.v0_1.HostPacket).
 
 from __future__ import annotations
 
+import os
 from binascii import crc_hqx
 from collections.abc import Callable
 from types import ModuleType
 from typing import Any, TypeAlias
 
 from . import v0_1, v0_2
-from .crc import INIT
+from .crc import INIT, TABLE, XOR_OUT
 from .errors import BadHeader, InvalidValue, MissingField
 from .framing import (
     BUFFER_TYPES,
+    GCU_HEADER,
+    HOST_HEADER,
     MAX_LENGTH,
     MIN_LENGTH,
     VERSIONS,
@@ -44,7 +47,7 @@ _DECODE_BODY = {1: v0_1.packet.decode_body, 2: v0_2.packet.decode_body}
 _ENCODE: dict[int, Callable[..., bytes]] = {1: v0_1.packet.encode, 2: v0_2.packet.encode}
 
 
-def decode(data: Buffer) -> Packet:
+def decode_python(data: Buffer) -> Packet:
     """Decode exactly one packet, of either direction and any implemented version."""
     version = None
     try:  # check_frame's fast path, inlined: this is the hot call
@@ -62,6 +65,42 @@ def decode(data: Buffer) -> Packet:
         pass
     packet: Packet = _DECODE_BODY[check_frame(data) if version is None else version](data)
     return packet
+
+
+def _decoder() -> Callable[[Buffer], Packet]:
+    """decode_python, or the C decoder of xfgcu._accel that stands for it when that module was built.
+
+    The C decoder decodes a good packet of the newest version (V0.2) in bytes, into the
+    objects decode_python makes, and calls decode_python for anything else. XFGCU_PURE_PYTHON=1 in the
+    environment keeps it out.
+    """
+    if os.environ.get("XFGCU_PURE_PYTHON", "") not in ("", "0"):
+        return decode_python
+    try:
+        from ._accel import Decoder
+    except (
+        ImportError
+    ):  # not built: no C compiler where the package was installed, or another interpreter
+        return decode_python
+    return Decoder(
+        decode_python,
+        host_header=HOST_HEADER,
+        gcu_header=GCU_HEADER,
+        min_length=MIN_LENGTH,
+        max_length=MAX_LENGTH,
+        length_offset=2,
+        version_offset=4,
+        crc_table=TABLE,
+        crc_init=INIT,
+        crc_xor_out=XOR_OUT,
+        **v0_2.packet.ACCEL_LAYOUT,
+    )
+
+
+decode: Callable[[Buffer], Packet] = _decoder()
+"""Decode exactly one packet, of either direction and any implemented version (decode_python, in C when it can)."""
+ACCELERATED = decode is not decode_python
+"""True when decode is xfgcu._accel's C decoder."""
 
 
 def decode_host(data: Buffer) -> Any:

@@ -9,6 +9,7 @@ import binascii
 
 POLY = 0x1021
 INIT = 0x0000
+XOR_OUT = 0x0000
 CHECK = 0x31C3  # CRC of b"123456789"
 
 TABLE: tuple[int, ...] = (
