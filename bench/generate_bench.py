@@ -62,7 +62,8 @@ def main() -> int:
     for name in (*INPUTS, "generated"):
         src = ROOT / name
         if src.is_dir():
-            shutil.copytree(src, tree / name, ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+            # not what a build wrote beside the outputs (the in-place C decoder of generated/python)
+            shutil.copytree(src, tree / name, ignore=shutil.ignore_patterns("__pycache__", "*.pyc", "*.so", "*.pyd"))
         else:
             tree.mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, tree / name)

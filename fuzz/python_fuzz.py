@@ -3,7 +3,9 @@
     python fuzz/python_fuzz.py decode|stream [libFuzzer flags, e.g. -max_total_time=60]
 
 decode: any bytes -> decode() either raises a DecodeError or returns a packet
-        that encode() turns back into exactly those bytes.
+        that encode() turns back into exactly those bytes; where decode() is the C
+        decoder of xfgcu._accel, the pure-Python decoder gives the same packet or
+        the same error.
 stream: the bytes, cut into chunks chosen by the fuzzer, give the same packets
         and counters as the bytes fed whole, and every packet out is CRC-valid.
 Anything else (another exception, a lossy round trip) is a crash.
@@ -13,6 +15,7 @@ from __future__ import annotations
 
 import binascii
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import atheris
@@ -24,10 +27,19 @@ with atheris.instrument_imports(include=["xfgcu"]):
     import xfgcu
 
 
-def fuzz_decode(data: bytes) -> None:
+def _outcome(decode: Callable[[bytes], object], data: bytes) -> object:
+    """The packet, or the error's type and message."""
     try:
-        packet = xfgcu.decode(data)
-    except xfgcu.DecodeError:
+        return decode(data)
+    except xfgcu.DecodeError as e:
+        return (type(e), str(e))
+
+
+def fuzz_decode(data: bytes) -> None:
+    packet = _outcome(xfgcu.decode, data)
+    if xfgcu.codec.ACCELERATED and packet != _outcome(xfgcu.codec.decode_python, data):
+        raise AssertionError(f"the C and the pure-Python decoder differ: {data.hex()}")
+    if isinstance(packet, tuple):
         return
     if xfgcu.encode(packet) != data:
         raise AssertionError(f"lossy round trip: {data.hex()}")
