@@ -14,7 +14,7 @@ ACCEL_SRC := generated/python/xfgcu/_accel.c
 ACCEL_PYINC := $(shell $(PYTHON) -c 'import sysconfig; print(sysconfig.get_paths()["include"])' 2>/dev/null)
 ACCEL_SUFFIX := $(shell $(PYTHON) -c 'import sysconfig; print(sysconfig.get_config_var("EXT_SUFFIX"))' 2>/dev/null)
 ACCEL_SO := generated/python/xfgcu/_accel$(ACCEL_SUFFIX)
-ACCEL_WARN := -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Werror
+ACCEL_WARN := -std=c11 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wcast-align -Werror
 ACCEL_OUT := build/python-accel
 
 PYTEST_NEEDS += $(ACCEL_SO)

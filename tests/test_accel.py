@@ -343,3 +343,18 @@ def test_it_checks_the_crc_the_spec_gives(tmp_path: Path) -> None:
     env = {k: v for k, v in os.environ.items() if k not in ("XFGCU_PURE_PYTHON", "PYTHONPATH")}
     done = subprocess.run([sys.executable, "-c", _OTHER_CRC], cwd=package, env=env, capture_output=True, text=True, check=False)
     assert done.returncode == 0 and done.stdout.strip() == "ok", done.stderr[-2000:]
+
+
+@needs_c
+def test_a_layout_it_cannot_follow_leaves_decode_in_python(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Not an import error: a warning, and the pure-Python decoder (a spec with a field type the C does not read)."""
+    assert codec._decoder() is not codec.decode_python
+    host = xfgcu.v0_2.packet.ACCEL_LAYOUT["host"]
+    main = host[2]
+    monkeypatch.setitem(
+        xfgcu.v0_2.packet.ACCEL_LAYOUT, "host", (*host[:2], (main[0], main[1], main[2].replace("h", "e", 1), main[3]), host[3])
+    )
+    with pytest.warns(RuntimeWarning, match="cannot decode this layout"):
+        assert codec._decoder() is codec.decode_python
+    monkeypatch.setenv("XFGCU_PURE_PYTHON", "1")
+    assert codec._decoder() is codec.decode_python

@@ -94,8 +94,9 @@ call_fallback(Decoder *self, PyObject *const *args, size_t nargsf, PyObject *kwn
 static inline void
 set_slot(PyObject *obj, Py_ssize_t slot, PyObject *value)
 {
-    /* the slot of a fresh instance is NULL: nothing to release */
-    *(PyObject **)((char *)obj + slot) = value;
+    /* the slot of a fresh instance is NULL: nothing to release. The offset is the member
+     * descriptor's, so aligned; memcpy says so without a cast (one store when compiled). */
+    memcpy((char *)obj + slot, &value, sizeof value);
 }
 
 static PyObject *

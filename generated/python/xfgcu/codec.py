@@ -12,6 +12,7 @@ V0.2; build older ones from their subpackage (xfgcu.v0_1.HostPacket).
 from __future__ import annotations
 
 import os
+import warnings
 from binascii import crc_hqx
 from collections.abc import Callable
 from types import ModuleType
@@ -72,7 +73,8 @@ def _decoder() -> Callable[[Buffer], Packet]:
 
     The C decoder decodes a good packet of the newest version (V0.2) in bytes, into the
     objects decode_python makes, and calls decode_python for anything else. XFGCU_PURE_PYTHON=1 in the
-    environment keeps it out.
+    environment keeps it out. A layout it cannot follow (a field type it does not read) is a warning,
+    not an import error: decode is then decode_python.
     """
     if os.environ.get("XFGCU_PURE_PYTHON", "") not in ("", "0"):
         return decode_python
@@ -82,19 +84,27 @@ def _decoder() -> Callable[[Buffer], Packet]:
         ImportError
     ):  # not built: no C compiler where the package was installed, or another interpreter
         return decode_python
-    return Decoder(
-        decode_python,
-        host_header=HOST_HEADER,
-        gcu_header=GCU_HEADER,
-        min_length=MIN_LENGTH,
-        max_length=MAX_LENGTH,
-        length_offset=2,
-        version_offset=4,
-        crc_table=TABLE,
-        crc_init=INIT,
-        crc_xor_out=XOR_OUT,
-        **v0_2.packet.ACCEL_LAYOUT,
-    )
+    try:
+        return Decoder(
+            decode_python,
+            host_header=HOST_HEADER,
+            gcu_header=GCU_HEADER,
+            min_length=MIN_LENGTH,
+            max_length=MAX_LENGTH,
+            length_offset=2,
+            version_offset=4,
+            crc_table=TABLE,
+            crc_init=INIT,
+            crc_xor_out=XOR_OUT,
+            **v0_2.packet.ACCEL_LAYOUT,
+        )
+    except (TypeError, ValueError) as e:
+        warnings.warn(
+            f"xfgcu._accel cannot decode this layout, decoding in Python: {e}",
+            RuntimeWarning,
+            stacklevel=2,
+        )
+        return decode_python
 
 
 decode: Callable[[Buffer], Packet] = _decoder()
