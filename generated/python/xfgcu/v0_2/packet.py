@@ -443,4 +443,7 @@ ACCEL_LAYOUT = {
     "unpack_at": _UNPACK_AT,
     "from_payload": _feedback_from_payload,
 }
-"""What xfgcu._accel, the optional C decoder, needs to decode these packets as decode_body does (see xfgcu.codec)."""
+"""What xfgcu._accel, the optional C decoder, needs to decode these packets as decode_body does (see xfgcu.codec).
+
+Only the newest version has it: the C decoder hands every other version to decode_python.
+"""
