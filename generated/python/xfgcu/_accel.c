@@ -468,6 +468,7 @@ static int
 decoder_clear(PyObject *obj)
 {
     Decoder *self = (Decoder *)obj;
+    self->vectorcall = NULL; /* a call after this (from a finalizer in the same cycle) is a TypeError */
     Py_CLEAR(self->fallback);
     Py_CLEAR(self->int_new);
     Py_CLEAR(self->version_obj);
@@ -607,22 +608,13 @@ decoder_new(PyTypeObject *type, PyObject *args, PyObject *kwargs)
 }
 
 static PyObject *
-decoder_not_ready(PyObject *callable, PyObject *const *args, size_t nargsf, PyObject *kwnames)
-{
-    (void)callable;
-    (void)args;
-    (void)nargsf;
-    (void)kwnames;
-    PyErr_SetString(PyExc_TypeError, "this Decoder was not set up");
-    return NULL;
-}
-
-static PyObject *
 decoder_call(PyObject *obj, PyObject *args, PyObject *kwargs)
 {
-    Decoder *self = (Decoder *)obj;
-    if (self->vectorcall == NULL)
-        return decoder_not_ready(obj, NULL, 0, NULL);
+    /* with no vectorcall set, Python calls tp_call: a Decoder not set up, or cleared */
+    if (((Decoder *)obj)->vectorcall == NULL) {
+        PyErr_SetString(PyExc_TypeError, "this Decoder is not set up");
+        return NULL;
+    }
     return PyVectorcall_Call(obj, args, kwargs);
 }
 
