@@ -7,6 +7,7 @@ the crate's manifest is read through `cargo metadata`, as cargo sees it.
 from __future__ import annotations
 
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -101,11 +102,10 @@ def test_gcu_mk_defines_no_macro_of_gcu_h() -> None:
     assert not variables & macros, variables & macros
 
 
-@pytest.fixture(scope="module")
-def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The wheel pip builds from generated/python (a copy: the build leaves files behind)."""
-    work = tmp_path_factory.mktemp("wheel")
-    shutil.copytree(GENERATED / "python", work / "src", ignore=shutil.ignore_patterns("__pycache__", ".ruff_cache"))
+def build_wheel(work: Path, env: dict[str, str] | None = None) -> Path:
+    """The wheel pip builds from generated/python (a copy: the build leaves files behind; not the C decoder make built in place)."""
+    ignore = shutil.ignore_patterns("__pycache__", ".ruff_cache", "*.so")
+    shutil.copytree(GENERATED / "python", work / "src", ignore=ignore)
     done = subprocess.run(
         [
             sys.executable,
@@ -123,10 +123,16 @@ def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
         text=True,
         timeout=300,
         check=False,
+        env=env,
     )
     assert done.returncode == 0, done.stderr
     (path,) = (work / "dist").glob("*.whl")
     return path
+
+
+@pytest.fixture(scope="module")
+def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return build_wheel(tmp_path_factory.mktemp("wheel"))
 
 
 def test_python_metadata(wheel: Path) -> None:
@@ -150,6 +156,32 @@ def test_python_metadata(wheel: Path) -> None:
     assert re.fullmatch(r'pyserial<4,>=3\.4; extra == "serial"', serial), serial
     assert "[console_scripts]\nxfgcu = xfgcu.__main__:run" in entry_points
     assert "xfgcu/py.typed" in names
+    assert "xfgcu/_accel.pyi" in names
+    # the C decoder, built where a compiler is (here), for this interpreter
+    assert [n for n in names if n.startswith("xfgcu/_accel") and n.endswith(".so")], names
+
+
+def test_without_a_compiler_the_package_installs_and_decodes_in_python(tmp_path: Path) -> None:
+    """The C decoder is optional: a failing compiler leaves it out of the wheel, and decode runs in Python."""
+    env = {**os.environ, "CC": "false", "LDSHARED": "false"}
+    plain = build_wheel(tmp_path / "build", env)
+    with zipfile.ZipFile(plain) as whl:
+        assert not [n for n in whl.namelist() if n.endswith(".so")]
+    target = tmp_path / "site"
+    done = subprocess.run(
+        [sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--target", str(target), str(plain)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+    assert done.returncode == 0, done.stderr
+    check = f"import xfgcu; assert not xfgcu.codec.ACCELERATED; print(xfgcu.decode(bytes.fromhex('{encode_zoom().hex()}')).command)"
+    run = subprocess.run(
+        [sys.executable, "-c", check], capture_output=True, text=True, timeout=60, env={"PYTHONPATH": str(target)}, check=False
+    )
+    assert run.returncode == 0, run.stderr
+    assert "ZoomTo(cameras=" in run.stdout
 
 
 def test_console_script_runs(tmp_path: Path, wheel: Path) -> None:
