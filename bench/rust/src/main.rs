@@ -423,7 +423,7 @@ fn main() {
         let (o, b) = (per_packet(ours), per_packet(base));
         serde_json::json!({"name": name, "ours_ns": o, "baseline": baseline, "baseline_ns": b, "speedup": b / o})
     };
-    // The crate's default CRC is the byte table; `--features fast-crc` times slice-by-4, under
+    // The crate's default CRC is the byte table; `--features fast-crc` times slice-by-8, under
     // names of their own, so that bench/run.py can hold both runs.
     let lang = if cfg!(feature = "fast-crc") {
         "rust-fast-crc"
