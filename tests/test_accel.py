@@ -288,6 +288,8 @@ def test_a_layout_it_cannot_follow_is_refused_when_it_is_made() -> None:
         "a format it does not read": _frame("host", 2, lambda f: (f[0], f[1], f[2].replace("h", "q", 1), f[3])),
         "a big-endian format": _frame("host", 2, lambda f: (f[0], f[1], ">" + f[2][1:], f[3])),
         "a frame past the shortest packet": _frame("host", 3, lambda f: (f[0], 60, f[2], f[3])),
+        "a frame before the packet": _frame("host", 2, lambda f: (f[0], -5, f[2], f[3])),
+        "an empty bytes field": _frame("host", 2, lambda f: (f[0], f[1], f[2].replace("6s", "0s"), f[3])),
         "packet slots left out": {
             "host": (xfgcu.HostPacket, ("main", "sub", "command", "main"), *xfgcu.v0_2.packet.ACCEL_LAYOUT["host"][2:])
         },

@@ -320,6 +320,10 @@ parse_frame(Frame *fr, PyObject *spec, Py_ssize_t min_length)
         return -1;
     if (parse_class(cls, &fr->cls) < 0)
         return -1;
+    if (at < 0) {
+        PyErr_SetString(PyExc_ValueError, "frame: a negative offset");
+        return -1;
+    }
     if (*format++ != '<') {
         PyErr_SetString(PyExc_ValueError, "frame format: little-endian ('<') only");
         return -1;
@@ -334,17 +338,21 @@ parse_frame(Frame *fr, PyObject *spec, Py_ssize_t min_length)
         return -1;
     Py_ssize_t i = 0;
     while (*format) {
-        Py_ssize_t count = 0;
-        while (*format >= '0' && *format <= '9' && count < MAX_PACKET)
-            count = count * 10 + (*format++ - '0');
+        /* [count]code, as struct reads it: "6s" is 6 bytes, "s" one, "3h" three fields */
+        Py_ssize_t count = 1;
+        if (*format >= '0' && *format <= '9') {
+            count = 0;
+            while (*format >= '0' && *format <= '9' && count < MAX_PACKET)
+                count = count * 10 + (*format++ - '0');
+        }
         char code = *format++;
-        Py_ssize_t size = code == 's' ? (count ? count : 1)
+        Py_ssize_t size = code == 's' ? count
                           : code == 'b' || code == 'B' ? 1
                           : code == 'h' || code == 'H' ? 2
                           : code == 'i' || code == 'I' ? 4 : 0;
-        Py_ssize_t repeat = code == 's' ? 1 : (count ? count : 1);
+        Py_ssize_t repeat = code == 's' ? 1 : count;
         if (size == 0) {
-            PyErr_Format(PyExc_ValueError, "frame format: unsupported code '%c'", code ? code : '?');
+            PyErr_Format(PyExc_ValueError, "frame format: unsupported code '%c' or size 0", code ? code : '?');
             goto fail;
         }
         for (Py_ssize_t r = 0; r < repeat; r++, i++) {
