@@ -360,3 +360,22 @@ def test_a_layout_it_cannot_follow_leaves_decode_in_python(monkeypatch: pytest.M
         assert codec._decoder() is codec.decode_python
     monkeypatch.setenv("XFGCU_PURE_PYTHON", "1")
     assert codec._decoder() is codec.decode_python
+
+
+@needs_c
+def test_a_refused_layout_keeps_no_reference_and_the_decoder_can_be_set_up_after() -> None:
+    from xfgcu._accel import Decoder
+
+    # the host direction is taken before the GCU's is refused: what it took must be released
+    bad = _layout(**_frame("gcu", 3, lambda f: (*f[:3], (("nope", None), *f[3][1:]))))
+    held = [xfgcu.HostPacket, xfgcu.HostMain, xfgcu.v0_2.frames._HOST_MAIN_STATUS_VALUES, codec.decode_python]
+    before = _refcounts(held)
+    decoder = Decoder.__new__(Decoder)
+    for _ in range(50):
+        with pytest.raises(ValueError):
+            decoder.__init__(codec.decode_python, **bad)  # type: ignore[misc]
+    assert _refcounts(held) == before
+    with pytest.raises(TypeError):
+        decoder(GOLDEN[0])
+    decoder.__init__(codec.decode_python, **_layout())  # type: ignore[misc]
+    assert decoder(GOLDEN[0]) == codec.decode_python(GOLDEN[0])

@@ -530,7 +530,7 @@ decoder_dealloc(PyObject *obj)
 }
 
 static int
-decoder_init(PyObject *obj, PyObject *args, PyObject *kwargs)
+decoder_setup(PyObject *obj, PyObject *args, PyObject *kwargs)
 {
     static char *keywords[] = {"fallback", "host_header", "gcu_header", "min_length", "max_length",
                                "length_offset", "version_offset", "version", "order_offset",
@@ -542,10 +542,6 @@ decoder_init(PyObject *obj, PyObject *args, PyObject *kwargs)
         *from_payload;
     Py_ssize_t version;
     unsigned long crc_init, crc_xor_out;
-    if (self->fallback != NULL) {
-        PyErr_SetString(PyExc_TypeError, "a Decoder is set up once");
-        return -1;
-    }
     if (!PyArg_ParseTupleAndKeywords(args, kwargs, "OSSnnnnnnnnnO!kkO!O!OOO:Decoder", keywords, &fallback,
                                      &host_header, &gcu_header, &self->min_length, &self->max_length,
                                      &self->length_offset, &self->version_offset, &version,
@@ -601,6 +597,23 @@ decoder_init(PyObject *obj, PyObject *args, PyObject *kwargs)
         parse_direction(&self->gcu, gcu, self->min_length) < 0)
         return -1;
     self->vectorcall = decoder_vectorcall;
+    return 0;
+}
+
+/* __init__: once. A layout refused half-way leaves nothing behind (what was taken is released),
+ * and the Decoder not set up. */
+static int
+decoder_init(PyObject *obj, PyObject *args, PyObject *kwargs)
+{
+    if (((Decoder *)obj)->vectorcall != NULL) {
+        PyErr_SetString(PyExc_TypeError, "a Decoder is set up once");
+        return -1;
+    }
+    decoder_clear(obj);
+    if (decoder_setup(obj, args, kwargs) < 0) {
+        decoder_clear(obj);
+        return -1;
+    }
     return 0;
 }
 
