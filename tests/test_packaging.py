@@ -161,6 +161,18 @@ def test_python_metadata(wheel: Path) -> None:
     assert [n for n in names if n.startswith("xfgcu/_accel") and n.endswith(".so")], names
 
 
+def install(wheel: Path, target: Path) -> None:
+    """pip install `wheel` into the directory `target`, as a user's site-packages."""
+    done = subprocess.run(
+        [sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--target", str(target), str(wheel)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+    assert done.returncode == 0, done.stderr
+
+
 def test_without_a_compiler_the_package_installs_and_decodes_in_python(tmp_path: Path) -> None:
     """The C decoder is optional: a failing compiler leaves it out of the wheel, and decode runs in Python."""
     env = {**os.environ, "CC": "false", "LDSHARED": "false"}
@@ -168,14 +180,7 @@ def test_without_a_compiler_the_package_installs_and_decodes_in_python(tmp_path:
     with zipfile.ZipFile(plain) as whl:
         assert not [n for n in whl.namelist() if n.endswith(".so")]
     target = tmp_path / "site"
-    done = subprocess.run(
-        [sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--target", str(target), str(plain)],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        check=False,
-    )
-    assert done.returncode == 0, done.stderr
+    install(plain, target)
     check = f"import xfgcu; assert not xfgcu.codec.ACCELERATED; print(xfgcu.decode(bytes.fromhex('{encode_zoom().hex()}')).command)"
     run = subprocess.run(
         [sys.executable, "-c", check], capture_output=True, text=True, timeout=60, env={"PYTHONPATH": str(target)}, check=False
@@ -187,14 +192,7 @@ def test_without_a_compiler_the_package_installs_and_decodes_in_python(tmp_path:
 def test_console_script_runs(tmp_path: Path, wheel: Path) -> None:
     """The wheel installed into a directory of its own: the `xfgcu` script decodes a packet."""
     target = tmp_path / "site"
-    done = subprocess.run(
-        [sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--target", str(target), str(wheel)],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        check=False,
-    )
-    assert done.returncode == 0, done.stderr
+    install(wheel, target)
     script = target / "bin" / "xfgcu"
     packet = "0x" + encode_zoom().hex()
     run = subprocess.run(
