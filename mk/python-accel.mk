@@ -10,9 +10,10 @@
 # The generator leaves the built module alone (generator/cache.py: a file a build wrote), and git
 # ignores it.
 ACCEL_SRC := generated/python/xfgcu/_accel.c
-# The interpreter .venv is made from: the same headers and file name as .venv/bin/python's.
-ACCEL_PYINC := $(shell $(PYTHON) -c 'import sysconfig; print(sysconfig.get_paths()["include"])' 2>/dev/null)
+# The interpreter .venv is made from: the same headers and file name as .venv/bin/python's. The file
+# name is needed to read the rules (one interpreter start per make); the headers only by a recipe.
 ACCEL_SUFFIX := $(shell $(PYTHON) -c 'import sysconfig; print(sysconfig.get_config_var("EXT_SUFFIX"))' 2>/dev/null)
+ACCEL_PYINC = $(shell $(PYTHON) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')
 ACCEL_SO := generated/python/xfgcu/_accel$(ACCEL_SUFFIX)
 ACCEL_WARN := -std=c11 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wcast-align -Werror
 ACCEL_OUT := build/python-accel

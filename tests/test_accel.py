@@ -14,7 +14,6 @@ was built under AddressSanitizer and UndefinedBehaviorSanitizer (XFGCU_PACKAGE_D
 
 from __future__ import annotations
 
-import binascii
 import dataclasses
 import gc
 import os
@@ -43,10 +42,8 @@ GOLDEN = mutants.golden()
 
 
 def _framed(body: bytes, header: bytes) -> bytes:
-    packet = bytearray(header + b"\0\0" + body)
-    n = len(packet) + 2
-    packet[2:4] = n.to_bytes(2, "little")
-    return bytes(packet) + binascii.crc_hqx(bytes(packet), 0).to_bytes(2, "big")
+    """`header`, a length field, `body`, and the CRC (bench/mutants.py's)."""
+    return mutants._with_crc(bytearray(header + b"\0\0" + body))
 
 
 def _random_frames(rng: random.Random) -> list[bytes]:
@@ -250,20 +247,8 @@ def test_errors_raised_below_it_keep_nothing_either() -> None:
 
 
 def _layout(**changes: Any) -> dict[str, Any]:
-    layout: dict[str, Any] = dict(
-        host_header=xfgcu.framing.HOST_HEADER,
-        gcu_header=xfgcu.framing.GCU_HEADER,
-        min_length=xfgcu.framing.MIN_LENGTH,
-        max_length=xfgcu.framing.MAX_LENGTH,
-        length_offset=2,
-        version_offset=4,
-        crc_table=xfgcu.crc.TABLE,
-        crc_init=xfgcu.crc.INIT,
-        crc_xor_out=xfgcu.crc.XOR_OUT,
-        **xfgcu.v0_2.packet.ACCEL_LAYOUT,
-    )
-    layout.update(changes)
-    return layout
+    """The layout xfgcu.codec builds its Decoder with, with `changes`."""
+    return {**codec._accel_layout(), **changes}
 
 
 def _frame(direction: str, which: int, change: Callable[[tuple[Any, ...]], tuple[Any, ...]]) -> dict[str, Any]:

@@ -28,6 +28,14 @@ def bits_table(f: Any, fr: Any) -> str:
     return f"_{fr.name.upper()}_{f.name.upper()}_VALUES"
 
 
+def converter(f: Any, fr: Any) -> str:
+    """What decode turns field `f`'s raw integer into its typed value with ('' for a raw field): the value
+    table of a byte-wide bitfield (indexed), the class of a wider one (int.__new__), or the enum's lookup."""
+    if f.is_bitfield:
+        return bits_table(f, fr) if f.size == 1 else bits_class(f, fr)
+    return f"_{f.enum.name.upper()}" if f.enum else ""
+
+
 def bit_place(b: m.Bit) -> str:
     """The bits of bitfield member `b`, as the document writes them: B3, or B1~B6."""
     return f"B{b.lsb}" + (f"~B{b.lsb + b.width - 1}" if b.width > 1 else "")
@@ -245,6 +253,7 @@ FILTERS = {
     "version": version,
     "bits_class": bits_class,
     "bits_table": bits_table,
+    "converter": converter,
     "field_kind": field_kind,
     "field_hint": field_hint,
 }

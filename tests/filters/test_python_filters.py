@@ -30,6 +30,14 @@ def test_a_bitfield_is_named_after_its_frame_and_field() -> None:
     assert F["field_hint"](status, fr) == "HostMainStatus"
 
 
+def test_decode_converts_each_raw_field_through_its_table_class_or_lookup() -> None:
+    host_main, gcu_main = _fields("host_main"), _fields("gcu_main")
+    assert F["converter"](host_main["status"], host_main["frame"]) == "_HOST_MAIN_STATUS_VALUES"  # byte-wide bitfield
+    assert F["converter"](gcu_main["pod_status"], gcu_main["frame"]) == "GcuMainPodStatus"  # two-byte bitfield
+    assert F["converter"](host_main["sub_request"], host_main["frame"]) == "_SUB_REQUEST"  # enum
+    assert F["converter"](host_main["carrier_roll"], host_main["frame"]) == ""
+
+
 def test_each_field_has_the_kind_and_hint_of_what_it_holds() -> None:
     host_main = _fields("host_main")
     fr = host_main["frame"]

@@ -85,19 +85,7 @@ def _decoder() -> Callable[[Buffer], Packet]:
     ):  # not built: no C compiler where the package was installed, or another interpreter
         return decode_python
     try:
-        return Decoder(
-            decode_python,
-            host_header=HOST_HEADER,
-            gcu_header=GCU_HEADER,
-            min_length=MIN_LENGTH,
-            max_length=MAX_LENGTH,
-            length_offset=2,
-            version_offset=4,
-            crc_table=TABLE,
-            crc_init=INIT,
-            crc_xor_out=XOR_OUT,
-            **v0_2.packet.ACCEL_LAYOUT,
-        )
+        return Decoder(decode_python, **_accel_layout())
     except (TypeError, ValueError) as e:
         warnings.warn(
             f"xfgcu._accel cannot decode this layout, decoding in Python: {e}",
@@ -105,6 +93,22 @@ def _decoder() -> Callable[[Buffer], Packet]:
             stacklevel=2,
         )
         return decode_python
+
+
+def _accel_layout() -> dict[str, Any]:
+    """What xfgcu._accel.Decoder takes besides decode_python: the framing and the CRC, and the newest version's layout."""
+    return dict(
+        host_header=HOST_HEADER,
+        gcu_header=GCU_HEADER,
+        min_length=MIN_LENGTH,
+        max_length=MAX_LENGTH,
+        length_offset=2,
+        version_offset=4,
+        crc_table=TABLE,
+        crc_init=INIT,
+        crc_xor_out=XOR_OUT,
+        **v0_2.packet.ACCEL_LAYOUT,
+    )
 
 
 decode: Callable[[Buffer], Packet] = _decoder()
