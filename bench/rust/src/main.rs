@@ -205,9 +205,12 @@ fn main() {
     }
 
     // One pass of one workload over its data, outside Criterion: for `--profile` and `--blocks`.
-    let pass = |name: &str, buf: &mut [u8; 512]| match name {
+    let pass = |name: &str, buf: &mut [u8; 512], into: &mut xfgcu::Packet| match name {
         "decode-ours" => golden.iter().for_each(|d| {
             let _ = black_box(xfgcu::decode(black_box(d)));
+        }),
+        "decode-into-ours" => golden.iter().for_each(|d| {
+            let _ = black_box(xfgcu::decode_into(black_box(d), black_box(&mut *into)));
         }),
         "decode-handwritten" => golden.iter().for_each(|d| {
             let _ = black_box(handwritten::decode(black_box(d)));
@@ -252,14 +255,16 @@ fn main() {
             "encode-ours",
             "encode-handwritten",
             "crc-golden",
+            "decode-into-ours",
         ];
         let mut times: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
         let mut buf = [0u8; 512];
+        let mut into = xfgcu::Packet::Host(Default::default());
         for _ in 0..rounds {
             for (k, name) in names.iter().enumerate() {
                 let start = std::time::Instant::now();
                 for _ in 0..BLOCK {
-                    pass(name, &mut buf);
+                    pass(name, &mut buf, &mut into);
                 }
                 let ns = start.elapsed().as_secs_f64() * 1e9 / f64::from(BLOCK);
                 times[k].push(ns / golden.len() as f64);
@@ -277,10 +282,11 @@ fn main() {
         }
         for (what, v) in [("minimum", &best), ("median", &mid)] {
             eprintln!(
-                "{what}: decode / handwritten {:.3}, encode / handwritten {:.3}, decode / bare CRC {:.3}",
+                "{what}: decode / handwritten {:.3}, encode / handwritten {:.3}, decode / bare CRC {:.3}, decode_into / bare CRC {:.3}",
                 v[1] / v[0],
                 v[3] / v[2],
-                v[0] / v[4]
+                v[0] / v[4],
+                v[5] / v[4]
             );
         }
         return;
@@ -295,10 +301,11 @@ fn main() {
         let passes: Option<u64> = args.get(3).map(|n| n.parse().expect(usage));
         let end = std::time::Instant::now() + Duration::from_secs(5);
         let mut buf = [0u8; 512];
+        let mut into = xfgcu::Packet::Host(Default::default());
         let mut done = 0u64;
         while passes.map_or(std::time::Instant::now() < end, |n| done < n) {
             done += 1;
-            pass(name, &mut buf);
+            pass(name, &mut buf, &mut into);
         }
         eprintln!("{name}: {done} passes");
         return;
@@ -326,6 +333,7 @@ fn main() {
 
     let names = [
         "decode-ours",
+        "decode-into-ours",
         "decode-deku",
         "decode-handwritten",
         "encode-ours",
@@ -338,6 +346,7 @@ fn main() {
     ];
     let packets = Throughput::Elements(golden.len() as u64);
     let mut buf = [0u8; 512];
+    let mut into = xfgcu::Packet::Host(Default::default());
     let mut order: Vec<usize> = (0..names.len()).collect();
     for round in 0..rounds {
         for i in (1..order.len()).rev() {
@@ -352,6 +361,15 @@ fn main() {
                     b.iter(|| {
                         golden.iter().for_each(|d| {
                             let _ = black_box(xfgcu::decode(black_box(d)));
+                        })
+                    })
+                }),
+                // the same decode into one packet that the caller keeps
+                "decode-into-ours" => group.throughput(packets.clone()).bench_function(id, |b| {
+                    b.iter(|| {
+                        golden.iter().for_each(|d| {
+                            let _ =
+                                black_box(xfgcu::decode_into(black_box(d), black_box(&mut into)));
                         })
                     })
                 }),
@@ -469,6 +487,10 @@ fn main() {
     absolute.insert(
         format!("{lang}-decode-over-bare-crc"),
         (per_iter("decode-ours") / per_iter("crc-golden")).into(),
+    );
+    absolute.insert(
+        format!("{lang}-decode-into-over-bare-crc"),
+        (per_iter("decode-into-ours") / per_iter("crc-golden")).into(),
     );
     eprintln!(
         "\n{:28} {:>9} {:>12} {:>8}  baseline (median of {rounds} rounds)",

@@ -2,11 +2,11 @@
 //! When a packet fails several checks, every decoder reports the first of them in the order
 //! `check_frame` documents (header, length, CRC, version), then the version and direction of
 //! the decoder, then the parameters: whatever order the decoders make the checks in (they
-//! look at the CRC late, issue 18).
+//! look at the CRC late, issue 18), `decode_into` among them.
 
 use xfgcu::{
-    Direction, Error, VERSION, VERSIONS, check_frame, crc16, decode, decode_any, decode_gcu,
-    decode_host,
+    Direction, Error, Packet, VERSION, VERSIONS, check_frame, crc16, decode, decode_any,
+    decode_gcu, decode_host, decode_into,
 };
 
 mod common;
@@ -73,6 +73,10 @@ fn the_first_failing_check_is_the_error_in_the_documented_order() {
             }
             for (expected, result) in [
                 (None, decode(data).map(|_| ())),
+                (
+                    None,
+                    decode_into(data, &mut Packet::Gcu(Default::default())),
+                ),
                 (Some(Direction::Host), decode_host(data).map(|_| ())),
                 (Some(Direction::Gcu), decode_gcu(data).map(|_| ())),
             ] {

@@ -215,6 +215,77 @@ pub fn decode(data: &[u8]) -> Result<Packet, Error> {
     decode_from(data, None)
 }
 
+/// Decodes one packet as [`decode`] does, into `out` instead of a returned value: the same
+/// checks, the same errors, and on success the packet [`decode`] returns. Nothing is copied
+/// out of a temporary, so it is a few percent faster than [`decode`] (issue 18),
+/// and `out` can live where the caller keeps it (a `static` on a microcontroller, one packet
+/// reused for every read) rather than on the stack.
+///
+/// On an error, `out` holds some valid packet, not always the one it held before: the frames
+/// are written into it before the CRC is known. Keep the last good packet elsewhere if it
+/// must survive a bad one. Never panics.
+///
+/// ```
+/// let mut pkt = xfgcu::v0_1::Packet::Host(Default::default());
+/// let err = xfgcu::v0_1::decode_into(&[0xA8, 0xE5, 0x48, 0x00], &mut pkt).unwrap_err();
+/// assert_eq!(err, xfgcu::Error::Truncated { len: 4, needed: 72 });
+/// ```
+pub fn decode_into(data: &[u8], out: &mut Packet) -> Result<(), Error> {
+    let Some(direction) = valid_header(data) else {
+        return Err(frame_error(data));
+    };
+    let version = byte(data, VERSION_AT);
+    if version != VERSION {
+        return Err(after_crc(data, Error::UnsupportedVersion { version }));
+    }
+    let Some((head, rest)) = data.split_first_chunk::<PAYLOAD_AT>() else {
+        return Err(frame_error(data));
+    };
+    let payload = rest.get(..rest.len().saturating_sub(2)).unwrap_or(&[]);
+    let main = frame_at(head, MAIN_AT);
+    let sub = frame_at(head, SUB_AT);
+    let has_sub = sub != &[0; FRAME];
+    let order = byte(head, ORDER_AT);
+    // The checks and reads above are decode_from's and decode_body's, written out again: the
+    // same lines as helpers that return a `Result` cost this function 2% (issue 18). The
+    // frames go into `out` as they are read and the command after the CRC, through the same
+    // `read_params` arms as decode's, so that no value is held across the CRC's call.
+    match direction {
+        Direction::Host => {
+            if !matches!(out, Packet::Host(_)) {
+                *out = Packet::Host(HostPacket::default());
+            }
+            // Always a host packet now; the `else` is never taken.
+            let Packet::Host(p) = out else {
+                return Err(frame_error(data));
+            };
+            p.version = VERSION;
+            p.main = HostMain::from_bytes(main);
+            p.sub = has_sub.then(|| HostSub::from_bytes(sub));
+            if !valid_crc(data) {
+                return Err(frame_error(data));
+            }
+            Command::read_params(order, payload, |command| p.command = command)
+        }
+        Direction::Gcu => {
+            if !matches!(out, Packet::Gcu(_)) {
+                *out = Packet::Gcu(GcuPacket::default());
+            }
+            // Always a GCU packet now; the `else` is never taken.
+            let Packet::Gcu(p) = out else {
+                return Err(frame_error(data));
+            };
+            p.version = VERSION;
+            p.main = GcuMain::from_bytes(main);
+            p.sub = has_sub.then(|| GcuSub::from_bytes(sub));
+            if !valid_crc(data) {
+                return Err(frame_error(data));
+            }
+            Feedback::read_payload(order, payload, |feedback| p.feedback = feedback)
+        }
+    }
+}
+
 /// Decodes one packet that must come from the host: [`Error::BadHeader`] for a GCU packet,
 /// right after the framing checks (before its parameters are looked at).
 pub fn decode_host(data: &[u8]) -> Result<HostPacket, Error> {
