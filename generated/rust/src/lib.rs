@@ -8,7 +8,8 @@
 //!
 //! Protocol versions: [`v0_1`] (V0.1, version byte 1, document V2.0.2), [`v0_2`] (V0.2, version byte 2, document V2.0.6).
 //! The top-level types are those of the newest, [`v0_2`]; [`decode`] reads that version only,
-//! [`decode_any`] every version (by the version byte).
+//! [`decode_any`] every version (by the version byte). [`decode_into`] is [`decode`] into a
+//! [`Packet`] the caller keeps (a `static` on a microcontroller), with nothing copied out.
 //!
 //! ```
 //! use xfgcu::{decode, CameraMask, Command, HostMain, HostPacket, Packet, PodCode, PodMode, SubRequest, ZoomTo};
