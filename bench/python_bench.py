@@ -142,50 +142,58 @@ def compare(pairs: dict[str, tuple[Callable[[Any], Any], list[Any]]], repeats: i
     return {k: statistics.median(v) for k, v in samples.items()}
 
 
-def instructions_per_decode(name: str, hex_file: Path) -> float | None:
-    """Instructions per golden-packet decode (or encode, for a name ending in -encode) under callgrind: stable where times are not.
+# The callgrind counts: name in bench/python_icount.py, key in bench/results.json
+_COUNTED = {
+    "ours": "python-decode-instructions-ours",
+    "ours-encode": "python-encode-instructions-ours",
+    "handwritten": "python-decode-instructions-handwritten",
+    "handwritten-encode": "python-encode-instructions-handwritten",
+    "ourspure": "python-decode-instructions-ours-pure",
+    "typedfloor": "python-decode-instructions-typed-floor",
+}
 
-    Two runs of bench/python_icount.py, of 10 and 60 rounds over the golden packets;
-    their difference leaves out the interpreter's start-up and imports (whose count
-    varies by a few hundred thousand from run to run: the figure holds to well under
-    1%). None without valgrind.
+
+def instruction_counts() -> dict[str, float]:
+    """Instructions per golden-packet decode (or encode) under callgrind, stable where times are not; no timing.
+
+    One run of bench/python_icount.py under valgrind, with a callgrind dump at every
+    call of getpid: for each workload, 10 and then 60 rounds over the golden packets,
+    each a dump of its own. Their difference leaves out what a run of rounds costs once
+    (the calls around it). A workload counts about 1% more or less depending on what ran
+    before it in the process (the allocator's and the caches' state), so the workloads
+    run in order and then in reverse, and each figure is the mean of its two. Empty
+    without valgrind.
     """
     if shutil.which("valgrind") is None:
-        return None
-    totals = []
-    for rounds in (10, 60):
-        child = [sys.executable, str(ROOT / "bench" / "python_icount.py"), name, str(rounds), str(hex_file)]
-        done = subprocess.run(
-            ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", *child],
+        return {}
+    a, b = 10, 60
+    with tempfile.TemporaryDirectory() as tmp:
+        hex_file = Path(tmp) / "golden.hex"
+        hex_file.write_text("".join(data.hex() + "\n" for data in GOLDEN), encoding="utf-8")
+        out = Path(tmp) / "cg.out"
+        names = [*_COUNTED, *reversed(_COUNTED)]
+        child = [sys.executable, str(ROOT / "bench" / "python_icount.py"), str(hex_file), str(a), str(b), *names]
+        subprocess.run(
+            ["valgrind", "--tool=callgrind", "--dump-before=getpid", f"--callgrind-out-file={out}", *child],
             capture_output=True,
             text=True,
             check=True,
         )
-        found = re.search(r"Collected : (\d+)", done.stderr)
-        if found is None:
-            raise RuntimeError(f"no callgrind total for {name}: {done.stderr[-500:]}")
-        totals.append(int(found.group(1)))
-    return (totals[1] - totals[0]) / (50 * len(GOLDEN))
-
-
-def instruction_counts() -> dict[str, float]:
-    """The callgrind counts per golden packet (empty without valgrind): no timing."""
-    counts: dict[str, float] = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        hex_file = Path(tmp) / "golden.hex"
-        hex_file.write_text("".join(data.hex() + "\n" for data in GOLDEN), encoding="utf-8")
-        for name in ("ours", "handwritten"):
-            for what in ("decode", "encode"):
-                count = instructions_per_decode(name if what == "decode" else f"{name}-encode", hex_file)
-                if count is not None:
-                    counts[f"python-{what}-instructions-{name}"] = count
-        count = instructions_per_decode("ourspure", hex_file)
-        if count is not None:
-            counts["python-decode-instructions-ours-pure"] = count
-        count = instructions_per_decode("typedfloor", hex_file)
-        if count is not None:
-            counts["python-decode-instructions-typed-floor"] = count
-    return counts
+        # cg.out.1, cg.out.2, ...: one per getpid call, each what ran since the one before
+        dumps = sorted(Path(tmp).glob("cg.out.*"), key=lambda p: int(p.suffix[1:]))
+        if len(dumps) != 4 * len(names):
+            raise RuntimeError(f"{len(dumps)} callgrind dumps, expected {4 * len(names)}: is getpid called elsewhere?")
+        totals = []
+        for dump in dumps:
+            found = re.search(r"^summary: (\d+)$", dump.read_text(encoding="utf-8"), re.MULTILINE)
+            if found is None:
+                raise RuntimeError(f"no callgrind summary in {dump.name}")
+            totals.append(int(found.group(1)))
+    # per run of a workload: [before, rounds a, gap, rounds b]
+    counts: dict[str, list[float]] = {}
+    for k, name in enumerate(names):
+        counts.setdefault(_COUNTED[name], []).append((totals[4 * k + 3] - totals[4 * k + 1]) / ((b - a) * len(GOLDEN)))
+    return {key: statistics.mean(values) for key, values in counts.items()}
 
 
 def main() -> int:
