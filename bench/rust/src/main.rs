@@ -18,7 +18,8 @@
 //!    `{"ratios":[{"name","ours_ns","baseline","baseline_ns","speedup"}...],"absolute":{...}}`.
 //!
 //! Workloads: decode = every golden packet from bytes to typed values (ns per packet);
-//! encode = every golden packet from typed values to bytes, CRC included (ns per packet);
+//! decode-into = the same with `xfgcu::decode_into`, into one packet kept across the calls
+//! (the `-decode-into-over-bare-crc` figure; a baseline has no such function); encode = every golden packet from typed values to bytes, CRC included (ns per packet);
 //! stream = the StreamParser over the golden packets x20, fed in 4096-byte chunks, clean, and
 //! with as many random bytes as the packet has in front of each packet (50% garbage; the
 //! garbage has no header byte 0xA8 / 0x8A, as in bench/python_bench.py) (MB/s of input);
