@@ -217,9 +217,10 @@ pub fn decode(data: &[u8]) -> Result<Packet, Error> {
 
 /// Decodes one packet as [`decode`] does, into `out` instead of a returned value: the same
 /// checks, the same errors, and on success the packet [`decode`] returns. Nothing is copied
-/// out of a temporary, so it is a few percent faster than [`decode`] (issue 18),
-/// and `out` can live where the caller keeps it (a `static` on a microcontroller, one packet
-/// reused for every read) rather than on the stack.
+/// out of a temporary: with `fast-crc` on x86-64 it measured 4-10% faster than [`decode`] in
+/// most places of `out` in memory and up to 10% slower in a few (issue 18). `out` can live
+/// where the caller keeps it (a `static` on a microcontroller, one packet reused for every
+/// read) rather than on the stack.
 ///
 /// On an error, `out` holds some valid packet, not always the one it held before: the frames
 /// are written into it before the CRC is known. Keep the last good packet elsewhere if it
