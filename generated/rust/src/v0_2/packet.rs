@@ -217,8 +217,8 @@ pub fn decode(data: &[u8]) -> Result<Packet, Error> {
 
 /// Decodes one packet as [`decode`] does, into `out` instead of a returned value: the same
 /// checks, the same errors, and on success the packet [`decode`] returns. Nothing is copied
-/// out of a temporary: with `fast-crc` on x86-64 it measured 4-10% faster than [`decode`] in
-/// most places of `out` in memory and up to 10% slower in a few (issue 18). `out` can live
+/// out of a temporary: with `fast-crc` on x86-64 it measured 6-8% faster than [`decode`] in
+/// some places of `out` in memory and 4-12% slower in others (issue 18). `out` can live
 /// where the caller keeps it (a `static` on a microcontroller, one packet reused for every
 /// read) rather than on the stack.
 ///
