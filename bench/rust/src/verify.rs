@@ -316,13 +316,10 @@ fn with_crc(mut data: Vec<u8>) -> Vec<u8> {
 pub fn all(golden: &[Vec<u8>]) -> usize {
     let mut fields = 0;
     let mut buf = [0u8; 512];
+    // decode_into, timed as `decode-into-ours`: into one packet, which holds the one before
+    let mut into = xfgcu::Packet::Host(Default::default());
     for (i, data) in golden.iter().enumerate() {
         let ours_pkt = xfgcu::decode(data).unwrap_or_else(|e| panic!("golden #{i}: xfgcu: {e}"));
-        // decode_into, timed as `decode-into-ours`, into a packet last holding the one before
-        let before = i
-            .checked_sub(1)
-            .and_then(|k| xfgcu::decode(&golden[k]).ok());
-        let mut into = before.unwrap_or(xfgcu::Packet::Host(Default::default()));
         xfgcu::decode_into(data, &mut into).unwrap_or_else(|e| panic!("golden #{i}: into: {e}"));
         assert_eq!(into, ours_pkt, "golden #{i}: decode_into");
         let n = ours_pkt.encode(&mut buf).expect("xfgcu re-encodes");

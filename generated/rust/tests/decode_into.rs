@@ -41,6 +41,7 @@ fn decode_into_gives_what_decode_gives_whatever_out_held() {
     let (mut host, mut gcu, mut errors, mut switched) = (0, 0, 0, 0);
     for _ in 0..30_000 {
         let data = candidate(&mut rng);
+        // the whole packet three times in eight, so that most calls reach the parameters
         for cut in [
             data.len(),
             data.len(),
